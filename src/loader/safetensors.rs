@@ -1,0 +1,370 @@
+//! An allocation-free reader of the safetensors format: an 8-byte little-endian header
+//! length, a JSON header naming each tensor's dtype, shape and byte range, then the data.
+//! The whole header is validated once in [`SafeTensors::parse`]; look-ups re-scan it, which
+//! costs microseconds for the two dozen tensors of a model and needs no index in memory.
+
+use super::json::Cursor;
+use crate::error::{Error, Name, Result};
+
+/// Largest tensor rank accepted.
+pub const MAX_RANK: usize = 8;
+/// Headers larger than this are refused (the format's own reference limit is 100 MB).
+const MAX_HEADER: u64 = 100_000_000;
+
+/// Element types of the format. The model reads the floating ones; the others are only sized.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dtype {
+    F64,
+    F32,
+    F16,
+    BF16,
+    /// Any non-float dtype, with its element size in bytes.
+    Other(usize),
+}
+
+impl Dtype {
+    fn parse(s: &str) -> Option<Dtype> {
+        Some(match s {
+            "F64" => Dtype::F64,
+            "F32" => Dtype::F32,
+            "F16" => Dtype::F16,
+            "BF16" => Dtype::BF16,
+            "I64" | "U64" => Dtype::Other(8),
+            "I32" | "U32" => Dtype::Other(4),
+            "I16" | "U16" => Dtype::Other(2),
+            "I8" | "U8" | "BOOL" | "F8_E4M3" | "F8_E5M2" => Dtype::Other(1),
+            _ => return None,
+        })
+    }
+
+    /// Bytes per element.
+    pub fn size(self) -> usize {
+        match self {
+            Dtype::F64 => 8,
+            Dtype::F32 => 4,
+            Dtype::F16 | Dtype::BF16 => 2,
+            Dtype::Other(n) => n,
+        }
+    }
+}
+
+/// One tensor's description and its bytes, borrowed from the file.
+#[derive(Clone, Copy, Debug)]
+pub struct TensorView<'a> {
+    pub dtype: Dtype,
+    shape: [usize; MAX_RANK],
+    rank: usize,
+    /// The raw little-endian bytes, `numel * dtype.size()` long.
+    pub data: &'a [u8],
+}
+
+impl<'a> TensorView<'a> {
+    /// The dimensions.
+    pub fn shape(&self) -> &[usize] {
+        &self.shape[..self.rank]
+    }
+
+    /// Number of elements.
+    pub fn numel(&self) -> usize {
+        self.shape().iter().product()
+    }
+
+    /// Element `i` widened to `f32` (`None` for non-float dtypes or `i` out of range).
+    pub fn get_f32(&self, i: usize) -> Option<f32> {
+        let n = self.dtype.size();
+        let b = self.data.get(i * n..i * n + n)?;
+        Some(match self.dtype {
+            Dtype::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+            Dtype::F64 => f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+            Dtype::F16 => half::f16::from_le_bytes([b[0], b[1]]).to_f32(),
+            Dtype::BF16 => half::bf16::from_le_bytes([b[0], b[1]]).to_f32(),
+            Dtype::Other(_) => return None,
+        })
+    }
+
+    /// Widens every element into `out` (which must hold exactly `numel` values).
+    pub fn read_f32(&self, out: &mut [f32]) -> Result<()> {
+        if out.len() != self.numel() {
+            return Err(Error::InvalidShape("tensor read into a buffer of another size"));
+        }
+        if let Dtype::Other(_) = self.dtype {
+            return Err(Error::InvalidArgument("tensor is not floating point"));
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.get_f32(i).ok_or(Error::InvalidFile("tensor data out of range"))?;
+        }
+        Ok(())
+    }
+}
+
+/// A parsed, validated safetensors file borrowed from the caller's bytes.
+#[derive(Clone, Copy, Debug)]
+pub struct SafeTensors<'a> {
+    header: &'a str,
+    data: &'a [u8],
+}
+
+/// Parses one tensor entry `{"dtype":..,"shape":[..],"data_offsets":[b,e]}` after its key.
+fn parse_entry<'a>(c: &mut Cursor<'_>, data: &'a [u8]) -> Result<TensorView<'a>> {
+    let mut dtype = None;
+    let mut shape = [0usize; MAX_RANK];
+    let mut rank = None;
+    let mut offsets = None;
+    c.expect(b'{', "tensor entry is not an object")?;
+    if !c.eat(b'}') {
+        loop {
+            let key = c.string()?;
+            c.expect(b':', "expected ':' in tensor entry")?;
+            match key {
+                "dtype" => {
+                    let s = c.string()?;
+                    dtype = Some(Dtype::parse(s).ok_or(Error::InvalidFile("unknown dtype"))?);
+                }
+                "shape" => {
+                    c.expect(b'[', "shape is not an array")?;
+                    let mut n = 0;
+                    if !c.eat(b']') {
+                        loop {
+                            if n == MAX_RANK {
+                                return Err(Error::InvalidFile("tensor rank too large"));
+                            }
+                            shape[n] = usize::try_from(c.uint()?)
+                                .map_err(|_| Error::InvalidFile("dimension too large"))?;
+                            n += 1;
+                            if c.eat(b']') {
+                                break;
+                            }
+                            c.expect(b',', "expected ',' in shape")?;
+                        }
+                    }
+                    rank = Some(n);
+                }
+                "data_offsets" => {
+                    c.expect(b'[', "data_offsets is not an array")?;
+                    let b = c.uint()?;
+                    c.expect(b',', "data_offsets needs two integers")?;
+                    let e = c.uint()?;
+                    c.expect(b']', "data_offsets needs two integers")?;
+                    offsets = Some((b, e));
+                }
+                _ => c.skip_value()?,
+            }
+            if c.eat(b'}') {
+                break;
+            }
+            c.expect(b',', "expected ',' or '}' in tensor entry")?;
+        }
+    }
+    let dtype = dtype.ok_or(Error::InvalidFile("tensor entry without dtype"))?;
+    let rank = rank.ok_or(Error::InvalidFile("tensor entry without shape"))?;
+    let (b, e) = offsets.ok_or(Error::InvalidFile("tensor entry without data_offsets"))?;
+    let numel = shape[..rank]
+        .iter()
+        .try_fold(1usize, |acc, &d| acc.checked_mul(d))
+        .ok_or(Error::InvalidFile("tensor size overflows"))?;
+    let bytes = numel
+        .checked_mul(dtype.size())
+        .ok_or(Error::InvalidFile("tensor size overflows"))?;
+    if b > e || e > data.len() as u64 {
+        return Err(Error::InvalidFile("tensor data_offsets out of range"));
+    }
+    if (e - b) as usize != bytes {
+        return Err(Error::InvalidFile("tensor data_offsets disagree with its shape and dtype"));
+    }
+    Ok(TensorView {
+        dtype,
+        shape,
+        rank,
+        data: &data[b as usize..e as usize],
+    })
+}
+
+impl<'a> SafeTensors<'a> {
+    /// Validates the header and every entry. Never panics, whatever the bytes.
+    pub fn parse(bytes: &'a [u8]) -> Result<Self> {
+        if bytes.len() < 8 {
+            return Err(Error::InvalidFile("shorter than the 8-byte header length"));
+        }
+        let mut n = [0u8; 8];
+        n.copy_from_slice(&bytes[..8]);
+        let n = u64::from_le_bytes(n);
+        if n > MAX_HEADER || n > (bytes.len() - 8) as u64 {
+            return Err(Error::InvalidFile("header length exceeds the file (truncated?)"));
+        }
+        let header = core::str::from_utf8(&bytes[8..8 + n as usize])
+            .map_err(|_| Error::InvalidFile("header is not UTF-8"))?;
+        let file = SafeTensors {
+            header,
+            data: &bytes[8 + n as usize..],
+        };
+        file.walk(|_, _| Ok(false))?;
+        Ok(file)
+    }
+
+    /// Visits every entry in order; `f(key, cursor at its value)` must consume the value and
+    /// returns `true` to stop early. Returns whether it stopped early.
+    fn walk(&self, mut f: impl FnMut(&str, &mut Cursor<'_>) -> Result<bool>) -> Result<bool> {
+        let mut c = Cursor::new(self.header);
+        c.expect(b'{', "header is not a JSON object")?;
+        if !c.eat(b'}') {
+            loop {
+                let key = c.string()?;
+                c.expect(b':', "expected ':' in header")?;
+                if key == "__metadata__" {
+                    // Values must be strings: check while skipping.
+                    c.expect(b'{', "__metadata__ is not an object")?;
+                    if !c.eat(b'}') {
+                        loop {
+                            c.string()?;
+                            c.expect(b':', "expected ':' in __metadata__")?;
+                            c.string()?;
+                            if c.eat(b'}') {
+                                break;
+                            }
+                            c.expect(b',', "expected ',' in __metadata__")?;
+                        }
+                    }
+                } else {
+                    let mut probe = c.clone();
+                    if f(key, &mut probe)? {
+                        return Ok(true);
+                    }
+                    parse_entry(&mut c, self.data)?;
+                }
+                if c.eat(b'}') {
+                    break;
+                }
+                c.expect(b',', "expected ',' or '}' in header")?;
+            }
+        }
+        if !c.at_end() {
+            return Err(Error::InvalidFile("trailing bytes after the header object"));
+        }
+        Ok(false)
+    }
+
+    /// Calls `f(name, tensor)` for every tensor, in file order.
+    pub fn for_each(&self, mut f: impl FnMut(&str, TensorView<'a>) -> Result<()>) -> Result<()> {
+        let data = self.data;
+        self.walk(|key, c| {
+            f(key, parse_entry(c, data)?)?;
+            Ok(false)
+        })?;
+        Ok(())
+    }
+
+    /// The tensor called `name`, if present.
+    pub fn tensor(&self, name: &str) -> Result<Option<TensorView<'a>>> {
+        let mut found = None;
+        let data = self.data;
+        self.walk(|key, c| {
+            if key == name {
+                found = Some(parse_entry(c, data)?);
+                Ok(true)
+            } else {
+                Ok(false)
+            }
+        })?;
+        Ok(found)
+    }
+
+    /// The tensor called `name`, or [`Error::MissingTensor`].
+    pub fn require(&self, name: &str) -> Result<TensorView<'a>> {
+        self.tensor(name)?.ok_or(Error::MissingTensor(Name::new(name)))
+    }
+
+    /// Number of tensors in the file.
+    pub fn len(&self) -> usize {
+        let mut n = 0;
+        // The header was validated in `parse`, so walking it again cannot fail.
+        let _ = self.walk(|_, _| {
+            n += 1;
+            Ok(false)
+        });
+        n
+    }
+
+    /// Whether the file holds no tensor.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The raw (still JSON-escaped) string value of `__metadata__[key]`, if present.
+    pub fn metadata(&self, key: &str) -> Option<&'a str> {
+        let mut c = Cursor::new(self.header);
+        c.expect(b'{', "").ok()?;
+        loop {
+            let k = c.string().ok()?;
+            c.expect(b':', "").ok()?;
+            if k == "__metadata__" {
+                c.expect(b'{', "").ok()?;
+                if c.eat(b'}') {
+                    return None;
+                }
+                loop {
+                    let mk = c.string().ok()?;
+                    c.expect(b':', "").ok()?;
+                    let v = c.string().ok()?;
+                    if mk == key {
+                        return Some(v);
+                    }
+                    if !c.eat(b',') {
+                        return None;
+                    }
+                }
+            }
+            c.skip_value().ok()?;
+            if !c.eat(b',') {
+                return None;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(header: &str, data: &[u8]) -> [u8; 256] {
+        let mut out = [0u8; 256];
+        out[..8].copy_from_slice(&(header.len() as u64).to_le_bytes());
+        out[8..8 + header.len()].copy_from_slice(header.as_bytes());
+        out[8 + header.len()..8 + header.len() + data.len()].copy_from_slice(data);
+        out
+    }
+
+    #[test]
+    fn reads_tensors_and_metadata() {
+        let h = r#"{"__metadata__":{"k":"v"},"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F16","shape":[1,1],"data_offsets":[8,10]}}"#;
+        let mut data = [0u8; 10];
+        data[..4].copy_from_slice(&1.5f32.to_le_bytes());
+        data[4..8].copy_from_slice(&(-2.0f32).to_le_bytes());
+        data[8..10].copy_from_slice(&half::f16::from_f32(0.25).to_le_bytes());
+        let bytes = file(h, &data);
+        let st = SafeTensors::parse(&bytes[..8 + h.len() + 10]).unwrap();
+        assert_eq!(st.len(), 2);
+        assert_eq!(st.metadata("k"), Some("v"));
+        assert_eq!(st.metadata("missing"), None);
+        let a = st.require("a").unwrap();
+        assert_eq!(a.shape(), &[2]);
+        assert_eq!(a.get_f32(1), Some(-2.0));
+        let b = st.require("b").unwrap();
+        assert_eq!(b.shape(), &[1, 1]);
+        assert_eq!(b.get_f32(0), Some(0.25));
+        assert!(matches!(st.require("c"), Err(Error::MissingTensor(_))));
+    }
+
+    #[test]
+    fn refuses_bad_offsets_and_truncation() {
+        let h = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,4]}}"#;
+        let bytes = file(h, &[0; 8]);
+        assert!(SafeTensors::parse(&bytes[..8 + h.len() + 8]).is_err());
+        let h = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}}"#;
+        let bytes = file(h, &[0; 8]);
+        assert!(SafeTensors::parse(&bytes[..8 + h.len() + 7]).is_err());
+        assert!(SafeTensors::parse(&bytes[..8 + h.len() - 1]).is_err());
+        assert!(SafeTensors::parse(&bytes[..3]).is_err());
+        let h = r#"{"a":{"dtype":"Q9","shape":[2],"data_offsets":[0,8]}}"#;
+        assert!(SafeTensors::parse(&file(h, &[0; 8])[..8 + h.len() + 8]).is_err());
+    }
+}

@@ -1,0 +1,514 @@
+//! The TransMoMo autoencoder: motion, body and view encoders and the decoder, run on
+//! caller-owned model storage and workspace, allocating nothing.
+//!
+//! Learning-space operations take a batch of sequences `(B, 30, T)` (see
+//! [`crate::skeleton`]) and write codes or decoded sequences `(B, 45, T)`. Each has an exact
+//! workspace query; the workspace does not grow with the batch (items run one after another).
+
+#![forbid(unsafe_code)]
+
+pub mod arch;
+
+use crate::error::{check_finite, check_len, Error, Name, Result};
+use crate::kernels::generic::{conv1d, conv1d_up2, global_pool, pool2_in_place};
+use crate::kernels::{ConvShape, Pool};
+use crate::loader::SafeTensors;
+use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
+pub use arch::{Arch, Layer, Net, Part};
+
+/// A loaded model: its architecture and the weights in kernel layout, in storage `S`
+/// (`&mut [f32]` from the caller, or `Vec<f32>` with the `alloc` feature). Immutable once
+/// loaded, so one model can serve many threads.
+#[derive(Clone, Debug)]
+pub struct Model<S> {
+    arch: Arch,
+    store: S,
+}
+
+/// `f32`s of model storage that [`Model::load`] needs for this weight file.
+pub fn storage_len(bytes: &[u8]) -> Result<usize> {
+    Ok(Arch::from_file(&SafeTensors::parse(bytes)?)?.storage_len)
+}
+
+/// Splits `n` values off the front of the workspace, or fails with the total needed.
+fn take<'w>(ws: &mut &'w mut [f32], n: usize) -> &'w mut [f32] {
+    let (a, b) = core::mem::take(ws).split_at_mut(n);
+    *ws = b;
+    a
+}
+
+fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
+    if ws.len() < needed {
+        Err(Error::WorkspaceTooSmall {
+            needed,
+            got: ws.len(),
+        })
+    } else {
+        Ok(())
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl Model<alloc::vec::Vec<f32>> {
+    /// Loads a model into storage it allocates once (with the `alloc` feature).
+    pub fn from_safetensors(bytes: &[u8]) -> Result<Self> {
+        let n = storage_len(bytes)?;
+        Model::load(bytes, alloc::vec![0.0f32; n])
+    }
+}
+
+impl<S: AsRef<[f32]>> Model<S> {
+    /// Parses a safetensors file (official state-dict names plus `meanpose`, `stdpose`) and
+    /// places its weights, widened to `f32` and repacked, in `storage`, which must hold at
+    /// least [`storage_len`] values. The bytes are not kept.
+    pub fn load(bytes: &[u8], mut storage: S) -> Result<Self>
+    where
+        S: AsMut<[f32]>,
+    {
+        let st = SafeTensors::parse(bytes)?;
+        let arch = Arch::from_file(&st)?;
+        let store = storage.as_mut();
+        if store.len() < arch.storage_len {
+            return Err(Error::BufferTooSmall {
+                needed: arch.storage_len,
+                got: store.len(),
+            });
+        }
+        for (part, net) in [
+            (Part::Motion, &arch.motion),
+            (Part::Body, &arch.body),
+            (Part::View, &arch.view),
+            (Part::Decoder, &arch.decoder),
+        ] {
+            for (i, l) in net.layers().iter().enumerate() {
+                let idx = arch::conv_index(part, i, net.pool.is_some(), net.layers().len());
+                let mut buf = [0u8; 64];
+                for (suffix, off, n) in [("weight", l.w, l.cout * l.cin * l.k), ("bias", l.b, l.cout)] {
+                    let name = arch::tensor_name(&mut buf, part, idx, suffix);
+                    let t = st.require(name)?;
+                    let dst = &mut store[off..off + n];
+                    t.read_f32(dst)?;
+                    if dst.iter().any(|v| !v.is_finite()) {
+                        return Err(Error::BadTensor {
+                            name: Name::new(name),
+                            reason: "contains NaN or infinity",
+                        });
+                    }
+                }
+                if let Some((taps, moff)) = l.up {
+                    let width = 2 * taps.width();
+                    for pair in 0..l.cout * l.cin {
+                        let (w, m) = store.split_at_mut(moff);
+                        taps.merge(&w[l.w + pair * l.k..][..l.k], &mut m[pair * width..][..width]);
+                    }
+                }
+            }
+        }
+        for (name, off) in [("meanpose", arch.mean), ("stdpose", arch.std)] {
+            let t = st.require(name)?;
+            let bad = |reason| Error::BadTensor {
+                name: Name::new(name),
+                reason,
+            };
+            let dst = &mut store[off..off + 3 * JOINTS];
+            match *t.shape() {
+                [JOINTS, 3] => t.read_f32(dst)?,
+                [JOINTS, 2] => {
+                    // (15, 2) statistics mean columns x, x, y (official `get_meanpose`).
+                    let mut two = [0f32; 2 * JOINTS];
+                    t.read_f32(&mut two)?;
+                    for r in 0..JOINTS {
+                        dst[3 * r] = two[2 * r];
+                        dst[3 * r + 1] = two[2 * r];
+                        dst[3 * r + 2] = two[2 * r + 1];
+                    }
+                }
+                _ => return Err(bad("must be (15, 3) or (15, 2)")),
+            }
+            if dst.iter().any(|v| !v.is_finite()) {
+                return Err(bad("contains NaN or infinity"));
+            }
+            if name == "stdpose" && dst.iter().any(|&v| v == 0.0) {
+                return Err(bad("contains a zero deviation"));
+            }
+        }
+        Ok(Model { arch, store: storage })
+    }
+
+    /// The architecture read from the weight file.
+    pub fn arch(&self) -> &Arch {
+        &self.arch
+    }
+
+    fn store(&self) -> &[f32] {
+        self.store.as_ref()
+    }
+
+    /// The learning-space statistics `(15, 3)` each.
+    pub fn stats(&self) -> Stats<'_> {
+        let s = self.store();
+        Stats {
+            mean: &s[self.arch.mean..][..3 * JOINTS],
+            std: &s[self.arch.std..][..3 * JOINTS],
+        }
+    }
+
+    fn encoder(&self, part: Part) -> &Net {
+        match part {
+            Part::Motion => &self.arch.motion,
+            Part::Body => &self.arch.body,
+            Part::View => &self.arch.view,
+            Part::Decoder => &self.arch.decoder,
+        }
+    }
+
+    /// Runs one conv stack on one sequence: `x` is `(≥cin, frames)` of which the first
+    /// `cin` channels are read, `out` gets the final `(cout, len)` activation.
+    fn run_net(&self, net: &Net, x: &[f32], frames: usize, out: &mut [f32], ws: &mut [f32]) {
+        let act = net.max_act(frames);
+        let (a, rest) = ws.split_at_mut(act);
+        let bufs = [a, &mut rest[..act]];
+        let [p, q] = bufs;
+        let store = self.store();
+        let n = net.layers().len();
+        let mut len = frames;
+        let mut in_p = false; // where the current input lives: x (first layer), p or q
+        for (i, l) in net.layers().iter().enumerate() {
+            let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
+                (&x[..l.cin * frames], &mut *p)
+            } else if in_p {
+                (&p[..l.cin * len], &mut *q)
+            } else {
+                (&q[..l.cin * len], &mut *p)
+            };
+            let lin = if net.upsample { 2 * len } else { len };
+            let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
+            let s = ConvShape {
+                cin: l.cin,
+                cout: l.cout,
+                k: l.k,
+                stride: l.stride,
+                pad: l.pad,
+                len: if net.upsample { len } else { lin },
+                len_out,
+            };
+            let slope = if net.upsample && i + 1 == n { None } else { Some(self.arch.slope) };
+            let w = &store[l.w..][..l.cout * l.cin * l.k];
+            let b = &store[l.b..][..l.cout];
+            let y = &mut dst[..l.cout * len_out];
+            match l.up {
+                Some((taps, moff)) => {
+                    let merged = &store[moff..][..l.cout * l.cin * 2 * taps.width()];
+                    conv1d_up2(&s, &taps, src, w, merged, b, slope, y);
+                }
+                None => conv1d(&s, src, w, b, slope, y),
+            }
+            len = len_out;
+            if let Some(kind) = net.pool {
+                pool2_in_place(dst, l.cout, len, kind);
+                len /= 2;
+            }
+            in_p = i == 0 || !in_p;
+        }
+        let res = if in_p { &p[..] } else { &q[..] };
+        out.copy_from_slice(&res[..out.len()]);
+    }
+
+    /// Length of an encoder's code sequence for `frames` input frames.
+    pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
+        let net = self.encoder(part);
+        net.out_len(frames).ok_or(Error::SequenceTooShort {
+            frames,
+            min: net.min_frames(),
+        })
+    }
+
+    /// Channels of an encoder's code (or 45 for the decoder).
+    pub fn code_channels(&self, part: Part) -> usize {
+        self.encoder(part).out_channels()
+    }
+
+    /// Workspace (`f32`s) of [`Model::encode_motion`], [`Model::encode_body`] or
+    /// [`Model::encode_view`] for sequences of `frames`.
+    pub fn encode_workspace_len(&self, part: Part, frames: usize) -> Result<usize> {
+        if part == Part::Decoder {
+            return Err(Error::InvalidArgument("the decoder is not an encoder"));
+        }
+        self.code_len(part, frames)?;
+        Ok(2 * self.encoder(part).max_act(frames))
+    }
+
+    fn check_batch_input(&self, x: &[f32], batch: usize, frames: usize, what: &'static str) -> Result<()> {
+        if batch == 0 {
+            return Err(Error::InvalidArgument("batch must be at least 1"));
+        }
+        check_len(x.len(), batch * LEARN_2D * frames, what)?;
+        check_finite(x, what)
+    }
+
+    fn encode_seq(&self, part: Part, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+        let len = self.code_len(part, frames)?;
+        let c = self.code_channels(part);
+        self.check_batch_input(x, batch, frames, "input must be (batch, 30, frames)")?;
+        check_len(out.len(), batch * c * len, "code sequence output must be (batch, channels, code_len)")?;
+        check_ws(ws, self.encode_workspace_len(part, frames)?)?;
+        let net = self.encoder(part);
+        for (xb, ob) in x.chunks_exact(LEARN_2D * frames).zip(out.chunks_exact_mut(c * len)) {
+            self.run_net(net, xb, frames, ob, ws);
+        }
+        Ok(())
+    }
+
+    /// Motion codes `(B, Cm, code_len)` of `x` `(B, 30, frames)`.
+    pub fn encode_motion(&self, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+        self.encode_seq(Part::Motion, x, batch, frames, out, ws)
+    }
+
+    /// Body (`part = Body`) or view (`View`) codes: the per-window sequence into `seq`
+    /// `(B, C, code_len)` and its global pool over time into `code` `(B, C)`. `seq` is
+    /// scratch the caller may inspect (it must be given: the run allocates nothing).
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_pooled(
+        &self,
+        part: Part,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        code: &mut [f32],
+        seq: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
+        let kind = match part {
+            Part::Body | Part::View => self.encoder(part).global.unwrap_or(Pool::Avg),
+            _ => return Err(Error::InvalidArgument("only body and view codes are pooled")),
+        };
+        let c = self.code_channels(part);
+        let len = self.code_len(part, frames)?;
+        check_len(code.len(), batch * c, "pooled code output must be (batch, channels)")?;
+        self.encode_seq(part, x, batch, frames, seq, ws)?;
+        for (sb, cb) in seq.chunks_exact(c * len).zip(code.chunks_exact_mut(c)) {
+            global_pool(sb, c, len, kind, cb);
+        }
+        Ok(())
+    }
+
+    /// Body codes: see [`Model::encode_pooled`].
+    pub fn encode_body(&self, x: &[f32], batch: usize, frames: usize, code: &mut [f32], seq: &mut [f32], ws: &mut [f32]) -> Result<()> {
+        self.encode_pooled(Part::Body, x, batch, frames, code, seq, ws)
+    }
+
+    /// View codes: see [`Model::encode_pooled`].
+    pub fn encode_view(&self, x: &[f32], batch: usize, frames: usize, code: &mut [f32], seq: &mut [f32], ws: &mut [f32]) -> Result<()> {
+        self.encode_pooled(Part::View, x, batch, frames, code, seq, ws)
+    }
+
+    /// Frames the decoder writes for a motion code of `code_len` (`code_len · 2^layers`).
+    pub fn decoded_len(&self, code_len: usize) -> Result<usize> {
+        self.arch.decoder.out_len(code_len).ok_or(Error::SequenceTooShort {
+            frames: code_len,
+            min: self.arch.decoder.min_frames(),
+        })
+    }
+
+    /// Workspace of [`Model::decode`] for a motion code of `code_len`.
+    pub fn decode_workspace_len(&self, code_len: usize) -> Result<usize> {
+        self.decoded_len(code_len)?;
+        Ok(self.arch.decoder.in_channels() * code_len + 2 * self.arch.decoder.max_act(code_len))
+    }
+
+    /// Decodes one item: `motion` `(Cm, L)`, pooled `body` `(Cb)` and `view` `(Cv)`.
+    fn decode_one(&self, motion: &[f32], body: &[f32], view: &[f32], code_len: usize, out: &mut [f32], mut ws: &mut [f32]) {
+        let cin = self.arch.decoder.in_channels();
+        let input = take(&mut ws, cin * code_len);
+        let (m, rest) = input.split_at_mut(motion.len());
+        m.copy_from_slice(motion);
+        for (row, &v) in rest.chunks_exact_mut(code_len).zip(body.iter().chain(view)) {
+            row.fill(v);
+        }
+        self.run_net(&self.arch.decoder, input, code_len, out, ws);
+    }
+
+    /// Decodes a batch: `motion` `(B, Cm, code_len)`, `body` `(B, Cb)`, `view` `(B, Cv)` →
+    /// `(B, 45, decoded_len)`. The body and view codes are repeated along time.
+    #[allow(clippy::too_many_arguments)]
+    pub fn decode(
+        &self,
+        motion: &[f32],
+        body: &[f32],
+        view: &[f32],
+        batch: usize,
+        code_len: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
+        let frames = self.decoded_len(code_len)?;
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        if batch == 0 {
+            return Err(Error::InvalidArgument("batch must be at least 1"));
+        }
+        check_len(motion.len(), batch * cm * code_len, "motion code must be (batch, Cm, code_len)")?;
+        check_len(body.len(), batch * cb, "body code must be (batch, Cb)")?;
+        check_len(view.len(), batch * cv, "view code must be (batch, Cv)")?;
+        check_len(out.len(), batch * LEARN_3D * frames, "decoded output must be (batch, 45, frames)")?;
+        for (v, what) in [(motion, "motion code"), (body, "body code"), (view, "view code")] {
+            check_finite(v, what)?;
+        }
+        check_ws(ws, self.decode_workspace_len(code_len)?)?;
+        for b in 0..batch {
+            self.decode_one(
+                &motion[b * cm * code_len..][..cm * code_len],
+                &body[b * cb..][..cb],
+                &view[b * cv..][..cv],
+                code_len,
+                &mut out[b * LEARN_3D * frames..][..LEARN_3D * frames],
+                ws,
+            );
+        }
+        Ok(())
+    }
+
+    /// Checks that `frames` suits the motion encoder and decoder (output as long as input).
+    pub fn check_motion_frames(&self, frames: usize) -> Result<usize> {
+        let len = self.code_len(Part::Motion, frames)?;
+        let out = self.decoded_len(len)?;
+        if out != frames {
+            return Err(Error::InvalidLength {
+                frames,
+                reason: "the decoder would not return as many frames (official model: use a multiple of 8)",
+            });
+        }
+        Ok(len)
+    }
+
+    /// The smallest length `≥ frames` the motion encoder and decoder map onto itself.
+    pub fn motion_frames_at_least(&self, frames: usize) -> Result<usize> {
+        (frames.max(1)..frames.max(1) + 4096)
+            .find(|&t| self.check_motion_frames(t).is_ok())
+            .ok_or(Error::InvalidLength {
+                frames,
+                reason: "no valid motion length found for this architecture",
+            })
+    }
+
+    /// Workspace of [`Model::cross3d`] / [`Model::retarget`] with the three sequences'
+    /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view).
+    pub fn cross_workspace_len(&self, frames_a: usize, frames_b: usize, frames_c: usize) -> Result<usize> {
+        let lm = self.check_motion_frames(frames_a)?;
+        let lb = self.code_len(Part::Body, frames_b)?;
+        let lv = self.code_len(Part::View, frames_c)?;
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let codes = cm * lm + cb * (lb + 1) + cv * (lv + 1);
+        let scratch = self
+            .encode_workspace_len(Part::Motion, frames_a)?
+            .max(self.encode_workspace_len(Part::Body, frames_b)?)
+            .max(self.encode_workspace_len(Part::View, frames_c)?)
+            .max(self.decode_workspace_len(lm)?);
+        Ok(codes + scratch)
+    }
+
+    /// `decode(motion(a), body(b), view(c))` for a batch: `(B, 45, frames_a)`. The three
+    /// inputs are `(B, 30, frames_·)`; `frames_a` must pass [`Model::check_motion_frames`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn cross3d(
+        &self,
+        a: &[f32],
+        b: &[f32],
+        c: &[f32],
+        batch: usize,
+        frames: [usize; 3],
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
+        let [fa, fb, fc] = frames;
+        let needed = self.cross_workspace_len(fa, fb, fc)?;
+        self.check_batch_input(a, batch, fa, "motion input must be (batch, 30, frames)")?;
+        self.check_batch_input(b, batch, fb, "body input must be (batch, 30, frames)")?;
+        self.check_batch_input(c, batch, fc, "view input must be (batch, 30, frames)")?;
+        check_len(out.len(), batch * LEARN_3D * fa, "output must be (batch, 45, frames)")?;
+        check_ws(ws, needed)?;
+        let lm = self.check_motion_frames(fa)?;
+        let (lb, lv) = (self.code_len(Part::Body, fb)?, self.code_len(Part::View, fc)?);
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let mut ws: &mut [f32] = ws;
+        let motion = take(&mut ws, cm * lm);
+        let body = take(&mut ws, cb);
+        let body_seq = take(&mut ws, cb * lb);
+        let view = take(&mut ws, cv);
+        let view_seq = take(&mut ws, cv * lv);
+        for i in 0..batch {
+            self.run_net(&self.arch.motion, item(a, fa, i), fa, motion, ws);
+            self.run_net(&self.arch.body, item(b, fb, i), fb, body_seq, ws);
+            global_pool(body_seq, cb, lb, self.arch.body.global.unwrap_or(Pool::Avg), body);
+            self.run_net(&self.arch.view, item(c, fc, i), fc, view_seq, ws);
+            global_pool(view_seq, cv, lv, self.arch.view.global.unwrap_or(Pool::Max), view);
+            self.decode_one(motion, body, view, lm, &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa], ws);
+        }
+        Ok(())
+    }
+
+    /// `cross3d(x, x, x)`: the network's 3D reading of its own input, `(B, 45, frames)`.
+    pub fn reconstruct3d(&self, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+        self.cross3d(x, x, x, batch, [frames; 3], out, ws)
+    }
+
+    /// Workspace of [`Model::retarget`]: [`Model::cross_workspace_len`] plus one decoded item.
+    pub fn retarget_workspace_len(&self, frames_src: usize, frames_tgt: usize) -> Result<usize> {
+        Ok(self.cross_workspace_len(frames_src, frames_tgt, frames_src)? + LEARN_3D * frames_src)
+    }
+
+    /// The official retarget `cross2d(source, target, source)`: motion and view from the
+    /// source, body from the target, depth dropped: `(B, 30, frames_src)` in the 2D
+    /// learning space.
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget(
+        &self,
+        src: &[f32],
+        tgt: &[f32],
+        batch: usize,
+        frames_src: usize,
+        frames_tgt: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
+        check_ws(ws, self.retarget_workspace_len(frames_src, frames_tgt)?)?;
+        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
+        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        check_len(out.len(), batch * LEARN_2D * frames_src, "output must be (batch, 30, frames)")?;
+        let (dec, rest) = ws.split_at_mut(LEARN_3D * frames_src);
+        let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
+        for i in 0..batch {
+            let s = &src[i * ns..][..ns];
+            let t = &tgt[i * nt..][..nt];
+            self.cross3d(s, t, s, 1, [frames_src, frames_tgt, frames_src], dec, rest)?;
+            drop_depth(dec, frames_src, &mut out[i * ns..][..ns]);
+        }
+        Ok(())
+    }
+}
+
+/// Item `i` of a `(B, 30, frames)` batch.
+fn item(x: &[f32], frames: usize, i: usize) -> &[f32] {
+    &x[i * LEARN_2D * frames..][..LEARN_2D * frames]
+}
+
+/// `(45, T)` → `(30, T)`: keep columns horizontal and vertical of each row.
+pub fn drop_depth(x3: &[f32], frames: usize, out: &mut [f32]) {
+    for r in 0..JOINTS {
+        for (c, src) in [(0, 0), (1, 2)] {
+            out[(2 * r + c) * frames..][..frames].copy_from_slice(&x3[(3 * r + src) * frames..][..frames]);
+        }
+    }
+}
+

@@ -1,0 +1,322 @@
+//! The 15-joint skeleton, the learning space the network reads, its inverse, and limb
+//! scaling (SPEC.md). Raw sequences are `(15, D, T)` channel-major `f32`: value
+//! `raw[(joint * D + coord) * T + t]`, pixels, y down. Arithmetic is `f64` throughout, as
+//! the official numpy code's is, and the hip track is accumulated in `f64`.
+
+#![forbid(unsafe_code)]
+
+use crate::error::{check_finite, check_len, Error, Result};
+
+/// Joints per skeleton (the first 15 of OpenPose BODY_25).
+pub const JOINTS: usize = 15;
+/// The root joint (MidHip).
+pub const HIP: usize = 8;
+/// Channels of the 2D learning space: 14 local joints and the hip velocity, x and y each.
+pub const LEARN_2D: usize = 2 * JOINTS;
+/// Channels of the network output: the same 15 rows with horizontal, depth, vertical.
+pub const LEARN_3D: usize = 3 * JOINTS;
+
+/// Limbs as `(child, parent)`: neck, r_shoulder, r_arm, r_forearm, l_shoulder, l_arm,
+/// l_forearm, spine, r_pelvis, r_thigh, r_shin, l_pelvis, l_thigh, l_shin.
+pub const LIMBS: [(usize, usize); 14] = [
+    (0, 1),
+    (2, 1),
+    (3, 2),
+    (4, 3),
+    (5, 1),
+    (6, 5),
+    (7, 6),
+    (1, 8),
+    (9, 8),
+    (10, 9),
+    (11, 10),
+    (12, 8),
+    (13, 12),
+    (14, 13),
+];
+
+/// Which of the 8 scale coefficients (neck, shoulders, arms, forearms, spine, pelvis,
+/// thighs, shins) each limb uses.
+pub const LIMB_COEF: [usize; 14] = [0, 1, 2, 3, 1, 2, 3, 4, 5, 6, 7, 5, 6, 7];
+
+/// Joints moved by each limb (its child and everything below it).
+const DEPENDENTS: [&[usize]; 14] = [
+    &[0],
+    &[2, 3, 4],
+    &[3, 4],
+    &[4],
+    &[5, 6, 7],
+    &[6, 7],
+    &[7],
+    &[0, 1, 2, 3, 4, 5, 6, 7],
+    &[9, 10, 11],
+    &[10, 11],
+    &[11],
+    &[12, 13, 14],
+    &[13, 14],
+    &[14],
+];
+
+/// The order the official `scale_limbs` applies the limb deltas in.
+const SCALE_ORDER: [usize; 14] = [7, 1, 4, 2, 5, 3, 6, 0, 8, 11, 9, 12, 10, 13];
+
+/// Joint shown by learning-space row `r` (rows 0–13); row 14 is the hip velocity.
+#[inline]
+pub fn row_joint(r: usize) -> usize {
+    if r < HIP {
+        r
+    } else {
+        r + 1
+    }
+}
+
+/// The dataset statistics of the learning space: `(15, 3)` each, rows in learning-space
+/// order, columns horizontal, depth, vertical.
+#[derive(Clone, Copy, Debug)]
+pub struct Stats<'a> {
+    pub mean: &'a [f32],
+    pub std: &'a [f32],
+}
+
+impl Stats<'_> {
+    #[inline]
+    fn get(&self, row: usize, col: usize) -> (f64, f64) {
+        (f64::from(self.mean[row * 3 + col]), f64::from(self.std[row * 3 + col]))
+    }
+}
+
+/// Statistics column of coordinate `c` of a `dims`-D sequence (2D uses columns 0 and 2).
+#[inline]
+fn stat_col(dims: usize, c: usize) -> usize {
+    if dims == 2 {
+        2 * c
+    } else {
+        c
+    }
+}
+
+/// The official frame scale: `512 / frame_height` (`pad_to_height` in the official code).
+pub fn unit_for_height(height: f64) -> Result<f64> {
+    if !(height.is_finite() && height > 0.0) {
+        return Err(Error::InvalidArgument("frame height must be positive and finite"));
+    }
+    Ok(512.0 / height)
+}
+
+/// Raw `(15, 2, T)` pixels → 2D learning space `(30, T)`, returning the hip position of
+/// frame 0 (in scaled units), which [`postprocess`] needs. `unit` is the frame scale
+/// ([`unit_for_height`]). Neck and mid-hip are recomputed from shoulders and hips, as
+/// the official `preprocess_test` does.
+pub fn preprocess(raw: &[f32], frames: usize, unit: f64, stats: Stats<'_>, out: &mut [f32]) -> Result<[f64; 2]> {
+    preprocess_prefix(raw, frames, frames, unit, stats, out)
+}
+
+/// [`preprocess`] of the first `frames` of a raw sequence `(15, 2, raw_frames)`.
+pub fn preprocess_prefix(
+    raw: &[f32],
+    raw_frames: usize,
+    frames: usize,
+    unit: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<[f64; 2]> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    if frames > raw_frames {
+        return Err(Error::InvalidArgument("prefix longer than the sequence"));
+    }
+    check_len(raw.len(), JOINTS * 2 * raw_frames, "raw sequence must be (15, 2, frames)")?;
+    check_len(out.len(), LEARN_2D * frames, "learning-space output must be (30, frames)")?;
+    check_finite(raw, "raw sequence")?;
+    if !(unit.is_finite() && unit > 0.0) {
+        return Err(Error::InvalidArgument("unit must be positive and finite"));
+    }
+    let t_n = frames;
+    let at = |j: usize, c: usize, t: usize| f64::from(raw[(j * 2 + c) * raw_frames + t]) * unit;
+    let hip = |c: usize, t: usize| (at(9, c, t) + at(12, c, t)) / 2.0;
+    let joint = |j: usize, c: usize, t: usize| match j {
+        1 => (at(2, c, t) + at(5, c, t)) / 2.0,
+        HIP => hip(c, t),
+        _ => at(j, c, t),
+    };
+    for t in 0..frames {
+        for c in 0..2 {
+            let h = hip(c, t);
+            for r in 0..JOINTS {
+                let v = if r == JOINTS - 1 {
+                    if t == 0 {
+                        0.0
+                    } else {
+                        h - hip(c, t - 1)
+                    }
+                } else {
+                    joint(row_joint(r), c, t) - h
+                };
+                let (m, s) = stats.get(r, stat_col(2, c));
+                out[(2 * r + c) * t_n + t] = ((v - m) / s) as f32;
+            }
+        }
+    }
+    Ok([hip(0, 0), hip(1, 0)])
+}
+
+/// Learning space `(dims·15, T)` → joints `(15, dims, T)`: un-normalise, rebuild the hip
+/// track `start + Σ_{i≤t} v[i]` in `f64`, re-insert the hip, then divide by `div`.
+/// `dims` is 2 (channels `2·row + c`) or 3 (`3·row + c`, the network output). With
+/// `start = 0` and `dims = 3` this is the official `restore_world_space`.
+pub fn postprocess(
+    learn: &[f32],
+    dims: usize,
+    frames: usize,
+    start: [f64; 3],
+    div: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<()> {
+    if dims != 2 && dims != 3 {
+        return Err(Error::InvalidArgument("dims must be 2 or 3"));
+    }
+    check_len(learn.len(), dims * JOINTS * frames, "learning-space input must be (15*dims, frames)")?;
+    check_len(out.len(), dims * JOINTS * frames, "joint output must be (15, dims, frames)")?;
+    if !(div.is_finite() && div != 0.0) {
+        return Err(Error::InvalidArgument("divisor must be finite and non-zero"));
+    }
+    let value = |r: usize, c: usize, t: usize| {
+        let (m, s) = stats.get(r, stat_col(dims, c));
+        f64::from(learn[(dims * r + c) * frames + t]) * s + m
+    };
+    for c in 0..dims {
+        let mut hip = start[c];
+        for t in 0..frames {
+            hip += value(JOINTS - 1, c, t);
+            out[(HIP * dims + c) * frames + t] = (hip / div) as f32;
+            for r in 0..JOINTS - 1 {
+                let j = row_joint(r);
+                out[(j * dims + c) * frames + t] = ((value(r, c, t) + hip) / div) as f32;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Structural perturbation (official `scale_limbs`): every limb's delta
+/// `limb·g·s[coef] − limb` is computed from the original pose, then added to the joints
+/// below that limb. `x` and `out` are `(15, dims, T)`.
+pub fn scale_limbs(x: &[f32], dims: usize, frames: usize, global: f64, local: &[f64; 8], out: &mut [f32]) -> Result<()> {
+    check_len(x.len(), JOINTS * dims * frames, "sequence must be (15, dims, frames)")?;
+    check_len(out.len(), x.len(), "output must match the input")?;
+    check_finite(x, "sequence")?;
+    if !global.is_finite() || local.iter().any(|s| !s.is_finite()) {
+        return Err(Error::NonFinite("limb scales"));
+    }
+    let idx = |j: usize, c: usize, t: usize| (j * dims + c) * frames + t;
+    out.copy_from_slice(x);
+    for c in 0..dims {
+        for t in 0..frames {
+            let mut acc = [0.0f64; JOINTS];
+            for &l in &SCALE_ORDER {
+                let (child, parent) = LIMBS[l];
+                let limb = f64::from(x[idx(child, c, t)]) - f64::from(x[idx(parent, c, t)]);
+                let delta = limb * global * local[LIMB_COEF[l]] - limb;
+                for &j in DEPENDENTS[l] {
+                    acc[j] += delta;
+                }
+            }
+            for (j, a) in acc.iter().enumerate() {
+                out[idx(j, c, t)] = (f64::from(x[idx(j, c, t)]) + a) as f32;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The 8 limb lengths of a 2D sequence as the official `get_limb_lengths` takes them: each
+/// limb's longest length over the frames, left and right paired by their maximum.
+pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
+    check_len(x.len(), JOINTS * 2 * frames, "sequence must be (15, 2, frames)")?;
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_finite(x, "sequence")?;
+    let mut longest = [0.0f64; 14];
+    for (l, &(child, parent)) in LIMBS.iter().enumerate() {
+        for t in 0..frames {
+            let d = |c: usize| f64::from(x[(child * 2 + c) * frames + t]) - f64::from(x[(parent * 2 + c) * frames + t]);
+            longest[l] = longest[l].max(libm::hypot(d(0), d(1)));
+        }
+    }
+    let mut out = [0.0f64; 8];
+    for (l, &len) in longest.iter().enumerate() {
+        out[LIMB_COEF[l]] = out[LIMB_COEF[l]].max(len);
+    }
+    Ok(out)
+}
+
+/// The paper's "limb normalisation" baseline (official `limb_norm`): scale each limb of
+/// `source` to the target's length (lengths floored at 1e-3). Both are `(15, 2, T)`.
+pub fn limb_norm(source: &[f32], source_frames: usize, target: &[f32], target_frames: usize, out: &mut [f32]) -> Result<()> {
+    let a = limb_lengths_2d(source, source_frames)?;
+    let b = limb_lengths_2d(target, target_frames)?;
+    let mut s = [0.0; 8];
+    for i in 0..8 {
+        s[i] = b[i] / a[i].max(1e-3);
+    }
+    scale_limbs(source, 2, source_frames, 1.0, &s, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn postprocess_inverts_preprocess() {
+        let frames = 5;
+        let mut raw = [0f32; 150];
+        for (i, v) in raw.iter_mut().enumerate() {
+            *v = ((i * 37) % 101) as f32 + 0.5 * i as f32;
+        }
+        // Neck and mid-hip are recomputed by preprocess; make them consistent first.
+        for c in 0..2 {
+            for t in 0..frames {
+                let g = |j: usize| raw[(j * 2 + c) * frames + t];
+                raw[(2 + c) * frames + t] = (g(2) + g(5)) / 2.0;
+                raw[(16 + c) * frames + t] = (g(9) + g(12)) / 2.0;
+            }
+        }
+        let mean: [f32; 45] = core::array::from_fn(|i| i as f32 * 0.3 - 4.0);
+        let std: [f32; 45] = core::array::from_fn(|i| 1.0 + i as f32 * 0.1);
+        let stats = Stats { mean: &mean, std: &std };
+        let mut learn = [0f32; 150];
+        let unit = unit_for_height(1024.0).unwrap();
+        let start = preprocess(&raw, frames, unit, stats, &mut learn).unwrap();
+        let mut back = [0f32; 150];
+        // The velocity row already carries v[0] = 0, so the track starts at `start`.
+        postprocess(&learn, 2, frames, [start[0], start[1], 0.0], unit, stats, &mut back).unwrap();
+        for (a, b) in raw.iter().zip(&back) {
+            assert!((a - b).abs() < 1e-3, "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn limb_scaling_by_one_is_identity_and_by_two_doubles_limbs() {
+        let frames = 3;
+        let x: [f32; 90] = core::array::from_fn(|i| ((i * 13) % 29) as f32);
+        let mut y = [0f32; 90];
+        scale_limbs(&x, 2, frames, 1.0, &[1.0; 8], &mut y).unwrap();
+        assert_eq!(x, y);
+        scale_limbs(&x, 2, frames, 2.0, &[1.0; 8], &mut y).unwrap();
+        for &(child, parent) in &LIMBS {
+            for c in 0..2 {
+                for t in 0..frames {
+                    let l = |v: &[f32]| v[(child * 2 + c) * frames + t] - v[(parent * 2 + c) * frames + t];
+                    assert!((l(&y) - 2.0 * l(&x)).abs() < 1e-4);
+                }
+            }
+        }
+        // The hip does not move.
+        for t in 0..frames {
+            assert_eq!(y[16 * frames + t], x[16 * frames + t]);
+        }
+    }
+}
