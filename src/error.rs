@@ -89,7 +89,10 @@ impl fmt::Display for Error {
             }
             Error::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
             Error::SequenceTooShort { frames, min } => {
-                write!(f, "sequence of {frames} frames is too short (at least {min})")
+                write!(
+                    f,
+                    "sequence of {frames} frames is too short (at least {min})"
+                )
             }
             Error::InvalidLength { frames, reason } => {
                 write!(f, "invalid sequence length {frames}: {reason}")

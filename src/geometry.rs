@@ -13,13 +13,19 @@ use crate::skeleton::JOINTS;
 pub type Mat3 = [[f64; 3]; 3];
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 fn normalise(v: [f64; 3]) -> Result<[f64; 3]> {
     let n = libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if !(n > 1e-12 && n.is_finite()) {
-        return Err(Error::InvalidArgument("degenerate body basis (hips and shoulders coincide or are vertical)"));
+        return Err(Error::InvalidArgument(
+            "degenerate body basis (hips and shoulders coincide or are vertical)",
+        ));
     }
     Ok([v[0] / n, v[1] / n, v[2] / n])
 }
@@ -32,7 +38,11 @@ fn matmul(a: &Mat3, b: &Mat3) -> Mat3 {
 /// `((X2 − X5) + (X9 − X12)) / 2`, normalised; `z = (0, 0, 1)`; `y = normalise(h × z)`;
 /// `x = y × z`. `x` is `(15, 3, T)`.
 pub fn body_basis(x: &[f32], frames: usize) -> Result<Mat3> {
-    check_len(x.len(), JOINTS * 3 * frames, "3D sequence must be (15, 3, frames)")?;
+    check_len(
+        x.len(),
+        JOINTS * 3 * frames,
+        "3D sequence must be (15, 3, frames)",
+    )?;
     if frames == 0 {
         return Err(Error::SequenceTooShort { frames, min: 1 });
     }
@@ -40,7 +50,9 @@ pub fn body_basis(x: &[f32], frames: usize) -> Result<Mat3> {
     let mut h = [0.0f64; 3];
     for (c, hc) in h.iter_mut().enumerate() {
         let at = |j: usize, t: usize| f64::from(x[(j * 3 + c) * frames + t]);
-        let sum: f64 = (0..frames).map(|t| (at(2, t) - at(5, t) + at(9, t) - at(12, t)) / 2.0).sum();
+        let sum: f64 = (0..frames)
+            .map(|t| (at(2, t) - at(5, t) + at(9, t) - at(12, t)) / 2.0)
+            .sum();
         *hc = sum / frames as f64;
     }
     let h = normalise(h)?;
@@ -72,14 +84,24 @@ pub fn rotate_basis(basis: &Mat3, angles: [f64; 3]) -> Mat3 {
 /// Seen from `angles` relative to the body basis (official `rotate_and_maybe_project_world`
 /// with `body_reference`): `out = B'[rows] · X` per joint and frame, where `rows` is
 /// `[0, 2]` when `project` (output `(15, 2, T)`) and `[0, 1, 2]` otherwise (`(15, 3, T)`).
-pub fn rotate_and_project(x: &[f32], frames: usize, angles: [f64; 3], project: bool, out: &mut [f32]) -> Result<()> {
+pub fn rotate_and_project(
+    x: &[f32],
+    frames: usize,
+    angles: [f64; 3],
+    project: bool,
+    out: &mut [f32],
+) -> Result<()> {
     if angles.iter().any(|a| !a.is_finite()) {
         return Err(Error::NonFinite("angles"));
     }
     let basis = rotate_basis(&body_basis(x, frames)?, angles);
     let rows: &[usize] = if project { &[0, 2] } else { &[0, 1, 2] };
     let dims = rows.len();
-    check_len(out.len(), JOINTS * dims * frames, "output must be (15, 2 or 3, frames)")?;
+    check_len(
+        out.len(),
+        JOINTS * dims * frames,
+        "output must be (15, 2 or 3, frames)",
+    )?;
     for j in 0..JOINTS {
         for t in 0..frames {
             let p: [f64; 3] = core::array::from_fn(|c| f64::from(x[(j * 3 + c) * frames + t]));

@@ -17,7 +17,9 @@
 use crate::error::{check_len, Error, Result};
 use crate::geometry::rotate_and_project;
 use crate::model::{drop_depth, Model};
-use crate::skeleton::{postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D};
+use crate::skeleton::{
+    postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
+};
 
 /// Units of the retargeted output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -88,12 +90,18 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// The lengths [`Model::retarget_pixels`] uses for a source of `ts` and a target of `tt`.
     pub fn plan(&self, ts: usize, tt: usize, opts: &Options) -> Result<Plan> {
         if ts == 0 || tt == 0 {
-            return Err(Error::SequenceTooShort { frames: ts.min(tt), min: 1 });
+            return Err(Error::SequenceTooShort {
+                frames: ts.min(tt),
+                min: 1,
+            });
         }
         let (source, target) = if opts.official_length {
             let l = 8 * (ts.min(tt).min(120) / 8);
             if l == 0 {
-                return Err(Error::SequenceTooShort { frames: ts.min(tt), min: 8 });
+                return Err(Error::SequenceTooShort {
+                    frames: ts.min(tt),
+                    min: 8,
+                });
             }
             (l, l)
         } else {
@@ -113,7 +121,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         let p = self.plan(ts, tt, opts)?;
         let inputs = LEARN_2D * (p.motion + p.view + p.body);
         let decoded = LEARN_3D * p.motion.max(p.body);
-        let view = if opts.angles.is_some() { 2 * LEARN_3D * p.source } else { 0 };
+        let view = if opts.angles.is_some() {
+            2 * LEARN_3D * p.source
+        } else {
+            0
+        };
         Ok(inputs + decoded + view + self.cross_workspace_len(p.motion, p.body, p.view)?)
     }
 
@@ -134,11 +146,26 @@ impl<S: AsRef<[f32]>> Model<S> {
         let p = self.plan(ts, tt, opts)?;
         let needed = self.pipeline_workspace_len(ts, tt, opts)?;
         if ws.len() < needed {
-            return Err(Error::WorkspaceTooSmall { needed, got: ws.len() });
+            return Err(Error::WorkspaceTooSmall {
+                needed,
+                got: ws.len(),
+            });
         }
-        check_len(source.len(), JOINTS * 2 * ts, "source must be (15, 2, frames)")?;
-        check_len(target.len(), JOINTS * 2 * tt, "target must be (15, 2, frames)")?;
-        check_len(out.len(), JOINTS * 2 * p.source, "output must be (15, 2, source frames)")?;
+        check_len(
+            source.len(),
+            JOINTS * 2 * ts,
+            "source must be (15, 2, frames)",
+        )?;
+        check_len(
+            target.len(),
+            JOINTS * 2 * tt,
+            "target must be (15, 2, frames)",
+        )?;
+        check_len(
+            out.len(),
+            JOINTS * 2 * p.source,
+            "output must be (15, 2, source frames)",
+        )?;
         let su = unit_for_height(opts.source_height)?;
         let tu = unit_for_height(opts.target_height)?;
         if let Some(a) = opts.angles {
@@ -152,7 +179,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * p.view);
         let (tgt_b, rest) = rest.split_at_mut(LEARN_2D * p.body);
         let (dec, rest) = rest.split_at_mut(LEARN_3D * p.motion.max(p.body));
-        let (view_ws, rest) = rest.split_at_mut(if opts.angles.is_some() { 2 * LEARN_3D * p.source } else { 0 });
+        let (view_ws, rest) = rest.split_at_mut(if opts.angles.is_some() {
+            2 * LEARN_3D * p.source
+        } else {
+            0
+        });
 
         let tmp = &mut dec[..LEARN_2D * p.source];
         let start = preprocess_prefix(source, ts, p.source, su, stats, tmp)?;
@@ -163,7 +194,15 @@ impl<S: AsRef<[f32]>> Model<S> {
         extend_reflect(tmp, p.target, tgt_b, p.body);
 
         let dec = &mut dec[..LEARN_3D * p.motion];
-        self.cross3d(src_m, tgt_b, src_v, 1, [p.motion, p.body, p.view], dec, rest)?;
+        self.cross3d(
+            src_m,
+            tgt_b,
+            src_v,
+            1,
+            [p.motion, p.body, p.view],
+            dec,
+            rest,
+        )?;
 
         let n = p.source;
         let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
@@ -173,9 +212,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         };
         match opts.angles {
             None => {
-                let full = &mut src_v[..LEARN_2D * p.motion];
+                let full = &mut src_m[..LEARN_2D * p.motion];
                 drop_depth(dec, p.motion, full);
-                let learn = &mut src_m[..LEARN_2D * n];
+                let learn = &mut src_v[..LEARN_2D * n];
                 crop(learn, LEARN_2D, full);
                 postprocess(learn, 2, n, [start[0], start[1], 0.0], 1.0, stats, out)?;
             }
@@ -203,7 +242,9 @@ impl<S: AsRef<[f32]>> Model<S> {
 
         match opts.units {
             Units::Official => {}
-            Units::Source => out.iter_mut().for_each(|v| *v = (f64::from(*v) / su) as f32),
+            Units::Source => out
+                .iter_mut()
+                .for_each(|v| *v = (f64::from(*v) / su) as f32),
             Units::Target => {
                 for c in 0..2 {
                     let hip0 = f64::from(out[(HIP * 2 + c) * n]);

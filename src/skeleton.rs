@@ -81,7 +81,10 @@ pub struct Stats<'a> {
 impl Stats<'_> {
     #[inline]
     fn get(&self, row: usize, col: usize) -> (f64, f64) {
-        (f64::from(self.mean[row * 3 + col]), f64::from(self.std[row * 3 + col]))
+        (
+            f64::from(self.mean[row * 3 + col]),
+            f64::from(self.std[row * 3 + col]),
+        )
     }
 }
 
@@ -98,7 +101,9 @@ fn stat_col(dims: usize, c: usize) -> usize {
 /// The official frame scale: `512 / frame_height` (`pad_to_height` in the official code).
 pub fn unit_for_height(height: f64) -> Result<f64> {
     if !(height.is_finite() && height > 0.0) {
-        return Err(Error::InvalidArgument("frame height must be positive and finite"));
+        return Err(Error::InvalidArgument(
+            "frame height must be positive and finite",
+        ));
     }
     Ok(512.0 / height)
 }
@@ -107,7 +112,13 @@ pub fn unit_for_height(height: f64) -> Result<f64> {
 /// frame 0 (in scaled units), which [`postprocess`] needs. `unit` is the frame scale
 /// ([`unit_for_height`]). Neck and mid-hip are recomputed from shoulders and hips, as
 /// the official `preprocess_test` does.
-pub fn preprocess(raw: &[f32], frames: usize, unit: f64, stats: Stats<'_>, out: &mut [f32]) -> Result<[f64; 2]> {
+pub fn preprocess(
+    raw: &[f32],
+    frames: usize,
+    unit: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<[f64; 2]> {
     preprocess_prefix(raw, frames, frames, unit, stats, out)
 }
 
@@ -126,8 +137,16 @@ pub fn preprocess_prefix(
     if frames > raw_frames {
         return Err(Error::InvalidArgument("prefix longer than the sequence"));
     }
-    check_len(raw.len(), JOINTS * 2 * raw_frames, "raw sequence must be (15, 2, frames)")?;
-    check_len(out.len(), LEARN_2D * frames, "learning-space output must be (30, frames)")?;
+    check_len(
+        raw.len(),
+        JOINTS * 2 * raw_frames,
+        "raw sequence must be (15, 2, frames)",
+    )?;
+    check_len(
+        out.len(),
+        LEARN_2D * frames,
+        "learning-space output must be (30, frames)",
+    )?;
     check_finite(raw, "raw sequence")?;
     if !(unit.is_finite() && unit > 0.0) {
         return Err(Error::InvalidArgument("unit must be positive and finite"));
@@ -177,10 +196,20 @@ pub fn postprocess(
     if dims != 2 && dims != 3 {
         return Err(Error::InvalidArgument("dims must be 2 or 3"));
     }
-    check_len(learn.len(), dims * JOINTS * frames, "learning-space input must be (15*dims, frames)")?;
-    check_len(out.len(), dims * JOINTS * frames, "joint output must be (15, dims, frames)")?;
+    check_len(
+        learn.len(),
+        dims * JOINTS * frames,
+        "learning-space input must be (15*dims, frames)",
+    )?;
+    check_len(
+        out.len(),
+        dims * JOINTS * frames,
+        "joint output must be (15, dims, frames)",
+    )?;
     if !(div.is_finite() && div != 0.0) {
-        return Err(Error::InvalidArgument("divisor must be finite and non-zero"));
+        return Err(Error::InvalidArgument(
+            "divisor must be finite and non-zero",
+        ));
     }
     let value = |r: usize, c: usize, t: usize| {
         let (m, s) = stats.get(r, stat_col(dims, c));
@@ -203,8 +232,19 @@ pub fn postprocess(
 /// Structural perturbation (official `scale_limbs`): every limb's delta
 /// `limb·g·s[coef] − limb` is computed from the original pose, then added to the joints
 /// below that limb. `x` and `out` are `(15, dims, T)`.
-pub fn scale_limbs(x: &[f32], dims: usize, frames: usize, global: f64, local: &[f64; 8], out: &mut [f32]) -> Result<()> {
-    check_len(x.len(), JOINTS * dims * frames, "sequence must be (15, dims, frames)")?;
+pub fn scale_limbs(
+    x: &[f32],
+    dims: usize,
+    frames: usize,
+    global: f64,
+    local: &[f64; 8],
+    out: &mut [f32],
+) -> Result<()> {
+    check_len(
+        x.len(),
+        JOINTS * dims * frames,
+        "sequence must be (15, dims, frames)",
+    )?;
     check_len(out.len(), x.len(), "output must match the input")?;
     check_finite(x, "sequence")?;
     if !global.is_finite() || local.iter().any(|s| !s.is_finite()) {
@@ -234,7 +274,11 @@ pub fn scale_limbs(x: &[f32], dims: usize, frames: usize, global: f64, local: &[
 /// The 8 limb lengths of a 2D sequence as the official `get_limb_lengths` takes them: each
 /// limb's longest length over the frames, left and right paired by their maximum.
 pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
-    check_len(x.len(), JOINTS * 2 * frames, "sequence must be (15, 2, frames)")?;
+    check_len(
+        x.len(),
+        JOINTS * 2 * frames,
+        "sequence must be (15, 2, frames)",
+    )?;
     if frames == 0 {
         return Err(Error::SequenceTooShort { frames, min: 1 });
     }
@@ -242,7 +286,10 @@ pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
     let mut longest = [0.0f64; 14];
     for (l, &(child, parent)) in LIMBS.iter().enumerate() {
         for t in 0..frames {
-            let d = |c: usize| f64::from(x[(child * 2 + c) * frames + t]) - f64::from(x[(parent * 2 + c) * frames + t]);
+            let d = |c: usize| {
+                f64::from(x[(child * 2 + c) * frames + t])
+                    - f64::from(x[(parent * 2 + c) * frames + t])
+            };
             longest[l] = longest[l].max(libm::hypot(d(0), d(1)));
         }
     }
@@ -255,7 +302,13 @@ pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
 
 /// The paper's "limb normalisation" baseline (official `limb_norm`): scale each limb of
 /// `source` to the target's length (lengths floored at 1e-3). Both are `(15, 2, T)`.
-pub fn limb_norm(source: &[f32], source_frames: usize, target: &[f32], target_frames: usize, out: &mut [f32]) -> Result<()> {
+pub fn limb_norm(
+    source: &[f32],
+    source_frames: usize,
+    target: &[f32],
+    target_frames: usize,
+    out: &mut [f32],
+) -> Result<()> {
     let a = limb_lengths_2d(source, source_frames)?;
     let b = limb_lengths_2d(target, target_frames)?;
     let mut s = [0.0; 8];
@@ -279,20 +332,32 @@ mod tests {
         // Neck and mid-hip are recomputed by preprocess; make them consistent first.
         for c in 0..2 {
             for t in 0..frames {
-                let g = |j: usize| raw[(j * 2 + c) * frames + t];
-                raw[(2 + c) * frames + t] = (g(2) + g(5)) / 2.0;
-                raw[(16 + c) * frames + t] = (g(9) + g(12)) / 2.0;
+                let g = |raw: &[f32], j: usize| raw[(j * 2 + c) * frames + t];
+                raw[(2 + c) * frames + t] = (g(&raw, 2) + g(&raw, 5)) / 2.0;
+                raw[(16 + c) * frames + t] = (g(&raw, 9) + g(&raw, 12)) / 2.0;
             }
         }
         let mean: [f32; 45] = core::array::from_fn(|i| i as f32 * 0.3 - 4.0);
         let std: [f32; 45] = core::array::from_fn(|i| 1.0 + i as f32 * 0.1);
-        let stats = Stats { mean: &mean, std: &std };
+        let stats = Stats {
+            mean: &mean,
+            std: &std,
+        };
         let mut learn = [0f32; 150];
         let unit = unit_for_height(1024.0).unwrap();
         let start = preprocess(&raw, frames, unit, stats, &mut learn).unwrap();
         let mut back = [0f32; 150];
         // The velocity row already carries v[0] = 0, so the track starts at `start`.
-        postprocess(&learn, 2, frames, [start[0], start[1], 0.0], unit, stats, &mut back).unwrap();
+        postprocess(
+            &learn,
+            2,
+            frames,
+            [start[0], start[1], 0.0],
+            unit,
+            stats,
+            &mut back,
+        )
+        .unwrap();
         for (a, b) in raw.iter().zip(&back) {
             assert!((a - b).abs() < 1e-3, "{a} vs {b}");
         }
@@ -309,7 +374,9 @@ mod tests {
         for &(child, parent) in &LIMBS {
             for c in 0..2 {
                 for t in 0..frames {
-                    let l = |v: &[f32]| v[(child * 2 + c) * frames + t] - v[(parent * 2 + c) * frames + t];
+                    let l = |v: &[f32]| {
+                        v[(child * 2 + c) * frames + t] - v[(parent * 2 + c) * frames + t]
+                    };
                     assert!((l(&y) - 2.0 * l(&x)).abs() < 1e-4);
                 }
             }

@@ -71,7 +71,11 @@ pub fn conv1d(s: &ConvShape, x: &[f32], w: &[f32], b: &[f32], slope: Option<f32>
             for (kk, &wv) in wr.iter().enumerate() {
                 // Interior: every t with 0 <= st*t + kk - pad < len.
                 let off = kk as isize - s.pad as isize;
-                let t0 = if off < 0 { ((-off) as usize).div_ceil(st) } else { 0 };
+                let t0 = if off < 0 {
+                    ((-off) as usize).div_ceil(st).min(lo)
+                } else {
+                    0
+                };
                 let t1 = if (len as isize - off) <= 0 {
                     0
                 } else {
@@ -199,8 +203,16 @@ pub fn conv1d_up2(
                 // Interior m: every upsampled index 2m + phase + kk - pad lies in [0, ulen).
                 let lo_u = pad - phase as isize; // need 2m >= lo_u
                 let hi_u = ulen as isize - 1 - phase as isize - (k as isize - 1) + pad; // 2m <= hi_u
-                let m0 = if lo_u <= 0 { 0 } else { ((lo_u + 1) / 2) as usize };
-                let m1 = if hi_u < 0 { 0 } else { ((hi_u / 2 + 1) as usize).min(len) };
+                let m0 = if lo_u <= 0 {
+                    0
+                } else {
+                    (((lo_u + 1) / 2) as usize).min(len)
+                };
+                let m1 = if hi_u < 0 {
+                    0
+                } else {
+                    ((hi_u / 2 + 1) as usize).min(len)
+                };
                 let m1 = m1.max(m0);
                 for m in (0..m0).chain(m1..len) {
                     let mut acc = 0.0f32;
@@ -210,7 +222,7 @@ pub fn conv1d_up2(
                     }
                     row[2 * m + phase] += acc;
                 }
-                for j in 0..taps.n[phase] {
+                for j in 0..if m1 > m0 { taps.n[phase] } else { 0 } {
                     let wv = mw[phase * width + j];
                     let start = (m0 as isize + taps.off[phase][j]) as usize;
                     let outs = row[2 * m0 + phase..].iter_mut().step_by(2);
@@ -290,7 +302,11 @@ mod tests {
                 for i in 0..s.cin {
                     for kk in 0..s.k {
                         let j = reflect((s.stride * t + kk) as isize - s.pad as isize, src_len);
-                        let xv = if up { x[i * s.len + j / 2] } else { x[i * s.len + j] };
+                        let xv = if up {
+                            x[i * s.len + j / 2]
+                        } else {
+                            x[i * s.len + j]
+                        };
                         acc += w[(o * s.cin + i) * s.k + kk] * xv;
                     }
                 }
@@ -317,10 +333,27 @@ mod tests {
 
     #[test]
     fn conv_matches_naive_over_lengths_strides_and_pads() {
-        for &(k, stride, pad) in &[(8, 2, 3), (7, 1, 2), (7, 1, 3), (3, 1, 0), (4, 3, 1), (1, 1, 0)] {
+        for &(k, stride, pad) in &[
+            (8, 2, 3),
+            (7, 1, 2),
+            (7, 1, 3),
+            (3, 1, 0),
+            (4, 3, 1),
+            (1, 1, 0),
+        ] {
             for len in 1..40 {
-                let Some(len_out) = conv_out_len(len, k, stride, pad) else { continue };
-                let s = ConvShape { cin: 3, cout: 2, k, stride, pad, len, len_out };
+                let Some(len_out) = conv_out_len(len, k, stride, pad) else {
+                    continue;
+                };
+                let s = ConvShape {
+                    cin: 3,
+                    cout: 2,
+                    k,
+                    stride,
+                    pad,
+                    len,
+                    len_out,
+                };
                 let mut x = [0f32; 120];
                 let mut w = [0f32; 64];
                 let mut b = [0f32; 2];
@@ -328,9 +361,20 @@ mod tests {
                 fill(&mut w[..6 * k], k as u32);
                 fill(&mut b, 7);
                 let mut y = [0f32; 512];
-                conv1d(&s, &x[..3 * len], &w[..6 * k], &b, Some(0.25), &mut y[..2 * len_out]);
+                conv1d(
+                    &s,
+                    &x[..3 * len],
+                    &w[..6 * k],
+                    &b,
+                    Some(0.25),
+                    &mut y[..2 * len_out],
+                );
                 let r = naive(&x, &s, false, &w, &b, Some(0.25));
-                assert_eq!(&y[..2 * len_out], &r[..2 * len_out], "k{k} s{stride} p{pad} len{len}");
+                assert_eq!(
+                    &y[..2 * len_out],
+                    &r[..2 * len_out],
+                    "k{k} s{stride} p{pad} len{len}"
+                );
             }
         }
     }
@@ -343,7 +387,15 @@ mod tests {
                 if conv_out_len(2 * len, k, 1, pad) != Some(2 * len) {
                     continue;
                 }
-                let s = ConvShape { cin: 2, cout: 3, k, stride: 1, pad, len, len_out: 2 * len };
+                let s = ConvShape {
+                    cin: 2,
+                    cout: 3,
+                    k,
+                    stride: 1,
+                    pad,
+                    len,
+                    len_out: 2 * len,
+                };
                 let mut x = [0f32; 60];
                 let mut w = [0f32; 64];
                 let mut b = [0f32; 3];
@@ -357,7 +409,16 @@ mod tests {
                     taps.merge(&w[p * k..(p + 1) * k], m);
                 }
                 let mut y = [0f32; 180];
-                conv1d_up2(&s, &taps, &x[..2 * len], &w[..6 * k], merged, &b, None, &mut y[..6 * len]);
+                conv1d_up2(
+                    &s,
+                    &taps,
+                    &x[..2 * len],
+                    &w[..6 * k],
+                    merged,
+                    &b,
+                    None,
+                    &mut y[..6 * len],
+                );
                 let r = naive(&x, &s, true, &w, &b, None);
                 assert_eq!(&y[..6 * len], &r[..6 * len], "k{k} p{pad} len{len}");
             }
@@ -369,14 +430,26 @@ mod tests {
     fn pools() {
         let mut v = [1.0, 3.0, -2.0, -4.0, 5.0, 9.0, 7.0, 0.0, 1.0];
         pool2_in_place(&mut v, 3, 3, Pool::Avg);
-        assert_eq!(&v[..3], &[2.0, -3.0, 3.5]);
+        assert_eq!(&v[..3], &[2.0, 0.5, 3.5]);
         let mut v = [1.0, 3.0, -2.0, -4.0, 5.0, 9.0, 7.0, 0.0];
         pool2_in_place(&mut v, 2, 4, Pool::Max);
         assert_eq!(&v[..4], &[3.0, -2.0, 9.0, 7.0]);
         let mut out = [0.0; 2];
-        global_pool(&[1.0, 2.0, 6.0, -1.0, -3.0, -2.0], 2, 3, Pool::Avg, &mut out);
+        global_pool(
+            &[1.0, 2.0, 6.0, -1.0, -3.0, -2.0],
+            2,
+            3,
+            Pool::Avg,
+            &mut out,
+        );
         assert_eq!(out, [3.0, -2.0]);
-        global_pool(&[1.0, 2.0, 6.0, -1.0, -3.0, -2.0], 2, 3, Pool::Max, &mut out);
+        global_pool(
+            &[1.0, 2.0, 6.0, -1.0, -3.0, -2.0],
+            2,
+            3,
+            Pool::Max,
+            &mut out,
+        );
         assert_eq!(out, [6.0, -1.0]);
         assert_eq!(conv_out_len(64, 8, 2, 3), Some(32));
         assert_eq!(conv_out_len(3, 7, 1, 3), None);

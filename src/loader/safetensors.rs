@@ -75,7 +75,9 @@ impl<'a> TensorView<'a> {
         let b = self.data.get(i * n..i * n + n)?;
         Some(match self.dtype {
             Dtype::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
-            Dtype::F64 => f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+            Dtype::F64 => {
+                f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32
+            }
             Dtype::F16 => half::f16::from_le_bytes([b[0], b[1]]).to_f32(),
             Dtype::BF16 => half::bf16::from_le_bytes([b[0], b[1]]).to_f32(),
             Dtype::Other(_) => return None,
@@ -85,13 +87,17 @@ impl<'a> TensorView<'a> {
     /// Widens every element into `out` (which must hold exactly `numel` values).
     pub fn read_f32(&self, out: &mut [f32]) -> Result<()> {
         if out.len() != self.numel() {
-            return Err(Error::InvalidShape("tensor read into a buffer of another size"));
+            return Err(Error::InvalidShape(
+                "tensor read into a buffer of another size",
+            ));
         }
         if let Dtype::Other(_) = self.dtype {
             return Err(Error::InvalidArgument("tensor is not floating point"));
         }
         for (i, o) in out.iter_mut().enumerate() {
-            *o = self.get_f32(i).ok_or(Error::InvalidFile("tensor data out of range"))?;
+            *o = self
+                .get_f32(i)
+                .ok_or(Error::InvalidFile("tensor data out of range"))?;
         }
         Ok(())
     }
@@ -169,7 +175,9 @@ fn parse_entry<'a>(c: &mut Cursor<'_>, data: &'a [u8]) -> Result<TensorView<'a>>
         return Err(Error::InvalidFile("tensor data_offsets out of range"));
     }
     if (e - b) as usize != bytes {
-        return Err(Error::InvalidFile("tensor data_offsets disagree with its shape and dtype"));
+        return Err(Error::InvalidFile(
+            "tensor data_offsets disagree with its shape and dtype",
+        ));
     }
     Ok(TensorView {
         dtype,
@@ -189,7 +197,9 @@ impl<'a> SafeTensors<'a> {
         n.copy_from_slice(&bytes[..8]);
         let n = u64::from_le_bytes(n);
         if n > MAX_HEADER || n > (bytes.len() - 8) as u64 {
-            return Err(Error::InvalidFile("header length exceeds the file (truncated?)"));
+            return Err(Error::InvalidFile(
+                "header length exceeds the file (truncated?)",
+            ));
         }
         let header = core::str::from_utf8(&bytes[8..8 + n as usize])
             .map_err(|_| Error::InvalidFile("header is not UTF-8"))?;
@@ -270,7 +280,8 @@ impl<'a> SafeTensors<'a> {
 
     /// The tensor called `name`, or [`Error::MissingTensor`].
     pub fn require(&self, name: &str) -> Result<TensorView<'a>> {
-        self.tensor(name)?.ok_or(Error::MissingTensor(Name::new(name)))
+        self.tensor(name)?
+            .ok_or(Error::MissingTensor(Name::new(name)))
     }
 
     /// Number of tensors in the file.

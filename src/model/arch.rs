@@ -77,7 +77,11 @@ impl Net {
 
     /// Visits each layer with its input length; returns the final length, or `None` when
     /// some layer cannot take its input (the official model would fail there too).
-    pub(crate) fn walk(&self, frames: usize, mut f: impl FnMut(&Layer, usize, usize)) -> Option<usize> {
+    pub(crate) fn walk(
+        &self,
+        frames: usize,
+        mut f: impl FnMut(&Layer, usize, usize),
+    ) -> Option<usize> {
         let mut len = frames;
         for l in self.layers() {
             let lin = if self.upsample { 2 * len } else { len };
@@ -105,7 +109,9 @@ impl Net {
 
     /// Fewest input frames the network can take.
     pub fn min_frames(&self) -> usize {
-        (1..100_000).find(|&t| self.out_len(t).is_some()).unwrap_or(usize::MAX)
+        (1..100_000)
+            .find(|&t| self.out_len(t).is_some())
+            .unwrap_or(usize::MAX)
     }
 }
 
@@ -124,7 +130,12 @@ pub struct Arch {
     pub storage_len: usize,
 }
 
-fn meta<'a>(st: &SafeTensors<'a>, part: Part, key: &'static str, full: &mut [u8; 48]) -> Option<&'a str> {
+fn meta<'a>(
+    st: &SafeTensors<'a>,
+    part: Part,
+    key: &'static str,
+    full: &mut [u8; 48],
+) -> Option<&'a str> {
     let p = part.prefix().as_bytes();
     let k = key.as_bytes();
     full[..p.len()].copy_from_slice(p);
@@ -150,11 +161,19 @@ fn meta_uint(st: &SafeTensors<'_>, part: Part, key: &'static str, default: usize
             .parse::<usize>()
             .ok()
             .filter(|&n| n <= 1024)
-            .ok_or(bad_meta(part, "stride/padding must be an integer in 0..=1024")),
+            .ok_or(bad_meta(
+                part,
+                "stride/padding must be an integer in 0..=1024",
+            )),
     }
 }
 
-fn meta_pool(st: &SafeTensors<'_>, part: Part, key: &'static str, default: Option<Pool>) -> Result<Option<Pool>> {
+fn meta_pool(
+    st: &SafeTensors<'_>,
+    part: Part,
+    key: &'static str,
+    default: Option<Pool>,
+) -> Result<Option<Pool>> {
     let mut buf = [0u8; 48];
     match meta(st, part, key, &mut buf).map(str::trim) {
         None => Ok(default),
@@ -166,7 +185,12 @@ fn meta_pool(st: &SafeTensors<'_>, part: Part, key: &'static str, default: Optio
 }
 
 /// Formats `"{prefix}.model.{index}.{suffix}"` into `buf`.
-pub(crate) fn tensor_name<'b>(buf: &'b mut [u8; 64], part: Part, index: usize, suffix: &str) -> &'b str {
+pub(crate) fn tensor_name<'b>(
+    buf: &'b mut [u8; 64],
+    part: Part,
+    index: usize,
+    suffix: &str,
+) -> &'b str {
     struct W<'b>(&'b mut [u8; 64], usize);
     impl core::fmt::Write for W<'_> {
         fn write_str(&mut self, s: &str) -> core::fmt::Result {
@@ -180,7 +204,10 @@ pub(crate) fn tensor_name<'b>(buf: &'b mut [u8; 64], part: Part, index: usize, s
         }
     }
     let mut w = W(buf, 0);
-    let _ = core::fmt::write(&mut w, format_args!("{}.model.{}.{}", part.prefix(), index, suffix));
+    let _ = core::fmt::write(
+        &mut w,
+        format_args!("{}.model.{}.{}", part.prefix(), index, suffix),
+    );
     let n = w.1;
     core::str::from_utf8(&buf[..n]).unwrap_or("")
 }
@@ -222,12 +249,15 @@ impl Arch {
 
         let slope = match st.metadata("leaky_relu_slope") {
             None => 0.2,
-            Some(v) => v.trim().parse::<f32>().ok().filter(|s| s.is_finite()).ok_or(
-                Error::BadMetadata {
+            Some(v) => v
+                .trim()
+                .parse::<f32>()
+                .ok()
+                .filter(|s| s.is_finite())
+                .ok_or(Error::BadMetadata {
                     key: Name::new("leaky_relu_slope"),
                     reason: "must be a finite number",
-                },
-            )?,
+                })?,
         };
         let bad = |part: Part, reason| Error::BadTensor {
             name: Name::new(part.prefix()),
@@ -246,10 +276,16 @@ impl Arch {
         }
         let code = motion.out_channels() + body.out_channels() + view.out_channels();
         if decoder.in_channels() != code {
-            return Err(bad(Part::Decoder, "input channels differ from motion + body + view codes"));
+            return Err(bad(
+                Part::Decoder,
+                "input channels differ from motion + body + view codes",
+            ));
         }
         if decoder.out_channels() != 3 * JOINTS {
-            return Err(bad(Part::Decoder, "must output 45 channels (15 joints x 3)"));
+            return Err(bad(
+                Part::Decoder,
+                "must output 45 channels (15 joints x 3)",
+            ));
         }
         let mean = next;
         let std = mean + 3 * JOINTS;
@@ -292,7 +328,8 @@ impl Arch {
         if part == Part::Decoder {
             for guess in 1..=MAX_LAYERS {
                 let all = (0..guess).all(|i| {
-                    let name = tensor_name(&mut buf, part, conv_index(part, i, false, guess), "weight");
+                    let name =
+                        tensor_name(&mut buf, part, conv_index(part, i, false, guess), "weight");
                     matches!(st.tensor(name), Ok(Some(_)))
                 });
                 if all {
@@ -301,7 +338,12 @@ impl Arch {
             }
         } else {
             while n < MAX_LAYERS {
-                let name = tensor_name(&mut buf, part, conv_index(part, n, pool.is_some(), 0), "weight");
+                let name = tensor_name(
+                    &mut buf,
+                    part,
+                    conv_index(part, n, pool.is_some(), 0),
+                    "weight",
+                );
                 if st.tensor(name)?.is_none() {
                     break;
                 }
@@ -309,7 +351,12 @@ impl Arch {
             }
         }
         if n == 0 {
-            let name = tensor_name(&mut buf, part, conv_index(part, 0, pool.is_some(), 1), "weight");
+            let name = tensor_name(
+                &mut buf,
+                part,
+                conv_index(part, 0, pool.is_some(), 1),
+                "weight",
+            );
             return Err(Error::MissingTensor(Name::new(name)));
         }
 
@@ -353,7 +400,12 @@ impl Arch {
         }
         for i in 1..n {
             if layers[i].cin != layers[i - 1].cout {
-                let name = tensor_name(&mut buf, part, conv_index(part, i, pool.is_some(), n), "weight");
+                let name = tensor_name(
+                    &mut buf,
+                    part,
+                    conv_index(part, i, pool.is_some(), n),
+                    "weight",
+                );
                 return Err(Error::BadTensor {
                     name: Name::new(name),
                     reason: "input channels differ from the previous layer's output",

@@ -83,7 +83,9 @@ impl<S: AsRef<[f32]>> Model<S> {
             for (i, l) in net.layers().iter().enumerate() {
                 let idx = arch::conv_index(part, i, net.pool.is_some(), net.layers().len());
                 let mut buf = [0u8; 64];
-                for (suffix, off, n) in [("weight", l.w, l.cout * l.cin * l.k), ("bias", l.b, l.cout)] {
+                for (suffix, off, n) in
+                    [("weight", l.w, l.cout * l.cin * l.k), ("bias", l.b, l.cout)]
+                {
                     let name = arch::tensor_name(&mut buf, part, idx, suffix);
                     let t = st.require(name)?;
                     let dst = &mut store[off..off + n];
@@ -99,7 +101,10 @@ impl<S: AsRef<[f32]>> Model<S> {
                     let width = 2 * taps.width();
                     for pair in 0..l.cout * l.cin {
                         let (w, m) = store.split_at_mut(moff);
-                        taps.merge(&w[l.w + pair * l.k..][..l.k], &mut m[pair * width..][..width]);
+                        taps.merge(
+                            &w[l.w + pair * l.k..][..l.k],
+                            &mut m[pair * width..][..width],
+                        );
                     }
                 }
             }
@@ -132,7 +137,10 @@ impl<S: AsRef<[f32]>> Model<S> {
                 return Err(bad("contains a zero deviation"));
             }
         }
-        Ok(Model { arch, store: storage })
+        Ok(Model {
+            arch,
+            store: storage,
+        })
     }
 
     /// The architecture read from the weight file.
@@ -192,7 +200,11 @@ impl<S: AsRef<[f32]>> Model<S> {
                 len: if net.upsample { len } else { lin },
                 len_out,
             };
-            let slope = if net.upsample && i + 1 == n { None } else { Some(self.arch.slope) };
+            let slope = if net.upsample && i + 1 == n {
+                None
+            } else {
+                Some(self.arch.slope)
+            };
             let w = &store[l.w..][..l.cout * l.cin * l.k];
             let b = &store[l.b..][..l.cout];
             let y = &mut dst[..l.cout * len_out];
@@ -238,7 +250,13 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(2 * self.encoder(part).max_act(frames))
     }
 
-    fn check_batch_input(&self, x: &[f32], batch: usize, frames: usize, what: &'static str) -> Result<()> {
+    fn check_batch_input(
+        &self,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        what: &'static str,
+    ) -> Result<()> {
         if batch == 0 {
             return Err(Error::InvalidArgument("batch must be at least 1"));
         }
@@ -246,21 +264,43 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_finite(x, what)
     }
 
-    fn encode_seq(&self, part: Part, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+    fn encode_seq(
+        &self,
+        part: Part,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         let len = self.code_len(part, frames)?;
         let c = self.code_channels(part);
         self.check_batch_input(x, batch, frames, "input must be (batch, 30, frames)")?;
-        check_len(out.len(), batch * c * len, "code sequence output must be (batch, channels, code_len)")?;
+        check_len(
+            out.len(),
+            batch * c * len,
+            "code sequence output must be (batch, channels, code_len)",
+        )?;
         check_ws(ws, self.encode_workspace_len(part, frames)?)?;
         let net = self.encoder(part);
-        for (xb, ob) in x.chunks_exact(LEARN_2D * frames).zip(out.chunks_exact_mut(c * len)) {
+        for (xb, ob) in x
+            .chunks_exact(LEARN_2D * frames)
+            .zip(out.chunks_exact_mut(c * len))
+        {
             self.run_net(net, xb, frames, ob, ws);
         }
         Ok(())
     }
 
     /// Motion codes `(B, Cm, code_len)` of `x` `(B, 30, frames)`.
-    pub fn encode_motion(&self, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+    pub fn encode_motion(
+        &self,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         self.encode_seq(Part::Motion, x, batch, frames, out, ws)
     }
 
@@ -280,11 +320,19 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) -> Result<()> {
         let kind = match part {
             Part::Body | Part::View => self.encoder(part).global.unwrap_or(Pool::Avg),
-            _ => return Err(Error::InvalidArgument("only body and view codes are pooled")),
+            _ => {
+                return Err(Error::InvalidArgument(
+                    "only body and view codes are pooled",
+                ))
+            }
         };
         let c = self.code_channels(part);
         let len = self.code_len(part, frames)?;
-        check_len(code.len(), batch * c, "pooled code output must be (batch, channels)")?;
+        check_len(
+            code.len(),
+            batch * c,
+            "pooled code output must be (batch, channels)",
+        )?;
         self.encode_seq(part, x, batch, frames, seq, ws)?;
         for (sb, cb) in seq.chunks_exact(c * len).zip(code.chunks_exact_mut(c)) {
             global_pool(sb, c, len, kind, cb);
@@ -293,21 +341,40 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// Body codes: see [`Model::encode_pooled`].
-    pub fn encode_body(&self, x: &[f32], batch: usize, frames: usize, code: &mut [f32], seq: &mut [f32], ws: &mut [f32]) -> Result<()> {
+    pub fn encode_body(
+        &self,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        code: &mut [f32],
+        seq: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         self.encode_pooled(Part::Body, x, batch, frames, code, seq, ws)
     }
 
     /// View codes: see [`Model::encode_pooled`].
-    pub fn encode_view(&self, x: &[f32], batch: usize, frames: usize, code: &mut [f32], seq: &mut [f32], ws: &mut [f32]) -> Result<()> {
+    pub fn encode_view(
+        &self,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        code: &mut [f32],
+        seq: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         self.encode_pooled(Part::View, x, batch, frames, code, seq, ws)
     }
 
     /// Frames the decoder writes for a motion code of `code_len` (`code_len · 2^layers`).
     pub fn decoded_len(&self, code_len: usize) -> Result<usize> {
-        self.arch.decoder.out_len(code_len).ok_or(Error::SequenceTooShort {
-            frames: code_len,
-            min: self.arch.decoder.min_frames(),
-        })
+        self.arch
+            .decoder
+            .out_len(code_len)
+            .ok_or(Error::SequenceTooShort {
+                frames: code_len,
+                min: self.arch.decoder.min_frames(),
+            })
     }
 
     /// Workspace of [`Model::decode`] for a motion code of `code_len`.
@@ -317,7 +384,15 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// Decodes one item: `motion` `(Cm, L)`, pooled `body` `(Cb)` and `view` `(Cv)`.
-    fn decode_one(&self, motion: &[f32], body: &[f32], view: &[f32], code_len: usize, out: &mut [f32], mut ws: &mut [f32]) {
+    fn decode_one(
+        &self,
+        motion: &[f32],
+        body: &[f32],
+        view: &[f32],
+        code_len: usize,
+        out: &mut [f32],
+        mut ws: &mut [f32],
+    ) {
         let cin = self.arch.decoder.in_channels();
         let input = take(&mut ws, cin * code_len);
         let (m, rest) = input.split_at_mut(motion.len());
@@ -350,11 +425,23 @@ impl<S: AsRef<[f32]>> Model<S> {
         if batch == 0 {
             return Err(Error::InvalidArgument("batch must be at least 1"));
         }
-        check_len(motion.len(), batch * cm * code_len, "motion code must be (batch, Cm, code_len)")?;
+        check_len(
+            motion.len(),
+            batch * cm * code_len,
+            "motion code must be (batch, Cm, code_len)",
+        )?;
         check_len(body.len(), batch * cb, "body code must be (batch, Cb)")?;
         check_len(view.len(), batch * cv, "view code must be (batch, Cv)")?;
-        check_len(out.len(), batch * LEARN_3D * frames, "decoded output must be (batch, 45, frames)")?;
-        for (v, what) in [(motion, "motion code"), (body, "body code"), (view, "view code")] {
+        check_len(
+            out.len(),
+            batch * LEARN_3D * frames,
+            "decoded output must be (batch, 45, frames)",
+        )?;
+        for (v, what) in [
+            (motion, "motion code"),
+            (body, "body code"),
+            (view, "view code"),
+        ] {
             check_finite(v, what)?;
         }
         check_ws(ws, self.decode_workspace_len(code_len)?)?;
@@ -396,7 +483,12 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Workspace of [`Model::cross3d`] / [`Model::retarget`] with the three sequences'
     /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view).
-    pub fn cross_workspace_len(&self, frames_a: usize, frames_b: usize, frames_c: usize) -> Result<usize> {
+    pub fn cross_workspace_len(
+        &self,
+        frames_a: usize,
+        frames_b: usize,
+        frames_c: usize,
+    ) -> Result<usize> {
         let lm = self.check_motion_frames(frames_a)?;
         let lb = self.code_len(Part::Body, frames_b)?;
         let lv = self.code_len(Part::View, frames_c)?;
@@ -432,10 +524,17 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(a, batch, fa, "motion input must be (batch, 30, frames)")?;
         self.check_batch_input(b, batch, fb, "body input must be (batch, 30, frames)")?;
         self.check_batch_input(c, batch, fc, "view input must be (batch, 30, frames)")?;
-        check_len(out.len(), batch * LEARN_3D * fa, "output must be (batch, 45, frames)")?;
+        check_len(
+            out.len(),
+            batch * LEARN_3D * fa,
+            "output must be (batch, 45, frames)",
+        )?;
         check_ws(ws, needed)?;
         let lm = self.check_motion_frames(fa)?;
-        let (lb, lv) = (self.code_len(Part::Body, fb)?, self.code_len(Part::View, fc)?);
+        let (lb, lv) = (
+            self.code_len(Part::Body, fb)?,
+            self.code_len(Part::View, fc)?,
+        );
         let (cm, cb, cv) = (
             self.code_channels(Part::Motion),
             self.code_channels(Part::Body),
@@ -450,16 +549,42 @@ impl<S: AsRef<[f32]>> Model<S> {
         for i in 0..batch {
             self.run_net(&self.arch.motion, item(a, fa, i), fa, motion, ws);
             self.run_net(&self.arch.body, item(b, fb, i), fb, body_seq, ws);
-            global_pool(body_seq, cb, lb, self.arch.body.global.unwrap_or(Pool::Avg), body);
+            global_pool(
+                body_seq,
+                cb,
+                lb,
+                self.arch.body.global.unwrap_or(Pool::Avg),
+                body,
+            );
             self.run_net(&self.arch.view, item(c, fc, i), fc, view_seq, ws);
-            global_pool(view_seq, cv, lv, self.arch.view.global.unwrap_or(Pool::Max), view);
-            self.decode_one(motion, body, view, lm, &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa], ws);
+            global_pool(
+                view_seq,
+                cv,
+                lv,
+                self.arch.view.global.unwrap_or(Pool::Max),
+                view,
+            );
+            self.decode_one(
+                motion,
+                body,
+                view,
+                lm,
+                &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa],
+                ws,
+            );
         }
         Ok(())
     }
 
     /// `cross3d(x, x, x)`: the network's 3D reading of its own input, `(B, 45, frames)`.
-    pub fn reconstruct3d(&self, x: &[f32], batch: usize, frames: usize, out: &mut [f32], ws: &mut [f32]) -> Result<()> {
+    pub fn reconstruct3d(
+        &self,
+        x: &[f32],
+        batch: usize,
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         self.cross3d(x, x, x, batch, [frames; 3], out, ws)
     }
 
@@ -485,7 +610,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_ws(ws, self.retarget_workspace_len(frames_src, frames_tgt)?)?;
         self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
         self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(out.len(), batch * LEARN_2D * frames_src, "output must be (batch, 30, frames)")?;
+        check_len(
+            out.len(),
+            batch * LEARN_2D * frames_src,
+            "output must be (batch, 30, frames)",
+        )?;
         let (dec, rest) = ws.split_at_mut(LEARN_3D * frames_src);
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
         for i in 0..batch {
@@ -507,8 +636,8 @@ fn item(x: &[f32], frames: usize, i: usize) -> &[f32] {
 pub fn drop_depth(x3: &[f32], frames: usize, out: &mut [f32]) {
     for r in 0..JOINTS {
         for (c, src) in [(0, 0), (1, 2)] {
-            out[(2 * r + c) * frames..][..frames].copy_from_slice(&x3[(3 * r + src) * frames..][..frames]);
+            out[(2 * r + c) * frames..][..frames]
+                .copy_from_slice(&x3[(3 * r + src) * frames..][..frames]);
         }
     }
 }
-

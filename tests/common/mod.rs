@@ -1,0 +1,79 @@
+//! Shared helpers: read the committed PyTorch fixtures and compare with stated tolerances.
+#![allow(dead_code)]
+
+use transmomo::loader::SafeTensors;
+use transmomo::Model;
+
+pub const MODELS: [&str; 3] = ["official_f16", "small_f32", "small_bf16"];
+
+pub fn fixture(name: &str) -> Vec<u8> {
+    let path = format!("{}/fixtures/{name}.safetensors", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+pub fn model(name: &str) -> Model<Vec<f32>> {
+    Model::from_safetensors(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The cases file of a model, read through the library's own safetensors reader.
+pub struct Cases {
+    bytes: Vec<u8>,
+}
+
+impl Cases {
+    pub fn new(model: &str) -> Cases {
+        Cases {
+            bytes: fixture(&format!("{model}_cases")),
+        }
+    }
+
+    pub fn has(&self, key: &str) -> bool {
+        SafeTensors::parse(&self.bytes)
+            .unwrap()
+            .tensor(key)
+            .unwrap()
+            .is_some()
+    }
+
+    pub fn get(&self, key: &str) -> Vec<f32> {
+        let st = SafeTensors::parse(&self.bytes).unwrap();
+        let t = st.require(key).unwrap_or_else(|e| panic!("{key}: {e}"));
+        let mut v = vec![0f32; t.numel()];
+        t.read_f32(&mut v).unwrap();
+        v
+    }
+
+    pub fn shape(&self, key: &str) -> Vec<usize> {
+        SafeTensors::parse(&self.bytes)
+            .unwrap()
+            .require(key)
+            .unwrap()
+            .shape()
+            .to_vec()
+    }
+}
+
+/// Largest absolute difference; panics naming `what` when above `tol` (or on a size mismatch).
+pub fn assert_close(got: &[f32], want: &[f32], tol: f32, what: &str) -> f32 {
+    assert_eq!(got.len(), want.len(), "{what}: length");
+    let mut worst = 0f32;
+    let mut at = 0;
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        let d = (g - w).abs();
+        assert!(
+            d.is_finite(),
+            "{what}: non-finite value at {i}: got {g}, want {w}"
+        );
+        if d > worst {
+            worst = d;
+            at = i;
+        }
+    }
+    assert!(
+        worst <= tol,
+        "{what}: max |diff| {worst} > {tol} at {at} (got {}, want {})",
+        got[at],
+        want[at]
+    );
+    worst
+}
