@@ -474,6 +474,12 @@ def main():
         save_file({k: v.float().contiguous() for k, v in c.items()}, os.path.join(a.out, f"{name}_cases.safetensors"),
                   metadata={"generator": "tools/gen_fixtures.py", "torch": torch.__version__})
         print(f"{name}: {len(c)} tensors", file=sys.stderr)
+    # Example inputs for the README's first command (synthetic performers, in pixels).
+    ex = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "data")
+    os.makedirs(ex, exist_ok=True)
+    rng = np.random.default_rng(7)
+    np.save(os.path.join(ex, "source_1280x720.npy"), synth_sequence(rng, 96, 720, 1280))
+    np.save(os.path.join(ex, "target_1440x1080.npy"), synth_sequence(rng, 80, 1080, 1440))
 
 
 if __name__ == "__main__":

@@ -1,1 +1,270 @@
-fn main() {}
+//! `transmomo`: run the TransMoMo core from the command line.
+//!
+//! ```text
+//! transmomo retarget --model M.safetensors --source S.npy --target T.npy \
+//!     --source-size WxH --target-size WxH --out OUT.npy \
+//!     [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+//! transmomo info --model M.safetensors
+//! ```
+//! Bad input gets a one-line error on stderr and exit code 1 (2 for usage errors).
+
+mod npy;
+
+use std::process::ExitCode;
+
+use transmomo::pipeline::{Options, Units};
+use transmomo::{Model, Part};
+
+const USAGE: &str = "usage:
+  transmomo retarget --model M.safetensors --source S.npy --target T.npy
+                     --source-size WxH --target-size WxH --out OUT.npy
+                     [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+  transmomo info --model M.safetensors
+
+Inputs are (15, 2, T) float32/float64 .npy files in pixels (OpenPose BODY_25's first 15
+joints); the output is float32 (15, 2, T_source).
+  --units official   the source's 512-px-high units, as the official infer_pair.py (default)
+  --units source     source-frame pixels
+  --units target     target-frame pixels, hip track starting at the target's first hip
+  --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
+                     AY is ignored (as in the official code)
+  --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py";
+
+/// An error with its exit code: 2 for usage, 1 for everything else.
+struct Fail(u8, String);
+
+fn usage(msg: impl Into<String>) -> Fail {
+    Fail(2, msg.into())
+}
+
+fn fail(msg: impl Into<String>) -> Fail {
+    Fail(1, msg.into())
+}
+
+#[derive(Default)]
+struct Args {
+    model: Option<String>,
+    source: Option<String>,
+    target: Option<String>,
+    source_size: Option<(f64, f64)>,
+    target_size: Option<(f64, f64)>,
+    out: Option<String>,
+    units: Units,
+    angles: Option<[f64; 3]>,
+    official_length: bool,
+}
+
+fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
+    let bad = || {
+        usage(format!(
+            "{flag} expects WxH with positive numbers, got {v:?}"
+        ))
+    };
+    let (w, h) = v.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: f64 = w.trim().parse().map_err(|_| bad())?;
+    let h: f64 = h.trim().parse().map_err(|_| bad())?;
+    if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
+    let mut a = Args::default();
+    while let Some(flag) = it.next() {
+        if flag == "--official-length" {
+            a.official_length = true;
+            continue;
+        }
+        if flag == "-h" || flag == "--help" {
+            return Err(Fail(0, USAGE.into()));
+        }
+        let value = it
+            .next()
+            .ok_or_else(|| usage(format!("{flag} needs a value")))?;
+        match flag.as_str() {
+            "--model" => a.model = Some(value),
+            "--source" => a.source = Some(value),
+            "--target" => a.target = Some(value),
+            "--out" => a.out = Some(value),
+            "--source-size" => a.source_size = Some(parse_size(&flag, &value)?),
+            "--target-size" => a.target_size = Some(parse_size(&flag, &value)?),
+            "--units" => {
+                a.units = match value.as_str() {
+                    "official" => Units::Official,
+                    "source" => Units::Source,
+                    "target" => Units::Target,
+                    _ => {
+                        return Err(usage(format!(
+                            "--units must be official, source or target, got {value:?}"
+                        )))
+                    }
+                }
+            }
+            "--angles" => {
+                let v: Vec<f64> = value
+                    .split(',')
+                    .map(|s| s.trim().parse::<f64>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| {
+                        usage(format!(
+                            "--angles expects AX,AY,AZ in radians, got {value:?}"
+                        ))
+                    })?;
+                if v.len() != 3 || v.iter().any(|x| !x.is_finite()) {
+                    return Err(usage(format!(
+                        "--angles expects three finite numbers, got {value:?}"
+                    )));
+                }
+                a.angles = Some([v[0], v[1], v[2]]);
+            }
+            _ => return Err(usage(format!("unknown option {flag}"))),
+        }
+    }
+    Ok(a)
+}
+
+fn read(path: &str) -> Result<Vec<u8>, Fail> {
+    std::fs::read(path).map_err(|e| fail(format!("{path}: {e}")))
+}
+
+fn load_model(path: &str) -> Result<Model<Vec<f32>>, Fail> {
+    Model::from_safetensors(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))
+}
+
+/// A `(15, 2, T)` sequence of finite values.
+fn load_sequence(path: &str) -> Result<(Vec<f32>, usize), Fail> {
+    let a = npy::parse(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))?;
+    match a.shape[..] {
+        [15, 2, t] if t > 0 => {}
+        _ => {
+            return Err(fail(format!(
+                "{path}: expected shape (15, 2, T) with T >= 1, got {:?}",
+                a.shape
+            )))
+        }
+    }
+    if let Some(i) = a.data.iter().position(|v| !v.is_finite()) {
+        return Err(fail(format!("{path}: value {i} is NaN or infinite")));
+    }
+    let t = a.shape[2];
+    Ok((a.data, t))
+}
+
+fn required<T: Clone>(v: &Option<T>, flag: &str) -> Result<T, Fail> {
+    v.clone().ok_or_else(|| usage(format!("missing {flag}")))
+}
+
+fn retarget(a: Args) -> Result<(), Fail> {
+    let model = load_model(&required(&a.model, "--model")?)?;
+    let (src_path, tgt_path) = (
+        required(&a.source, "--source")?,
+        required(&a.target, "--target")?,
+    );
+    let out_path = required(&a.out, "--out")?;
+    let (_, sh) = required(&a.source_size, "--source-size")?;
+    let (_, th) = required(&a.target_size, "--target-size")?;
+    let (src, ts) = load_sequence(&src_path)?;
+    let (tgt, tt) = load_sequence(&tgt_path)?;
+    let opts = Options {
+        source_height: sh,
+        target_height: th,
+        units: a.units,
+        angles: a.angles,
+        official_length: a.official_length,
+    };
+    let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
+    let mut ws = vec![
+        0f32;
+        model
+            .pipeline_workspace_len(ts, tt, &opts)
+            .map_err(|e| fail(e.to_string()))?
+    ];
+    let mut out = vec![0f32; 30 * plan.source];
+    let n = model
+        .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
+        .map_err(|e| fail(e.to_string()))?;
+    std::fs::write(&out_path, npy::write(&[15, 2, n], &out))
+        .map_err(|e| fail(format!("{out_path}: {e}")))?;
+    eprintln!("wrote {out_path}: (15, 2, {n}) float32");
+    Ok(())
+}
+
+fn info(a: Args) -> Result<(), Fail> {
+    let path = required(&a.model, "--model")?;
+    let m = load_model(&path)?;
+    let arch = m.arch();
+    println!("{path}");
+    for (part, net) in [
+        (Part::Motion, &arch.motion),
+        (Part::Body, &arch.body),
+        (Part::View, &arch.view),
+        (Part::Decoder, &arch.decoder),
+    ] {
+        let chans: Vec<String> = std::iter::once(net.in_channels())
+            .chain(net.layers().iter().map(|l| l.cout))
+            .map(|c| c.to_string())
+            .collect();
+        let l = &net.layers()[0];
+        println!(
+            "  {:<15} channels {:<18} kernel {} stride {} pad {} pool {:?} global {:?}{}",
+            part.prefix(),
+            chans.join("->"),
+            l.k,
+            l.stride,
+            l.pad,
+            net.pool,
+            net.global,
+            if net.upsample {
+                " (nearest x2 before each conv)"
+            } else {
+                ""
+            }
+        );
+    }
+    println!(
+        "  fewest frames: motion/decoder {} (longer clips are mirror-padded to a valid length), body {}, view {}",
+        m.motion_frames_at_least(1).map_err(|e| fail(e.to_string()))?,
+        arch.body.min_frames(),
+        arch.view.min_frames()
+    );
+    println!(
+        "  model storage: {} f32 ({:.1} MiB)",
+        arch.storage_len,
+        arch.storage_len as f64 * 4.0 / 1048576.0
+    );
+    Ok(())
+}
+
+fn run() -> Result<(), Fail> {
+    let mut it = std::env::args().skip(1);
+    let cmd = it
+        .next()
+        .ok_or_else(|| usage("missing command (see transmomo --help)"))?;
+    match cmd.as_str() {
+        "retarget" => retarget(parse_args(it)?),
+        "info" => info(parse_args(it)?),
+        "-h" | "--help" | "help" => Err(Fail(0, USAGE.into())),
+        "-V" | "--version" => {
+            println!("transmomo {}", transmomo::VERSION);
+            Ok(())
+        }
+        _ => Err(usage(format!(
+            "unknown command {cmd:?} (see transmomo --help)"
+        ))),
+    }
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Fail(0, msg)) => {
+            println!("{msg}");
+            ExitCode::SUCCESS
+        }
+        Err(Fail(code, msg)) => {
+            eprintln!("transmomo: error: {msg}");
+            ExitCode::from(code)
+        }
+    }
+}
