@@ -212,7 +212,7 @@ pub(crate) fn tensor_name<'b>(
     core::str::from_utf8(&buf[..n]).unwrap_or("")
 }
 
-fn float_tensor<'a>(t: TensorView<'a>, name: &str) -> Result<TensorView<'a>> {
+pub(crate) fn float_tensor<'a>(t: TensorView<'a>, name: &str) -> Result<TensorView<'a>> {
     match t.dtype {
         crate::loader::Dtype::Other(_) => Err(Error::BadTensor {
             name: Name::new(name),

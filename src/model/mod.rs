@@ -110,7 +110,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             }
         }
         for (name, off) in [("meanpose", arch.mean), ("stdpose", arch.std)] {
-            let t = st.require(name)?;
+            let t = arch::float_tensor(st.require(name)?, name)?;
             let bad = |reason| Error::BadTensor {
                 name: Name::new(name),
                 reason,
