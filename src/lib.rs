@@ -28,8 +28,9 @@
 //!
 //! ```no_run
 //! use transmomo::{Model, pipeline::{Options, Units}};
-//! let bytes = std::fs::read("model.safetensors")?;
-//! let model = Model::from_safetensors(&bytes)?;
+//! let bytes = std::fs::read("model.safetensors").expect("model file");
+//! // Size the model storage first; `Model::from_safetensors` does this with `alloc`.
+//! let model = Model::load(&bytes, vec![0.0f32; transmomo::model::storage_len(&bytes)?])?;
 //! let (ts, tt) = (64, 80);
 //! let source = vec![0.0f32; 15 * 2 * ts]; // (15, 2, T) pixels
 //! let target = vec![0.0f32; 15 * 2 * tt];
@@ -37,7 +38,7 @@
 //! let mut ws = vec![0.0f32; model.pipeline_workspace_len(ts, tt, &opts)?];
 //! let mut out = vec![0.0f32; 15 * 2 * ts];
 //! model.retarget_pixels(&source, ts, &target, tt, &opts, &mut out, &mut ws)?;
-//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! # Ok::<(), transmomo::Error>(())
 //! ```
 
 #![cfg_attr(not(feature = "std"), no_std)]

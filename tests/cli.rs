@@ -1,4 +1,5 @@
 //! The `transmomo` tool end to end: fixture cases through `.npy` files, and bad input.
+#![cfg(feature = "std")]
 
 mod common;
 

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{fixture, model, Cases};
+use common::{fixture, load, model, Cases};
 use safetensors::tensor::{Dtype as StDtype, TensorView as StView};
 use std::collections::HashMap;
 use transmomo::loader::{Dtype, SafeTensors};
@@ -41,14 +41,14 @@ fn truncated_or_corrupted_files_are_errors_not_panics() {
     for cut in cuts {
         let r = storage_len(&bytes[..cut]);
         assert!(r.is_err(), "cut at {cut} accepted");
-        assert!(Model::from_safetensors(&bytes[..cut]).is_err());
+        assert!(load(&bytes[..cut]).is_err());
     }
     // Overwrite each header byte with characters that break JSON in different ways.
     for pos in 8..8 + header {
         for b in [b'"', b'{', b']', b'9', b'\\', 0xff] {
             let mut c = bytes.clone();
             c[pos] = b;
-            let _ = Model::from_safetensors(&c); // must return, whatever it returns
+            let _ = load(&c); // must return, whatever it returns
         }
     }
     // A header length pointing far past the end.
@@ -85,29 +85,51 @@ fn f32_bytes(v: &[f32]) -> Vec<u8> {
 
 #[test]
 fn wrong_tensors_and_metadata_are_named_in_the_error() {
-    let err = |b: Vec<u8>| Model::from_safetensors(&b).unwrap_err();
+    let err = |b: Vec<u8>| load(&b).unwrap_err();
     // Missing tensor.
-    let e = err(rebuild("small_f32", |t, _| t.retain(|x| x.0 != "decoder.model.7.bias")));
-    assert!(matches!(e, Error::MissingTensor(n) if n.as_str() == "decoder.model.7.bias"), "{e}");
-    assert!(matches!(err(rebuild("small_f32", |t, _| t.retain(|x| x.0 != "stdpose"))), Error::MissingTensor(_)));
+    let e = err(rebuild("small_f32", |t, _| {
+        t.retain(|x| x.0 != "decoder.model.7.bias")
+    }));
+    assert!(
+        matches!(e, Error::MissingTensor(n) if n.as_str() == "decoder.model.7.bias"),
+        "{e}"
+    );
+    assert!(matches!(
+        err(rebuild("small_f32", |t, _| t.retain(|x| x.0 != "stdpose"))),
+        Error::MissingTensor(_)
+    ));
     // Bias of the wrong length.
     let e = err(rebuild("small_f32", |t, _| {
-        let b = t.iter_mut().find(|x| x.0 == "body_encoder.model.5.bias").unwrap();
+        let b = t
+            .iter_mut()
+            .find(|x| x.0 == "body_encoder.model.5.bias")
+            .unwrap();
         b.2 = vec![b.2[0] - 1];
         b.3.truncate(b.3.len() - 4);
     }));
-    assert!(matches!(e, Error::BadTensor { name, .. } if name.as_str() == "body_encoder.model.5.bias"), "{e}");
+    assert!(
+        matches!(e, Error::BadTensor { name, .. } if name.as_str() == "body_encoder.model.5.bias"),
+        "{e}"
+    );
     // A weight of rank 2, an integer dtype.
     let e = err(rebuild("small_f32", |t, _| {
-        let w = t.iter_mut().find(|x| x.0 == "view_encoder.model.1.weight").unwrap();
+        let w = t
+            .iter_mut()
+            .find(|x| x.0 == "view_encoder.model.1.weight")
+            .unwrap();
         w.2 = vec![w.2[0], w.2[1] * w.2[2]];
     }));
     assert!(matches!(e, Error::BadTensor { .. }), "{e}");
-    let e = err(rebuild("small_f32", |t, _| t.iter_mut().find(|x| x.0 == "meanpose").unwrap().1 = StDtype::I32));
+    let e = err(rebuild("small_f32", |t, _| {
+        t.iter_mut().find(|x| x.0 == "meanpose").unwrap().1 = StDtype::I32
+    }));
     assert!(matches!(e, Error::BadTensor { .. }), "{e}");
     // Channels that do not chain.
     let e = err(rebuild("small_f32", |t, _| {
-        let w = t.iter_mut().find(|x| x.0 == "motion_encoder.model.4.weight").unwrap();
+        let w = t
+            .iter_mut()
+            .find(|x| x.0 == "motion_encoder.model.4.weight")
+            .unwrap();
         w.2[1] -= 1;
         let n: usize = w.2.iter().product();
         w.3.truncate(4 * n);
@@ -117,7 +139,10 @@ fn wrong_tensors_and_metadata_are_named_in_the_error() {
     let e = err(rebuild("small_f32", |_, m| {
         m.insert("body_encoder.conv_pool".into(), "none".into());
     }));
-    assert!(matches!(e, Error::BadTensor { .. } | Error::MissingTensor(_)), "{e}");
+    assert!(
+        matches!(e, Error::BadTensor { .. } | Error::MissingTensor(_)),
+        "{e}"
+    );
     let e = err(rebuild("small_f32", |_, m| {
         m.insert("motion_encoder.stride".into(), "two".into());
     }));
@@ -128,7 +153,10 @@ fn wrong_tensors_and_metadata_are_named_in_the_error() {
     assert!(matches!(e, Error::BadMetadata { .. }), "{e}");
     // NaN weights, zero deviations.
     let e = err(rebuild("small_f32", |t, _| {
-        let w = t.iter_mut().find(|x| x.0 == "decoder.model.2.weight").unwrap();
+        let w = t
+            .iter_mut()
+            .find(|x| x.0 == "decoder.model.2.weight")
+            .unwrap();
         w.3[..4].copy_from_slice(&f32::NAN.to_le_bytes());
     }));
     assert!(matches!(e, Error::BadTensor { .. }), "{e}");
@@ -137,7 +165,7 @@ fn wrong_tensors_and_metadata_are_named_in_the_error() {
     }));
     assert!(matches!(e, Error::BadTensor { .. }), "{e}");
     // (15, 2) statistics are expanded to x, x, y.
-    let m = Model::from_safetensors(&rebuild("small_f32", |t, _| {
+    let m = load(&rebuild("small_f32", |t, _| {
         let mp = t.iter_mut().find(|x| x.0 == "meanpose").unwrap();
         mp.2 = vec![15, 2];
         mp.3 = f32_bytes(&(0..30).map(|i| i as f32).collect::<Vec<_>>());
@@ -151,7 +179,10 @@ fn caller_owned_storage_without_alloc_conveniences() {
     let bytes = fixture("small_f32");
     let n = storage_len(&bytes).unwrap();
     let mut small = vec![0f32; n - 1];
-    assert!(matches!(Model::load(&bytes, &mut small[..]), Err(Error::BufferTooSmall { .. })));
+    assert!(matches!(
+        Model::load(&bytes, &mut small[..]),
+        Err(Error::BufferTooSmall { .. })
+    ));
     let mut store = vec![0f32; n];
     let borrowed = Model::load(&bytes, &mut store[..]).unwrap();
     let owned = model("small_f32");
@@ -173,33 +204,70 @@ fn workspaces_are_exact() {
     let too_small = |r: transmomo::Result<()>| matches!(r, Err(Error::WorkspaceTooSmall { .. }));
     let n = m.encode_workspace_len(Part::Motion, 64).unwrap();
     let mut out = vec![0.0; 3 * 128 * 8];
-    assert!(too_small(m.encode_motion(&x, 3, 64, &mut out, &mut vec![0.0; n - 1])));
-    m.encode_motion(&x, 3, 64, &mut out, &mut vec![0.0; n]).unwrap();
+    assert!(too_small(m.encode_motion(
+        &x,
+        3,
+        64,
+        &mut out,
+        &mut vec![0.0; n - 1]
+    )));
+    m.encode_motion(&x, 3, 64, &mut out, &mut vec![0.0; n])
+        .unwrap();
 
     let n = m.encode_workspace_len(Part::Body, 64).unwrap();
     let (mut code, mut seq) = (vec![0.0; 3 * 256], vec![0.0; 3 * 256 * 6]);
-    assert!(too_small(m.encode_body(&x, 3, 64, &mut code, &mut seq, &mut vec![0.0; n - 1])));
-    m.encode_body(&x, 3, 64, &mut code, &mut seq, &mut vec![0.0; n]).unwrap();
+    assert!(too_small(m.encode_body(
+        &x,
+        3,
+        64,
+        &mut code,
+        &mut seq,
+        &mut vec![0.0; n - 1]
+    )));
+    m.encode_body(&x, 3, 64, &mut code, &mut seq, &mut vec![0.0; n])
+        .unwrap();
 
     let n = m.decode_workspace_len(8).unwrap();
     let mut dec = vec![0.0; 3 * 45 * 64];
     let (mo, bo, vo) = (c.get("motion"), c.get("body_code"), c.get("view_code"));
-    assert!(too_small(m.decode(&mo, &bo, &vo, 3, 8, &mut dec, &mut vec![0.0; n - 1])));
-    m.decode(&mo, &bo, &vo, 3, 8, &mut dec, &mut vec![0.0; n]).unwrap();
+    assert!(too_small(m.decode(
+        &mo,
+        &bo,
+        &vo,
+        3,
+        8,
+        &mut dec,
+        &mut vec![0.0; n - 1]
+    )));
+    m.decode(&mo, &bo, &vo, 3, 8, &mut dec, &mut vec![0.0; n])
+        .unwrap();
 
     let n = m.retarget_workspace_len(64, 40).unwrap();
     let xb = c.get("x_body");
     let mut r = vec![0.0; 3 * 30 * 64];
-    assert!(too_small(m.retarget(&x, &xb, 3, 64, 40, &mut r, &mut vec![0.0; n - 1])));
-    m.retarget(&x, &xb, 3, 64, 40, &mut r, &mut vec![0.0; n]).unwrap();
+    assert!(too_small(m.retarget(
+        &x,
+        &xb,
+        3,
+        64,
+        40,
+        &mut r,
+        &mut vec![0.0; n - 1]
+    )));
+    m.retarget(&x, &xb, 3, 64, 40, &mut r, &mut vec![0.0; n])
+        .unwrap();
 
-    let opts = Options { angles: Some([0.1, 0.0, 0.2]), ..Options::default() };
+    let opts = Options {
+        angles: Some([0.1, 0.0, 0.2]),
+        ..Options::default()
+    };
     let src = c.get("p_eq64_src");
     let n = m.pipeline_workspace_len(64, 64, &opts).unwrap();
     let mut o = vec![0.0; 30 * 64];
     let r = m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n - 1]);
     assert!(matches!(r, Err(Error::WorkspaceTooSmall { .. })));
-    m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n]).unwrap();
+    m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n])
+        .unwrap();
 }
 
 #[test]
@@ -210,30 +278,71 @@ fn bad_arguments_are_errors() {
     let mut ws = vec![0.0; 1 << 22];
     let mut out = vec![0.0; 3 * 128 * 8];
     // Wrong input length, NaN, zero batch, too-short and invalid lengths.
-    assert!(matches!(m.encode_motion(&x[1..], 3, 64, &mut out, &mut ws), Err(Error::InvalidShape(_))));
-    assert!(matches!(m.encode_motion(&x, 3, 64, &mut out[1..], &mut ws), Err(Error::InvalidShape(_))));
+    assert!(matches!(
+        m.encode_motion(&x[1..], 3, 64, &mut out, &mut ws),
+        Err(Error::InvalidShape(_))
+    ));
+    assert!(matches!(
+        m.encode_motion(&x, 3, 64, &mut out[1..], &mut ws),
+        Err(Error::InvalidShape(_))
+    ));
     let mut bad = x.clone();
     bad[100] = f32::INFINITY;
-    assert!(matches!(m.encode_motion(&bad, 3, 64, &mut out, &mut ws), Err(Error::NonFinite(_))));
+    assert!(matches!(
+        m.encode_motion(&bad, 3, 64, &mut out, &mut ws),
+        Err(Error::NonFinite(_))
+    ));
     assert!(m.encode_motion(&[], 0, 64, &mut [], &mut ws).is_err());
-    assert!(matches!(m.code_len(Part::Body, 21), Err(Error::SequenceTooShort { min: 22, .. })));
-    assert!(matches!(m.check_motion_frames(60), Err(Error::InvalidLength { .. })));
-    assert!(matches!(m.retarget_workspace_len(60, 64), Err(Error::InvalidLength { .. })));
+    assert!(matches!(
+        m.code_len(Part::Body, 21),
+        Err(Error::SequenceTooShort { min: 22, .. })
+    ));
+    assert!(matches!(
+        m.check_motion_frames(60),
+        Err(Error::InvalidLength { .. })
+    ));
+    assert!(matches!(
+        m.retarget_workspace_len(60, 64),
+        Err(Error::InvalidLength { .. })
+    ));
     // Pixel pipeline: zero frames, bad heights, NaN angles, NaN pixels, short output.
     let src = c.get("p_eq64_src");
     let mut o = vec![0.0; 30 * 64];
     let opts = Options::default();
     assert!(m.plan(0, 64, &opts).is_err());
-    let bad_h = Options { source_height: 0.0, ..opts };
-    assert!(m.retarget_pixels(&src, 64, &src, 64, &bad_h, &mut o, &mut ws).is_err());
-    let bad_a = Options { angles: Some([f64::NAN, 0.0, 0.0]), ..opts };
-    assert!(matches!(m.retarget_pixels(&src, 64, &src, 64, &bad_a, &mut o, &mut ws), Err(Error::NonFinite(_))));
+    let bad_h = Options {
+        source_height: 0.0,
+        ..opts
+    };
+    assert!(m
+        .retarget_pixels(&src, 64, &src, 64, &bad_h, &mut o, &mut ws)
+        .is_err());
+    let bad_a = Options {
+        angles: Some([f64::NAN, 0.0, 0.0]),
+        ..opts
+    };
+    assert!(matches!(
+        m.retarget_pixels(&src, 64, &src, 64, &bad_a, &mut o, &mut ws),
+        Err(Error::NonFinite(_))
+    ));
     let mut nan = src.clone();
     nan[5] = f32::NAN;
-    assert!(matches!(m.retarget_pixels(&nan, 64, &src, 64, &opts, &mut o, &mut ws), Err(Error::NonFinite(_))));
-    assert!(matches!(m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o[1..], &mut ws), Err(Error::InvalidShape(_))));
-    let cut = Options { official_length: true, ..opts };
-    assert!(matches!(m.plan(7, 64, &cut), Err(Error::SequenceTooShort { .. })));
+    assert!(matches!(
+        m.retarget_pixels(&nan, 64, &src, 64, &opts, &mut o, &mut ws),
+        Err(Error::NonFinite(_))
+    ));
+    assert!(matches!(
+        m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o[1..], &mut ws),
+        Err(Error::InvalidShape(_))
+    ));
+    let cut = Options {
+        official_length: true,
+        ..opts
+    };
+    assert!(matches!(
+        m.plan(7, 64, &cut),
+        Err(Error::SequenceTooShort { .. })
+    ));
 }
 
 #[test]
@@ -241,15 +350,27 @@ fn every_length_from_1_to_130_runs_and_keeps_the_source_length() {
     let m = model("official_f16");
     let c = Cases::new("official_f16");
     let long = c.get("p_long_src"); // (15, 2, 200)
-    let prefix = |t: usize| -> Vec<f32> { (0..30).flat_map(|r| long[r * 200..r * 200 + t].to_vec()).collect() };
+    let prefix = |t: usize| -> Vec<f32> {
+        (0..30)
+            .flat_map(|r| long[r * 200..r * 200 + t].to_vec())
+            .collect()
+    };
     for ts in (1..=130).step_by(3) {
         let tt = 1 + (ts * 7) % 90;
         let (s, t) = (prefix(ts), prefix(tt));
         for units in [Units::Official, Units::Target] {
-            let opts = Options { units, angles: (ts % 2 == 0).then_some([0.2, 0.0, 0.7]), ..Options::default() };
+            let opts = Options {
+                units,
+                angles: (ts % 2 == 0).then_some([0.2, 0.0, 0.7]),
+                ..Options::default()
+            };
             let mut ws = vec![0.0; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
             let mut o = vec![0.0; 30 * ts];
-            assert_eq!(m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws).unwrap(), ts);
+            assert_eq!(
+                m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
+                    .unwrap(),
+                ts
+            );
             assert!(o.iter().all(|v| v.is_finite()), "ts {ts} tt {tt}");
         }
     }
@@ -265,7 +386,16 @@ fn batched_runs_equal_item_by_item_runs() {
     m.retarget(&x, &xb, 3, 64, 40, &mut all, &mut ws).unwrap();
     for i in 0..3 {
         let mut one = vec![0.0; 30 * 64];
-        m.retarget(&x[i * 1920..][..1920], &xb[i * 1200..][..1200], 1, 64, 40, &mut one, &mut ws).unwrap();
+        m.retarget(
+            &x[i * 1920..][..1920],
+            &xb[i * 1200..][..1200],
+            1,
+            64,
+            40,
+            &mut one,
+            &mut ws,
+        )
+        .unwrap();
         assert_eq!(&all[i * 1920..][..1920], &one[..]);
     }
 }

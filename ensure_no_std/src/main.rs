@@ -34,17 +34,35 @@ fn check() -> Option<()> {
     let n = transmomo::model::storage_len(WEIGHTS).ok()?;
     let model = Model::load(WEIGHTS, store.get_mut(..n)?).ok()?;
     let cases = SafeTensors::parse(CASES).ok()?;
-    let (mut src, mut tgt, mut want, mut out) = ([0f32; 1920], [0f32; 1440], [0f32; 1920], [0f32; 1920]);
+    let (mut src, mut tgt, mut want, mut out) =
+        ([0f32; 1920], [0f32; 1440], [0f32; 1920], [0f32; 1920]);
     let ns = read(&cases, "p_units_target_src", &mut src)?;
     let nt = read(&cases, "p_units_target_tgt", &mut tgt)?;
     read(&cases, "p_units_target_out", &mut want)?;
-    let opts = Options { source_height: 720.0, target_height: 1080.0, units: Units::Target, ..Options::default() };
+    let opts = Options {
+        source_height: 720.0,
+        target_height: 1080.0,
+        units: Units::Target,
+        ..Options::default()
+    };
     let mut ws = [0f32; 60_000];
     let need = model.pipeline_workspace_len(ns / 30, nt / 30, &opts).ok()?;
     model
-        .retarget_pixels(&src[..ns], ns / 30, &tgt[..nt], nt / 30, &opts, &mut out[..ns], ws.get_mut(..need)?)
+        .retarget_pixels(
+            &src[..ns],
+            ns / 30,
+            &tgt[..nt],
+            nt / 30,
+            &opts,
+            &mut out[..ns],
+            ws.get_mut(..need)?,
+        )
         .ok()?;
-    out[..ns].iter().zip(&want[..ns]).all(|(a, b)| (a - b).abs() < 1e-2).then_some(())
+    out[..ns]
+        .iter()
+        .zip(&want[..ns])
+        .all(|(a, b)| (a - b).abs() < 1e-2)
+        .then_some(())
 }
 
 #[no_mangle]

@@ -133,7 +133,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             if dst.iter().any(|v| !v.is_finite()) {
                 return Err(bad("contains NaN or infinity"));
             }
-            if name == "stdpose" && dst.iter().any(|&v| v == 0.0) {
+            if name == "stdpose" && dst.contains(&0.0) {
                 return Err(bad("contains a zero deviation"));
             }
         }

@@ -11,8 +11,14 @@ pub fn fixture(name: &str) -> Vec<u8> {
     std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
+/// Loads through `Model::load` into a `Vec`, so the tests run with any feature set.
+pub fn load(bytes: &[u8]) -> transmomo::Result<Model<Vec<f32>>> {
+    let n = transmomo::model::storage_len(bytes)?;
+    Model::load(bytes, vec![0f32; n])
+}
+
 pub fn model(name: &str) -> Model<Vec<f32>> {
-    Model::from_safetensors(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+    load(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 /// The cases file of a model, read through the library's own safetensors reader.
