@@ -14,9 +14,9 @@
 
 #![forbid(unsafe_code)]
 
-use crate::error::{check_len, Error, Result};
+use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
-use crate::model::{drop_depth, Model};
+use crate::model::{drop_depth, Model, Part};
 use crate::skeleton::{
     postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
@@ -65,13 +65,26 @@ impl Default for Options {
 /// The lengths one pipeline run works with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Plan {
-    /// Source and target frames used (and output frames = `source`).
+    /// Source frames used, which is also the number of output frames.
     pub source: usize,
+    /// Target frames used.
     pub target: usize,
-    /// Lengths the motion, view and body encoders run on after mirroring.
+    /// Length the motion encoder and decoder run on (source mirrored up to it).
     pub motion: usize,
+    /// Length the view encoder runs on.
     pub view: usize,
+    /// Length the body encoder runs on.
     pub body: usize,
+}
+
+/// A target performer encoded once ([`Model::encode_target`]); its pooled body code lives
+/// in the caller's buffer beside it. Reuse both for any number of sources.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TargetInfo {
+    /// The target's frame scale, `512 / height`.
+    pub unit: f64,
+    /// The target's first hip position in target pixels (the anchor of [`Units::Target`]).
+    pub hip0: [f64; 2],
 }
 
 /// Mirror-extends `(C, len)` rows to `(C, len2)` (`len2 ≥ len`), reflecting without
@@ -84,6 +97,16 @@ fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
             *v = s[if m < len { m } else { period - m }];
         }
     }
+}
+
+fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
+    if ws.len() < needed {
+        return Err(Error::WorkspaceTooSmall {
+            needed,
+            got: ws.len(),
+        });
+    }
+    Ok(())
 }
 
 impl<S: AsRef<[f32]>> Model<S> {
@@ -116,22 +139,94 @@ impl<S: AsRef<[f32]>> Model<S> {
         })
     }
 
-    /// Workspace (`f32`s) of [`Model::retarget_pixels`].
-    pub fn pipeline_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
-        let p = self.plan(ts, tt, opts)?;
-        let inputs = LEARN_2D * (p.motion + p.view + p.body);
-        let decoded = LEARN_3D * p.motion.max(p.body);
+    /// Workspace (`f32`s) of [`Model::encode_target`] for a target of `tt` frames.
+    pub fn target_workspace_len(&self, tt: usize) -> Result<usize> {
+        if tt == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        let tb = tt.max(self.arch().body.min_frames());
+        Ok(LEARN_2D * (tt + tb) + self.body_workspace_len(tb)?)
+    }
+
+    /// Encodes a target performer once: `target` `(15, 2, tt)` pixels from a frame of
+    /// `height` pixels → its pooled body code into `body` (`code_channels(Part::Body)`
+    /// values), pooled over the whole clip.
+    pub fn encode_target(
+        &self,
+        target: &[f32],
+        tt: usize,
+        height: f64,
+        body: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<TargetInfo> {
+        self.encode_target_prefix(target, tt, tt, height, body, ws)
+    }
+
+    fn encode_target_prefix(
+        &self,
+        target: &[f32],
+        raw_frames: usize,
+        tt: usize,
+        height: f64,
+        body: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<TargetInfo> {
+        check_ws(ws, self.target_workspace_len(tt)?)?;
+        check_len(
+            target.len(),
+            JOINTS * 2 * raw_frames,
+            "target must be (15, 2, frames)",
+        )?;
+        check_len(
+            body.len(),
+            self.code_channels(Part::Body),
+            "body code must hold the body channels",
+        )?;
+        let unit = unit_for_height(height)?;
+        let tb = tt.max(self.arch().body.min_frames());
+        let (tmp, rest) = ws.split_at_mut(LEARN_2D * tt);
+        let (padded, rest) = rest.split_at_mut(LEARN_2D * tb);
+        let start = preprocess_prefix(target, raw_frames, tt, unit, self.stats(), tmp)?;
+        extend_reflect(tmp, tt, padded, tb);
+        self.body_code_into(padded, tb, body, rest)?;
+        Ok(TargetInfo {
+            unit,
+            hip0: [start[0] / unit, start[1] / unit],
+        })
+    }
+
+    /// Workspace of [`Model::retarget_pixels_with`] for a source of `ts` frames.
+    pub fn source_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
+        if ts == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        let (tm, tv) = (
+            self.motion_frames_at_least(ts)?,
+            ts.max(self.arch().view.min_frames()),
+        );
         let view = if opts.angles.is_some() {
-            2 * LEARN_3D * p.source
+            2 * LEARN_3D * ts
         } else {
             0
         };
-        Ok(inputs + decoded + view + self.cross_workspace_len(p.motion, p.body, p.view)?)
+        Ok(LEARN_2D * (tm + tv)
+            + LEARN_3D * tm
+            + view
+            + self.cross_with_body_workspace_len(tm, tv)?)
+    }
+
+    /// Workspace (`f32`s) of [`Model::retarget_pixels`].
+    pub fn pipeline_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
+        let p = self.plan(ts, tt, opts)?;
+        let target = self.target_workspace_len(p.target)?;
+        let source = self.source_workspace_len(p.source, opts)?;
+        Ok(self.code_channels(Part::Body) + target.max(source))
     }
 
     /// Retargets raw pixel sequences: `source` `(15, 2, ts)`, `target` `(15, 2, tt)` →
     /// `out` `(15, 2, plan.source)` (`ts` frames unless `official_length`). Returns the
-    /// number of frames written.
+    /// number of frames written. Equal to [`Model::encode_target`] followed by
+    /// [`Model::retarget_pixels_with`].
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_pixels(
         &self,
@@ -144,76 +239,113 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<usize> {
         let p = self.plan(ts, tt, opts)?;
-        let needed = self.pipeline_workspace_len(ts, tt, opts)?;
-        if ws.len() < needed {
-            return Err(Error::WorkspaceTooSmall {
-                needed,
-                got: ws.len(),
-            });
-        }
+        check_ws(ws, self.pipeline_workspace_len(ts, tt, opts)?)?;
         check_len(
             source.len(),
             JOINTS * 2 * ts,
             "source must be (15, 2, frames)",
         )?;
+        let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
+        let info =
+            self.encode_target_prefix(target, tt, p.target, opts.target_height, body, rest)?;
+        self.retarget_prefix(source, ts, p.source, body, &info, opts, out, rest)
+    }
+
+    /// Retargets `source` `(15, 2, ts)` onto a target encoded by [`Model::encode_target`]
+    /// (`body`, `target`), writing `(15, 2, ts)`. `opts.target_height` is unused (the
+    /// target's scale is in `target`) and `opts.official_length` is refused (its cut needs
+    /// the target clip: use [`Model::retarget_pixels`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget_pixels_with(
+        &self,
+        source: &[f32],
+        ts: usize,
+        body: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        if opts.official_length {
+            return Err(Error::InvalidArgument(
+                "official_length needs the target clip: use retarget_pixels",
+            ));
+        }
         check_len(
-            target.len(),
-            JOINTS * 2 * tt,
-            "target must be (15, 2, frames)",
+            body.len(),
+            self.code_channels(Part::Body),
+            "body code must hold the body channels",
+        )?;
+        check_finite(body, "body code")?;
+        if !(target.unit.is_finite() && target.unit > 0.0)
+            || target.hip0.iter().any(|v| !v.is_finite())
+        {
+            return Err(Error::InvalidArgument(
+                "target info must be finite with a positive unit",
+            ));
+        }
+        self.retarget_prefix(source, ts, ts, body, target, opts, out, ws)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn retarget_prefix(
+        &self,
+        source: &[f32],
+        raw_frames: usize,
+        n: usize,
+        body: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        check_ws(ws, self.source_workspace_len(n, opts)?)?;
+        check_len(
+            source.len(),
+            JOINTS * 2 * raw_frames,
+            "source must be (15, 2, frames)",
         )?;
         check_len(
             out.len(),
-            JOINTS * 2 * p.source,
+            JOINTS * 2 * n,
             "output must be (15, 2, source frames)",
         )?;
         let su = unit_for_height(opts.source_height)?;
-        let tu = unit_for_height(opts.target_height)?;
         if let Some(a) = opts.angles {
             if a.iter().any(|v| !v.is_finite()) {
                 return Err(Error::NonFinite("angles"));
             }
         }
         let stats = self.stats();
+        let (tm, tv) = (
+            self.motion_frames_at_least(n)?,
+            n.max(self.arch().view.min_frames()),
+        );
 
-        let (src_m, rest) = ws.split_at_mut(LEARN_2D * p.motion);
-        let (src_v, rest) = rest.split_at_mut(LEARN_2D * p.view);
-        let (tgt_b, rest) = rest.split_at_mut(LEARN_2D * p.body);
-        let (dec, rest) = rest.split_at_mut(LEARN_3D * p.motion.max(p.body));
+        let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
+        let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
+        let (dec, rest) = rest.split_at_mut(LEARN_3D * tm);
         let (view_ws, rest) = rest.split_at_mut(if opts.angles.is_some() {
-            2 * LEARN_3D * p.source
+            2 * LEARN_3D * n
         } else {
             0
         });
 
-        let tmp = &mut dec[..LEARN_2D * p.source];
-        let start = preprocess_prefix(source, ts, p.source, su, stats, tmp)?;
-        extend_reflect(tmp, p.source, src_m, p.motion);
-        extend_reflect(tmp, p.source, src_v, p.view);
-        let tmp = &mut dec[..LEARN_2D * p.target];
-        let tgt_start = preprocess_prefix(target, tt, p.target, tu, stats, tmp)?;
-        extend_reflect(tmp, p.target, tgt_b, p.body);
+        let tmp = &mut dec[..LEARN_2D * n];
+        let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
+        extend_reflect(tmp, n, src_m, tm);
+        extend_reflect(tmp, n, src_v, tv);
+        self.cross_one(src_m, tm, body, src_v, tv, dec, rest)?;
 
-        let dec = &mut dec[..LEARN_3D * p.motion];
-        self.cross3d(
-            src_m,
-            tgt_b,
-            src_v,
-            1,
-            [p.motion, p.body, p.view],
-            dec,
-            rest,
-        )?;
-
-        let n = p.source;
         let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
             for (r, row) in dst.chunks_exact_mut(n).enumerate().take(rows) {
-                row.copy_from_slice(&dec[r * p.motion..][..n]);
+                row.copy_from_slice(&dec[r * tm..][..n]);
             }
         };
         match opts.angles {
             None => {
-                let full = &mut src_m[..LEARN_2D * p.motion];
-                drop_depth(dec, p.motion, full);
+                let full = &mut src_m[..LEARN_2D * tm];
+                drop_depth(dec, tm, full);
                 let learn = &mut src_v[..LEARN_2D * n];
                 crop(learn, LEARN_2D, full);
                 postprocess(learn, 2, n, [start[0], start[1], 0.0], 1.0, stats, out)?;
@@ -229,13 +361,9 @@ impl<S: AsRef<[f32]>> Model<S> {
                     f64::from(learn[(3 * 14 + col) * n]) * f64::from(s) + f64::from(m)
                 };
                 let want = [start[0] + v0(0), start[1] + v0(2)];
-                for c in 0..2 {
-                    let shift = want[c] - f64::from(out[(HIP * 2 + c) * n]);
-                    for j in 0..JOINTS {
-                        for v in &mut out[(j * 2 + c) * n..][..n] {
-                            *v = (f64::from(*v) + shift) as f32;
-                        }
-                    }
+                for (c, w) in want.iter().enumerate() {
+                    let shift = w - f64::from(out[(HIP * 2 + c) * n]);
+                    map_coord(out, n, c, |v| v + shift);
                 }
             }
         }
@@ -248,15 +376,20 @@ impl<S: AsRef<[f32]>> Model<S> {
             Units::Target => {
                 for c in 0..2 {
                     let hip0 = f64::from(out[(HIP * 2 + c) * n]);
-                    let anchor = tgt_start[c] / tu;
-                    for j in 0..JOINTS {
-                        for v in &mut out[(j * 2 + c) * n..][..n] {
-                            *v = ((f64::from(*v) - hip0) / tu + anchor) as f32;
-                        }
-                    }
+                    let anchor = target.hip0[c];
+                    map_coord(out, n, c, |v| (v - hip0) / target.unit + anchor);
                 }
             }
         }
         Ok(n)
+    }
+}
+
+/// Applies `f` (in `f64`) to coordinate `c` of every joint of a `(15, 2, n)` sequence.
+fn map_coord(x: &mut [f32], n: usize, c: usize, f: impl Fn(f64) -> f64) {
+    for j in 0..JOINTS {
+        for v in &mut x[(j * 2 + c) * n..][..n] {
+            *v = f(f64::from(*v)) as f32;
+        }
     }
 }

@@ -399,3 +399,46 @@ fn batched_runs_equal_item_by_item_runs() {
         assert_eq!(&all[i * 1920..][..1920], &one[..]);
     }
 }
+
+#[test]
+fn an_encoded_target_is_reused_with_identical_results() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let tgt = c.get("p_eq64_tgt");
+    let mut body = vec![0.0; m.code_channels(Part::Body)];
+    let mut ws = vec![0.0; m.target_workspace_len(64).unwrap()];
+    let info = m
+        .encode_target(&tgt, 64, 1080.0, &mut body, &mut ws)
+        .unwrap();
+    for (key, units, angles) in [
+        ("eq64", Units::Target, None),
+        ("neq", Units::Source, Some([0.1, 0.0, 0.4])),
+        ("short", Units::Official, None),
+    ] {
+        let src = c.get(&format!("p_{key}_src"));
+        let ts = src.len() / 30;
+        let opts = Options {
+            source_height: 720.0,
+            target_height: 1080.0,
+            units,
+            angles,
+            ..Options::default()
+        };
+        let mut a = vec![0.0; 30 * ts];
+        let mut b = a.clone();
+        let mut ws = vec![0.0; m.source_workspace_len(ts, &opts).unwrap()];
+        m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut a, &mut ws)
+            .unwrap();
+        let mut ws = vec![0.0; m.pipeline_workspace_len(ts, 64, &opts).unwrap()];
+        m.retarget_pixels(&src, ts, &tgt, 64, &opts, &mut b, &mut ws)
+            .unwrap();
+        assert_eq!(a, b, "{key}");
+    }
+    let cut = Options {
+        official_length: true,
+        ..Options::default()
+    };
+    let mut o = vec![0.0; 30 * 64];
+    let r = m.retarget_pixels_with(&tgt, 64, &body, &info, &cut, &mut o, &mut ws);
+    assert!(matches!(r, Err(Error::InvalidArgument(_))));
+}

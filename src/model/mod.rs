@@ -481,29 +481,99 @@ impl<S: AsRef<[f32]>> Model<S> {
             })
     }
 
-    /// Workspace of [`Model::cross3d`] / [`Model::retarget`] with the three sequences'
-    /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view).
+    /// Workspace of [`Model::body_code_into`] for a sequence of `frames`.
+    pub fn body_workspace_len(&self, frames: usize) -> Result<usize> {
+        let lb = self.code_len(Part::Body, frames)?;
+        Ok(self.code_channels(Part::Body) * lb + self.encode_workspace_len(Part::Body, frames)?)
+    }
+
+    /// The pooled body code `(Cb)` of one `(30, frames)` sequence (validated by the caller).
+    pub(crate) fn body_code_into(
+        &self,
+        x: &[f32],
+        frames: usize,
+        code: &mut [f32],
+        mut ws: &mut [f32],
+    ) -> Result<()> {
+        let (cb, lb) = (
+            self.code_channels(Part::Body),
+            self.code_len(Part::Body, frames)?,
+        );
+        let seq = take(&mut ws, cb * lb);
+        self.run_net(&self.arch.body, x, frames, seq, ws);
+        global_pool(
+            seq,
+            cb,
+            lb,
+            self.arch.body.global.unwrap_or(Pool::Avg),
+            code,
+        );
+        Ok(())
+    }
+
+    /// Workspace of the source half of a cross run: motion of `frames_a`, view of
+    /// `frames_c`, decoding with a given body code.
+    pub fn cross_with_body_workspace_len(&self, frames_a: usize, frames_c: usize) -> Result<usize> {
+        let lm = self.check_motion_frames(frames_a)?;
+        let lv = self.code_len(Part::View, frames_c)?;
+        let (cm, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::View),
+        );
+        let scratch = self
+            .encode_workspace_len(Part::Motion, frames_a)?
+            .max(self.encode_workspace_len(Part::View, frames_c)?)
+            .max(self.decode_workspace_len(lm)?);
+        Ok(cm * lm + cv * (lv + 1) + scratch)
+    }
+
+    /// `decode(motion(a), body, view(c))` for one item whose inputs were validated.
+    pub(crate) fn cross_one(
+        &self,
+        a: &[f32],
+        frames_a: usize,
+        body: &[f32],
+        c: &[f32],
+        frames_c: usize,
+        out: &mut [f32],
+        mut ws: &mut [f32],
+    ) -> Result<()> {
+        let lm = self.check_motion_frames(frames_a)?;
+        let lv = self.code_len(Part::View, frames_c)?;
+        let (cm, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::View),
+        );
+        let motion = take(&mut ws, cm * lm);
+        let view = take(&mut ws, cv);
+        let view_seq = take(&mut ws, cv * lv);
+        self.run_net(&self.arch.motion, a, frames_a, motion, ws);
+        self.run_net(&self.arch.view, c, frames_c, view_seq, ws);
+        global_pool(
+            view_seq,
+            cv,
+            lv,
+            self.arch.view.global.unwrap_or(Pool::Max),
+            view,
+        );
+        self.decode_one(motion, body, view, lm, out, ws);
+        Ok(())
+    }
+
+    /// Workspace of [`Model::cross3d`] / [`Model::reconstruct3d`] with the three sequences'
+    /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view). The body code is
+    /// computed first, so its scratch is reused by the rest.
     pub fn cross_workspace_len(
         &self,
         frames_a: usize,
         frames_b: usize,
         frames_c: usize,
     ) -> Result<usize> {
-        let lm = self.check_motion_frames(frames_a)?;
-        let lb = self.code_len(Part::Body, frames_b)?;
-        let lv = self.code_len(Part::View, frames_c)?;
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
-        let codes = cm * lm + cb * (lb + 1) + cv * (lv + 1);
-        let scratch = self
-            .encode_workspace_len(Part::Motion, frames_a)?
-            .max(self.encode_workspace_len(Part::Body, frames_b)?)
-            .max(self.encode_workspace_len(Part::View, frames_c)?)
-            .max(self.decode_workspace_len(lm)?);
-        Ok(codes + scratch)
+        let cb = self.code_channels(Part::Body);
+        Ok(cb
+            + self
+                .body_workspace_len(frames_b)?
+                .max(self.cross_with_body_workspace_len(frames_a, frames_c)?))
     }
 
     /// `decode(motion(a), body(b), view(c))` for a batch: `(B, 45, frames_a)`. The three
@@ -530,48 +600,11 @@ impl<S: AsRef<[f32]>> Model<S> {
             "output must be (batch, 45, frames)",
         )?;
         check_ws(ws, needed)?;
-        let lm = self.check_motion_frames(fa)?;
-        let (lb, lv) = (
-            self.code_len(Part::Body, fb)?,
-            self.code_len(Part::View, fc)?,
-        );
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
-        let mut ws: &mut [f32] = ws;
-        let motion = take(&mut ws, cm * lm);
-        let body = take(&mut ws, cb);
-        let body_seq = take(&mut ws, cb * lb);
-        let view = take(&mut ws, cv);
-        let view_seq = take(&mut ws, cv * lv);
+        let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
         for i in 0..batch {
-            self.run_net(&self.arch.motion, item(a, fa, i), fa, motion, ws);
-            self.run_net(&self.arch.body, item(b, fb, i), fb, body_seq, ws);
-            global_pool(
-                body_seq,
-                cb,
-                lb,
-                self.arch.body.global.unwrap_or(Pool::Avg),
-                body,
-            );
-            self.run_net(&self.arch.view, item(c, fc, i), fc, view_seq, ws);
-            global_pool(
-                view_seq,
-                cv,
-                lv,
-                self.arch.view.global.unwrap_or(Pool::Max),
-                view,
-            );
-            self.decode_one(
-                motion,
-                body,
-                view,
-                lm,
-                &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa],
-                ws,
-            );
+            self.body_code_into(item(b, fb, i), fb, body, rest)?;
+            let o = &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa];
+            self.cross_one(item(a, fa, i), fa, body, item(c, fc, i), fc, o, rest)?;
         }
         Ok(())
     }
