@@ -473,7 +473,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// The smallest length `≥ frames` the motion encoder and decoder map onto itself.
     pub fn motion_frames_at_least(&self, frames: usize) -> Result<usize> {
-        (frames.max(1)..frames.max(1) + 4096)
+        (frames.max(1)..frames.max(1).saturating_add(4096))
             .find(|&t| self.check_motion_frames(t).is_ok())
             .ok_or(Error::InvalidLength {
                 frames,

@@ -1,0 +1,64 @@
+# C and C++ tests of libtransmomo. `make check` builds the library (cargo), then runs the C99
+# and C++17 programs linked statically and dynamically, under AddressSanitizer+UBSan, and
+# under valgrind (no errors, no leaks). LIBDIR and FIXTURES can be overridden.
+ROOT     ?= $(abspath ..)
+LIBDIR   ?= $(ROOT)/target/release
+FIXTURES ?= $(ROOT)/fixtures
+BUILD    ?= build
+CC       ?= cc
+CXX      ?= c++
+WARN      = -Wall -Wextra -Werror -pedantic
+CFLAGS   ?= -O1 -g
+CPPFLAGS  = -I$(ROOT)/include -I.
+SYSLIBS   = -lpthread -ldl -lm -lrt -lutil
+WRAP      = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=posix_memalign
+SAN       = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible -q
+
+PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
+        $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static
+
+.PHONY: all check lib clean
+all: $(PROGS)
+
+lib:
+	cd $(ROOT) && cargo build --release -p transmomo-ffi
+
+$(LIBDIR)/libtransmomo.a $(LIBDIR)/libtransmomo.so: lib
+
+$(BUILD):
+	mkdir -p $(BUILD)
+
+$(BUILD)/c_static: test_api.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) -DTT_COUNT_ALLOC -pthread test_api.c common.c $(LIBDIR)/libtransmomo.a $(WRAP) $(SYSLIBS) -o $@
+$(BUILD)/c_shared: test_api.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) -pthread test_api.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+$(BUILD)/cpp_static: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) -c common.c -o $(BUILD)/common_cpp.o
+	$(CXX) -std=c++17 $(WARN) $(CFLAGS) $(CPPFLAGS) -pthread test_api.cpp $(BUILD)/common_cpp.o $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+$(BUILD)/cpp_shared: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) -c common.c -o $(BUILD)/common_cpp.o
+	$(CXX) -std=c++17 $(WARN) $(CFLAGS) $(CPPFLAGS) -pthread test_api.cpp $(BUILD)/common_cpp.o -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+$(BUILD)/c_asan: test_api.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) -pthread test_api.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+$(BUILD)/cpp_asan: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) -c common.c -o $(BUILD)/common_asan.o
+	$(CXX) -std=c++17 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) -pthread test_api.cpp $(BUILD)/common_asan.o $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+# The README's C example, compiled exactly as the README shows it.
+$(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
+
+check: lib all
+	$(BUILD)/c_static $(FIXTURES)
+	$(BUILD)/c_shared $(FIXTURES)
+	$(BUILD)/cpp_static $(FIXTURES)
+	$(BUILD)/cpp_shared $(FIXTURES)
+	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/c_asan $(FIXTURES)
+	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
+	$(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
+	$(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
+	cd $(ROOT) && $(abspath $(BUILD))/example_static
+	@echo "ffi-tests: all programs passed"
+
+clean:
+	rm -rf $(BUILD)

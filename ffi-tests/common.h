@@ -1,0 +1,40 @@
+/* Test support shared by the C and C++ programs: file reading, a reader for the float32
+ * tensors of the committed fixture files, comparison and counting. */
+#ifndef TM_TESTS_COMMON_H
+#define TM_TESTS_COMMON_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Whole file into a malloc'd buffer (NULL on failure); *len receives its size. */
+unsigned char *tt_read_file(const char *path, size_t *len);
+
+/* A fixture file: the parsed safetensors header and its bytes. */
+typedef struct tt_cases {
+  unsigned char *bytes;
+  size_t len;
+  char *header; /* NUL-terminated copy */
+  size_t data_start;
+} tt_cases;
+
+int tt_cases_open(tt_cases *c, const char *path);
+void tt_cases_close(tt_cases *c);
+/* Copies float32 tensor `name` into a malloc'd array; *n receives its element count.
+ * Returns NULL when absent. */
+float *tt_get(const tt_cases *c, const char *name, size_t *n);
+
+/* Largest |a - b|; prints and counts a failure when above tol. */
+double tt_close(const char *what, const float *got, const float *want, size_t n, double tol);
+
+extern int tt_passed, tt_failed;
+void tt_check(int ok, const char *what);
+int tt_summary(const char *program);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

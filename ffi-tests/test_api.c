@@ -1,0 +1,600 @@
+/* The C API against the PyTorch fixtures, every error path, target reuse, threads sharing
+ * one model, and (static build with -DTT_COUNT_ALLOC) no heap allocation during runs.
+ * Usage: test_api FIXTURES_DIR */
+#include "transmomo.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common.h"
+
+#ifdef TT_COUNT_ALLOC
+/* Linked with -Wl,--wrap=malloc,... so calls from libtransmomo.a come here. */
+static volatile long tt_allocs = 0;
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t a, size_t b);
+void *__real_realloc(void *p, size_t n);
+int __real_posix_memalign(void **p, size_t a, size_t n);
+void *__wrap_malloc(size_t n) {
+  __sync_fetch_and_add(&tt_allocs, 1);
+  return __real_malloc(n);
+}
+void *__wrap_calloc(size_t a, size_t b) {
+  __sync_fetch_and_add(&tt_allocs, 1);
+  return __real_calloc(a, b);
+}
+void *__wrap_realloc(void *p, size_t n) {
+  __sync_fetch_and_add(&tt_allocs, 1);
+  return __real_realloc(p, n);
+}
+int __wrap_posix_memalign(void **p, size_t a, size_t n) {
+  __sync_fetch_and_add(&tt_allocs, 1);
+  return __real_posix_memalign(p, a, n);
+}
+#define ALLOCS() (tt_allocs)
+#else
+#define ALLOCS() 0L
+#endif
+
+/* Every library call after loading goes through RUN(): allocations inside are counted. */
+static long tt_before, tt_run_allocs = 0;
+static void tt_mark(void) { tt_before = ALLOCS(); }
+static tm_status tt_end(tm_status s) {
+  tt_run_allocs += ALLOCS() - tt_before;
+  return s;
+}
+#define RUN(expr) (tt_mark(), tt_end(expr))
+
+static char dir[512];
+
+static tm_model *load(const char *name) {
+  char path[640], msg[256];
+  size_t len;
+  unsigned char *bytes;
+  tm_model *m = NULL;
+  tm_status s;
+  snprintf(path, sizeof path, "%s/%s.safetensors", dir, name);
+  bytes = tt_read_file(path, &len);
+  if (!bytes) {
+    fprintf(stderr, "cannot read %s\n", path);
+    exit(2);
+  }
+  {
+    long before = ALLOCS();
+    s = tm_model_new(bytes, len, msg, sizeof msg, &m);
+#ifdef TT_COUNT_ALLOC
+    /* The counter sees the library's own allocations (so zero inside runs means zero). */
+    tt_check(ALLOCS() > before, "allocation counter sees tm_model_new");
+#else
+    (void)before;
+#endif
+  }
+  free(bytes); /* the model copies what it needs */
+  if (s != TM_OK) {
+    fprintf(stderr, "%s: %s (%s)\n", name, tm_status_str(s), msg);
+    exit(2);
+  }
+  return m;
+}
+
+static void open_cases(tt_cases *c, const char *name) {
+  char path[640];
+  snprintf(path, sizeof path, "%s/%s_cases.safetensors", dir, name);
+  if (!tt_cases_open(c, path)) {
+    fprintf(stderr, "cannot read %s\n", path);
+    exit(2);
+  }
+}
+
+static float *get(const tt_cases *c, const char *key, size_t *n) {
+  size_t dummy;
+  float *v = tt_get(c, key, n ? n : &dummy);
+  if (!v) {
+    fprintf(stderr, "fixture tensor %s missing\n", key);
+    exit(2);
+  }
+  return v;
+}
+
+static void *ws_alloc(size_t bytes) { return malloc(bytes ? bytes : 1); }
+
+static void options_from(const float *o, tm_options *opt) {
+  tm_options_default(opt);
+  opt->source_height = o[0];
+  opt->target_height = o[1];
+  opt->units = (uint32_t)o[2];
+  opt->official_length = o[3] != 0.0f;
+  opt->use_angles = o[4] != 0.0f;
+  opt->angles[0] = o[5];
+  opt->angles[1] = o[6];
+  opt->angles[2] = o[7];
+}
+
+static const char *PIPELINE_KEYS[] = {"eq64", "eq24", "eq120", "neq_official", "neq", "short",
+                                      "one", "long", "units_source", "units_target", "view",
+                                      "view_neq_target"};
+
+/* Learning-space operations, geometry and the pixel pipeline against PyTorch. */
+static void test_numbers(const char *name) {
+  tm_model *m = load(name);
+  tt_cases c;
+  tm_model_info info;
+  size_t n, ws_size, lm, lb, lv, i, k;
+  float *x, *xb, *xc, *out, *code, *seq, *want;
+  void *ws;
+  char what[160];
+  open_cases(&c, name);
+  tt_check(RUN(tm_model_get_info(m, &info)) == TM_OK, "model info");
+  x = get(&c, "x", NULL);
+  xb = get(&c, "x_body", NULL);
+  xc = get(&c, "x_view", NULL);
+  out = (float *)malloc(sizeof(float) * 3 * 45 * 200);
+  code = (float *)malloc(sizeof(float) * 3 * 512);
+  seq = (float *)malloc(sizeof(float) * 3 * 512 * 64);
+  tt_check(RUN(tm_code_len(m, TM_PART_MOTION, 64, &lm)) == TM_OK, "code len motion");
+  tt_check(RUN(tm_code_len(m, TM_PART_BODY, 64, &lb)) == TM_OK, "code len body");
+  tt_check(RUN(tm_code_len(m, TM_PART_VIEW, 64, &lv)) == TM_OK, "code len view");
+
+  tm_encode_workspace_size(m, TM_PART_MOTION, 64, &ws_size);
+  ws = ws_alloc(ws_size);
+  n = 3 * info.motion_channels * lm;
+  tt_check(RUN(tm_encode_motion(m, x, 3, 64, out, n, ws, ws_size)) == TM_OK, "encode_motion");
+  want = get(&c, "motion", NULL);
+  snprintf(what, sizeof what, "%s motion", name);
+  tt_close(what, out, want, n, 1e-4);
+  free(want);
+  free(ws);
+
+  for (k = 0; k < 2; k++) {
+    uint32_t part = k == 0 ? TM_PART_BODY : TM_PART_VIEW;
+    size_t ch = k == 0 ? info.body_channels : info.view_channels, len = k == 0 ? lb : lv;
+    const char *key = k == 0 ? "body" : "view";
+    char kc[32], ks[32];
+    tm_encode_workspace_size(m, part, 64, &ws_size);
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_encode_pooled(m, part, x, 3, 64, code, 3 * ch, seq, 3 * ch * len, ws, ws_size)) == TM_OK,
+             "encode_pooled");
+    snprintf(kc, sizeof kc, "%s_code", key);
+    snprintf(ks, sizeof ks, "%s_seq", key);
+    want = get(&c, kc, NULL);
+    snprintf(what, sizeof what, "%s %s", name, kc);
+    tt_close(what, code, want, 3 * ch, 1e-4);
+    free(want);
+    want = get(&c, ks, NULL);
+    snprintf(what, sizeof what, "%s %s", name, ks);
+    tt_close(what, seq, want, 3 * ch * len, 1e-4);
+    free(want);
+    free(ws);
+  }
+
+  { /* decode(motion, body rolled by 1, view rolled by 2) */
+    float *mo = get(&c, "motion", NULL), *bo = get(&c, "body_code", NULL), *vo = get(&c, "view_code", NULL);
+    float *br = (float *)malloc(sizeof(float) * 3 * info.body_channels);
+    float *vr = (float *)malloc(sizeof(float) * 3 * info.view_channels);
+    for (i = 0; i < 3; i++) {
+      memcpy(br + i * info.body_channels, bo + ((i + 2) % 3) * info.body_channels, sizeof(float) * info.body_channels);
+      memcpy(vr + i * info.view_channels, vo + ((i + 1) % 3) * info.view_channels, sizeof(float) * info.view_channels);
+    }
+    tm_decode_workspace_size(m, lm, &ws_size);
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_decode(m, mo, br, vr, 3, lm, out, 3 * 45 * 64, ws, ws_size)) == TM_OK, "decode");
+    want = get(&c, "decode", NULL);
+    snprintf(what, sizeof what, "%s decode", name);
+    tt_close(what, out, want, 3 * 45 * 64, 1e-4);
+    free(want);
+    free(ws);
+    free(mo);
+    free(bo);
+    free(vo);
+    free(br);
+    free(vr);
+  }
+
+  tm_cross_workspace_size(m, 64, 40, 56, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(RUN(tm_cross3d(m, x, xb, xc, 3, 64, 40, 56, out, 3 * 45 * 64, ws, ws_size)) == TM_OK, "cross3d");
+  want = get(&c, "cross3d", NULL);
+  snprintf(what, sizeof what, "%s cross3d", name);
+  tt_close(what, out, want, 3 * 45 * 64, 1e-4);
+  free(want);
+  free(ws);
+
+  tm_cross_workspace_size(m, 64, 64, 64, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(RUN(tm_reconstruct3d(m, x, 3, 64, out, 3 * 45 * 64, ws, ws_size)) == TM_OK, "reconstruct3d");
+  want = get(&c, "reconstruct3d", NULL);
+  snprintf(what, sizeof what, "%s reconstruct3d", name);
+  tt_close(what, out, want, 3 * 45 * 64, 1e-4);
+  free(ws);
+
+  { /* world space and novel views, per sequence of a batch of three */
+    float *world = get(&c, "world", NULL), *proj = get(&c, "projected", NULL), *rot = get(&c, "rotated", NULL);
+    float *ang = get(&c, "angles", NULL);
+    double a[3];
+    float w[45 * 64], p[45 * 64];
+    a[0] = ang[0];
+    a[1] = ang[1];
+    a[2] = ang[2];
+    for (i = 0; i < 3; i++) {
+      tt_check(RUN(tm_postprocess(m, want + i * 45 * 64, 3, 64, NULL, 1.0, w, 45 * 64)) == TM_OK, "postprocess 3d");
+      snprintf(what, sizeof what, "%s world %zu", name, i);
+      tt_close(what, w, world + i * 45 * 64, 45 * 64, 1e-3);
+      tt_check(RUN(tm_rotate_project(world + i * 45 * 64, 64, a, 1, p, 30 * 64)) == TM_OK, "project");
+      snprintf(what, sizeof what, "%s projected %zu", name, i);
+      tt_close(what, p, proj + i * 30 * 64, 30 * 64, 1e-3);
+      tt_check(RUN(tm_rotate_project(world + i * 45 * 64, 64, a, 0, p, 45 * 64)) == TM_OK, "rotate");
+      snprintf(what, sizeof what, "%s rotated %zu", name, i);
+      tt_close(what, p, rot + i * 45 * 64, 45 * 64, 1e-3);
+    }
+    free(world);
+    free(proj);
+    free(rot);
+    free(ang);
+  }
+  free(want);
+
+  tm_retarget_workspace_size(m, 64, 40, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(RUN(tm_retarget(m, x, xb, 3, 64, 40, out, 3 * 30 * 64, ws, ws_size)) == TM_OK, "retarget");
+  want = get(&c, "retarget", NULL);
+  snprintf(what, sizeof what, "%s retarget", name);
+  tt_close(what, out, want, 3 * 30 * 64, 1e-4);
+  free(want);
+  free(ws);
+
+  for (k = 0; k < sizeof PIPELINE_KEYS / sizeof *PIPELINE_KEYS; k++) {
+    char ks[64], kt[64], ko[64], kopt[64];
+    float *src, *tgt, *o;
+    size_t ns, nt, nw, frames = 0, expect;
+    tm_options opt;
+    snprintf(ks, sizeof ks, "p_%s_src", PIPELINE_KEYS[k]);
+    snprintf(kt, sizeof kt, "p_%s_tgt", PIPELINE_KEYS[k]);
+    snprintf(ko, sizeof ko, "p_%s_out", PIPELINE_KEYS[k]);
+    snprintf(kopt, sizeof kopt, "p_%s_opts", PIPELINE_KEYS[k]);
+    src = tt_get(&c, ks, &ns);
+    if (!src) continue; /* the bf16 model carries a subset */
+    tgt = get(&c, kt, &nt);
+    want = get(&c, ko, &nw);
+    o = get(&c, kopt, NULL);
+    options_from(o, &opt);
+    tt_check(RUN(tm_pipeline_output_frames(m, ns / 30, nt / 30, &opt, &expect)) == TM_OK && expect * 30 == nw,
+             "output frames");
+    tm_pipeline_workspace_size(m, ns / 30, nt / 30, &opt, &ws_size);
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &opt, out, nw, ws, ws_size, &frames)) == TM_OK,
+             "retarget_pixels");
+    tt_check(frames * 30 == nw, "frames written");
+    snprintf(what, sizeof what, "%s pipeline %s", name, PIPELINE_KEYS[k]);
+    tt_close(what, out, want, nw, 1e-2);
+    free(ws);
+    free(src);
+    free(tgt);
+    free(want);
+    free(o);
+  }
+
+  { /* preprocessing, limb scaling, limb normalisation */
+    float *raw = get(&c, "pre_raw", &n), *learn = get(&c, "pre_learn", NULL), *st = get(&c, "pre_start", NULL);
+    float *s8 = get(&c, "limb_s", NULL), *g = get(&c, "limb_g", NULL), *lo = get(&c, "limb_out", NULL);
+    size_t nlt;
+    float *lt = get(&c, "limbnorm_tgt", &nlt), *ln = get(&c, "limbnorm_out", NULL);
+    double start[2], local[8];
+    float start_f[2];
+    tt_check(RUN(tm_preprocess(m, raw, n / 30, 720.0, out, n, start)) == TM_OK, "preprocess");
+    snprintf(what, sizeof what, "%s preprocess", name);
+    tt_close(what, out, learn, n, 1e-5);
+    start_f[0] = (float)start[0];
+    start_f[1] = (float)start[1];
+    tt_close("preprocess start", start_f, st, 2, 1e-3);
+    for (i = 0; i < 8; i++) local[i] = s8[i];
+    tt_check(RUN(tm_scale_limbs(raw, 2, n / 30, g[0], local, out, n)) == TM_OK, "scale_limbs");
+    tt_close("scale_limbs", out, lo, n, 1e-3);
+    tt_check(RUN(tm_limb_norm(raw, n / 30, lt, nlt / 30, out, n)) == TM_OK, "limb_norm");
+    tt_close("limb_norm", out, ln, n, 1e-3);
+    free(raw);
+    free(learn);
+    free(st);
+    free(s8);
+    free(g);
+    free(lo);
+    free(lt);
+    free(ln);
+  }
+  free(x);
+  free(xb);
+  free(xc);
+  free(out);
+  free(code);
+  free(seq);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
+/* Every error path returns its status; nothing crashes. */
+static void test_errors(void) {
+  tm_model *m = load("small_f32"), *none = NULL;
+  tt_cases c;
+  size_t n, ws_size, frames, len;
+  float *src, *tgt, out[30 * 64], bad[30 * 64];
+  float ws_buf[1];
+  unsigned char *bytes, *cut;
+  char msg[128];
+  tm_options opt;
+  tm_status s;
+  size_t i;
+  char *ws;
+  char path[640];
+  uint32_t k;
+  open_cases(&c, "small_f32");
+  src = get(&c, "p_eq64_src", &n);
+  tgt = get(&c, "p_eq64_tgt", NULL);
+  tm_options_default(&opt);
+  tt_check(RUN(tm_pipeline_workspace_size(m, 64, 64, &opt, &ws_size)) == TM_OK, "ws size");
+  ws = (char *)malloc(ws_size + 8);
+
+  /* NULL handles, NULL buffers, NULL out-parameters */
+  tt_check(tm_pipeline_workspace_size(NULL, 64, 64, &opt, &ws_size) == TM_NULL_PARAMETER, "null model");
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &opt, NULL) == TM_NULL_PARAMETER, "null out");
+  tt_check(tm_retarget_pixels(m, NULL, 64, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_NULL_PARAMETER,
+           "null source");
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, NULL, 1920, ws, ws_size, NULL) == TM_NULL_PARAMETER,
+           "null output");
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, NULL, ws_size, NULL) == TM_NULL_PARAMETER,
+           "null workspace");
+  tt_check(tm_model_new(NULL, 10, NULL, 0, &none) == TM_NULL_PARAMETER && none == NULL, "null bytes");
+  tt_check(tm_model_get_info(m, NULL) == TM_NULL_PARAMETER, "null info");
+  tt_check(tm_options_default(NULL) == TM_NULL_PARAMETER, "null options");
+  /* short and misaligned buffers */
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1919, ws, ws_size, NULL) == TM_BUFFER_TOO_SMALL,
+           "short output");
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws, ws_size - 4, NULL) ==
+               TM_WORKSPACE_TOO_SMALL,
+           "short workspace");
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws + 1, ws_size, NULL) == TM_MISALIGNED,
+           "misaligned workspace");
+  tt_check(tm_retarget_pixels(m, (const float *)((const char *)src + 2), 64, tgt, 64, &opt, out, 1920, ws,
+                              ws_size, NULL) == TM_MISALIGNED,
+           "misaligned input");
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws_buf, sizeof ws_buf, NULL) ==
+               TM_WORKSPACE_TOO_SMALL,
+           "tiny workspace");
+  /* NaN/Inf, bad lengths, bad enums, bad heights */
+  memcpy(bad, src, sizeof bad);
+  bad[77] = (float)NAN;
+  tt_check(tm_retarget_pixels(m, bad, 64, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_NON_FINITE, "NaN");
+  bad[77] = (float)INFINITY;
+  tt_check(tm_retarget_pixels(m, src, 64, bad, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_NON_FINITE, "Inf");
+  tt_check(tm_retarget_pixels(m, src, 0, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_SEQUENCE_TOO_SHORT,
+           "zero frames");
+  tt_check(tm_retarget_pixels(m, src, (size_t)-1, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) ==
+               TM_INVALID_ARGUMENT,
+           "overflowing length");
+  opt.units = 7;
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_INVALID_ARGUMENT,
+           "bad units");
+  tm_options_default(&opt);
+  opt.source_height = -1;
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws, ws_size, NULL) == TM_INVALID_ARGUMENT,
+           "bad height");
+  tm_options_default(&opt);
+  opt.use_angles = 1;
+  opt.angles[0] = NAN;
+  s = tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws, ws_size, NULL);
+  tt_check(s == TM_NON_FINITE || s == TM_WORKSPACE_TOO_SMALL, "NaN angle");
+  tt_check(tm_code_len(m, 9, 64, &len) == TM_INVALID_ARGUMENT, "bad part");
+  tt_check(tm_code_len(m, TM_PART_BODY, 3, &len) == TM_SEQUENCE_TOO_SHORT, "short body");
+  tt_check(tm_retarget_workspace_size(m, 62, 64, &len) == TM_INVALID_LENGTH, "odd motion length");
+  tt_check(tm_encode_pooled(m, TM_PART_MOTION, src, 1, 64, out, 1, out, 1, ws, ws_size) == TM_INVALID_ARGUMENT,
+           "motion is not pooled");
+  tt_check(tm_encode_motion(m, src, 0, 64, out, 1920, ws, ws_size) == TM_INVALID_ARGUMENT, "zero batch");
+  tt_check(tm_postprocess(m, src, 4, 64, NULL, 1.0, out, 1920) == TM_INVALID_ARGUMENT, "bad dims");
+  tt_check(tm_scale_limbs(src, 2, 64, 1.0, NULL, out, 1920) == TM_NULL_PARAMETER, "null scales");
+  /* Malformed weight files: truncated at many points, garbage, a wrong header length. */
+  snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  cut = (unsigned char *)malloc(len);
+  for (i = 0; i < len; i += (i < 4096 ? 7 : 4093)) {
+    memcpy(cut, bytes, i);
+    none = NULL;
+    s = tm_model_new(cut, i, msg, sizeof msg, &none);
+    tt_check(s != TM_OK && none == NULL && strlen(msg) > 0, "truncated file refused");
+  }
+  memcpy(cut, bytes, len);
+  for (i = 8; i < 400; i += 13) {
+    cut[i] = (unsigned char)'{';
+    none = NULL;
+    s = tm_model_new(cut, len, NULL, 0, &none);
+    /* A '{' inside a string value still parses; anything else must be refused cleanly. */
+    tt_check(s == TM_OK ? none != NULL : (s <= TM_ALLOCATION_FAILED && s != TM_PANIC && none == NULL),
+             "corrupt header handled");
+    tm_model_free(none);
+  }
+  memcpy(cut, bytes, len);
+  memset(cut, 0xff, 8);
+  tt_check(tm_model_new(cut, len, msg, 4, &none) == TM_INVALID_FILE && strlen(msg) == 3, "bad header length");
+  free(cut);
+  free(bytes);
+  /* status strings for every value, known or not */
+  for (k = 0; k < 40; k++) tt_check(tm_status_str(k) != NULL && strlen(tm_status_str(k)) > 0, "status str");
+  tt_check(strcmp(tm_status_str(TM_OK), "ok") == 0, "ok string");
+  tt_check(strcmp(tm_status_str(1000), "unknown status") == 0, "unknown string");
+  /* freeing NULL is fine */
+  tm_model_free(NULL);
+  tm_target_free(NULL);
+  (void)frames;
+  free(ws);
+  free(src);
+  free(tgt);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
+/* One target encoded once, many sources: the same numbers as the all-in-one call. */
+static void test_target_reuse(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_target *t = NULL;
+  tm_options opt;
+  tm_model_info info;
+  size_t n, nt, ws_size, frames, k;
+  float *tgt, *src, *a, *b, *want, *body;
+  void *ws;
+  const char *keys[] = {"eq64", "neq", "short", "long"};
+  open_cases(&c, "official_f16");
+  tgt = get(&c, "p_eq64_tgt", &nt);
+  RUN(tm_model_get_info(m, &info));
+  tm_target_workspace_size(m, nt / 30, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(tm_target_new(m, tgt, nt / 30, 1080.0, ws, ws_size, &t) == TM_OK && t != NULL, "target_new");
+  free(ws);
+  body = (float *)malloc(sizeof(float) * info.body_channels);
+  tt_check(tm_target_body_code(t, body, info.body_channels) == TM_OK, "body code");
+  tt_check(tm_target_body_code(t, body, info.body_channels - 1) == TM_BUFFER_TOO_SMALL, "short body code");
+  for (k = 0; k < 4; k++) {
+    char key[64];
+    snprintf(key, sizeof key, "p_%s_src", keys[k]);
+    src = get(&c, key, &n);
+    a = (float *)malloc(sizeof(float) * n);
+    b = (float *)malloc(sizeof(float) * n);
+    tm_options_default(&opt);
+    opt.source_height = 720;
+    opt.target_height = 1080;
+    opt.units = k % 2 ? TM_UNITS_TARGET : TM_UNITS_SOURCE;
+    tm_source_workspace_size(m, n / 30, &opt, &ws_size);
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_target_retarget(m, t, src, n / 30, &opt, a, n, ws, ws_size, &frames)) == TM_OK &&
+                 frames * 30 == n,
+             "target_retarget");
+    free(ws);
+    tm_pipeline_workspace_size(m, n / 30, nt / 30, &opt, &ws_size);
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_retarget_pixels(m, src, n / 30, tgt, nt / 30, &opt, b, n, ws, ws_size, NULL)) == TM_OK,
+             "retarget_pixels");
+    tt_check(memcmp(a, b, sizeof(float) * n) == 0, "reused target gives identical numbers");
+    free(ws);
+    free(a);
+    free(b);
+    free(src);
+  }
+  /* and against PyTorch for the equal-length case */
+  src = get(&c, "p_eq64_src", &n);
+  want = get(&c, "p_eq64_out", NULL);
+  a = (float *)malloc(sizeof(float) * n);
+  tm_options_default(&opt);
+  opt.source_height = 720;
+  tm_source_workspace_size(m, 64, &opt, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(RUN(tm_target_retarget(m, t, src, 64, &opt, a, n, ws, ws_size, NULL)) == TM_OK, "eq64 via target");
+  tt_close("reused target vs PyTorch", a, want, n, 1e-2);
+  opt.official_length = 1;
+  tt_check(tm_target_retarget(m, t, src, 64, &opt, a, n, ws, ws_size, NULL) == TM_INVALID_ARGUMENT,
+           "official length refused with a target");
+  tt_check(tm_target_retarget(m, NULL, src, 64, &opt, a, n, ws, ws_size, NULL) == TM_NULL_PARAMETER, "null target");
+  free(ws);
+  free(a);
+  free(src);
+  free(want);
+  free(body);
+  free(tgt);
+  tm_target_free(t);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
+/* Threads sharing one model, each with its own workspace, give identical numbers. */
+typedef struct job {
+  const tm_model *m;
+  const float *src, *tgt;
+  size_t ts, tt, ws_size;
+  const float *expect;
+  int ok;
+} job;
+
+static void *worker(void *arg) {
+  job *j = (job *)arg;
+  void *ws = ws_alloc(j->ws_size);
+  float *out = (float *)malloc(sizeof(float) * 30 * j->ts);
+  tm_options opt;
+  int r;
+  tm_options_default(&opt);
+  opt.units = TM_UNITS_TARGET;
+  j->ok = 1;
+  for (r = 0; r < 20; r++) {
+    if (tm_retarget_pixels(j->m, j->src, j->ts, j->tgt, j->tt, &opt, out, 30 * j->ts, ws, j->ws_size, NULL) !=
+            TM_OK ||
+        memcmp(out, j->expect, sizeof(float) * 30 * j->ts) != 0)
+      j->ok = 0;
+  }
+  free(ws);
+  free(out);
+  return NULL;
+}
+
+static void test_threads(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  size_t ns, nt, ws_size, i;
+  float *src, *tgt, *expect;
+  void *ws;
+  tm_options opt;
+  pthread_t th[4];
+  job jobs[4];
+  open_cases(&c, "official_f16");
+  src = get(&c, "p_long_src", &ns);
+  tgt = get(&c, "p_long_tgt", &nt);
+  tm_options_default(&opt);
+  opt.units = TM_UNITS_TARGET;
+  tm_pipeline_workspace_size(m, ns / 30, nt / 30, &opt, &ws_size);
+  ws = ws_alloc(ws_size);
+  expect = (float *)malloc(sizeof(float) * ns);
+  tt_check(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &opt, expect, ns, ws, ws_size, NULL) == TM_OK,
+           "single thread");
+  free(ws);
+  for (i = 0; i < 4; i++) {
+    job j;
+    j.m = m;
+    j.src = src;
+    j.tgt = tgt;
+    j.ts = ns / 30;
+    j.tt = nt / 30;
+    j.ws_size = ws_size;
+    j.expect = expect;
+    j.ok = 0;
+    jobs[i] = j;
+    pthread_create(&th[i], NULL, worker, &jobs[i]);
+  }
+  for (i = 0; i < 4; i++) {
+    pthread_join(th[i], NULL);
+    tt_check(jobs[i].ok, "thread result identical");
+  }
+  free(src);
+  free(tgt);
+  free(expect);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
+    return 2;
+  }
+  snprintf(dir, sizeof dir, "%s", argv[1]);
+  tt_check(tm_abi_version() == TM_ABI_VERSION, "ABI version");
+  tt_check(tm_version_number() == TM_VERSION_NUMBER, "version number");
+  tt_check(strlen(tm_version_string()) >= 5, "version string");
+  test_numbers("official_f16");
+  test_numbers("small_f32");
+  test_numbers("small_bf16");
+  test_target_reuse();
+  test_errors();
+  test_threads();
+#ifdef TT_COUNT_ALLOC
+  tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
+  printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);
+#endif
+  return tt_summary(argv[0]);
+}

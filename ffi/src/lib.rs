@@ -1,0 +1,131 @@
+//! The C ABI of libtransmomo. Builds `libtransmomo.a` and `libtransmomo.so`; the header
+//! `include/transmomo.h` is generated from this crate by cbindgen (`ffi/cbindgen.toml`).
+//!
+//! Every exported body goes through [`boundary::guard`] (panics become `TM_PANIC`) and
+//! every pointer through the checked conversions of [`boundary`]; this crate only converts
+//! and calls the core.
+
+#![allow(non_camel_case_types)]
+
+mod boundary;
+mod model;
+mod run;
+mod skeleton;
+mod status;
+
+pub use model::*;
+pub use run::*;
+pub use skeleton::*;
+pub use status::*;
+
+use boundary::{guard, put};
+use std::ffi::c_char;
+use tm::pipeline::{Options, Units};
+
+/// Major version of the library this header belongs to.
+pub const TM_VERSION_MAJOR: u32 = 0;
+/// Minor version.
+pub const TM_VERSION_MINOR: u32 = 1;
+/// Patch version.
+pub const TM_VERSION_PATCH: u32 = 0;
+/// `MAJOR * 10000 + MINOR * 100 + PATCH`, what tm_version_number() returns.
+pub const TM_VERSION_NUMBER: u32 =
+    TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH;
+/// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
+pub const TM_ABI_VERSION: u32 = 1;
+
+/// tm_version_number() :
+/// @return the runtime library's `TM_VERSION_NUMBER` (compare with the header's macro).
+#[no_mangle]
+pub extern "C" fn tm_version_number() -> u32 {
+    TM_VERSION_NUMBER
+}
+
+/// tm_version_string() :
+/// @return the runtime library's version as a static string, e.g. "0.1.0".
+#[no_mangle]
+pub extern "C" fn tm_version_string() -> *const c_char {
+    concat!(env!("CARGO_PKG_VERSION"), "\0").as_ptr().cast()
+}
+
+/// tm_abi_version() :
+/// @return the runtime library's `TM_ABI_VERSION`; refuse to run when it differs from the
+///         header's macro.
+#[no_mangle]
+pub extern "C" fn tm_abi_version() -> u32 {
+    TM_ABI_VERSION
+}
+
+/// Output in the source's 512-px-high units, as the official `infer_pair.py`.
+pub const TM_UNITS_OFFICIAL: u32 = 0;
+/// Output in source-frame pixels.
+pub const TM_UNITS_SOURCE: u32 = 1;
+/// Output in target-frame pixels, hip track starting at the target's first hip.
+pub const TM_UNITS_TARGET: u32 = 2;
+
+/// Options of the pixel pipeline (tm_retarget_pixels(), tm_target_retarget()). Fill with
+/// tm_options_default() first, then set what you need.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct tm_options {
+    /// Height in pixels of the source's frame (scale `512 / height`). Default 512.
+    pub source_height: f64,
+    /// Height in pixels of the target's frame. Default 512. Unused by tm_target_retarget().
+    pub target_height: f64,
+    /// TM_UNITS_OFFICIAL (default), TM_UNITS_SOURCE or TM_UNITS_TARGET.
+    pub units: u32,
+    /// Non-zero: output the view given by `angles`. Default 0.
+    pub use_angles: u32,
+    /// Radians relative to the body basis (official `rotate_and_maybe_project_world`):
+    /// `angles[2]` turns about the vertical, `angles[0]` about the basis' first row,
+    /// `angles[1]` is ignored.
+    pub angles: [f64; 3],
+    /// Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`.
+    pub official_length: u32,
+}
+
+/// tm_options_default() :
+/// Writes the defaults (512-px frames, official units, no view, no cut) into `*options`.
+/// @return TM_OK or TM_NULL_PARAMETER.
+///
+/// # Safety
+/// `options` must be NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_status {
+    guard(|| {
+        let d = tm_options {
+            source_height: 512.0,
+            target_height: 512.0,
+            units: TM_UNITS_OFFICIAL,
+            use_angles: 0,
+            angles: [0.0; 3],
+            official_length: 0,
+        };
+        // SAFETY: forwarded contract.
+        unsafe { put(options, d) }
+    })
+}
+
+/// Core options from C options (NULL: defaults).
+///
+/// # Safety
+/// `o` must be NULL or readable.
+pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status> {
+    // SAFETY: forwarded contract.
+    let Some(o) = (unsafe { o.as_ref() }) else {
+        return Ok(Options::default());
+    };
+    let units = match o.units {
+        TM_UNITS_OFFICIAL => Units::Official,
+        TM_UNITS_SOURCE => Units::Source,
+        TM_UNITS_TARGET => Units::Target,
+        _ => return Err(tm_status::TM_INVALID_ARGUMENT),
+    };
+    Ok(Options {
+        source_height: o.source_height,
+        target_height: o.target_height,
+        units,
+        angles: (o.use_angles != 0).then_some(o.angles),
+        official_length: o.official_length != 0,
+    })
+}

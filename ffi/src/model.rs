@@ -1,0 +1,456 @@
+//! Handles: the model and an encoded target, their `_new`/`_free` pairs and size queries.
+
+use crate::boundary::{guard, handle, put, slice, workspace};
+use crate::status::tm_status;
+use crate::tm_options;
+use std::ffi::{c_char, c_void};
+use tm::{Model, Part};
+
+/// A loaded model (opaque). Immutable after `tm_model_new()`: share one between threads.
+pub struct tm_model {
+    pub(crate) inner: Model<Vec<f32>>,
+}
+
+/// A target performer encoded once (opaque): its body code, frame scale and first hip.
+/// Immutable: share between threads; use only with the model that made it.
+pub struct tm_target {
+    pub(crate) body: Vec<f32>,
+    pub(crate) info: tm::pipeline::TargetInfo,
+}
+
+/// Sizes of a model's codes and its length limits (`tm_model_get_info()`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct tm_model_info {
+    /// Channels of the motion code `(B, Cm, L)`.
+    pub motion_channels: usize,
+    /// Channels of the pooled body code `(B, Cb)`.
+    pub body_channels: usize,
+    /// Channels of the pooled view code `(B, Cv)`.
+    pub view_channels: usize,
+    /// Fewest frames the motion encoder and decoder take in the learning-space calls
+    /// (16 for the official model, whose motion lengths are multiples of 8).
+    pub motion_min_frames: usize,
+    /// Fewest frames the body encoder takes (22 for the official model).
+    pub body_min_frames: usize,
+    /// Fewest frames the view encoder takes (22 for the official model).
+    pub view_min_frames: usize,
+    /// Bytes of weights the model holds.
+    pub storage_bytes: usize,
+}
+
+/// Which encoder a query or call is about.
+pub const TM_PART_MOTION: u32 = 0;
+/// The body encoder.
+pub const TM_PART_BODY: u32 = 1;
+/// The view encoder.
+pub const TM_PART_VIEW: u32 = 2;
+
+pub(crate) fn part(p: u32) -> Result<Part, tm_status> {
+    match p {
+        TM_PART_MOTION => Ok(Part::Motion),
+        TM_PART_BODY => Ok(Part::Body),
+        TM_PART_VIEW => Ok(Part::View),
+        _ => Err(tm_status::TM_INVALID_ARGUMENT),
+    }
+}
+
+/// `f32` count to bytes.
+pub(crate) fn bytes(n: usize) -> usize {
+    n * 4
+}
+
+fn write_message(buf: *mut c_char, len: usize, msg: &str) {
+    if buf.is_null() || len == 0 {
+        return;
+    }
+    let n = msg.len().min(len - 1);
+    // SAFETY: the caller promises `len` writable bytes at `buf` (documented).
+    unsafe {
+        std::ptr::copy_nonoverlapping(msg.as_ptr(), buf.cast::<u8>(), n);
+        *buf.add(n) = 0;
+    }
+}
+
+/// tm_model_new() :
+/// Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
+/// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied (widened to
+/// float and repacked), so `bytes` may be freed as soon as this returns.
+/// @param message     NULL, or a buffer of `message_len` bytes that receives a
+///                    NUL-terminated explanation on failure (names the tensor at fault).
+/// @param model_out   receives the new model on success; untouched on failure.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_FILE, TM_MISSING_TENSOR, TM_BAD_TENSOR,
+///         TM_BAD_METADATA or TM_ALLOCATION_FAILED.
+/// Free with tm_model_free(). Allocates (once); no other call of this library does.
+///
+/// # Safety
+/// `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_new(
+    bytes: *const u8,
+    len: usize,
+    message: *mut c_char,
+    message_len: usize,
+    model_out: *mut *mut tm_model,
+) -> tm_status {
+    guard(|| {
+        if model_out.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        // SAFETY: forwarded contract.
+        let data = unsafe { slice(bytes, len) }?;
+        let fail = |e: tm::Error| {
+            write_message(message, message_len, &e.to_string());
+            tm_status::from(e)
+        };
+        let n = tm::model::storage_len(data).map_err(fail)?;
+        let mut storage = Vec::new();
+        storage
+            .try_reserve_exact(n)
+            .map_err(|_| tm_status::TM_ALLOCATION_FAILED)?;
+        storage.resize(n, 0.0f32);
+        let inner = Model::load(data, storage).map_err(fail)?;
+        let boxed = Box::new(tm_model { inner });
+        // SAFETY: checked non-null above.
+        unsafe { put(model_out, Box::into_raw(boxed)) }
+    })
+}
+
+/// tm_model_free() :
+/// Frees a model from tm_model_new(). NULL is accepted and ignored. No call may be using the
+/// model (from any thread) when it is freed; targets made with it stay valid memory but
+/// must not be used with another model.
+///
+/// # Safety
+/// `model` must be NULL or a model from tm_model_new() not yet freed.
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_free(model: *mut tm_model) {
+    if !model.is_null() {
+        // SAFETY: the caller passes a live model from tm_model_new(), freed once.
+        let _ = std::panic::catch_unwind(|| drop(unsafe { Box::from_raw(model) }));
+    }
+}
+
+/// tm_model_get_info() :
+/// Writes the model's code sizes and length limits into `*info`.
+/// @return TM_OK or TM_NULL_PARAMETER.
+///
+/// # Safety
+/// `model` must be a live model; `info` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_get_info(
+    model: *const tm_model,
+    info: *mut tm_model_info,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let a = m.arch();
+        let i = tm_model_info {
+            motion_channels: m.code_channels(Part::Motion),
+            body_channels: m.code_channels(Part::Body),
+            view_channels: m.code_channels(Part::View),
+            motion_min_frames: m.motion_frames_at_least(1)?,
+            body_min_frames: a.body.min_frames(),
+            view_min_frames: a.view.min_frames(),
+            storage_bytes: bytes(a.storage_len),
+        };
+        // SAFETY: forwarded contract.
+        unsafe { put(info, i) }
+    })
+}
+
+/// Shorthand: evaluates a core query and writes it (in bytes when `as_bytes`) to `out`.
+fn query(
+    model: *const tm_model,
+    out: *mut usize,
+    f: impl FnOnce(&Model<Vec<f32>>) -> tm::Result<usize>,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: the exported callers document a live model and a writable `out`.
+        let m = &unsafe { handle(model) }?.inner;
+        let v = f(m)?;
+        // SAFETY: as above.
+        unsafe { put(out, v) }
+    })
+}
+
+/// tm_code_len() :
+/// Length `L` of the code sequence that encoder `part` (TM_PART_*) gives for `frames`
+/// input frames (motion: the code's time length; body/view: the per-window sequence).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT or TM_SEQUENCE_TOO_SHORT.
+///
+/// # Safety
+/// `model` must be a live model; `len_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_code_len(
+    model: *const tm_model,
+    part: u32,
+    frames: usize,
+    len_out: *mut usize,
+) -> tm_status {
+    match self::part(part) {
+        Ok(p) => query(model, len_out, |m| m.code_len(p, frames)),
+        Err(s) => s,
+    }
+}
+
+/// tm_motion_frames() :
+/// The smallest length >= `frames` that the motion encoder and decoder map onto itself
+/// (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
+/// themselves).
+///
+/// # Safety
+/// `model` must be a live model; `frames_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_motion_frames(
+    model: *const tm_model,
+    frames: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    query(model, frames_out, |m| m.motion_frames_at_least(frames))
+}
+
+/// tm_encode_workspace_size() :
+/// Bytes of workspace tm_encode_motion() / tm_encode_body() / tm_encode_view() need for
+/// sequences of `frames` (any batch: items run one after another).
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_encode_workspace_size(
+    model: *const tm_model,
+    part: u32,
+    frames: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    match self::part(part) {
+        Ok(p) => query(model, bytes_out, |m| {
+            m.encode_workspace_len(p, frames).map(bytes)
+        }),
+        Err(s) => s,
+    }
+}
+
+/// tm_decode_workspace_size() :
+/// Bytes of workspace tm_decode() needs for a motion code of length `code_len`.
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_decode_workspace_size(
+    model: *const tm_model,
+    code_len: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    query(model, bytes_out, |m| {
+        m.decode_workspace_len(code_len).map(bytes)
+    })
+}
+
+/// tm_cross_workspace_size() :
+/// Bytes of workspace tm_cross3d() needs (motion from `frames_a`, body from `frames_b`, view
+/// from `frames_c` frames); tm_reconstruct3d() uses it with all three equal.
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_cross_workspace_size(
+    model: *const tm_model,
+    frames_a: usize,
+    frames_b: usize,
+    frames_c: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    query(model, bytes_out, |m| {
+        m.cross_workspace_len(frames_a, frames_b, frames_c)
+            .map(bytes)
+    })
+}
+
+/// tm_retarget_workspace_size() :
+/// Bytes of workspace tm_retarget() needs for a source of `frames_src` and a target of
+/// `frames_tgt` frames.
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_workspace_size(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    query(model, bytes_out, |m| {
+        m.retarget_workspace_len(frames_src, frames_tgt).map(bytes)
+    })
+}
+
+/// tm_pipeline_workspace_size() :
+/// Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
+///
+/// # Safety
+/// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_pipeline_workspace_size(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    options: *const tm_options,
+    bytes_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, bytes_out, |m| {
+            m.pipeline_workspace_len(frames_src, frames_tgt, &o)
+                .map(bytes)
+        }),
+        Err(s) => s,
+    }
+}
+
+/// tm_pipeline_output_frames() :
+/// Frames tm_retarget_pixels() writes: `frames_src`, or the official cut
+/// `8*(min(Ts, Tt, 120)/8)` with `official_length`. The output holds `15*2*frames` floats.
+///
+/// # Safety
+/// `model` must be a live model; `options` NULL or readable; `frames_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_pipeline_output_frames(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    options: *const tm_options,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, frames_out, |m| {
+            m.plan(frames_src, frames_tgt, &o).map(|p| p.source)
+        }),
+        Err(s) => s,
+    }
+}
+
+/// tm_target_workspace_size() :
+/// Bytes of workspace tm_target_new() needs for a target of `frames` frames.
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_workspace_size(
+    model: *const tm_model,
+    frames: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    query(model, bytes_out, |m| {
+        m.target_workspace_len(frames).map(bytes)
+    })
+}
+
+/// tm_source_workspace_size() :
+/// Bytes of workspace tm_target_retarget() needs for a source of `frames` frames.
+///
+/// # Safety
+/// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_source_workspace_size(
+    model: *const tm_model,
+    frames: usize,
+    options: *const tm_options,
+    bytes_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, bytes_out, |m| {
+            m.source_workspace_len(frames, &o).map(bytes)
+        }),
+        Err(s) => s,
+    }
+}
+
+/// tm_target_new() :
+/// Encodes a target performer once, for any number of tm_target_retarget() calls (the
+/// common case in an engine: one character, many motions). `target` is `(15, 2, frames)`
+/// pixels from a frame `height` pixels high; its body code is pooled over the whole clip.
+/// @param workspace   tm_target_workspace_size() bytes, 4-byte aligned.
+/// @param target_out  receives the new target on success.
+/// @return TM_OK or an error status. Allocates the (small) handle; free with tm_target_free().
+///
+/// # Safety
+/// `model` live; `target` readable for `30*frames` floats; `workspace` writable for
+/// `workspace_size` bytes; `target_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_new(
+    model: *const tm_model,
+    target: *const f32,
+    frames: usize,
+    height: f64,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    target_out: *mut *mut tm_target,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        if target_out.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        // SAFETY: forwarded contract.
+        let x = unsafe { slice(target, crate::boundary::count(&[30, frames])?) }?;
+        // SAFETY: forwarded contract.
+        let ws = unsafe { self::workspace(workspace, workspace_size) }?;
+        let mut body = Vec::new();
+        let cb = m.code_channels(Part::Body);
+        body.try_reserve_exact(cb)
+            .map_err(|_| tm_status::TM_ALLOCATION_FAILED)?;
+        body.resize(cb, 0.0);
+        let info = m.encode_target(x, frames, height, &mut body, ws)?;
+        // SAFETY: checked non-null above.
+        unsafe {
+            put(
+                target_out,
+                Box::into_raw(Box::new(tm_target { body, info })),
+            )
+        }
+    })
+}
+
+/// tm_target_free() :
+/// Frees a target from tm_target_new(). NULL is accepted and ignored.
+///
+/// # Safety
+/// `target` must be NULL or a live target, freed once, not in use by another thread.
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_free(target: *mut tm_target) {
+    if !target.is_null() {
+        // SAFETY: the caller passes a live target from tm_target_new(), freed once.
+        let _ = std::panic::catch_unwind(|| drop(unsafe { Box::from_raw(target) }));
+    }
+}
+
+/// tm_target_body_code() :
+/// Copies the target's pooled body code (`tm_model_info.body_channels` floats) into `out`,
+/// for the learning-space tm_decode().
+/// @return TM_OK, TM_NULL_PARAMETER or TM_BUFFER_TOO_SMALL.
+///
+/// # Safety
+/// `target` live; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_body_code(
+    target: *const tm_target,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let t = unsafe { handle(target) }?;
+        if out_len < t.body.len() {
+            return Err(tm_status::TM_BUFFER_TOO_SMALL);
+        }
+        // SAFETY: forwarded contract.
+        let o = unsafe { crate::boundary::slice_mut(out, t.body.len()) }?;
+        o.copy_from_slice(&t.body);
+        Ok(())
+    })
+}

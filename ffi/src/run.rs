@@ -1,0 +1,370 @@
+//! Runs. Each uses only the caller's buffers: no allocation, no shared mutable state.
+//! Input sizes follow from the shape arguments; outputs are given with their capacity in
+//! floats and must hold at least what the shape implies.
+
+use crate::boundary::{count, guard, handle, put, slice, slice_mut, workspace};
+use crate::model::{part, tm_model, tm_target};
+use crate::status::tm_status;
+use crate::tm_options;
+use std::ffi::c_void;
+use tm::{Model, Part};
+
+type M = Model<Vec<f32>>;
+
+/// The first `needed` floats of an output of capacity `len`.
+///
+/// # Safety
+/// `p` must be writable for `len` floats.
+pub(crate) unsafe fn output<'a>(
+    p: *mut f32,
+    len: usize,
+    needed: usize,
+) -> Result<&'a mut [f32], tm_status> {
+    if len < needed {
+        return Err(tm_status::TM_BUFFER_TOO_SMALL);
+    }
+    // SAFETY: forwarded contract (needed <= len).
+    unsafe { slice_mut(p, needed) }
+}
+
+/// Learning-space input `(batch, 30, frames)`.
+///
+/// # Safety
+/// `p` must be readable for `batch * 30 * frames` floats.
+unsafe fn input<'a>(p: *const f32, batch: usize, frames: usize) -> Result<&'a [f32], tm_status> {
+    if batch == 0 {
+        return Err(tm_status::TM_INVALID_ARGUMENT);
+    }
+    // SAFETY: forwarded contract.
+    unsafe { slice(p, count(&[batch, 30, frames])?) }
+}
+
+/// tm_encode_motion() :
+/// Motion codes `(batch, Cm, L)` (L from tm_code_len(TM_PART_MOTION)) of learning-space
+/// sequences `x` `(batch, 30, frames)`.
+/// @param workspace tm_encode_workspace_size(TM_PART_MOTION) bytes, 4-byte aligned.
+/// @return TM_OK or an error status (then `out` is unspecified; nothing past `out_len` or
+///         `workspace_size` is ever touched). The same holds for every run below.
+///
+/// # Safety
+/// `model` live; `x` readable as shaped; `out` writable for `out_len` floats; `workspace`
+/// writable for `workspace_size` bytes and not shared with another running call.
+#[no_mangle]
+pub unsafe extern "C" fn tm_encode_motion(
+    model: *const tm_model,
+    x: *const f32,
+    batch: usize,
+    frames: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let n = count(&[
+            batch,
+            m.code_channels(Part::Motion),
+            m.code_len(Part::Motion, frames)?,
+        ])?;
+        let (x, o, ws) = unsafe {
+            (
+                input(x, batch, frames)?,
+                output(out, out_len, n)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.encode_motion(x, batch, frames, o, ws)?)
+    })
+}
+
+/// tm_encode_pooled() :
+/// Body (`part` = TM_PART_BODY) or view (TM_PART_VIEW) codes of `x` `(batch, 30, frames)`:
+/// the pooled code `(batch, C)` into `code` and the per-window sequence `(batch, C, L)` into
+/// `seq` (both required; `seq` doubles as scratch).
+/// @param workspace tm_encode_workspace_size(part) bytes.
+///
+/// # Safety
+/// As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_encode_pooled(
+    model: *const tm_model,
+    part: u32,
+    x: *const f32,
+    batch: usize,
+    frames: usize,
+    code: *mut f32,
+    code_len: usize,
+    seq: *mut f32,
+    seq_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        let p = self::part(part)?;
+        if p == Part::Motion {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let c = m.code_channels(p);
+        let nc = count(&[batch, c])?;
+        let ns = count(&[batch, c, m.code_len(p, frames)?])?;
+        let (x, co, so, ws) = unsafe {
+            (
+                input(x, batch, frames)?,
+                output(code, code_len, nc)?,
+                output(seq, seq_len, ns)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.encode_pooled(p, x, batch, frames, co, so, ws)?)
+    })
+}
+
+/// tm_decode() :
+/// Decodes `motion` `(batch, Cm, code_len)`, `body` `(batch, Cb)` and `view` `(batch, Cv)`
+/// into `(batch, 45, frames)` (frames = code_len * 8 for the official model); body and view
+/// are repeated along time.
+/// @param workspace tm_decode_workspace_size(code_len) bytes.
+///
+/// # Safety
+/// As tm_encode_motion(); the three codes readable as shaped.
+#[no_mangle]
+pub unsafe extern "C" fn tm_decode(
+    model: *const tm_model,
+    motion: *const f32,
+    body: *const f32,
+    view: *const f32,
+    batch: usize,
+    code_len: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        if batch == 0 {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
+        let frames = m.decoded_len(code_len)?;
+        let (cm, cb, cv) = (
+            m.code_channels(Part::Motion),
+            m.code_channels(Part::Body),
+            m.code_channels(Part::View),
+        );
+        let (mo, bo, vo, o, ws) = unsafe {
+            (
+                slice(motion, count(&[batch, cm, code_len])?)?,
+                slice(body, count(&[batch, cb])?)?,
+                slice(view, count(&[batch, cv])?)?,
+                output(out, out_len, count(&[batch, 45, frames])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.decode(mo, bo, vo, batch, code_len, o, ws)?)
+    })
+}
+
+/// tm_cross3d() :
+/// `decode(motion(a), body(b), view(c))`: `(batch, 45, frames_a)` from three learning-space
+/// batches `(batch, 30, frames_*)`. `frames_a` must be a motion length (tm_motion_frames()).
+/// @param workspace tm_cross_workspace_size(frames_a, frames_b, frames_c) bytes.
+///
+/// # Safety
+/// As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
+#[no_mangle]
+pub unsafe extern "C" fn tm_cross3d(
+    model: *const tm_model,
+    a: *const f32,
+    b: *const f32,
+    c: *const f32,
+    batch: usize,
+    frames_a: usize,
+    frames_b: usize,
+    frames_c: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let (a, b, c, o, ws) = unsafe {
+            (
+                input(a, batch, frames_a)?,
+                input(b, batch, frames_b)?,
+                input(c, batch, frames_c)?,
+                output(out, out_len, count(&[batch, 45, frames_a])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.cross3d(a, b, c, batch, [frames_a, frames_b, frames_c], o, ws)?)
+    })
+}
+
+/// tm_reconstruct3d() :
+/// `cross3d(x, x, x)`: the network's 3D reading of `x`, `(batch, 45, frames)`.
+/// @param workspace tm_cross_workspace_size(frames, frames, frames) bytes.
+///
+/// # Safety
+/// As tm_encode_motion().
+#[no_mangle]
+pub unsafe extern "C" fn tm_reconstruct3d(
+    model: *const tm_model,
+    x: *const f32,
+    batch: usize,
+    frames: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    // SAFETY: forwarded contracts.
+    unsafe {
+        tm_cross3d(
+            model,
+            x,
+            x,
+            x,
+            batch,
+            frames,
+            frames,
+            frames,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+        )
+    }
+}
+
+/// tm_retarget() :
+/// The official retarget `cross2d(src, tgt, src)` in the learning space: motion and view
+/// from `src` `(batch, 30, frames_src)`, body from `tgt` `(batch, 30, frames_tgt)`, depth
+/// dropped: `(batch, 30, frames_src)`.
+/// @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
+///
+/// # Safety
+/// As tm_encode_motion().
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget(
+    model: *const tm_model,
+    src: *const f32,
+    tgt: *const f32,
+    batch: usize,
+    frames_src: usize,
+    frames_tgt: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let (s, t, o, ws) = unsafe {
+            (
+                input(src, batch, frames_src)?,
+                input(tgt, batch, frames_tgt)?,
+                output(out, out_len, count(&[batch, 30, frames_src])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.retarget(s, t, batch, frames_src, frames_tgt, o, ws)?)
+    })
+}
+
+/// tm_retarget_pixels() :
+/// Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
+/// and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
+/// from `options->angles` if `use_angles`. Any lengths >= 1 (short or odd clips are mirrored
+/// to a valid length and cropped back; see README). `options` may be NULL (defaults).
+/// @param workspace   tm_pipeline_workspace_size() bytes.
+/// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
+///
+/// # Safety
+/// `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_pixels(
+    model: *const tm_model,
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let opts = unsafe { crate::options(options) }?;
+        let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+        let n = m.plan(frames_src, frames_tgt, &opts)?.source;
+        let (s, t, o, ws) = unsafe {
+            (
+                slice(src, ns)?,
+                slice(tgt, nt)?,
+                output(out, out_len, count(&[30, n])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        let n = m.retarget_pixels(s, frames_src, t, frames_tgt, &opts, o, ws)?;
+        if !frames_out.is_null() {
+            // SAFETY: non-null; the caller promises it is writable.
+            unsafe { put(frames_out, n) }?;
+        }
+        Ok(())
+    })
+}
+
+/// tm_target_retarget() :
+/// tm_retarget_pixels() onto a target encoded once by tm_target_new(): `src`
+/// `(15, 2, frames_src)` -> `(15, 2, frames_src)`. Gives the same numbers as
+/// tm_retarget_pixels() with that target. `options->official_length` is refused
+/// (TM_INVALID_ARGUMENT: the cut needs the target clip).
+/// @param workspace tm_source_workspace_size(frames_src, options) bytes.
+///
+/// # Safety
+/// `target` a live target of this model; others as tm_retarget_pixels().
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_retarget(
+    model: *const tm_model,
+    target: *const tm_target,
+    src: *const f32,
+    frames_src: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let t = unsafe { handle(target) }?;
+        let opts = unsafe { crate::options(options) }?;
+        let (s, o, ws) = unsafe {
+            (
+                slice(src, count(&[30, frames_src])?)?,
+                output(out, out_len, count(&[30, frames_src])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        let n = m.retarget_pixels_with(s, frames_src, &t.body, &t.info, &opts, o, ws)?;
+        if !frames_out.is_null() {
+            // SAFETY: non-null; the caller promises it is writable.
+            unsafe { put(frames_out, n) }?;
+        }
+        Ok(())
+    })
+}

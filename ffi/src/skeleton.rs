@@ -1,0 +1,190 @@
+//! Pre/post-processing, novel views and limb scaling: the core's `skeleton` and `geometry`.
+
+use crate::boundary::{count, guard, handle, slice};
+use crate::model::tm_model;
+use crate::run::output;
+use crate::status::tm_status;
+
+/// tm_preprocess() :
+/// Raw `(15, 2, frames)` pixels from a frame `height` pixels high -> the 2D learning space
+/// `(30, frames)` (unit scale 512/height, neck and mid-hip recomputed, localised with the
+/// velocity row, normalised with the model's statistics).
+/// @param start_out NULL, or receives the frame-0 hip (scaled units) tm_postprocess() needs.
+///
+/// # Safety
+/// `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
+/// writable for 2 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn tm_preprocess(
+    model: *const tm_model,
+    raw: *const f32,
+    frames: usize,
+    height: f64,
+    out: *mut f32,
+    out_len: usize,
+    start_out: *mut f64,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m = &unsafe { handle(model) }?.inner;
+        let n = count(&[30, frames])?;
+        let (x, o) = unsafe { (slice(raw, n)?, output(out, out_len, n)?) };
+        let start = tm::skeleton::preprocess(
+            x,
+            frames,
+            tm::skeleton::unit_for_height(height)?,
+            m.stats(),
+            o,
+        )?;
+        if !start_out.is_null() {
+            // SAFETY: non-null; the caller promises 2 writable doubles.
+            unsafe { crate::boundary::slice_mut(start_out, 2) }?.copy_from_slice(&start);
+        }
+        Ok(())
+    })
+}
+
+/// tm_postprocess() :
+/// Learning space `(15*dims, frames)` -> joints `(15, dims, frames)`: un-normalise, rebuild
+/// the hip track `start + cumulative velocity` (in double), re-insert the hip, divide by
+/// `divisor`. `dims` 2: a tm_retarget() output (with `start` from tm_preprocess() and
+/// divisor 1, this is the official `postprocess`; divisor 512/height gives pixels). `dims`
+/// 3: a decoder output; `start` NULL and divisor 1 give the official 3D world space.
+/// @param start NULL (zeros) or `dims` doubles.
+///
+/// # Safety
+/// `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
+#[no_mangle]
+pub unsafe extern "C" fn tm_postprocess(
+    model: *const tm_model,
+    learn: *const f32,
+    dims: u32,
+    frames: usize,
+    start: *const f64,
+    divisor: f64,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m = &unsafe { handle(model) }?.inner;
+        let d = match dims {
+            2 => 2usize,
+            3 => 3,
+            _ => return Err(tm_status::TM_INVALID_ARGUMENT),
+        };
+        let n = count(&[15, d, frames])?;
+        let mut s = [0.0f64; 3];
+        if !start.is_null() {
+            // SAFETY: non-null; the caller promises `dims` readable doubles.
+            s[..d].copy_from_slice(unsafe { slice(start, d) }?);
+        }
+        let (x, o) = unsafe { (slice(learn, n)?, output(out, out_len, n)?) };
+        Ok(tm::skeleton::postprocess(
+            x,
+            d,
+            frames,
+            s,
+            divisor,
+            m.stats(),
+            o,
+        )?)
+    })
+}
+
+/// tm_rotate_project() :
+/// A 3D joint sequence `(15, 3, frames)` (horizontal, depth, vertical) seen from `angles`
+/// (3 doubles, radians, relative to the body basis; `angles[1]` ignored, as the official
+/// `rotate_and_maybe_project_world`). `project` non-zero: `(15, 2, frames)`; zero: the
+/// rotated `(15, 3, frames)`. Needs no model.
+///
+/// # Safety
+/// `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_rotate_project(
+    world: *const f32,
+    frames: usize,
+    angles: *const f64,
+    project: u32,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        let d = if project != 0 { 2 } else { 3 };
+        // SAFETY: forwarded contracts.
+        let (x, a, o) = unsafe {
+            (
+                slice(world, count(&[45, frames])?)?,
+                slice(angles, 3)?,
+                output(out, out_len, count(&[15, d, frames])?)?,
+            )
+        };
+        Ok(tm::geometry::rotate_and_project(
+            x,
+            frames,
+            [a[0], a[1], a[2]],
+            project != 0,
+            o,
+        )?)
+    })
+}
+
+/// tm_scale_limbs() :
+/// Structural perturbation (official `scale_limbs`) of `x` `(15, dims, frames)`, dims 2 or 3:
+/// each limb scaled by `global * local[coef]` (8 coefficients: neck, shoulders, arms,
+/// forearms, spine, pelvis, thighs, shins), the joints below it moved along. Needs no model.
+///
+/// # Safety
+/// `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_scale_limbs(
+    x: *const f32,
+    dims: u32,
+    frames: usize,
+    global: f64,
+    local: *const f64,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        if dims != 2 && dims != 3 {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
+        let n = count(&[15, dims as usize, frames])?;
+        // SAFETY: forwarded contracts.
+        let (x, l, o) = unsafe { (slice(x, n)?, slice(local, 8)?, output(out, out_len, n)?) };
+        let l: &[f64; 8] = l.try_into().map_err(|_| tm_status::TM_NULL_PARAMETER)?;
+        Ok(tm::skeleton::scale_limbs(
+            x,
+            dims as usize,
+            frames,
+            global,
+            l,
+            o,
+        )?)
+    })
+}
+
+/// tm_limb_norm() :
+/// The paper's "limb normalisation" baseline (official `limb_norm`): each limb of `src`
+/// `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
+/// paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
+///
+/// # Safety
+/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_limb_norm(
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+        // SAFETY: forwarded contracts.
+        let (s, t, o) = unsafe { (slice(src, ns)?, slice(tgt, nt)?, output(out, out_len, ns)?) };
+        Ok(tm::skeleton::limb_norm(s, frames_src, t, frames_tgt, o)?)
+    })
+}
