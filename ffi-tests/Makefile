@@ -55,8 +55,8 @@ check: lib all
 	$(BUILD)/cpp_shared $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/c_asan $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
-	$(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
-	$(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
+	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
+	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	@echo "ffi-tests: all programs passed"
 

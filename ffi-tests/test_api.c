@@ -49,6 +49,8 @@ static tm_status tt_end(tm_status s) {
 #define RUN(expr) (tt_mark(), tt_end(expr))
 
 static char dir[512];
+/* TT_QUICK (set for valgrind runs): fewer repetitions of the slow loops. */
+static int quick = 0;
 
 static tm_model *load(const char *name) {
   char path[640], msg[256];
@@ -396,7 +398,7 @@ static void test_errors(void) {
   snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
   bytes = tt_read_file(path, &len);
   cut = (unsigned char *)malloc(len);
-  for (i = 0; i < len; i += (i < 4096 ? 7 : 4093)) {
+  for (i = 0; i < len; i += (i < 4096 ? (quick ? 97 : 7) : 4093)) {
     memcpy(cut, bytes, i);
     none = NULL;
     s = tm_model_new(cut, i, msg, sizeof msg, &none);
@@ -522,7 +524,7 @@ static void *worker(void *arg) {
   tm_options_default(&opt);
   opt.units = TM_UNITS_TARGET;
   j->ok = 1;
-  for (r = 0; r < 20; r++) {
+  for (r = 0; r < (quick ? 2 : 20); r++) {
     if (tm_retarget_pixels(j->m, j->src, j->ts, j->tgt, j->tt, &opt, out, 30 * j->ts, ws, j->ws_size, NULL) !=
             TM_OK ||
         memcmp(out, j->expect, sizeof(float) * 30 * j->ts) != 0)
@@ -583,6 +585,7 @@ int main(int argc, char **argv) {
     return 2;
   }
   snprintf(dir, sizeof dir, "%s", argv[1]);
+  quick = getenv("TT_QUICK") != NULL;
   tt_check(tm_abi_version() == TM_ABI_VERSION, "ABI version");
   tt_check(tm_version_number() == TM_VERSION_NUMBER, "version number");
   tt_check(strlen(tm_version_string()) >= 5, "version string");

@@ -42,6 +42,8 @@
 //! ```
 
 #![cfg_attr(not(feature = "std"), no_std)]
+// Kernel-style signatures (slices, shapes, buffers) are long by design.
+#![allow(clippy::too_many_arguments)]
 
 #[cfg(feature = "alloc")]
 extern crate alloc;

@@ -15,9 +15,40 @@ echo "== ensure_no_std: #![no_std] binary without an allocator, checked against 
 (cd ensure_no_std && cargo build --release && ./target/release/ensure_no_std)
 echo "ensure_no_std: 1 passed, 0 failed"
 
+echo "== C ABI: the committed header is what the pinned cbindgen generates"
+tools/gen_header.sh --check
+cargo build --release -p transmomo-ffi
+echo "== C ABI: every symbol the shared library exports carries the tm_ prefix"
+stray=$(nm -D --defined-only target/release/libtransmomo.so | awk '{print $3}' | grep -v '^tm_' || true)
+if [ -n "$stray" ]; then
+  echo "exported without the tm_ prefix: $stray" >&2
+  exit 1
+fi
+echo "== C and C++ tests: static, shared, ASan+UBSan, valgrind, README example"
+make -C ffi-tests check
+echo "== the README's C example is ffi-tests/example.c, verbatim"
+python3 - <<'PY'
+import re, sys
+readme = open("README.md").read()
+blocks = re.findall(r"```c\n(.*?)```", readme, re.S)
+if open("ffi-tests/example.c").read() not in blocks:
+    sys.exit("README's C example differs from ffi-tests/example.c")
+PY
+echo "== install + pkg-config: the README's C example builds against an installed copy"
+prefix=$(mktemp -d)
+tools/install.sh "$prefix" >/dev/null
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --cflags --libs transmomo) \
+  -Wl,-rpath,"$prefix/lib" -o "$prefix/example"
+"$prefix/example"
+cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --cflags transmomo) \
+  "$prefix/lib/libtransmomo.a" $(pkg-config --libs-only-l --static transmomo | sed 's/-ltransmomo//') -o "$prefix/example_static"
+"$prefix/example_static"
+rm -rf "$prefix"
+
 if cargo clippy --version >/dev/null 2>&1; then
   echo "== cargo clippy"
-  cargo clippy --release --all-targets -- -D warnings
+  cargo clippy --release --workspace --all-targets -- -D warnings
   (cd ensure_no_std && cargo clippy --release -- -D warnings)
 fi
 if cargo fmt --version >/dev/null 2>&1; then

@@ -6,6 +6,7 @@
 //! and calls the core.
 
 #![allow(non_camel_case_types)]
+#![allow(clippy::too_many_arguments)]
 
 mod boundary;
 mod model;
