@@ -16,7 +16,7 @@
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
-use crate::model::{drop_depth, Model, Part};
+use crate::model::{check_frames, drop_depth, Model, Part};
 use crate::skeleton::{
     postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
@@ -144,6 +144,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         if tt == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
+        check_frames(tt)?;
         let tb = tt.max(self.arch().body.min_frames());
         Ok(LEARN_2D * (tt + tb) + self.body_workspace_len(tb)?)
     }
@@ -200,6 +201,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         if ts == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
+        check_frames(ts)?;
         let (tm, tv) = (
             self.motion_frames_at_least(ts)?,
             ts.max(self.arch().view.min_frames()),

@@ -39,7 +39,7 @@ prefix=$(mktemp -d)
 tools/install.sh "$prefix" >/dev/null
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --cflags --libs transmomo) \
-  -Wl,-rpath,"$prefix/lib" -o "$prefix/example"
+  -lm -Wl,-rpath,"$prefix/lib" -o "$prefix/example"
 "$prefix/example"
 cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --cflags transmomo) \
   "$prefix/lib/libtransmomo.a" $(pkg-config --libs-only-l --static transmomo | sed 's/-ltransmomo//') -o "$prefix/example_static"

@@ -30,6 +30,21 @@ pub fn storage_len(bytes: &[u8]) -> Result<usize> {
     Ok(Arch::from_file(&SafeTensors::parse(bytes)?)?.storage_len)
 }
 
+/// Longest sequence any operation takes (2^24 frames, 77 hours at 60 fps): keeps every
+/// size computation far from overflow, even for hostile arguments.
+pub const MAX_FRAMES: usize = 1 << 24;
+
+/// Fails with [`Error::InvalidLength`] above [`MAX_FRAMES`].
+pub(crate) fn check_frames(frames: usize) -> Result<()> {
+    if frames > MAX_FRAMES {
+        return Err(Error::InvalidLength {
+            frames,
+            reason: "longer than MAX_FRAMES (2^24)",
+        });
+    }
+    Ok(())
+}
+
 /// Splits `n` values off the front of the workspace, or fails with the total needed.
 fn take<'w>(ws: &mut &'w mut [f32], n: usize) -> &'w mut [f32] {
     let (a, b) = core::mem::take(ws).split_at_mut(n);
@@ -228,6 +243,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Length of an encoder's code sequence for `frames` input frames.
     pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
+        check_frames(frames)?;
         let net = self.encoder(part);
         net.out_len(frames).ok_or(Error::SequenceTooShort {
             frames,
@@ -368,6 +384,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Frames the decoder writes for a motion code of `code_len` (`code_len · 2^layers`).
     pub fn decoded_len(&self, code_len: usize) -> Result<usize> {
+        check_frames(code_len)?;
         self.arch
             .decoder
             .out_len(code_len)
@@ -473,6 +490,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// The smallest length `≥ frames` the motion encoder and decoder map onto itself.
     pub fn motion_frames_at_least(&self, frames: usize) -> Result<usize> {
+        check_frames(frames)?;
         (frames.max(1)..frames.max(1).saturating_add(4096))
             .find(|&t| self.check_motion_frames(t).is_ok())
             .ok_or(Error::InvalidLength {

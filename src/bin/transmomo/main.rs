@@ -20,6 +20,7 @@ const USAGE: &str = "usage:
                      --source-size WxH --target-size WxH --out OUT.npy
                      [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
   transmomo info --model M.safetensors
+  transmomo bench --model M.safetensors [--frames 24,64,128] [--batch 1] [--iters 200]
 
 Inputs are (15, 2, T) float32/float64 .npy files in pixels (OpenPose BODY_25's first 15
 joints); the output is float32 (15, 2, T_source).
@@ -28,7 +29,9 @@ joints); the output is float32 (15, 2, T_source).
   --units target     target-frame pixels, hip track starting at the target's first hip
   --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
                      AY is ignored (as in the official code)
-  --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py";
+  --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
+bench times the learning-space retarget (three encoders and the decoder, the peers' work)
+and the engine case with a reused target body code, one thread, printing JSON lines.";
 
 /// An error with its exit code: 2 for usage, 1 for everything else.
 struct Fail(u8, String);
@@ -52,6 +55,9 @@ struct Args {
     units: Units,
     angles: Option<[f64; 3]>,
     official_length: bool,
+    frames: Vec<usize>,
+    batch: usize,
+    iters: usize,
 }
 
 fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
@@ -89,6 +95,27 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             "--out" => a.out = Some(value),
             "--source-size" => a.source_size = Some(parse_size(&flag, &value)?),
             "--target-size" => a.target_size = Some(parse_size(&flag, &value)?),
+            "--frames" => {
+                a.frames = value
+                    .split(',')
+                    .map(|s| s.trim().parse::<usize>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| {
+                        usage(format!(
+                            "--frames expects a comma-separated list, got {value:?}"
+                        ))
+                    })?
+            }
+            "--batch" => {
+                a.batch = value
+                    .parse()
+                    .map_err(|_| usage("--batch expects a positive integer"))?
+            }
+            "--iters" => {
+                a.iters = value
+                    .parse()
+                    .map_err(|_| usage("--iters expects a positive integer"))?
+            }
             "--units" => {
                 a.units = match value.as_str() {
                     "official" => Units::Official,
@@ -236,6 +263,78 @@ fn info(a: Args) -> Result<(), Fail> {
     Ok(())
 }
 
+/// Median and minimum wall time in milliseconds of `iters` calls of `f` (after a warm-up).
+fn time_ms(iters: usize, mut f: impl FnMut()) -> (f64, f64) {
+    for _ in 0..iters.div_ceil(10).max(3) {
+        f();
+    }
+    let mut t: Vec<f64> = (0..iters)
+        .map(|_| {
+            let s = std::time::Instant::now();
+            f();
+            s.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    (t[t.len() / 2], t[0])
+}
+
+fn bench(a: Args) -> Result<(), Fail> {
+    let path = required(&a.model, "--model")?;
+    let m = load_model(&path)?;
+    let frames = if a.frames.is_empty() {
+        vec![24, 64, 128, 512, 2048]
+    } else {
+        a.frames.clone()
+    };
+    let (batch, iters) = (a.batch.max(1), a.iters.max(1));
+    let e = |e: transmomo::Error| fail(e.to_string());
+    for t in frames {
+        let x: Vec<f32> = (0..batch * 30 * t)
+            .map(|i| ((i * 7919) % 1000) as f32 / 500.0 - 1.0)
+            .collect();
+        let mut out = vec![0f32; batch * 30 * t];
+        let mut ws = vec![0f32; m.retarget_workspace_len(t, t).map_err(e)?];
+        m.retarget(&x, &x, batch, t, t, &mut out, &mut ws)
+            .map_err(e)?;
+        let (med, min) = time_ms(iters, || {
+            let _ = m.retarget(&x, &x, batch, t, t, &mut out, &mut ws);
+        });
+        println!(
+            r#"{{"impl":"transmomo","case":"retarget","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
+        );
+        // The engine case: the target's body code computed once, motion + view + decoder.
+        let mut body = vec![0f32; batch * m.code_channels(Part::Body)];
+        let mut seq =
+            vec![0f32; batch * m.code_channels(Part::Body) * m.code_len(Part::Body, t).map_err(e)?];
+        let mut bws = vec![0f32; m.encode_workspace_len(Part::Body, t).map_err(e)?];
+        m.encode_body(&x, batch, t, &mut body, &mut seq, &mut bws)
+            .map_err(e)?;
+        let lm = m.code_len(Part::Motion, t).map_err(e)?;
+        let (cm, cv) = (m.code_channels(Part::Motion), m.code_channels(Part::View));
+        let mut motion = vec![0f32; batch * cm * lm];
+        let mut view = vec![0f32; batch * cv];
+        let mut vseq = vec![0f32; batch * cv * m.code_len(Part::View, t).map_err(e)?];
+        let mut dec = vec![0f32; batch * 45 * t];
+        let mut ews = vec![
+            0f32;
+            m.encode_workspace_len(Part::Motion, t)
+                .map_err(e)?
+                .max(m.encode_workspace_len(Part::View, t).map_err(e)?)
+                .max(m.decode_workspace_len(lm).map_err(e)?)
+        ];
+        let (med, min) = time_ms(iters, || {
+            let _ = m.encode_motion(&x, batch, t, &mut motion, &mut ews);
+            let _ = m.encode_view(&x, batch, t, &mut view, &mut vseq, &mut ews);
+            let _ = m.decode(&motion, &body, &view, batch, lm, &mut dec, &mut ews);
+        });
+        println!(
+            r#"{{"impl":"transmomo","case":"reuse_target","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
+        );
+    }
+    Ok(())
+}
+
 fn run() -> Result<(), Fail> {
     let mut it = std::env::args().skip(1);
     let cmd = it
@@ -244,6 +343,7 @@ fn run() -> Result<(), Fail> {
     match cmd.as_str() {
         "retarget" => retarget(parse_args(it)?),
         "info" => info(parse_args(it)?),
+        "bench" => bench(parse_args(it)?),
         "-h" | "--help" | "help" => Err(Fail(0, USAGE.into())),
         "-V" | "--version" => {
             println!("transmomo {}", transmomo::VERSION);

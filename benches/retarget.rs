@@ -1,0 +1,183 @@
+//! Latency of each stage and of the full retarget (motion and view encoders on the
+//! source, body encoder on the target, decoder), official widths, one thread.
+//!
+//! `cargo bench` for the numbers; CI runs each once with `cargo test --benches`.
+//! Groups: `stage/*` (each encoder and the decoder at T = 64), `retarget/*` for T in
+//! {24, 64, 128, 512, 2048}, batch 1 and 64, f32 and f16 weight files, and
+//! `retarget_reuse/*`, the engine case where the target's body code is computed once.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use safetensors::tensor::{Dtype, TensorView};
+use std::hint::black_box;
+use transmomo::pipeline::Options;
+use transmomo::{Model, Part};
+
+fn fixture(name: &str) -> Vec<u8> {
+    std::fs::read(format!(
+        "{}/fixtures/{name}.safetensors",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+}
+
+/// The official-width fixture re-written with F32 weights (same numbers, 2x the bytes).
+fn as_f32(bytes: &[u8]) -> Vec<u8> {
+    let st = safetensors::SafeTensors::deserialize(bytes).unwrap();
+    let tensors: Vec<(String, Vec<usize>, Vec<u8>)> = st
+        .tensors()
+        .into_iter()
+        .map(|(k, t)| {
+            let data: Vec<u8> = match t.dtype() {
+                Dtype::F16 => t
+                    .data()
+                    .chunks_exact(2)
+                    .flat_map(|c| {
+                        half::f16::from_le_bytes([c[0], c[1]])
+                            .to_f32()
+                            .to_le_bytes()
+                    })
+                    .collect(),
+                _ => t.data().to_vec(),
+            };
+            (k, t.shape().to_vec(), data)
+        })
+        .collect();
+    let views: Vec<(String, TensorView)> = tensors
+        .iter()
+        .map(|(k, s, d)| {
+            (
+                k.clone(),
+                TensorView::new(Dtype::F32, s.clone(), d).unwrap(),
+            )
+        })
+        .collect();
+    safetensors::serialize(views, &None).unwrap()
+}
+
+fn load(bytes: &[u8]) -> Model<Vec<f32>> {
+    Model::from_safetensors(bytes).unwrap()
+}
+
+/// A learning-space batch `(batch, 30, frames)` of plausible values.
+fn input(batch: usize, frames: usize) -> Vec<f32> {
+    (0..batch * 30 * frames)
+        .map(|i| ((i * 7919) % 1000) as f32 / 500.0 - 1.0)
+        .collect()
+}
+
+/// Multiply-adds of one retarget (three encoders and the decoder, as the peers compute it).
+fn macs(m: &Model<Vec<f32>>, frames: usize) -> u64 {
+    let a = m.arch();
+    let mut total = 0u64;
+    for (net, t) in [(&a.motion, frames), (&a.body, frames), (&a.view, frames)] {
+        let mut len = t;
+        for l in net.layers() {
+            let out = (len + 2 * l.pad - l.k) / l.stride + 1;
+            total += (l.cout * l.cin * l.k * out) as u64;
+            len = if net.pool.is_some() { out / 2 } else { out };
+        }
+    }
+    let mut len = m.code_len(Part::Motion, frames).unwrap();
+    for l in a.decoder.layers() {
+        len *= 2;
+        total += (l.cout * l.cin * l.k * len) as u64;
+    }
+    total
+}
+
+fn stages(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let t = 64;
+    let x = input(1, t);
+    let mut g = c.benchmark_group("stage");
+    for part in [Part::Motion, Part::Body, Part::View] {
+        let mut ws = vec![0f32; m.encode_workspace_len(part, t).unwrap()];
+        let ch = m.code_channels(part);
+        let len = m.code_len(part, t).unwrap();
+        let mut seq = vec![0f32; ch * len];
+        let mut code = vec![0f32; ch];
+        g.bench_function(format!("{}/T{t}", part.prefix()), |b| {
+            b.iter(|| match part {
+                Part::Motion => m
+                    .encode_motion(black_box(&x), 1, t, &mut seq, &mut ws)
+                    .unwrap(),
+                _ => m
+                    .encode_pooled(part, black_box(&x), 1, t, &mut code, &mut seq, &mut ws)
+                    .unwrap(),
+            })
+        });
+    }
+    let lm = m.code_len(Part::Motion, t).unwrap();
+    let motion = vec![0.1f32; m.code_channels(Part::Motion) * lm];
+    let body = vec![0.2f32; m.code_channels(Part::Body)];
+    let view = vec![0.3f32; m.code_channels(Part::View)];
+    let mut out = vec![0f32; 45 * t];
+    let mut ws = vec![0f32; m.decode_workspace_len(lm).unwrap()];
+    g.bench_function(format!("decoder/T{t}"), |b| {
+        b.iter(|| {
+            m.decode(black_box(&motion), &body, &view, 1, lm, &mut out, &mut ws)
+                .unwrap()
+        })
+    });
+    g.finish();
+}
+
+fn retarget(c: &mut Criterion) {
+    let f16 = fixture("official_f16");
+    let models = [("f16", load(&f16)), ("f32", load(&as_f32(&f16)))];
+    let mut g = c.benchmark_group("retarget");
+    for (dtype, m) in &models {
+        for (t, batch) in [(24, 1), (64, 1), (128, 1), (512, 1), (2048, 1), (64, 64)] {
+            let (src, tgt) = (input(batch, t), input(batch, t));
+            let mut out = vec![0f32; batch * 30 * t];
+            let mut ws = vec![0f32; m.retarget_workspace_len(t, t).unwrap()];
+            g.throughput(Throughput::Elements(macs(m, t) * batch as u64));
+            g.bench_function(BenchmarkId::new(format!("{dtype}/b{batch}"), t), |b| {
+                b.iter(|| {
+                    m.retarget(
+                        black_box(&src),
+                        black_box(&tgt),
+                        batch,
+                        t,
+                        t,
+                        &mut out,
+                        &mut ws,
+                    )
+                    .unwrap()
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+fn retarget_reuse(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let mut g = c.benchmark_group("retarget_reuse");
+    for t in [24, 64, 128, 512, 2048] {
+        // Raw pixel sequences: a plausible skeleton moving a little each frame.
+        let raw: Vec<f32> = (0..30 * t)
+            .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + (i % t) as f32 * 0.5)
+            .collect();
+        let opts = Options::default();
+        let mut body = vec![0f32; m.code_channels(Part::Body)];
+        let mut ws = vec![
+            0f32;
+            m.target_workspace_len(t)
+                .unwrap()
+                .max(m.source_workspace_len(t, &opts).unwrap())
+        ];
+        let info = m.encode_target(&raw, t, 512.0, &mut body, &mut ws).unwrap();
+        let mut out = vec![0f32; 30 * t];
+        g.bench_function(BenchmarkId::from_parameter(t), |b| {
+            b.iter(|| {
+                m.retarget_pixels_with(black_box(&raw), t, &body, &info, &opts, &mut out, &mut ws)
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, stages, retarget, retarget_reuse);
+criterion_main!(benches);

@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Time libtransmomo against PyTorch (eager and TorchScript), ONNX Runtime and tract, in one
+run on one machine: same weights (fixtures/official_f16.safetensors, widened to f32), same
+shapes, one thread each. One retarget = motion and view encoders on the source, body
+encoder on the target, decoder (the official cross2d).
+
+    pip install torch numpy safetensors onnx onnxruntime tract
+    cargo build --release
+    python tools/bench_peers.py [--frames 24,64,128,512,2048] [--batch 1] [--iters 200]
+
+Prints a table of medians (ms) and ratios (peer / libtransmomo), plus the engine case where
+the target's body code is reused (libtransmomo only).
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import torch
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gen_fixtures import OFFICIAL, Net  # noqa: E402
+
+
+class Retarget(torch.nn.Module):
+    def __init__(self, net):
+        super().__init__()
+        self.net = net
+
+    def forward(self, src, tgt):
+        out = self.net.cross3d(src, tgt, src)
+        b, c, t = out.shape
+        return out.view(b, 15, 3, t)[:, :, [0, 2]].reshape(b, 30, t)
+
+
+def median_ms(fn, iters):
+    for _ in range(max(3, iters // 10)):
+        fn()
+    ts = []
+    for _ in range(iters):
+        s = time.perf_counter()
+        fn()
+        ts.append((time.perf_counter() - s) * 1e3)
+    ts.sort()
+    return ts[len(ts) // 2]
+
+
+def inputs(batch, frames):
+    i = np.arange(batch * 30 * frames)
+    x = (((i * 7919) % 1000) / 500.0 - 1.0).astype(np.float32).reshape(batch, 30, frames)
+    return x
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--frames", default="24,64,128,512,2048")
+    p.add_argument("--batch", type=int, default=1)
+    p.add_argument("--iters", type=int, default=200)
+    p.add_argument("--model", default=os.path.join(ROOT, "fixtures", "official_f16.safetensors"))
+    a = p.parse_args()
+    frames = [int(f) for f in a.frames.split(",")]
+    torch.set_num_threads(1)
+    torch.set_num_interop_threads(1)
+    from safetensors.torch import load_file
+
+    net = Net(OFFICIAL)
+    sd = load_file(a.model)
+    net.load_state_dict({k: v.float() for k, v in sd.items() if k not in ("meanpose", "stdpose")})
+    net.eval()
+    model = Retarget(net).eval()
+
+    rows = {}
+    exe = os.path.join(ROOT, "target", "release", "transmomo")
+    out = subprocess.run([exe, "bench", "--model", a.model, "--frames", a.frames, "--batch", str(a.batch),
+                          "--iters", str(a.iters)], check=True, capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        r = json.loads(line)
+        rows.setdefault(r["frames"], {})["libtransmomo" if r["case"] == "retarget" else "reuse"] = r["median_ms"]
+
+    try:
+        import onnxruntime as ort
+    except ImportError:
+        ort = None
+    try:
+        import tract
+    except ImportError:
+        tract = None
+
+    with tempfile.TemporaryDirectory() as tmp, torch.no_grad():
+        for t in frames:
+            x = inputs(a.batch, t)
+            tx = torch.from_numpy(x)
+            r = rows.setdefault(t, {})
+            r["PyTorch eager"] = median_ms(lambda: model(tx, tx), a.iters)
+            jit = torch.jit.trace(model, (tx, tx))
+            jit = torch.jit.freeze(jit)
+            r["PyTorch JIT"] = median_ms(lambda: jit(tx, tx), a.iters)
+            path = os.path.join(tmp, f"retarget_{t}.onnx")
+            torch.onnx.export(model, (tx, tx), path, input_names=["src", "tgt"], output_names=["out"],
+                              opset_version=17, dynamo=False)
+            if ort is not None:
+                so = ort.SessionOptions()
+                so.intra_op_num_threads = 1
+                so.inter_op_num_threads = 1
+                so.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+                so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+                sess = ort.InferenceSession(path, so, providers=["CPUExecutionProvider"])
+                feed = {"src": x, "tgt": x}
+                ref = sess.run(None, feed)[0]
+                assert np.allclose(ref, model(tx, tx).numpy(), atol=1e-3), "ONNX Runtime disagrees with PyTorch"
+                r["ONNX Runtime"] = median_ms(lambda: sess.run(None, feed), a.iters)
+            if tract is not None:
+                try:
+                    tm = tract.onnx().model_for_path(path).into_optimized().into_runnable()
+                    r["tract"] = median_ms(lambda: tm.run([x, x]), a.iters)
+                except Exception as e:  # report, do not hide
+                    print(f"tract failed at T={t}: {e}", file=sys.stderr)
+
+    peers = ["PyTorch eager", "PyTorch JIT", "tract", "ONNX Runtime"]
+    print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
+          f"{time.strftime('%Y-%m-%d')}; torch {torch.__version__}"
+          + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {getattr(tract, '__version__', '?')}" if tract else ""))
+    print("| T | libtransmomo | reused target | " + " | ".join(peers) + " |")
+    print("|---|---|---|" + "---|" * len(peers))
+    for t in frames:
+        r = rows[t]
+        ours = r["libtransmomo"]
+        cells = []
+        for k in peers:
+            cells.append(f"{r[k]:.3f} ms ({r[k] / ours:.2f}x)" if k in r else "n/a")
+        print(f"| {t} | {ours:.3f} ms | {r.get('reuse', float('nan')):.3f} ms | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
