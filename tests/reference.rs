@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{assert_close, model, Cases, MODELS};
+use common::{assert_close, models_per_isa, Cases, MODELS};
 use transmomo::pipeline::{Options, Units};
 use transmomo::{geometry, skeleton, Part};
 
@@ -15,34 +15,37 @@ const NET_TOL: f32 = 1e-4;
 #[test]
 fn encoders_match_pytorch() {
     for name in MODELS {
-        let (m, c) = (model(name), Cases::new(name));
-        let x = c.get("x");
-        let (b, t) = (3, 64);
-        let lm = m.code_len(Part::Motion, t).unwrap();
-        let mut out = vec![0.0; b * m.code_channels(Part::Motion) * lm];
-        let mut ws = vec![0.0; m.encode_workspace_len(Part::Motion, t).unwrap()];
-        m.encode_motion(&x, b, t, &mut out, &mut ws).unwrap();
-        assert_close(&out, &c.get("motion"), NET_TOL, &format!("{name} motion"));
-        for (part, key) in [(Part::Body, "body"), (Part::View, "view")] {
-            let ch = m.code_channels(part);
-            let len = m.code_len(part, t).unwrap();
-            let mut code = vec![0.0; b * ch];
-            let mut seq = vec![0.0; b * ch * len];
-            let mut ws = vec![0.0; m.encode_workspace_len(part, t).unwrap()];
-            m.encode_pooled(part, &x, b, t, &mut code, &mut seq, &mut ws)
-                .unwrap();
-            assert_close(
-                &seq,
-                &c.get(&format!("{key}_seq")),
-                NET_TOL,
-                &format!("{name} {key} seq"),
-            );
-            assert_close(
-                &code,
-                &c.get(&format!("{key}_code")),
-                NET_TOL,
-                &format!("{name} {key} code"),
-            );
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            let x = c.get("x");
+            let (b, t) = (3, 64);
+            let lm = m.code_len(Part::Motion, t).unwrap();
+            let mut out = vec![0.0; b * m.code_channels(Part::Motion) * lm];
+            let mut ws = vec![0.0; m.encode_workspace_len(Part::Motion, t).unwrap()];
+            m.encode_motion(&x, b, t, &mut out, &mut ws).unwrap();
+            assert_close(&out, &c.get("motion"), NET_TOL, &format!("{name} motion"));
+            for (part, key) in [(Part::Body, "body"), (Part::View, "view")] {
+                let ch = m.code_channels(part);
+                let len = m.code_len(part, t).unwrap();
+                let mut code = vec![0.0; b * ch];
+                let mut seq = vec![0.0; b * ch * len];
+                let mut ws = vec![0.0; m.encode_workspace_len(part, t).unwrap()];
+                m.encode_pooled(part, &x, b, t, &mut code, &mut seq, &mut ws)
+                    .unwrap();
+                assert_close(
+                    &seq,
+                    &c.get(&format!("{key}_seq")),
+                    NET_TOL,
+                    &format!("{name} {key} seq"),
+                );
+                assert_close(
+                    &code,
+                    &c.get(&format!("{key}_code")),
+                    NET_TOL,
+                    &format!("{name} {key} code"),
+                );
+            }
         }
     }
 }
@@ -50,100 +53,106 @@ fn encoders_match_pytorch() {
 #[test]
 fn decoder_and_cross_operations_match_pytorch() {
     for name in MODELS {
-        let (m, c) = (model(name), Cases::new(name));
-        let (b, t) = (3, 64);
-        let (x, xb, xc) = (c.get("x"), c.get("x_body"), c.get("x_view"));
-        // decode(motion, body rolled by 1, view rolled by 2) over the batch
-        let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
-        let body = c.get("body_code");
-        let view = c.get("view_code");
-        let roll = |v: &[f32], ch: usize, k: usize| -> Vec<f32> {
-            (0..b)
-                .flat_map(|i| v[((i + b - k) % b) * ch..][..ch].to_vec())
-                .collect()
-        };
-        let lm = m.code_len(Part::Motion, t).unwrap();
-        let mut out = vec![0.0; b * 45 * t];
-        let mut ws = vec![0.0; m.decode_workspace_len(lm).unwrap()];
-        m.decode(
-            &c.get("motion"),
-            &roll(&body, cb, 1),
-            &roll(&view, cv, 2),
-            b,
-            lm,
-            &mut out,
-            &mut ws,
-        )
-        .unwrap();
-        assert_close(&out, &c.get("decode"), NET_TOL, &format!("{name} decode"));
-
-        let mut ws = vec![0.0; m.cross_workspace_len(64, 40, 56).unwrap()];
-        m.cross3d(&x, &xb, &xc, b, [64, 40, 56], &mut out, &mut ws)
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            let (b, t) = (3, 64);
+            let (x, xb, xc) = (c.get("x"), c.get("x_body"), c.get("x_view"));
+            // decode(motion, body rolled by 1, view rolled by 2) over the batch
+            let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+            let body = c.get("body_code");
+            let view = c.get("view_code");
+            let roll = |v: &[f32], ch: usize, k: usize| -> Vec<f32> {
+                (0..b)
+                    .flat_map(|i| v[((i + b - k) % b) * ch..][..ch].to_vec())
+                    .collect()
+            };
+            let lm = m.code_len(Part::Motion, t).unwrap();
+            let mut out = vec![0.0; b * 45 * t];
+            let mut ws = vec![0.0; m.decode_workspace_len(lm).unwrap()];
+            m.decode(
+                &c.get("motion"),
+                &roll(&body, cb, 1),
+                &roll(&view, cv, 2),
+                b,
+                lm,
+                &mut out,
+                &mut ws,
+            )
             .unwrap();
-        assert_close(&out, &c.get("cross3d"), NET_TOL, &format!("{name} cross3d"));
+            assert_close(&out, &c.get("decode"), NET_TOL, &format!("{name} decode"));
 
-        let mut ws = vec![0.0; m.cross_workspace_len(64, 64, 64).unwrap()];
-        m.reconstruct3d(&x, b, t, &mut out, &mut ws).unwrap();
-        assert_close(
-            &out,
-            &c.get("reconstruct3d"),
-            NET_TOL,
-            &format!("{name} reconstruct3d"),
-        );
+            let mut ws = vec![0.0; m.cross_workspace_len(64, 40, 56).unwrap()];
+            m.cross3d(&x, &xb, &xc, b, [64, 40, 56], &mut out, &mut ws)
+                .unwrap();
+            assert_close(&out, &c.get("cross3d"), NET_TOL, &format!("{name} cross3d"));
 
-        let mut out2 = vec![0.0; b * 30 * t];
-        let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
-        m.retarget(&x, &xb, b, 64, 40, &mut out2, &mut ws).unwrap();
-        assert_close(
-            &out2,
-            &c.get("retarget"),
-            NET_TOL,
-            &format!("{name} retarget"),
-        );
+            let mut ws = vec![0.0; m.cross_workspace_len(64, 64, 64).unwrap()];
+            m.reconstruct3d(&x, b, t, &mut out, &mut ws).unwrap();
+            assert_close(
+                &out,
+                &c.get("reconstruct3d"),
+                NET_TOL,
+                &format!("{name} reconstruct3d"),
+            );
+
+            let mut out2 = vec![0.0; b * 30 * t];
+            let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
+            m.retarget(&x, &xb, b, 64, 40, &mut out2, &mut ws).unwrap();
+            assert_close(
+                &out2,
+                &c.get("retarget"),
+                NET_TOL,
+                &format!("{name} retarget"),
+            );
+        }
     }
 }
 
 #[test]
 fn world_space_and_novel_views_match_pytorch() {
     for name in ["official_f16", "small_f32"] {
-        let (m, c) = (model(name), Cases::new(name));
-        let t = 64;
-        let rec = c.get("reconstruct3d");
-        let world = c.get("world");
-        let a = c.get("angles");
-        let angles = [f64::from(a[0]), f64::from(a[1]), f64::from(a[2])];
-        let (proj, rot) = (c.get("projected"), c.get("rotated"));
-        // A batch of exactly three: each sequence gets its own basis (no batch-axis cross).
-        for i in 0..3 {
-            let mut w = vec![0.0; 45 * t];
-            skeleton::postprocess(
-                &rec[i * 45 * t..][..45 * t],
-                3,
-                t,
-                [0.0; 3],
-                1.0,
-                m.stats(),
-                &mut w,
-            )
-            .unwrap();
-            let wi = &world[i * 45 * t..][..45 * t];
-            assert_close(&w, wi, 1e-3, &format!("{name} world {i}"));
-            let mut p = vec![0.0; 30 * t];
-            geometry::rotate_and_project(wi, t, angles, true, &mut p).unwrap();
-            assert_close(
-                &p,
-                &proj[i * 30 * t..][..30 * t],
-                1e-3,
-                &format!("{name} projected {i}"),
-            );
-            let mut r = vec![0.0; 45 * t];
-            geometry::rotate_and_project(wi, t, angles, false, &mut r).unwrap();
-            assert_close(
-                &r,
-                &rot[i * 45 * t..][..45 * t],
-                1e-3,
-                &format!("{name} rotated {i}"),
-            );
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            let t = 64;
+            let rec = c.get("reconstruct3d");
+            let world = c.get("world");
+            let a = c.get("angles");
+            let angles = [f64::from(a[0]), f64::from(a[1]), f64::from(a[2])];
+            let (proj, rot) = (c.get("projected"), c.get("rotated"));
+            // A batch of exactly three: each sequence gets its own basis (no batch-axis cross).
+            for i in 0..3 {
+                let mut w = vec![0.0; 45 * t];
+                skeleton::postprocess(
+                    &rec[i * 45 * t..][..45 * t],
+                    3,
+                    t,
+                    [0.0; 3],
+                    1.0,
+                    m.stats(),
+                    &mut w,
+                )
+                .unwrap();
+                let wi = &world[i * 45 * t..][..45 * t];
+                assert_close(&w, wi, 1e-3, &format!("{name} world {i}"));
+                let mut p = vec![0.0; 30 * t];
+                geometry::rotate_and_project(wi, t, angles, true, &mut p).unwrap();
+                assert_close(
+                    &p,
+                    &proj[i * 30 * t..][..30 * t],
+                    1e-3,
+                    &format!("{name} projected {i}"),
+                );
+                let mut r = vec![0.0; 45 * t];
+                geometry::rotate_and_project(wi, t, angles, false, &mut r).unwrap();
+                assert_close(
+                    &r,
+                    &rot[i * 45 * t..][..45 * t],
+                    1e-3,
+                    &format!("{name} rotated {i}"),
+                );
+            }
         }
     }
 }
@@ -176,60 +185,69 @@ fn pixel_pipeline_matches_pytorch_for_every_length_unit_and_view() {
     ];
     let mut checked = 0;
     for name in MODELS {
-        let (m, c) = (model(name), Cases::new(name));
-        for key in keys {
-            if !c.has(&format!("p_{key}_src")) {
-                continue;
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            for key in keys {
+                if !c.has(&format!("p_{key}_src")) {
+                    continue;
+                }
+                let src = c.get(&format!("p_{key}_src"));
+                let tgt = c.get(&format!("p_{key}_tgt"));
+                let want = c.get(&format!("p_{key}_out"));
+                let opts = options(&c.get(&format!("p_{key}_opts")));
+                let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+                let mut ws = vec![0.0; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
+                let mut out = vec![0.0; want.len()];
+                let n = m
+                    .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
+                    .unwrap();
+                assert_eq!(n * 30, want.len(), "{name} {key}: frames");
+                assert_close(&out, &want, 1e-2, &format!("{name} pipeline {key}"));
+                checked += 1;
             }
-            let src = c.get(&format!("p_{key}_src"));
-            let tgt = c.get(&format!("p_{key}_tgt"));
-            let want = c.get(&format!("p_{key}_out"));
-            let opts = options(&c.get(&format!("p_{key}_opts")));
-            let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-            let mut ws = vec![0.0; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
-            let mut out = vec![0.0; want.len()];
-            let n = m
-                .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
-                .unwrap();
-            assert_eq!(n * 30, want.len(), "{name} {key}: frames");
-            assert_close(&out, &want, 1e-2, &format!("{name} pipeline {key}"));
-            checked += 1;
         }
     }
-    assert_eq!(checked, 12 + 12 + 4);
+    assert_eq!(
+        checked,
+        (12 + 12 + 4) * transmomo::kernels::Isa::available().count()
+    );
 }
 
 #[test]
 fn preprocessing_and_limb_scaling_match_numpy() {
     for name in ["official_f16", "small_f32"] {
-        let (m, c) = (model(name), Cases::new(name));
-        let raw = c.get("pre_raw");
-        let t = raw.len() / 30;
-        let mut learn = vec![0.0; 30 * t];
-        let unit = skeleton::unit_for_height(720.0).unwrap();
-        let start = skeleton::preprocess(&raw, t, unit, m.stats(), &mut learn).unwrap();
-        assert_close(
-            &learn,
-            &c.get("pre_learn"),
-            1e-5,
-            &format!("{name} preprocess"),
-        );
-        assert_close(
-            &[start[0] as f32, start[1] as f32],
-            &c.get("pre_start"),
-            1e-3,
-            "start",
-        );
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            let raw = c.get("pre_raw");
+            let t = raw.len() / 30;
+            let mut learn = vec![0.0; 30 * t];
+            let unit = skeleton::unit_for_height(720.0).unwrap();
+            let start = skeleton::preprocess(&raw, t, unit, m.stats(), &mut learn).unwrap();
+            assert_close(
+                &learn,
+                &c.get("pre_learn"),
+                1e-5,
+                &format!("{name} preprocess"),
+            );
+            assert_close(
+                &[start[0] as f32, start[1] as f32],
+                &c.get("pre_start"),
+                1e-3,
+                "start",
+            );
 
-        let s = c.get("limb_s");
-        let local: [f64; 8] = core::array::from_fn(|i| f64::from(s[i]));
-        let g = f64::from(c.get("limb_g")[0]);
-        let mut out = vec![0.0; raw.len()];
-        skeleton::scale_limbs(&raw, 2, t, g, &local, &mut out).unwrap();
-        assert_close(&out, &c.get("limb_out"), 1e-3, "scale_limbs");
+            let s = c.get("limb_s");
+            let local: [f64; 8] = core::array::from_fn(|i| f64::from(s[i]));
+            let g = f64::from(c.get("limb_g")[0]);
+            let mut out = vec![0.0; raw.len()];
+            skeleton::scale_limbs(&raw, 2, t, g, &local, &mut out).unwrap();
+            assert_close(&out, &c.get("limb_out"), 1e-3, "scale_limbs");
 
-        let tgt = c.get("limbnorm_tgt");
-        skeleton::limb_norm(&raw, t, &tgt, tgt.len() / 30, &mut out).unwrap();
-        assert_close(&out, &c.get("limbnorm_out"), 1e-3, "limb_norm");
+            let tgt = c.get("limbnorm_tgt");
+            skeleton::limb_norm(&raw, t, &tgt, tgt.len() / 30, &mut out).unwrap();
+            assert_close(&out, &c.get("limbnorm_out"), 1e-3, "limb_norm");
+        }
     }
 }

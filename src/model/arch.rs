@@ -3,7 +3,7 @@
 //! official `configs/transmomo.yaml`). Also the sequence-length arithmetic of each network.
 
 use crate::error::{Error, Name, Result};
-use crate::kernels::{conv_out_len, Pool, UpTaps};
+use crate::kernels::{conv_out_len, packed, Pool, UpTaps};
 use crate::loader::{SafeTensors, TensorView};
 use crate::skeleton::JOINTS;
 
@@ -23,6 +23,17 @@ pub struct Layer {
     pub(crate) b: usize,
     /// Decoder layers: the upsample-folded tap plan and the offset of its merged weights.
     pub(crate) up: Option<(UpTaps, usize)>,
+    /// Offsets of the SIMD layout: packed weights (`kernels::packed`) and padded bias.
+    pub(crate) packed: usize,
+    pub(crate) bias_p: usize,
+}
+
+impl Layer {
+    /// Taps per (out, in) pair in the packed layout: the kernel, plus both phases' merged
+    /// taps for an upsample-folded layer.
+    pub(crate) fn packed_taps(&self) -> usize {
+        self.k + self.up.map_or(0, |(t, _)| 2 * t.width())
+    }
 }
 
 /// Which of the four networks.
@@ -396,6 +407,8 @@ impl Arch {
                 w: 0,
                 b: 0,
                 up: None,
+                packed: 0,
+                bias_p: 0,
             };
         }
         for i in 1..n {
@@ -426,6 +439,10 @@ impl Arch {
                 layer.up = Some((taps, *next));
                 *next += layer.cout * layer.cin * 2 * taps.width();
             }
+            layer.packed = *next;
+            *next += packed::packed_len(layer.cout, layer.cin, layer.packed_taps());
+            layer.bias_p = *next;
+            *next += layer.cout.div_ceil(packed::NB) * packed::NB;
         }
         // Refuse tensors of this network that the layer pattern does not use: they mean the
         // metadata (pool kinds) does not match the weights.

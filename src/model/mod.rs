@@ -11,7 +11,7 @@ pub mod arch;
 
 use crate::error::{check_finite, check_len, Error, Name, Result};
 use crate::kernels::generic::{conv1d, conv1d_up2, global_pool, pool2_in_place};
-use crate::kernels::{ConvShape, Pool};
+use crate::kernels::{packed, ConvShape, Isa, Pool};
 use crate::loader::SafeTensors;
 use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
 pub use arch::{Arch, Layer, Net, Part};
@@ -23,6 +23,7 @@ pub use arch::{Arch, Layer, Net, Part};
 pub struct Model<S> {
     arch: Arch,
     store: S,
+    isa: Isa,
 }
 
 /// `f32`s of model storage that [`Model::load`] needs for this weight file.
@@ -122,6 +123,18 @@ impl<S: AsRef<[f32]>> Model<S> {
                         );
                     }
                 }
+                // The SIMD layout: original taps, then (decoder) the merged ones.
+                let (src, dst) = store.split_at_mut(l.packed);
+                let n = packed::packed_len(l.cout, l.cin, l.packed_taps());
+                let get = |o: usize, i: usize, j: usize| match l.up {
+                    Some((taps, moff)) if j >= l.k => {
+                        src[moff + (o * l.cin + i) * 2 * taps.width() + j - l.k]
+                    }
+                    _ => src[l.w + (o * l.cin + i) * l.k + j],
+                };
+                packed::pack(l.cout, l.cin, l.packed_taps(), get, &mut dst[..n]);
+                let nb = l.cout.div_ceil(packed::NB) * packed::NB;
+                packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
             }
         }
         for (name, off) in [("meanpose", arch.mean), ("stdpose", arch.std)] {
@@ -155,7 +168,24 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(Model {
             arch,
             store: storage,
+            isa: Isa::best(),
         })
+    }
+
+    /// The kernels this model runs ([`Isa::best`] at load).
+    pub fn isa(&self) -> Isa {
+        self.isa
+    }
+
+    /// Runs on `isa` instead (for tests and benchmarks), if this machine has it.
+    pub fn with_isa(mut self, isa: Isa) -> Result<Self> {
+        if !isa.is_available() {
+            return Err(Error::InvalidArgument(
+                "that instruction set is not available here",
+            ));
+        }
+        self.isa = isa;
+        Ok(self)
     }
 
     /// The architecture read from the weight file.
@@ -223,11 +253,18 @@ impl<S: AsRef<[f32]>> Model<S> {
             let w = &store[l.w..][..l.cout * l.cin * l.k];
             let b = &store[l.b..][..l.cout];
             let y = &mut dst[..l.cout * len_out];
+            let simd = self.isa != Isa::Generic && l.k <= packed::MAX_TAPS;
+            let pw = &store[l.packed..][..packed::packed_len(l.cout, l.cin, l.packed_taps())];
+            let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
+                Some((taps, _)) if simd => {
+                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, pb, slope, y)
+                }
                 Some((taps, moff)) => {
                     let merged = &store[moff..][..l.cout * l.cin * 2 * taps.width()];
                     conv1d_up2(&s, &taps, src, w, merged, b, slope, y);
                 }
+                None if simd => packed::conv1d(self.isa, &s, src, pw, pb, slope, y),
                 None => conv1d(&s, src, w, b, slope, y),
             }
             len = len_out;

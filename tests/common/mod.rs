@@ -21,6 +21,29 @@ pub fn model(name: &str) -> Model<Vec<f32>> {
     load(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
+/// The model on every instruction set this machine has (the scalar reference first), each
+/// named for messages. Set `TRANSMOMO_REQUIRE_ISA=avx2,avx512` to fail when one is missing.
+pub fn models_per_isa(name: &str) -> Vec<(String, Model<Vec<f32>>)> {
+    if let Ok(req) = std::env::var("TRANSMOMO_REQUIRE_ISA") {
+        for r in req.split(',').filter(|r| !r.is_empty()) {
+            let isa =
+                transmomo::kernels::Isa::from_name(r).unwrap_or_else(|| panic!("unknown ISA {r}"));
+            assert!(
+                isa.is_available(),
+                "required ISA {r} is not available on this machine"
+            );
+        }
+    }
+    transmomo::kernels::Isa::available()
+        .map(|isa| {
+            (
+                format!("{name}/{isa:?}"),
+                model(name).with_isa(isa).unwrap(),
+            )
+        })
+        .collect()
+}
+
 /// The cases file of a model, read through the library's own safetensors reader.
 pub struct Cases {
     bytes: Vec<u8>,

@@ -1,0 +1,444 @@
+//! The SIMD path's weight layout and conv drivers (safe). Weights are repacked once at load
+//! into blocks of [`NB`] output channels, `P[block][in][tap][NB]`, so a microkernel reads one
+//! contiguous vector per (input channel, tap). The drivers own everything irregular —
+//! reflection borders, strides, the two upsampling phases, ragged tails — and express it
+//! as a table of input indices per output time; the ISA microkernels see clean tiles only.
+
+use super::generic::{leaky_relu, reflect, ConvShape, UpTaps};
+
+/// Output channels per block (one `zmm`, two `ymm`).
+pub const NB: usize = 16;
+/// Most output times per tile.
+pub const MAX_R: usize = 8;
+/// Most taps a tile reads per input channel (kernel size, or merged polyphase taps).
+pub const MAX_TAPS: usize = 32;
+
+/// Which kernels a model runs. Only ISAs present on the machine can be selected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    /// The portable scalar reference (`kernels::generic`).
+    Generic,
+    /// x86_64 AVX2 + FMA.
+    Avx2Fma,
+    /// x86_64 AVX-512F.
+    Avx512,
+}
+
+impl Isa {
+    /// Every ISA this machine can run, reference first.
+    pub fn available() -> impl Iterator<Item = Isa> {
+        [Isa::Generic, Isa::Avx2Fma, Isa::Avx512]
+            .into_iter()
+            .filter(|i| i.is_available())
+    }
+
+    /// Whether this machine can run `self`.
+    pub fn is_available(self) -> bool {
+        match self {
+            Isa::Generic => true,
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2Fma => super::x86_64::has_avx2_fma(),
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx512 => super::x86_64::has_avx512f(),
+            #[cfg(not(target_arch = "x86_64"))]
+            _ => false,
+        }
+    }
+
+    /// The fastest available ISA. With `std`, the environment variable `TRANSMOMO_ISA`
+    /// (`generic`, `avx2`, `avx512`) forces one when it is available.
+    ///
+    /// Measured (`cargo bench`, retarget T = 64, this project's 2-core Xeon, AVX-512):
+    /// see the README's performance table; AVX-512 beats AVX2 there, AVX2 the scalar code.
+    pub fn best() -> Isa {
+        #[cfg(feature = "std")]
+        if let Ok(v) = std::env::var("TRANSMOMO_ISA") {
+            if let Some(isa) = Isa::from_name(&v).filter(|i| i.is_available()) {
+                return isa;
+            }
+        }
+        Isa::available().last().unwrap_or(Isa::Generic)
+    }
+
+    /// Parses `generic`, `avx2` or `avx512`.
+    pub fn from_name(s: &str) -> Option<Isa> {
+        match s.trim() {
+            "generic" => Some(Isa::Generic),
+            "avx2" => Some(Isa::Avx2Fma),
+            "avx512" => Some(Isa::Avx512),
+            _ => None,
+        }
+    }
+
+    /// Output times per tile the ISA's microkernel keeps in registers.
+    pub fn max_rows(self) -> usize {
+        match self {
+            Isa::Avx512 => 8,
+            _ => 6,
+        }
+    }
+}
+
+/// One microkernel call: see `kernels::x86_64` for the formula.
+pub struct Tile<'a> {
+    /// Input `(cin, len)`.
+    pub x: &'a [f32],
+    pub len: usize,
+    pub cin: usize,
+    /// The output block's packed weights `(cin, wstride)`.
+    pub w: &'a [f32],
+    /// Floats per input channel in `w` (`taps_total · NB`).
+    pub wstride: usize,
+    /// First tap (in units of `NB` floats) and number of taps read.
+    pub wofs: usize,
+    pub ntaps: usize,
+    /// Input time of each (output row, tap).
+    pub idx: [[u32; MAX_TAPS]; MAX_R],
+    /// Valid output rows.
+    pub nr: usize,
+    /// The block's 16 biases.
+    pub bias: &'a [f32],
+}
+
+/// Floats of packed weights for a layer with `taps_total` taps per (out, in) pair.
+pub fn packed_len(cout: usize, cin: usize, taps_total: usize) -> usize {
+    cout.div_ceil(NB) * cin * taps_total * NB
+}
+
+/// Packs `(out, in, taps)` weights (`w` gives tap `j` of pair `(o, i)` through `get`) into
+/// `P[block][in][tap][NB]`, zero-padding the last block.
+pub fn pack(
+    cout: usize,
+    cin: usize,
+    taps: usize,
+    get: impl Fn(usize, usize, usize) -> f32,
+    out: &mut [f32],
+) {
+    debug_assert_eq!(out.len(), packed_len(cout, cin, taps));
+    for (ob, block) in out.chunks_exact_mut(cin * taps * NB).enumerate() {
+        for i in 0..cin {
+            for j in 0..taps {
+                for c in 0..NB {
+                    let o = ob * NB + c;
+                    block[(i * taps + j) * NB + c] = if o < cout { get(o, i, j) } else { 0.0 };
+                }
+            }
+        }
+    }
+}
+
+/// Pads `bias` to whole blocks.
+pub fn pack_bias(bias: &[f32], out: &mut [f32]) {
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = bias.get(i).copied().unwrap_or(0.0);
+    }
+}
+
+fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut [[f32; NB]; MAX_R]) {
+    #[cfg(target_arch = "x86_64")]
+    if super::x86_64::tile(isa, t, acc) {
+        return;
+    }
+    // Portable fallback with the same arithmetic (used only if an ISA is unavailable).
+    let _ = isa;
+    for r in 0..t.nr {
+        let mut a = [0f32; NB];
+        a.copy_from_slice(&t.bias[..NB]);
+        for j in 0..t.ntaps {
+            for i in 0..t.cin {
+                let xv = t.x[i * t.len + t.idx[r][j] as usize];
+                let w = &t.w[i * t.wstride + (t.wofs + j) * NB..][..NB];
+                for c in 0..NB {
+                    a[c] += xv * w[c];
+                }
+            }
+        }
+        acc[r] = a;
+    }
+}
+
+/// Writes a tile's rows into `y` `(cout, ylen)` at times `time(r)`, applying leaky ReLU.
+fn scatter(
+    acc: &[[f32; NB]; MAX_R],
+    nr: usize,
+    ob: usize,
+    cout: usize,
+    ylen: usize,
+    slope: Option<f32>,
+    time: impl Fn(usize) -> usize,
+    y: &mut [f32],
+) {
+    let nc = NB.min(cout - ob * NB);
+    for (r, row) in acc.iter().enumerate().take(nr) {
+        let mut v = *row;
+        if let Some(s) = slope {
+            leaky_relu(&mut v, s);
+        }
+        let t = time(r);
+        for (c, &val) in v.iter().enumerate().take(nc) {
+            y[(ob * NB + c) * ylen + t] = val;
+        }
+    }
+}
+
+/// The strided reflection-padded conv of `generic::conv1d`, on packed weights.
+pub fn conv1d(
+    isa: Isa,
+    s: &ConvShape,
+    x: &[f32],
+    packed: &[f32],
+    bias: &[f32],
+    slope: Option<f32>,
+    y: &mut [f32],
+) {
+    let (k, lo) = (s.k, s.len_out);
+    let wstride = k * NB;
+    let maxr = isa.max_rows();
+    let mut acc = [[0f32; NB]; MAX_R];
+    for ob in 0..s.cout.div_ceil(NB) {
+        let w = &packed[ob * s.cin * wstride..][..s.cin * wstride];
+        let mut t0 = 0;
+        while t0 < lo {
+            let nr = maxr.min(lo - t0);
+            let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+            for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                for (kk, v) in row.iter_mut().enumerate().take(k) {
+                    *v =
+                        reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
+                }
+            }
+            let tile = Tile {
+                x,
+                len: s.len,
+                cin: s.cin,
+                w,
+                wstride,
+                wofs: 0,
+                ntaps: k,
+                idx,
+                nr,
+                bias: &bias[ob * NB..][..NB],
+            };
+            run_tile(isa, &tile, &mut acc);
+            scatter(&acc, nr, ob, s.cout, lo, slope, |r| t0 + r, y);
+            t0 += nr;
+        }
+    }
+}
+
+/// The upsample-folded conv of `generic::conv1d_up2`, on packed weights: each block holds
+/// the `k` original taps (used at the reflected borders) then the two phases' merged taps.
+#[allow(clippy::too_many_arguments)]
+pub fn conv1d_up2(
+    isa: Isa,
+    s: &ConvShape,
+    taps: &UpTaps,
+    x: &[f32],
+    packed: &[f32],
+    bias: &[f32],
+    slope: Option<f32>,
+    y: &mut [f32],
+) {
+    let (len, k, pad) = (s.len, s.k, s.pad as isize);
+    let ulen = 2 * len;
+    let width = taps.width();
+    let wstride = (k + 2 * width) * NB;
+    let maxr = isa.max_rows();
+    let mut acc = [[0f32; NB]; MAX_R];
+    for ob in 0..s.cout.div_ceil(NB) {
+        let w = &packed[ob * s.cin * wstride..][..s.cin * wstride];
+        for phase in 0..2usize {
+            let interior = |m: usize| {
+                let lo = (2 * m + phase) as isize - pad;
+                lo >= 0 && lo + k as isize - 1 < ulen as isize
+            };
+            let mut m = 0;
+            while m < len {
+                let inner = interior(m);
+                let mut nr = 1;
+                while nr < maxr && m + nr < len && interior(m + nr) == inner {
+                    nr += 1;
+                }
+                let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+                let (wofs, ntaps) = if inner {
+                    for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                        for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
+                            *v = (m as isize + r as isize + taps.off[phase][j]) as u32;
+                        }
+                    }
+                    (k + phase * width, taps.n[phase])
+                } else {
+                    for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                        for (kk, v) in row.iter_mut().enumerate().take(k) {
+                            *v = (reflect((2 * (m + r) + phase + kk) as isize - pad, ulen) / 2)
+                                as u32;
+                        }
+                    }
+                    (0, k)
+                };
+                let tile = Tile {
+                    x,
+                    len,
+                    cin: s.cin,
+                    w,
+                    wstride,
+                    wofs,
+                    ntaps,
+                    idx,
+                    nr,
+                    bias: &bias[ob * NB..][..NB],
+                };
+                run_tile(isa, &tile, &mut acc);
+                scatter(
+                    &acc,
+                    nr,
+                    ob,
+                    s.cout,
+                    ulen,
+                    slope,
+                    |r| 2 * (m + r) + phase,
+                    y,
+                );
+                m += nr;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use crate::kernels::generic::{self, conv_out_len};
+
+    fn fill(v: &mut [f32], seed: u32) {
+        let mut s = seed.wrapping_mul(2654435761).wrapping_add(12345);
+        for x in v {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            *x = ((s % 2001) as f32 - 1000.0) / 1000.0;
+        }
+    }
+
+    fn close(a: &[f32], b: &[f32], what: &str) {
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
+            assert!(
+                (x - y).abs() <= 1e-4 * (1.0 + y.abs()),
+                "{what}: at {i}: {x} vs {y}"
+            );
+        }
+    }
+
+    /// Every available ISA against the scalar reference, over channel counts around the
+    /// block size, lengths from 1 past a tile, every stride/pad the SPEC uses.
+    #[test]
+    fn packed_convs_match_the_reference_on_every_isa() {
+        let mut ran = 0;
+        for isa in Isa::available().filter(|&i| i != Isa::Generic) {
+            std::println!("packed conv: testing {isa:?}");
+            ran += 1;
+            for &(cin, cout) in &[
+                (1, 1),
+                (3, 17),
+                (30, 16),
+                (28, 45),
+                (5, 33),
+                (30, 64),
+                (64, 128),
+            ] {
+                for &(k, stride, pad) in &[
+                    (8, 2, 3),
+                    (7, 1, 2),
+                    (7, 1, 3),
+                    (3, 1, 1),
+                    (1, 1, 0),
+                    (5, 3, 2),
+                ] {
+                    for len in (1..30).chain([32, 64]) {
+                        let Some(len_out) = conv_out_len(len, k, stride, pad) else {
+                            continue;
+                        };
+                        let s = ConvShape {
+                            cin,
+                            cout,
+                            k,
+                            stride,
+                            pad,
+                            len,
+                            len_out,
+                        };
+                        let mut x = std::vec![0f32; cin * len];
+                        let mut w = std::vec![0f32; cout * cin * k];
+                        let mut b = std::vec![0f32; cout];
+                        fill(&mut x, len as u32);
+                        fill(&mut w, (k * cin) as u32);
+                        fill(&mut b, cout as u32);
+                        let mut want = std::vec![0f32; cout * len_out];
+                        generic::conv1d(&s, &x, &w, &b, Some(0.2), &mut want);
+                        let mut p = std::vec![0f32; packed_len(cout, cin, k)];
+                        pack(cout, cin, k, |o, i, j| w[(o * cin + i) * k + j], &mut p);
+                        let mut pb = std::vec![0f32; cout.div_ceil(NB) * NB];
+                        pack_bias(&b, &mut pb);
+                        let mut got = std::vec![f32::NAN; cout * len_out];
+                        conv1d(isa, &s, &x, &p, &pb, Some(0.2), &mut got);
+                        close(
+                            &got,
+                            &want,
+                            &std::format!(
+                                "{isa:?} conv {cin}->{cout} k{k} s{stride} p{pad} len{len}"
+                            ),
+                        );
+                        // The upsample-folded conv (stride 1).
+                        if stride != 1 || conv_out_len(2 * len, k, 1, pad) != Some(2 * len) {
+                            continue;
+                        }
+                        let Some(taps) = UpTaps::new(k, pad) else {
+                            continue;
+                        };
+                        let width = taps.width();
+                        let mut merged = std::vec![0f32; cout * cin * 2 * width];
+                        for pair in 0..cout * cin {
+                            taps.merge(
+                                &w[pair * k..][..k],
+                                &mut merged[pair * 2 * width..][..2 * width],
+                            );
+                        }
+                        let s2 = ConvShape {
+                            len_out: 2 * len,
+                            ..s
+                        };
+                        let mut want = std::vec![0f32; cout * 2 * len];
+                        generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
+                        let tt = k + 2 * width;
+                        let mut p = std::vec![0f32; packed_len(cout, cin, tt)];
+                        let get = |o: usize, i: usize, j: usize| {
+                            if j < k {
+                                w[(o * cin + i) * k + j]
+                            } else {
+                                merged[(o * cin + i) * 2 * width + j - k]
+                            }
+                        };
+                        pack(cout, cin, tt, get, &mut p);
+                        let mut got = std::vec![f32::NAN; cout * 2 * len];
+                        conv1d_up2(isa, &s2, &taps, &x, &p, &pb, None, &mut got);
+                        close(
+                            &got,
+                            &want,
+                            &std::format!("{isa:?} up2 {cin}->{cout} k{k} p{pad} len{len}"),
+                        );
+                    }
+                }
+            }
+        }
+        if let Ok(req) = std::env::var("TRANSMOMO_REQUIRE_ISA") {
+            for r in req.split(',').filter(|r| !r.is_empty()) {
+                assert!(
+                    Isa::from_name(r).is_some_and(|i| i.is_available()),
+                    "required ISA {r} missing"
+                );
+            }
+        }
+        std::println!("packed conv: {ran} SIMD ISA(s) tested");
+    }
+}
