@@ -12,6 +12,13 @@ pub const NB: usize = 16;
 pub const MAX_R: usize = 8;
 /// Most taps a tile reads per input channel (kernel size, or merged polyphase taps).
 pub const MAX_TAPS: usize = 32;
+/// Most 16-channel blocks one tile computes (more accumulators for short sequences).
+pub const MAX_B: usize = 4;
+/// Output blocks whose weights a driver keeps hot (in L2) while it walks all times.
+const GROUP: usize = 4;
+
+/// A tile's results: `[block][row][channel]`.
+pub type Acc = [[[f32; NB]; MAX_R]; MAX_B];
 
 /// Which kernels a model runs. Only ISAs present on the machine can be selected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,6 +84,29 @@ impl Isa {
             _ => 6,
         }
     }
+
+    /// Most output blocks per tile of `nr` rows (register budget: 32 `zmm`, 16 `ymm`).
+    pub fn max_blocks(self, nr: usize) -> usize {
+        match (self, nr) {
+            (Isa::Avx512, 1..=6) => 4,
+            (Isa::Avx512, _) => 2,
+            (Isa::Avx2Fma, 1) => 3,
+            (Isa::Avx2Fma, 2) => 2,
+            _ => 1,
+        }
+    }
+
+    /// Blocks for a tile of `nr` rows with `left` blocks to go: as many as the registers
+    /// allow (short tiles need several blocks to hide the FMA latency), among the kernel
+    /// shapes instantiated (AVX-512 has 1, 2 and 4).
+    fn blocks(self, nr: usize, left: usize) -> usize {
+        let b = self.max_blocks(nr).min(left).max(1);
+        if self == Isa::Avx512 && b == 3 {
+            2
+        } else {
+            b
+        }
+    }
 }
 
 /// One microkernel call: see `kernels::x86_64` for the formula.
@@ -96,6 +126,9 @@ pub struct Tile<'a> {
     pub idx: [[u32; MAX_TAPS]; MAX_R],
     /// Valid output rows.
     pub nr: usize,
+    /// Output blocks computed, and floats between consecutive blocks' weights in `w`.
+    pub nblk: usize,
+    pub bstride: usize,
     /// The block's 16 biases.
     pub bias: &'a [f32],
 }
@@ -134,26 +167,28 @@ pub fn pack_bias(bias: &[f32], out: &mut [f32]) {
     }
 }
 
-fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut [[f32; NB]; MAX_R]) {
+fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
     #[cfg(target_arch = "x86_64")]
     if super::x86_64::tile(isa, t, acc) {
         return;
     }
     // Portable fallback with the same arithmetic (used only if an ISA is unavailable).
     let _ = isa;
-    for r in 0..t.nr {
-        let mut a = [0f32; NB];
-        a.copy_from_slice(&t.bias[..NB]);
-        for j in 0..t.ntaps {
-            for i in 0..t.cin {
-                let xv = t.x[i * t.len + t.idx[r][j] as usize];
-                let w = &t.w[i * t.wstride + (t.wofs + j) * NB..][..NB];
-                for c in 0..NB {
-                    a[c] += xv * w[c];
+    for (b, block) in acc.iter_mut().enumerate().take(t.nblk) {
+        for r in 0..t.nr {
+            let mut a = [0f32; NB];
+            a.copy_from_slice(&t.bias[b * NB..][..NB]);
+            for j in 0..t.ntaps {
+                for i in 0..t.cin {
+                    let xv = t.x[i * t.len + t.idx[r][j] as usize];
+                    let w = &t.w[b * t.bstride + i * t.wstride + (t.wofs + j) * NB..][..NB];
+                    for c in 0..NB {
+                        a[c] += xv * w[c];
+                    }
                 }
             }
+            block[r] = a;
         }
-        acc[r] = a;
     }
 }
 
@@ -181,46 +216,73 @@ fn scatter(
     }
 }
 
-/// The strided reflection-padded conv of `generic::conv1d`, on packed weights.
-pub fn conv1d(
+/// Runs one tile over blocks `ob0..ob0 + count` (in kernel-sized groups) and scatters it.
+#[allow(clippy::too_many_arguments)]
+fn tiles_over_blocks<'a>(
     isa: Isa,
-    s: &ConvShape,
-    x: &[f32],
-    packed: &[f32],
-    bias: &[f32],
+    mut tile: Tile<'a>,
+    packed: &'a [f32],
+    bias: &'a [f32],
+    ob0: usize,
+    count: usize,
+    cout: usize,
+    ylen: usize,
     slope: Option<f32>,
+    time: impl Fn(usize) -> usize + Copy,
     y: &mut [f32],
+    acc: &mut Acc,
 ) {
+    let bstride = tile.cin * tile.wstride;
+    let mut b0 = 0;
+    while b0 < count {
+        let nblk = isa.blocks(tile.nr, count - b0);
+        let ob = ob0 + b0;
+        tile.w = &packed[ob * bstride..][..nblk * bstride];
+        tile.bias = &bias[ob * NB..][..nblk * NB];
+        tile.nblk = nblk;
+        tile.bstride = bstride;
+        run_tile(isa, &tile, acc);
+        for (b, block) in acc.iter().enumerate().take(nblk) {
+            scatter(block, tile.nr, ob + b, cout, ylen, slope, time, y);
+        }
+        b0 += nblk;
+    }
+}
+
+/// The strided reflection-padded conv of `generic::conv1d`, on packed weights.
+pub fn conv1d(isa: Isa, s: &ConvShape, x: &[f32], packed: &[f32], bias: &[f32], slope: Option<f32>, y: &mut [f32]) {
     let (k, lo) = (s.k, s.len_out);
     let wstride = k * NB;
     let maxr = isa.max_rows();
-    let mut acc = [[0f32; NB]; MAX_R];
-    for ob in 0..s.cout.div_ceil(NB) {
-        let w = &packed[ob * s.cin * wstride..][..s.cin * wstride];
+    let nb = s.cout.div_ceil(NB);
+    let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    for g in (0..nb).step_by(GROUP) {
+        let count = GROUP.min(nb - g);
         let mut t0 = 0;
         while t0 < lo {
             let nr = maxr.min(lo - t0);
             let mut idx = [[0u32; MAX_TAPS]; MAX_R];
             for (r, row) in idx.iter_mut().enumerate().take(nr) {
                 for (kk, v) in row.iter_mut().enumerate().take(k) {
-                    *v =
-                        reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
+                    *v = reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
                 }
             }
             let tile = Tile {
                 x,
                 len: s.len,
                 cin: s.cin,
-                w,
+                w: packed,
                 wstride,
                 wofs: 0,
                 ntaps: k,
                 idx,
                 nr,
-                bias: &bias[ob * NB..][..NB],
+                nblk: 1,
+                bstride: 0,
+                bias,
             };
-            run_tile(isa, &tile, &mut acc);
-            scatter(&acc, nr, ob, s.cout, lo, slope, |r| t0 + r, y);
+            let time = move |r: usize| t0 + r;
+            tiles_over_blocks(isa, tile, packed, bias, g, count, s.cout, lo, slope, time, y, &mut acc);
             t0 += nr;
         }
     }
@@ -244,9 +306,10 @@ pub fn conv1d_up2(
     let width = taps.width();
     let wstride = (k + 2 * width) * NB;
     let maxr = isa.max_rows();
-    let mut acc = [[0f32; NB]; MAX_R];
-    for ob in 0..s.cout.div_ceil(NB) {
-        let w = &packed[ob * s.cin * wstride..][..s.cin * wstride];
+    let nb = s.cout.div_ceil(NB);
+    let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    for g in (0..nb).step_by(GROUP) {
+        let count = GROUP.min(nb - g);
         for phase in 0..2usize {
             let interior = |m: usize| {
                 let lo = (2 * m + phase) as isize - pad;
@@ -280,25 +343,19 @@ pub fn conv1d_up2(
                     x,
                     len,
                     cin: s.cin,
-                    w,
+                    w: packed,
                     wstride,
                     wofs,
                     ntaps,
                     idx,
                     nr,
-                    bias: &bias[ob * NB..][..NB],
+                    nblk: 1,
+                    bstride: 0,
+                    bias,
                 };
-                run_tile(isa, &tile, &mut acc);
-                scatter(
-                    &acc,
-                    nr,
-                    ob,
-                    s.cout,
-                    ulen,
-                    slope,
-                    |r| 2 * (m + r) + phase,
-                    y,
-                );
+                let m0 = m;
+                let time = move |r: usize| 2 * (m0 + r) + phase;
+                tiles_over_blocks(isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, y, &mut acc);
                 m += nr;
             }
         }

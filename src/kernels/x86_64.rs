@@ -9,7 +9,7 @@
 
 use core::arch::x86_64::*;
 
-use super::packed::{Isa, Tile, MAX_R, MAX_TAPS, NB};
+use super::packed::{Acc, Isa, Tile, MAX_R, MAX_TAPS, NB};
 
 /// AVX2 and FMA present (runtime detection with `std`, compile-time target features without).
 pub fn has_avx2_fma() -> bool {
@@ -37,69 +37,78 @@ pub fn has_avx512f() -> bool {
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
-pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut [[f32; NB]; MAX_R]) -> bool {
+pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     assert!(t.nr >= 1 && t.nr <= MAX_R.min(isa.max_rows()) && t.ntaps >= 1 && t.ntaps <= MAX_TAPS);
-    assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= NB);
-    assert!(t.wstride >= (t.wofs + t.ntaps) * NB && t.w.len() >= t.cin * t.wstride);
+    assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
+    assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= t.nblk * NB);
+    assert!(t.wstride >= (t.wofs + t.ntaps) * NB && t.bstride >= t.cin * t.wstride);
+    assert!(t.w.len() >= (t.nblk - 1) * t.bstride + t.cin * t.wstride);
     for row in &t.idx[..t.nr] {
         assert!(row[..t.ntaps].iter().all(|&i| (i as usize) < t.len));
     }
-    // SAFETY: the features were detected (Isa values are only handed out when present, see
-    // `Isa::available`), and the asserts above bound every pointer offset the kernels form.
+    macro_rules! pick {
+        ($f:ident; $($r:literal, $b:literal);*) => {
+            match (t.nr, t.nblk) {
+                $(($r, $b) => $f::<$r, $b>(t, out),)*
+                _ => unreachable!("tile shape checked above"),
+            }
+        };
+    }
+    // SAFETY: `isa` is only selectable when its features are present (`Isa::available`),
+    // and the asserts above bound every offset the kernels form.
     unsafe {
-        match (isa, t.nr) {
-            (Isa::Avx2Fma, 1) => avx2::<1>(t, out),
-            (Isa::Avx2Fma, 2) => avx2::<2>(t, out),
-            (Isa::Avx2Fma, 3) => avx2::<3>(t, out),
-            (Isa::Avx2Fma, 4) => avx2::<4>(t, out),
-            (Isa::Avx2Fma, 5) => avx2::<5>(t, out),
-            (Isa::Avx2Fma, _) => avx2::<6>(t, out),
-            (Isa::Avx512, 1) => avx512::<1>(t, out),
-            (Isa::Avx512, 2) => avx512::<2>(t, out),
-            (Isa::Avx512, 3) => avx512::<3>(t, out),
-            (Isa::Avx512, 4) => avx512::<4>(t, out),
-            (Isa::Avx512, 5) => avx512::<5>(t, out),
-            (Isa::Avx512, 6) => avx512::<6>(t, out),
-            (Isa::Avx512, 7) => avx512::<7>(t, out),
-            (Isa::Avx512, _) => avx512::<8>(t, out),
-            (Isa::Generic, _) => return false,
+        match isa {
+            Isa::Avx2Fma => pick!(avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3),
+            Isa::Avx512 => pick!(avx512;
+                1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1;
+                1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2;
+                1,4; 2,4; 3,4; 4,4; 5,4; 6,4),
+            Isa::Generic => return false,
         }
     }
     true
 }
 
 /// # Safety
-/// AVX2 and FMA must be available; `t` must satisfy the asserts of [`tile`]; `R <= t.nr`
-/// is not required (rows past `nr` repeat row 0's indices, checked as valid).
+/// AVX2 and FMA must be available and `t` must satisfy the asserts of [`tile`], with
+/// `R == t.nr` and `B == t.nblk`.
 #[target_feature(enable = "avx2,fma")]
-unsafe fn avx2<const R: usize>(t: &Tile<'_>, out: &mut [[f32; NB]; MAX_R]) {
+unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): offsets are bounded by the checks in `tile`: i < cin,
-    // idx < len, wofs + j < wstride / NB.
+    // idx < len, wofs + j < wstride / NB, b < nblk.
     unsafe {
-        let mut acc0 = [_mm256_loadu_ps(t.bias.as_ptr()); R];
-        let mut acc1 = [_mm256_loadu_ps(t.bias.as_ptr().add(8)); R];
+        let mut acc = [[[_mm256_setzero_ps(); 2]; B]; R];
+        for r in 0..R {
+            for b in 0..B {
+                acc[r][b][0] = _mm256_loadu_ps(t.bias.as_ptr().add(b * NB));
+                acc[r][b][1] = _mm256_loadu_ps(t.bias.as_ptr().add(b * NB + 8));
+            }
+        }
         for j in 0..t.ntaps {
             let mut xp = [x; R];
             for r in 0..R {
-                xp[r] = x.add(t.idx[r.min(t.nr - 1)][j] as usize);
+                xp[r] = x.add(t.idx[r][j] as usize);
             }
             let mut wp = w.add((t.wofs + j) * NB);
             for _ in 0..t.cin {
-                let w0 = _mm256_loadu_ps(wp);
-                let w1 = _mm256_loadu_ps(wp.add(8));
                 for r in 0..R {
                     let xv = _mm256_set1_ps(*xp[r]);
-                    acc0[r] = _mm256_fmadd_ps(xv, w0, acc0[r]);
-                    acc1[r] = _mm256_fmadd_ps(xv, w1, acc1[r]);
+                    for b in 0..B {
+                        let wb = wp.add(b * t.bstride);
+                        acc[r][b][0] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wb), acc[r][b][0]);
+                        acc[r][b][1] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wb.add(8)), acc[r][b][1]);
+                    }
                     xp[r] = xp[r].add(t.len);
                 }
                 wp = wp.add(t.wstride);
             }
         }
-        for r in 0..R.min(t.nr) {
-            _mm256_storeu_ps(out[r].as_mut_ptr(), acc0[r]);
-            _mm256_storeu_ps(out[r].as_mut_ptr().add(8), acc1[r]);
+        for r in 0..R {
+            for b in 0..B {
+                _mm256_storeu_ps(out[b][r].as_mut_ptr(), acc[r][b][0]);
+                _mm256_storeu_ps(out[b][r].as_mut_ptr().add(8), acc[r][b][1]);
+            }
         }
     }
 }
@@ -107,28 +116,41 @@ unsafe fn avx2<const R: usize>(t: &Tile<'_>, out: &mut [[f32; NB]; MAX_R]) {
 /// # Safety
 /// AVX-512F must be available; as [`avx2`] otherwise.
 #[target_feature(enable = "avx512f")]
-unsafe fn avx512<const R: usize>(t: &Tile<'_>, out: &mut [[f32; NB]; MAX_R]) {
+unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): as in `avx2`.
     unsafe {
-        let mut acc = [_mm512_loadu_ps(t.bias.as_ptr()); R];
+        let mut acc = [[_mm512_setzero_ps(); B]; R];
+        for r in 0..R {
+            for b in 0..B {
+                acc[r][b] = _mm512_loadu_ps(t.bias.as_ptr().add(b * NB));
+            }
+        }
         for j in 0..t.ntaps {
             let mut xp = [x; R];
             for r in 0..R {
-                xp[r] = x.add(t.idx[r.min(t.nr - 1)][j] as usize);
+                xp[r] = x.add(t.idx[r][j] as usize);
             }
             let mut wp = w.add((t.wofs + j) * NB);
             for _ in 0..t.cin {
-                let wv = _mm512_loadu_ps(wp);
+                let mut wv = [_mm512_setzero_ps(); B];
+                for b in 0..B {
+                    wv[b] = _mm512_loadu_ps(wp.add(b * t.bstride));
+                }
                 for r in 0..R {
-                    acc[r] = _mm512_fmadd_ps(_mm512_set1_ps(*xp[r]), wv, acc[r]);
+                    let xv = _mm512_set1_ps(*xp[r]);
+                    for b in 0..B {
+                        acc[r][b] = _mm512_fmadd_ps(xv, wv[b], acc[r][b]);
+                    }
                     xp[r] = xp[r].add(t.len);
                 }
                 wp = wp.add(t.wstride);
             }
         }
-        for r in 0..R.min(t.nr) {
-            _mm512_storeu_ps(out[r].as_mut_ptr(), acc[r]);
+        for r in 0..R {
+            for b in 0..B {
+                _mm512_storeu_ps(out[b][r].as_mut_ptr(), acc[r][b]);
+            }
         }
     }
 }
