@@ -117,7 +117,7 @@ def main():
                 r["ONNX Runtime"] = median_ms(lambda: sess.run(None, feed), a.iters)
             if tract is not None:
                 try:
-                    tm = tract.onnx().model_for_path(path).into_optimized().into_runnable()
+                    tm = tract.onnx().load(path).into_model().into_runnable()
                     r["tract"] = median_ms(lambda: tm.run([x, x]), a.iters)
                 except Exception as e:  # report, do not hide
                     print(f"tract failed at T={t}: {e}", file=sys.stderr)
@@ -125,7 +125,7 @@ def main():
     peers = ["PyTorch eager", "PyTorch JIT", "tract", "ONNX Runtime"]
     print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
           f"{time.strftime('%Y-%m-%d')}; torch {torch.__version__}"
-          + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {getattr(tract, '__version__', '?')}" if tract else ""))
+          + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {tract.version()}" if tract else ""))
     print("| T | libtransmomo | reused target | " + " | ".join(peers) + " |")
     print("|---|---|---|" + "---|" * len(peers))
     for t in frames:

@@ -1,6 +1,8 @@
 //! The SIMD path's weight layout and conv drivers (safe). Weights are repacked once at load
 //! into blocks of [`NB`] output channels, `P[block][in][tap][NB]`, so a microkernel reads one
-//! contiguous vector per (input channel, tap). The drivers own everything irregular —
+//! contiguous vector per (input channel, tap). Only the `k` kernel taps are stored: the
+//! decoder's merged polyphase taps are summed in registers, which halves the bytes a
+//! batch-1 decoder streams (its speed is bound by them). The drivers own everything irregular —
 //! reflection borders, strides, the two upsampling phases, ragged tails — and express it
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
 
@@ -16,6 +18,9 @@ pub const MAX_TAPS: usize = 32;
 pub const MAX_B: usize = 4;
 /// Output blocks whose weights a driver keeps hot (in L2) while it walks all times.
 const GROUP: usize = 4;
+
+/// Marks a tap without a second weight.
+pub const NO_TAP: u8 = u8::MAX;
 
 /// A tile's results: `[block][row][channel]`.
 pub type Acc = [[[f32; NB]; MAX_R]; MAX_B];
@@ -119,8 +124,10 @@ pub struct Tile<'a> {
     pub w: &'a [f32],
     /// Floats per input channel in `w` (`taps_total · NB`).
     pub wstride: usize,
-    /// First tap (in units of `NB` floats) and number of taps read.
-    pub wofs: usize,
+    /// The taps read: tap `j` weighs with packed tap `taps[j][0]`, plus `taps[j][1]` unless
+    /// it is [`NO_TAP`] (a merged polyphase tap is the sum of two kernel taps, added in
+    /// registers so only the `k` original taps are stored and streamed).
+    pub taps: [[u8; 2]; MAX_TAPS],
     pub ntaps: usize,
     /// Input time of each (output row, tap).
     pub idx: [[u32; MAX_TAPS]; MAX_R],
@@ -181,9 +188,16 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
             for j in 0..t.ntaps {
                 for i in 0..t.cin {
                     let xv = t.x[i * t.len + t.idx[r][j] as usize];
-                    let w = &t.w[b * t.bstride + i * t.wstride + (t.wofs + j) * NB..][..NB];
+                    let wt =
+                        |tap: u8| &t.w[b * t.bstride + i * t.wstride + tap as usize * NB..][..NB];
+                    let [ta, tb] = t.taps[j];
                     for c in 0..NB {
-                        a[c] += xv * w[c];
+                        let w = if tb == NO_TAP {
+                            wt(ta)[c]
+                        } else {
+                            wt(ta)[c] + wt(tb)[c]
+                        };
+                        a[c] += xv * w;
                     }
                 }
             }
@@ -250,7 +264,15 @@ fn tiles_over_blocks<'a>(
 }
 
 /// The strided reflection-padded conv of `generic::conv1d`, on packed weights.
-pub fn conv1d(isa: Isa, s: &ConvShape, x: &[f32], packed: &[f32], bias: &[f32], slope: Option<f32>, y: &mut [f32]) {
+pub fn conv1d(
+    isa: Isa,
+    s: &ConvShape,
+    x: &[f32],
+    packed: &[f32],
+    bias: &[f32],
+    slope: Option<f32>,
+    y: &mut [f32],
+) {
     let (k, lo) = (s.k, s.len_out);
     let wstride = k * NB;
     let maxr = isa.max_rows();
@@ -264,7 +286,8 @@ pub fn conv1d(isa: Isa, s: &ConvShape, x: &[f32], packed: &[f32], bias: &[f32], 
             let mut idx = [[0u32; MAX_TAPS]; MAX_R];
             for (r, row) in idx.iter_mut().enumerate().take(nr) {
                 for (kk, v) in row.iter_mut().enumerate().take(k) {
-                    *v = reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
+                    *v =
+                        reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
                 }
             }
             let tile = Tile {
@@ -273,7 +296,7 @@ pub fn conv1d(isa: Isa, s: &ConvShape, x: &[f32], packed: &[f32], bias: &[f32], 
                 cin: s.cin,
                 w: packed,
                 wstride,
-                wofs: 0,
+                taps: core::array::from_fn(|j| [j as u8, NO_TAP]),
                 ntaps: k,
                 idx,
                 nr,
@@ -282,7 +305,9 @@ pub fn conv1d(isa: Isa, s: &ConvShape, x: &[f32], packed: &[f32], bias: &[f32], 
                 bias,
             };
             let time = move |r: usize| t0 + r;
-            tiles_over_blocks(isa, tile, packed, bias, g, count, s.cout, lo, slope, time, y, &mut acc);
+            tiles_over_blocks(
+                isa, tile, packed, bias, g, count, s.cout, lo, slope, time, y, &mut acc,
+            );
             t0 += nr;
         }
     }
@@ -303,8 +328,21 @@ pub fn conv1d_up2(
 ) {
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     let ulen = 2 * len;
-    let width = taps.width();
-    let wstride = (k + 2 * width) * NB;
+    let wstride = k * NB;
+    // Original kernel taps making up each phase's merged taps, in kernel order (the order
+    // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
+    let mut merged = [[[NO_TAP; 2]; MAX_TAPS]; 2];
+    for (phase, m) in merged.iter_mut().enumerate() {
+        for kk in 0..k {
+            let slot = &mut m[taps.slot[phase][kk] as usize];
+            let free = if slot[0] == NO_TAP { 0 } else { 1 };
+            assert!(
+                slot[free] == NO_TAP,
+                "a merged tap sums at most two kernel taps"
+            );
+            slot[free] = kk as u8;
+        }
+    }
     let maxr = isa.max_rows();
     let nb = s.cout.div_ceil(NB);
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
@@ -323,13 +361,13 @@ pub fn conv1d_up2(
                     nr += 1;
                 }
                 let mut idx = [[0u32; MAX_TAPS]; MAX_R];
-                let (wofs, ntaps) = if inner {
+                let (tap_list, ntaps) = if inner {
                     for (r, row) in idx.iter_mut().enumerate().take(nr) {
                         for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
                             *v = (m as isize + r as isize + taps.off[phase][j]) as u32;
                         }
                     }
-                    (k + phase * width, taps.n[phase])
+                    (merged[phase], taps.n[phase])
                 } else {
                     for (r, row) in idx.iter_mut().enumerate().take(nr) {
                         for (kk, v) in row.iter_mut().enumerate().take(k) {
@@ -337,7 +375,7 @@ pub fn conv1d_up2(
                                 as u32;
                         }
                     }
-                    (0, k)
+                    (core::array::from_fn(|j| [j as u8, NO_TAP]), k)
                 };
                 let tile = Tile {
                     x,
@@ -345,7 +383,7 @@ pub fn conv1d_up2(
                     cin: s.cin,
                     w: packed,
                     wstride,
-                    wofs,
+                    taps: tap_list,
                     ntaps,
                     idx,
                     nr,
@@ -355,7 +393,9 @@ pub fn conv1d_up2(
                 };
                 let m0 = m;
                 let time = move |r: usize| 2 * (m0 + r) + phase;
-                tiles_over_blocks(isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, y, &mut acc);
+                tiles_over_blocks(
+                    isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, y, &mut acc,
+                );
                 m += nr;
             }
         }
@@ -467,16 +507,8 @@ mod tests {
                         };
                         let mut want = std::vec![0f32; cout * 2 * len];
                         generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
-                        let tt = k + 2 * width;
-                        let mut p = std::vec![0f32; packed_len(cout, cin, tt)];
-                        let get = |o: usize, i: usize, j: usize| {
-                            if j < k {
-                                w[(o * cin + i) * k + j]
-                            } else {
-                                merged[(o * cin + i) * 2 * width + j - k]
-                            }
-                        };
-                        pack(cout, cin, tt, get, &mut p);
+                        let mut p = std::vec![0f32; packed_len(cout, cin, k)];
+                        pack(cout, cin, k, |o, i, j| w[(o * cin + i) * k + j], &mut p);
                         let mut got = std::vec![f32::NAN; cout * 2 * len];
                         conv1d_up2(isa, &s2, &taps, &x, &p, &pb, None, &mut got);
                         close(

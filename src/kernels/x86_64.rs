@@ -1,7 +1,8 @@
 //! x86_64 microkernels (AVX2+FMA, AVX-512F) of the packed conv in [`super::packed`].
 //!
 //! One call computes a tile of `R` output times × 16 output channels:
-//! `out[r][c] = bias[c] + Σ_i Σ_j w[i][wofs + j][c] · x[i·len + idx[r][j]]`, vectorised over
+//! `out[r][c] = bias[c] + Σ_i Σ_j (w[i][a_j][c] + w[i][b_j][c]) · x[i·len + idx[r][j]]` (the
+//! second weight only for merged polyphase taps), vectorised over
 //! the 16 channels (two `ymm` or one `zmm`), broadcasting each input sample. The loop over
 //! input channels is innermost, so each tap's `R` input pointers just step by `len`.
 //! Reflection borders, strides and the upsample phases are all in the index table, which
@@ -9,7 +10,7 @@
 
 use core::arch::x86_64::*;
 
-use super::packed::{Acc, Isa, Tile, MAX_R, MAX_TAPS, NB};
+use super::packed::{Acc, Isa, Tile, MAX_R, MAX_TAPS, NB, NO_TAP};
 
 /// AVX2 and FMA present (runtime detection with `std`, compile-time target features without).
 pub fn has_avx2_fma() -> bool {
@@ -41,7 +42,10 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     assert!(t.nr >= 1 && t.nr <= MAX_R.min(isa.max_rows()) && t.ntaps >= 1 && t.ntaps <= MAX_TAPS);
     assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
     assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= t.nblk * NB);
-    assert!(t.wstride >= (t.wofs + t.ntaps) * NB && t.bstride >= t.cin * t.wstride);
+    assert!(t.bstride >= t.cin * t.wstride);
+    for &[a, b] in &t.taps[..t.ntaps] {
+        assert!((a as usize) < t.wstride / NB && (b == NO_TAP || (b as usize) < t.wstride / NB));
+    }
     assert!(t.w.len() >= (t.nblk - 1) * t.bstride + t.cin * t.wstride);
     for row in &t.idx[..t.nr] {
         assert!(row[..t.ntaps].iter().all(|&i| (i as usize) < t.len));
@@ -76,7 +80,7 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
 unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): offsets are bounded by the checks in `tile`: i < cin,
-    // idx < len, wofs + j < wstride / NB, b < nblk.
+    // idx < len, taps < wstride / NB, b < nblk.
     unsafe {
         let mut acc = [[[_mm256_setzero_ps(); 2]; B]; R];
         for r in 0..R {
@@ -90,14 +94,30 @@ unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let mut wp = w.add((t.wofs + j) * NB);
+            let [ta, tb] = t.taps[j];
+            let mut wp = w.add(ta as usize * NB);
+            // The second tap's offset from the first (0 and unused for a single tap).
+            let d = if tb == NO_TAP {
+                0
+            } else {
+                (tb as usize * NB) as isize - (ta as usize * NB) as isize
+            };
             for _ in 0..t.cin {
+                let mut wv = [[_mm256_setzero_ps(); 2]; B];
+                for b in 0..B {
+                    let wb = wp.add(b * t.bstride);
+                    wv[b][0] = _mm256_loadu_ps(wb);
+                    wv[b][1] = _mm256_loadu_ps(wb.add(8));
+                    if tb != NO_TAP {
+                        wv[b][0] = _mm256_add_ps(wv[b][0], _mm256_loadu_ps(wb.offset(d)));
+                        wv[b][1] = _mm256_add_ps(wv[b][1], _mm256_loadu_ps(wb.offset(d + 8)));
+                    }
+                }
                 for r in 0..R {
                     let xv = _mm256_set1_ps(*xp[r]);
                     for b in 0..B {
-                        let wb = wp.add(b * t.bstride);
-                        acc[r][b][0] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wb), acc[r][b][0]);
-                        acc[r][b][1] = _mm256_fmadd_ps(xv, _mm256_loadu_ps(wb.add(8)), acc[r][b][1]);
+                        acc[r][b][0] = _mm256_fmadd_ps(xv, wv[b][0], acc[r][b][0]);
+                        acc[r][b][1] = _mm256_fmadd_ps(xv, wv[b][1], acc[r][b][1]);
                     }
                     xp[r] = xp[r].add(t.len);
                 }
@@ -131,11 +151,21 @@ unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let mut wp = w.add((t.wofs + j) * NB);
+            let [ta, tb] = t.taps[j];
+            let mut wp = w.add(ta as usize * NB);
+            let d = if tb == NO_TAP {
+                0
+            } else {
+                (tb as usize * NB) as isize - (ta as usize * NB) as isize
+            };
             for _ in 0..t.cin {
                 let mut wv = [_mm512_setzero_ps(); B];
                 for b in 0..B {
-                    wv[b] = _mm512_loadu_ps(wp.add(b * t.bstride));
+                    let wb = wp.add(b * t.bstride);
+                    wv[b] = _mm512_loadu_ps(wb);
+                    if tb != NO_TAP {
+                        wv[b] = _mm512_add_ps(wv[b], _mm512_loadu_ps(wb.offset(d)));
+                    }
                 }
                 for r in 0..R {
                     let xv = _mm512_set1_ps(*xp[r]);

@@ -29,10 +29,10 @@ pub struct Layer {
 }
 
 impl Layer {
-    /// Taps per (out, in) pair in the packed layout: the kernel, plus both phases' merged
-    /// taps for an upsample-folded layer.
+    /// Taps per (out, in) pair in the packed layout: the kernel's (merged polyphase taps
+    /// are summed in registers).
     pub(crate) fn packed_taps(&self) -> usize {
-        self.k + self.up.map_or(0, |(t, _)| 2 * t.width())
+        self.k
     }
 }
 

@@ -123,15 +123,10 @@ impl<S: AsRef<[f32]>> Model<S> {
                         );
                     }
                 }
-                // The SIMD layout: original taps, then (decoder) the merged ones.
+                // The SIMD layout: 16-channel blocks of the kernel taps.
                 let (src, dst) = store.split_at_mut(l.packed);
                 let n = packed::packed_len(l.cout, l.cin, l.packed_taps());
-                let get = |o: usize, i: usize, j: usize| match l.up {
-                    Some((taps, moff)) if j >= l.k => {
-                        src[moff + (o * l.cin + i) * 2 * taps.width() + j - l.k]
-                    }
-                    _ => src[l.w + (o * l.cin + i) * l.k + j],
-                };
+                let get = |o: usize, i: usize, j: usize| src[l.w + (o * l.cin + i) * l.k + j];
                 packed::pack(l.cout, l.cin, l.packed_taps(), get, &mut dst[..n]);
                 let nb = l.cout.div_ceil(packed::NB) * packed::NB;
                 packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
