@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! The SIMD path's weight layout and conv drivers (safe). Weights are repacked once at load
 //! into blocks of [`NB`] output channels, `P[block][in][tap][NB]`, so a microkernel reads one
 //! contiguous vector per (input channel, tap). Only the `k` kernel taps are stored: the
@@ -18,6 +19,45 @@ pub const MAX_TAPS: usize = 32;
 pub const MAX_B: usize = 4;
 /// Output blocks whose weights a driver keeps hot (in L2) while it walks all times.
 const GROUP: usize = 4;
+
+/// How packed weights are stored: `f32`, or a 16-bit file's own format (exact: the values
+/// came from it), two per `f32` slot, widened in registers. Halves the bytes a batch-1 run
+/// streams for F16/BF16 weight files.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WFormat {
+    F32,
+    F16,
+    Bf16,
+}
+
+impl WFormat {
+    /// `f32` slots holding `elems` weights.
+    pub fn slots(self, elems: usize) -> usize {
+        match self {
+            WFormat::F32 => elems,
+            _ => elems.div_ceil(2),
+        }
+    }
+
+    /// Weight `e` of a packed slice.
+    #[inline]
+    pub fn get(self, w: &[f32], e: usize) -> f32 {
+        let half = || (w[e / 2].to_bits() >> (16 * (e % 2))) as u16;
+        match self {
+            WFormat::F32 => w[e],
+            WFormat::F16 => half::f16::from_bits(half()).to_f32(),
+            WFormat::Bf16 => half::bf16::from_bits(half()).to_f32(),
+        }
+    }
+
+    fn bits(self, v: f32) -> u32 {
+        match self {
+            WFormat::F32 => v.to_bits(),
+            WFormat::F16 => u32::from(half::f16::from_f32(v).to_bits()),
+            WFormat::Bf16 => u32::from(half::bf16::from_f32(v).to_bits()),
+        }
+    }
+}
 
 /// Marks a tap without a second weight.
 pub const NO_TAP: u8 = u8::MAX;
@@ -120,8 +160,10 @@ pub struct Tile<'a> {
     pub x: &'a [f32],
     pub len: usize,
     pub cin: usize,
-    /// The output block's packed weights `(cin, wstride)`.
+    /// The output blocks' packed weights `(nblk, cin, wstride)` (in `fmt`; strides and tap
+    /// offsets count weights, not slots).
     pub w: &'a [f32],
+    pub fmt: WFormat,
     /// Floats per input channel in `w` (`taps_total · NB`).
     pub wstride: usize,
     /// The taps read: tap `j` weighs with packed tap `taps[j][0]`, plus `taps[j][1]` unless
@@ -145,25 +187,39 @@ pub fn packed_len(cout: usize, cin: usize, taps_total: usize) -> usize {
     cout.div_ceil(NB) * cin * taps_total * NB
 }
 
-/// Packs `(out, in, taps)` weights (`w` gives tap `j` of pair `(o, i)` through `get`) into
-/// `P[block][in][tap][NB]`, zero-padding the last block.
+/// Packs `(out, in, taps)` weights (`get(o, i, j)`) into `P[block][in][tap][NB]` in `fmt`,
+/// zero-padding the last block.
 pub fn pack(
     cout: usize,
     cin: usize,
     taps: usize,
+    fmt: WFormat,
     get: impl Fn(usize, usize, usize) -> f32,
     out: &mut [f32],
 ) {
-    debug_assert_eq!(out.len(), packed_len(cout, cin, taps));
-    for (ob, block) in out.chunks_exact_mut(cin * taps * NB).enumerate() {
-        for i in 0..cin {
-            for j in 0..taps {
-                for c in 0..NB {
-                    let o = ob * NB + c;
-                    block[(i * taps + j) * NB + c] = if o < cout { get(o, i, j) } else { 0.0 };
-                }
-            }
+    let n = packed_len(cout, cin, taps);
+    debug_assert_eq!(out.len(), fmt.slots(n));
+    let value = |e: usize| {
+        let (ob, rest) = (e / (cin * taps * NB), e % (cin * taps * NB));
+        let (i, j, c) = (rest / (taps * NB), rest / NB % taps, rest % NB);
+        let o = ob * NB + c;
+        if o < cout {
+            get(o, i, j)
+        } else {
+            0.0
         }
+    };
+    match fmt {
+        WFormat::F32 => out.iter_mut().enumerate().for_each(|(e, v)| *v = value(e)),
+        _ => out.iter_mut().enumerate().for_each(|(slot, v)| {
+            let lo = fmt.bits(value(2 * slot));
+            let hi = if 2 * slot + 1 < n {
+                fmt.bits(value(2 * slot + 1))
+            } else {
+                0
+            };
+            *v = f32::from_bits(lo | hi << 16);
+        }),
     }
 }
 
@@ -188,14 +244,16 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
             for j in 0..t.ntaps {
                 for i in 0..t.cin {
                     let xv = t.x[i * t.len + t.idx[r][j] as usize];
-                    let wt =
-                        |tap: u8| &t.w[b * t.bstride + i * t.wstride + tap as usize * NB..][..NB];
+                    let wt = |tap: u8, c: usize| {
+                        t.fmt
+                            .get(t.w, b * t.bstride + i * t.wstride + tap as usize * NB + c)
+                    };
                     let [ta, tb] = t.taps[j];
                     for c in 0..NB {
                         let w = if tb == NO_TAP {
-                            wt(ta)[c]
+                            wt(ta, c)
                         } else {
-                            wt(ta)[c] + wt(tb)[c]
+                            wt(ta, c) + wt(tb, c)
                         };
                         a[c] += xv * w;
                     }
@@ -251,7 +309,7 @@ fn tiles_over_blocks<'a>(
     while b0 < count {
         let nblk = isa.blocks(tile.nr, count - b0);
         let ob = ob0 + b0;
-        tile.w = &packed[ob * bstride..][..nblk * bstride];
+        tile.w = &packed[tile.fmt.slots(ob * bstride)..][..tile.fmt.slots(nblk * bstride)];
         tile.bias = &bias[ob * NB..][..nblk * NB];
         tile.nblk = nblk;
         tile.bstride = bstride;
@@ -269,6 +327,7 @@ pub fn conv1d(
     s: &ConvShape,
     x: &[f32],
     packed: &[f32],
+    fmt: WFormat,
     bias: &[f32],
     slope: Option<f32>,
     y: &mut [f32],
@@ -295,6 +354,7 @@ pub fn conv1d(
                 len: s.len,
                 cin: s.cin,
                 w: packed,
+                fmt,
                 wstride,
                 taps: core::array::from_fn(|j| [j as u8, NO_TAP]),
                 ntaps: k,
@@ -322,6 +382,7 @@ pub fn conv1d_up2(
     taps: &UpTaps,
     x: &[f32],
     packed: &[f32],
+    fmt: WFormat,
     bias: &[f32],
     slope: Option<f32>,
     y: &mut [f32],
@@ -382,6 +443,7 @@ pub fn conv1d_up2(
                     len,
                     cin: s.cin,
                     w: packed,
+                    fmt,
                     wstride,
                     taps: tap_list,
                     ntaps,
@@ -471,19 +533,31 @@ mod tests {
                         fill(&mut x, len as u32);
                         fill(&mut w, (k * cin) as u32);
                         fill(&mut b, cout as u32);
+                        // Weights exactly representable in the storage format under test.
+                        let fmt = [WFormat::F32, WFormat::F16, WFormat::Bf16][len % 3];
+                        for v in w.iter_mut() {
+                            *v = fmt.get(&[f32::from_bits(fmt.bits(*v))], 0);
+                        }
                         let mut want = std::vec![0f32; cout * len_out];
                         generic::conv1d(&s, &x, &w, &b, Some(0.2), &mut want);
-                        let mut p = std::vec![0f32; packed_len(cout, cin, k)];
-                        pack(cout, cin, k, |o, i, j| w[(o * cin + i) * k + j], &mut p);
+                        let mut p = std::vec![0f32; fmt.slots(packed_len(cout, cin, k))];
+                        pack(
+                            cout,
+                            cin,
+                            k,
+                            fmt,
+                            |o, i, j| w[(o * cin + i) * k + j],
+                            &mut p,
+                        );
                         let mut pb = std::vec![0f32; cout.div_ceil(NB) * NB];
                         pack_bias(&b, &mut pb);
                         let mut got = std::vec![f32::NAN; cout * len_out];
-                        conv1d(isa, &s, &x, &p, &pb, Some(0.2), &mut got);
+                        conv1d(isa, &s, &x, &p, fmt, &pb, Some(0.2), &mut got);
                         close(
                             &got,
                             &want,
                             &std::format!(
-                                "{isa:?} conv {cin}->{cout} k{k} s{stride} p{pad} len{len}"
+                                "{isa:?} {fmt:?} conv {cin}->{cout} k{k} s{stride} p{pad} len{len}"
                             ),
                         );
                         // The upsample-folded conv (stride 1).
@@ -507,14 +581,12 @@ mod tests {
                         };
                         let mut want = std::vec![0f32; cout * 2 * len];
                         generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
-                        let mut p = std::vec![0f32; packed_len(cout, cin, k)];
-                        pack(cout, cin, k, |o, i, j| w[(o * cin + i) * k + j], &mut p);
                         let mut got = std::vec![f32::NAN; cout * 2 * len];
-                        conv1d_up2(isa, &s2, &taps, &x, &p, &pb, None, &mut got);
+                        conv1d_up2(isa, &s2, &taps, &x, &p, fmt, &pb, None, &mut got);
                         close(
                             &got,
                             &want,
-                            &std::format!("{isa:?} up2 {cin}->{cout} k{k} p{pad} len{len}"),
+                            &std::format!("{isa:?} {fmt:?} up2 {cin}->{cout} k{k} p{pad} len{len}"),
                         );
                     }
                 }

@@ -10,17 +10,23 @@
 
 use core::arch::x86_64::*;
 
-use super::packed::{Acc, Isa, Tile, MAX_R, MAX_TAPS, NB, NO_TAP};
+use super::packed::{Acc, Isa, Tile, WFormat, MAX_R, MAX_TAPS, NB, NO_TAP};
 
 /// AVX2 and FMA present (runtime detection with `std`, compile-time target features without).
 pub fn has_avx2_fma() -> bool {
     #[cfg(feature = "std")]
     {
-        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("f16c")
     }
     #[cfg(not(feature = "std"))]
     {
-        cfg!(all(target_feature = "avx2", target_feature = "fma"))
+        cfg!(all(
+            target_feature = "avx2",
+            target_feature = "fma",
+            target_feature = "f16c"
+        ))
     }
 }
 
@@ -46,14 +52,18 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     for &[a, b] in &t.taps[..t.ntaps] {
         assert!((a as usize) < t.wstride / NB && (b == NO_TAP || (b as usize) < t.wstride / NB));
     }
-    assert!(t.w.len() >= (t.nblk - 1) * t.bstride + t.cin * t.wstride);
+    assert!(t.w.len() >= t.fmt.slots((t.nblk - 1) * t.bstride + t.cin * t.wstride));
     for row in &t.idx[..t.nr] {
         assert!(row[..t.ntaps].iter().all(|&i| (i as usize) < t.len));
     }
     macro_rules! pick {
         ($f:ident; $($r:literal, $b:literal);*) => {
-            match (t.nr, t.nblk) {
-                $(($r, $b) => $f::<$r, $b>(t, out),)*
+            match (t.nr, t.nblk, t.fmt) {
+                $(
+                    ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
+                    ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
+                    ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
+                )*
                 _ => unreachable!("tile shape checked above"),
             }
         };
@@ -73,11 +83,53 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     true
 }
 
+const F32: u8 = 0;
+const F16: u8 = 1;
+const BF16: u8 = 2;
+
+/// Eight weights from element `e` of `w` stored as format `F`.
+///
 /// # Safety
-/// AVX2 and FMA must be available and `t` must satisfy the asserts of [`tile`], with
+/// AVX2, F16C must be available; `w` must hold `e + 8` weights.
+#[inline(always)]
+unsafe fn ld8<const F: u8>(w: *const f32, e: isize) -> __m256 {
+    // SAFETY: forwarded contract; 16-bit formats pack two weights per f32 slot.
+    unsafe {
+        match F {
+            F32 => _mm256_loadu_ps(w.offset(e)),
+            F16 => _mm256_cvtph_ps(_mm_loadu_si128(w.cast::<u16>().offset(e).cast())),
+            _ => _mm256_castsi256_ps(_mm256_slli_epi32(
+                _mm256_cvtepu16_epi32(_mm_loadu_si128(w.cast::<u16>().offset(e).cast())),
+                16,
+            )),
+        }
+    }
+}
+
+/// Sixteen weights from element `e` of `w` stored as format `F`.
+///
+/// # Safety
+/// AVX-512F must be available; `w` must hold `e + 16` weights.
+#[inline(always)]
+unsafe fn ld16<const F: u8>(w: *const f32, e: isize) -> __m512 {
+    // SAFETY: forwarded contract.
+    unsafe {
+        match F {
+            F32 => _mm512_loadu_ps(w.offset(e)),
+            F16 => _mm512_cvtph_ps(_mm256_loadu_si256(w.cast::<u16>().offset(e).cast())),
+            _ => _mm512_castsi512_ps(_mm512_slli_epi32(
+                _mm512_cvtepu16_epi32(_mm256_loadu_si256(w.cast::<u16>().offset(e).cast())),
+                16,
+            )),
+        }
+    }
+}
+
+/// # Safety
+/// AVX2, FMA and F16C must be available and `t` must satisfy the asserts of [`tile`], with
 /// `R == t.nr` and `B == t.nblk`.
-#[target_feature(enable = "avx2,fma")]
-unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
+#[target_feature(enable = "avx2,fma,f16c")]
+unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): offsets are bounded by the checks in `tile`: i < cin,
     // idx < len, taps < wstride / NB, b < nblk.
@@ -95,7 +147,7 @@ unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
             let [ta, tb] = t.taps[j];
-            let mut wp = w.add(ta as usize * NB);
+            let mut we = (ta as usize * NB) as isize;
             // The second tap's offset from the first (0 and unused for a single tap).
             let d = if tb == NO_TAP {
                 0
@@ -105,12 +157,12 @@ unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
             for _ in 0..t.cin {
                 let mut wv = [[_mm256_setzero_ps(); 2]; B];
                 for b in 0..B {
-                    let wb = wp.add(b * t.bstride);
-                    wv[b][0] = _mm256_loadu_ps(wb);
-                    wv[b][1] = _mm256_loadu_ps(wb.add(8));
+                    let wb = we + (b * t.bstride) as isize;
+                    wv[b][0] = ld8::<F>(w, wb);
+                    wv[b][1] = ld8::<F>(w, wb + 8);
                     if tb != NO_TAP {
-                        wv[b][0] = _mm256_add_ps(wv[b][0], _mm256_loadu_ps(wb.offset(d)));
-                        wv[b][1] = _mm256_add_ps(wv[b][1], _mm256_loadu_ps(wb.offset(d + 8)));
+                        wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + d));
+                        wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + d + 8));
                     }
                 }
                 for r in 0..R {
@@ -121,7 +173,7 @@ unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
                     }
                     xp[r] = xp[r].add(t.len);
                 }
-                wp = wp.add(t.wstride);
+                we += t.wstride as isize;
             }
         }
         for r in 0..R {
@@ -136,7 +188,7 @@ unsafe fn avx2<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
 /// # Safety
 /// AVX-512F must be available; as [`avx2`] otherwise.
 #[target_feature(enable = "avx512f")]
-unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
+unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): as in `avx2`.
     unsafe {
@@ -152,7 +204,7 @@ unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
             let [ta, tb] = t.taps[j];
-            let mut wp = w.add(ta as usize * NB);
+            let mut we = (ta as usize * NB) as isize;
             let d = if tb == NO_TAP {
                 0
             } else {
@@ -161,10 +213,10 @@ unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
             for _ in 0..t.cin {
                 let mut wv = [_mm512_setzero_ps(); B];
                 for b in 0..B {
-                    let wb = wp.add(b * t.bstride);
-                    wv[b] = _mm512_loadu_ps(wb);
+                    let wb = we + (b * t.bstride) as isize;
+                    wv[b] = ld16::<F>(w, wb);
                     if tb != NO_TAP {
-                        wv[b] = _mm512_add_ps(wv[b], _mm512_loadu_ps(wb.offset(d)));
+                        wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + d));
                     }
                 }
                 for r in 0..R {
@@ -174,7 +226,7 @@ unsafe fn avx512<const R: usize, const B: usize>(t: &Tile<'_>, out: &mut Acc) {
                     }
                     xp[r] = xp[r].add(t.len);
                 }
-                wp = wp.add(t.wstride);
+                we += t.wstride as isize;
             }
         }
         for r in 0..R {

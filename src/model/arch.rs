@@ -11,7 +11,7 @@ use crate::skeleton::JOINTS;
 pub const MAX_LAYERS: usize = 8;
 
 /// One conv layer and where its parameters sit in model storage.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct Layer {
     pub cin: usize,
     pub cout: usize,
@@ -26,6 +26,8 @@ pub struct Layer {
     /// Offsets of the SIMD layout: packed weights (`kernels::packed`) and padded bias.
     pub(crate) packed: usize,
     pub(crate) bias_p: usize,
+    /// How the packed weights are stored: the file's 16-bit format when it has one.
+    pub(crate) wfmt: packed::WFormat,
 }
 
 impl Layer {
@@ -371,7 +373,19 @@ impl Arch {
             return Err(Error::MissingTensor(Name::new(name)));
         }
 
-        let mut layers = [Layer::default(); MAX_LAYERS];
+        let mut layers = [Layer {
+            cin: 0,
+            cout: 0,
+            k: 0,
+            stride: 0,
+            pad: 0,
+            w: 0,
+            b: 0,
+            up: None,
+            packed: 0,
+            bias_p: 0,
+            wfmt: packed::WFormat::F32,
+        }; MAX_LAYERS];
         for (i, layer) in layers[..n].iter_mut().enumerate() {
             let idx = conv_index(part, i, pool.is_some(), n);
             let wname = tensor_name(&mut buf, part, idx, "weight");
@@ -409,6 +423,11 @@ impl Arch {
                 up: None,
                 packed: 0,
                 bias_p: 0,
+                wfmt: match w.dtype {
+                    crate::loader::Dtype::F16 => packed::WFormat::F16,
+                    crate::loader::Dtype::BF16 => packed::WFormat::Bf16,
+                    _ => packed::WFormat::F32,
+                },
             };
         }
         for i in 1..n {
@@ -440,7 +459,11 @@ impl Arch {
                 *next += layer.cout * layer.cin * 2 * taps.width();
             }
             layer.packed = *next;
-            *next += packed::packed_len(layer.cout, layer.cin, layer.packed_taps());
+            *next += layer.wfmt.slots(packed::packed_len(
+                layer.cout,
+                layer.cin,
+                layer.packed_taps(),
+            ));
             layer.bias_p = *next;
             *next += layer.cout.div_ceil(packed::NB) * packed::NB;
         }

@@ -125,9 +125,11 @@ impl<S: AsRef<[f32]>> Model<S> {
                 }
                 // The SIMD layout: 16-channel blocks of the kernel taps.
                 let (src, dst) = store.split_at_mut(l.packed);
-                let n = packed::packed_len(l.cout, l.cin, l.packed_taps());
+                let n = l
+                    .wfmt
+                    .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
                 let get = |o: usize, i: usize, j: usize| src[l.w + (o * l.cin + i) * l.k + j];
-                packed::pack(l.cout, l.cin, l.packed_taps(), get, &mut dst[..n]);
+                packed::pack(l.cout, l.cin, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
                 let nb = l.cout.div_ceil(packed::NB) * packed::NB;
                 packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
             }
@@ -249,17 +251,20 @@ impl<S: AsRef<[f32]>> Model<S> {
             let b = &store[l.b..][..l.cout];
             let y = &mut dst[..l.cout * len_out];
             let simd = self.isa != Isa::Generic && l.k <= packed::MAX_TAPS;
-            let pw = &store[l.packed..][..packed::packed_len(l.cout, l.cin, l.packed_taps())];
+            let pn = l
+                .wfmt
+                .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
+            let pw = &store[l.packed..][..pn];
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
                 Some((taps, _)) if simd => {
-                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, pb, slope, y)
+                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, l.wfmt, pb, slope, y)
                 }
                 Some((taps, moff)) => {
                     let merged = &store[moff..][..l.cout * l.cin * 2 * taps.width()];
                     conv1d_up2(&s, &taps, src, w, merged, b, slope, y);
                 }
-                None if simd => packed::conv1d(self.isa, &s, src, pw, pb, slope, y),
+                None if simd => packed::conv1d(self.isa, &s, src, pw, l.wfmt, pb, slope, y),
                 None => conv1d(&s, src, w, b, slope, y),
             }
             len = len_out;
