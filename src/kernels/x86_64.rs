@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! x86_64 microkernels (AVX2+FMA, AVX-512F) of the packed conv in [`super::packed`].
 //!
 //! One call computes a tile of `R` output times × 16 output channels:
