@@ -32,7 +32,7 @@ fn check_ptr<T>(p: *const T, n: usize) -> Res {
     if p.is_null() {
         return Err(tm_status::TM_NULL_PARAMETER);
     }
-    if (p as usize) % std::mem::align_of::<T>() != 0 {
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(tm_status::TM_MISALIGNED);
     }
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
@@ -89,7 +89,7 @@ pub unsafe fn put<T>(p: *mut T, v: T) -> Res {
     if p.is_null() {
         return Err(tm_status::TM_NULL_PARAMETER);
     }
-    if (p as usize) % std::mem::align_of::<T>() != 0 {
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(tm_status::TM_MISALIGNED);
     }
     // SAFETY: non-null and aligned; the caller promises it is writable.
