@@ -16,7 +16,7 @@ pub const MAX_R: usize = 8;
 /// Most taps a tile reads per input channel (kernel size, or merged polyphase taps).
 pub const MAX_TAPS: usize = 32;
 /// Most 16-channel blocks one tile computes (more accumulators for short sequences).
-pub const MAX_B: usize = 4;
+pub const MAX_B: usize = 8;
 /// Output blocks whose weights a driver keeps hot (in L2) while it walks all times.
 const GROUP: usize = 4;
 
@@ -59,7 +59,7 @@ impl WFormat {
     }
 }
 
-/// Marks a tap without a second weight.
+/// Ends a tap group shorter than 4.
 pub const NO_TAP: u8 = u8::MAX;
 
 /// A tile's results: `[block][row][channel]`.
@@ -133,7 +133,8 @@ impl Isa {
     /// Most output blocks per tile of `nr` rows (register budget: 32 `zmm`, 16 `ymm`).
     pub fn max_blocks(self, nr: usize) -> usize {
         match (self, nr) {
-            (Isa::Avx512, 1..=6) => 4,
+            (Isa::Avx512, 1..=2) => 8,
+            (Isa::Avx512, 3..=6) => 4,
             (Isa::Avx512, _) => 2,
             (Isa::Avx2Fma, 1) => 3,
             (Isa::Avx2Fma, 2) => 2,
@@ -143,11 +144,11 @@ impl Isa {
 
     /// Blocks for a tile of `nr` rows with `left` blocks to go: as many as the registers
     /// allow (short tiles need several blocks to hide the FMA latency), among the kernel
-    /// shapes instantiated (AVX-512 has 1, 2 and 4).
+    /// shapes instantiated (AVX-512 has 1, 2, 4 and 8).
     fn blocks(self, nr: usize, left: usize) -> usize {
         let b = self.max_blocks(nr).min(left).max(1);
-        if self == Isa::Avx512 && b == 3 {
-            2
+        if self == Isa::Avx512 {
+            1 << (usize::BITS - 1 - b.leading_zeros())
         } else {
             b
         }
@@ -166,10 +167,11 @@ pub struct Tile<'a> {
     pub fmt: WFormat,
     /// Floats per input channel in `w` (`taps_total · NB`).
     pub wstride: usize,
-    /// The taps read: tap `j` weighs with packed tap `taps[j][0]`, plus `taps[j][1]` unless
-    /// it is [`NO_TAP`] (a merged polyphase tap is the sum of two kernel taps, added in
-    /// registers so only the `k` original taps are stored and streamed).
-    pub taps: [[u8; 2]; MAX_TAPS],
+    /// The taps read: tap `j` weighs with the sum of packed kernel taps `taps[j]` (up to 4,
+    /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps, a reflected border
+    /// output sums the taps that land on the same input sample; the sums are formed in
+    /// registers, so only the `k` kernel taps are stored and streamed.
+    pub taps: [[u8; 4]; MAX_TAPS],
     pub ntaps: usize,
     /// Input time of each (output row, tap).
     pub idx: [[u32; MAX_TAPS]; MAX_R],
@@ -180,6 +182,11 @@ pub struct Tile<'a> {
     pub bstride: usize,
     /// The block's 16 biases.
     pub bias: &'a [f32],
+}
+
+/// A tap group holding kernel tap `j` alone.
+fn single(j: usize) -> [u8; 4] {
+    [j as u8, NO_TAP, NO_TAP, NO_TAP]
 }
 
 /// Floats of packed weights for a layer with `taps_total` taps per (out, in) pair.
@@ -248,14 +255,12 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
                         t.fmt
                             .get(t.w, b * t.bstride + i * t.wstride + tap as usize * NB + c)
                     };
-                    let [ta, tb] = t.taps[j];
                     for c in 0..NB {
-                        let w = if tb == NO_TAP {
-                            wt(ta, c)
-                        } else {
-                            wt(ta, c) + wt(tb, c)
-                        };
-                        a[c] += xv * w;
+                        let group = t.taps[j].iter().take_while(|&&q| q != NO_TAP);
+                        let w = group.fold(None, |acc: Option<f32>, &q| {
+                            Some(acc.map_or(wt(q, c), |a| a + wt(q, c)))
+                        });
+                        a[c] += xv * w.unwrap_or(0.0);
                     }
                 }
             }
@@ -356,7 +361,7 @@ pub fn conv1d(
                 w: packed,
                 fmt,
                 wstride,
-                taps: core::array::from_fn(|j| [j as u8, NO_TAP]),
+                taps: core::array::from_fn(|j| single(j)),
                 ntaps: k,
                 idx,
                 nr,
@@ -392,7 +397,7 @@ pub fn conv1d_up2(
     let wstride = k * NB;
     // Original kernel taps making up each phase's merged taps, in kernel order (the order
     // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
-    let mut merged = [[[NO_TAP; 2]; MAX_TAPS]; 2];
+    let mut merged = [[[NO_TAP; 4]; MAX_TAPS]; 2];
     for (phase, m) in merged.iter_mut().enumerate() {
         for kk in 0..k {
             let slot = &mut m[taps.slot[phase][kk] as usize];
@@ -418,7 +423,8 @@ pub fn conv1d_up2(
             while m < len {
                 let inner = interior(m);
                 let mut nr = 1;
-                while nr < maxr && m + nr < len && interior(m + nr) == inner {
+                // Interior rows share their taps; a border row has its own grouping.
+                while inner && nr < maxr && m + nr < len && interior(m + nr) {
                     nr += 1;
                 }
                 let mut idx = [[0u32; MAX_TAPS]; MAX_R];
@@ -430,13 +436,21 @@ pub fn conv1d_up2(
                     }
                     (merged[phase], taps.n[phase])
                 } else {
-                    for (r, row) in idx.iter_mut().enumerate().take(nr) {
-                        for (kk, v) in row.iter_mut().enumerate().take(k) {
-                            *v = (reflect((2 * (m + r) + phase + kk) as isize - pad, ulen) / 2)
-                                as u32;
-                        }
+                    // One border output: sum the kernel taps that read the same sample.
+                    let mut groups = [[NO_TAP; 4]; MAX_TAPS];
+                    let mut n = 0;
+                    for kk in 0..k {
+                        let xi = (reflect((2 * m + phase + kk) as isize - pad, ulen) / 2) as u32;
+                        let open = (0..n).find(|&j| idx[0][j] == xi && groups[j][3] == NO_TAP);
+                        let j = open.unwrap_or_else(|| {
+                            idx[0][n] = xi;
+                            n += 1;
+                            n - 1
+                        });
+                        let slot = groups[j].iter().position(|&q| q == NO_TAP).unwrap_or(3);
+                        groups[j][slot] = kk as u8;
                     }
-                    (core::array::from_fn(|j| [j as u8, NO_TAP]), k)
+                    (groups, n)
                 };
                 let tile = Tile {
                     x,

@@ -50,8 +50,11 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
     assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= t.nblk * NB);
     assert!(t.bstride >= t.cin * t.wstride);
-    for &[a, b] in &t.taps[..t.ntaps] {
-        assert!((a as usize) < t.wstride / NB && (b == NO_TAP || (b as usize) < t.wstride / NB));
+    for group in &t.taps[..t.ntaps] {
+        assert!(group[0] != NO_TAP);
+        assert!(group
+            .iter()
+            .all(|&q| q == NO_TAP || (q as usize) < t.wstride / NB));
     }
     assert!(t.w.len() >= t.fmt.slots((t.nblk - 1) * t.bstride + t.cin * t.wstride));
     for row in &t.idx[..t.nr] {
@@ -77,11 +80,27 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
             Isa::Avx512 => pick!(avx512;
                 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1;
                 1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2;
-                1,4; 2,4; 3,4; 4,4; 5,4; 6,4),
+                1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
+                1,8; 2,8),
             Isa::Generic => return false,
         }
     }
     true
+}
+
+/// A tap group's first weight offset, the others' offsets from it, and its size.
+#[inline(always)]
+fn group(g: &[u8; 4]) -> (isize, [isize; 4], usize) {
+    let first = (g[0] as usize * NB) as isize;
+    let n = g.iter().take_while(|&&q| q != NO_TAP).count();
+    let d = core::array::from_fn(|q| {
+        if q < n {
+            (g[q] as usize * NB) as isize - first
+        } else {
+            0
+        }
+    });
+    (first, d, n)
 }
 
 const F32: u8 = 0;
@@ -147,23 +166,16 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let [ta, tb] = t.taps[j];
-            let mut we = (ta as usize * NB) as isize;
-            // The second tap's offset from the first (0 and unused for a single tap).
-            let d = if tb == NO_TAP {
-                0
-            } else {
-                (tb as usize * NB) as isize - (ta as usize * NB) as isize
-            };
+            let (mut we, d, n) = group(&t.taps[j]);
             for _ in 0..t.cin {
                 let mut wv = [[_mm256_setzero_ps(); 2]; B];
                 for b in 0..B {
                     let wb = we + (b * t.bstride) as isize;
                     wv[b][0] = ld8::<F>(w, wb);
                     wv[b][1] = ld8::<F>(w, wb + 8);
-                    if tb != NO_TAP {
-                        wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + d));
-                        wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + d + 8));
+                    for &dq in &d[1..n] {
+                        wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + dq));
+                        wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + dq + 8));
                     }
                 }
                 for r in 0..R {
@@ -204,20 +216,14 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let [ta, tb] = t.taps[j];
-            let mut we = (ta as usize * NB) as isize;
-            let d = if tb == NO_TAP {
-                0
-            } else {
-                (tb as usize * NB) as isize - (ta as usize * NB) as isize
-            };
+            let (mut we, d, n) = group(&t.taps[j]);
             for _ in 0..t.cin {
                 let mut wv = [_mm512_setzero_ps(); B];
                 for b in 0..B {
                     let wb = we + (b * t.bstride) as isize;
                     wv[b] = ld16::<F>(w, wb);
-                    if tb != NO_TAP {
-                        wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + d));
+                    for &dq in &d[1..n] {
+                        wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + dq));
                     }
                 }
                 for r in 0..R {
