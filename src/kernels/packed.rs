@@ -361,7 +361,7 @@ pub fn conv1d(
                 w: packed,
                 fmt,
                 wstride,
-                taps: core::array::from_fn(|j| single(j)),
+                taps: core::array::from_fn(single),
                 ntaps: k,
                 idx,
                 nr,
