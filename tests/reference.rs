@@ -251,3 +251,27 @@ fn preprocessing_and_limb_scaling_match_numpy() {
         }
     }
 }
+
+#[test]
+fn threaded_retarget_is_bit_identical_to_one_thread() {
+    for name in ["official_f16", "small_f32"] {
+        let c = Cases::new(name);
+        let (x, xb) = (c.get("x"), c.get("x_body"));
+        for (label, m) in models_per_isa(name) {
+            let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
+            let mut one = vec![0.0; 3 * 30 * 64];
+            m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws).unwrap();
+            assert_close(&one, &c.get("retarget"), NET_TOL, &label);
+            let n = m.retarget_threads_workspace_len(64, 40).unwrap();
+            for threads in 1..=4 {
+                let mut ws = vec![f32::NAN; n];
+                let mut par = vec![0.0; 3 * 30 * 64];
+                m.retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws, threads)
+                    .unwrap();
+                assert!(par == one, "{label}: {threads} threads differ from one");
+            }
+            let r = m.retarget_threads(&x, &xb, 3, 64, 40, &mut one, &mut vec![0.0; n - 1], 2);
+            assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
+        }
+    }
+}

@@ -8,6 +8,7 @@
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
 
 use super::generic::{leaky_relu, reflect, ConvShape, UpTaps};
+use core::ops::Range;
 
 /// Output channels per block (one `zmm`, two `ymm`).
 pub const NB: usize = 16;
@@ -269,7 +270,8 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
     }
 }
 
-/// Writes a tile's rows into `y` `(cout, ylen)` at times `time(r)`, applying leaky ReLU.
+/// Writes a tile's rows into `y` at times `time(r)`, applying leaky ReLU. `y` holds output
+/// channels `row0..` of a `(cout, ylen)` activation.
 fn scatter(
     acc: &[[f32; NB]; MAX_R],
     nr: usize,
@@ -278,6 +280,7 @@ fn scatter(
     ylen: usize,
     slope: Option<f32>,
     time: impl Fn(usize) -> usize,
+    row0: usize,
     y: &mut [f32],
 ) {
     let nc = NB.min(cout - ob * NB);
@@ -288,7 +291,7 @@ fn scatter(
         }
         let t = time(r);
         for (c, &val) in v.iter().enumerate().take(nc) {
-            y[(ob * NB + c) * ylen + t] = val;
+            y[(ob * NB + c - row0) * ylen + t] = val;
         }
     }
 }
@@ -306,6 +309,7 @@ fn tiles_over_blocks<'a>(
     ylen: usize,
     slope: Option<f32>,
     time: impl Fn(usize) -> usize + Copy,
+    row0: usize,
     y: &mut [f32],
     acc: &mut Acc,
 ) {
@@ -320,7 +324,7 @@ fn tiles_over_blocks<'a>(
         tile.bstride = bstride;
         run_tile(isa, &tile, acc);
         for (b, block) in acc.iter().enumerate().take(nblk) {
-            scatter(block, tile.nr, ob + b, cout, ylen, slope, time, y);
+            scatter(block, tile.nr, ob + b, cout, ylen, slope, time, row0, y);
         }
         b0 += nblk;
     }
@@ -335,15 +339,17 @@ pub fn conv1d(
     fmt: WFormat,
     bias: &[f32],
     slope: Option<f32>,
+    blocks: Range<usize>,
     y: &mut [f32],
 ) {
     let (k, lo) = (s.k, s.len_out);
     let wstride = k * NB;
     let maxr = isa.max_rows();
-    let nb = s.cout.div_ceil(NB);
+    debug_assert!(blocks.end <= s.cout.div_ceil(NB));
+    let row0 = blocks.start * NB;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
-    for g in (0..nb).step_by(GROUP) {
-        let count = GROUP.min(nb - g);
+    for g in blocks.clone().step_by(GROUP) {
+        let count = GROUP.min(blocks.end - g);
         let mut t0 = 0;
         while t0 < lo {
             let nr = maxr.min(lo - t0);
@@ -371,7 +377,7 @@ pub fn conv1d(
             };
             let time = move |r: usize| t0 + r;
             tiles_over_blocks(
-                isa, tile, packed, bias, g, count, s.cout, lo, slope, time, y, &mut acc,
+                isa, tile, packed, bias, g, count, s.cout, lo, slope, time, row0, y, &mut acc,
             );
             t0 += nr;
         }
@@ -390,6 +396,7 @@ pub fn conv1d_up2(
     fmt: WFormat,
     bias: &[f32],
     slope: Option<f32>,
+    blocks: Range<usize>,
     y: &mut [f32],
 ) {
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
@@ -410,10 +417,11 @@ pub fn conv1d_up2(
         }
     }
     let maxr = isa.max_rows();
-    let nb = s.cout.div_ceil(NB);
+    debug_assert!(blocks.end <= s.cout.div_ceil(NB));
+    let row0 = blocks.start * NB;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
-    for g in (0..nb).step_by(GROUP) {
-        let count = GROUP.min(nb - g);
+    for g in blocks.clone().step_by(GROUP) {
+        let count = GROUP.min(blocks.end - g);
         for phase in 0..2usize {
             let interior = |m: usize| {
                 let lo = (2 * m + phase) as isize - pad;
@@ -470,7 +478,7 @@ pub fn conv1d_up2(
                 let m0 = m;
                 let time = move |r: usize| 2 * (m0 + r) + phase;
                 tiles_over_blocks(
-                    isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, y, &mut acc,
+                    isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
                 );
                 m += nr;
             }
@@ -566,7 +574,17 @@ mod tests {
                         let mut pb = std::vec![0f32; cout.div_ceil(NB) * NB];
                         pack_bias(&b, &mut pb);
                         let mut got = std::vec![f32::NAN; cout * len_out];
-                        conv1d(isa, &s, &x, &p, fmt, &pb, Some(0.2), &mut got);
+                        conv1d(
+                            isa,
+                            &s,
+                            &x,
+                            &p,
+                            fmt,
+                            &pb,
+                            Some(0.2),
+                            0..cout.div_ceil(NB),
+                            &mut got,
+                        );
                         close(
                             &got,
                             &want,
@@ -596,7 +614,18 @@ mod tests {
                         let mut want = std::vec![0f32; cout * 2 * len];
                         generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
                         let mut got = std::vec![f32::NAN; cout * 2 * len];
-                        conv1d_up2(isa, &s2, &taps, &x, &p, fmt, &pb, None, &mut got);
+                        conv1d_up2(
+                            isa,
+                            &s2,
+                            &taps,
+                            &x,
+                            &p,
+                            fmt,
+                            &pb,
+                            None,
+                            0..cout.div_ceil(NB),
+                            &mut got,
+                        );
                         close(
                             &got,
                             &want,

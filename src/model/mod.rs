@@ -15,6 +15,7 @@ use crate::kernels::{packed, ConvShape, Isa, Pool};
 use crate::loader::SafeTensors;
 use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
 pub use arch::{Arch, Layer, Net, Part};
+use core::ops::Range;
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`
 /// (`&mut [f32]` from the caller, or `Vec<f32>` with the `alloc` feature). Immutable once
@@ -61,6 +62,81 @@ fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
         })
     } else {
         Ok(())
+    }
+}
+
+/// What a layer needs from the model, shareable across threads whatever the storage type.
+#[derive(Clone, Copy)]
+struct Exec<'m> {
+    store: &'m [f32],
+    isa: Isa,
+    slope: f32,
+}
+
+impl Exec<'_> {
+    /// One conv layer (`i` of `net`) on an input of `len` frames (before upsampling),
+    /// computing output blocks `blocks` (16 channels each) into `y`, which holds exactly
+    /// those rows. Returns the output length (before pooling).
+    fn run_layer(
+        &self,
+        net: &Net,
+        i: usize,
+        src: &[f32],
+        len: usize,
+        blocks: Range<usize>,
+        y: &mut [f32],
+    ) -> usize {
+        let l = &net.layers()[i];
+        let store = self.store;
+        let lin = if net.upsample { 2 * len } else { len };
+        let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
+        let s = ConvShape {
+            cin: l.cin,
+            cout: l.cout,
+            k: l.k,
+            stride: l.stride,
+            pad: l.pad,
+            len,
+            len_out,
+        };
+        let slope = if net.upsample && i + 1 == net.layers().len() {
+            None
+        } else {
+            Some(self.slope)
+        };
+        let rows = blocks.start * packed::NB..(blocks.end * packed::NB).min(l.cout);
+        let y = &mut y[..rows.len() * len_out];
+        if self.isa != Isa::Generic && l.k <= packed::MAX_TAPS {
+            let pn = l
+                .wfmt
+                .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
+            let pw = &store[l.packed..][..pn];
+            let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
+            match l.up {
+                Some((taps, _)) => {
+                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, l.wfmt, pb, slope, blocks, y)
+                }
+                None => packed::conv1d(self.isa, &s, src, pw, l.wfmt, pb, slope, blocks, y),
+            }
+        } else {
+            // The reference kernels on the rows' slice of weights and bias.
+            let sr = ConvShape {
+                cout: rows.len(),
+                ..s
+            };
+            let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
+            let b = &store[l.b + rows.start..][..rows.len()];
+            match l.up {
+                Some((taps, moff)) => {
+                    let width = 2 * taps.width();
+                    let merged =
+                        &store[moff + rows.start * l.cin * width..][..rows.len() * l.cin * width];
+                    conv1d_up2(&sr, &taps, src, w, merged, b, slope, y);
+                }
+                None => conv1d(&sr, src, w, b, slope, y),
+            }
+        }
+        len_out
     }
 }
 
@@ -212,15 +288,22 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Runs one conv stack on one sequence: `x` is `(≥cin, frames)` of which the first
-    /// `cin` channels are read, `out` gets the final `(cout, len)` activation.
-    fn run_net(&self, net: &Net, x: &[f32], frames: usize, out: &mut [f32], ws: &mut [f32]) {
+    /// Runs one conv stack on one sequence: `x` is `(>=cin, frames)` of which the first
+    /// `cin` channels are read, `out` gets the final `(cout, len)` activation. With
+    /// `threads > 1` (std), each layer's output blocks are split among scoped threads;
+    /// every channel is computed by the same code either way, so results are identical.
+    fn run_net_on(
+        &self,
+        net: &Net,
+        x: &[f32],
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+        threads: usize,
+    ) {
         let act = net.max_act(frames);
-        let (a, rest) = ws.split_at_mut(act);
-        let bufs = [a, &mut rest[..act]];
-        let [p, q] = bufs;
-        let store = self.store();
-        let n = net.layers().len();
+        let (p, rest) = ws.split_at_mut(act);
+        let q = &mut rest[..act];
         let mut len = frames;
         let mut in_p = false; // where the current input lives: x (first layer), p or q
         for (i, l) in net.layers().iter().enumerate() {
@@ -231,42 +314,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             } else {
                 (&q[..l.cin * len], &mut *p)
             };
-            let lin = if net.upsample { 2 * len } else { len };
-            let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
-            let s = ConvShape {
-                cin: l.cin,
-                cout: l.cout,
-                k: l.k,
-                stride: l.stride,
-                pad: l.pad,
-                len: if net.upsample { len } else { lin },
-                len_out,
-            };
-            let slope = if net.upsample && i + 1 == n {
-                None
-            } else {
-                Some(self.arch.slope)
-            };
-            let w = &store[l.w..][..l.cout * l.cin * l.k];
-            let b = &store[l.b..][..l.cout];
-            let y = &mut dst[..l.cout * len_out];
-            let simd = self.isa != Isa::Generic && l.k <= packed::MAX_TAPS;
-            let pn = l
-                .wfmt
-                .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
-            let pw = &store[l.packed..][..pn];
-            let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
-            match l.up {
-                Some((taps, _)) if simd => {
-                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, l.wfmt, pb, slope, y)
-                }
-                Some((taps, moff)) => {
-                    let merged = &store[moff..][..l.cout * l.cin * 2 * taps.width()];
-                    conv1d_up2(&s, &taps, src, w, merged, b, slope, y);
-                }
-                None if simd => packed::conv1d(self.isa, &s, src, pw, l.wfmt, pb, slope, y),
-                None => conv1d(&s, src, w, b, slope, y),
-            }
+            let nb = l.cout.div_ceil(packed::NB);
+            let len_out = layer_parallel(self.exec(), net, i, src, len, nb, dst, threads);
             len = len_out;
             if let Some(kind) = net.pool {
                 pool2_in_place(dst, l.cout, len, kind);
@@ -276,6 +325,18 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         let res = if in_p { &p[..] } else { &q[..] };
         out.copy_from_slice(&res[..out.len()]);
+    }
+
+    fn exec(&self) -> Exec<'_> {
+        Exec {
+            store: self.store(),
+            isa: self.isa,
+            slope: self.arch.slope,
+        }
+    }
+
+    fn run_net(&self, net: &Net, x: &[f32], frames: usize, out: &mut [f32], ws: &mut [f32]) {
+        self.run_net_on(net, x, frames, out, ws, 1)
     }
 
     /// Length of an encoder's code sequence for `frames` input frames.
@@ -445,7 +506,20 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: &[f32],
         code_len: usize,
         out: &mut [f32],
+        ws: &mut [f32],
+    ) {
+        self.decode_one_on(motion, body, view, code_len, out, ws, 1)
+    }
+
+    fn decode_one_on(
+        &self,
+        motion: &[f32],
+        body: &[f32],
+        view: &[f32],
+        code_len: usize,
+        out: &mut [f32],
         mut ws: &mut [f32],
+        threads: usize,
     ) {
         let cin = self.arch.decoder.in_channels();
         let input = take(&mut ws, cin * code_len);
@@ -454,7 +528,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         for (row, &v) in rest.chunks_exact_mut(code_len).zip(body.iter().chain(view)) {
             row.fill(v);
         }
-        self.run_net(&self.arch.decoder, input, code_len, out, ws);
+        self.run_net_on(&self.arch.decoder, input, code_len, out, ws, threads);
     }
 
     /// Decodes a batch: `motion` `(B, Cm, code_len)`, `body` `(B, Cb)`, `view` `(B, Cv)` →
@@ -713,6 +787,156 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         Ok(())
     }
+
+    /// Workspace of [`Model::retarget_threads`]: the body encoder's scratch and the source
+    /// encoders' scratch are separate (they run at the same time), then reused by the decoder.
+    pub fn retarget_threads_workspace_len(
+        &self,
+        frames_src: usize,
+        frames_tgt: usize,
+    ) -> Result<usize> {
+        let lm = self.check_motion_frames(frames_src)?;
+        let lv = self.code_len(Part::View, frames_src)?;
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let src_scratch = self
+            .encode_workspace_len(Part::Motion, frames_src)?
+            .max(self.encode_workspace_len(Part::View, frames_src)?);
+        let stage1 = self.body_workspace_len(frames_tgt)? + src_scratch;
+        let fixed = LEARN_3D * frames_src + cb + cm * lm + cv * (lv + 1);
+        Ok(fixed + stage1.max(self.decode_workspace_len(lm)?))
+    }
+
+    /// [`Model::retarget`] on up to `threads` threads (scoped, std): the body encoder runs
+    /// beside the motion and view encoders, then each decoder layer's output channels are
+    /// split among the threads. Bit-identical to [`Model::retarget`] for any `threads`
+    /// (every channel is computed by the same code); allocates nothing.
+    #[cfg(feature = "std")]
+    pub fn retarget_threads(
+        &self,
+        src: &[f32],
+        tgt: &[f32],
+        batch: usize,
+        frames_src: usize,
+        frames_tgt: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+        threads: usize,
+    ) -> Result<()>
+    where
+        S: Sync,
+    {
+        check_ws(
+            ws,
+            self.retarget_threads_workspace_len(frames_src, frames_tgt)?,
+        )?;
+        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
+        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        check_len(
+            out.len(),
+            batch * LEARN_2D * frames_src,
+            "output must be (batch, 30, frames)",
+        )?;
+        let (fs, ft) = (frames_src, frames_tgt);
+        let lm = self.check_motion_frames(fs)?;
+        let lv = self.code_len(Part::View, fs)?;
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let body_ws_len = self.body_workspace_len(ft)?;
+        let mut ws: &mut [f32] = ws;
+        let dec = take(&mut ws, LEARN_3D * fs);
+        let body = take(&mut ws, cb);
+        let motion = take(&mut ws, cm * lm);
+        let view = take(&mut ws, cv);
+        let view_seq = take(&mut ws, cv * lv);
+        let (ns, nt) = (LEARN_2D * fs, LEARN_2D * ft);
+        for i in 0..batch {
+            let (s, t) = (&src[i * ns..][..ns], &tgt[i * nt..][..nt]);
+            {
+                let (body_ws, src_ws) = ws.split_at_mut(body_ws_len);
+                let (body, motion, view, view_seq) =
+                    (&mut *body, &mut *motion, &mut *view, &mut *view_seq);
+                std::thread::scope(|scope| -> Result<()> {
+                    let job = scope.spawn(move || self.body_code_into(t, ft, body, body_ws));
+                    self.run_net(&self.arch.motion, s, fs, motion, src_ws);
+                    self.run_net(&self.arch.view, s, fs, view_seq, src_ws);
+                    global_pool(
+                        view_seq,
+                        cv,
+                        lv,
+                        self.arch.view.global.unwrap_or(Pool::Max),
+                        view,
+                    );
+                    job.join()
+                        .map_err(|_| Error::InvalidArgument("body encoder thread panicked"))?
+                })?;
+            }
+            self.decode_one_on(motion, body, view, lm, dec, ws, threads.max(1));
+            drop_depth(dec, fs, &mut out[i * ns..][..ns]);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(feature = "std")]
+fn layer_parallel(
+    ex: Exec<'_>,
+    net: &Net,
+    i: usize,
+    src: &[f32],
+    len: usize,
+    nb: usize,
+    dst: &mut [f32],
+    threads: usize,
+) -> usize {
+    let l = &net.layers()[i];
+    let lin = if net.upsample { 2 * len } else { len };
+    let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
+    let tasks = threads.clamp(1, nb);
+    if tasks == 1 {
+        return ex.run_layer(net, i, src, len, 0..nb, dst);
+    }
+    let per = nb.div_ceil(tasks);
+    let dst = &mut dst[..l.cout * len_out];
+    std::thread::scope(|scope| {
+        let mut rest = dst;
+        for t in 0..tasks {
+            let blocks = (t * per).min(nb)..((t + 1) * per).min(nb);
+            let rows =
+                (blocks.end * packed::NB).min(l.cout) - (blocks.start * packed::NB).min(l.cout);
+            let (mine, tail) = core::mem::take(&mut rest).split_at_mut(rows * len_out);
+            rest = tail;
+            if blocks.is_empty() {
+                continue;
+            }
+            if t + 1 == tasks {
+                ex.run_layer(net, i, src, len, blocks, mine);
+            } else {
+                scope.spawn(move || ex.run_layer(net, i, src, len, blocks, mine));
+            }
+        }
+    });
+    len_out
+}
+
+#[cfg(not(feature = "std"))]
+fn layer_parallel(
+    ex: Exec<'_>,
+    net: &Net,
+    i: usize,
+    src: &[f32],
+    len: usize,
+    nb: usize,
+    dst: &mut [f32],
+    _threads: usize,
+) -> usize {
+    ex.run_layer(net, i, src, len, 0..nb, dst)
 }
 
 /// Item `i` of a `(B, 30, frames)` batch.

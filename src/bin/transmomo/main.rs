@@ -20,7 +20,7 @@ const USAGE: &str = "usage:
                      --source-size WxH --target-size WxH --out OUT.npy
                      [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
   transmomo info --model M.safetensors
-  transmomo bench --model M.safetensors [--frames 24,64,128] [--batch 1] [--iters 200]
+  transmomo bench --model M.safetensors [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
 
 Inputs are (15, 2, T) float32/float64 .npy files in pixels (OpenPose BODY_25's first 15
 joints); the output is float32 (15, 2, T_source).
@@ -58,6 +58,7 @@ struct Args {
     frames: Vec<usize>,
     batch: usize,
     iters: usize,
+    threads: usize,
 }
 
 fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
@@ -110,6 +111,11 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                 a.batch = value
                     .parse()
                     .map_err(|_| usage("--batch expects a positive integer"))?
+            }
+            "--threads" => {
+                a.threads = value
+                    .parse()
+                    .map_err(|_| usage("--threads expects a positive integer"))?
             }
             "--iters" => {
                 a.iters = value
@@ -303,6 +309,16 @@ fn bench(a: Args) -> Result<(), Fail> {
         println!(
             r#"{{"impl":"transmomo","case":"retarget","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
         );
+        if a.threads > 1 {
+            let mut pws = vec![0f32; m.retarget_threads_workspace_len(t, t).map_err(e)?];
+            let (med, min) = time_ms(iters, || {
+                let _ = m.retarget_threads(&x, &x, batch, t, t, &mut out, &mut pws, a.threads);
+            });
+            println!(
+                r#"{{"impl":"transmomo","case":"retarget_threads{}","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#,
+                a.threads
+            );
+        }
         // The engine case: the target's body code computed once, motion + view + decoder.
         let mut body = vec![0f32; batch * m.code_channels(Part::Body)];
         let mut seq =
