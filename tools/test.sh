@@ -4,8 +4,19 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Every SIMD path this CPU has must be exercised (the tests loop over all available ISAs;
+# this makes them fail if detection silently lost one).
+req=""
+grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo && grep -qw f16c /proc/cpuinfo && req="avx2"
+grep -qw avx512f /proc/cpuinfo && req="$req,avx512"
+req="${req#,}"
+echo "SIMD paths the std tests must exercise on this machine: ${req:-none}"
+# (Without std, detection is compile-time: the portable path only, as the target has no AVX.)
+
 echo "== cargo test (default features: std)"
-cargo test --release
+TRANSMOMO_REQUIRE_ISA="$req" cargo test --release
+echo "== benches: each criterion benchmark run once"
+cargo test --release --benches
 echo "== cargo test --no-default-features --features alloc"
 cargo test --release --no-default-features --features alloc
 echo "== cargo test --no-default-features (no_std, no alloc)"

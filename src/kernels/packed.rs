@@ -101,8 +101,8 @@ impl Isa {
     /// The fastest available ISA. With `std`, the environment variable `TRANSMOMO_ISA`
     /// (`generic`, `avx2`, `avx512`) forces one when it is available.
     ///
-    /// Measured (`cargo bench`, retarget T = 64, this project's 2-core Xeon, AVX-512):
-    /// see the README's performance table; AVX-512 beats AVX2 there, AVX2 the scalar code.
+    /// Measured (`transmomo bench`, official widths, f16 file, retarget T = 64, one thread,
+    /// this project's 2-core Xeon VM): generic 15.9 ms, AVX2+FMA 0.75 ms, AVX-512 0.62 ms.
     pub fn best() -> Isa {
         #[cfg(feature = "std")]
         if let Ok(v) = std::env::var("TRANSMOMO_ISA") {
