@@ -16,7 +16,7 @@
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
-use crate::model::{check_frames, drop_depth, Model, Part};
+use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
     postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
@@ -97,16 +97,6 @@ fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
             *v = s[if m < len { m } else { period - m }];
         }
     }
-}
-
-fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
-    if ws.len() < needed {
-        return Err(Error::WorkspaceTooSmall {
-            needed,
-            got: ws.len(),
-        });
-    }
-    Ok(())
 }
 
 impl<S: AsRef<[f32]>> Model<S> {

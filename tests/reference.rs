@@ -252,6 +252,7 @@ fn preprocessing_and_limb_scaling_match_numpy() {
     }
 }
 
+#[cfg(feature = "std")]
 #[test]
 fn threaded_retarget_is_bit_identical_to_one_thread() {
     for name in ["official_f16", "small_f32"] {

@@ -54,7 +54,8 @@ fn take<'w>(ws: &mut &'w mut [f32], n: usize) -> &'w mut [f32] {
     a
 }
 
-fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
+/// Fails with [`Error::WorkspaceTooSmall`] unless `ws` holds `needed` values.
+pub(crate) fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
     if ws.len() < needed {
         Err(Error::WorkspaceTooSmall {
             needed,
