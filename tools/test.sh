@@ -25,6 +25,10 @@ cargo test --release --no-default-features
 echo "== ensure_no_std: #![no_std] binary without an allocator, checked against PyTorch"
 (cd ensure_no_std && cargo build --release && ./target/release/ensure_no_std)
 echo "ensure_no_std: 1 passed, 0 failed"
+echo "== ensure_no_std again for this CPU (-C target-cpu=native): SIMD chosen at compile time"
+(cd ensure_no_std && RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native cargo build --release \
+  && ./target/native/release/ensure_no_std)
+echo "ensure_no_std (native): 1 passed, 0 failed"
 
 echo "== C ABI: the committed header is what the pinned cbindgen generates"
 tools/gen_header.sh --check

@@ -30,9 +30,19 @@ fn read(st: &SafeTensors<'_>, name: &str, out: &mut [f32]) -> Option<usize> {
 }
 
 fn check() -> Option<()> {
-    let mut store = [0f32; 80_000];
+    let mut store = [0f32; 200_000];
     let n = transmomo::model::storage_len(WEIGHTS).ok()?;
     let model = Model::load(WEIGHTS, store.get_mut(..n)?).ok()?;
+    // Built with AVX2 target features (CI's second build), the SIMD path must be selected
+    // at compile time, without std's runtime detection.
+    if cfg!(all(
+        target_feature = "avx2",
+        target_feature = "fma",
+        target_feature = "f16c"
+    )) && model.isa() == transmomo::kernels::Isa::Generic
+    {
+        return None;
+    }
     let cases = SafeTensors::parse(CASES).ok()?;
     let (mut src, mut tgt, mut want, mut out) =
         ([0f32; 1920], [0f32; 1440], [0f32; 1920], [0f32; 1920]);
