@@ -160,7 +160,7 @@ pub unsafe extern "C" fn tm_model_get_info(
     })
 }
 
-/// Shorthand: evaluates a core query and writes it (in bytes when `as_bytes`) to `out`.
+/// Shorthand: evaluates a core size query on a live model and writes it to `out`.
 fn query(
     model: *const tm_model,
     out: *mut usize,
