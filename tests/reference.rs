@@ -276,3 +276,97 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
         }
     }
 }
+
+/// A shared read range and a written range of one workspace (they must not overlap).
+fn read_write(
+    ws: &mut [f32],
+    read: std::ops::Range<usize>,
+    write: std::ops::Range<usize>,
+) -> (&[f32], &mut [f32]) {
+    assert!(
+        read.end <= write.start || write.end <= read.start,
+        "task ranges overlap"
+    );
+    if read.end <= write.start {
+        let (a, b) = ws.split_at_mut(write.start);
+        (&a[read], &mut b[..write.len()])
+    } else {
+        let (a, b) = ws.split_at_mut(read.start);
+        (&b[..read.len()], &mut a[write])
+    }
+}
+
+#[test]
+fn task_split_retarget_is_bit_identical_in_any_order() {
+    use transmomo::model::Task;
+    for name in ["official_f16", "small_f32"] {
+        let c = Cases::new(name);
+        let (x, xb) = (c.get("x"), c.get("x_body"));
+        for (label, m) in models_per_isa(name) {
+            let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
+            let mut want = vec![0.0; 30 * 64];
+            m.retarget(&x[..1920], &xb[..1200], 1, 64, 40, &mut want, &mut ws)
+                .unwrap();
+            for parts in [1, 3, 16] {
+                let plan = m.task_plan(64, 40, parts).unwrap();
+                let mut ws = vec![f32::NAN; plan.workspace_len];
+                let mut out = vec![0.0; 30 * 64];
+                for stage in 0..plan.stages {
+                    // A job system may run a stage's tasks in any order.
+                    for task in (0..plan.tasks[stage]).rev() {
+                        match m.task(&plan, stage, task).unwrap() {
+                            Task::Body { code, scratch } => {
+                                let (a, b) = ws.split_at_mut(scratch.start);
+                                m.run_body_task(
+                                    &plan,
+                                    &xb[..1200],
+                                    &mut a[code],
+                                    &mut b[..scratch.len()],
+                                )
+                                .unwrap();
+                            }
+                            Task::Source {
+                                motion,
+                                view,
+                                view_seq,
+                                scratch,
+                            } => {
+                                let (a, rest) = ws.split_at_mut(view.start);
+                                let (v, rest) = rest.split_at_mut(view.len());
+                                let (vs, rest) = rest.split_at_mut(view_seq.len());
+                                let s0 = scratch.start - view_seq.end;
+                                let sc = &mut rest[s0..s0 + scratch.len()];
+                                m.run_source_task(&plan, &x[..1920], &mut a[motion], v, vs, sc)
+                                    .unwrap();
+                            }
+                            Task::Concat {
+                                motion,
+                                body,
+                                view,
+                                input,
+                            } => {
+                                let (codes, rest) = ws.split_at_mut(input.start);
+                                let (mo, bo, vo) = (&codes[motion], &codes[body], &codes[view]);
+                                m.run_concat_task(&plan, mo, bo, vo, &mut rest[..input.len()])
+                                    .unwrap();
+                            }
+                            t @ Task::Layer { .. } => {
+                                let Task::Layer { input, output, .. } = &t else {
+                                    unreachable!()
+                                };
+                                let (i, o) = read_write(&mut ws, input.clone(), output.clone());
+                                m.run_layer_task(&t, i, o).unwrap();
+                            }
+                            Task::Output { input } => {
+                                m.run_output_task(&plan, &ws[input], &mut out).unwrap()
+                            }
+                        }
+                    }
+                }
+                assert!(out == want, "{label}: {parts} parts differ from retarget");
+            }
+            assert!(m.task(&m.task_plan(64, 40, 2).unwrap(), 99, 0).is_err());
+            assert!(m.task_plan(64, 40, 0).is_err());
+        }
+    }
+}

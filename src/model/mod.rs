@@ -8,6 +8,7 @@
 #![forbid(unsafe_code)]
 
 pub mod arch;
+pub mod tasks;
 
 use crate::error::{check_finite, check_len, Error, Name, Result};
 use crate::kernels::generic::{conv1d, conv1d_up2, global_pool, pool2_in_place};
@@ -16,6 +17,7 @@ use crate::loader::SafeTensors;
 use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
 pub use arch::{Arch, Layer, Net, Part};
 use core::ops::Range;
+pub use tasks::{Task, TaskPlan};
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`
 /// (`&mut [f32]` from the caller, or `Vec<f32>` with the `alloc` feature). Immutable once

@@ -1,0 +1,334 @@
+//! A retarget cut into tasks for an engine's job system: the three encoders are independent,
+//! and each decoder layer splits by output-channel blocks. A [`TaskPlan`] lays the caller's
+//! workspace out so that the tasks of one stage touch disjoint ranges; stage `s` may start
+//! once every task of stage `s - 1` has finished. Every channel is computed by the same code
+//! as [`Model::retarget`], so the result is bit-identical whatever the split or the order of
+//! tasks within a stage. Batch 1; nothing allocates.
+
+#![forbid(unsafe_code)]
+
+use core::ops::Range;
+
+use super::{arch::MAX_LAYERS, drop_depth, Model, Part};
+use crate::error::{check_finite, check_len, Error, Result};
+use crate::kernels::{packed::NB, Pool};
+use crate::skeleton::{LEARN_2D, LEARN_3D};
+
+/// Most stages a plan has (encoders, decoder input, one per decoder layer, output).
+pub const MAX_STAGES: usize = MAX_LAYERS + 3;
+
+/// What one task does and which workspace ranges (in `f32`s) it reads and writes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Task {
+    /// Body code of the target: writes `code`, uses `scratch`.
+    Body {
+        code: Range<usize>,
+        scratch: Range<usize>,
+    },
+    /// Motion and view codes of the source: writes `motion`, `view`, `view_seq`, uses `scratch`.
+    Source {
+        motion: Range<usize>,
+        view: Range<usize>,
+        view_seq: Range<usize>,
+        scratch: Range<usize>,
+    },
+    /// The decoder input: reads the three codes, writes `input`.
+    Concat {
+        motion: Range<usize>,
+        body: Range<usize>,
+        view: Range<usize>,
+        input: Range<usize>,
+    },
+    /// Output blocks `blocks` of decoder layer `layer`: reads `input` (`len` frames before
+    /// upsampling), writes `output` (those blocks' rows only).
+    Layer {
+        layer: usize,
+        len: usize,
+        blocks: Range<usize>,
+        input: Range<usize>,
+        output: Range<usize>,
+    },
+    /// Drops depth from the decoded `(45, T)` in `input` into the caller's output.
+    Output { input: Range<usize> },
+}
+
+/// The stages and workspace layout of a task-split retarget (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TaskPlan {
+    /// Source and target frames (the source a motion length, as for [`Model::retarget`]).
+    pub frames_src: usize,
+    pub frames_tgt: usize,
+    /// Most tasks a decoder layer is split into.
+    pub parts: usize,
+    /// Number of stages, and the tasks of each.
+    pub stages: usize,
+    pub tasks: [usize; MAX_STAGES],
+    /// `f32`s of workspace the tasks share.
+    pub workspace_len: usize,
+    /// Region starts: body, body scratch, motion, view, view seq, source scratch, decoder
+    /// input, and the two decoder activations.
+    off: [usize; 9],
+    lens: [usize; 9],
+}
+
+const BODY: usize = 0;
+const BODY_WS: usize = 1;
+const MOTION: usize = 2;
+const VIEW: usize = 3;
+const VIEW_SEQ: usize = 4;
+const SRC_WS: usize = 5;
+const DEC_IN: usize = 6;
+const ACT0: usize = 7;
+
+impl TaskPlan {
+    fn region(&self, r: usize) -> Range<usize> {
+        self.off[r]..self.off[r] + self.lens[r]
+    }
+
+    /// The blocks of decoder layer `cout` channels handled by task `t` of `n`.
+    fn blocks(cout: usize, n: usize, t: usize) -> Range<usize> {
+        let nb = cout.div_ceil(NB);
+        let per = nb.div_ceil(n);
+        (t * per).min(nb)..((t + 1) * per).min(nb)
+    }
+}
+
+impl<S: AsRef<[f32]>> Model<S> {
+    /// Plans a retarget of one source of `frames_src` onto one target of `frames_tgt` with
+    /// each decoder layer split into at most `parts` tasks.
+    pub fn task_plan(
+        &self,
+        frames_src: usize,
+        frames_tgt: usize,
+        parts: usize,
+    ) -> Result<TaskPlan> {
+        if parts == 0 {
+            return Err(Error::InvalidArgument("parts must be at least 1"));
+        }
+        let (fs, ft) = (frames_src, frames_tgt);
+        let lm = self.check_motion_frames(fs)?;
+        let lv = self.code_len(Part::View, fs)?;
+        let dec = &self.arch().decoder;
+        let lens = [
+            self.code_channels(Part::Body),
+            self.body_workspace_len(ft)?,
+            self.code_channels(Part::Motion) * lm,
+            self.code_channels(Part::View),
+            self.code_channels(Part::View) * lv,
+            self.encode_workspace_len(Part::Motion, fs)?
+                .max(self.encode_workspace_len(Part::View, fs)?),
+            dec.in_channels() * lm,
+            dec.max_act(lm),
+            dec.max_act(lm),
+        ];
+        let mut off = [0; 9];
+        let mut next = 0;
+        for (o, l) in off.iter_mut().zip(lens) {
+            *o = next;
+            next += l;
+        }
+        let mut tasks = [0; MAX_STAGES];
+        tasks[0] = 2;
+        tasks[1] = 1;
+        let n = dec.layers().len();
+        for (i, l) in dec.layers().iter().enumerate() {
+            tasks[2 + i] = parts.min(l.cout.div_ceil(NB));
+        }
+        tasks[2 + n] = 1;
+        Ok(TaskPlan {
+            frames_src: fs,
+            frames_tgt: ft,
+            parts,
+            stages: n + 3,
+            tasks,
+            workspace_len: next,
+            off,
+            lens,
+        })
+    }
+
+    /// Task `task` of stage `stage`, with the workspace ranges it touches.
+    pub fn task(&self, plan: &TaskPlan, stage: usize, task: usize) -> Result<Task> {
+        if stage >= plan.stages || task >= plan.tasks[stage] {
+            return Err(Error::InvalidArgument("no such stage or task in the plan"));
+        }
+        let dec = &self.arch().decoder;
+        let n = dec.layers().len();
+        let lm = self.check_motion_frames(plan.frames_src)?;
+        Ok(match stage {
+            0 if task == 0 => Task::Body {
+                code: plan.region(BODY),
+                scratch: plan.region(BODY_WS),
+            },
+            0 => Task::Source {
+                motion: plan.region(MOTION),
+                view: plan.region(VIEW),
+                view_seq: plan.region(VIEW_SEQ),
+                scratch: plan.region(SRC_WS),
+            },
+            1 => Task::Concat {
+                motion: plan.region(MOTION),
+                body: plan.region(BODY),
+                view: plan.region(VIEW),
+                input: plan.region(DEC_IN),
+            },
+            s if s < 2 + n => {
+                let layer = s - 2;
+                let mut len = lm;
+                for _ in 0..layer {
+                    len *= 2;
+                }
+                let l = &dec.layers()[layer];
+                let blocks = TaskPlan::blocks(l.cout, plan.tasks[s], task);
+                let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
+                let out_len = 2 * len;
+                let input = if layer == 0 {
+                    plan.region(DEC_IN)
+                } else {
+                    plan.region(ACT0 + (layer - 1) % 2)
+                };
+                let input = input.start..input.start + l.cin * len;
+                let act = plan.region(ACT0 + layer % 2).start;
+                Task::Layer {
+                    layer,
+                    len,
+                    blocks,
+                    input,
+                    output: act + rows.start * out_len..act + rows.end * out_len,
+                }
+            }
+            _ => {
+                let act = plan.region(ACT0 + (n - 1) % 2).start;
+                Task::Output {
+                    input: act..act + LEARN_3D * plan.frames_src,
+                }
+            }
+        })
+    }
+
+    /// Runs a [`Task::Body`]: `tgt` `(30, frames_tgt)` learning space.
+    pub fn run_body_task(
+        &self,
+        plan: &TaskPlan,
+        tgt: &[f32],
+        code: &mut [f32],
+        scratch: &mut [f32],
+    ) -> Result<()> {
+        check_len(
+            tgt.len(),
+            LEARN_2D * plan.frames_tgt,
+            "target must be (30, frames)",
+        )?;
+        check_finite(tgt, "target")?;
+        check_len(code.len(), plan.lens[BODY], "body code region")?;
+        check_len(scratch.len(), plan.lens[BODY_WS], "body scratch region")?;
+        self.body_code_into(tgt, plan.frames_tgt, code, scratch)
+    }
+
+    /// Runs a [`Task::Source`]: `src` `(30, frames_src)` learning space.
+    pub fn run_source_task(
+        &self,
+        plan: &TaskPlan,
+        src: &[f32],
+        motion: &mut [f32],
+        view: &mut [f32],
+        view_seq: &mut [f32],
+        scratch: &mut [f32],
+    ) -> Result<()> {
+        check_len(
+            src.len(),
+            LEARN_2D * plan.frames_src,
+            "source must be (30, frames)",
+        )?;
+        check_finite(src, "source")?;
+        for (got, r, what) in [
+            (motion.len(), MOTION, "motion region"),
+            (view.len(), VIEW, "view region"),
+            (view_seq.len(), VIEW_SEQ, "view sequence region"),
+            (scratch.len(), SRC_WS, "source scratch region"),
+        ] {
+            check_len(got, plan.lens[r], what)?;
+        }
+        let fs = plan.frames_src;
+        self.run_net(&self.arch.motion, src, fs, motion, scratch);
+        self.run_net(&self.arch.view, src, fs, view_seq, scratch);
+        let (cv, lv) = (
+            self.code_channels(Part::View),
+            self.code_len(Part::View, fs)?,
+        );
+        crate::kernels::generic::global_pool(
+            view_seq,
+            cv,
+            lv,
+            self.arch.view.global.unwrap_or(Pool::Max),
+            view,
+        );
+        Ok(())
+    }
+
+    /// Runs a [`Task::Concat`].
+    pub fn run_concat_task(
+        &self,
+        plan: &TaskPlan,
+        motion: &[f32],
+        body: &[f32],
+        view: &[f32],
+        input: &mut [f32],
+    ) -> Result<()> {
+        check_len(input.len(), plan.lens[DEC_IN], "decoder input region")?;
+        check_len(
+            motion.len() + body.len() + view.len(),
+            plan.lens[MOTION] + plan.lens[BODY] + plan.lens[VIEW],
+            "code regions",
+        )?;
+        let lm = self.check_motion_frames(plan.frames_src)?;
+        let (m, rest) = input.split_at_mut(motion.len());
+        m.copy_from_slice(motion);
+        for (row, &v) in rest.chunks_exact_mut(lm).zip(body.iter().chain(view)) {
+            row.fill(v);
+        }
+        Ok(())
+    }
+
+    /// Runs a [`Task::Layer`]: `input` and `output` are its two ranges of the workspace.
+    pub fn run_layer_task(&self, task: &Task, input: &[f32], output: &mut [f32]) -> Result<()> {
+        let Task::Layer {
+            layer,
+            len,
+            blocks,
+            input: ri,
+            output: ro,
+        } = task
+        else {
+            return Err(Error::InvalidArgument("not a decoder layer task"));
+        };
+        check_len(input.len(), ri.len(), "layer input region")?;
+        check_len(output.len(), ro.len(), "layer output region")?;
+        if *layer >= self.arch.decoder.layers().len() {
+            return Err(Error::InvalidArgument("no such decoder layer"));
+        }
+        if !blocks.is_empty() {
+            self.exec().run_layer(
+                &self.arch.decoder,
+                *layer,
+                input,
+                *len,
+                blocks.clone(),
+                output,
+            );
+        }
+        Ok(())
+    }
+
+    /// Runs a [`Task::Output`]: writes `(30, frames_src)` into `out`.
+    pub fn run_output_task(&self, plan: &TaskPlan, decoded: &[f32], out: &mut [f32]) -> Result<()> {
+        check_len(decoded.len(), LEARN_3D * plan.frames_src, "decoded region")?;
+        check_len(
+            out.len(),
+            LEARN_2D * plan.frames_src,
+            "output must be (30, frames)",
+        )?;
+        drop_depth(decoded, plan.frames_src, out);
+        Ok(())
+    }
+}
