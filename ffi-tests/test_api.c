@@ -579,6 +579,94 @@ static void test_threads(void) {
   tm_model_free(m);
 }
 
+/* The retarget as tasks, each stage's tasks on their own threads: bit-identical to
+ * tm_retarget(). */
+typedef struct task_job {
+  const tm_model *m;
+  const tm_task_plan *plan;
+  size_t stage, task;
+  const float *src, *tgt;
+  float *out;
+  void *ws;
+  tm_status status;
+} task_job;
+
+static void *task_worker(void *arg) {
+  task_job *j = (task_job *)arg;
+  j->status = tm_retarget_task_run(j->m, j->plan, j->stage, j->task, j->src, j->tgt, j->out, 30 * 64, j->ws,
+                                   j->plan->workspace_size);
+  return NULL;
+}
+
+static void test_tasks(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_task_plan plan;
+  size_t ws_size, stage, t, parts;
+  float *x, *xb, want[30 * 64], got[30 * 64];
+  void *ws;
+  open_cases(&c, "official_f16");
+  x = get(&c, "x", NULL);
+  xb = get(&c, "x_body", NULL);
+  tm_retarget_workspace_size(m, 64, 40, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(tm_retarget(m, x, xb, 1, 64, 40, want, 30 * 64, ws, ws_size) == TM_OK, "retarget for tasks");
+  free(ws);
+  for (parts = 1; parts <= 4; parts += 3) {
+    tt_check(tm_retarget_task_plan(m, 64, 40, parts, &plan) == TM_OK && plan.stages == 6, "task plan");
+    ws = ws_alloc(plan.workspace_size);
+    memset(got, 0, sizeof got);
+    for (stage = 0; stage < plan.stages; stage++) {
+      pthread_t th[16];
+      task_job jobs[16];
+      for (t = 0; t < plan.tasks[stage]; t++) {
+        task_job j;
+        j.m = m;
+        j.plan = &plan;
+        j.stage = stage;
+        j.task = t;
+        j.src = x;
+        j.tgt = xb;
+        j.out = got;
+        j.ws = ws;
+        j.status = TM_PANIC;
+        jobs[t] = j;
+        pthread_create(&th[t], NULL, task_worker, &jobs[t]);
+      }
+      for (t = 0; t < plan.tasks[stage]; t++) {
+        pthread_join(th[t], NULL);
+        tt_check(jobs[t].status == TM_OK, "task ran");
+      }
+    }
+    tt_check(memcmp(got, want, sizeof got) == 0, "tasks bit-identical to tm_retarget");
+    /* Once more on this thread, in reverse task order, counting allocations inside. */
+    memset(got, 0, sizeof got);
+    for (stage = 0; stage < plan.stages; stage++)
+      for (t = plan.tasks[stage]; t-- > 0;)
+        tt_check(RUN(tm_retarget_task_run(m, &plan, stage, t, x, xb, got, 30 * 64, ws, plan.workspace_size)) ==
+                     TM_OK,
+                 "task ran in reverse order");
+    tt_check(memcmp(got, want, sizeof got) == 0, "reverse-order tasks bit-identical");
+    tt_check(tm_retarget_task_run(m, &plan, plan.stages, 0, x, xb, got, 30 * 64, ws, plan.workspace_size) ==
+                 TM_INVALID_ARGUMENT,
+             "no such stage");
+    tt_check(tm_retarget_task_run(m, &plan, 0, 5, x, xb, got, 30 * 64, ws, plan.workspace_size) == TM_INVALID_ARGUMENT,
+             "no such task");
+    tt_check(tm_retarget_task_run(m, &plan, 0, 0, x, NULL, got, 30 * 64, ws, plan.workspace_size) == TM_NULL_PARAMETER,
+             "task without its input");
+    tt_check(tm_retarget_task_run(m, &plan, 0, 0, x, xb, got, 30 * 64, ws, plan.workspace_size - 4) ==
+                 TM_WORKSPACE_TOO_SMALL,
+             "task workspace too small");
+    free(ws);
+  }
+  tt_check(tm_retarget_task_plan(m, 64, 40, 0, &plan) == TM_INVALID_ARGUMENT, "zero parts");
+  tt_check(tm_retarget_task_plan(m, 60, 40, 2, &plan) == TM_INVALID_LENGTH, "odd length plan");
+  free(x);
+  free(xb);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -595,6 +683,7 @@ int main(int argc, char **argv) {
   test_target_reuse();
   test_errors();
   test_threads();
+  test_tasks();
 #ifdef TT_COUNT_ALLOC
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);

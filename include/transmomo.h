@@ -12,7 +12,9 @@
  *      tm_retarget_pixels(). The official infer_pair.py, generalised.
  *   2. Encode a target once, retarget many sources onto it: tm_target_new(),
  *      tm_source_workspace_size(), tm_target_retarget().
- *   3. The network in its learning space, batched: tm_encode_motion(), tm_encode_pooled(),
+ *   3. A retarget cut into tasks for a job system: tm_retarget_task_plan(),
+ *      tm_retarget_task_run() (stages in order, a stage's tasks on any threads).
+ *   4. The network in its learning space, batched: tm_encode_motion(), tm_encode_pooled(),
  *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry:
  *      tm_preprocess(), tm_postprocess(), tm_rotate_project(), tm_scale_limbs(),
  *      tm_limb_norm().
@@ -89,6 +91,9 @@
 
 // The view encoder.
 #define TM_PART_VIEW 2
+
+// Most stages of a plan.
+#define TM_MAX_STAGES 16
 
 // The result of every fallible call. `TM_OK` is 0; any other value is an error whose
 // text `tm_status_str()` gives. Values are part of the ABI and never change meaning.
@@ -183,6 +188,23 @@ typedef struct tm_model_info {
   // Bytes of weights the model holds.
   size_t storage_bytes;
 } tm_model_info;
+
+// A retarget cut into tasks (tm_retarget_task_plan()). Stage `s` may start once every task
+// of stage `s - 1` has returned; the tasks of one stage may run concurrently, in any order,
+// on any threads, sharing one workspace (they touch disjoint parts of it). The result is
+// bit-identical to tm_retarget() with batch 1.
+typedef struct tm_task_plan {
+  // Number of stages.
+  size_t stages;
+  // Tasks in each stage (the first `stages` entries).
+  size_t tasks[TM_MAX_STAGES];
+  // Bytes of the workspace all tasks share.
+  size_t workspace_size;
+  // What the plan was made for (checked again by tm_retarget_task_run()).
+  size_t frames_src;
+  size_t frames_tgt;
+  size_t parts;
+} tm_task_plan;
 
 #ifdef __cplusplus
 extern "C" {
@@ -619,6 +641,46 @@ tm_status tm_limb_norm(const float *src,
 // @return a static, NUL-terminated English description of `status` (any value: unknown
 //         ones give "unknown status"). Never NULL; the caller must not free it.
 const char *tm_status_str(uint32_t status);
+
+// tm_retarget_task_plan() :
+// Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
+// onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
+// (e.g. the job system's worker count). Stage 0 has two tasks (the body encoder; the motion
+// and view encoders), stage 1 one, then one stage per decoder layer, then one output task.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
+//         TM_SEQUENCE_TOO_SHORT.
+//
+// # Safety
+// `model` live; `plan_out` writable.
+tm_status tm_retarget_task_plan(const struct tm_model *model,
+                                size_t frames_src,
+                                size_t frames_tgt,
+                                size_t parts,
+                                struct tm_task_plan *plan_out);
+
+// tm_retarget_task_run() :
+// Runs task `task` of stage `stage`. `src` `(30, frames_src)` is read by stage 0, `tgt`
+// `(30, frames_tgt)` by stage 0, `out` `(30, frames_src)` written by the last stage; other
+// stages ignore them (they may be NULL there). Never allocates.
+// @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
+//         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
+//         TM_MISALIGNED or TM_NON_FINITE.
+//
+// # Safety
+// `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
+// the sizes above; stages run in order (running a task before the previous stage has
+// finished is a data race).
+tm_status tm_retarget_task_run(const struct tm_model *model,
+                               const struct tm_task_plan *plan,
+                               size_t stage,
+                               size_t task,
+                               const float *src,
+                               const float *tgt,
+                               float *out,
+                               size_t out_len,
+                               void *workspace,
+                               size_t workspace_size);
 
 #ifdef __cplusplus
 }  // extern "C"

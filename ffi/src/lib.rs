@@ -13,11 +13,13 @@ mod model;
 mod run;
 mod skeleton;
 mod status;
+mod tasks;
 
 pub use model::*;
 pub use run::*;
 pub use skeleton::*;
 pub use status::*;
+pub use tasks::*;
 
 use boundary::{guard, put};
 use std::ffi::c_char;

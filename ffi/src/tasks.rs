@@ -1,0 +1,160 @@
+//! The retarget as tasks for an engine's job system (core: `transmomo::model::tasks`).
+
+use crate::boundary::{guard, handle, put, slice};
+use crate::model::tm_model;
+use crate::status::tm_status;
+use std::ffi::c_void;
+use tm::model::{Task, TaskPlan};
+
+/// Most stages of a plan.
+pub const TM_MAX_STAGES: usize = 16;
+
+/// A retarget cut into tasks (tm_retarget_task_plan()). Stage `s` may start once every task
+/// of stage `s - 1` has returned; the tasks of one stage may run concurrently, in any order,
+/// on any threads, sharing one workspace (they touch disjoint parts of it). The result is
+/// bit-identical to tm_retarget() with batch 1.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct tm_task_plan {
+    /// Number of stages.
+    pub stages: usize,
+    /// Tasks in each stage (the first `stages` entries).
+    pub tasks: [usize; TM_MAX_STAGES],
+    /// Bytes of the workspace all tasks share.
+    pub workspace_size: usize,
+    /// What the plan was made for (checked again by tm_retarget_task_run()).
+    pub frames_src: usize,
+    pub frames_tgt: usize,
+    pub parts: usize,
+}
+
+fn to_c(p: &TaskPlan) -> tm_task_plan {
+    let mut tasks = [0; TM_MAX_STAGES];
+    tasks[..p.stages].copy_from_slice(&p.tasks[..p.stages]);
+    tm_task_plan {
+        stages: p.stages,
+        tasks,
+        workspace_size: p.workspace_len * 4,
+        frames_src: p.frames_src,
+        frames_tgt: p.frames_tgt,
+        parts: p.parts,
+    }
+}
+
+/// tm_retarget_task_plan() :
+/// Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
+/// onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
+/// (e.g. the job system's worker count). Stage 0 has two tasks (the body encoder; the motion
+/// and view encoders), stage 1 one, then one stage per decoder layer, then one output task.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
+///         TM_SEQUENCE_TOO_SHORT.
+///
+/// # Safety
+/// `model` live; `plan_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_task_plan(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    parts: usize,
+    plan_out: *mut tm_task_plan,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m = &unsafe { handle(model) }?.inner;
+        let p = m.task_plan(frames_src, frames_tgt, parts)?;
+        unsafe { put(plan_out, to_c(&p)) }
+    })
+}
+
+/// tm_retarget_task_run() :
+/// Runs task `task` of stage `stage`. `src` `(30, frames_src)` is read by stage 0, `tgt`
+/// `(30, frames_tgt)` by stage 0, `out` `(30, frames_src)` written by the last stage; other
+/// stages ignore them (they may be NULL there). Never allocates.
+/// @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
+///         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
+///         TM_MISALIGNED or TM_NON_FINITE.
+///
+/// # Safety
+/// `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
+/// the sizes above; stages run in order (running a task before the previous stage has
+/// finished is a data race).
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_task_run(
+    model: *const tm_model,
+    plan: *const tm_task_plan,
+    stage: usize,
+    task: usize,
+    src: *const f32,
+    tgt: *const f32,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m = &unsafe { handle(model) }?.inner;
+        let c = unsafe { handle(plan) }?;
+        // Recompute the plan: never trust offsets from caller memory.
+        let p = m.task_plan(c.frames_src, c.frames_tgt, c.parts)?;
+        if workspace_size < p.workspace_len * 4 {
+            return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
+        }
+        if workspace.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        let base = workspace.cast::<f32>();
+        if !(base as usize).is_multiple_of(4) {
+            return Err(tm_status::TM_MISALIGNED);
+        }
+        // The tasks of one stage touch disjoint ranges of the workspace (TaskPlan), so the
+        // slices below never alias another running task's.
+        // SAFETY: each range lies within the `workspace_size` bytes checked above.
+        let ro = |r: &std::ops::Range<usize>| unsafe {
+            std::slice::from_raw_parts(base.add(r.start), r.len())
+        };
+        #[allow(clippy::mut_from_ref)]
+        let rw = |r: &std::ops::Range<usize>| unsafe {
+            std::slice::from_raw_parts_mut(base.add(r.start), r.len())
+        };
+        match m.task(&p, stage, task)? {
+            Task::Body { code, scratch } => {
+                // SAFETY: forwarded contract.
+                let t = unsafe { slice(tgt, 30 * p.frames_tgt) }?;
+                m.run_body_task(&p, t, rw(&code), rw(&scratch))?;
+            }
+            Task::Source {
+                motion,
+                view,
+                view_seq,
+                scratch,
+            } => {
+                // SAFETY: forwarded contract.
+                let s = unsafe { slice(src, 30 * p.frames_src) }?;
+                m.run_source_task(&p, s, rw(&motion), rw(&view), rw(&view_seq), rw(&scratch))?;
+            }
+            Task::Concat {
+                motion,
+                body,
+                view,
+                input,
+            } => {
+                m.run_concat_task(&p, ro(&motion), ro(&body), ro(&view), rw(&input))?;
+            }
+            t @ Task::Layer { .. } => {
+                let Task::Layer { input, output, .. } = &t else {
+                    unreachable!()
+                };
+                m.run_layer_task(&t, ro(input), rw(output))?;
+            }
+            Task::Output { input } => {
+                // SAFETY: forwarded contract.
+                let o = unsafe { crate::run::output(out, out_len, 30 * p.frames_src) }?;
+                m.run_output_task(&p, ro(&input), o)?;
+            }
+        }
+        Ok(())
+    })
+}
