@@ -370,3 +370,27 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
         }
     }
 }
+
+#[test]
+fn grouped_retarget_is_bit_identical_to_item_by_item() {
+    for name in ["official_f16", "small_f32", "small_bf16"] {
+        let c = Cases::new(name);
+        let (x, xb) = (c.get("x"), c.get("x_body"));
+        for (label, m) in models_per_isa(name) {
+            let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
+            let mut one = vec![0.0; 3 * 30 * 64];
+            m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws).unwrap();
+            for group in 1..=4 {
+                let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
+                let mut ws = vec![f32::NAN; n];
+                let mut got = vec![0.0; 3 * 30 * 64];
+                m.retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws, group)
+                    .unwrap();
+                assert!(got == one, "{label}: group {group} differs");
+                let r = m.retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws[1..], group);
+                assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
+            }
+            assert_close(&one, &c.get("retarget"), NET_TOL, &label);
+        }
+    }
+}

@@ -8,8 +8,8 @@ encoder on the target, decoder (the official cross2d).
     cargo build --release
     python tools/bench_peers.py [--frames 24,64,128,512,2048] [--batch 1] [--iters 200]
 
-Prints a table of medians (ms) and ratios (peer / libtransmomo), plus the engine case where
-the target's body code is reused (libtransmomo only).
+Prints a table of medians (ms) and ratios (peer / libtransmomo `retarget`), plus the engine
+case where the target's body code is reused, and for batch > 1 `retarget_grouped`.
 """
 import argparse
 import json
@@ -81,7 +81,9 @@ def main():
                           "--iters", str(a.iters)], check=True, capture_output=True, text=True).stdout
     for line in out.splitlines():
         r = json.loads(line)
-        rows.setdefault(r["frames"], {})["libtransmomo" if r["case"] == "retarget" else "reuse"] = r["median_ms"]
+        key = {"retarget": "libtransmomo", "reuse_target": "reuse", "retarget_grouped": "grouped"}.get(r["case"])
+        if key:
+            rows.setdefault(r["frames"], {})[key] = r["median_ms"]
 
     try:
         import onnxruntime as ort
@@ -126,15 +128,17 @@ def main():
     print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
           f"{time.strftime('%Y-%m-%d')}; torch {torch.__version__}"
           + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {tract.version()}" if tract else ""))
-    print("| T | libtransmomo | reused target | " + " | ".join(peers) + " |")
-    print("|---|---|---|" + "---|" * len(peers))
+    grouped = any("grouped" in rows[t] for t in frames)
+    print("| T | libtransmomo | " + ("grouped (16 items) | " if grouped else "") + "reused target | " + " | ".join(peers) + " |")
+    print("|---|---|---|" + ("---|" if grouped else "") + "---|" * len(peers))
     for t in frames:
         r = rows[t]
         ours = r["libtransmomo"]
         cells = []
         for k in peers:
             cells.append(f"{r[k]:.3f} ms ({r[k] / ours:.2f}x)" if k in r else "n/a")
-        print(f"| {t} | {ours:.3f} ms | {r.get('reuse', float('nan')):.3f} ms | " + " | ".join(cells) + " |")
+        g = f"{r['grouped']:.3f} ms | " if grouped else ""
+        print(f"| {t} | {ours:.3f} ms | {g}{r.get('reuse', float('nan')):.3f} ms | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -330,10 +330,33 @@ fn tiles_over_blocks<'a>(
     }
 }
 
-/// The strided reflection-padded conv of `generic::conv1d`, on packed weights.
+/// Several sequences run by one conv call: tiles then mix rows of different items, so each
+/// weight block is streamed once for the whole group instead of once per item.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Items {
+    /// Number of items.
+    pub n: usize,
+    /// Floats between consecutive items' inputs and outputs.
+    pub x_stride: usize,
+    pub y_stride: usize,
+}
+
+impl Items {
+    /// A single sequence.
+    pub const ONE: Items = Items {
+        n: 1,
+        x_stride: 0,
+        y_stride: 0,
+    };
+}
+
+/// The strided reflection-padded conv of `generic::conv1d`, on packed weights, for each of
+/// `items` (whose inputs start `items.x_stride` apart in `x`).
+#[allow(clippy::too_many_arguments)]
 pub fn conv1d(
     isa: Isa,
     s: &ConvShape,
+    items: Items,
     x: &[f32],
     packed: &[f32],
     fmt: WFormat,
@@ -346,18 +369,23 @@ pub fn conv1d(
     let wstride = k * NB;
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
+    assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
     let row0 = blocks.start * NB;
+    let total = items.n * lo;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
-        let mut t0 = 0;
-        while t0 < lo {
-            let nr = maxr.min(lo - t0);
+        let mut q = 0;
+        while q < total {
+            let nr = maxr.min(total - q);
             let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+            let mut cols = [0usize; MAX_R];
             for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                let (item, t) = ((q + r) / lo, (q + r) % lo);
+                cols[r] = item * items.y_stride + t;
                 for (kk, v) in row.iter_mut().enumerate().take(k) {
-                    *v =
-                        reflect((s.stride * (t0 + r) + kk) as isize - s.pad as isize, s.len) as u32;
+                    let j = reflect((s.stride * t + kk) as isize - s.pad as isize, s.len);
+                    *v = (item * items.x_stride + j) as u32;
                 }
             }
             let tile = Tile {
@@ -375,22 +403,24 @@ pub fn conv1d(
                 bstride: 0,
                 bias,
             };
-            let time = move |r: usize| t0 + r;
+            let time = move |r: usize| cols[r];
             tiles_over_blocks(
                 isa, tile, packed, bias, g, count, s.cout, lo, slope, time, row0, y, &mut acc,
             );
-            t0 += nr;
+            q += nr;
         }
     }
 }
 
-/// The upsample-folded conv of `generic::conv1d_up2`, on packed weights: each block holds
-/// the `k` original taps (used at the reflected borders) then the two phases' merged taps.
+/// The upsample-folded conv of `generic::conv1d_up2`, on packed weights (kernel taps only):
+/// interior outputs sum each phase's merged taps in registers; a reflected border output
+/// sums the taps that read the same sample. For each of `items`.
 #[allow(clippy::too_many_arguments)]
 pub fn conv1d_up2(
     isa: Isa,
     s: &ConvShape,
     taps: &UpTaps,
+    items: Items,
     x: &[f32],
     packed: &[f32],
     fmt: WFormat,
@@ -402,6 +432,7 @@ pub fn conv1d_up2(
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     let ulen = 2 * len;
     let wstride = k * NB;
+    assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
     // Original kernel taps making up each phase's merged taps, in kernel order (the order
     // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
     let mut merged = [[[NO_TAP; 4]; MAX_TAPS]; 2];
@@ -419,36 +450,47 @@ pub fn conv1d_up2(
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     let row0 = blocks.start * NB;
+    let total = items.n * len;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
         for phase in 0..2usize {
-            let interior = |m: usize| {
-                let lo = (2 * m + phase) as isize - pad;
+            let interior = |q: usize| {
+                let lo = (2 * (q % len) + phase) as isize - pad;
                 lo >= 0 && lo + k as isize - 1 < ulen as isize
             };
-            let mut m = 0;
-            while m < len {
-                let inner = interior(m);
+            let mut q = 0;
+            while q < total {
+                let inner = interior(q);
                 let mut nr = 1;
-                // Interior rows share their taps; a border row has its own grouping.
-                while inner && nr < maxr && m + nr < len && interior(m + nr) {
+                // Interior rows (of any item) share their taps; a border row has its own.
+                while inner && nr < maxr && q + nr < total && interior(q + nr) {
                     nr += 1;
                 }
                 let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+                let mut cols = [0usize; MAX_R];
+                for (r, c) in cols.iter_mut().enumerate().take(nr) {
+                    let (item, m) = ((q + r) / len, (q + r) % len);
+                    *c = item * items.y_stride + 2 * m + phase;
+                }
                 let (tap_list, ntaps) = if inner {
                     for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                        let (item, m) = ((q + r) / len, (q + r) % len);
                         for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
-                            *v = (m as isize + r as isize + taps.off[phase][j]) as u32;
+                            *v = (item * items.x_stride
+                                + (m as isize + taps.off[phase][j]) as usize)
+                                as u32;
                         }
                     }
                     (merged[phase], taps.n[phase])
                 } else {
                     // One border output: sum the kernel taps that read the same sample.
+                    let (item, m) = (q / len, q % len);
                     let mut groups = [[NO_TAP; 4]; MAX_TAPS];
                     let mut n = 0;
                     for kk in 0..k {
                         let xi = (reflect((2 * m + phase + kk) as isize - pad, ulen) / 2) as u32;
+                        let xi = item as u32 * items.x_stride as u32 + xi;
                         let open = (0..n).find(|&j| idx[0][j] == xi && groups[j][3] == NO_TAP);
                         let j = open.unwrap_or_else(|| {
                             idx[0][n] = xi;
@@ -475,12 +517,11 @@ pub fn conv1d_up2(
                     bstride: 0,
                     bias,
                 };
-                let m0 = m;
-                let time = move |r: usize| 2 * (m0 + r) + phase;
+                let time = move |r: usize| cols[r];
                 tiles_over_blocks(
                     isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
                 );
-                m += nr;
+                q += nr;
             }
         }
     }
@@ -577,6 +618,7 @@ mod tests {
                         conv1d(
                             isa,
                             &s,
+                            Items::ONE,
                             &x,
                             &p,
                             fmt,
@@ -592,6 +634,43 @@ mod tests {
                                 "{isa:?} {fmt:?} conv {cin}->{cout} k{k} s{stride} p{pad} len{len}"
                             ),
                         );
+                        // Three items in one call: rows of different items share tiles.
+                        let mut x3 = std::vec![0f32; 3 * cin * len];
+                        fill(&mut x3, 77 + len as u32);
+                        let items = Items {
+                            n: 3,
+                            x_stride: cin * len,
+                            y_stride: cout * len_out,
+                        };
+                        let mut got3 = std::vec![f32::NAN; 3 * cout * len_out];
+                        conv1d(
+                            isa,
+                            &s,
+                            items,
+                            &x3,
+                            &p,
+                            fmt,
+                            &pb,
+                            Some(0.2),
+                            0..cout.div_ceil(NB),
+                            &mut got3,
+                        );
+                        for g in 0..3 {
+                            let mut want = std::vec![0f32; cout * len_out];
+                            generic::conv1d(
+                                &s,
+                                &x3[g * cin * len..][..cin * len],
+                                &w,
+                                &b,
+                                Some(0.2),
+                                &mut want,
+                            );
+                            close(
+                                &got3[g * cout * len_out..][..cout * len_out],
+                                &want,
+                                "three items",
+                            );
+                        }
                         // The upsample-folded conv (stride 1).
                         if stride != 1 || conv_out_len(2 * len, k, 1, pad) != Some(2 * len) {
                             continue;
@@ -618,6 +697,7 @@ mod tests {
                             isa,
                             &s2,
                             &taps,
+                            Items::ONE,
                             &x,
                             &p,
                             fmt,

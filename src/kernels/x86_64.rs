@@ -58,7 +58,10 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     }
     assert!(t.w.len() >= t.fmt.slots((t.nblk - 1) * t.bstride + t.cin * t.wstride));
     for row in &t.idx[..t.nr] {
-        assert!(row[..t.ntaps].iter().all(|&i| (i as usize) < t.len));
+        // Reads reach `idx + (cin - 1) * len` (rows may belong to different items).
+        assert!(row[..t.ntaps]
+            .iter()
+            .all(|&i| (i as usize) + (t.cin - 1) * t.len < t.x.len()));
     }
     macro_rules! pick {
         ($f:ident; $($r:literal, $b:literal);*) => {

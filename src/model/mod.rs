@@ -89,6 +89,21 @@ impl Exec<'_> {
         blocks: Range<usize>,
         y: &mut [f32],
     ) -> usize {
+        self.run_layer_items(net, i, src, packed::Items::ONE, len, blocks, y)
+    }
+
+    /// [`Exec::run_layer`] for `items.n` sequences at once (all blocks when `n > 1`): input
+    /// `g` starts at `g * items.x_stride`, output `g` at `g * cout * len_out`.
+    fn run_layer_items(
+        &self,
+        net: &Net,
+        i: usize,
+        src: &[f32],
+        items: packed::Items,
+        len: usize,
+        blocks: Range<usize>,
+        y: &mut [f32],
+    ) -> usize {
         let l = &net.layers()[i];
         let store = self.store;
         let lin = if net.upsample { 2 * len } else { len };
@@ -108,7 +123,12 @@ impl Exec<'_> {
             Some(self.slope)
         };
         let rows = blocks.start * packed::NB..(blocks.end * packed::NB).min(l.cout);
-        let y = &mut y[..rows.len() * len_out];
+        debug_assert!(items.n == 1 || rows.len() == l.cout);
+        let items = packed::Items {
+            y_stride: l.cout * len_out,
+            ..items
+        };
+        let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
         if self.isa != Isa::Generic && l.k <= packed::MAX_TAPS {
             let pn = l
                 .wfmt
@@ -116,10 +136,10 @@ impl Exec<'_> {
             let pw = &store[l.packed..][..pn];
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
-                Some((taps, _)) => {
-                    packed::conv1d_up2(self.isa, &s, &taps, src, pw, l.wfmt, pb, slope, blocks, y)
-                }
-                None => packed::conv1d(self.isa, &s, src, pw, l.wfmt, pb, slope, blocks, y),
+                Some((taps, _)) => packed::conv1d_up2(
+                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, y,
+                ),
+                None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
         } else {
             // The reference kernels on the rows' slice of weights and bias.
@@ -129,14 +149,18 @@ impl Exec<'_> {
             };
             let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
             let b = &store[l.b + rows.start..][..rows.len()];
-            match l.up {
-                Some((taps, moff)) => {
-                    let width = 2 * taps.width();
-                    let merged =
-                        &store[moff + rows.start * l.cin * width..][..rows.len() * l.cin * width];
-                    conv1d_up2(&sr, &taps, src, w, merged, b, slope, y);
+            for g in 0..items.n {
+                let x = &src[g * items.x_stride..][..l.cin * len];
+                let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+                match l.up {
+                    Some((taps, moff)) => {
+                        let width = 2 * taps.width();
+                        let merged = &store[moff + rows.start * l.cin * width..]
+                            [..rows.len() * l.cin * width];
+                        conv1d_up2(&sr, &taps, x, w, merged, b, slope, yg);
+                    }
+                    None => conv1d(&sr, x, w, b, slope, yg),
                 }
-                None => conv1d(&sr, src, w, b, slope, y),
             }
         }
         len_out
@@ -328,6 +352,209 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         let res = if in_p { &p[..] } else { &q[..] };
         out.copy_from_slice(&res[..out.len()]);
+    }
+
+    /// One conv stack on `n` sequences at once (inputs `x_stride` apart, the first `cin`
+    /// channels of each read): `out` gets `(n, cout, len)`. Weights are streamed once per
+    /// group instead of once per item; each row is computed exactly as by [`Model::run_net`].
+    fn run_net_items(
+        &self,
+        net: &Net,
+        x: &[f32],
+        x_stride: usize,
+        n: usize,
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) {
+        let act = n * net.max_act(frames);
+        let (p, rest) = ws.split_at_mut(act);
+        let q = &mut rest[..act];
+        let mut len = frames;
+        let mut in_p = false;
+        for (i, l) in net.layers().iter().enumerate() {
+            let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
+                (&x[..(n - 1) * x_stride + l.cin * frames], &mut *p)
+            } else if in_p {
+                (&p[..n * l.cin * len], &mut *q)
+            } else {
+                (&q[..n * l.cin * len], &mut *p)
+            };
+            let stride = if i == 0 { x_stride } else { l.cin * len };
+            let items = packed::Items {
+                n,
+                x_stride: stride,
+                y_stride: 0,
+            };
+            let nb = l.cout.div_ceil(packed::NB);
+            len = self
+                .exec()
+                .run_layer_items(net, i, src, items, len, 0..nb, dst);
+            if let Some(kind) = net.pool {
+                pool2_in_place(dst, n * l.cout, len, kind);
+                len /= 2;
+            }
+            in_p = i == 0 || !in_p;
+        }
+        let res = if in_p { &p[..] } else { &q[..] };
+        out.copy_from_slice(&res[..out.len()]);
+    }
+
+    /// Workspace of [`Model::retarget_grouped`] with groups of `group` items.
+    pub fn retarget_grouped_workspace_len(
+        &self,
+        frames_src: usize,
+        frames_tgt: usize,
+        group: usize,
+    ) -> Result<usize> {
+        if group == 0 {
+            return Err(Error::InvalidArgument("group must be at least 1"));
+        }
+        let (fs, ft) = (frames_src, frames_tgt);
+        let lm = self.check_motion_frames(fs)?;
+        let (lb, lv) = (
+            self.code_len(Part::Body, ft)?,
+            self.code_len(Part::View, fs)?,
+        );
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let a = &self.arch;
+        let per_item =
+            cb * (lb + 1) + cm * lm + cv * (lv + 1) + a.decoder.in_channels() * lm + LEARN_3D * fs;
+        let act = a
+            .body
+            .max_act(ft)
+            .max(a.motion.max_act(fs))
+            .max(a.view.max_act(fs))
+            .max(a.decoder.max_act(lm));
+        Ok(group * (per_item + 2 * act))
+    }
+
+    /// [`Model::retarget`] running `group` items through each layer together, so a batch
+    /// streams each weight once per group rather than once per item (the workspace grows
+    /// with `group`). Bit-identical to [`Model::retarget`].
+    pub fn retarget_grouped(
+        &self,
+        src: &[f32],
+        tgt: &[f32],
+        batch: usize,
+        frames_src: usize,
+        frames_tgt: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+        group: usize,
+    ) -> Result<()> {
+        check_ws(
+            ws,
+            self.retarget_grouped_workspace_len(frames_src, frames_tgt, group)?,
+        )?;
+        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
+        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        check_len(
+            out.len(),
+            batch * LEARN_2D * frames_src,
+            "output must be (batch, 30, frames)",
+        )?;
+        let (fs, ft) = (frames_src, frames_tgt);
+        let lm = self.check_motion_frames(fs)?;
+        let (lb, lv) = (
+            self.code_len(Part::Body, ft)?,
+            self.code_len(Part::View, fs)?,
+        );
+        let (cm, cb, cv) = (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        );
+        let cin = self.arch.decoder.in_channels();
+        let mut ws: &mut [f32] = ws;
+        let body = take(&mut ws, group * cb);
+        let body_seq = take(&mut ws, group * cb * lb);
+        let motion = take(&mut ws, group * cm * lm);
+        let view = take(&mut ws, group * cv);
+        let view_seq = take(&mut ws, group * cv * lv);
+        let input = take(&mut ws, group * cin * lm);
+        let dec = take(&mut ws, group * LEARN_3D * fs);
+        let (ns, nt) = (LEARN_2D * fs, LEARN_2D * ft);
+        let mut start = 0;
+        while start < batch {
+            let n = group.min(batch - start);
+            let (s, t) = (
+                &src[start * ns..(start + n) * ns],
+                &tgt[start * nt..(start + n) * nt],
+            );
+            self.run_net_items(
+                &self.arch.body,
+                t,
+                nt,
+                n,
+                ft,
+                &mut body_seq[..n * cb * lb],
+                ws,
+            );
+            self.run_net_items(
+                &self.arch.motion,
+                s,
+                ns,
+                n,
+                fs,
+                &mut motion[..n * cm * lm],
+                ws,
+            );
+            self.run_net_items(
+                &self.arch.view,
+                s,
+                ns,
+                n,
+                fs,
+                &mut view_seq[..n * cv * lv],
+                ws,
+            );
+            for g in 0..n {
+                let (bg, vg) = (&mut body[g * cb..][..cb], &mut view[g * cv..][..cv]);
+                global_pool(
+                    &body_seq[g * cb * lb..][..cb * lb],
+                    cb,
+                    lb,
+                    self.arch.body.global.unwrap_or(Pool::Avg),
+                    bg,
+                );
+                global_pool(
+                    &view_seq[g * cv * lv..][..cv * lv],
+                    cv,
+                    lv,
+                    self.arch.view.global.unwrap_or(Pool::Max),
+                    vg,
+                );
+                let inp = &mut input[g * cin * lm..][..cin * lm];
+                let (mi, rest) = inp.split_at_mut(cm * lm);
+                mi.copy_from_slice(&motion[g * cm * lm..][..cm * lm]);
+                for (row, &v) in rest.chunks_exact_mut(lm).zip(bg.iter().chain(vg.iter())) {
+                    row.fill(v);
+                }
+            }
+            self.run_net_items(
+                &self.arch.decoder,
+                input,
+                cin * lm,
+                n,
+                lm,
+                &mut dec[..n * LEARN_3D * fs],
+                ws,
+            );
+            for g in 0..n {
+                drop_depth(
+                    &dec[g * LEARN_3D * fs..][..LEARN_3D * fs],
+                    fs,
+                    &mut out[(start + g) * ns..][..ns],
+                );
+            }
+            start += n;
+        }
+        Ok(())
     }
 
     fn exec(&self) -> Exec<'_> {

@@ -285,6 +285,14 @@ fn time_ms(iters: usize, mut f: impl FnMut()) -> (f64, f64) {
     (t[t.len() / 2], t[0])
 }
 
+/// Prints a line to stdout, ignoring a closed pipe (`transmomo bench | head`).
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 fn bench(a: Args) -> Result<(), Fail> {
     let path = required(&a.model, "--model")?;
     let m = load_model(&path)?;
@@ -306,15 +314,25 @@ fn bench(a: Args) -> Result<(), Fail> {
         let (med, min) = time_ms(iters, || {
             let _ = m.retarget(&x, &x, batch, t, t, &mut out, &mut ws);
         });
-        println!(
+        out!(
             r#"{{"impl":"transmomo","case":"retarget","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
         );
+        if batch > 1 {
+            let group = batch.min(16);
+            let mut gws = vec![0f32; m.retarget_grouped_workspace_len(t, t, group).map_err(e)?];
+            let (med, min) = time_ms(iters, || {
+                let _ = m.retarget_grouped(&x, &x, batch, t, t, &mut out, &mut gws, group);
+            });
+            out!(
+                r#"{{"impl":"transmomo","case":"retarget_grouped","frames":{t},"batch":{batch},"group":{group},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
+            );
+        }
         if a.threads > 1 {
             let mut pws = vec![0f32; m.retarget_threads_workspace_len(t, t).map_err(e)?];
             let (med, min) = time_ms(iters, || {
                 let _ = m.retarget_threads(&x, &x, batch, t, t, &mut out, &mut pws, a.threads);
             });
-            println!(
+            out!(
                 r#"{{"impl":"transmomo","case":"retarget_threads{}","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#,
                 a.threads
             );
@@ -344,7 +362,7 @@ fn bench(a: Args) -> Result<(), Fail> {
             let _ = m.encode_view(&x, batch, t, &mut view, &mut vseq, &mut ews);
             let _ = m.decode(&motion, &body, &view, batch, lm, &mut dec, &mut ews);
         });
-        println!(
+        out!(
             r#"{{"impl":"transmomo","case":"reuse_target","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
         );
     }
