@@ -244,8 +244,19 @@ static void test_numbers(const char *name) {
   want = get(&c, "retarget", NULL);
   snprintf(what, sizeof what, "%s retarget", name);
   tt_close(what, out, want, 3 * 30 * 64, 1e-4);
-  free(want);
   free(ws);
+  for (k = 1; k <= 3; k++) { /* groups of 1, 2, 3 items: bit-identical to tm_retarget */
+    float *g = (float *)malloc(sizeof(float) * 3 * 30 * 64);
+    tt_check(RUN(tm_retarget_grouped_workspace_size(m, 64, 40, k, &ws_size)) == TM_OK, "grouped size");
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_retarget_grouped(m, x, xb, 3, 64, 40, k, g, 3 * 30 * 64, ws, ws_size)) == TM_OK, "grouped");
+    tt_check(memcmp(g, out, sizeof(float) * 3 * 30 * 64) == 0, "grouped identical");
+    tt_check(tm_retarget_grouped(m, x, xb, 3, 64, 40, k, g, 3 * 30 * 64, ws, ws_size - 4) == TM_WORKSPACE_TOO_SMALL,
+             "grouped workspace too small");
+    free(ws);
+    free(g);
+  }
+  free(want);
 
   for (k = 0; k < sizeof PIPELINE_KEYS / sizeof *PIPELINE_KEYS; k++) {
     char ks[64], kt[64], ko[64], kopt[64];

@@ -328,6 +328,18 @@ tm_status tm_retarget_workspace_size(const struct tm_model *model,
                                      size_t frames_tgt,
                                      size_t *bytes_out);
 
+// tm_retarget_grouped_workspace_size() :
+// Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
+// `group`).
+//
+// # Safety
+// `model` must be a live model; `bytes_out` writable.
+tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,
+                                             size_t frames_src,
+                                             size_t frames_tgt,
+                                             size_t group,
+                                             size_t *bytes_out);
+
 // tm_pipeline_workspace_size() :
 // Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
 //
@@ -514,6 +526,26 @@ tm_status tm_retarget(const struct tm_model *model,
                       size_t out_len,
                       void *workspace,
                       size_t workspace_size);
+
+// tm_retarget_grouped() :
+// tm_retarget() running `group` items through each layer together, so a batch streams each
+// weight once per group instead of once per item (faster for batches; the workspace grows
+// with `group`). Bit-identical to tm_retarget().
+// @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
+//
+// # Safety
+// As tm_retarget().
+tm_status tm_retarget_grouped(const struct tm_model *model,
+                              const float *src,
+                              const float *tgt,
+                              size_t batch,
+                              size_t frames_src,
+                              size_t frames_tgt,
+                              size_t group,
+                              float *out,
+                              size_t out_len,
+                              void *workspace,
+                              size_t workspace_size);
 
 // tm_retarget_pixels() :
 // Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`

@@ -286,6 +286,26 @@ pub unsafe extern "C" fn tm_retarget_workspace_size(
     })
 }
 
+/// tm_retarget_grouped_workspace_size() :
+/// Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
+/// `group`).
+///
+/// # Safety
+/// `model` must be a live model; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    group: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    query(model, bytes_out, |m| {
+        m.retarget_grouped_workspace_len(frames_src, frames_tgt, group)
+            .map(bytes)
+    })
+}
+
 /// tm_pipeline_workspace_size() :
 /// Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
 ///

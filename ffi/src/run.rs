@@ -279,6 +279,43 @@ pub unsafe extern "C" fn tm_retarget(
     })
 }
 
+/// tm_retarget_grouped() :
+/// tm_retarget() running `group` items through each layer together, so a batch streams each
+/// weight once per group instead of once per item (faster for batches; the workspace grows
+/// with `group`). Bit-identical to tm_retarget().
+/// @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
+///
+/// # Safety
+/// As tm_retarget().
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_grouped(
+    model: *const tm_model,
+    src: *const f32,
+    tgt: *const f32,
+    batch: usize,
+    frames_src: usize,
+    frames_tgt: usize,
+    group: usize,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let (s, t, o, ws) = unsafe {
+            (
+                input(src, batch, frames_src)?,
+                input(tgt, batch, frames_tgt)?,
+                output(out, out_len, count(&[batch, 30, frames_src])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.retarget_grouped(s, t, batch, frames_src, frames_tgt, o, ws, group)?)
+    })
+}
+
 /// tm_retarget_pixels() :
 /// Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
 /// and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
