@@ -840,7 +840,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             })
     }
 
-    /// Workspace of [`Model::body_code_into`] for a sequence of `frames`.
+    /// Workspace of the body encoder and its global pool for a sequence of `frames` (one item).
     pub fn body_workspace_len(&self, frames: usize) -> Result<usize> {
         let lb = self.code_len(Part::Body, frames)?;
         Ok(self.code_channels(Part::Body) * lb + self.encode_workspace_len(Part::Body, frames)?)
