@@ -307,6 +307,12 @@ static void test_numbers(const char *name) {
     tt_close("scale_limbs", out, lo, n, 1e-3);
     tt_check(RUN(tm_limb_norm(raw, n / 30, lt, nlt / 30, out, n)) == TM_OK, "limb_norm");
     tt_close("limb_norm", out, ln, n, 1e-3);
+    {
+      float *gn = get(&c, "globalnorm_out", NULL);
+      tt_check(RUN(tm_global_norm(raw, n / 30, lt, nlt / 30, out, n)) == TM_OK, "global_norm");
+      tt_close("global_norm", out, gn, n, 1e-3);
+      free(gn);
+    }
     free(raw);
     free(learn);
     free(st);

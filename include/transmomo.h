@@ -669,6 +669,21 @@ tm_status tm_limb_norm(const float *src,
                        float *out,
                        size_t out_len);
 
+// tm_global_norm() :
+// The Everybody-Dance-Now global transform (official `global_norm`): `src`
+// `(15, 2, frames_src)` scaled vertically by the ratio of the target's to the source's
+// nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
+// `(15, 2, frames_src)`. Needs no model.
+//
+// # Safety
+// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+tm_status tm_global_norm(const float *src,
+                         size_t frames_src,
+                         const float *tgt,
+                         size_t frames_tgt,
+                         float *out,
+                         size_t out_len);
+
 // tm_status_str() :
 // @return a static, NUL-terminated English description of `status` (any value: unknown
 //         ones give "unknown status"). Never NULL; the caller must not free it.

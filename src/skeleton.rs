@@ -318,6 +318,83 @@ pub fn limb_norm(
     scale_limbs(source, 2, source_frames, 1.0, &s, out)
 }
 
+/// The Everybody-Dance-Now global transform, the paper's other rule-based baseline (official
+/// `lib/util/global_norm.py`): from the time-mean poses, the vertical scale is the ratio of
+/// the target's to the source's nose-to-mid-ankle height, and the source's base point (box
+/// centre x, lowest y) moves onto the target's; x is translated, not scaled, as there.
+/// Both are `(15, 2, T)`; `out` is `(15, 2, source_frames)`.
+pub fn global_norm(
+    source: &[f32],
+    source_frames: usize,
+    target: &[f32],
+    target_frames: usize,
+    out: &mut [f32],
+) -> Result<()> {
+    check_len(
+        source.len(),
+        JOINTS * 2 * source_frames,
+        "source must be (15, 2, frames)",
+    )?;
+    check_len(
+        target.len(),
+        JOINTS * 2 * target_frames,
+        "target must be (15, 2, frames)",
+    )?;
+    check_len(out.len(), source.len(), "output must match the source")?;
+    if source_frames == 0 || target_frames == 0 {
+        return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+    }
+    check_finite(source, "source")?;
+    check_finite(target, "target")?;
+    let mean = |x: &[f32], n: usize| -> [[f64; 2]; JOINTS] {
+        core::array::from_fn(|j| {
+            core::array::from_fn(|c| {
+                x[(j * 2 + c) * n..][..n]
+                    .iter()
+                    .map(|&v| f64::from(v))
+                    .sum::<f64>()
+                    / n as f64
+            })
+        })
+    };
+    let height = |p: &[[f64; 2]; JOINTS]| {
+        let d = |c: usize| (p[14][c] + p[11][c]) / 2.0 - p[0][c];
+        libm::hypot(d(0), d(1))
+    };
+    let base = |p: &[[f64; 2]; JOINTS]| {
+        let (lo, hi) = p
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), q| {
+                (lo.min(q[0]), hi.max(q[0]))
+            });
+        [
+            (lo + hi) / 2.0,
+            p.iter().fold(f64::NEG_INFINITY, |m, q| m.max(q[1])),
+        ]
+    };
+    let (ms, mt) = (mean(source, source_frames), mean(target, target_frames));
+    let hs = height(&ms);
+    if !(hs > 0.0 && hs.is_finite()) {
+        return Err(Error::InvalidArgument(
+            "source has zero nose-to-ankle height",
+        ));
+    }
+    let k = [1.0, height(&mt) / hs];
+    let (bs, bt) = (base(&ms), base(&mt));
+    for j in 0..JOINTS {
+        for c in 0..2 {
+            let row = (j * 2 + c) * source_frames;
+            for (o, &v) in out[row..][..source_frames]
+                .iter_mut()
+                .zip(&source[row..][..source_frames])
+            {
+                *o = ((f64::from(v) - bs[c]) * k[c] + bt[c]) as f32;
+            }
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -248,6 +248,8 @@ fn preprocessing_and_limb_scaling_match_numpy() {
             let tgt = c.get("limbnorm_tgt");
             skeleton::limb_norm(&raw, t, &tgt, tgt.len() / 30, &mut out).unwrap();
             assert_close(&out, &c.get("limbnorm_out"), 1e-3, "limb_norm");
+            skeleton::global_norm(&raw, t, &tgt, tgt.len() / 30, &mut out).unwrap();
+            assert_close(&out, &c.get("globalnorm_out"), 1e-3, "global_norm");
         }
     }
 }

@@ -291,6 +291,18 @@ def limb_lengths(x):
     return out
 
 
+def global_norm(xa, xb):
+    """Everybody-Dance-Now global transform (official lib/util/global_norm.py semantics):
+    mean poses over time; vertical scale = ratio of nose-to-mid-ankle heights; the source's
+    base point (box centre x, lowest y) moved onto the target's. x is not scaled."""
+    xa, xb = xa.astype(np.float64), xb.astype(np.float64)
+    ma, mb = xa.mean(-1), xb.mean(-1)
+    height = lambda p: np.linalg.norm((p[14] + p[11]) / 2 - p[0])  # noqa: E731
+    base = lambda p: np.array([(p[:, 0].min() + p[:, 0].max()) / 2, p[:, 1].max()])  # noqa: E731
+    k = np.array([1.0, height(mb) / height(ma)])
+    return (xa - base(ma)[None, :, None]) * k[None, :, None] + base(mb)[None, :, None]
+
+
 def limb_norm(xa, xb):
     la, lb = limb_lengths(xa), limb_lengths(xb)
     return scale_limbs(xa, 1.0, lb / np.maximum(la, 1e-3))
@@ -455,6 +467,7 @@ def cases(net, cfg, mean, std, rng, full):
     c["limb_out"] = f32(scale_limbs(raw, 1.3, s))
     other = synth_sequence(rng, 25, 720, 1280)
     c["limbnorm_tgt"], c["limbnorm_out"] = f32(other), f32(limb_norm(raw, other))
+    c["globalnorm_out"] = f32(global_norm(raw, other))
     return c
 
 

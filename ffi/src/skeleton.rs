@@ -188,3 +188,28 @@ pub unsafe extern "C" fn tm_limb_norm(
         Ok(tm::skeleton::limb_norm(s, frames_src, t, frames_tgt, o)?)
     })
 }
+
+/// tm_global_norm() :
+/// The Everybody-Dance-Now global transform (official `global_norm`): `src`
+/// `(15, 2, frames_src)` scaled vertically by the ratio of the target's to the source's
+/// nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
+/// `(15, 2, frames_src)`. Needs no model.
+///
+/// # Safety
+/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_global_norm(
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+        // SAFETY: forwarded contracts.
+        let (s, t, o) = unsafe { (slice(src, ns)?, slice(tgt, nt)?, output(out, out_len, ns)?) };
+        Ok(tm::skeleton::global_norm(s, frames_src, t, frames_tgt, o)?)
+    })
+}
