@@ -313,7 +313,7 @@ fn tiles_over_blocks<'a>(
     y: &mut [f32],
     acc: &mut Acc,
 ) {
-    let bstride = tile.cin * tile.wstride;
+    let bstride = tile.bstride;
     let mut b0 = 0;
     while b0 < count {
         let nblk = isa.blocks(tile.nr, count - b0);
@@ -321,7 +321,6 @@ fn tiles_over_blocks<'a>(
         tile.w = &packed[tile.fmt.slots(ob * bstride)..][..tile.fmt.slots(nblk * bstride)];
         tile.bias = &bias[ob * NB..][..nblk * NB];
         tile.nblk = nblk;
-        tile.bstride = bstride;
         run_tile(isa, &tile, acc);
         for (b, block) in acc.iter().enumerate().take(nblk) {
             scatter(block, tile.nr, ob + b, cout, ylen, slope, time, row0, y);
@@ -400,7 +399,7 @@ pub fn conv1d(
                 idx,
                 nr,
                 nblk: 1,
-                bstride: 0,
+                bstride: s.cin * wstride,
                 bias,
             };
             let time = move |r: usize| cols[r];
@@ -414,7 +413,8 @@ pub fn conv1d(
 
 /// The upsample-folded conv of `generic::conv1d_up2`, on packed weights (kernel taps only):
 /// interior outputs sum each phase's merged taps in registers; a reflected border output
-/// sums the taps that read the same sample. For each of `items`.
+/// sums the taps that read the same sample. For each of `items`. Only the first `cin_used`
+/// input channels are read (the decoder folds its time-constant channels into the bias).
 #[allow(clippy::too_many_arguments)]
 pub fn conv1d_up2(
     isa: Isa,
@@ -427,9 +427,11 @@ pub fn conv1d_up2(
     bias: &[f32],
     slope: Option<f32>,
     blocks: Range<usize>,
+    cin_used: usize,
     y: &mut [f32],
 ) {
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
+    assert!(cin_used >= 1 && cin_used <= s.cin);
     let ulen = 2 * len;
     let wstride = k * NB;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
@@ -505,7 +507,7 @@ pub fn conv1d_up2(
                 let tile = Tile {
                     x,
                     len,
-                    cin: s.cin,
+                    cin: cin_used,
                     w: packed,
                     fmt,
                     wstride,
@@ -514,7 +516,7 @@ pub fn conv1d_up2(
                     idx,
                     nr,
                     nblk: 1,
-                    bstride: 0,
+                    bstride: s.cin * wstride,
                     bias,
                 };
                 let time = move |r: usize| cols[r];
@@ -704,6 +706,7 @@ mod tests {
                             &pb,
                             None,
                             0..cout.div_ceil(NB),
+                            cin,
                             &mut got,
                         );
                         close(

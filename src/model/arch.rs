@@ -28,6 +28,10 @@ pub struct Layer {
     pub(crate) bias_p: usize,
     /// How the packed weights are stored: the file's 16-bit format when it has one.
     pub(crate) wfmt: packed::WFormat,
+    /// Decoder layer 0: input channels from `const_from` on are the (time-constant) body and
+    /// view codes, and `wsum` holds `Σ_k w[o, i, k]` for them, `(out, in - const_from)`.
+    pub(crate) const_from: usize,
+    pub(crate) wsum: Option<usize>,
 }
 
 impl Layer {
@@ -76,6 +80,10 @@ impl Net {
     /// The layers, input first.
     pub fn layers(&self) -> &[Layer] {
         &self.layers[..self.n]
+    }
+
+    pub(crate) fn layers_mut(&mut self) -> &mut [Layer] {
+        &mut self.layers[..self.n]
     }
 
     /// Channels read from the input.
@@ -300,6 +308,16 @@ impl Arch {
                 "must output 45 channels (15 joints x 3)",
             ));
         }
+        // The decoder's first layer folds its time-constant inputs (body, view) into its bias.
+        let mut decoder = decoder;
+        let cm = motion.out_channels();
+        if let Some(l0) = decoder.layers_mut().first_mut() {
+            if cm < l0.cin {
+                l0.const_from = cm;
+                l0.wsum = Some(next);
+                next += l0.cout * (l0.cin - cm);
+            }
+        }
         let mean = next;
         let std = mean + 3 * JOINTS;
         Ok(Arch {
@@ -385,6 +403,8 @@ impl Arch {
             packed: 0,
             bias_p: 0,
             wfmt: packed::WFormat::F32,
+            const_from: 0,
+            wsum: None,
         }; MAX_LAYERS];
         for (i, layer) in layers[..n].iter_mut().enumerate() {
             let idx = conv_index(part, i, pool.is_some(), n);
@@ -423,6 +443,8 @@ impl Arch {
                 up: None,
                 packed: 0,
                 bias_p: 0,
+                const_from: 0,
+                wsum: None,
                 wfmt: match w.dtype {
                     crate::loader::Dtype::F16 => packed::WFormat::F16,
                     crate::loader::Dtype::BF16 => packed::WFormat::Bf16,

@@ -68,6 +68,10 @@ pub(crate) fn check_ws(ws: &[f32], needed: usize) -> Result<()> {
     }
 }
 
+/// Widest decoder first layer whose time-constant channels are folded into the bias (a
+/// stack buffer holds the folded bias; wider layers convolve every channel).
+const MAX_FOLDED_BIAS: usize = 4096;
+
 /// What a layer needs from the model, shareable across threads whatever the storage type.
 #[derive(Clone, Copy)]
 struct Exec<'m> {
@@ -136,9 +140,74 @@ impl Exec<'_> {
             let pw = &store[l.packed..][..pn];
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
-                Some((taps, _)) => packed::conv1d_up2(
-                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, y,
-                ),
+                Some((taps, _)) => {
+                    if let Some(off) = l.wsum {
+                        // The decoder's first layer: its body and view channels are constant
+                        // over time, so (reflection and upsampling keep them constant) they
+                        // add `Σ_i c_i Σ_k w[o, i, k]` to every output: fold them into the
+                        // bias and convolve only the motion channels (a third of the work).
+                        let nc = l.cin - l.const_from;
+                        let wsum = &store[off..][..l.cout * nc];
+                        let nbias = l.cout.div_ceil(packed::NB) * packed::NB;
+                        let mut bias = [0f32; MAX_FOLDED_BIAS];
+                        for g in 0..items.n {
+                            let x = &src[g * items.x_stride..][..l.cin * len];
+                            let consts = &x[l.const_from * len..];
+                            let constant = consts
+                                .chunks_exact(len)
+                                .all(|row| row.iter().all(|&v| v == row[0]));
+                            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+                            if !constant || nbias > MAX_FOLDED_BIAS {
+                                let one = packed::Items::ONE;
+                                packed::conv1d_up2(
+                                    self.isa,
+                                    &s,
+                                    &taps,
+                                    one,
+                                    x,
+                                    pw,
+                                    l.wfmt,
+                                    pb,
+                                    slope,
+                                    blocks.clone(),
+                                    l.cin,
+                                    yg,
+                                );
+                                continue;
+                            }
+                            for (o, b) in bias[..nbias].iter_mut().enumerate() {
+                                *b = pb[o];
+                                if o < l.cout {
+                                    for (i, row) in consts.chunks_exact(len).enumerate() {
+                                        *b += row[0] * wsum[o * nc + i];
+                                    }
+                                }
+                            }
+                            let one = packed::Items::ONE;
+                            let b = &bias[..nbias];
+                            let cm = l.const_from;
+                            packed::conv1d_up2(
+                                self.isa,
+                                &s,
+                                &taps,
+                                one,
+                                x,
+                                pw,
+                                l.wfmt,
+                                b,
+                                slope,
+                                blocks.clone(),
+                                cm,
+                                yg,
+                            );
+                        }
+                    } else {
+                        packed::conv1d_up2(
+                            self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin,
+                            y,
+                        )
+                    }
+                }
                 None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
         } else {
@@ -224,6 +293,17 @@ impl<S: AsRef<[f32]>> Model<S> {
                             &w[l.w + pair * l.k..][..l.k],
                             &mut m[pair * width..][..width],
                         );
+                    }
+                }
+                // Decoder layer 0: per (out, in) kernel sums for folding constant channels.
+                if let Some(off) = l.wsum {
+                    let nc = l.cin - l.const_from;
+                    let (src, dst) = store.split_at_mut(off);
+                    for o in 0..l.cout {
+                        for i in 0..nc {
+                            let w = &src[l.w + (o * l.cin + l.const_from + i) * l.k..][..l.k];
+                            dst[o * nc + i] = w.iter().sum();
+                        }
                     }
                 }
                 // The SIMD layout: 16-channel blocks of the kernel taps.
