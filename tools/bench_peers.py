@@ -62,6 +62,7 @@ def main():
     p.add_argument("--frames", default="24,64,128,512,2048")
     p.add_argument("--batch", type=int, default=1)
     p.add_argument("--iters", type=int, default=200)
+    p.add_argument("--rounds", type=int, default=3, help="interleaved rounds; the median is reported")
     p.add_argument("--model", default=os.path.join(ROOT, "fixtures", "official_f16.safetensors"))
     a = p.parse_args()
     frames = [int(f) for f in a.frames.split(",")]
@@ -75,15 +76,18 @@ def main():
     net.eval()
     model = Retarget(net).eval()
 
-    rows = {}
     exe = os.path.join(ROOT, "target", "release", "transmomo")
-    out = subprocess.run([exe, "bench", "--model", a.model, "--frames", a.frames, "--batch", str(a.batch),
-                          "--iters", str(a.iters)], check=True, capture_output=True, text=True).stdout
-    for line in out.splitlines():
-        r = json.loads(line)
-        key = {"retarget": "libtransmomo", "reuse_target": "reuse", "retarget_grouped": "grouped"}.get(r["case"])
-        if key:
-            rows.setdefault(r["frames"], {})[key] = r["median_ms"]
+
+    def ours(t):
+        out = subprocess.run([exe, "bench", "--model", a.model, "--frames", str(t), "--batch", str(a.batch),
+                              "--iters", str(a.iters)], check=True, capture_output=True, text=True).stdout
+        got = {}
+        for line in out.splitlines():
+            r = json.loads(line)
+            key = {"retarget": "libtransmomo", "reuse_target": "reuse", "retarget_grouped": "grouped"}.get(r["case"])
+            if key:
+                got[key] = r["median_ms"]
+        return got
 
     try:
         import onnxruntime as ort
@@ -94,15 +98,16 @@ def main():
     except ImportError:
         tract = None
 
+    # Every implementation is timed at each T in each round, interleaved, and the median of
+    # the rounds is reported: the machine's speed drifts, and this keeps comparisons fair.
+    samples = {}
     with tempfile.TemporaryDirectory() as tmp, torch.no_grad():
+        runners = {}
         for t in frames:
             x = inputs(a.batch, t)
             tx = torch.from_numpy(x)
-            r = rows.setdefault(t, {})
-            r["PyTorch eager"] = median_ms(lambda: model(tx, tx), a.iters)
-            jit = torch.jit.trace(model, (tx, tx))
-            jit = torch.jit.freeze(jit)
-            r["PyTorch JIT"] = median_ms(lambda: jit(tx, tx), a.iters)
+            jit = torch.jit.freeze(torch.jit.trace(model, (tx, tx)))
+            run = {"PyTorch eager": lambda tx=tx: model(tx, tx), "PyTorch JIT": lambda tx=tx, jit=jit: jit(tx, tx)}
             path = os.path.join(tmp, f"retarget_{t}.onnx")
             torch.onnx.export(model, (tx, tx), path, input_names=["src", "tgt"], output_names=["out"],
                               opset_version=17, dynamo=False)
@@ -114,18 +119,26 @@ def main():
                 so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
                 sess = ort.InferenceSession(path, so, providers=["CPUExecutionProvider"])
                 feed = {"src": x, "tgt": x}
-                ref = sess.run(None, feed)[0]
-                assert np.allclose(ref, model(tx, tx).numpy(), atol=1e-3), "ONNX Runtime disagrees with PyTorch"
-                r["ONNX Runtime"] = median_ms(lambda: sess.run(None, feed), a.iters)
+                assert np.allclose(sess.run(None, feed)[0], model(tx, tx).numpy(), atol=1e-3), "ORT disagrees"
+                run["ONNX Runtime"] = lambda sess=sess, feed=feed: sess.run(None, feed)
             if tract is not None:
                 try:
                     tm = tract.onnx().load(path).into_model().into_runnable()
-                    r["tract"] = median_ms(lambda: tm.run([x, x]), a.iters)
+                    run["tract"] = lambda tm=tm, x=x: tm.run([x, x])
                 except Exception as e:  # report, do not hide
                     print(f"tract failed at T={t}: {e}", file=sys.stderr)
+            runners[t] = run
+        for _ in range(a.rounds):
+            for t in frames:
+                for k, v in ours(t).items():
+                    samples.setdefault(t, {}).setdefault(k, []).append(v)
+                for k, fn in runners[t].items():
+                    samples[t].setdefault(k, []).append(median_ms(fn, a.iters))
+    rows = {t: {k: float(np.median(v)) for k, v in d.items()} for t, d in samples.items()}
 
     peers = ["PyTorch eager", "PyTorch JIT", "tract", "ONNX Runtime"]
     print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
+          f"median of {a.rounds} interleaved rounds, "
           f"{time.strftime('%Y-%m-%d')}; torch {torch.__version__}"
           + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {tract.version()}" if tract else ""))
     grouped = any("grouped" in rows[t] for t in frames)
