@@ -49,7 +49,7 @@ pub(crate) fn check_frames(frames: usize) -> Result<()> {
     Ok(())
 }
 
-/// Splits `n` values off the front of the workspace, or fails with the total needed.
+/// Splits `n` values off the front of the workspace (callers check its size first).
 fn take<'w>(ws: &mut &'w mut [f32], n: usize) -> &'w mut [f32] {
     let (a, b) = core::mem::take(ws).split_at_mut(n);
     *ws = b;
@@ -610,11 +610,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                     vg,
                 );
                 let inp = &mut input[g * cin * lm..][..cin * lm];
-                let (mi, rest) = inp.split_at_mut(cm * lm);
-                mi.copy_from_slice(&motion[g * cm * lm..][..cm * lm]);
-                for (row, &v) in rest.chunks_exact_mut(lm).zip(bg.iter().chain(vg.iter())) {
-                    row.fill(v);
-                }
+                decoder_input(&motion[g * cm * lm..][..cm * lm], bg, vg, lm, inp);
             }
             self.run_net_items(
                 &self.arch.decoder,
@@ -833,11 +829,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) {
         let cin = self.arch.decoder.in_channels();
         let input = take(&mut ws, cin * code_len);
-        let (m, rest) = input.split_at_mut(motion.len());
-        m.copy_from_slice(motion);
-        for (row, &v) in rest.chunks_exact_mut(code_len).zip(body.iter().chain(view)) {
-            row.fill(v);
-        }
+        decoder_input(motion, body, view, code_len, input);
         self.run_net_on(&self.arch.decoder, input, code_len, out, ws, threads);
     }
 
@@ -1247,6 +1239,22 @@ fn layer_parallel(
     _threads: usize,
 ) -> usize {
     ex.run_layer(net, i, src, len, 0..nb, dst)
+}
+
+/// The decoder input `(Cm + Cb + Cv, L)`: the motion code, then the pooled body and view
+/// codes repeated along time.
+pub(crate) fn decoder_input(
+    motion: &[f32],
+    body: &[f32],
+    view: &[f32],
+    code_len: usize,
+    input: &mut [f32],
+) {
+    let (m, rest) = input.split_at_mut(motion.len());
+    m.copy_from_slice(motion);
+    for (row, &v) in rest.chunks_exact_mut(code_len).zip(body.iter().chain(view)) {
+        row.fill(v);
+    }
 }
 
 /// Item `i` of a `(B, 30, frames)` batch.

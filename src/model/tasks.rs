@@ -9,7 +9,7 @@
 
 use core::ops::Range;
 
-use super::{arch::MAX_LAYERS, drop_depth, Model, Part};
+use super::{arch::MAX_LAYERS, decoder_input, drop_depth, Model, Part};
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::kernels::{packed::NB, Pool};
 use crate::skeleton::{LEARN_2D, LEARN_3D};
@@ -282,11 +282,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             "code regions",
         )?;
         let lm = self.check_motion_frames(plan.frames_src)?;
-        let (m, rest) = input.split_at_mut(motion.len());
-        m.copy_from_slice(motion);
-        for (row, &v) in rest.chunks_exact_mut(lm).zip(body.iter().chain(view)) {
-            row.fill(v);
-        }
+        decoder_input(motion, body, view, lm, input);
         Ok(())
     }
 
