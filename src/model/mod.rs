@@ -496,11 +496,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.code_len(Part::Body, ft)?,
             self.code_len(Part::View, fs)?,
         );
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
+        let (cm, cb, cv) = self.code_channels_all();
         let a = &self.arch;
         let per_item =
             cb * (lb + 1) + cm * lm + cv * (lv + 1) + a.decoder.in_channels() * lm + LEARN_3D * fs;
@@ -544,11 +540,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.code_len(Part::Body, ft)?,
             self.code_len(Part::View, fs)?,
         );
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
+        let (cm, cb, cv) = self.code_channels_all();
         let cin = self.arch.decoder.in_channels();
         let mut ws: &mut [f32] = ws;
         let body = take(&mut ws, group * cb);
@@ -653,6 +645,15 @@ impl<S: AsRef<[f32]>> Model<S> {
             frames,
             min: net.min_frames(),
         })
+    }
+
+    /// Channels of the motion, body and view codes.
+    pub(crate) fn code_channels_all(&self) -> (usize, usize, usize) {
+        (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        )
     }
 
     /// Channels of an encoder's code (or 45 for the decoder).
@@ -847,11 +848,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<()> {
         let frames = self.decoded_len(code_len)?;
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
+        let (cm, cb, cv) = self.code_channels_all();
         if batch == 0 {
             return Err(Error::InvalidArgument("batch must be at least 1"));
         }
@@ -1099,11 +1096,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) -> Result<usize> {
         let lm = self.check_motion_frames(frames_src)?;
         let lv = self.code_len(Part::View, frames_src)?;
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
+        let (cm, cb, cv) = self.code_channels_all();
         let src_scratch = self
             .encode_workspace_len(Part::Motion, frames_src)?
             .max(self.encode_workspace_len(Part::View, frames_src)?);
@@ -1145,11 +1138,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (fs, ft) = (frames_src, frames_tgt);
         let lm = self.check_motion_frames(fs)?;
         let lv = self.code_len(Part::View, fs)?;
-        let (cm, cb, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        );
+        let (cm, cb, cv) = self.code_channels_all();
         let body_ws_len = self.body_workspace_len(ft)?;
         let mut ws: &mut [f32] = ws;
         let dec = take(&mut ws, LEARN_3D * fs);
