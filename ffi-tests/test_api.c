@@ -333,6 +333,62 @@ static void test_numbers(const char *name) {
 }
 
 /* Every error path returns its status; nothing crashes. */
+/* The robust limb-normalisation baseline against numpy, and its error paths. */
+static void test_baselines(void) {
+  tt_cases c;
+  size_t ns, nt, n, ws_bytes = 0;
+  float *src, *tgt, *want, *out;
+  void *ws;
+  char key[32];
+  unsigned r;
+  open_cases(&c, "baselines");
+  src = get(&c, "src", &ns);
+  tgt = get(&c, "tgt", &nt);
+  out = (float *)malloc(ns * sizeof(float));
+  for (r = 0; r <= 8; r++) {
+    if (r != 0 && r != 1 && r != 2 && r != 8) continue;
+    snprintf(key, sizeof key, "median_r%u", r);
+    want = get(&c, key, &n);
+    tt_check(RUN(tm_median_filter(src, 2, ns / 30, r, out, ns)) == TM_OK, "median_filter");
+    tt_close(key, out, want, n, 1e-4);
+    free(want);
+  }
+  tt_check(tm_limb_norm_robust_workspace_size(ns / 30, nt / 30, &ws_bytes) == TM_OK, "robust size");
+  tt_check(ws_bytes == (ns > nt ? ns : nt) * sizeof(float), "robust size is exact");
+  ws = ws_alloc(ws_bytes);
+  want = get(&c, "robust_r2_q0.9", NULL);
+  tt_check(RUN(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 2, 0.9, out, ns, ws, ws_bytes)) == TM_OK,
+           "limb_norm_robust");
+  tt_close("limb_norm_robust", out, want, ns, 1e-3);
+  free(want);
+  want = get(&c, "limbnorm", NULL);
+  tt_check(RUN(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 0, 1.0, out, ns, ws, ws_bytes)) == TM_OK,
+           "limb_norm_robust(0, 1)");
+  tt_close("limb_norm_robust(0, 1) = limb_norm", out, want, ns, 1e-3);
+  free(want);
+  tt_check(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 2, 0.9, out, ns, ws, ws_bytes - 4) ==
+               TM_WORKSPACE_TOO_SMALL, "robust: workspace one float short");
+  tt_check(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 2, 0.9, out, ns - 1, ws, ws_bytes) ==
+               TM_BUFFER_TOO_SMALL, "robust: output one float short");
+  tt_check(tm_limb_norm_robust(NULL, ns / 30, tgt, nt / 30, 2, 0.9, out, ns, ws, ws_bytes) == TM_NULL_PARAMETER,
+           "robust: NULL source");
+  tt_check(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 9, 0.9, out, ns, ws, ws_bytes) == TM_INVALID_ARGUMENT,
+           "robust: radius 9");
+  tt_check(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 2, 0.0, out, ns, ws, ws_bytes) == TM_INVALID_ARGUMENT,
+           "robust: quantile 0");
+  tt_check(tm_median_filter(src, 4, ns / 30, 2, out, ns) == TM_INVALID_ARGUMENT, "median: dims 4");
+  tt_check(tm_median_filter(src, 2, ns / 30, 2, NULL, ns) == TM_NULL_PARAMETER, "median: NULL out");
+  tt_check(tm_limb_norm_robust_workspace_size(SIZE_MAX / 8, 1, &ws_bytes) != TM_OK, "robust size: overflow is an error");
+  src[3] = (float)NAN;
+  tt_check(tm_limb_norm_robust(src, ns / 30, tgt, nt / 30, 2, 0.9, out, ns, ws, ws_bytes) == TM_NON_FINITE,
+           "robust: NaN source");
+  free(ws);
+  free(out);
+  free(src);
+  free(tgt);
+  tt_cases_close(&c);
+}
+
 static void test_errors(void) {
   tm_model *m = load("small_f32"), *none = NULL;
   tt_cases c;
@@ -698,6 +754,7 @@ int main(int argc, char **argv) {
   test_numbers("small_f32");
   test_numbers("small_bf16");
   test_target_reuse();
+  test_baselines();
   test_errors();
   test_threads();
   test_tasks();

@@ -18,6 +18,9 @@
  *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry:
  *      tm_preprocess(), tm_postprocess(), tm_rotate_project(), tm_scale_limbs(),
  *      tm_limb_norm().
+ *   5. The paper's rule-based baselines (no model needed): tm_limb_norm(),
+ *      tm_global_norm(), and a variant robust to detector outliers, tm_median_filter() +
+ *      tm_limb_norm_robust().
  *
  * Layout
  *   Every array is float, C order, channel-major. Raw joint sequences are (15, 2, T)
@@ -683,6 +686,51 @@ tm_status tm_global_norm(const float *src,
                          size_t frames_tgt,
                          float *out,
                          size_t out_len);
+
+// tm_median_filter() :
+// Temporal median of every coordinate of `x` `(15, dims, frames)` over windows of
+// `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
+// last at most `radius` frames. Output has the input's shape. Needs no model.
+//
+// # Safety
+// `x` readable as shaped; `out` writable for `out_len` floats.
+tm_status tm_median_filter(const float *x,
+                           uint32_t dims,
+                           size_t frames,
+                           uint32_t radius,
+                           float *out,
+                           size_t out_len);
+
+// tm_limb_norm_robust_workspace_size() :
+// Bytes of workspace tm_limb_norm_robust() needs.
+//
+// # Safety
+// `bytes_out` writable.
+tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
+                                             size_t frames_tgt,
+                                             size_t *bytes_out);
+
+// tm_limb_norm_robust() :
+// Limb normalisation made robust to pose-detector outliers: both sequences are
+// median-filtered (tm_median_filter(), `radius`), limb lengths are the `quantile`-th over
+// frames (in (0, 1]; 1 = the longest, as tm_limb_norm()) and the filtered source's limbs
+// are scaled to the target's. `radius = 0, quantile = 1` is tm_limb_norm(). Output
+// `(15, 2, frames_src)`. Needs no model.
+// @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
+//
+// # Safety
+// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
+// writable for `workspace_size` bytes.
+tm_status tm_limb_norm_robust(const float *src,
+                              size_t frames_src,
+                              const float *tgt,
+                              size_t frames_tgt,
+                              uint32_t radius,
+                              double quantile,
+                              float *out,
+                              size_t out_len,
+                              void *workspace,
+                              size_t workspace_size);
 
 // tm_status_str() :
 // @return a static, NUL-terminated English description of `status` (any value: unknown

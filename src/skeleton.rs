@@ -318,6 +318,132 @@ pub fn limb_norm(
     scale_limbs(source, 2, source_frames, 1.0, &s, out)
 }
 
+/// Like [`limb_lengths_2d`] but each limb's length is the `q`-quantile over the frames
+/// (`q = 1` is the maximum, as there): a detector's outlier joints make a few frames' limbs
+/// far too long, and the maximum takes exactly those. Left and right pair by their maximum.
+/// Exact (the smallest length with at least `⌈q·T⌉` frames at or below it), found by
+/// bisection over the values, so it needs no buffer.
+pub fn limb_lengths_quantile_2d(x: &[f32], frames: usize, q: f64) -> Result<[f64; 8]> {
+    check_len(
+        x.len(),
+        JOINTS * 2 * frames,
+        "sequence must be (15, 2, frames)",
+    )?;
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    if !(q > 0.0 && q <= 1.0) {
+        return Err(Error::InvalidArgument("quantile must be in (0, 1]"));
+    }
+    check_finite(x, "sequence")?;
+    // The rank asked for, 1-based: at least `need` lengths are <= the answer.
+    let need = libm::ceil(q * frames as f64).clamp(1.0, frames as f64) as usize;
+    let mut out = [0.0f64; 8];
+    for (l, &(child, parent)) in LIMBS.iter().enumerate() {
+        let len = |t: usize| {
+            let d = |c: usize| {
+                f64::from(x[(child * 2 + c) * frames + t])
+                    - f64::from(x[(parent * 2 + c) * frames + t])
+            };
+            libm::hypot(d(0), d(1))
+        };
+        // Invariant: fewer than `need` lengths are <= lo, at least `need` are <= hi.
+        let (mut lo, mut hi) = (-1.0f64, (0..frames).map(len).fold(0.0, f64::max));
+        for _ in 0..64 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if (0..frames).filter(|&t| len(t) <= mid).count() >= need {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        // The answer is the smallest length above `lo`.
+        let v = (0..frames)
+            .map(len)
+            .filter(|&v| v > lo)
+            .fold(f64::INFINITY, f64::min);
+        out[LIMB_COEF[l]] = out[LIMB_COEF[l]].max(v);
+    }
+    Ok(out)
+}
+
+/// Longest window [`median_filter`] takes: `2 * MAX_MEDIAN_RADIUS + 1` frames.
+pub const MAX_MEDIAN_RADIUS: usize = 8;
+
+/// Temporal median filter of every coordinate of a `(15, dims, T)` sequence over windows
+/// of `2·radius + 1` frames (shrunk at the ends), which removes a detector's outlier
+/// joints that last at most `radius` frames and leaves steady motion alone.
+pub fn median_filter(
+    x: &[f32],
+    dims: usize,
+    frames: usize,
+    radius: usize,
+    out: &mut [f32],
+) -> Result<()> {
+    check_len(
+        x.len(),
+        JOINTS * dims * frames,
+        "sequence must be (15, dims, frames)",
+    )?;
+    check_len(out.len(), x.len(), "output must match the input")?;
+    if radius > MAX_MEDIAN_RADIUS {
+        return Err(Error::InvalidArgument("median radius must be at most 8"));
+    }
+    check_finite(x, "sequence")?;
+    let mut win = [0f32; 2 * MAX_MEDIAN_RADIUS + 1];
+    for (src, dst) in x.chunks_exact(frames).zip(out.chunks_exact_mut(frames)) {
+        for (t, o) in dst.iter_mut().enumerate() {
+            let (a, b) = (t.saturating_sub(radius), (t + radius + 1).min(frames));
+            let w = &mut win[..b - a];
+            w.copy_from_slice(&src[a..b]);
+            w.sort_unstable_by(f32::total_cmp);
+            let n = w.len();
+            *o = if n % 2 == 1 {
+                w[n / 2]
+            } else {
+                0.5 * (w[n / 2 - 1] + w[n / 2])
+            };
+        }
+    }
+    Ok(())
+}
+
+/// Robust limb normalisation: [`limb_norm`] on the median-filtered source (window
+/// `2·radius + 1`), with limb lengths taken as the `q`-quantile over frames of both
+/// median-filtered sequences instead of the maximum. `radius = 0, q = 1` is [`limb_norm`].
+/// `scratch` holds `30 · max(source_frames, target_frames)` values.
+#[allow(clippy::too_many_arguments)]
+pub fn limb_norm_robust(
+    source: &[f32],
+    source_frames: usize,
+    target: &[f32],
+    target_frames: usize,
+    radius: usize,
+    q: f64,
+    out: &mut [f32],
+    scratch: &mut [f32],
+) -> Result<()> {
+    let (ns, nt) = (JOINTS * 2 * source_frames, JOINTS * 2 * target_frames);
+    check_len(
+        scratch.len(),
+        ns.max(nt),
+        "scratch must be (15, 2, max(frames))",
+    )?;
+    check_len(out.len(), ns, "output must match the source")?;
+    median_filter(target, 2, target_frames, radius, &mut scratch[..nt])?;
+    let b = limb_lengths_quantile_2d(&scratch[..nt], target_frames, q)?;
+    median_filter(source, 2, source_frames, radius, &mut scratch[..ns])?;
+    let a = limb_lengths_quantile_2d(&scratch[..ns], source_frames, q)?;
+    let mut s = [0.0; 8];
+    for i in 0..8 {
+        s[i] = b[i] / a[i].max(1e-3);
+    }
+    scale_limbs(&scratch[..ns], 2, source_frames, 1.0, &s, out)
+}
+
 /// The Everybody-Dance-Now global transform, the paper's other rule-based baseline (official
 /// `lib/util/global_norm.py`): from the time-mean poses, the vertical scale is the ratio of
 /// the target's to the source's nose-to-mid-ankle height, and the source's base point (box

@@ -232,3 +232,176 @@ fn bad_input_gets_one_line_and_nonzero_exit() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(read_npy(&out).len(), 30 * 32);
 }
+
+fn run_stdout(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_transmomo"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bundled_model_is_the_default_and_a_preview_is_written() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let src = format!("{root}/examples/data/source_1280x720.npy");
+    let tgt = format!("{root}/examples/data/target_1440x1080.npy");
+    let (a, b, svg) = (tmp("default.npy"), tmp("explicit.npy"), tmp("preview.svg"));
+    let common = [
+        "retarget",
+        "--source",
+        &src,
+        "--target",
+        &tgt,
+        "--source-size",
+        "1280x720",
+        "--target-size",
+        "1440x1080",
+        "--units",
+        "source",
+    ];
+    let mut args = common.to_vec();
+    args.extend([
+        "--out",
+        a.to_str().unwrap(),
+        "--preview",
+        svg.to_str().unwrap(),
+    ]);
+    let (code, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let demo = format!("{root}/models/demo_f16.safetensors");
+    let mut args = common.to_vec();
+    args.extend(["--model", &demo, "--out", b.to_str().unwrap()]);
+    assert_eq!(run(&args).0, 0);
+    let out = read_npy(&a);
+    assert_eq!(out.len(), 30 * 96);
+    assert!(out.iter().all(|v| v.is_finite()));
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    assert!(svg.trim_end().ends_with("</svg>"));
+    for title in [">source<", ">target<", ">result<"] {
+        assert!(svg.contains(title), "{title}");
+    }
+    // 6 polylines per figure, each animated through every frame of the longest clip.
+    let anims: Vec<&str> = svg
+        .split("<animate attributeName=\"points\"")
+        .skip(1)
+        .collect();
+    assert_eq!(anims.len(), 18);
+    for a in anims {
+        let values = a
+            .split("values=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        assert_eq!(values.split(';').count(), 96);
+        assert!(values
+            .split([';', ' ', ','])
+            .all(|v| v.parse::<f64>().is_ok_and(f64::is_finite)));
+    }
+}
+
+/// The `eval` table on the committed ground-truth set; the identity row is recomputed here
+/// from `clean.npy` directly, so the metric itself is checked.
+#[test]
+fn eval_scores_the_model_and_the_baselines() {
+    let (code, out, err) = run_stdout(&["eval", "--set", "fixtures/eval"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("240 cases (5 clips x 4 skeletons"), "{out}");
+    let row = |name: &str| -> Vec<f64> {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name}")))
+            .unwrap_or_else(|| panic!("no row {name} in\n{out}"));
+        line.split('|')
+            .skip(2)
+            .filter(|c| !c.trim().is_empty())
+            .map(|c| c.trim().parse().unwrap())
+            .collect()
+    };
+    let (model, ln, robust, edn, id) = (
+        row("TransMoMo"),
+        row("limb normalisation"),
+        row("robust limb normalisation"),
+        row("global normalisation"),
+        row("identity"),
+    );
+    for r in [&model, &ln, &robust, &edn, &id] {
+        assert_eq!(r.len(), 6);
+        assert!(r.iter().all(|v| v.is_finite() && *v >= 0.0));
+    }
+    // Limb normalisation fixes the body proportions the identity keeps.
+    assert!(ln[1] < id[1] / 2.0, "{ln:?} vs {id:?}");
+    // Outlier joints hurt the max-over-frames limb lengths; the robust rule resists them.
+    assert!(robust[4] < ln[4], "{robust:?} vs {ln:?}");
+    assert!(edn[1] < id[1] * 1.5);
+
+    // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
+    let b = std::fs::read(format!(
+        "{}/fixtures/eval/clean.npy",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let hlen = u16::from_le_bytes([b[8], b[9]]) as usize;
+    let x: Vec<f64> = b[10 + hlen..]
+        .chunks_exact(4)
+        .map(|c| f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])))
+        .collect();
+    let (clips, skels, t) = (5, 4, 64);
+    assert_eq!(x.len(), clips * skels * 30 * t);
+    let at = |a: usize, s: usize, j: usize, c: usize, f: usize| {
+        x[(((a * skels + s) * 15 + j) * 2 + c) * t + f]
+    };
+    let (mut sq, mut abs, mut n) = (0.0, 0.0, 0.0);
+    for a in 0..clips {
+        for p in 0..skels {
+            for q in (0..skels).filter(|&q| q != p) {
+                for j in 0..15 {
+                    for c in 0..2 {
+                        for f in 0..t {
+                            let d = (at(a, p, j, c, f) - at(a, p, 8, c, f))
+                                - (at(a, q, j, c, f) - at(a, q, 8, c, f));
+                            // Each (A, P, Q) appears once per B != A: 4 times, same error.
+                            sq += 4.0 * d * d;
+                            abs += 4.0 * d.abs();
+                            n += 4.0;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        (id[0] - sq / n).abs() < 0.051 + 1e-6 * id[0],
+        "{id:?} vs {}",
+        sq / n
+    );
+    assert!((id[1] - abs / n).abs() < 0.0051, "{id:?} vs {}", abs / n);
+    assert!((id[2] - 100.0 * abs / n / 1080.0).abs() < 0.0051);
+}
+
+#[test]
+fn eval_bad_set_is_an_error() {
+    let (code, _, err) = run_stdout(&["eval", "--set", "no/such/dir"]);
+    assert_eq!(code, 1);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("no/such/dir/frame.txt"), "{err}");
+    // A 3-D array where a 5-D render set belongs.
+    let d = tmp("badset");
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("frame.txt"), "100x100\n").unwrap();
+    std::fs::write(d.join("clean.npy"), npy(&[15, 2, 4], &[0.0; 120])).unwrap();
+    std::fs::write(d.join("noisy.npy"), npy(&[15, 2, 4], &[0.0; 120])).unwrap();
+    let (code, _, err) = run_stdout(&["eval", "--set", d.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("expected shape (clips >= 2"), "{err}");
+}

@@ -396,3 +396,58 @@ fn grouped_retarget_is_bit_identical_to_item_by_item() {
         }
     }
 }
+
+/// The robust limb-normalisation baseline and its parts against numpy (sequences with
+/// injected outlier joints, so the median and the quantile matter).
+#[test]
+fn robust_baselines_match_numpy() {
+    let c = Cases::new("baselines");
+    let (src, tgt) = (c.get("src"), c.get("tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let mut out = vec![0.0; src.len()];
+    for r in [0, 1, 2, 8] {
+        skeleton::median_filter(&src, 2, ts, r, &mut out).unwrap();
+        assert_close(&out, &c.get(&format!("median_r{r}")), 1e-4, "median_filter");
+    }
+    for q in [0.5, 0.9, 1.0] {
+        let l = skeleton::limb_lengths_quantile_2d(&src, ts, q).unwrap();
+        let l: Vec<f32> = l.iter().map(|&v| v as f32).collect();
+        assert_close(
+            &l,
+            &c.get(&format!("lengths_q{q:?}")),
+            1e-4,
+            "quantile lengths",
+        );
+    }
+    // q = 1 is the official maximum.
+    let max = skeleton::limb_lengths_2d(&src, ts).unwrap();
+    assert_eq!(
+        max,
+        skeleton::limb_lengths_quantile_2d(&src, ts, 1.0).unwrap()
+    );
+    let mut scratch = vec![0.0; 30 * ts.max(tt)];
+    skeleton::limb_norm_robust(&src, ts, &tgt, tt, 2, 0.9, &mut out, &mut scratch).unwrap();
+    assert_close(&out, &c.get("robust_r2_q0.9"), 1e-3, "limb_norm_robust");
+    skeleton::limb_norm_robust(&src, ts, &tgt, tt, 0, 1.0, &mut out, &mut scratch).unwrap();
+    assert_close(&out, &c.get("limbnorm"), 1e-3, "robust(0, 1) = limb_norm");
+    // Errors, not panics.
+    assert!(
+        skeleton::limb_norm_robust(&src, ts, &tgt, tt, 9, 0.9, &mut out, &mut scratch).is_err()
+    );
+    assert!(
+        skeleton::limb_norm_robust(&src, ts, &tgt, tt, 2, 0.0, &mut out, &mut scratch).is_err()
+    );
+    assert!(
+        skeleton::limb_norm_robust(&src, ts, &tgt, tt, 2, f64::NAN, &mut out, &mut scratch)
+            .is_err()
+    );
+    assert!(
+        skeleton::limb_norm_robust(&src, ts, &tgt, tt, 2, 0.9, &mut out, &mut scratch[1..])
+            .is_err()
+    );
+    let mut bad = src.clone();
+    bad[7] = f32::NAN;
+    assert!(
+        skeleton::limb_norm_robust(&bad, ts, &tgt, tt, 2, 0.9, &mut out, &mut scratch).is_err()
+    );
+}

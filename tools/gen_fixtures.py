@@ -308,6 +308,54 @@ def limb_norm(xa, xb):
     return scale_limbs(xa, 1.0, lb / np.maximum(la, 1e-3))
 
 
+def median_filter(x, radius):
+    """Per-coordinate temporal median over windows of 2r+1 frames, shrunk at the ends."""
+    T = x.shape[-1]
+    out = np.empty(x.shape, dtype=np.float64)
+    for t in range(T):
+        out[..., t] = np.median(x[..., max(t - radius, 0):t + radius + 1].astype(np.float64), axis=-1)
+    return out
+
+
+def limb_lengths_quantile(x, q):
+    """Each limb's length at rank ceil(q*T) over frames; left/right paired by max."""
+    _, limbs = limbs_of(x.astype(np.float64))
+    lens = np.sort(np.linalg.norm(limbs, axis=1), axis=-1)
+    T = x.shape[-1]
+    k = min(max(int(math.ceil(q * T)), 1), T) - 1
+    out = np.zeros(8)
+    for l, c in enumerate(COEF):
+        out[c] = max(out[c], lens[l, k])
+    return out
+
+
+def limb_norm_robust(xa, xb, radius, q):
+    fa, fb = median_filter(xa, radius), median_filter(xb, radius)
+    la, lb = limb_lengths_quantile(fa, q), limb_lengths_quantile(fb, q)
+    return scale_limbs(fa, 1.0, lb / np.maximum(la, 1e-3))
+
+
+def baseline_cases(rng):
+    """Rule-based baselines on sequences with detector-like outliers."""
+    c = {}
+    f32 = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))  # noqa: E731
+    src = synth_sequence(rng, 40, 720, 1280)
+    tgt = synth_sequence(rng, 33, 720, 1280)
+    for x in (src, tgt):
+        for _ in range(5):
+            j, t0 = rng.integers(15), rng.integers(0, x.shape[-1] - 2)
+            x[j, :, t0:t0 + 2] += rng.uniform(-150, 150, size=(2, 1))
+    c["src"], c["tgt"] = f32(src), f32(tgt)
+    for r in (0, 1, 2, 8):
+        c[f"median_r{r}"] = f32(median_filter(src, r))
+    for q in (0.5, 0.9, 1.0):
+        c[f"lengths_q{q}"] = f32(limb_lengths_quantile(src, q))
+    c["robust_r2_q0.9"] = f32(limb_norm_robust(src, tgt, 2, 0.9))
+    c["robust_r0_q1"] = f32(limb_norm_robust(src, tgt, 0, 1.0))
+    c["limbnorm"] = f32(limb_norm(src, tgt))
+    return c
+
+
 # --------------------------------------------------------------------- the pipeline
 def mirror(x, n):
     """(C, T) -> (C, n) by reflection without repeating the edge (ReflectionPad1d style)."""
@@ -474,9 +522,14 @@ def cases(net, cfg, mean, std, rng, full):
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fixtures"))
+    p.add_argument("--only", choices=["all", "baselines"], default="all")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     torch.set_num_threads(1)
+    save_file({k: v.contiguous() for k, v in baseline_cases(np.random.default_rng(11)).items()},
+              os.path.join(a.out, "baselines_cases.safetensors"), metadata={"generator": "tools/gen_fixtures.py"})
+    if a.only == "baselines":
+        return
     for name, cfg, dtype, meta, seed, two, full in [
         ("official_f16", OFFICIAL, "f16", {}, 1, True, True),
         ("small_f32", SMALL, "f32", SMALL_META, 2, False, True),
@@ -487,12 +540,7 @@ def main():
         save_file({k: v.float().contiguous() for k, v in c.items()}, os.path.join(a.out, f"{name}_cases.safetensors"),
                   metadata={"generator": "tools/gen_fixtures.py", "torch": torch.__version__})
         print(f"{name}: {len(c)} tensors", file=sys.stderr)
-    # Example inputs for the README's first command (synthetic performers, in pixels).
-    ex = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "data")
-    os.makedirs(ex, exist_ok=True)
-    rng = np.random.default_rng(7)
-    np.save(os.path.join(ex, "source_1280x720.npy"), synth_sequence(rng, 96, 720, 1280))
-    np.save(os.path.join(ex, "target_1440x1080.npy"), synth_sequence(rng, 80, 1080, 1440))
+    # The README's example performers are real motion: tools/motion/make_data.py.
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 //! Pre/post-processing, novel views and limb scaling: the core's `skeleton` and `geometry`.
 
-use crate::boundary::{count, guard, handle, slice};
+use crate::boundary::{count, guard, handle, put, slice, workspace};
+use crate::model::bytes;
 use crate::model::tm_model;
 use crate::run::output;
 use crate::status::tm_status;
@@ -211,5 +212,107 @@ pub unsafe extern "C" fn tm_global_norm(
         // SAFETY: forwarded contracts.
         let (s, t, o) = unsafe { (slice(src, ns)?, slice(tgt, nt)?, output(out, out_len, ns)?) };
         Ok(tm::skeleton::global_norm(s, frames_src, t, frames_tgt, o)?)
+    })
+}
+
+/// tm_median_filter() :
+/// Temporal median of every coordinate of `x` `(15, dims, frames)` over windows of
+/// `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
+/// last at most `radius` frames. Output has the input's shape. Needs no model.
+///
+/// # Safety
+/// `x` readable as shaped; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_median_filter(
+    x: *const f32,
+    dims: u32,
+    frames: usize,
+    radius: u32,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        if dims != 2 && dims != 3 {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
+        let n = count(&[15, dims as usize, frames])?;
+        // SAFETY: forwarded contracts.
+        let (x, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
+        Ok(tm::skeleton::median_filter(
+            x,
+            dims as usize,
+            frames,
+            radius as usize,
+            o,
+        )?)
+    })
+}
+
+/// tm_limb_norm_robust_workspace_size() :
+/// Bytes of workspace tm_limb_norm_robust() needs.
+///
+/// # Safety
+/// `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_limb_norm_robust_workspace_size(
+    frames_src: usize,
+    frames_tgt: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        let n = count(&[30, frames_src.max(frames_tgt), 4])?;
+        // SAFETY: forwarded contract.
+        unsafe { put(bytes_out, n) }
+    })
+}
+
+/// tm_limb_norm_robust() :
+/// Limb normalisation made robust to pose-detector outliers: both sequences are
+/// median-filtered (tm_median_filter(), `radius`), limb lengths are the `quantile`-th over
+/// frames (in (0, 1]; 1 = the longest, as tm_limb_norm()) and the filtered source's limbs
+/// are scaled to the target's. `radius = 0, quantile = 1` is tm_limb_norm(). Output
+/// `(15, 2, frames_src)`. Needs no model.
+/// @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
+///
+/// # Safety
+/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
+/// writable for `workspace_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn tm_limb_norm_robust(
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    radius: u32,
+    quantile: f64,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut core::ffi::c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+        if workspace_size < bytes(ns.max(nt)) {
+            return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
+        }
+        // SAFETY: forwarded contracts.
+        let (s, t, o, ws) = unsafe {
+            (
+                slice(src, ns)?,
+                slice(tgt, nt)?,
+                output(out, out_len, ns)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(tm::skeleton::limb_norm_robust(
+            s,
+            frames_src,
+            t,
+            frames_tgt,
+            radius as usize,
+            quantile,
+            o,
+            &mut ws[..ns.max(nt)],
+        )?)
     })
 }

@@ -1,26 +1,37 @@
 //! `transmomo`: run the TransMoMo core from the command line.
 //!
 //! ```text
-//! transmomo retarget --model M.safetensors --source S.npy --target T.npy \
-//!     --source-size WxH --target-size WxH --out OUT.npy \
+//! transmomo retarget [--model M.safetensors] --source S.npy --target T.npy \
+//!     --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg] \
 //!     [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
-//! transmomo info --model M.safetensors
+//! transmomo eval [--model M.safetensors] [--set fixtures/eval]
+//! transmomo info [--model M.safetensors]
 //! ```
+//! Without `--model` the bundled demo model (`models/demo_f16.safetensors`, compiled into
+//! the binary) runs.
 //! Bad input gets a one-line error on stderr and exit code 1 (2 for usage errors).
 
+mod eval;
 mod npy;
+mod preview;
 
 use std::process::ExitCode;
 
 use transmomo::pipeline::{Options, Units};
 use transmomo::{Model, Part};
 
+/// The demo model trained by `tools/train/train.py`: the default when `--model` is absent.
+const DEMO_MODEL: &[u8] = include_bytes!("../../../models/demo_f16.safetensors");
+
 const USAGE: &str = "usage:
-  transmomo retarget --model M.safetensors --source S.npy --target T.npy
-                     --source-size WxH --target-size WxH --out OUT.npy
+  transmomo retarget [--model M.safetensors] --source S.npy --target T.npy
+                     --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
                      [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
-  transmomo info --model M.safetensors
-  transmomo bench --model M.safetensors [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
+  transmomo eval [--model M.safetensors] [--set DIR]
+  transmomo info [--model M.safetensors]
+  transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
+
+Without --model the bundled demo model runs (models/demo_f16.safetensors, built in).
 
 Inputs are (15, 2, T) float32/float64 .npy files in pixels (OpenPose BODY_25's first 15
 joints); the output is float32 (15, 2, T_source).
@@ -30,6 +41,10 @@ joints); the output is float32 (15, 2, T_source).
   --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
+  --preview OUT.svg  also write an animated SVG: source, target and result side by side
+eval scores the model and the rule-based baselines (limb normalisation, a robust variant,
+the Everybody-Dance-Now global transform, identity) on a ground-truth set (default
+fixtures/eval): MSE and MAE after per-frame hip alignment, clean and noisy inputs.
 bench times the learning-space retarget (three encoders and the decoder, the peers' work)
 and the engine case with a reused target body code, one thread, printing JSON lines.";
 
@@ -52,6 +67,8 @@ struct Args {
     source_size: Option<(f64, f64)>,
     target_size: Option<(f64, f64)>,
     out: Option<String>,
+    preview: Option<String>,
+    set: Option<String>,
     units: Units,
     angles: Option<[f64; 3]>,
     official_length: bool,
@@ -94,6 +111,8 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             "--source" => a.source = Some(value),
             "--target" => a.target = Some(value),
             "--out" => a.out = Some(value),
+            "--preview" => a.preview = Some(value),
+            "--set" => a.set = Some(value),
             "--source-size" => a.source_size = Some(parse_size(&flag, &value)?),
             "--target-size" => a.target_size = Some(parse_size(&flag, &value)?),
             "--frames" => {
@@ -161,8 +180,20 @@ fn read(path: &str) -> Result<Vec<u8>, Fail> {
     std::fs::read(path).map_err(|e| fail(format!("{path}: {e}")))
 }
 
-fn load_model(path: &str) -> Result<Model<Vec<f32>>, Fail> {
-    Model::from_safetensors(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))
+/// The model at `path`, or the bundled demo model.
+fn load_model(path: &Option<String>) -> Result<Model<Vec<f32>>, Fail> {
+    match path {
+        Some(path) => {
+            Model::from_safetensors(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))
+        }
+        None => Model::from_safetensors(DEMO_MODEL)
+            .map_err(|e| fail(format!("bundled demo model: {e}"))),
+    }
+}
+
+fn model_name(path: &Option<String>) -> &str {
+    path.as_deref()
+        .unwrap_or("bundled demo model (models/demo_f16.safetensors)")
 }
 
 /// A `(15, 2, T)` sequence of finite values.
@@ -189,7 +220,7 @@ fn required<T: Clone>(v: &Option<T>, flag: &str) -> Result<T, Fail> {
 }
 
 fn retarget(a: Args) -> Result<(), Fail> {
-    let model = load_model(&required(&a.model, "--model")?)?;
+    let model = load_model(&a.model)?;
     let (src_path, tgt_path) = (
         required(&a.source, "--source")?,
         required(&a.target, "--target")?,
@@ -220,12 +251,27 @@ fn retarget(a: Args) -> Result<(), Fail> {
     std::fs::write(&out_path, npy::write(&[15, 2, n], &out))
         .map_err(|e| fail(format!("{out_path}: {e}")))?;
     eprintln!("wrote {out_path}: (15, 2, {n}) float32");
+    if let Some(path) = &a.preview {
+        let (out_h, out_n) = match a.units {
+            Units::Official => (512.0, n),
+            Units::Source => (sh, n),
+            Units::Target => (th, n),
+        };
+        let panels = [
+            preview::Panel::new("source", &src, ts, sh),
+            preview::Panel::new("target", &tgt, tt, th),
+            preview::Panel::new("result", &out[..30 * out_n], out_n, out_h),
+        ];
+        std::fs::write(path, preview::svg(&panels, 30.0))
+            .map_err(|e| fail(format!("{path}: {e}")))?;
+        eprintln!("wrote {path}: animated SVG preview");
+    }
     Ok(())
 }
 
 fn info(a: Args) -> Result<(), Fail> {
-    let path = required(&a.model, "--model")?;
-    let m = load_model(&path)?;
+    let m = load_model(&a.model)?;
+    let path = model_name(&a.model);
     let arch = m.arch();
     println!("{path}");
     for (part, net) in [
@@ -294,8 +340,7 @@ macro_rules! out {
 }
 
 fn bench(a: Args) -> Result<(), Fail> {
-    let path = required(&a.model, "--model")?;
-    let m = load_model(&path)?;
+    let m = load_model(&a.model)?;
     let frames = if a.frames.is_empty() {
         vec![24, 64, 128, 512, 2048]
     } else {
@@ -369,6 +414,58 @@ fn bench(a: Args) -> Result<(), Fail> {
     Ok(())
 }
 
+/// A 5-D `(clips, skeletons, 15, 2, T)` render array of a set.
+fn load_renders(path: &str) -> Result<(Vec<f32>, [usize; 3]), Fail> {
+    let a = npy::parse(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))?;
+    match a.shape[..] {
+        [c, s, 15, 2, t] if c >= 2 && s >= 2 && t >= 1 => {
+            if let Some(i) = a.data.iter().position(|v| !v.is_finite()) {
+                return Err(fail(format!("{path}: value {i} is NaN or infinite")));
+            }
+            Ok((a.data, [c, s, t]))
+        }
+        _ => Err(fail(format!(
+            "{path}: expected shape (clips >= 2, skeletons >= 2, 15, 2, T), got {:?}",
+            a.shape
+        ))),
+    }
+}
+
+fn evaluate(a: Args) -> Result<(), Fail> {
+    let dir = a.set.clone().unwrap_or_else(|| "fixtures/eval".into());
+    let model = load_model(&a.model)?;
+    let frame = String::from_utf8_lossy(&read(&format!("{dir}/frame.txt"))?)
+        .trim()
+        .to_string();
+    let (_, height) = parse_size(&format!("{dir}/frame.txt"), &frame)?;
+    let (clean, dims) = load_renders(&format!("{dir}/clean.npy"))?;
+    let (noisy, ndims) = load_renders(&format!("{dir}/noisy.npy"))?;
+    if dims != ndims {
+        return Err(fail(format!(
+            "{dir}: clean.npy is {dims:?} but noisy.npy is {ndims:?} (clips, skeletons, frames)"
+        )));
+    }
+    let set = eval::Set {
+        clips: dims[0],
+        skeletons: dims[1],
+        frames: dims[2],
+        height,
+        clean,
+        noisy,
+    };
+    let rows = eval::score(&set, &eval::methods(Some(&model), set.height)).map_err(fail)?;
+    out!(
+        "{} cases ({} clips x {} skeletons, A != B, P != Q), {} frames, {frame} frame; model: {}\n",
+        set.cases().len(),
+        set.clips,
+        set.skeletons,
+        set.frames,
+        model_name(&a.model)
+    );
+    out!("{}", eval::table(&rows, set.height));
+    Ok(())
+}
+
 fn run() -> Result<(), Fail> {
     let mut it = std::env::args().skip(1);
     let cmd = it
@@ -378,6 +475,7 @@ fn run() -> Result<(), Fail> {
         "retarget" => retarget(parse_args(it)?),
         "info" => info(parse_args(it)?),
         "bench" => bench(parse_args(it)?),
+        "eval" => evaluate(parse_args(it)?),
         "-h" | "--help" | "help" => Err(Fail(0, USAGE.into())),
         "-V" | "--version" => {
             println!("transmomo {}", transmomo::VERSION);

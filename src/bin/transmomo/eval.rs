@@ -1,0 +1,189 @@
+//! `transmomo eval`: the paper's MSE / MAE after hip alignment on a ground-truth set.
+//!
+//! A set is a folder with `clean.npy` and `noisy.npy`, float32 `(clips, skeletons, 15, 2,
+//! T)` pixels (every clip performed by every skeleton, seen from that clip's camera), and
+//! `frame.txt` (`WxH`). A case is source = clip A on skeleton P, target = clip B on
+//! skeleton Q, ground truth = clip A on skeleton Q, for all A ≠ B and P ≠ Q; the noisy
+//! variant reads its inputs from `noisy.npy` and its ground truth from `clean.npy`.
+
+use transmomo::pipeline::{Options, Units};
+use transmomo::skeleton::{self, HIP, JOINTS};
+use transmomo::Model;
+
+/// The renders of one set, `(clips, skeletons)` sequences of `30 * frames` values.
+pub struct Set {
+    pub clips: usize,
+    pub skeletons: usize,
+    pub frames: usize,
+    pub height: f64,
+    pub clean: Vec<f32>,
+    pub noisy: Vec<f32>,
+}
+
+impl Set {
+    fn seq<'a>(&self, data: &'a [f32], clip: usize, skel: usize) -> &'a [f32] {
+        let n = 30 * self.frames;
+        &data[(clip * self.skeletons + skel) * n..][..n]
+    }
+
+    /// `(A, P, B, Q)` for every case.
+    pub fn cases(&self) -> Vec<[usize; 4]> {
+        let mut v = Vec::new();
+        for a in 0..self.clips {
+            for b in (0..self.clips).filter(|&b| b != a) {
+                for p in 0..self.skeletons {
+                    for q in (0..self.skeletons).filter(|&q| q != p) {
+                        v.push([a, p, b, q]);
+                    }
+                }
+            }
+        }
+        v
+    }
+}
+
+/// A retargeting method under test: (source, target) -> source-frame pixels.
+pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
+
+/// The methods of the table: the model (when given) and the rule-based baselines.
+pub fn methods<'a>(
+    model: Option<&'a Model<Vec<f32>>>,
+    height: f64,
+) -> Vec<(&'static str, Method<'a>)> {
+    let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
+    if let Some(model) = model {
+        let opts = Options {
+            source_height: height,
+            target_height: height,
+            units: Units::Source,
+            ..Options::default()
+        };
+        m.push((
+            "TransMoMo (this model)",
+            Box::new(move |s, t, n| {
+                let e = |e: transmomo::Error| e.to_string();
+                let mut ws = vec![0f32; model.pipeline_workspace_len(n, n, &opts).map_err(e)?];
+                let mut out = vec![0f32; 30 * n];
+                model
+                    .retarget_pixels(s, n, t, n, &opts, &mut out, &mut ws)
+                    .map_err(e)?;
+                Ok(out)
+            }),
+        ));
+    }
+    m.push((
+        "limb normalisation",
+        Box::new(|s, t, n| {
+            let mut out = vec![0f32; 30 * n];
+            skeleton::limb_norm(s, n, t, n, &mut out).map_err(|e| e.to_string())?;
+            Ok(out)
+        }),
+    ));
+    m.push((
+        "robust limb normalisation",
+        Box::new(|s, t, n| {
+            let (mut out, mut scratch) = (vec![0f32; 30 * n], vec![0f32; 30 * n]);
+            skeleton::limb_norm_robust(
+                s,
+                n,
+                t,
+                n,
+                ROBUST_RADIUS,
+                ROBUST_QUANTILE,
+                &mut out,
+                &mut scratch,
+            )
+            .map_err(|e| e.to_string())?;
+            Ok(out)
+        }),
+    ));
+    m.push((
+        "global normalisation (EDN)",
+        Box::new(|s, t, n| {
+            let mut out = vec![0f32; 30 * n];
+            skeleton::global_norm(s, n, t, n, &mut out).map_err(|e| e.to_string())?;
+            Ok(out)
+        }),
+    ));
+    m.push((
+        "identity (source unchanged)",
+        Box::new(|s, _, _| Ok(s.to_vec())),
+    ));
+    m
+}
+
+/// Median window radius and length quantile of the robust baseline: outliers of up to 2
+/// frames are filtered, and the lengths ignore the longest 10% of frames.
+pub const ROBUST_RADIUS: usize = 2;
+pub const ROBUST_QUANTILE: f64 = 0.9;
+
+/// Squared and absolute error sums and their count, after per-frame hip alignment.
+#[derive(Default, Clone, Copy)]
+pub struct Err {
+    pub sq: f64,
+    pub abs: f64,
+    pub n: usize,
+}
+
+impl Err {
+    pub fn add(&mut self, out: &[f32], gt: &[f32], frames: usize) {
+        for j in 0..JOINTS {
+            for c in 0..2 {
+                for t in 0..frames {
+                    let at = |x: &[f32], j: usize| f64::from(x[(j * 2 + c) * frames + t]);
+                    let d = (at(out, j) - at(out, HIP)) - (at(gt, j) - at(gt, HIP));
+                    self.sq += d * d;
+                    self.abs += d.abs();
+                    self.n += 1;
+                }
+            }
+        }
+    }
+
+    pub fn mse(&self) -> f64 {
+        self.sq / self.n as f64
+    }
+
+    pub fn mae(&self) -> f64 {
+        self.abs / self.n as f64
+    }
+}
+
+/// Scores every method on both variants: rows of (name, clean, noisy).
+pub fn score(
+    set: &Set,
+    methods: &[(&'static str, Method<'_>)],
+) -> Result<Vec<(&'static str, Err, Err)>, String> {
+    let cases = set.cases();
+    let mut rows = Vec::new();
+    for (name, f) in methods {
+        let mut errs = [Err::default(); 2];
+        for (v, input) in [&set.clean, &set.noisy].into_iter().enumerate() {
+            for &[a, p, b, q] in &cases {
+                let out = f(set.seq(input, a, p), set.seq(input, b, q), set.frames)?;
+                errs[v].add(&out, set.seq(&set.clean, a, q), set.frames);
+            }
+        }
+        rows.push((*name, errs[0], errs[1]));
+    }
+    Ok(rows)
+}
+
+/// The table, paper Table 1 style: MSE in px², MAE in px and in % of the frame height.
+pub fn table(rows: &[(&'static str, Err, Err)], height: f64) -> String {
+    let mut s = String::new();
+    s.push_str("| method | clean MSE (px²) | clean MAE (px) | clean MAE (% H) | noisy MSE (px²) | noisy MAE (px) | noisy MAE (% H) |\n");
+    s.push_str("|---|---:|---:|---:|---:|---:|---:|\n");
+    for (name, c, n) in rows {
+        s.push_str(&format!(
+            "| {name} | {:.1} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} |\n",
+            c.mse(),
+            c.mae(),
+            100.0 * c.mae() / height,
+            n.mse(),
+            n.mae(),
+            100.0 * n.mae() / height
+        ));
+    }
+    s
+}

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Write the ground-truth evaluation set and the demo motions from the DeepMimic clips.
+
+    pip install pybullet==3.2.7 numpy
+    python tools/motion/make_data.py [--out fixtures/eval] [--examples examples/data]
+
+Evaluation set (the paper's Mixamo protocol, on held-out clips and skeletons): every
+held-out clip is performed by every held-out skeleton; each clip has its own orthographic
+camera (yaw over the full circle, pitch 0-15 degrees down) shared by all skeletons. A case
+is source = clip A on skeleton P, target = clip B on skeleton Q (B's camera), ground truth
+= clip A on skeleton Q (A's camera), for all A != B, P != Q. Files:
+
+- `clean.npy`: float32 (clips, skeletons, 15, 2, T) pixels in a W x H frame;
+- `noisy.npy`: the same renders with detector-like corruption (jitter and outlier joints),
+  used as inputs of the noisy variant (the ground truth stays clean);
+- `frame.txt`: `WxH`; `manifest.json`: clips, skeleton factors, cameras, noise settings.
+
+Deterministic (fixed seeds). Skeleton factors for training come from `skeletons("train")`,
+disjoint from `skeletons("test")`; the held-out clips are `deepmimic.HELD_OUT_CLIPS`.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import deepmimic as dm  # noqa: E402
+
+FRAME = (1920, 1080)
+T_EVAL = 64
+PERSON_FRACTION = 0.65  # base skeleton's standing height / frame height
+SEEDS = {"train": 1001, "test": 2002, "cameras": 3003, "noise": 4004}
+NOISE = {"sigma": 0.01, "outlier_rate": 1 / 16, "outlier_len": (1, 4), "outlier_mag": (0.1, 0.3)}
+LIMB_RANGE = (0.75, 1.35)
+GLOBAL_RANGE = (0.85, 1.2)
+
+
+def skeletons(split, n=None):
+    """Per-limb factors (n, 8) and global factors (n,) of a split's skeletons."""
+    n = n or {"train": 24, "test": 4}[split]
+    rng = np.random.default_rng(SEEDS[split])
+    return rng.uniform(*LIMB_RANGE, size=(n, 8)), rng.uniform(*GLOBAL_RANGE, size=n)
+
+
+def px_per_m(height):
+    return PERSON_FRACTION * height / dm.standing_height()
+
+
+def render(clip, factors, glob, yaw, pitch, centre, size, frames, t0=0.0):
+    t = t0 + np.arange(frames) / dm.FPS
+    return dm.project(dm.perform(clip, t, factors, glob), yaw, pitch, centre, px_per_m(size[1]), size)
+
+
+def clip_centre(clip, frames, t0=0.0):
+    """Where a clip's camera points: the base skeleton's mean hip, raised a little."""
+    x = dm.perform(clip, t0 + np.arange(frames) / dm.FPS)
+    c = x[:, 8].mean(0)
+    c[1] = 0.45 * dm.standing_height() + x[..., 1].min()
+    return c
+
+
+def eval_set():
+    clips = [dm.Clip(n) for n in dm.HELD_OUT_CLIPS]
+    fac, glob = skeletons("test")
+    rng = np.random.default_rng(SEEDS["cameras"])
+    cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, math.radians(15))) for _ in clips]
+    clean = np.zeros((len(clips), len(glob), dm.J, 2, T_EVAL), np.float32)
+    for a, (clip, (yaw, pitch)) in enumerate(zip(clips, cams)):
+        centre = clip_centre(clip, T_EVAL)
+        for p in range(len(glob)):
+            clean[a, p] = render(clip, fac[p], glob[p], yaw, pitch, centre, FRAME, T_EVAL)
+    nrng = np.random.default_rng(SEEDS["noise"])
+    noisy = np.zeros_like(clean)
+    for a in range(clean.shape[0]):
+        for p in range(clean.shape[1]):
+            person = px_per_m(FRAME[1]) * dm.standing_height(fac[p], glob[p])
+            noisy[a, p] = dm.corrupt(clean[a, p], nrng, person, **NOISE)
+    manifest = {
+        "protocol": "source = clip A on skeleton P, target = clip B on skeleton Q (B's camera), "
+                    "ground truth = clip A on skeleton Q (A's camera); all A != B, P != Q",
+        "clips": dm.HELD_OUT_CLIPS,
+        "skeletons": [{"limb_factors": dict(zip(dm.GROUPS, map(float, f))), "global": float(g)}
+                      for f, g in zip(fac, glob)],
+        "cameras": [{"yaw_deg": math.degrees(y), "pitch_deg": math.degrees(p)} for y, p in cams],
+        "frames": T_EVAL, "fps": dm.FPS, "frame": list(FRAME), "noise": NOISE,
+        "source": "pybullet 3.2.7 wheel, pybullet_data/data/motions (DeepMimic clips, zlib licence)",
+    }
+    return clean, noisy, manifest
+
+
+def examples(out):
+    """The README's demo pair: a dance on a short skeleton (1280x720 camera) and a walk on a
+    long-legged one (1440x1080 camera), both held out from training."""
+    fac, glob = skeletons("test")
+    demo = [("source_1280x720.npy", "humanoid3d_dance_b", 0, (1280, 720), math.radians(30)),
+            ("target_1440x1080.npy", "walker/turn_right1", 1, (1440, 1080), math.radians(-60))]
+    for fname, name, s, size, yaw in demo:
+        clip = dm.Clip(name)
+        frames = 96
+        x = render(clip, fac[s], glob[s], yaw, math.radians(8), clip_centre(clip, frames), size, frames)
+        np.save(os.path.join(out, fname), x)
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.join(here, "..", "..")
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", default=os.path.join(root, "fixtures", "eval"))
+    p.add_argument("--examples", default=os.path.join(root, "examples", "data"))
+    a = p.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    clean, noisy, manifest = eval_set()
+    np.save(os.path.join(a.out, "clean.npy"), clean)
+    np.save(os.path.join(a.out, "noisy.npy"), noisy)
+    with open(os.path.join(a.out, "frame.txt"), "w") as f:
+        f.write(f"{FRAME[0]}x{FRAME[1]}\n")
+    with open(os.path.join(a.out, "manifest.json"), "w") as f:
+        json.dump(manifest, f, indent=1)
+        f.write("\n")
+    os.makedirs(a.examples, exist_ok=True)
+    examples(a.examples)
+    print(f"wrote {a.out} ({clean.shape}) and {a.examples}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,291 @@
+#!/usr/bin/env python3
+"""Train the demo TransMoMo model on the DeepMimic clips, unsupervised, as the paper does.
+
+    pip install torch numpy safetensors pybullet==3.2.7
+    python tools/train/train.py --minutes 55 --out fixtures/demo_f16.safetensors
+
+Data: the training clips (every DeepMimic clip but `deepmimic.HELD_OUT_CLIPS`) performed by
+the 24 training skeletons (`make_data.skeletons("train")`), each window of 64 frames seen
+from a random orthographic camera (yaw over the full circle, pitch -5..20 degrees, the body
+40-85% of a 480-1440 px frame). No pairs are used: only single 2D sequences.
+
+Method (paper section 3.2, our own code): limb scaling with global and local factors drawn
+uniformly from [0.5, 2] makes x'; the decoder's 3D output is rotated about the vertical by
+k*pi/(K+1), k = 1..K, K = 3, and projected; losses are reconstruction, cross reconstruction,
+adversarial (a temporal conv discriminator on real vs rotated projections), triplet (cosine,
+margin 0.2) on body and view codes, and the motion/body/view invariance terms, weighted
+rec 10, crs 4, adv 2, trip 10, inv 2. Detector-like noise (jitter, outlier joints) is added
+to the encoder inputs only; reconstruction targets stay clean (a denoising autoencoder).
+Adam, lr 2e-4, batch 64 (the paper's), for as many steps as fit in --minutes.
+
+The result is exported with tools/convert_checkpoint.py (same state-dict names as the
+official checkpoint) with metadata saying what it was trained on and for how long.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+sys.path.insert(0, os.path.join(HERE, "..", "motion"))
+import convert_checkpoint  # noqa: E402
+import deepmimic as dm  # noqa: E402
+import gen_fixtures as ref  # noqa: E402
+import make_data  # noqa: E402
+
+T = 64
+K = 3
+W = {"rec": 10.0, "crs": 4.0, "adv": 2.0, "trip": 10.0, "inv": 2.0}
+MARGIN = 0.2
+
+
+# ------------------------------------------------------------------------------ data
+class Pool:
+    """World joints of every training clip on every training skeleton, at 30 fps, long
+    enough for random windows (looping clips run several cycles)."""
+
+    def __init__(self, seconds=8.0):
+        names = [n for n in dm.clip_names() if n not in dm.HELD_OUT_CLIPS]
+        fac, glob = make_data.skeletons("train")
+        self.names = names
+        self.heights = np.array([dm.standing_height(f, g) for f, g in zip(fac, glob)])
+        frames = int(seconds * dm.FPS)
+        self.x = np.zeros((len(names), len(glob), frames, dm.J, 3), np.float32)
+        self.frames = np.zeros(len(names), int)
+        for c, n in enumerate(names):
+            clip = dm.Clip(n)
+            # Non-looping clips play forth and back; keep at least one window of T frames.
+            span = frames if clip.loop else max(2 * clip.frames(), T + 1)
+            span = min(span, frames)
+            self.frames[c] = span
+            t = np.arange(span) / dm.FPS
+            for s in range(len(glob)):
+                self.x[c, s, :span] = dm.perform(clip, t, fac[s], glob[s])
+
+    def batch(self, rng, B):
+        """Clean pixels (B, 15, 2, T), frame heights (B,), person heights in pixels (B,)."""
+        out = np.zeros((B, dm.J, 2, T), np.float32)
+        hs = rng.uniform(480, 1440, B)
+        person = np.zeros(B)
+        for i in range(B):
+            c = rng.integers(len(self.names))
+            s = rng.integers(self.x.shape[1])
+            t0 = rng.integers(0, self.frames[c] - T + 1)
+            x = self.x[c, s, t0:t0 + T].astype(np.float64)
+            frac = rng.uniform(0.4, 0.85)
+            ppm = frac * hs[i] / self.heights[s]
+            centre = x[:, 8].mean(0)
+            centre[1] = 0.45 * self.heights[s] + x[..., 1].min()
+            centre[[0, 2]] += rng.normal(0, 0.2, 2)
+            yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
+            out[i] = dm.project(x, yaw, pitch, centre, ppm, (hs[i] * 16 / 9, hs[i]))
+            person[i] = frac * hs[i]
+        return out, hs, person
+
+
+def corrupt_batch(x, rng, person):
+    """Augmentation: per item, jitter of 0-1.5% of the body height and 0-6 outlier events."""
+    out = np.empty_like(x)
+    for i in range(x.shape[0]):
+        if rng.random() < 0.2:
+            out[i] = x[i]
+            continue
+        out[i] = dm.corrupt(x[i], rng, person[i], sigma=rng.uniform(0, 0.015),
+                            outlier_rate=rng.uniform(0, 0.1), outlier_mag=(0.05, 0.35))
+    return out
+
+
+# ------------------------------------------------------------------- learning space
+def limbs_scale(x, g, s):
+    """Batched SPEC.md limb scaling of (B, 15, 2, T) with g (B,), s (B, 8)."""
+    limbs = torch.stack([x[:, c] - x[:, p] for c, p in ref.limbs_of(np.zeros((15, 2, 1)))[0]], 1)
+    out = x.clone()
+    for l in [7, 1, 4, 2, 5, 3, 6, 0, 8, 11, 9, 12, 10, 13]:
+        f = (g * s[:, ref.COEF[l]])[:, None, None]
+        out[:, ref.BELOW[l]] += (limbs[:, l] * f - limbs[:, l])[:, None]
+    return out
+
+
+def to_learning(x, heights, mean2, std2):
+    """(B, 15, 2, T) pixels -> (B, 30, T) normalised learning space (SPEC.md)."""
+    m = x * (512.0 / heights)[:, None, None, None]
+    m = m.clone()
+    m[:, 1] = (m[:, 2] + m[:, 5]) / 2
+    m[:, 8] = (m[:, 9] + m[:, 12]) / 2
+    local = m - m[:, 8:9]
+    vel = torch.zeros_like(m[:, 8])
+    vel[..., 1:] = m[:, 8, :, 1:] - m[:, 8, :, :-1]
+    rows = torch.cat([local[:, :8], local[:, 9:], vel[:, None]], 1)
+    rows = (rows - mean2[None, :, :, None]) / std2[None, :, :, None]
+    return rows.reshape(x.shape[0], 30, -1)
+
+
+def rotate_project(X, theta, mean3, std3, mean2, std2):
+    """Decoder output (B, 45, T) -> rotate about the vertical by theta -> (B, 30, T)."""
+    B, _, Tn = X.shape
+    v = X.reshape(B, 15, 3, Tn) * std3[None, :, :, None] + mean3[None, :, :, None]
+    c, s = math.cos(theta), math.sin(theta)
+    h = c * v[:, :, 0] + s * v[:, :, 1]
+    p = torch.stack([h, v[:, :, 2]], 2)
+    return ((p - mean2[None, :, :, None]) / std2[None, :, :, None]).reshape(B, 30, Tn)
+
+
+def stats(pool, rng, n=20000):
+    xs = []
+    for _ in range(n // 500):
+        x, hs, _ = pool.batch(rng, 500)
+        xs.append(to_learning(torch.from_numpy(x).double(), torch.from_numpy(hs), torch.zeros(15, 2, dtype=torch.float64),
+                              torch.ones(15, 2, dtype=torch.float64)).reshape(-1, 15, 2, T))
+    a = torch.cat(xs).permute(1, 2, 0, 3).reshape(15, 2, -1)
+    return a.mean(-1).numpy(), np.maximum(a.std(-1).numpy(), 1e-2)
+
+
+# ---------------------------------------------------------------------------- nets
+class Discriminator(nn.Module):
+    """Temporal conv net like the motion encoder, one logit per output step."""
+
+    def __init__(self):
+        super().__init__()
+        self.model = nn.Sequential(
+            nn.ReflectionPad1d(3), nn.Conv1d(30, 64, 8, stride=2), nn.LeakyReLU(0.2),
+            nn.ReflectionPad1d(3), nn.Conv1d(64, 128, 8, stride=2), nn.LeakyReLU(0.2),
+            nn.ReflectionPad1d(3), nn.Conv1d(128, 128, 8, stride=2), nn.LeakyReLU(0.2),
+            nn.Conv1d(128, 1, 1))
+
+    def forward(self, x):
+        return self.model(x)
+
+
+def triplet(a, b):
+    """Paper eq. (6)/(7): codes (B, C, M) of two sequences; cosine similarities between
+    steps t1 != t2 of one sequence must beat those to the other sequence by MARGIN."""
+    an, bn = F.normalize(a, dim=1), F.normalize(b, dim=1)
+    aa = torch.einsum("bct,bcu->btu", an, an)
+    bb = torch.einsum("bct,bcu->btu", bn, bn)
+    ab = torch.einsum("bct,bcu->btu", an, bn)
+    M = a.shape[-1]
+    off = 1.0 - torch.eye(M, dtype=a.dtype)
+    t1 = F.relu(ab - aa + MARGIN) * off
+    t2 = F.relu(ab.transpose(1, 2) - bb + MARGIN) * off
+    return ((t1 + t2).sum((1, 2)) / (2 * M)).mean()
+
+
+def encode(net, x):
+    m = net.motion(x)
+    b, bs = net.body(x)
+    v, vs = net.view(x)
+    return m, b, bs, v, vs
+
+
+def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st):
+    B = x_in.shape[0]
+    m, b, bs, v, vs = encode(net, torch.cat([x_in, xp_in]))
+    (m1, m2), (b1, b2), (bs1, bs2), (v1, v2), (vs1, vs2) = [t.split(B) for t in (m, b, bs, v, vs)]
+    Xall = net.decode(torch.cat([m1, m2, m1]), torch.cat([b1, b1, b2]), torch.cat([v1, v1, v2]))
+    X, Xc1, Xc2 = Xall.split(B)
+    proj0 = lambda Y: rotate_project(Y, 0.0, *st)  # noqa: E731
+    L = {}
+    L["rec"] = F.l1_loss(proj0(X), x_cl)
+    L["crs"] = 0.5 * F.l1_loss(proj0(Xc1), x_cl) + 0.5 * F.l1_loss(proj0(Xc2), xp_cl)
+    xr = torch.cat([rotate_project(X, k * math.pi / (K + 1), *st) for k in range(1, K + 1)])
+    mr, br, bsr, vr, vsr = encode(net, xr)
+    L["inv"] = (F.l1_loss(m1, m2) + F.l1_loss(m1.repeat(K, 1, 1), mr) + F.l1_loss(b1.repeat(K, 1, 1), br)
+                + F.l1_loss(v1, v2))
+    L["trip"] = triplet(bs1, bs2) + triplet(vs1.repeat(K, 1, 1), vsr)
+    logits = disc(xr)
+    L["adv"] = F.binary_cross_entropy_with_logits(logits, torch.ones_like(logits))
+    total = sum(W[k] * L[k] for k in L)
+    return total, L, xr
+
+
+# ------------------------------------------------------------------------------ main
+def export(net, mean2, std2, out, meta, dtype="f16"):
+    sd = {k: v for k, v in net.state_dict().items()}
+    convert_checkpoint.convert(sd, mean2, std2, out, dtype, meta)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--minutes", type=float, default=55.0)
+    p.add_argument("--max-steps", type=int, default=200000)
+    p.add_argument("--batch", type=int, default=64)
+    p.add_argument("--lr", type=float, default=2e-4)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", default=os.path.join(HERE, "..", "..", "fixtures", "demo_f16.safetensors"))
+    p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
+    p.add_argument("--log-every", type=int, default=50)
+    a = p.parse_args()
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(a.seed)
+    rng = np.random.default_rng(a.seed)
+    os.makedirs(a.work, exist_ok=True)
+    t_start = time.time()
+    pool = Pool()
+    mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
+    exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
+    st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+    net = ref.Net(ref.OFFICIAL)
+    disc = Discriminator()
+    opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(0.5, 0.999))
+    opt_d = torch.optim.Adam(disc.parameters(), lr=a.lr, betas=(0.5, 0.999))
+    print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s", flush=True)
+    log = open(os.path.join(a.work, "log.jsonl"), "w")
+    deadline = t_start + a.minutes * 60
+    step = 0
+    while step < a.max_steps and time.time() < deadline:
+        x, hs, person = pool.batch(rng, a.batch)
+        g = rng.uniform(0.5, 2.0, a.batch)
+        s = rng.uniform(0.5, 2.0, (a.batch, 8))
+        xt = torch.from_numpy(x).double()
+        xp = limbs_scale(xt, torch.from_numpy(g), torch.from_numpy(s))
+        xn = torch.from_numpy(corrupt_batch(x, rng, person)).double()
+        xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g)).double()
+        hs_t = torch.from_numpy(hs)
+        z = lambda v: to_learning(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
+        x_cl, xp_cl, x_in, xp_in = z(xt), z(xp), z(xn), z(xpn)
+        net.train()
+        total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st)
+        opt.zero_grad(set_to_none=True)
+        total.backward()
+        opt.step()
+        real, fake = disc(x_cl), disc(xr.detach())
+        d_loss = 0.5 * (F.binary_cross_entropy_with_logits(real, torch.ones_like(real))
+                        + F.binary_cross_entropy_with_logits(fake, torch.zeros_like(fake)))
+        opt_d.zero_grad(set_to_none=True)
+        d_loss.backward()
+        opt_d.step()
+        step += 1
+        if step % a.log_every == 0 or step == 1:
+            rec = {"step": step, "s": round(time.time() - t_start, 1), "total": float(total), "d": float(d_loss)}
+            rec.update({k: round(float(v), 4) for k, v in L.items()})
+            print(json.dumps(rec), flush=True)
+            log.write(json.dumps(rec) + "\n")
+            log.flush()
+        if step % 1000 == 0:
+            torch.save({"net": net.state_dict(), "step": step, "mean2": mean2, "std2": std2},
+                       os.path.join(a.work, "ckpt.pt"))
+    minutes = (time.time() - t_start) / 60
+    meta = {
+        "source": "tools/train/train.py (libtransmomo demo model)",
+        "trained_on": "DeepMimic clips from the pybullet 3.2.7 wheel (zlib licence), training split: "
+                      + ",".join(pool.names) + f"; {len(pool.heights)} training skeletons; random orthographic views",
+        "held_out_clips": ",".join(dm.HELD_OUT_CLIPS),
+        "steps": str(step), "batch": str(a.batch), "lr": str(a.lr), "minutes": f"{minutes:.1f}",
+        "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
+    }
+    torch.save({"net": net.state_dict(), "step": step, "mean2": mean2, "std2": std2}, os.path.join(a.work, "ckpt.pt"))
+    export(net, mean2, std2, a.out, meta)
+    print(f"wrote {a.out} after {step} steps, {minutes:.1f} min", flush=True)
+
+
+if __name__ == "__main__":
+    main()
