@@ -252,6 +252,7 @@ fn bundled_model_is_the_default_and_a_preview_is_written() {
     let src = format!("{root}/examples/data/source_1280x720.npy");
     let tgt = format!("{root}/examples/data/target_1440x1080.npy");
     let (a, b, svg) = (tmp("default.npy"), tmp("explicit.npy"), tmp("preview.svg"));
+    let turn = tmp("turn.svg");
     let common = [
         "retarget",
         "--source",
@@ -271,6 +272,8 @@ fn bundled_model_is_the_default_and_a_preview_is_written() {
         a.to_str().unwrap(),
         "--preview",
         svg.to_str().unwrap(),
+        "--turntable",
+        turn.to_str().unwrap(),
     ]);
     let (code, err) = run(&args);
     assert_eq!(code, 0, "{err}");
@@ -283,6 +286,12 @@ fn bundled_model_is_the_default_and_a_preview_is_written() {
     assert!(out.iter().all(|v| v.is_finite()));
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 
+    let turn = std::fs::read_to_string(&turn).unwrap();
+    assert_eq!(
+        turn.matches("<animate attributeName=\"points\"").count(),
+        12
+    );
+    assert!(turn.contains(">result, view turning once<"));
     let svg = std::fs::read_to_string(&svg).unwrap();
     assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
     assert!(svg.trim_end().ends_with("</svg>"));

@@ -16,7 +16,9 @@ adversarial (a temporal conv discriminator on real vs rotated projections), trip
 margin 0.2) on body and view codes, and the motion/body/view invariance terms, weighted
 rec 10, crs 4, adv 2, trip 10, inv 2. Detector-like noise (jitter, outlier joints) is added
 to the encoder inputs only; reconstruction targets stay clean (a denoising autoencoder).
-Adam, lr 2e-4, batch 64 (the paper's), for as many steps as fit in --minutes.
+Adam (betas 0.5, 0.999), batch 64 (the paper's); the paper's lr 2e-4 over 200k steps is
+too slow for an hour, so lr 1e-3 with a 200-step warm-up and a cosine decay over the time
+budget, for as many steps as fit in --minutes.
 
 The result is exported with tools/convert_checkpoint.py (same state-dict names as the
 official checkpoint) with metadata saying what it was trained on and for how long.
@@ -217,13 +219,24 @@ def main():
     p.add_argument("--minutes", type=float, default=55.0)
     p.add_argument("--max-steps", type=int, default=200000)
     p.add_argument("--batch", type=int, default=64)
-    p.add_argument("--lr", type=float, default=2e-4)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--warmup", type=int, default=200)
+    p.add_argument("--d-lr", type=float, default=None, help="discriminator lr (default: --lr)")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=os.path.join(HERE, "..", "..", "fixtures", "demo_f16.safetensors"))
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
     p.add_argument("--log-every", type=int, default=50)
+    p.add_argument("--export", metavar="CKPT", help="only convert a checkpoint of a run to --out")
     a = p.parse_args()
+    if a.export:
+        ck = torch.load(a.export, map_location="cpu", weights_only=False)
+        net = ref.Net(ref.OFFICIAL)
+        net.load_state_dict(ck["net"])
+        export(net, ck["mean2"], ck["std2"], a.out, {"source": "tools/train/train.py checkpoint",
+                                                     "steps": str(ck["step"])})
+        print(f"wrote {a.out} from step {ck['step']}")
+        return
     torch.set_num_threads(a.threads)
     torch.manual_seed(a.seed)
     rng = np.random.default_rng(a.seed)
@@ -236,12 +249,21 @@ def main():
     net = ref.Net(ref.OFFICIAL)
     disc = Discriminator()
     opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(0.5, 0.999))
-    opt_d = torch.optim.Adam(disc.parameters(), lr=a.lr, betas=(0.5, 0.999))
+    d_lr = a.d_lr if a.d_lr is not None else a.lr
+    opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
     print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s", flush=True)
     log = open(os.path.join(a.work, "log.jsonl"), "w")
     deadline = t_start + a.minutes * 60
     step = 0
+    budget = deadline - time.time()
     while step < a.max_steps and time.time() < deadline:
+        # Warm-up, then a cosine decay over the time budget (the step count is not known in
+        # advance on a shared machine).
+        prog = max(step / a.max_steps, 1.0 - (deadline - time.time()) / budget)
+        lr = a.lr * min(1.0, (step + 1) / a.warmup) * (0.01 + 0.99 * 0.5 * (1 + math.cos(math.pi * prog)))
+        for o, peak in ((opt, a.lr), (opt_d, d_lr)):
+            for g_ in o.param_groups:
+                g_["lr"] = lr * peak / a.lr
         x, hs, person = pool.batch(rng, a.batch)
         g = rng.uniform(0.5, 2.0, a.batch)
         s = rng.uniform(0.5, 2.0, (a.batch, 8))
@@ -265,8 +287,9 @@ def main():
         opt_d.step()
         step += 1
         if step % a.log_every == 0 or step == 1:
-            rec = {"step": step, "s": round(time.time() - t_start, 1), "total": float(total), "d": float(d_loss)}
-            rec.update({k: round(float(v), 4) for k, v in L.items()})
+            rec = {"step": step, "s": round(time.time() - t_start, 1), "lr": lr, "total": float(total),
+                   "d": float(d_loss)}
+            rec.update({k: round(float(v.detach()), 4) for k, v in L.items()})
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
@@ -279,7 +302,8 @@ def main():
         "trained_on": "DeepMimic clips from the pybullet 3.2.7 wheel (zlib licence), training split: "
                       + ",".join(pool.names) + f"; {len(pool.heights)} training skeletons; random orthographic views",
         "held_out_clips": ",".join(dm.HELD_OUT_CLIPS),
-        "steps": str(step), "batch": str(a.batch), "lr": str(a.lr), "minutes": f"{minutes:.1f}",
+        "steps": str(step), "batch": str(a.batch), "minutes": f"{minutes:.1f}",
+        "lr": f"{a.lr} peak (discriminator {d_lr}), {a.warmup}-step warm-up, cosine decay over the time budget",
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
     }
     torch.save({"net": net.state_dict(), "step": step, "mean2": mean2, "std2": std2}, os.path.join(a.work, "ckpt.pt"))

@@ -3,7 +3,7 @@
 //! ```text
 //! transmomo retarget [--model M.safetensors] --source S.npy --target T.npy \
 //!     --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg] \
-//!     [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+//!     [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
 //! transmomo eval [--model M.safetensors] [--set fixtures/eval]
 //! transmomo info [--model M.safetensors]
 //! ```
@@ -26,7 +26,7 @@ const DEMO_MODEL: &[u8] = include_bytes!("../../../models/demo_f16.safetensors")
 const USAGE: &str = "usage:
   transmomo retarget [--model M.safetensors] --source S.npy --target T.npy
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
-                     [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+                     [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
   transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
@@ -42,6 +42,7 @@ joints); the output is float32 (15, 2, T_source).
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
+  --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
 eval scores the model and the rule-based baselines (limb normalisation, a robust variant,
 the Everybody-Dance-Now global transform, identity) on a ground-truth set (default
 fixtures/eval): MSE and MAE after per-frame hip alignment, clean and noisy inputs.
@@ -68,6 +69,7 @@ struct Args {
     target_size: Option<(f64, f64)>,
     out: Option<String>,
     preview: Option<String>,
+    turntable: Option<String>,
     set: Option<String>,
     units: Units,
     angles: Option<[f64; 3]>,
@@ -112,6 +114,7 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             "--target" => a.target = Some(value),
             "--out" => a.out = Some(value),
             "--preview" => a.preview = Some(value),
+            "--turntable" => a.turntable = Some(value),
             "--set" => a.set = Some(value),
             "--source-size" => a.source_size = Some(parse_size(&flag, &value)?),
             "--target-size" => a.target_size = Some(parse_size(&flag, &value)?),
@@ -180,15 +183,18 @@ fn read(path: &str) -> Result<Vec<u8>, Fail> {
     std::fs::read(path).map_err(|e| fail(format!("{path}: {e}")))
 }
 
+/// The bytes of the model at `path`, or of the bundled demo model.
+fn model_bytes(path: &Option<String>) -> Result<std::borrow::Cow<'static, [u8]>, Fail> {
+    Ok(match path {
+        Some(path) => read(path)?.into(),
+        None => DEMO_MODEL.into(),
+    })
+}
+
 /// The model at `path`, or the bundled demo model.
 fn load_model(path: &Option<String>) -> Result<Model<Vec<f32>>, Fail> {
-    match path {
-        Some(path) => {
-            Model::from_safetensors(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))
-        }
-        None => Model::from_safetensors(DEMO_MODEL)
-            .map_err(|e| fail(format!("bundled demo model: {e}"))),
-    }
+    Model::from_safetensors(&model_bytes(path)?)
+        .map_err(|e| fail(format!("{}: {e}", model_name(path))))
 }
 
 fn model_name(path: &Option<String>) -> &str {
@@ -251,20 +257,50 @@ fn retarget(a: Args) -> Result<(), Fail> {
     std::fs::write(&out_path, npy::write(&[15, 2, n], &out))
         .map_err(|e| fail(format!("{out_path}: {e}")))?;
     eprintln!("wrote {out_path}: (15, 2, {n}) float32");
+    // Output pixels are of a frame this high (for the previews' common scale).
+    let out_h = match a.units {
+        Units::Official => 512.0,
+        Units::Source => sh,
+        Units::Target => th,
+    };
     if let Some(path) = &a.preview {
-        let (out_h, out_n) = match a.units {
-            Units::Official => (512.0, n),
-            Units::Source => (sh, n),
-            Units::Target => (th, n),
-        };
         let panels = [
             preview::Panel::new("source", &src, ts, sh),
             preview::Panel::new("target", &tgt, tt, th),
-            preview::Panel::new("result", &out[..30 * out_n], out_n, out_h),
+            preview::Panel::new("result", &out[..30 * n], n, out_h),
         ];
         std::fs::write(path, preview::svg(&panels, 30.0))
             .map_err(|e| fail(format!("{path}: {e}")))?;
         eprintln!("wrote {path}: animated SVG preview");
+    }
+    if let Some(path) = &a.turntable {
+        // Frame t seen from azimuth 2*pi*t/n about the body's vertical (novel view).
+        let mut turning = vec![0f32; 30 * n];
+        let mut view = vec![0f32; 30 * plan.source];
+        for t in 0..n {
+            let az = std::f64::consts::TAU * t as f64 / n as f64;
+            let o = Options {
+                angles: Some([0.0, 0.0, az]),
+                ..opts
+            };
+            let len = model
+                .pipeline_workspace_len(ts, tt, &o)
+                .map_err(|e| fail(e.to_string()))?;
+            ws.resize(ws.len().max(len), 0.0);
+            model
+                .retarget_pixels(&src, ts, &tgt, tt, &o, &mut view, &mut ws)
+                .map_err(|e| fail(e.to_string()))?;
+            for r in 0..30 {
+                turning[r * n + t] = view[r * n + t];
+            }
+        }
+        let panels = [
+            preview::Panel::new("result", &out[..30 * n], n, out_h),
+            preview::Panel::new("result, view turning once", &turning, n, out_h),
+        ];
+        std::fs::write(path, preview::svg(&panels, 30.0))
+            .map_err(|e| fail(format!("{path}: {e}")))?;
+        eprintln!("wrote {path}: animated SVG turntable");
     }
     Ok(())
 }
@@ -272,6 +308,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
 fn info(a: Args) -> Result<(), Fail> {
     let m = load_model(&a.model)?;
     let path = model_name(&a.model);
+    let bytes = model_bytes(&a.model)?;
     let arch = m.arch();
     println!("{path}");
     for (part, net) in [
@@ -312,6 +349,25 @@ fn info(a: Args) -> Result<(), Fail> {
         arch.storage_len,
         arch.storage_len as f64 * 4.0 / 1048576.0
     );
+    // What the file says about itself (the demo model records its training and scores).
+    if let Ok(st) = transmomo::loader::SafeTensors::parse(&bytes) {
+        for key in [
+            "source",
+            "dtype",
+            "trained_on",
+            "held_out_clips",
+            "steps",
+            "batch",
+            "lr",
+            "minutes",
+            "threads",
+            "eval",
+        ] {
+            if let Some(v) = st.metadata(key) {
+                println!("  {key}: {v}");
+            }
+        }
+    }
     Ok(())
 }
 
