@@ -2,7 +2,7 @@
 """Train the demo TransMoMo model on the DeepMimic clips, unsupervised, as the paper does.
 
     pip install torch numpy safetensors pybullet==3.2.7
-    python tools/train/train.py --minutes 55 --out fixtures/demo_f16.safetensors
+    python tools/train/train.py --minutes 55 --out models/demo_f16.safetensors
 
 Data: the training clips (every DeepMimic clip but `deepmimic.HELD_OUT_CLIPS`) performed by
 the 24 training skeletons (`make_data.skeletons("train")`), each window of 64 frames seen
@@ -17,8 +17,9 @@ margin 0.2) on body and view codes, and the motion/body/view invariance terms, w
 rec 10, crs 4, adv 2, trip 10, inv 2. Detector-like noise (jitter, outlier joints) is added
 to the encoder inputs only; reconstruction targets stay clean (a denoising autoencoder).
 Adam (betas 0.5, 0.999), batch 64 (the paper's); the paper's lr 2e-4 over 200k steps is
-too slow for an hour, so lr 1e-3 with a 200-step warm-up and a cosine decay over the time
-budget, for as many steps as fit in --minutes.
+too slow for an hour, so lr 1e-3 (discriminator 1e-4) with a 200-step warm-up and a cosine
+decay over the time budget, for as many steps as fit in --minutes (7,314 in 55 minutes on
+the 2-core CI machine for the bundled model).
 
 The result is exported with tools/convert_checkpoint.py (same state-dict names as the
 official checkpoint) with metadata saying what it was trained on and for how long.
@@ -221,10 +222,12 @@ def main():
     p.add_argument("--batch", type=int, default=64)
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--warmup", type=int, default=200)
-    p.add_argument("--d-lr", type=float, default=None, help="discriminator lr (default: --lr)")
+    # At the generator's rate the discriminator wins: its loss falls, the adversarial term
+    # becomes the largest and the held-out error rises (seen in a 60-minute run at 1e-3).
+    p.add_argument("--d-lr", type=float, default=1e-4, help="discriminator peak lr")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", default=os.path.join(HERE, "..", "..", "fixtures", "demo_f16.safetensors"))
+    p.add_argument("--out", default=os.path.join(HERE, "..", "..", "models", "demo_f16.safetensors"))
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
     p.add_argument("--log-every", type=int, default=50)
     p.add_argument("--export", metavar="CKPT", help="only convert a checkpoint of a run to --out")
@@ -249,7 +252,7 @@ def main():
     net = ref.Net(ref.OFFICIAL)
     disc = Discriminator()
     opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(0.5, 0.999))
-    d_lr = a.d_lr if a.d_lr is not None else a.lr
+    d_lr = a.d_lr
     opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
     print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s", flush=True)
     log = open(os.path.join(a.work, "log.jsonl"), "w")
