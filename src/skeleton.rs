@@ -229,6 +229,16 @@ pub fn postprocess(
     Ok(())
 }
 
+/// `x` is `(15, dims, frames)` and `out` the same size.
+fn check_same_shape(x: &[f32], dims: usize, frames: usize, out: &[f32]) -> Result<()> {
+    check_len(
+        x.len(),
+        JOINTS * dims * frames,
+        "sequence must be (15, dims, frames)",
+    )?;
+    check_len(out.len(), x.len(), "output must match the input")
+}
+
 /// Structural perturbation (official `scale_limbs`): every limb's delta
 /// `limb·g·s[coef] − limb` is computed from the original pose, then added to the joints
 /// below that limb. `x` and `out` are `(15, dims, T)`.
@@ -240,12 +250,7 @@ pub fn scale_limbs(
     local: &[f64; 8],
     out: &mut [f32],
 ) -> Result<()> {
-    check_len(
-        x.len(),
-        JOINTS * dims * frames,
-        "sequence must be (15, dims, frames)",
-    )?;
-    check_len(out.len(), x.len(), "output must match the input")?;
+    check_same_shape(x, dims, frames, out)?;
     check_finite(x, "sequence")?;
     if !global.is_finite() || local.iter().any(|s| !s.is_finite()) {
         return Err(Error::NonFinite("limb scales"));
@@ -300,6 +305,12 @@ pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
     Ok(out)
 }
 
+/// Per-coefficient scales taking limb lengths `from` to `to` (`from` floored at 1e-3, as
+/// the official `limb_norm`).
+fn length_ratios(from: &[f64; 8], to: &[f64; 8]) -> [f64; 8] {
+    core::array::from_fn(|i| to[i] / from[i].max(1e-3))
+}
+
 /// The paper's "limb normalisation" baseline (official `limb_norm`): scale each limb of
 /// `source` to the target's length (lengths floored at 1e-3). Both are `(15, 2, T)`.
 pub fn limb_norm(
@@ -311,11 +322,7 @@ pub fn limb_norm(
 ) -> Result<()> {
     let a = limb_lengths_2d(source, source_frames)?;
     let b = limb_lengths_2d(target, target_frames)?;
-    let mut s = [0.0; 8];
-    for i in 0..8 {
-        s[i] = b[i] / a[i].max(1e-3);
-    }
-    scale_limbs(source, 2, source_frames, 1.0, &s, out)
+    scale_limbs(source, 2, source_frames, 1.0, &length_ratios(&a, &b), out)
 }
 
 /// Like [`limb_lengths_2d`] but each limb's length is the `q`-quantile over the frames
@@ -383,12 +390,7 @@ pub fn median_filter(
     radius: usize,
     out: &mut [f32],
 ) -> Result<()> {
-    check_len(
-        x.len(),
-        JOINTS * dims * frames,
-        "sequence must be (15, dims, frames)",
-    )?;
-    check_len(out.len(), x.len(), "output must match the input")?;
+    check_same_shape(x, dims, frames, out)?;
     if radius > MAX_MEDIAN_RADIUS {
         return Err(Error::InvalidArgument("median radius must be at most 8"));
     }
@@ -437,11 +439,14 @@ pub fn limb_norm_robust(
     let b = limb_lengths_quantile_2d(&scratch[..nt], target_frames, q)?;
     median_filter(source, 2, source_frames, radius, &mut scratch[..ns])?;
     let a = limb_lengths_quantile_2d(&scratch[..ns], source_frames, q)?;
-    let mut s = [0.0; 8];
-    for i in 0..8 {
-        s[i] = b[i] / a[i].max(1e-3);
-    }
-    scale_limbs(&scratch[..ns], 2, source_frames, 1.0, &s, out)
+    scale_limbs(
+        &scratch[..ns],
+        2,
+        source_frames,
+        1.0,
+        &length_ratios(&a, &b),
+        out,
+    )
 }
 
 /// The Everybody-Dance-Now global transform, the paper's other rule-based baseline (official

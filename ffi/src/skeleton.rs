@@ -148,10 +148,7 @@ pub unsafe extern "C" fn tm_scale_limbs(
     out_len: usize,
 ) -> tm_status {
     guard(|| {
-        if dims != 2 && dims != 3 {
-            return Err(tm_status::TM_INVALID_ARGUMENT);
-        }
-        let n = count(&[15, dims as usize, frames])?;
+        let n = count(&[15, dims2or3(dims)?, frames])?;
         // SAFETY: forwarded contracts.
         let (x, l, o) = unsafe { (slice(x, n)?, slice(local, 8)?, output(out, out_len, n)?) };
         let l: &[f64; 8] = l.try_into().map_err(|_| tm_status::TM_NULL_PARAMETER)?;
@@ -164,6 +161,14 @@ pub unsafe extern "C" fn tm_scale_limbs(
             o,
         )?)
     })
+}
+
+/// `dims` of a `(15, dims, frames)` sequence: 2 or 3.
+fn dims2or3(dims: u32) -> Result<usize, tm_status> {
+    match dims {
+        2 | 3 => Ok(dims as usize),
+        _ => Err(tm_status::TM_INVALID_ARGUMENT),
+    }
 }
 
 /// tm_limb_norm() :
@@ -232,10 +237,7 @@ pub unsafe extern "C" fn tm_median_filter(
     out_len: usize,
 ) -> tm_status {
     guard(|| {
-        if dims != 2 && dims != 3 {
-            return Err(tm_status::TM_INVALID_ARGUMENT);
-        }
-        let n = count(&[15, dims as usize, frames])?;
+        let n = count(&[15, dims2or3(dims)?, frames])?;
         // SAFETY: forwarded contracts.
         let (x, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
         Ok(tm::skeleton::median_filter(

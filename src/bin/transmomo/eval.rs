@@ -119,13 +119,13 @@ pub const ROBUST_QUANTILE: f64 = 0.9;
 
 /// Squared and absolute error sums and their count, after per-frame hip alignment.
 #[derive(Default, Clone, Copy)]
-pub struct Err {
+pub struct Score {
     pub sq: f64,
     pub abs: f64,
     pub n: usize,
 }
 
-impl Err {
+impl Score {
     pub fn add(&mut self, out: &[f32], gt: &[f32], frames: usize) {
         for j in 0..JOINTS {
             for c in 0..2 {
@@ -153,11 +153,11 @@ impl Err {
 pub fn score(
     set: &Set,
     methods: &[(&'static str, Method<'_>)],
-) -> Result<Vec<(&'static str, Err, Err)>, String> {
+) -> Result<Vec<(&'static str, Score, Score)>, String> {
     let cases = set.cases();
     let mut rows = Vec::new();
     for (name, f) in methods {
-        let mut errs = [Err::default(); 2];
+        let mut errs = [Score::default(); 2];
         for (v, input) in [&set.clean, &set.noisy].into_iter().enumerate() {
             for &[a, p, b, q] in &cases {
                 let out = f(set.seq(input, a, p), set.seq(input, b, q), set.frames)?;
@@ -170,7 +170,7 @@ pub fn score(
 }
 
 /// The table, paper Table 1 style: MSE in px², MAE in px and in % of the frame height.
-pub fn table(rows: &[(&'static str, Err, Err)], height: f64) -> String {
+pub fn table(rows: &[(&'static str, Score, Score)], height: f64) -> String {
     let mut s = String::new();
     s.push_str("| method | clean MSE (px²) | clean MAE (px) | clean MAE (% H) | noisy MSE (px²) | noisy MAE (px) | noisy MAE (% H) |\n");
     s.push_str("|---|---:|---:|---:|---:|---:|---:|\n");
