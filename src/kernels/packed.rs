@@ -453,78 +453,96 @@ pub fn conv1d_up2(
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     let row0 = blocks.start * NB;
     let total = items.n * len;
+    // Output `2m + phase` is interior when its window lies inside the upsampled signal.
+    let interior = |phase: usize, m: usize| {
+        let lo = (2 * m + phase) as isize - pad;
+        lo >= 0 && lo + k as isize - 1 < ulen as isize
+    };
+    let tile = |taps: [[u8; 4]; MAX_TAPS], ntaps, idx, nr| Tile {
+        x,
+        len,
+        cin: cin_used,
+        w: packed,
+        fmt,
+        wstride,
+        taps,
+        ntaps,
+        idx,
+        nr,
+        nblk: 1,
+        bstride: s.cin * wstride,
+        bias,
+    };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
+        // Interior outputs: each phase's merged taps, rows of any item in one tile.
         for phase in 0..2usize {
-            let interior = |q: usize| {
-                let lo = (2 * (q % len) + phase) as isize - pad;
-                lo >= 0 && lo + k as isize - 1 < ulen as isize
-            };
             let mut q = 0;
             while q < total {
-                let inner = interior(q);
+                if !interior(phase, q % len) {
+                    q += 1;
+                    continue;
+                }
                 let mut nr = 1;
-                // Interior rows (of any item) share their taps; a border row has its own.
-                while inner && nr < maxr && q + nr < total && interior(q + nr) {
+                while nr < maxr && q + nr < total && interior(phase, (q + nr) % len) {
                     nr += 1;
                 }
                 let mut idx = [[0u32; MAX_TAPS]; MAX_R];
                 let mut cols = [0usize; MAX_R];
-                for (r, c) in cols.iter_mut().enumerate().take(nr) {
+                for (r, row) in idx.iter_mut().enumerate().take(nr) {
                     let (item, m) = ((q + r) / len, (q + r) % len);
-                    *c = item * items.y_stride + 2 * m + phase;
+                    cols[r] = item * items.y_stride + 2 * m + phase;
+                    for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
+                        *v = (item * items.x_stride + (m as isize + taps.off[phase][j]) as usize)
+                            as u32;
+                    }
                 }
-                let (tap_list, ntaps) = if inner {
-                    for (r, row) in idx.iter_mut().enumerate().take(nr) {
-                        let (item, m) = ((q + r) / len, (q + r) % len);
-                        for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
-                            *v = (item * items.x_stride
-                                + (m as isize + taps.off[phase][j]) as usize)
-                                as u32;
-                        }
-                    }
-                    (merged[phase], taps.n[phase])
-                } else {
-                    // One border output: sum the kernel taps that read the same sample.
-                    let (item, m) = (q / len, q % len);
-                    let mut groups = [[NO_TAP; 4]; MAX_TAPS];
-                    let mut n = 0;
-                    for kk in 0..k {
-                        let xi = (reflect((2 * m + phase + kk) as isize - pad, ulen) / 2) as u32;
-                        let xi = item as u32 * items.x_stride as u32 + xi;
-                        let open = (0..n).find(|&j| idx[0][j] == xi && groups[j][3] == NO_TAP);
-                        let j = open.unwrap_or_else(|| {
-                            idx[0][n] = xi;
-                            n += 1;
-                            n - 1
-                        });
-                        let slot = groups[j].iter().position(|&q| q == NO_TAP).unwrap_or(3);
-                        groups[j][slot] = kk as u8;
-                    }
-                    (groups, n)
-                };
-                let tile = Tile {
-                    x,
-                    len,
-                    cin: cin_used,
-                    w: packed,
-                    fmt,
-                    wstride,
-                    taps: tap_list,
-                    ntaps,
-                    idx,
-                    nr,
-                    nblk: 1,
-                    bstride: s.cin * wstride,
-                    bias,
-                };
+                let t = tile(merged[phase], taps.n[phase], idx, nr);
                 let time = move |r: usize| cols[r];
                 tiles_over_blocks(
-                    isa, tile, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
+                    isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
                 );
                 q += nr;
             }
+        }
+        // Border outputs (a few at each end of each item, both phases) together, each
+        // kernel tap reading its reflected sample: full tiles instead of one per output.
+        let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+        let mut cols = [0usize; MAX_R];
+        let mut nr = 0;
+        let near_ends = (0..len.min(k)).chain(k.max(len.saturating_sub(k))..len);
+        for item in 0..items.n {
+            for m in near_ends.clone() {
+                for phase in 0..2 {
+                    if interior(phase, m) {
+                        continue;
+                    }
+                    cols[nr] = item * items.y_stride + 2 * m + phase;
+                    for (kk, v) in idx[nr].iter_mut().enumerate().take(k) {
+                        let xi = reflect((2 * m + phase + kk) as isize - pad, ulen) / 2;
+                        *v = (item * items.x_stride + xi) as u32;
+                    }
+                    nr += 1;
+                    if nr == maxr {
+                        let t = tile(core::array::from_fn(single), k, idx, nr);
+                        let c = cols;
+                        let time = move |r: usize| c[r];
+                        tiles_over_blocks(
+                            isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y,
+                            &mut acc,
+                        );
+                        nr = 0;
+                    }
+                }
+            }
+        }
+        if nr > 0 {
+            let t = tile(core::array::from_fn(single), k, idx, nr);
+            let time = move |r: usize| cols[r];
+            tiles_over_blocks(
+                isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
+            );
         }
     }
 }

@@ -170,26 +170,36 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
             let (mut we, d, n) = group(&t.taps[j]);
-            for _ in 0..t.cin {
-                let mut wv = [[_mm256_setzero_ps(); 2]; B];
-                for b in 0..B {
-                    let wb = we + (b * t.bstride) as isize;
-                    wv[b][0] = ld8::<F>(w, wb);
-                    wv[b][1] = ld8::<F>(w, wb + 8);
-                    for &dq in &d[1..n] {
-                        wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + dq));
-                        wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + dq + 8));
+            // As in `avx512`: one unrolled channel loop per group size.
+            macro_rules! channels {
+                ($n:expr) => {
+                    for _ in 0..t.cin {
+                        let mut wv = [[_mm256_setzero_ps(); 2]; B];
+                        for b in 0..B {
+                            let wb = we + (b * t.bstride) as isize;
+                            wv[b][0] = ld8::<F>(w, wb);
+                            wv[b][1] = ld8::<F>(w, wb + 8);
+                            for &dq in &d[1..$n] {
+                                wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + dq));
+                                wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + dq + 8));
+                            }
+                        }
+                        for r in 0..R {
+                            let xv = _mm256_set1_ps(*xp[r]);
+                            for b in 0..B {
+                                acc[r][b][0] = _mm256_fmadd_ps(xv, wv[b][0], acc[r][b][0]);
+                                acc[r][b][1] = _mm256_fmadd_ps(xv, wv[b][1], acc[r][b][1]);
+                            }
+                            xp[r] = xp[r].add(t.len);
+                        }
+                        we += t.wstride as isize;
                     }
-                }
-                for r in 0..R {
-                    let xv = _mm256_set1_ps(*xp[r]);
-                    for b in 0..B {
-                        acc[r][b][0] = _mm256_fmadd_ps(xv, wv[b][0], acc[r][b][0]);
-                        acc[r][b][1] = _mm256_fmadd_ps(xv, wv[b][1], acc[r][b][1]);
-                    }
-                    xp[r] = xp[r].add(t.len);
-                }
-                we += t.wstride as isize;
+                };
+            }
+            match n {
+                1 => channels!(1),
+                2 => channels!(2),
+                _ => channels!(n),
             }
         }
         for r in 0..R {
@@ -220,23 +230,33 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
             let (mut we, d, n) = group(&t.taps[j]);
-            for _ in 0..t.cin {
-                let mut wv = [_mm512_setzero_ps(); B];
-                for b in 0..B {
-                    let wb = we + (b * t.bstride) as isize;
-                    wv[b] = ld16::<F>(w, wb);
-                    for &dq in &d[1..n] {
-                        wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + dq));
+            // The group size is fixed over the channel loop: one loop per size, unrolled.
+            macro_rules! channels {
+                ($n:expr) => {
+                    for _ in 0..t.cin {
+                        let mut wv = [_mm512_setzero_ps(); B];
+                        for b in 0..B {
+                            let wb = we + (b * t.bstride) as isize;
+                            wv[b] = ld16::<F>(w, wb);
+                            for &dq in &d[1..$n] {
+                                wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + dq));
+                            }
+                        }
+                        for r in 0..R {
+                            let xv = _mm512_set1_ps(*xp[r]);
+                            for b in 0..B {
+                                acc[r][b] = _mm512_fmadd_ps(xv, wv[b], acc[r][b]);
+                            }
+                            xp[r] = xp[r].add(t.len);
+                        }
+                        we += t.wstride as isize;
                     }
-                }
-                for r in 0..R {
-                    let xv = _mm512_set1_ps(*xp[r]);
-                    for b in 0..B {
-                        acc[r][b] = _mm512_fmadd_ps(xv, wv[b], acc[r][b]);
-                    }
-                    xp[r] = xp[r].add(t.len);
-                }
-                we += t.wstride as isize;
+                };
+            }
+            match n {
+                1 => channels!(1),
+                2 => channels!(2),
+                _ => channels!(n),
             }
         }
         for r in 0..R {

@@ -29,7 +29,7 @@ pub struct Layer {
     /// How the packed weights are stored: the file's 16-bit format when it has one.
     pub(crate) wfmt: packed::WFormat,
     /// Decoder layer 0: input channels from `const_from` on are the (time-constant) body and
-    /// view codes, and `wsum` holds `Σ_k w[o, i, k]` for them, `(out, in - const_from)`.
+    /// view codes, and `wsum` holds `Σ_k w[o, i, k]` for them, `(in - const_from, out)`.
     pub(crate) const_from: usize,
     pub(crate) wsum: Option<usize>,
 }

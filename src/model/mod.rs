@@ -175,12 +175,14 @@ impl Exec<'_> {
                                 );
                                 continue;
                             }
-                            for (o, b) in bias[..nbias].iter_mut().enumerate() {
-                                *b = pb[o];
-                                if o < l.cout {
-                                    for (i, row) in consts.chunks_exact(len).enumerate() {
-                                        *b += row[0] * wsum[o * nc + i];
-                                    }
+                            // Input-major sums: the loop over outputs vectorises, and each
+                            // output still adds its inputs in order.
+                            bias[..nbias].copy_from_slice(&pb[..nbias]);
+                            for (i, row) in consts.chunks_exact(len).enumerate() {
+                                let c = row[0];
+                                let ws = &wsum[i * l.cout..][..l.cout];
+                                for (b, &w) in bias[..l.cout].iter_mut().zip(ws) {
+                                    *b += c * w;
                                 }
                             }
                             let one = packed::Items::ONE;
@@ -302,7 +304,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                     for o in 0..l.cout {
                         for i in 0..nc {
                             let w = &src[l.w + (o * l.cin + l.const_from + i) * l.k..][..l.k];
-                            dst[o * nc + i] = w.iter().sum();
+                            dst[i * l.cout + o] = w.iter().sum();
                         }
                     }
                 }
