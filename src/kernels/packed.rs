@@ -1,7 +1,8 @@
 #![allow(clippy::needless_range_loop)]
 //! The SIMD path's weight layout and conv drivers (safe). Weights are repacked once at load
-//! into blocks of [`NB`] output channels, `P[block][in][tap][NB]`, so a microkernel reads one
-//! contiguous vector per (input channel, tap). Only the `k` kernel taps are stored: the
+//! into blocks of [`NB`] output channels, `P[block][tap][in][NB]`: a microkernel walks the
+//! input channels of one tap, so its weights are one sequential stream (what the prefetchers
+//! follow best). Only the `k` kernel taps are stored: the
 //! decoder's merged polyphase taps are summed in registers, which halves the bytes a
 //! batch-1 decoder streams (its speed is bound by them). The drivers own everything irregular —
 //! reflection borders, strides, the two upsampling phases, ragged tails — and express it
@@ -13,7 +14,7 @@ use core::ops::Range;
 /// Output channels per block (one `zmm`, two `ymm`).
 pub const NB: usize = 16;
 /// Most output times per tile.
-pub const MAX_R: usize = 8;
+pub const MAX_R: usize = 14;
 /// Most taps a tile reads per input channel (kernel size, or merged polyphase taps).
 pub const MAX_TAPS: usize = 32;
 /// Most 16-channel blocks one tile computes (more accumulators for short sequences).
@@ -126,7 +127,7 @@ impl Isa {
     /// Output times per tile the ISA's microkernel keeps in registers.
     pub fn max_rows(self) -> usize {
         match self {
-            Isa::Avx512 => 8,
+            Isa::Avx512 => MAX_R,
             _ => 6,
         }
     }
@@ -162,12 +163,13 @@ pub struct Tile<'a> {
     pub x: &'a [f32],
     pub len: usize,
     pub cin: usize,
-    /// The output blocks' packed weights `(nblk, cin, wstride)` (in `fmt`; strides and tap
-    /// offsets count weights, not slots).
+    /// The output blocks' packed weights `(nblk, taps_total, cin_total, NB)` (in `fmt`;
+    /// strides count weights, not slots). Only the first `cin` input channels are read.
     pub w: &'a [f32],
     pub fmt: WFormat,
-    /// Floats per input channel in `w` (`taps_total · NB`).
+    /// Weights per tap in `w` (`cin_total · NB`), and taps stored per block.
     pub wstride: usize,
+    pub taps_total: usize,
     /// The taps read: tap `j` weighs with the sum of packed kernel taps `taps[j]` (up to 4,
     /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps, a reflected border
     /// output sums the taps that land on the same input sample; the sums are formed in
@@ -185,6 +187,12 @@ pub struct Tile<'a> {
     pub bias: &'a [f32],
 }
 
+/// Rows for the next tile of a run of `left` rows: the run cut into equal tiles of at most
+/// `maxr` (14 rows as 7 + 7, not 12 + 2, so no tile is left nearly empty).
+fn balanced(left: usize, maxr: usize) -> usize {
+    left.div_ceil(left.div_ceil(maxr))
+}
+
 /// A tap group holding kernel tap `j` alone.
 fn single(j: usize) -> [u8; 4] {
     [j as u8, NO_TAP, NO_TAP, NO_TAP]
@@ -195,7 +203,7 @@ pub fn packed_len(cout: usize, cin: usize, taps_total: usize) -> usize {
     cout.div_ceil(NB) * cin * taps_total * NB
 }
 
-/// Packs `(out, in, taps)` weights (`get(o, i, j)`) into `P[block][in][tap][NB]` in `fmt`,
+/// Packs `(out, in, taps)` weights (`get(o, i, j)`) into `P[block][tap][in][NB]` in `fmt`,
 /// zero-padding the last block.
 pub fn pack(
     cout: usize,
@@ -209,7 +217,7 @@ pub fn pack(
     debug_assert_eq!(out.len(), fmt.slots(n));
     let value = |e: usize| {
         let (ob, rest) = (e / (cin * taps * NB), e % (cin * taps * NB));
-        let (i, j, c) = (rest / (taps * NB), rest / NB % taps, rest % NB);
+        let (j, i, c) = (rest / (cin * NB), rest / NB % cin, rest % NB);
         let o = ob * NB + c;
         if o < cout {
             get(o, i, j)
@@ -254,7 +262,7 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
                     let xv = t.x[i * t.len + t.idx[r][j] as usize];
                     let wt = |tap: u8, c: usize| {
                         t.fmt
-                            .get(t.w, b * t.bstride + i * t.wstride + tap as usize * NB + c)
+                            .get(t.w, b * t.bstride + tap as usize * t.wstride + i * NB + c)
                     };
                     for c in 0..NB {
                         let group = t.taps[j].iter().take_while(|&&q| q != NO_TAP);
@@ -365,7 +373,7 @@ pub fn conv1d(
     y: &mut [f32],
 ) {
     let (k, lo) = (s.k, s.len_out);
-    let wstride = k * NB;
+    let wstride = s.cin * NB;
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
@@ -376,7 +384,7 @@ pub fn conv1d(
         let count = GROUP.min(blocks.end - g);
         let mut q = 0;
         while q < total {
-            let nr = maxr.min(total - q);
+            let nr = balanced(total - q, maxr);
             let mut idx = [[0u32; MAX_TAPS]; MAX_R];
             let mut cols = [0usize; MAX_R];
             for (r, row) in idx.iter_mut().enumerate().take(nr) {
@@ -394,12 +402,13 @@ pub fn conv1d(
                 w: packed,
                 fmt,
                 wstride,
+                taps_total: k,
                 taps: core::array::from_fn(single),
                 ntaps: k,
                 idx,
                 nr,
                 nblk: 1,
-                bstride: s.cin * wstride,
+                bstride: k * wstride,
                 bias,
             };
             let time = move |r: usize| cols[r];
@@ -433,7 +442,7 @@ pub fn conv1d_up2(
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     assert!(cin_used >= 1 && cin_used <= s.cin);
     let ulen = 2 * len;
-    let wstride = k * NB;
+    let wstride = s.cin * NB;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
     // Original kernel taps making up each phase's merged taps, in kernel order (the order
     // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
@@ -465,12 +474,13 @@ pub fn conv1d_up2(
         w: packed,
         fmt,
         wstride,
+        taps_total: k,
         taps,
         ntaps,
         idx,
         nr,
         nblk: 1,
-        bstride: s.cin * wstride,
+        bstride: k * wstride,
         bias,
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
@@ -484,10 +494,11 @@ pub fn conv1d_up2(
                     q += 1;
                     continue;
                 }
-                let mut nr = 1;
-                while nr < maxr && q + nr < total && interior(phase, (q + nr) % len) {
-                    nr += 1;
+                let mut run = 1;
+                while q + run < total && interior(phase, (q + run) % len) {
+                    run += 1;
                 }
+                let nr = balanced(run, maxr);
                 let mut idx = [[0u32; MAX_TAPS]; MAX_R];
                 let mut cols = [0usize; MAX_R];
                 for (r, row) in idx.iter_mut().enumerate().take(nr) {

@@ -49,14 +49,16 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     assert!(t.nr >= 1 && t.nr <= MAX_R.min(isa.max_rows()) && t.ntaps >= 1 && t.ntaps <= MAX_TAPS);
     assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
     assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= t.nblk * NB);
-    assert!(t.bstride >= t.cin * t.wstride);
+    assert!(t.wstride >= t.cin * NB && t.bstride >= t.taps_total * t.wstride);
     for group in &t.taps[..t.ntaps] {
         assert!(group[0] != NO_TAP);
         assert!(group
             .iter()
-            .all(|&q| q == NO_TAP || (q as usize) < t.wstride / NB));
+            .all(|&q| q == NO_TAP || (q as usize) < t.taps_total));
     }
-    assert!(t.w.len() >= t.fmt.slots((t.nblk - 1) * t.bstride + t.cin * t.wstride));
+    assert!(t.taps_total >= 1);
+    let last = (t.nblk - 1) * t.bstride + (t.taps_total - 1) * t.wstride + t.cin * NB;
+    assert!(t.w.len() >= t.fmt.slots(last));
     for row in &t.idx[..t.nr] {
         // Reads reach `idx + (cin - 1) * len` (rows may belong to different items).
         assert!(row[..t.ntaps]
@@ -81,8 +83,8 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
         match isa {
             Isa::Avx2Fma => pick!(avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3),
             Isa::Avx512 => pick!(avx512;
-                1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1;
-                1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2;
+                1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1; 9,1; 10,1; 11,1; 12,1; 13,1; 14,1;
+                1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2; 9,2; 10,2; 11,2; 12,2; 13,2; 14,2;
                 1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
                 1,8; 2,8),
             Isa::Generic => return false,
@@ -91,14 +93,15 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     true
 }
 
-/// A tap group's first weight offset, the others' offsets from it, and its size.
+/// A tap group's first weight offset, the others' offsets from it, and its size (`wstride`
+/// weights per tap).
 #[inline(always)]
-fn group(g: &[u8; 4]) -> (isize, [isize; 4], usize) {
-    let first = (g[0] as usize * NB) as isize;
+fn group(g: &[u8; 4], wstride: usize) -> (isize, [isize; 4], usize) {
+    let first = (g[0] as usize * wstride) as isize;
     let n = g.iter().take_while(|&&q| q != NO_TAP).count();
     let d = core::array::from_fn(|q| {
         if q < n {
-            (g[q] as usize * NB) as isize - first
+            (g[q] as usize * wstride) as isize - first
         } else {
             0
         }
@@ -155,7 +158,7 @@ unsafe fn ld16<const F: u8>(w: *const f32, e: isize) -> __m512 {
 unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &mut Acc) {
     let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
     // SAFETY (whole body): offsets are bounded by the checks in `tile`: i < cin,
-    // idx < len, taps < wstride / NB, b < nblk.
+    // idx < len, taps < taps_total, b < nblk.
     unsafe {
         let mut acc = [[[_mm256_setzero_ps(); 2]; B]; R];
         for r in 0..R {
@@ -169,7 +172,7 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let (mut we, d, n) = group(&t.taps[j]);
+            let (mut we, d, n) = group(&t.taps[j], t.wstride);
             // As in `avx512`: one unrolled channel loop per group size.
             macro_rules! channels {
                 ($n:expr) => {
@@ -192,7 +195,7 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
                             }
                             xp[r] = xp[r].add(t.len);
                         }
-                        we += t.wstride as isize;
+                        we += NB as isize;
                     }
                 };
             }
@@ -229,7 +232,7 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
             for r in 0..R {
                 xp[r] = x.add(t.idx[r][j] as usize);
             }
-            let (mut we, d, n) = group(&t.taps[j]);
+            let (mut we, d, n) = group(&t.taps[j], t.wstride);
             // The group size is fixed over the channel loop: one loop per size, unrolled.
             macro_rules! channels {
                 ($n:expr) => {
@@ -249,7 +252,7 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
                             }
                             xp[r] = xp[r].add(t.len);
                         }
-                        we += t.wstride as isize;
+                        we += NB as isize;
                     }
                 };
             }
