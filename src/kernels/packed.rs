@@ -337,6 +337,53 @@ fn tiles_over_blocks<'a>(
     }
 }
 
+/// `out = bias + W x` for one time step: `x` holds `cin` rows of `len` samples and only
+/// each row's first is read; `w` is a one-tap packed `f32` layer `(cout, cin)`; `out` and
+/// `bias` hold whole blocks. (The decoder's folded bias: its constant channels times their
+/// kernel sums.)
+pub fn fold_constants(
+    isa: Isa,
+    x: &[f32],
+    len: usize,
+    cin: usize,
+    w: &[f32],
+    bias: &[f32],
+    out: &mut [f32],
+) {
+    let nblk = out.len() / NB;
+    assert!(out.len() % NB == 0 && bias.len() >= out.len() && len >= 1);
+    assert!(x.len() >= cin * len && w.len() >= nblk * cin * NB);
+    let mut tile = Tile {
+        x,
+        len,
+        cin,
+        w,
+        fmt: WFormat::F32,
+        wstride: cin * NB,
+        taps_total: 1,
+        taps: core::array::from_fn(single),
+        ntaps: 1,
+        idx: [[0; MAX_TAPS]; MAX_R],
+        nr: 1,
+        nblk: 1,
+        bstride: cin * NB,
+        bias,
+    };
+    let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    let mut b0 = 0;
+    while b0 < nblk {
+        let n = isa.blocks(1, nblk - b0);
+        tile.w = &w[b0 * cin * NB..][..n * cin * NB];
+        tile.bias = &bias[b0 * NB..][..n * NB];
+        tile.nblk = n;
+        run_tile(isa, &tile, &mut acc);
+        for (b, block) in acc.iter().enumerate().take(n) {
+            out[(b0 + b) * NB..][..NB].copy_from_slice(&block[0]);
+        }
+        b0 += n;
+    }
+}
+
 /// Several sequences run by one conv call: tiles then mix rows of different items, so each
 /// weight block is streamed once for the whole group instead of once per item.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -29,7 +29,7 @@ pub struct Layer {
     /// How the packed weights are stored: the file's 16-bit format when it has one.
     pub(crate) wfmt: packed::WFormat,
     /// Decoder layer 0: input channels from `const_from` on are the (time-constant) body and
-    /// view codes, and `wsum` holds `Σ_k w[o, i, k]` for them, `(in - const_from, out)`.
+    /// view codes, and `wsum` holds `Σ_k w[o, i, k]` for them, packed as a one-tap `f32` layer (`kernels::packed`).
     pub(crate) const_from: usize,
     pub(crate) wsum: Option<usize>,
 }
@@ -315,7 +315,7 @@ impl Arch {
             if cm < l0.cin {
                 l0.const_from = cm;
                 l0.wsum = Some(next);
-                next += l0.cout * (l0.cin - cm);
+                next += packed::packed_len(l0.cout, l0.cin - cm, 1);
             }
         }
         let mean = next;

@@ -147,7 +147,7 @@ impl Exec<'_> {
                         // add `Σ_i c_i Σ_k w[o, i, k]` to every output: fold them into the
                         // bias and convolve only the motion channels (a third of the work).
                         let nc = l.cin - l.const_from;
-                        let wsum = &store[off..][..l.cout * nc];
+                        let wsum = &store[off..][..packed::packed_len(l.cout, nc, 1)];
                         let nbias = l.cout.div_ceil(packed::NB) * packed::NB;
                         let mut bias = [0f32; MAX_FOLDED_BIAS];
                         for g in 0..items.n {
@@ -175,16 +175,17 @@ impl Exec<'_> {
                                 );
                                 continue;
                             }
-                            // Input-major sums: the loop over outputs vectorises, and each
-                            // output still adds its inputs in order.
-                            bias[..nbias].copy_from_slice(&pb[..nbias]);
-                            for (i, row) in consts.chunks_exact(len).enumerate() {
-                                let c = row[0];
-                                let ws = &wsum[i * l.cout..][..l.cout];
-                                for (b, &w) in bias[..l.cout].iter_mut().zip(ws) {
-                                    *b += c * w;
-                                }
-                            }
+                            // bias + Σ_i c_i wsum[o, i]: a one-tap conv of one time step
+                            // (reading each constant row's first sample) on the same kernels.
+                            packed::fold_constants(
+                                self.isa,
+                                consts,
+                                len,
+                                nc,
+                                wsum,
+                                pb,
+                                &mut bias[..nbias],
+                            );
                             let one = packed::Items::ONE;
                             let b = &bias[..nbias];
                             let cm = l.const_from;
@@ -301,12 +302,12 @@ impl<S: AsRef<[f32]>> Model<S> {
                 if let Some(off) = l.wsum {
                     let nc = l.cin - l.const_from;
                     let (src, dst) = store.split_at_mut(off);
-                    for o in 0..l.cout {
-                        for i in 0..nc {
-                            let w = &src[l.w + (o * l.cin + l.const_from + i) * l.k..][..l.k];
-                            dst[i * l.cout + o] = w.iter().sum();
-                        }
-                    }
+                    let sum = |o: usize, i: usize, _| {
+                        let w = &src[l.w + (o * l.cin + l.const_from + i) * l.k..][..l.k];
+                        w.iter().sum()
+                    };
+                    let n = packed::packed_len(l.cout, nc, 1);
+                    packed::pack(l.cout, nc, 1, packed::WFormat::F32, sum, &mut dst[..n]);
                 }
                 // The SIMD layout: 16-channel blocks of the kernel taps.
                 let (src, dst) = store.split_at_mut(l.packed);
