@@ -2,9 +2,10 @@
 //! source, body encoder on the target, decoder), official widths, one thread.
 //!
 //! `cargo bench` for the numbers; CI runs each once with `cargo test --benches`.
-//! Groups: `stage/*` (each encoder and the decoder at T = 64), `retarget/*` for T in
-//! {24, 64, 128, 512, 2048}, batch 1 and 64, f32 and f16 weight files, and
-//! `retarget_reuse/*`, the engine case where the target's body code is computed once.
+//! Groups: `stage/*` (each encoder and the decoder) and `retarget/*` for T in
+//! {24, 64, 128, 512, 2048}, f32 and f16 weight files, the retarget at batch 1 and at
+//! batch 64 (T = 64; item by item and grouped), and `retarget_reuse/*`, the engine case
+//! where the target's body code is computed once.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use safetensors::tensor::{Dtype, TensorView};
@@ -85,49 +86,57 @@ fn macs(m: &Model<Vec<f32>>, frames: usize) -> u64 {
     total
 }
 
+/// The official-width fixture in both weight formats.
+fn models() -> [(&'static str, Model<Vec<f32>>); 2] {
+    let f16 = fixture("official_f16");
+    [("f16", load(&f16)), ("f32", load(&as_f32(&f16)))]
+}
+
+const FRAMES: [usize; 5] = [24, 64, 128, 512, 2048];
+
 fn stages(c: &mut Criterion) {
-    let m = load(&fixture("official_f16"));
-    let t = 64;
-    let x = input(1, t);
     let mut g = c.benchmark_group("stage");
-    for part in [Part::Motion, Part::Body, Part::View] {
-        let mut ws = vec![0f32; m.encode_workspace_len(part, t).unwrap()];
-        let ch = m.code_channels(part);
-        let len = m.code_len(part, t).unwrap();
-        let mut seq = vec![0f32; ch * len];
-        let mut code = vec![0f32; ch];
-        g.bench_function(format!("{}/T{t}", part.prefix()), |b| {
-            b.iter(|| match part {
-                Part::Motion => m
-                    .encode_motion(black_box(&x), 1, t, &mut seq, &mut ws)
-                    .unwrap(),
-                _ => m
-                    .encode_pooled(part, black_box(&x), 1, t, &mut code, &mut seq, &mut ws)
-                    .unwrap(),
-            })
-        });
+    for (dtype, m) in &models() {
+        for t in FRAMES {
+            let x = input(1, t);
+            for part in [Part::Motion, Part::Body, Part::View] {
+                let mut ws = vec![0f32; m.encode_workspace_len(part, t).unwrap()];
+                let ch = m.code_channels(part);
+                let len = m.code_len(part, t).unwrap();
+                let mut seq = vec![0f32; ch * len];
+                let mut code = vec![0f32; ch];
+                g.bench_function(format!("{dtype}/{}/T{t}", part.prefix()), |b| {
+                    b.iter(|| match part {
+                        Part::Motion => m
+                            .encode_motion(black_box(&x), 1, t, &mut seq, &mut ws)
+                            .unwrap(),
+                        _ => m
+                            .encode_pooled(part, black_box(&x), 1, t, &mut code, &mut seq, &mut ws)
+                            .unwrap(),
+                    })
+                });
+            }
+            let lm = m.code_len(Part::Motion, t).unwrap();
+            let motion = vec![0.1f32; m.code_channels(Part::Motion) * lm];
+            let body = vec![0.2f32; m.code_channels(Part::Body)];
+            let view = vec![0.3f32; m.code_channels(Part::View)];
+            let mut out = vec![0f32; 45 * t];
+            let mut ws = vec![0f32; m.decode_workspace_len(lm).unwrap()];
+            g.bench_function(format!("{dtype}/decoder/T{t}"), |b| {
+                b.iter(|| {
+                    m.decode(black_box(&motion), &body, &view, 1, lm, &mut out, &mut ws)
+                        .unwrap()
+                })
+            });
+        }
     }
-    let lm = m.code_len(Part::Motion, t).unwrap();
-    let motion = vec![0.1f32; m.code_channels(Part::Motion) * lm];
-    let body = vec![0.2f32; m.code_channels(Part::Body)];
-    let view = vec![0.3f32; m.code_channels(Part::View)];
-    let mut out = vec![0f32; 45 * t];
-    let mut ws = vec![0f32; m.decode_workspace_len(lm).unwrap()];
-    g.bench_function(format!("decoder/T{t}"), |b| {
-        b.iter(|| {
-            m.decode(black_box(&motion), &body, &view, 1, lm, &mut out, &mut ws)
-                .unwrap()
-        })
-    });
     g.finish();
 }
 
 fn retarget(c: &mut Criterion) {
-    let f16 = fixture("official_f16");
-    let models = [("f16", load(&f16)), ("f32", load(&as_f32(&f16)))];
     let mut g = c.benchmark_group("retarget");
-    for (dtype, m) in &models {
-        for (t, batch) in [(24, 1), (64, 1), (128, 1), (512, 1), (2048, 1), (64, 64)] {
+    for (dtype, m) in &models() {
+        for (t, batch) in FRAMES.map(|t| (t, 1)).into_iter().chain([(64, 64)]) {
             let (src, tgt) = (input(batch, t), input(batch, t));
             let mut out = vec![0f32; batch * 30 * t];
             let mut ws = vec![0f32; m.retarget_workspace_len(t, t).unwrap()];
@@ -146,6 +155,27 @@ fn retarget(c: &mut Criterion) {
                     .unwrap()
                 })
             });
+            if batch > 1 {
+                // Items in groups of 16 through each layer: each weight streamed per group.
+                let group = 16;
+                let mut ws = vec![0f32; m.retarget_grouped_workspace_len(t, t, group).unwrap()];
+                let id = BenchmarkId::new(format!("{dtype}/b{batch}_grouped{group}"), t);
+                g.bench_function(id, |b| {
+                    b.iter(|| {
+                        m.retarget_grouped(
+                            black_box(&src),
+                            black_box(&tgt),
+                            batch,
+                            t,
+                            t,
+                            &mut out,
+                            &mut ws,
+                            group,
+                        )
+                        .unwrap()
+                    })
+                });
+            }
         }
     }
     g.finish();
@@ -154,7 +184,7 @@ fn retarget(c: &mut Criterion) {
 fn retarget_reuse(c: &mut Criterion) {
     let m = load(&fixture("official_f16"));
     let mut g = c.benchmark_group("retarget_reuse");
-    for t in [24, 64, 128, 512, 2048] {
+    for t in FRAMES {
         // Raw pixel sequences: a plausible skeleton moving a little each frame.
         let raw: Vec<f32> = (0..30 * t)
             .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + (i % t) as f32 * 0.5)

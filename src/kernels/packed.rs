@@ -185,6 +185,8 @@ pub struct Tile<'a> {
     pub bstride: usize,
     /// The block's 16 biases.
     pub bias: &'a [f32],
+    /// Leaky ReLU slope applied to the results, if any.
+    pub slope: Option<f32>,
 }
 
 /// Rows for the next tile of a run of `left` rows: the run cut into equal tiles of at most
@@ -273,33 +275,36 @@ fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
                     }
                 }
             }
+            if let Some(s) = t.slope {
+                leaky_relu(&mut a, s);
+            }
             block[r] = a;
         }
     }
 }
 
-/// Writes a tile's rows into `y` at times `time(r)`, applying leaky ReLU. `y` holds output
-/// channels `row0..` of a `(cout, ylen)` activation.
+/// Writes a tile's rows into `y` at times `time(r)`. `y` holds output channels `row0..` of
+/// a `(cout, ylen)` activation.
 fn scatter(
     acc: &[[f32; NB]; MAX_R],
     nr: usize,
     ob: usize,
     cout: usize,
     ylen: usize,
-    slope: Option<f32>,
     time: impl Fn(usize) -> usize,
     row0: usize,
     y: &mut [f32],
 ) {
     let nc = NB.min(cout - ob * NB);
-    for (r, row) in acc.iter().enumerate().take(nr) {
-        let mut v = *row;
-        if let Some(s) = slope {
-            leaky_relu(&mut v, s);
-        }
-        let t = time(r);
-        for (c, &val) in v.iter().enumerate().take(nc) {
-            y[(ob * NB + c - row0) * ylen + t] = val;
+    let mut t = [0usize; MAX_R];
+    for (r, v) in t.iter_mut().enumerate().take(nr) {
+        *v = time(r);
+    }
+    // Channel by channel (times may belong to different items: `time` adds their offsets).
+    for c in 0..nc {
+        let base = (ob * NB + c - row0) * ylen;
+        for r in 0..nr {
+            y[base + t[r]] = acc[r][c];
         }
     }
 }
@@ -322,6 +327,7 @@ fn tiles_over_blocks<'a>(
     acc: &mut Acc,
 ) {
     let bstride = tile.bstride;
+    tile.slope = slope;
     let mut b0 = 0;
     while b0 < count {
         let nblk = isa.blocks(tile.nr, count - b0);
@@ -331,7 +337,7 @@ fn tiles_over_blocks<'a>(
         tile.nblk = nblk;
         run_tile(isa, &tile, acc);
         for (b, block) in acc.iter().enumerate().take(nblk) {
-            scatter(block, tile.nr, ob + b, cout, ylen, slope, time, row0, y);
+            scatter(block, tile.nr, ob + b, cout, ylen, time, row0, y);
         }
         b0 += nblk;
     }
@@ -368,6 +374,7 @@ pub fn fold_constants(
         nblk: 1,
         bstride: cin * NB,
         bias,
+        slope: None,
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     let mut b0 = 0;
@@ -457,6 +464,7 @@ pub fn conv1d(
                 nblk: 1,
                 bstride: k * wstride,
                 bias,
+                slope: None,
             };
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
@@ -529,6 +537,7 @@ pub fn conv1d_up2(
         nblk: 1,
         bstride: k * wstride,
         bias,
+        slope: None,
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {

@@ -205,6 +205,19 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
                 _ => channels!(n),
             }
         }
+        if let Some(s) = t.slope {
+            // Leaky ReLU as the reference: negative values times the slope.
+            let (sv, zero) = (_mm256_set1_ps(s), _mm256_setzero_ps());
+            for r in 0..R {
+                for b in 0..B {
+                    for h in 0..2 {
+                        let v = acc[r][b][h];
+                        let neg = _mm256_cmp_ps::<_CMP_LT_OQ>(v, zero);
+                        acc[r][b][h] = _mm256_blendv_ps(v, _mm256_mul_ps(v, sv), neg);
+                    }
+                }
+            }
+        }
         for r in 0..R {
             for b in 0..B {
                 _mm256_storeu_ps(out[b][r].as_mut_ptr(), acc[r][b][0]);
@@ -260,6 +273,15 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
                 1 => channels!(1),
                 2 => channels!(2),
                 _ => channels!(n),
+            }
+        }
+        if let Some(s) = t.slope {
+            let (sv, zero) = (_mm512_set1_ps(s), _mm512_setzero_ps());
+            for r in 0..R {
+                for b in 0..B {
+                    let neg = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(acc[r][b], zero);
+                    acc[r][b] = _mm512_mask_mul_ps(acc[r][b], neg, acc[r][b], sv);
+                }
             }
         }
         for r in 0..R {
