@@ -357,7 +357,7 @@ pub fn fold_constants(
     out: &mut [f32],
 ) {
     let nblk = out.len() / NB;
-    assert!(out.len() % NB == 0 && bias.len() >= out.len() && len >= 1);
+    assert!(out.len().is_multiple_of(NB) && bias.len() >= out.len() && len >= 1);
     assert!(x.len() >= cin * len && w.len() >= nblk * cin * NB);
     let mut tile = Tile {
         x,
