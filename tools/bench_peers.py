@@ -8,8 +8,9 @@ encoder on the target, decoder (the official cross2d).
     cargo build --release
     python tools/bench_peers.py [--frames 24,64,128,512,2048] [--batch 1] [--iters 200]
 
-Prints a table of medians (ms) and ratios (peer / libtransmomo `retarget`), plus the engine
-case where the target's body code is reused, and for batch > 1 `retarget_grouped`.
+Prints a table of medians (ms) and ratios (peer / libtransmomo `retarget` on the F16 file), plus
+the engine case where the target's body code is reused, the same weights from an F32 file, and
+for batch > 1 `retarget_grouped`.
 """
 import argparse
 import json
@@ -51,6 +52,18 @@ def median_ms(fn, iters):
     return ts[len(ts) // 2]
 
 
+def cpu_name():
+    """The CPU model (the README quotes it with the numbers)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def inputs(batch, frames):
     i = np.arange(batch * 30 * frames)
     x = (((i * 7919) % 1000) / 500.0 - 1.0).astype(np.float32).reshape(batch, 30, frames)
@@ -78,13 +91,16 @@ def main():
 
     exe = os.path.join(ROOT, "target", "release", "transmomo")
 
-    def ours(t):
-        out = subprocess.run([exe, "bench", "--model", a.model, "--frames", str(t), "--batch", str(a.batch),
+    def ours(t, model, f32_file):
+        out = subprocess.run([exe, "bench", "--model", model, "--frames", str(t), "--batch", str(a.batch),
                               "--iters", str(a.iters)], check=True, capture_output=True, text=True).stdout
         got = {}
         for line in out.splitlines():
             r = json.loads(line)
-            key = {"retarget": "libtransmomo", "reuse_target": "reuse", "retarget_grouped": "grouped"}.get(r["case"])
+            if f32_file:
+                key = {"retarget": "f32 file"}.get(r["case"])
+            else:
+                key = {"retarget": "libtransmomo", "reuse_target": "reuse", "retarget_grouped": "grouped"}.get(r["case"])
             if key:
                 got[key] = r["median_ms"]
         return got
@@ -102,6 +118,12 @@ def main():
     # the rounds is reported: the machine's speed drifts, and this keeps comparisons fair.
     samples = {}
     with tempfile.TemporaryDirectory() as tmp, torch.no_grad():
+        # The same weights in an F32 file: libtransmomo then streams twice the bytes.
+        from safetensors.torch import save_file
+        f32_model = os.path.join(tmp, "f32.safetensors")
+        with open(a.model, "rb") as f:
+            header = json.loads(f.read(int.from_bytes(f.read(8), "little")))
+        save_file({k: v.float().contiguous() for k, v in sd.items()}, f32_model, metadata=header.get("__metadata__"))
         runners = {}
         for t in frames:
             x = inputs(a.batch, t)
@@ -130,20 +152,22 @@ def main():
             runners[t] = run
         for _ in range(a.rounds):
             for t in frames:
-                for k, v in ours(t).items():
-                    samples.setdefault(t, {}).setdefault(k, []).append(v)
+                for model_file, f32_file in ((a.model, False), (f32_model, True)):
+                    for k, v in ours(t, model_file, f32_file).items():
+                        samples.setdefault(t, {}).setdefault(k, []).append(v)
                 for k, fn in runners[t].items():
                     samples[t].setdefault(k, []).append(median_ms(fn, a.iters))
     rows = {t: {k: float(np.median(v)) for k, v in d.items()} for t, d in samples.items()}
 
     peers = ["PyTorch eager", "PyTorch JIT", "tract", "ONNX Runtime"]
-    print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
+    print(f"# {cpu_name()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
           f"median of {a.rounds} interleaved rounds, "
           f"{time.strftime('%Y-%m-%d')}; torch {torch.__version__}"
           + (f", onnxruntime {ort.__version__}" if ort else "") + (f", tract {tract.version()}" if tract else ""))
     grouped = any("grouped" in rows[t] for t in frames)
-    print("| T | libtransmomo | " + ("grouped (16 items) | " if grouped else "") + "reused target | " + " | ".join(peers) + " |")
-    print("|---|---|---|" + ("---|" if grouped else "") + "---|" * len(peers))
+    print("| T | libtransmomo | " + ("grouped (16 items) | " if grouped else "") + "reused target | F32 file | "
+          + " | ".join(peers) + " |")
+    print("|---|---|---|---|" + ("---|" if grouped else "") + "---|" * len(peers))
     for t in frames:
         r = rows[t]
         ours = r["libtransmomo"]
@@ -151,7 +175,8 @@ def main():
         for k in peers:
             cells.append(f"{r[k]:.3f} ms ({r[k] / ours:.2f}x)" if k in r else "n/a")
         g = f"{r['grouped']:.3f} ms | " if grouped else ""
-        print(f"| {t} | {ours:.3f} ms | {g}{r.get('reuse', float('nan')):.3f} ms | " + " | ".join(cells) + " |")
+        print(f"| {t} | {ours:.3f} ms | {g}{r.get('reuse', float('nan')):.3f} ms | {r.get('f32 file', float('nan')):.3f} ms | "
+              + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":
