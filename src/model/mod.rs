@@ -644,7 +644,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
         check_frames(frames)?;
         let net = self.encoder(part);
-        net.out_len(frames).ok_or(Error::SequenceTooShort {
+        net.out_len(frames).ok_or_else(|| Error::SequenceTooShort {
             frames,
             min: net.min_frames(),
         })
@@ -796,7 +796,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.arch
             .decoder
             .out_len(code_len)
-            .ok_or(Error::SequenceTooShort {
+            .ok_or_else(|| Error::SequenceTooShort {
                 frames: code_len,
                 min: self.arch.decoder.min_frames(),
             })
