@@ -478,7 +478,8 @@ pub fn conv1d(
 /// The upsample-folded conv of `generic::conv1d_up2`, on packed weights (kernel taps only):
 /// interior outputs sum each phase's merged taps in registers; a reflected border output
 /// sums the taps that read the same sample. For each of `items`. Only the first `cin_used`
-/// input channels are read (the decoder folds its time-constant channels into the bias).
+/// input channels are read, and `packed` holds just those (the decoder folds its
+/// time-constant channels into the bias).
 #[allow(clippy::too_many_arguments)]
 pub fn conv1d_up2(
     isa: Isa,
@@ -497,7 +498,7 @@ pub fn conv1d_up2(
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     assert!(cin_used >= 1 && cin_used <= s.cin);
     let ulen = 2 * len;
-    let wstride = s.cin * NB;
+    let wstride = cin_used * NB;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
     // Original kernel taps making up each phase's merged taps, in kernel order (the order
     // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).

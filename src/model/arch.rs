@@ -40,6 +40,16 @@ impl Layer {
     pub(crate) fn packed_taps(&self) -> usize {
         self.k
     }
+
+    /// Input channels in the packed layout: decoder layer 0 packs only the convolved
+    /// (motion) channels, so each tap's weights are one contiguous run.
+    pub(crate) fn packed_cin(&self) -> usize {
+        if self.wsum.is_some() {
+            self.const_from
+        } else {
+            self.cin
+        }
+    }
 }
 
 /// Which of the four networks.
@@ -80,10 +90,6 @@ impl Net {
     /// The layers, input first.
     pub fn layers(&self) -> &[Layer] {
         &self.layers[..self.n]
-    }
-
-    pub(crate) fn layers_mut(&mut self) -> &mut [Layer] {
-        &mut self.layers[..self.n]
     }
 
     /// Channels read from the input.
@@ -263,10 +269,10 @@ impl Arch {
     /// number of `f32`s [`crate::Model::load`] needs.
     pub fn from_file(st: &SafeTensors<'_>) -> Result<Arch> {
         let mut next = 0usize;
-        let motion = Self::read_net(st, Part::Motion, &mut next)?;
-        let body = Self::read_net(st, Part::Body, &mut next)?;
-        let view = Self::read_net(st, Part::View, &mut next)?;
-        let decoder = Self::read_net(st, Part::Decoder, &mut next)?;
+        let motion = Self::read_net(st, Part::Motion, &mut next, 0)?;
+        let body = Self::read_net(st, Part::Body, &mut next, 0)?;
+        let view = Self::read_net(st, Part::View, &mut next, 0)?;
+        let decoder = Self::read_net(st, Part::Decoder, &mut next, motion.out_channels())?;
 
         let slope = match st.metadata("leaky_relu_slope") {
             None => 0.2,
@@ -308,16 +314,6 @@ impl Arch {
                 "must output 45 channels (15 joints x 3)",
             ));
         }
-        // The decoder's first layer folds its time-constant inputs (body, view) into its bias.
-        let mut decoder = decoder;
-        let cm = motion.out_channels();
-        if let Some(l0) = decoder.layers_mut().first_mut() {
-            if cm < l0.cin {
-                l0.const_from = cm;
-                l0.wsum = Some(next);
-                next += packed::packed_len(l0.cout, l0.cin - cm, 1);
-            }
-        }
         let mean = next;
         let std = mean + 3 * JOINTS;
         Ok(Arch {
@@ -332,7 +328,14 @@ impl Arch {
         })
     }
 
-    fn read_net(st: &SafeTensors<'_>, part: Part, next: &mut usize) -> Result<Net> {
+    /// Reads one network's layers and lays out their storage from `next` on. For the
+    /// decoder, `motion_channels` is where its time-constant inputs start.
+    fn read_net(
+        st: &SafeTensors<'_>,
+        part: Part,
+        next: &mut usize,
+        motion_channels: usize,
+    ) -> Result<Net> {
         let (stride, pad, pool, global) = match part {
             Part::Motion => (2, 3, None, None),
             Part::Body => (1, 2, Some(Pool::Avg), Some(Pool::Avg)),
@@ -467,7 +470,7 @@ impl Arch {
             }
         }
         // Storage offsets.
-        for layer in layers[..n].iter_mut() {
+        for (i, layer) in layers[..n].iter_mut().enumerate() {
             layer.w = *next;
             *next += layer.cout * layer.cin * layer.k;
             layer.b = *next;
@@ -479,11 +482,19 @@ impl Arch {
                 })?;
                 layer.up = Some((taps, *next));
                 *next += layer.cout * layer.cin * 2 * taps.width();
+                // The first layer folds its time-constant inputs (body, view codes) into
+                // its bias: their kernel sums, as a one-tap packed layer.
+                let cm = motion_channels;
+                if i == 0 && cm > 0 && cm < layer.cin {
+                    layer.const_from = cm;
+                    layer.wsum = Some(*next);
+                    *next += packed::packed_len(layer.cout, layer.cin - cm, 1);
+                }
             }
             layer.packed = *next;
             *next += layer.wfmt.slots(packed::packed_len(
                 layer.cout,
-                layer.cin,
+                layer.packed_cin(),
                 layer.packed_taps(),
             ));
             layer.bias_p = *next;

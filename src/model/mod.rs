@@ -136,7 +136,7 @@ impl Exec<'_> {
         if self.isa != Isa::Generic && l.k <= packed::MAX_TAPS {
             let pn = l
                 .wfmt
-                .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
+                .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
             let pw = &store[l.packed..][..pn];
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
@@ -156,25 +156,12 @@ impl Exec<'_> {
                             let constant = consts
                                 .chunks_exact(len)
                                 .all(|row| row.iter().all(|&v| v == row[0]));
-                            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
                             if !constant || nbias > MAX_FOLDED_BIAS {
-                                let one = packed::Items::ONE;
-                                packed::conv1d_up2(
-                                    self.isa,
-                                    &s,
-                                    &taps,
-                                    one,
-                                    x,
-                                    pw,
-                                    l.wfmt,
-                                    pb,
-                                    slope,
-                                    blocks.clone(),
-                                    l.cin,
-                                    yg,
-                                );
+                                let r = rows.clone();
+                                self.reference_layer(l, &s, r, slope, src, items, g..g + 1, y);
                                 continue;
                             }
+                            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
                             // bias + Σ_i c_i wsum[o, i]: a one-tap conv of one time step
                             // (reading each constant row's first sample) on the same kernels.
                             packed::fold_constants(
@@ -214,28 +201,47 @@ impl Exec<'_> {
                 None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
         } else {
-            // The reference kernels on the rows' slice of weights and bias.
-            let sr = ConvShape {
-                cout: rows.len(),
-                ..s
-            };
-            let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
-            let b = &store[l.b + rows.start..][..rows.len()];
-            for g in 0..items.n {
-                let x = &src[g * items.x_stride..][..l.cin * len];
-                let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
-                match l.up {
-                    Some((taps, moff)) => {
-                        let width = 2 * taps.width();
-                        let merged = &store[moff + rows.start * l.cin * width..]
-                            [..rows.len() * l.cin * width];
-                        conv1d_up2(&sr, &taps, x, w, merged, b, slope, yg);
-                    }
-                    None => conv1d(&sr, x, w, b, slope, yg),
-                }
-            }
+            self.reference_layer(l, &s, rows, slope, src, items, 0..items.n, y);
         }
         len_out
+    }
+
+    /// Layer `l` on the reference kernels (output rows `rows` of items `which`): the
+    /// generic ISA, kernels too large for the SIMD tiles, and decoder inputs whose body and
+    /// view channels are not constant over time (only possible through a misuse; the
+    /// packed layout of that layer holds the motion channels alone).
+    #[allow(clippy::too_many_arguments)]
+    fn reference_layer(
+        &self,
+        l: &Layer,
+        s: &ConvShape,
+        rows: Range<usize>,
+        slope: Option<f32>,
+        src: &[f32],
+        items: packed::Items,
+        which: Range<usize>,
+        y: &mut [f32],
+    ) {
+        let (store, len, len_out) = (self.store, s.len, s.len_out);
+        let sr = ConvShape {
+            cout: rows.len(),
+            ..*s
+        };
+        let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
+        let b = &store[l.b + rows.start..][..rows.len()];
+        for g in which {
+            let x = &src[g * items.x_stride..][..l.cin * len];
+            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+            match l.up {
+                Some((taps, moff)) => {
+                    let width = 2 * taps.width();
+                    let merged =
+                        &store[moff + rows.start * l.cin * width..][..rows.len() * l.cin * width];
+                    conv1d_up2(&sr, &taps, x, w, merged, b, slope, yg);
+                }
+                None => conv1d(&sr, x, w, b, slope, yg),
+            }
+        }
     }
 }
 
@@ -311,11 +317,12 @@ impl<S: AsRef<[f32]>> Model<S> {
                 }
                 // The SIMD layout: 16-channel blocks of the kernel taps.
                 let (src, dst) = store.split_at_mut(l.packed);
+                let pc = l.packed_cin();
                 let n = l
                     .wfmt
-                    .slots(packed::packed_len(l.cout, l.cin, l.packed_taps()));
+                    .slots(packed::packed_len(l.cout, pc, l.packed_taps()));
                 let get = |o: usize, i: usize, j: usize| src[l.w + (o * l.cin + i) * l.k + j];
-                packed::pack(l.cout, l.cin, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
+                packed::pack(l.cout, pc, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
                 let nb = l.cout.div_ceil(packed::NB) * packed::NB;
                 packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
             }
@@ -1260,6 +1267,56 @@ pub fn drop_depth(x3: &[f32], frames: usize, out: &mut [f32]) {
         for (c, src) in [(0, 0), (1, 2)] {
             out[(2 * r + c) * frames..][..frames]
                 .copy_from_slice(&x3[(3 * r + src) * frames..][..frames]);
+        }
+    }
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::vec;
+
+    fn official() -> Model<std::vec::Vec<f32>> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fixtures/official_f16.safetensors"
+        );
+        Model::from_safetensors(&std::fs::read(path).unwrap()).unwrap()
+    }
+
+    /// Decoder layer 0 on every SIMD path against the reference, with the body and view
+    /// channels constant over time (folded into the bias) and not (the reference fallback).
+    #[test]
+    fn decoder_first_layer_fold_and_its_fallback_match_the_reference() {
+        let reference = official().with_isa(Isa::Generic).unwrap();
+        let net = reference.arch().decoder;
+        let l = net.layers()[0];
+        let len = 9;
+        for isa in Isa::available().filter(|&i| i != Isa::Generic) {
+            let m = official().with_isa(isa).unwrap();
+            for constant in [true, false] {
+                let x: std::vec::Vec<f32> = (0..l.cin * len)
+                    .map(|e| {
+                        let (i, t) = (e / len, e % len);
+                        let t = if constant && i >= l.const_from { 0 } else { t };
+                        ((i * 31 + t * 17) % 101) as f32 / 50.0 - 1.0
+                    })
+                    .collect();
+                let nb = l.cout.div_ceil(packed::NB);
+                let mut want = vec![0f32; l.cout * 2 * len];
+                let mut got = vec![f32::NAN; l.cout * 2 * len];
+                reference
+                    .exec()
+                    .run_layer(&net, 0, &x, len, 0..nb, &mut want);
+                m.exec().run_layer(&net, 0, &x, len, 0..nb, &mut got);
+                for (g, w) in got.iter().zip(&want) {
+                    assert!(
+                        (g - w).abs() <= 1e-4 * (1.0 + w.abs()),
+                        "{isa:?} constant={constant}: {g} vs {w}"
+                    );
+                }
+            }
         }
     }
 }
