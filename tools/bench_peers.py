@@ -8,7 +8,8 @@ encoder on the target, decoder (the official cross2d).
     cargo build --release
     python tools/bench_peers.py [--frames 24,64,128,512,2048] [--batch 1] [--iters 200]
 
-Prints a table of medians (ms) and ratios (peer / libtransmomo `retarget` on the F16 file), plus
+Prints a table of medians over rounds (ms) and ratios (peer / libtransmomo `retarget` on the F16
+file, taken within each round, median over rounds), plus
 the engine case where the target's body code is reused, the same weights from an F32 file, and
 for batch > 1 `retarget_grouped`.
 """
@@ -158,6 +159,10 @@ def main():
                 for k, fn in runners[t].items():
                     samples[t].setdefault(k, []).append(median_ms(fn, a.iters))
     rows = {t: {k: float(np.median(v)) for k, v in d.items()} for t, d in samples.items()}
+    # Ratios are taken within each round (peer and libtransmomo timed minutes apart at most),
+    # then the median over rounds: a slow spell of the machine then moves both sides.
+    ratio = {t: {k: float(np.median(np.array(v) / np.array(d["libtransmomo"]))) for k, v in d.items()}
+             for t, d in samples.items()}
 
     peers = ["PyTorch eager", "PyTorch JIT", "tract", "ONNX Runtime"]
     print(f"# {cpu_name()}, {os.cpu_count()} cores, one thread each, batch {a.batch}, "
@@ -173,7 +178,7 @@ def main():
         ours = r["libtransmomo"]
         cells = []
         for k in peers:
-            cells.append(f"{r[k]:.3f} ms ({r[k] / ours:.2f}x)" if k in r else "n/a")
+            cells.append(f"{r[k]:.3f} ms ({ratio[t][k]:.2f}x)" if k in r else "n/a")
         g = f"{r['grouped']:.3f} ms | " if grouped else ""
         print(f"| {t} | {ours:.3f} ms | {g}{r.get('reuse', float('nan')):.3f} ms | {r.get('f32 file', float('nan')):.3f} ms | "
               + " | ".join(cells) + " |")
