@@ -2,9 +2,10 @@
 //! The SIMD path's weight layout and conv drivers (safe). Weights are repacked once at load
 //! into blocks of [`NB`] output channels, `P[block][tap][in][NB]`: a microkernel walks the
 //! input channels of one tap, so its weights are one sequential stream (what the prefetchers
-//! follow best). Only the `k` kernel taps are stored: the
-//! decoder's merged polyphase taps are summed in registers, which halves the bytes a
-//! batch-1 decoder streams (its speed is bound by them). The drivers own everything irregular —
+//! follow best). Only the `k` kernel taps are stored, in the file's own 16-bit format when
+//! it has one: the decoder's merged polyphase taps are summed in registers. (The same
+//! weights from an F32 file, twice the bytes, run 20–25 % slower at T = 64.) The drivers
+//! own everything irregular —
 //! reflection borders, strides, the two upsampling phases, ragged tails — and express it
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
 
@@ -103,7 +104,8 @@ impl Isa {
     /// (`generic`, `avx2`, `avx512`) forces one when it is available.
     ///
     /// Measured (`transmomo bench`, official widths, f16 file, retarget T = 64, one thread,
-    /// this project's 2-core Xeon VM): generic 15.9 ms, AVX2+FMA 0.75 ms, AVX-512 0.62 ms.
+    /// this project's 2-core Xeon VM, 2026-12-13): generic 16–18 ms, AVX2+FMA 0.48 ms,
+    /// AVX-512 0.30 ms.
     pub fn best() -> Isa {
         #[cfg(feature = "std")]
         if let Ok(v) = std::env::var("TRANSMOMO_ISA") {
@@ -171,9 +173,10 @@ pub struct Tile<'a> {
     pub wstride: usize,
     pub taps_total: usize,
     /// The taps read: tap `j` weighs with the sum of packed kernel taps `taps[j]` (up to 4,
-    /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps, a reflected border
-    /// output sums the taps that land on the same input sample; the sums are formed in
-    /// registers, so only the `k` kernel taps are stored and streamed.
+    /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps; the sums are formed
+    /// in registers, so only the `k` kernel taps are stored and streamed. (Reflected border
+    /// outputs read single taps, several border rows to a tile: cheaper here than forming
+    /// per-row sums.)
     pub taps: [[u8; 4]; MAX_TAPS],
     pub ntaps: usize,
     /// Input time of each (output row, tap).
