@@ -803,6 +803,51 @@ mod tests {
                             &want,
                             &std::format!("{isa:?} {fmt:?} up2 {cin}->{cout} k{k} p{pad} len{len}"),
                         );
+                        // Three items in one call (their border rows share tiles), with the
+                        // activation, over the output blocks from the second on (a task's
+                        // share of a layer).
+                        let nb = cout.div_ceil(NB);
+                        let b0 = usize::from(nb > 1);
+                        let rows = (nb * NB).min(cout) - b0 * NB;
+                        let items = Items {
+                            n: 3,
+                            x_stride: cin * len,
+                            y_stride: rows * 2 * len,
+                        };
+                        let mut got3 = std::vec![f32::NAN; 3 * rows * 2 * len];
+                        conv1d_up2(
+                            isa,
+                            &s2,
+                            &taps,
+                            items,
+                            &x3,
+                            &p,
+                            fmt,
+                            &pb,
+                            Some(0.2),
+                            b0..nb,
+                            cin,
+                            &mut got3,
+                        );
+                        for g in 0..3 {
+                            let mut want = std::vec![0f32; cout * 2 * len];
+                            let xg = &x3[g * cin * len..][..cin * len];
+                            generic::conv1d_up2(
+                                &s2,
+                                &taps,
+                                xg,
+                                &w,
+                                &merged,
+                                &b,
+                                Some(0.2),
+                                &mut want,
+                            );
+                            close(
+                                &got3[g * rows * 2 * len..][..rows * 2 * len],
+                                &want[b0 * NB * 2 * len..],
+                                &std::format!("{isa:?} up2, three items, blocks {b0}..{nb}"),
+                            );
+                        }
                     }
                 }
             }
