@@ -2,7 +2,8 @@
 //! source, body encoder on the target, decoder), official widths, one thread.
 //!
 //! `cargo bench` for the numbers; CI runs each once with `cargo test --benches`.
-//! Groups: `stage/*` (each encoder and the decoder) and `retarget/*` for T in
+//! Groups: `layer/*` (each conv layer alone at T = 64, on the packed kernels),
+//! `stage/*` (each encoder and the decoder) and `retarget/*` for T in
 //! {24, 64, 128, 512, 2048}, f32 and f16 weight files, the retarget at batch 1 and at
 //! batch 64 (T = 64; item by item and grouped), and `retarget_reuse/*`, the engine case
 //! where the target's body code is computed once.
@@ -59,11 +60,16 @@ fn load(bytes: &[u8]) -> Model<Vec<f32>> {
     Model::from_safetensors(bytes).unwrap()
 }
 
-/// A learning-space batch `(batch, 30, frames)` of plausible values.
-fn input(batch: usize, frames: usize) -> Vec<f32> {
-    (0..batch * 30 * frames)
+/// `n` plausible values in [-1, 1).
+fn values(n: usize) -> Vec<f32> {
+    (0..n)
         .map(|i| ((i * 7919) % 1000) as f32 / 500.0 - 1.0)
         .collect()
+}
+
+/// A learning-space batch `(batch, 30, frames)`.
+fn input(batch: usize, frames: usize) -> Vec<f32> {
+    values(batch * 30 * frames)
 }
 
 /// Multiply-adds of one retarget (three encoders and the decoder, as the peers compute it).
@@ -129,6 +135,91 @@ fn stages(c: &mut Criterion) {
                 })
             });
         }
+    }
+    g.finish();
+}
+
+/// Each conv layer of the official network at T = 64 alone, on the packed kernels (F16
+/// weights; the decoder's first layer on its 128 convolved channels). Its weights stay
+/// cached between iterations, so this is the kernel's own speed on that shape.
+fn layers(c: &mut Criterion) {
+    use transmomo::kernels::packed::{self, Isa, Items, WFormat, NB};
+    use transmomo::kernels::{conv_out_len, ConvShape, UpTaps};
+    let isa = Isa::best();
+    let mut g = c.benchmark_group("layer");
+    // (name, cin, cout, k, stride, pad, input length, upsampled)
+    let shapes = [
+        ("motion0", 30, 64, 8, 2, 3, 64, false),
+        ("motion1", 64, 128, 8, 2, 3, 32, false),
+        ("motion2", 128, 128, 8, 2, 3, 16, false),
+        ("body0", 28, 64, 7, 1, 2, 64, false),
+        ("body1", 64, 128, 7, 1, 2, 31, false),
+        ("body2", 128, 256, 7, 1, 2, 14, false),
+        ("view1", 64, 32, 7, 1, 2, 31, false),
+        ("decoder0", 128, 256, 7, 1, 3, 8, true),
+        ("decoder1", 256, 128, 7, 1, 3, 16, true),
+        ("decoder2", 128, 45, 7, 1, 3, 32, true),
+    ];
+    for (name, cin, cout, k, stride, pad, len, up) in shapes {
+        let len_out = if up {
+            2 * len
+        } else {
+            conv_out_len(len, k, stride, pad).unwrap()
+        };
+        let s = ConvShape {
+            cin,
+            cout,
+            k,
+            stride,
+            pad,
+            len,
+            len_out,
+        };
+        let fmt = WFormat::F16;
+        let x = &values(cin * len)[..];
+        let mut p = vec![0f32; fmt.slots(packed::packed_len(cout, cin, k))];
+        let w = |o: usize, i: usize, j: usize| ((o * 31 + i * 7 + j) % 101) as f32 / 512.0 - 0.1;
+        packed::pack(cout, cin, k, fmt, w, &mut p);
+        let bias = vec![0.01f32; cout.div_ceil(NB) * NB];
+        let mut y = vec![0f32; cout * len_out];
+        let blocks = 0..cout.div_ceil(NB);
+        g.throughput(Throughput::Elements(
+            (cin * cout * if up { 4 } else { k } * len_out) as u64,
+        ));
+        g.bench_function(format!("{name}/T64"), |b| {
+            b.iter(|| {
+                if up {
+                    let taps = UpTaps::new(k, pad).unwrap();
+                    packed::conv1d_up2(
+                        isa,
+                        &s,
+                        &taps,
+                        Items::ONE,
+                        black_box(x),
+                        &p,
+                        fmt,
+                        &bias,
+                        Some(0.2),
+                        blocks.clone(),
+                        cin,
+                        &mut y,
+                    )
+                } else {
+                    packed::conv1d(
+                        isa,
+                        &s,
+                        Items::ONE,
+                        black_box(x),
+                        &p,
+                        fmt,
+                        &bias,
+                        Some(0.2),
+                        blocks.clone(),
+                        &mut y,
+                    )
+                }
+            })
+        });
     }
     g.finish();
 }
@@ -209,5 +300,5 @@ fn retarget_reuse(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, stages, retarget, retarget_reuse);
+criterion_group!(benches, stages, layers, retarget, retarget_reuse);
 criterion_main!(benches);
