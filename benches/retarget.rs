@@ -183,13 +183,13 @@ fn layers(c: &mut Criterion) {
         let bias = vec![0.01f32; cout.div_ceil(NB) * NB];
         let mut y = vec![0f32; cout * len_out];
         let blocks = 0..cout.div_ceil(NB);
+        let taps = UpTaps::new(k, pad).unwrap();
         g.throughput(Throughput::Elements(
             (cin * cout * if up { 4 } else { k } * len_out) as u64,
         ));
         g.bench_function(format!("{name}/T64"), |b| {
             b.iter(|| {
                 if up {
-                    let taps = UpTaps::new(k, pad).unwrap();
                     packed::conv1d_up2(
                         isa,
                         &s,

@@ -192,6 +192,31 @@ pub struct Tile<'a> {
     pub slope: Option<f32>,
 }
 
+impl<'a> Tile<'a> {
+    /// A tile over `cin` input channels of `x` (`len` samples each) and weights packed
+    /// with `k` taps per block (strides follow from those), reading each kernel tap alone,
+    /// one row, one block, no activation: drivers then set the rows, taps and blocks.
+    fn new(x: &'a [f32], len: usize, cin: usize, w: &'a [f32], fmt: WFormat, k: usize) -> Self {
+        Tile {
+            x,
+            len,
+            cin,
+            w,
+            fmt,
+            wstride: cin * NB,
+            taps_total: k,
+            taps: core::array::from_fn(single),
+            ntaps: k,
+            idx: [[0; MAX_TAPS]; MAX_R],
+            nr: 1,
+            nblk: 1,
+            bstride: k * cin * NB,
+            bias: &[],
+            slope: None,
+        }
+    }
+}
+
 /// Rows for the next tile of a run of `left` rows: the run cut into equal tiles of at most
 /// `maxr` (14 rows as 7 + 7, not 12 + 2, so no tile is left nearly empty).
 fn balanced(left: usize, maxr: usize) -> usize {
@@ -362,23 +387,7 @@ pub fn fold_constants(
     let nblk = out.len() / NB;
     assert!(out.len().is_multiple_of(NB) && bias.len() >= out.len() && len >= 1);
     assert!(x.len() >= cin * len && w.len() >= nblk * cin * NB);
-    let mut tile = Tile {
-        x,
-        len,
-        cin,
-        w,
-        fmt: WFormat::F32,
-        wstride: cin * NB,
-        taps_total: 1,
-        taps: core::array::from_fn(single),
-        ntaps: 1,
-        idx: [[0; MAX_TAPS]; MAX_R],
-        nr: 1,
-        nblk: 1,
-        bstride: cin * NB,
-        bias,
-        slope: None,
-    };
+    let mut tile = Tile::new(x, len, cin, w, WFormat::F32, 1);
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     let mut b0 = 0;
     while b0 < nblk {
@@ -430,7 +439,6 @@ pub fn conv1d(
     y: &mut [f32],
 ) {
     let (k, lo) = (s.k, s.len_out);
-    let wstride = s.cin * NB;
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
@@ -453,21 +461,9 @@ pub fn conv1d(
                 }
             }
             let tile = Tile {
-                x,
-                len: s.len,
-                cin: s.cin,
-                w: packed,
-                fmt,
-                wstride,
-                taps_total: k,
-                taps: core::array::from_fn(single),
-                ntaps: k,
                 idx,
                 nr,
-                nblk: 1,
-                bstride: k * wstride,
-                bias,
-                slope: None,
+                ..Tile::new(x, s.len, s.cin, packed, fmt, k)
             };
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
@@ -501,7 +497,6 @@ pub fn conv1d_up2(
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     assert!(cin_used >= 1 && cin_used <= s.cin);
     let ulen = 2 * len;
-    let wstride = cin_used * NB;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
     // Original kernel taps making up each phase's merged taps, in kernel order (the order
     // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
@@ -527,21 +522,11 @@ pub fn conv1d_up2(
         lo >= 0 && lo + k as isize - 1 < ulen as isize
     };
     let tile = |taps: [[u8; 4]; MAX_TAPS], ntaps, idx, nr| Tile {
-        x,
-        len,
-        cin: cin_used,
-        w: packed,
-        fmt,
-        wstride,
-        taps_total: k,
         taps,
         ntaps,
         idx,
         nr,
-        nblk: 1,
-        bstride: k * wstride,
-        bias,
-        slope: None,
+        ..Tile::new(x, len, cin_used, packed, fmt, k)
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {
