@@ -18,7 +18,7 @@ VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=defi
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static
 
-.PHONY: all check lib clean
+.PHONY: all check bench lib clean
 all: $(PROGS)
 
 lib:
@@ -47,6 +47,21 @@ $(BUILD)/cpp_asan: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp 
 # The README's C example, compiled exactly as the README shows it.
 $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
+
+# Latency through the C ABI, static and shared, beside the Rust CLI's figure on the same
+# model and input; fails if the library is not on the CPU's best kernels.
+BENCH_MODEL ?= $(ROOT)/models/demo_f16.safetensors
+BENCH_FRAMES ?= 64
+BENCH_ITERS ?= 200
+$(BUILD)/bench_static: bench.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) bench.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+$(BUILD)/bench_shared: bench.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) bench.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
+	cd $(ROOT) && cargo build --release --bin transmomo
+	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS)
+	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS)
+	$(ROOT)/target/release/transmomo bench --model $(BENCH_MODEL) --frames $(BENCH_FRAMES) --iters $(BENCH_ITERS)
 
 check: lib all
 	$(BUILD)/c_static $(FIXTURES)

@@ -421,6 +421,14 @@ static void test_errors(void) {
            "null workspace");
   tt_check(tm_model_new(NULL, 10, NULL, 0, &none) == TM_NULL_PARAMETER && none == NULL, "null bytes");
   tt_check(tm_model_get_info(m, NULL) == TM_NULL_PARAMETER, "null info");
+  {
+    const char *isa = NULL;
+    tt_check(tm_model_isa(m, &isa) == TM_OK && isa &&
+                 (!strcmp(isa, "avx512") || !strcmp(isa, "avx2") || !strcmp(isa, "generic")),
+             "model isa names its kernels");
+    tt_check(tm_model_isa(NULL, &isa) == TM_NULL_PARAMETER, "null model for isa");
+    tt_check(tm_model_isa(m, NULL) == TM_NULL_PARAMETER, "null isa out");
+  }
   tt_check(tm_options_default(NULL) == TM_NULL_PARAMETER, "null options");
   /* short and misaligned buffers */
   tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1919, ws, ws_size, NULL) == TM_BUFFER_TOO_SMALL,

@@ -95,6 +95,7 @@ void test_target_and_errors() {
   std::vector<float> b = m.retarget_pixels(c.get("p_eq64_src"), c.get("p_eq64_tgt"), o, ws);
   tt_check(a == b, "target reuse identical to the one-shot call");
   tt_check(m.info().body_channels == 256, "info");
+  tt_check(std::string(m.isa()).size() > 0, "isa");
 
   std::vector<float> bad = c.get("p_eq64_src");
   bad[3] = std::nanf("");

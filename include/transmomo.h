@@ -270,6 +270,17 @@ void tm_model_free(struct tm_model *model);
 // `model` must be a live model; `info` writable.
 tm_status tm_model_get_info(const struct tm_model *model, struct tm_model_info *info);
 
+// tm_model_isa() :
+// Writes the name of the kernels the model runs into `*name`: `"avx512"`, `"avx2"` (AVX2 +
+// FMA + F16C) or `"generic"` (portable scalar code, about 50x slower). Chosen once at
+// load, from the CPU's features (CPUID and the OS's XSAVE state), the same choice the Rust
+// crate makes. The string is static: never free it.
+// @return TM_OK or TM_NULL_PARAMETER.
+//
+// # Safety
+// `model` must be a live model; `name` writable.
+tm_status tm_model_isa(const struct tm_model *model, const char **name);
+
 // tm_code_len() :
 // Length `L` of the code sequence that encoder `part` (TM_PART_*) gives for `frames`
 // input frames (motion: the code's time length; body/view: the per-window sequence).

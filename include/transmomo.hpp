@@ -74,6 +74,13 @@ class Model {
     return i;
   }
 
+  /// The kernels this model runs: "avx512", "avx2" or "generic".
+  const char *isa() const {
+    const char *name = nullptr;
+    check(tm_model_isa(get(), &name));
+    return name;
+  }
+
   /// Pixels to pixels; `src`/`tgt` are (15, 2, T) arrays. Returns (15, 2, frames).
   std::vector<float> retarget_pixels(const std::vector<float> &src, const std::vector<float> &tgt,
                                      const tm_options &o, Workspace &ws) const {

@@ -11,7 +11,9 @@ grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo && grep -qw f16c /proc
 grep -qw avx512f /proc/cpuinfo && req="$req,avx512"
 req="${req#,}"
 echo "SIMD paths the std tests must exercise on this machine: ${req:-none}"
-# (Without std, detection is compile-time: the portable path only, as the target has no AVX.)
+# Without std (the C library, ensure_no_std) run-time detection must pick the best of them.
+best="${req##*,}"
+export TRANSMOMO_EXPECT_ISA="${best:-generic}"
 
 echo "== cargo test (default features: std)"
 TRANSMOMO_REQUIRE_ISA="$req" cargo test --release
@@ -22,7 +24,7 @@ cargo test --release --no-default-features --features alloc
 echo "== cargo test --no-default-features (no_std, no alloc)"
 cargo test --release --no-default-features
 
-echo "== ensure_no_std: #![no_std] binary without an allocator, checked against PyTorch"
+echo "== ensure_no_std: #![no_std] binary without an allocator, checked against PyTorch, on $TRANSMOMO_EXPECT_ISA"
 (cd ensure_no_std && cargo build --release && ./target/release/ensure_no_std)
 echo "ensure_no_std: 1 passed, 0 failed"
 echo "== ensure_no_std again for this CPU (-C target-cpu=native): SIMD chosen at compile time"
@@ -41,6 +43,8 @@ if [ -n "$stray" ]; then
 fi
 echo "== C and C++ tests: static, shared, ASan+UBSan, valgrind, README example"
 make -C ffi-tests check
+echo "== C ABI latency: static and shared library beside the Rust CLI, on the best ISA ($TRANSMOMO_EXPECT_ISA)"
+make -C ffi-tests bench BENCH_ITERS=50
 echo "== the README's C example is ffi-tests/example.c, verbatim"
 python3 - <<'PY'
 import re, sys

@@ -11,7 +11,20 @@ static CASES: &[u8] = include_bytes!("../../fixtures/small_f32_cases.safetensors
 
 // Link the C runtime for `_start` and mem* (a no_std binary brings no libc of its own).
 #[link(name = "c")]
-extern "C" {}
+extern "C" {
+    fn getenv(name: *const core::ffi::c_char) -> *const core::ffi::c_char;
+}
+
+/// `TRANSMOMO_EXPECT_ISA`, the ISA `tools/test.sh` read from /proc/cpuinfo as this CPU's
+/// best: without std, run-time detection must find it too.
+fn expected_isa() -> Option<&'static [u8]> {
+    // SAFETY: a NUL-terminated name; getenv returns NULL or a NUL-terminated string that
+    // lives as long as the environment, which this program never changes.
+    unsafe {
+        let p = getenv(c"TRANSMOMO_EXPECT_ISA".as_ptr());
+        (!p.is_null()).then(|| core::ffi::CStr::from_ptr(p).to_bytes())
+    }
+}
 
 /// Never called with `panic = "abort"`; the prebuilt `core` still names it.
 #[no_mangle]
@@ -39,8 +52,11 @@ fn check() -> Option<()> {
         target_feature = "avx2",
         target_feature = "fma",
         target_feature = "f16c"
-    )) && model.isa() == transmomo::kernels::Isa::Generic
+    )) && model.isa() == transmomo::kernels::Isa::GENERIC
     {
+        return None;
+    }
+    if expected_isa().is_some_and(|e| e != model.isa().name().as_bytes()) {
         return None;
     }
     let cases = SafeTensors::parse(CASES).ok()?;

@@ -160,6 +160,33 @@ pub unsafe extern "C" fn tm_model_get_info(
     })
 }
 
+/// tm_model_isa() :
+/// Writes the name of the kernels the model runs into `*name`: `"avx512"`, `"avx2"` (AVX2 +
+/// FMA + F16C) or `"generic"` (portable scalar code, about 50x slower). Chosen once at
+/// load, from the CPU's features (CPUID and the OS's XSAVE state), the same choice the Rust
+/// crate makes. The string is static: never free it.
+/// @return TM_OK or TM_NULL_PARAMETER.
+///
+/// # Safety
+/// `model` must be a live model; `name` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_isa(
+    model: *const tm_model,
+    name: *mut *const c_char,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let c: &'static std::ffi::CStr = match m.isa().name() {
+            "avx512" => c"avx512",
+            "avx2" => c"avx2",
+            _ => c"generic",
+        };
+        // SAFETY: forwarded contract.
+        unsafe { put(name, c.as_ptr()) }
+    })
+}
+
 /// Shorthand: evaluates a core size query on a live model and writes it to `out`.
 fn query(
     model: *const tm_model,

@@ -10,6 +10,8 @@
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
 
 use super::generic::{leaky_relu, reflect, ConvShape, UpTaps};
+pub use super::isa::Isa;
+use super::isa::Kind;
 use core::ops::Range;
 
 /// Output channels per block (one `zmm`, two `ymm`).
@@ -68,80 +70,23 @@ pub const NO_TAP: u8 = u8::MAX;
 /// A tile's results: `[block][row][channel]`.
 pub type Acc = [[[f32; NB]; MAX_R]; MAX_B];
 
-/// Which kernels a model runs. Only ISAs present on the machine can be selected.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Isa {
-    /// The portable scalar reference (`kernels::generic`).
-    Generic,
-    /// x86_64 AVX2 + FMA.
-    Avx2Fma,
-    /// x86_64 AVX-512F.
-    Avx512,
-}
-
 impl Isa {
-    /// Every ISA this machine can run, reference first.
-    pub fn available() -> impl Iterator<Item = Isa> {
-        [Isa::Generic, Isa::Avx2Fma, Isa::Avx512]
-            .into_iter()
-            .filter(|i| i.is_available())
-    }
-
-    /// Whether this machine can run `self`.
-    pub fn is_available(self) -> bool {
-        match self {
-            Isa::Generic => true,
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx2Fma => super::x86_64::has_avx2_fma(),
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx512 => super::x86_64::has_avx512f(),
-            #[cfg(not(target_arch = "x86_64"))]
-            _ => false,
-        }
-    }
-
-    /// The fastest available ISA. With `std`, the environment variable `TRANSMOMO_ISA`
-    /// (`generic`, `avx2`, `avx512`) forces one when it is available.
-    ///
-    /// Measured (`transmomo bench`, official widths, f16 file, retarget T = 64, one thread,
-    /// this project's 2-core Xeon VM, 2026-12-13): generic 16–18 ms, AVX2+FMA 0.48 ms,
-    /// AVX-512 0.30 ms.
-    pub fn best() -> Isa {
-        #[cfg(feature = "std")]
-        if let Ok(v) = std::env::var("TRANSMOMO_ISA") {
-            if let Some(isa) = Isa::from_name(&v).filter(|i| i.is_available()) {
-                return isa;
-            }
-        }
-        Isa::available().last().unwrap_or(Isa::Generic)
-    }
-
-    /// Parses `generic`, `avx2` or `avx512`.
-    pub fn from_name(s: &str) -> Option<Isa> {
-        match s.trim() {
-            "generic" => Some(Isa::Generic),
-            "avx2" => Some(Isa::Avx2Fma),
-            "avx512" => Some(Isa::Avx512),
-            _ => None,
-        }
-    }
-
     /// Output times per tile the ISA's microkernel keeps in registers.
     pub fn max_rows(self) -> usize {
-        match self {
-            Isa::Avx512 => MAX_R,
+        match self.kind() {
+            Kind::Avx512 => MAX_R,
             _ => 6,
         }
     }
 
     /// Most output blocks per tile of `nr` rows (register budget: 32 `zmm`, 16 `ymm`).
     pub fn max_blocks(self, nr: usize) -> usize {
-        match (self, nr) {
-            (Isa::Avx512, 1..=2) => 8,
-            (Isa::Avx512, 3..=6) => 4,
-            (Isa::Avx512, _) => 2,
-            (Isa::Avx2Fma, 1) => 3,
-            (Isa::Avx2Fma, 2) => 2,
+        match (self.kind(), nr) {
+            (Kind::Avx512, 1..=2) => 8,
+            (Kind::Avx512, 3..=6) => 4,
+            (Kind::Avx512, _) => 2,
+            (Kind::Avx2Fma, 1) => 3,
+            (Kind::Avx2Fma, 2) => 2,
             _ => 1,
         }
     }
@@ -151,7 +96,7 @@ impl Isa {
     /// shapes instantiated (AVX-512 has 1, 2, 4 and 8).
     fn blocks(self, nr: usize, left: usize) -> usize {
         let b = self.max_blocks(nr).min(left).max(1);
-        if self == Isa::Avx512 {
+        if self.kind() == Kind::Avx512 {
             1 << (usize::BITS - 1 - b.leading_zeros())
         } else {
             b
@@ -633,7 +578,7 @@ mod tests {
     #[test]
     fn packed_convs_match_the_reference_on_every_isa() {
         let mut ran = 0;
-        for isa in Isa::available().filter(|&i| i != Isa::Generic) {
+        for isa in Isa::available().filter(|&i| i != Isa::GENERIC) {
             std::println!("packed conv: testing {isa:?}");
             ran += 1;
             for &(cin, cout) in &[
@@ -839,10 +784,7 @@ mod tests {
         }
         if let Ok(req) = std::env::var("TRANSMOMO_REQUIRE_ISA") {
             for r in req.split(',').filter(|r| !r.is_empty()) {
-                assert!(
-                    Isa::from_name(r).is_some_and(|i| i.is_available()),
-                    "required ISA {r} missing"
-                );
+                assert!(Isa::from_name(r).is_some(), "required ISA {r} missing");
             }
         }
         std::println!("packed conv: {ran} SIMD ISA(s) tested");

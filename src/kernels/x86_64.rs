@@ -11,37 +11,8 @@
 
 use core::arch::x86_64::*;
 
-use super::packed::{Acc, Isa, Tile, WFormat, MAX_R, MAX_TAPS, NB, NO_TAP};
-
-/// AVX2 and FMA present (runtime detection with `std`, compile-time target features without).
-pub fn has_avx2_fma() -> bool {
-    #[cfg(feature = "std")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-            && std::arch::is_x86_feature_detected!("f16c")
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        cfg!(all(
-            target_feature = "avx2",
-            target_feature = "fma",
-            target_feature = "f16c"
-        ))
-    }
-}
-
-/// AVX-512F present.
-pub fn has_avx512f() -> bool {
-    #[cfg(feature = "std")]
-    {
-        std::arch::is_x86_feature_detected!("avx512f")
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        cfg!(target_feature = "avx512f")
-    }
-}
+use super::isa::{Isa, Kind};
+use super::packed::{Acc, Tile, WFormat, MAX_R, MAX_TAPS, NB, NO_TAP};
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
@@ -77,17 +48,17 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
             }
         };
     }
-    // SAFETY: `isa` is only selectable when its features are present (`Isa::available`),
+    // SAFETY: an `Isa` exists only where detection found its features (`kernels::isa`),
     // and the asserts above bound every offset the kernels form.
     unsafe {
-        match isa {
-            Isa::Avx2Fma => pick!(avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3),
-            Isa::Avx512 => pick!(avx512;
+        match isa.kind() {
+            Kind::Avx2Fma => pick!(avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3),
+            Kind::Avx512 => pick!(avx512;
                 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1; 9,1; 10,1; 11,1; 12,1; 13,1; 14,1;
                 1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2; 9,2; 10,2; 11,2; 12,2; 13,2; 14,2;
                 1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
                 1,8; 2,8),
-            Isa::Generic => return false,
+            Kind::Generic => return false,
         }
     }
     true

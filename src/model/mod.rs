@@ -133,7 +133,7 @@ impl Exec<'_> {
             ..items
         };
         let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
-        if self.isa != Isa::Generic && l.k <= packed::MAX_TAPS {
+        if self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS {
             let pn = l
                 .wfmt
                 .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
@@ -367,15 +367,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.isa
     }
 
-    /// Runs on `isa` instead (for tests and benchmarks), if this machine has it.
-    pub fn with_isa(mut self, isa: Isa) -> Result<Self> {
-        if !isa.is_available() {
-            return Err(Error::InvalidArgument(
-                "that instruction set is not available here",
-            ));
-        }
+    /// Runs on `isa` instead (for tests and benchmarks); an [`Isa`] is always one this
+    /// CPU has.
+    pub fn with_isa(mut self, isa: Isa) -> Self {
         self.isa = isa;
-        Ok(self)
+        self
     }
 
     /// The architecture read from the weight file.
@@ -1289,12 +1285,12 @@ mod tests {
     /// channels constant over time (folded into the bias) and not (the reference fallback).
     #[test]
     fn decoder_first_layer_fold_and_its_fallback_match_the_reference() {
-        let reference = official().with_isa(Isa::Generic).unwrap();
+        let reference = official().with_isa(Isa::GENERIC);
         let net = reference.arch().decoder;
         let l = net.layers()[0];
         let len = 9;
-        for isa in Isa::available().filter(|&i| i != Isa::Generic) {
-            let m = official().with_isa(isa).unwrap();
+        for isa in Isa::available().filter(|&i| i != Isa::GENERIC) {
+            let m = official().with_isa(isa);
             for constant in [true, false] {
                 let x: std::vec::Vec<f32> = (0..l.cin * len)
                     .map(|e| {

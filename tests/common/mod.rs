@@ -26,21 +26,18 @@ pub fn model(name: &str) -> Model<Vec<f32>> {
 pub fn models_per_isa(name: &str) -> Vec<(String, Model<Vec<f32>>)> {
     if let Ok(req) = std::env::var("TRANSMOMO_REQUIRE_ISA") {
         for r in req.split(',').filter(|r| !r.is_empty()) {
-            let isa =
-                transmomo::kernels::Isa::from_name(r).unwrap_or_else(|| panic!("unknown ISA {r}"));
             assert!(
-                isa.is_available(),
+                transmomo::kernels::isa::NAMES.contains(&r),
+                "unknown ISA {r}"
+            );
+            assert!(
+                transmomo::kernels::Isa::from_name(r).is_some(),
                 "required ISA {r} is not available on this machine"
             );
         }
     }
     transmomo::kernels::Isa::available()
-        .map(|isa| {
-            (
-                format!("{name}/{isa:?}"),
-                model(name).with_isa(isa).unwrap(),
-            )
-        })
+        .map(|isa| (format!("{name}/{isa:?}"), model(name).with_isa(isa)))
         .collect()
 }
 

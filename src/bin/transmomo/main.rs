@@ -387,6 +387,21 @@ fn time_ms(iters: usize, mut f: impl FnMut()) -> (f64, f64) {
     (t[t.len() / 2], t[0])
 }
 
+/// The benchmark's `(15, 2, T)` pixel skeleton: distinct, moving, finite joints (the same
+/// formula as `ffi-tests/bench.c`, so both time the same input).
+fn bench_pixels(t: usize) -> Vec<f32> {
+    let mut x = vec![0f32; 30 * t];
+    for j in 0..15 {
+        for f in 0..t {
+            let (jf, ff) = (j as f32, f as f32);
+            x[(2 * j) * t + f] =
+                256.0 + 20.0 * (j % 5) as f32 - 40.0 + 10.0 * (0.1 * ff + jf).sin();
+            x[(2 * j + 1) * t + f] = 100.0 + 22.0 * jf + 5.0 * (0.13 * ff + jf).cos();
+        }
+    }
+    x
+}
+
 /// Prints a line to stdout, ignoring a closed pipe (`transmomo bench | head`).
 macro_rules! out {
     ($($t:tt)*) => {{
@@ -416,7 +431,8 @@ fn bench(a: Args) -> Result<(), Fail> {
             let _ = m.retarget(&x, &x, batch, t, t, &mut out, &mut ws);
         });
         out!(
-            r#"{{"impl":"transmomo","case":"retarget","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
+            r#"{{"impl":"transmomo","case":"retarget","frames":{t},"batch":{batch},"isa":"{}","median_ms":{med:.4},"min_ms":{min:.4}}}"#,
+            m.isa()
         );
         if batch > 1 {
             let group = batch.min(16);
@@ -436,6 +452,23 @@ fn bench(a: Args) -> Result<(), Fail> {
             out!(
                 r#"{{"impl":"transmomo","case":"retarget_threads{}","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#,
                 a.threads
+            );
+        }
+        // Pixels to pixels (what `tm_retarget_pixels` does; ffi-tests/bench.c times the same
+        // input through the C library).
+        if batch == 1 {
+            let px = bench_pixels(t);
+            let opts = transmomo::pipeline::Options::default();
+            let mut pws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).map_err(e)?];
+            let mut pout = vec![0f32; 30 * t];
+            m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws)
+                .map_err(e)?;
+            let (med, min) = time_ms(iters, || {
+                let _ = m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws);
+            });
+            out!(
+                r#"{{"impl":"transmomo","case":"retarget_pixels","frames":{t},"batch":1,"isa":"{}","median_ms":{med:.4},"min_ms":{min:.4}}}"#,
+                m.isa()
             );
         }
         // The engine case: the target's body code computed once, motion + view + decoder.
