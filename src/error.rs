@@ -1,5 +1,6 @@
 //! One error type for every fallible call. It carries no heap data, so it works without
 //! `alloc`; names of tensors are kept in a small inline buffer.
+#![forbid(unsafe_code)]
 
 use core::fmt;
 

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{assert_close, models_per_isa, Cases, MODELS};
+use common::{assert_close, model, models_per_isa, Cases, MODELS};
 use transmomo::pipeline::{Options, Units};
 use transmomo::{geometry, skeleton, Part};
 
@@ -371,6 +371,60 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
             assert!(m.task_plan(64, 40, 0).is_err());
         }
     }
+}
+
+/// Tasks are plain data: one from another plan, or built by hand, gets an error, never a
+/// panic (the task of a 64-frame plan run on buffers sized for a 24-frame plan panicked).
+#[test]
+fn foreign_or_hand_made_layer_tasks_are_refused() {
+    use transmomo::model::Task;
+    let m = model("official_f16");
+    let (big, small) = (
+        m.task_plan(64, 40, 2).unwrap(),
+        m.task_plan(24, 40, 2).unwrap(),
+    );
+    let Task::Layer { input, output, .. } = m.task(&small, 2, 0).unwrap() else {
+        panic!("stage 2 is decoder layer 0")
+    };
+    let (i, mut o) = (vec![0f32; input.len()], vec![0f32; output.len()]);
+    let foreign = m.task(&big, 2, 0).unwrap();
+    // Regions of the right lengths for the foreign task, but not what the layer needs.
+    let Task::Layer {
+        input: fi,
+        output: fo,
+        ..
+    } = foreign.clone()
+    else {
+        unreachable!()
+    };
+    assert!(m.run_layer_task(&foreign, &i, &mut o).is_err());
+    let (fi, mut fo) = (vec![0f32; fi.len()], vec![0f32; fo.len()]);
+    let mut bad = Vec::new();
+    for (layer, len, blocks) in [
+        (0, 16, 0..99),
+        (7, 8, 0..1),
+        (0, 0, 0..1),
+        (0, usize::MAX, 0..1),
+        (0, 3, 1..0),
+    ] {
+        bad.push(Task::Layer {
+            layer,
+            len,
+            blocks,
+            input: 0..fi.len(),
+            output: 0..fo.len(),
+        });
+    }
+    for t in bad {
+        assert!(
+            m.run_layer_task(&t, &fi, &mut fo).is_err(),
+            "{t:?} accepted"
+        );
+    }
+    // The plan's own task still runs.
+    assert!(m
+        .run_layer_task(&m.task(&small, 2, 0).unwrap(), &i, &mut o)
+        .is_ok());
 }
 
 #[test]

@@ -5,6 +5,7 @@
 //! contiguous interior loop, and only the few border outputs map their index through
 //! [`reflect`]. Shapes are checked by the caller (the model) once; here they are
 //! `debug_assert!`s.
+#![forbid(unsafe_code)]
 
 /// Where a conv reads: pad-reflected index `j` of a length-`len` signal (PyTorch's
 /// `ReflectionPad1d`, valid for `-len < j < 2*len - 1`).

@@ -8,6 +8,7 @@
 //! own everything irregular —
 //! reflection borders, strides, the two upsampling phases, ragged tails — and express it
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
+#![forbid(unsafe_code)]
 
 use super::generic::{leaky_relu, reflect, ConvShape, UpTaps};
 pub use super::isa::Isa;

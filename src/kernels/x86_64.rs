@@ -64,39 +64,58 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     true
 }
 
-/// A tap group's first weight offset, the others' offsets from it, and its size (`wstride`
-/// weights per tap).
+/// A tap group's weight offsets (`wstride` weights per tap) and its size.
 #[inline(always)]
-fn group(g: &[u8; 4], wstride: usize) -> (isize, [isize; 4], usize) {
-    let first = (g[0] as usize * wstride) as isize;
+fn group(g: &[u8; 4], wstride: usize) -> ([usize; 4], usize) {
     let n = g.iter().take_while(|&&q| q != NO_TAP).count();
-    let d = core::array::from_fn(|q| {
-        if q < n {
-            (g[q] as usize * wstride) as isize - first
-        } else {
-            0
-        }
-    });
-    (first, d, n)
+    let off = core::array::from_fn(|q| if q < n { g[q] as usize * wstride } else { 0 });
+    (off, n)
 }
 
 const F32: u8 = 0;
 const F16: u8 = 1;
 const BF16: u8 = 2;
 
+/// The address of `s[i]`, where `n` elements are read from it. With the `checked-kernels`
+/// feature every address the microkernels form is bounds-checked here (the stable stand-in
+/// for Miri, which CI cannot install); without it the asserts of [`tile`] are the proof.
+///
+/// # Safety
+/// `i + n <= s.len()`.
+#[inline(always)]
+unsafe fn at<T>(s: &[T], i: usize, n: usize) -> *const T {
+    #[cfg(feature = "checked-kernels")]
+    assert!(
+        i.checked_add(n).is_some_and(|e| e <= s.len()),
+        "microkernel address {i}+{n} outside a slice of {}",
+        s.len()
+    );
+    let _ = n;
+    // SAFETY: the caller keeps `i` inside the slice.
+    unsafe { s.as_ptr().add(i) }
+}
+
+/// The packed weights as 16-bit elements (two per `f32` slot).
+#[inline(always)]
+fn halves(w: &[f32]) -> &[u16] {
+    // SAFETY: `u16` has no invalid bit patterns and a smaller alignment than `f32`; the
+    // view covers exactly the slice's bytes.
+    unsafe { core::slice::from_raw_parts(w.as_ptr().cast::<u16>(), 2 * w.len()) }
+}
+
 /// Eight weights from element `e` of `w` stored as format `F`.
 ///
 /// # Safety
 /// AVX2, F16C must be available; `w` must hold `e + 8` weights.
 #[inline(always)]
-unsafe fn ld8<const F: u8>(w: *const f32, e: isize) -> __m256 {
+unsafe fn ld8<const F: u8>(w: &[f32], e: usize) -> __m256 {
     // SAFETY: forwarded contract; 16-bit formats pack two weights per f32 slot.
     unsafe {
         match F {
-            F32 => _mm256_loadu_ps(w.offset(e)),
-            F16 => _mm256_cvtph_ps(_mm_loadu_si128(w.cast::<u16>().offset(e).cast())),
+            F32 => _mm256_loadu_ps(at(w, e, 8)),
+            F16 => _mm256_cvtph_ps(_mm_loadu_si128(at(halves(w), e, 8).cast())),
             _ => _mm256_castsi256_ps(_mm256_slli_epi32(
-                _mm256_cvtepu16_epi32(_mm_loadu_si128(w.cast::<u16>().offset(e).cast())),
+                _mm256_cvtepu16_epi32(_mm_loadu_si128(at(halves(w), e, 8).cast())),
                 16,
             )),
         }
@@ -108,14 +127,14 @@ unsafe fn ld8<const F: u8>(w: *const f32, e: isize) -> __m256 {
 /// # Safety
 /// AVX-512F must be available; `w` must hold `e + 16` weights.
 #[inline(always)]
-unsafe fn ld16<const F: u8>(w: *const f32, e: isize) -> __m512 {
+unsafe fn ld16<const F: u8>(w: &[f32], e: usize) -> __m512 {
     // SAFETY: forwarded contract.
     unsafe {
         match F {
-            F32 => _mm512_loadu_ps(w.offset(e)),
-            F16 => _mm512_cvtph_ps(_mm256_loadu_si256(w.cast::<u16>().offset(e).cast())),
+            F32 => _mm512_loadu_ps(at(w, e, 16)),
+            F16 => _mm512_cvtph_ps(_mm256_loadu_si256(at(halves(w), e, 16).cast())),
             _ => _mm512_castsi512_ps(_mm512_slli_epi32(
-                _mm512_cvtepu16_epi32(_mm256_loadu_si256(w.cast::<u16>().offset(e).cast())),
+                _mm512_cvtepu16_epi32(_mm256_loadu_si256(at(halves(w), e, 16).cast())),
                 16,
             )),
         }
@@ -127,46 +146,50 @@ unsafe fn ld16<const F: u8>(w: *const f32, e: isize) -> __m512 {
 /// `R == t.nr` and `B == t.nblk`.
 #[target_feature(enable = "avx2,fma,f16c")]
 unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &mut Acc) {
-    let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
-    // SAFETY (whole body): offsets are bounded by the checks in `tile`: i < cin,
-    // idx < len, taps < taps_total, b < nblk.
+    let (x, w) = (t.x, t.w);
+    // SAFETY (whole body): every address is formed by `at` from an index that the checks
+    // in `tile` bound (i < cin, idx + (cin-1)*len < x.len(), taps < taps_total,
+    // b < nblk); the stores go to the fixed-size `out` with r < R <= MAX_R, b < B <= MAX_B.
     unsafe {
         let mut acc = [[[_mm256_setzero_ps(); 2]; B]; R];
         for r in 0..R {
             for b in 0..B {
-                acc[r][b][0] = _mm256_loadu_ps(t.bias.as_ptr().add(b * NB));
-                acc[r][b][1] = _mm256_loadu_ps(t.bias.as_ptr().add(b * NB + 8));
+                acc[r][b][0] = _mm256_loadu_ps(at(t.bias, b * NB, 8));
+                acc[r][b][1] = _mm256_loadu_ps(at(t.bias, b * NB + 8, 8));
             }
         }
         for j in 0..t.ntaps {
-            let mut xp = [x; R];
+            let mut xi = [0usize; R];
             for r in 0..R {
-                xp[r] = x.add(t.idx[r][j] as usize);
+                xi[r] = t.idx[r][j] as usize;
             }
-            let (mut we, d, n) = group(&t.taps[j], t.wstride);
+            let (off, n) = group(&t.taps[j], t.wstride);
+            let mut we = 0usize;
             // As in `avx512`: one unrolled channel loop per group size.
             macro_rules! channels {
                 ($n:expr) => {
                     for _ in 0..t.cin {
                         let mut wv = [[_mm256_setzero_ps(); 2]; B];
                         for b in 0..B {
-                            let wb = we + (b * t.bstride) as isize;
-                            wv[b][0] = ld8::<F>(w, wb);
-                            wv[b][1] = ld8::<F>(w, wb + 8);
-                            for &dq in &d[1..$n] {
-                                wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + dq));
-                                wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + dq + 8));
+                            let wb = we + b * t.bstride;
+                            wv[b][0] = ld8::<F>(w, wb + off[0]);
+                            wv[b][1] = ld8::<F>(w, wb + off[0] + 8);
+                            for &o in &off[1..$n] {
+                                wv[b][0] = _mm256_add_ps(wv[b][0], ld8::<F>(w, wb + o));
+                                wv[b][1] = _mm256_add_ps(wv[b][1], ld8::<F>(w, wb + o + 8));
                             }
                         }
                         for r in 0..R {
-                            let xv = _mm256_set1_ps(*xp[r]);
+                            let xv = _mm256_set1_ps(*at(x, xi[r], 1));
                             for b in 0..B {
                                 acc[r][b][0] = _mm256_fmadd_ps(xv, wv[b][0], acc[r][b][0]);
                                 acc[r][b][1] = _mm256_fmadd_ps(xv, wv[b][1], acc[r][b][1]);
                             }
-                            xp[r] = xp[r].add(t.len);
+                            // An index, not a pointer: after the last channel it points
+                            // past the input, where no pointer may be formed.
+                            xi[r] += t.len;
                         }
-                        we += NB as isize;
+                        we += NB;
                     }
                 };
             }
@@ -202,41 +225,42 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
 /// AVX-512F must be available; as [`avx2`] otherwise.
 #[target_feature(enable = "avx512f")]
 unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &mut Acc) {
-    let (x, w) = (t.x.as_ptr(), t.w.as_ptr());
+    let (x, w) = (t.x, t.w);
     // SAFETY (whole body): as in `avx2`.
     unsafe {
         let mut acc = [[_mm512_setzero_ps(); B]; R];
         for r in 0..R {
             for b in 0..B {
-                acc[r][b] = _mm512_loadu_ps(t.bias.as_ptr().add(b * NB));
+                acc[r][b] = _mm512_loadu_ps(at(t.bias, b * NB, 16));
             }
         }
         for j in 0..t.ntaps {
-            let mut xp = [x; R];
+            let mut xi = [0usize; R];
             for r in 0..R {
-                xp[r] = x.add(t.idx[r][j] as usize);
+                xi[r] = t.idx[r][j] as usize;
             }
-            let (mut we, d, n) = group(&t.taps[j], t.wstride);
+            let (off, n) = group(&t.taps[j], t.wstride);
+            let mut we = 0usize;
             // The group size is fixed over the channel loop: one loop per size, unrolled.
             macro_rules! channels {
                 ($n:expr) => {
                     for _ in 0..t.cin {
                         let mut wv = [_mm512_setzero_ps(); B];
                         for b in 0..B {
-                            let wb = we + (b * t.bstride) as isize;
-                            wv[b] = ld16::<F>(w, wb);
-                            for &dq in &d[1..$n] {
-                                wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + dq));
+                            let wb = we + b * t.bstride;
+                            wv[b] = ld16::<F>(w, wb + off[0]);
+                            for &o in &off[1..$n] {
+                                wv[b] = _mm512_add_ps(wv[b], ld16::<F>(w, wb + o));
                             }
                         }
                         for r in 0..R {
-                            let xv = _mm512_set1_ps(*xp[r]);
+                            let xv = _mm512_set1_ps(*at(x, xi[r], 1));
                             for b in 0..B {
                                 acc[r][b] = _mm512_fmadd_ps(xv, wv[b], acc[r][b]);
                             }
-                            xp[r] = xp[r].add(t.len);
+                            xi[r] += t.len;
                         }
-                        we += NB as isize;
+                        we += NB;
                     }
                 };
             }
@@ -260,5 +284,24 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
                 _mm512_storeu_ps(out[b][r].as_mut_ptr(), acc[r][b]);
             }
         }
+    }
+}
+
+#[cfg(all(test, feature = "checked-kernels"))]
+mod tests {
+    /// The checker itself: an address one past the slice is refused when formed.
+    #[test]
+    #[should_panic(expected = "outside a slice")]
+    fn checked_kernels_refuse_an_address_past_the_slice() {
+        let x = [1f32, 2.0];
+        // SAFETY: not upheld on purpose; the checked build panics before forming it.
+        let _ = unsafe { super::at(&x, 2, 1) };
+    }
+
+    #[test]
+    fn checked_kernels_accept_the_last_element() {
+        let x = [1f32, 2.0];
+        // SAFETY: index 1 of 2.
+        assert_eq!(unsafe { *super::at(&x, 1, 1) }, 2.0);
     }
 }

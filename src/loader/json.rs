@@ -1,5 +1,6 @@
 //! A tiny allocation-free JSON scanner: just enough to walk a safetensors header.
 //! Strings are returned as raw slices between the quotes (escapes kept as written).
+#![forbid(unsafe_code)]
 
 use crate::error::{Error, Result};
 

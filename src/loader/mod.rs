@@ -1,4 +1,5 @@
 //! Reading weight files: an allocation-free safetensors reader.
+#![forbid(unsafe_code)]
 
 mod json;
 pub mod safetensors;

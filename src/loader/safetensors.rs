@@ -2,6 +2,7 @@
 //! length, a JSON header naming each tensor's dtype, shape and byte range, then the data.
 //! The whole header is validated once in [`SafeTensors::parse`]; look-ups re-scan it, which
 //! costs microseconds for the two dozen tensors of a model and needs no index in memory.
+#![forbid(unsafe_code)]
 
 use super::json::Cursor;
 use crate::error::{Error, Name, Result};

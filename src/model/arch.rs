@@ -1,6 +1,7 @@
 //! The network's architecture, read from a weight file: channel counts and kernel sizes from
 //! the tensor shapes, strides, paddings and pool kinds from `__metadata__` (defaults: the
 //! official `configs/transmomo.yaml`). Also the sequence-length arithmetic of each network.
+#![forbid(unsafe_code)]
 
 use crate::error::{Error, Name, Result};
 use crate::kernels::{conv_out_len, packed, Pool, UpTaps};

@@ -300,8 +300,35 @@ impl<S: AsRef<[f32]>> Model<S> {
         };
         check_len(input.len(), ri.len(), "layer input region")?;
         check_len(output.len(), ro.len(), "layer output region")?;
-        if *layer >= self.arch.decoder.layers().len() {
+        // A task is plain data (it may come from another plan or be built by hand): check it
+        // against this model's layer before any kernel indexes with it.
+        let Some(l) = self.arch.decoder.layers().get(*layer) else {
             return Err(Error::InvalidArgument("no such decoder layer"));
+        };
+        if blocks.start > blocks.end || blocks.end > l.cout.div_ceil(NB) {
+            return Err(Error::InvalidArgument(
+                "no such output blocks in this layer",
+            ));
+        }
+        let lin = if self.arch.decoder.upsample {
+            len.checked_mul(2)
+        } else {
+            Some(*len)
+        };
+        let len_out = lin.and_then(|n| crate::kernels::conv_out_len(n, l.k, l.stride, l.pad));
+        let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
+        let (Some(len_out), Some(want_in)) = (len_out, l.cin.checked_mul(*len)) else {
+            return Err(Error::InvalidArgument(
+                "layer task length is not valid for this layer",
+            ));
+        };
+        if *len == 0
+            || input.len() != want_in
+            || Some(output.len()) != rows.len().checked_mul(len_out)
+        {
+            return Err(Error::InvalidArgument(
+                "layer task does not match this model's layer",
+            ));
         }
         if !blocks.is_empty() {
             self.exec().run_layer(

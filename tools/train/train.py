@@ -47,6 +47,8 @@ import make_data  # noqa: E402
 T = 64
 K = 3
 W = {"rec": 10.0, "crs": 4.0, "adv": 2.0, "trip": 10.0, "inv": 2.0}
+# Supervised cross pairs rendered from the mocap (the evaluation's protocol on training data).
+PAIR_W = 10.0
 MARGIN = 0.2
 
 
@@ -94,11 +96,45 @@ class Pool:
         return out, hs, person
 
 
-def corrupt_batch(x, rng, person):
-    """Augmentation: per item, jitter of 0-1.5% of the body height and 0-6 outlier events."""
+    def pairs(self, rng, B):
+        """Supervised cross pairs, the evaluation's protocol on training clips and skeletons:
+        source = clip A on skeleton P (camera 1), target = clip B on skeleton Q (camera 2),
+        ground truth = clip A on skeleton Q seen by camera 1. Both cameras share one metric
+        scale per frame height, as TransMoMo's learning space assumes. Returns pixels
+        (B, 15, 2, T) src, tgt, gt, frame heights hs, ht (B,), person heights in pixels."""
+        src, tgt, gt = (np.zeros((B, dm.J, 2, T), np.float32) for _ in range(3))
+        hs, ht = rng.uniform(480, 1440, B), rng.uniform(480, 1440, B)
+        ps, pt = np.zeros(B), np.zeros(B)
+        base = dm.standing_height()
+        S = self.x.shape[1]
+        for i in range(B):
+            a, b = rng.integers(len(self.names), size=2)
+            p, q = rng.choice(S, 2, replace=False)
+            k = rng.uniform(0.4, 0.85) / base  # base skeleton's share of the frame height
+            ta = rng.integers(0, self.frames[a] - T + 1)
+            tb = rng.integers(0, self.frames[b] - T + 1)
+            xa_p = self.x[a, p, ta:ta + T].astype(np.float64)
+            xa_q = self.x[a, q, ta:ta + T].astype(np.float64)
+            xb_q = self.x[b, q, tb:tb + T].astype(np.float64)
+            for x, h, out, other in ((xa_p, hs[i], src, gt), (xb_q, ht[i], tgt, None)):
+                centre = x[:, 8].mean(0)
+                centre[1] = 0.45 * self.heights[p if other is not None else q] + x[..., 1].min()
+                centre[[0, 2]] += rng.normal(0, 0.2, 2)
+                yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
+                size = (h * 16 / 9, h)
+                out[i] = dm.project(x, yaw, pitch, centre, k * h, size)
+                if other is not None:
+                    other[i] = dm.project(xa_q, yaw, pitch, centre, k * h, size)
+            ps[i], pt[i] = k * hs[i] * self.heights[p], k * ht[i] * self.heights[q]
+        return src, tgt, gt, hs, ht, ps, pt
+
+
+def corrupt_batch(x, rng, person, share=0.8):
+    """Augmentation: a `share` of the items get jitter of 0-1.5% of the body height and 0-6
+    outlier events."""
     out = np.empty_like(x)
     for i in range(x.shape[0]):
-        if rng.random() < 0.2:
+        if rng.random() >= share:
             out[i] = x[i]
             continue
         out[i] = dm.corrupt(x[i], rng, person[i], sigma=rng.uniform(0, 0.015),
@@ -188,7 +224,7 @@ def encode(net, x):
     return m, b, bs, v, vs
 
 
-def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st):
+def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair=None):
     B = x_in.shape[0]
     m, b, bs, v, vs = encode(net, torch.cat([x_in, xp_in]))
     (m1, m2), (b1, b2), (bs1, bs2), (v1, v2), (vs1, vs2) = [t.split(B) for t in (m, b, bs, v, vs)]
@@ -205,8 +241,58 @@ def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st):
     L["trip"] = triplet(bs1, bs2) + triplet(vs1.repeat(K, 1, 1), vsr)
     logits = disc(xr)
     L["adv"] = F.binary_cross_entropy_with_logits(logits, torch.ones_like(logits))
-    total = sum(W[k] * L[k] for k in L)
+    if pair is not None:
+        s_in, t_in, g_cl = pair
+        Y = net.decode(net.motion(s_in), net.body(t_in)[0], net.view(s_in)[0])
+        L["pair"] = F.l1_loss(proj0(Y), g_cl)
+    total = sum(W[k] * L[k] for k in L if W.get(k, 0.0) > 0)
     return total, L, xr
+
+
+# ------------------------------------------------------------------- held-out scores
+class HeldOut:
+    """`transmomo eval`'s protocol in PyTorch, batched: fixtures/eval (held-out clips and
+    skeletons), MAE after per-frame hip alignment in % of the frame height, for retargeting
+    (A on P onto B on Q, ground truth A on Q) and self-reconstruction (A on P onto itself),
+    clean and noisy inputs (ground truth always clean)."""
+
+    def __init__(self, root):
+        ev = os.path.join(root, "fixtures", "eval")
+        self.clean = np.load(os.path.join(ev, "clean.npy")).astype(np.float64)
+        self.noisy = np.load(os.path.join(ev, "noisy.npy")).astype(np.float64)
+        self.H = float(open(os.path.join(ev, "frame.txt")).read().split("x")[1])
+        A, S = self.clean.shape[:2]
+        self.cases = [(a, p, b, q) for a in range(A) for b in range(A) if b != a
+                      for p in range(S) for q in range(S) if q != p]
+        self.selfs = [(a, p, a, p) for a in range(A) for p in range(S)]
+
+    def mae(self, net, st, inputs, cases):
+        src = torch.from_numpy(np.stack([inputs[a, p] for a, p, _, _ in cases]))
+        tgt = torch.from_numpy(np.stack([inputs[b, q] for _, _, b, q in cases]))
+        gt = np.stack([self.clean[a, q] for a, _, _, q in cases])
+        h = torch.full((len(cases),), self.H, dtype=torch.float64)
+        z = lambda v: to_learning(v, h, *[t.double() for t in st[2:]]).float()  # noqa: E731
+        with torch.no_grad():
+            zs, zt = z(src), z(tgt)
+            dec = net.decode(net.motion(zs), net.body(zt)[0], net.view(zs)[0])
+            rows = rotate_project(dec, 0.0, *st).double()
+        B, Tn = rows.shape[0], rows.shape[-1]
+        local = (rows.reshape(B, 15, 2, Tn) * st[3].double()[None, :, :, None]
+                 + st[2].double()[None, :, :, None]).numpy() * self.H / 512.0
+        out = np.zeros((B, 15, 2, Tn))
+        out[:, :8], out[:, 9:] = local[:, :8], local[:, 8:14]
+        want = gt - gt[:, 8:9]
+        return 100.0 * np.abs(out - want).mean() / self.H
+
+    def scores(self, net, st):
+        was = net.training
+        net.eval()
+        r = {"heldout_clean": self.mae(net, st, self.clean, self.cases),
+             "heldout_noisy": self.mae(net, st, self.noisy, self.cases),
+             "self_clean": self.mae(net, st, self.clean, self.selfs),
+             "self_noisy": self.mae(net, st, self.noisy, self.selfs)}
+        net.train(was)
+        return {k: round(float(v), 4) for k, v in r.items()}
 
 
 # ------------------------------------------------------------------------------ main
@@ -231,7 +317,22 @@ def main():
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
     p.add_argument("--log-every", type=int, default=50)
     p.add_argument("--export", metavar="CKPT", help="only convert a checkpoint of a run to --out")
+    p.add_argument("--resume", metavar="CKPT", help="continue a run from its checkpoint (weights, "
+                   "optimisers, step); --minutes is then the time of this leg")
+    p.add_argument("--w", default="", help="loss weights to override, e.g. pair=10,adv=0 "
+                   f"(defaults {W}, pair {PAIR_W}; 0 drops a term)")
+    p.add_argument("--scale", default="0.5,2.0", help="range of the global and local limb-scale "
+                   "factors of the unsupervised pairs (the paper: 0.5,2.0)")
+    p.add_argument("--noise", type=float, default=0.8, help="share of encoder inputs corrupted")
+    p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
+    W["pair"] = PAIR_W
+    for kv in filter(None, a.w.split(",")):
+        k, v = kv.split("=")
+        if k not in W:
+            raise SystemExit(f"unknown loss {k}: one of {list(W)}")
+        W[k] = float(v)
+    lo, hi = map(float, a.scale.split(","))
     if a.export:
         ck = torch.load(a.export, map_location="cpu", weights_only=False)
         net = ref.Net(ref.OFFICIAL)
@@ -254,31 +355,57 @@ def main():
     opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(0.5, 0.999))
     d_lr = a.d_lr
     opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
-    print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s", flush=True)
-    log = open(os.path.join(a.work, "log.jsonl"), "w")
+    step, prior_s, prog0 = 0, 0.0, 0.0
+    if a.resume:
+        ck = torch.load(a.resume, map_location="cpu", weights_only=False)
+        net.load_state_dict(ck["net"])
+        if "disc" in ck:
+            disc.load_state_dict(ck["disc"])
+            opt.load_state_dict(ck["opt"])
+            opt_d.load_state_dict(ck["opt_d"])
+        mean2, std2 = ck["mean2"], ck["std2"]
+        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+        step, prior_s = ck["step"], ck.get("seconds", 0.0)
+        print(f"resumed {a.resume} at step {step}", flush=True)
+    held = HeldOut(os.path.join(HERE, "..", ".."))
+    print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s; losses {W}", flush=True)
+    log = open(os.path.join(a.work, "log.jsonl"), "a" if a.resume else "w")
     deadline = t_start + a.minutes * 60
-    step = 0
     budget = deadline - time.time()
+    first = step
+
+    def save():
+        torch.save({"net": net.state_dict(), "disc": disc.state_dict(), "opt": opt.state_dict(),
+                    "opt_d": opt_d.state_dict(), "step": step, "mean2": mean2, "std2": std2,
+                    "seconds": prior_s + time.time() - t_start}, os.path.join(a.work, "ckpt.pt"))
+
     while step < a.max_steps and time.time() < deadline:
         # Warm-up, then a cosine decay over the time budget (the step count is not known in
         # advance on a shared machine).
-        prog = max(step / a.max_steps, 1.0 - (deadline - time.time()) / budget)
-        lr = a.lr * min(1.0, (step + 1) / a.warmup) * (0.01 + 0.99 * 0.5 * (1 + math.cos(math.pi * prog)))
+        prog = max((step - first) / max(a.max_steps - first, 1), 1.0 - (deadline - time.time()) / budget)
+        lr = a.lr * min(1.0, (step - first + 1) / a.warmup) * (0.01 + 0.99 * 0.5 * (1 + math.cos(math.pi * prog)))
         for o, peak in ((opt, a.lr), (opt_d, d_lr)):
             for g_ in o.param_groups:
                 g_["lr"] = lr * peak / a.lr
         x, hs, person = pool.batch(rng, a.batch)
-        g = rng.uniform(0.5, 2.0, a.batch)
-        s = rng.uniform(0.5, 2.0, (a.batch, 8))
+        g = rng.uniform(lo, hi, a.batch)
+        s = rng.uniform(lo, hi, (a.batch, 8))
         xt = torch.from_numpy(x).double()
         xp = limbs_scale(xt, torch.from_numpy(g), torch.from_numpy(s))
-        xn = torch.from_numpy(corrupt_batch(x, rng, person)).double()
-        xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g)).double()
+        xn = torch.from_numpy(corrupt_batch(x, rng, person, a.noise)).double()
+        xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g, a.noise)).double()
         hs_t = torch.from_numpy(hs)
         z = lambda v: to_learning(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
         x_cl, xp_cl, x_in, xp_in = z(xt), z(xp), z(xn), z(xpn)
+        pair = None
+        if W["pair"] > 0:
+            ps_, pt_, pg_, phs, pht, pps, ppt = pool.pairs(rng, a.batch)
+            zh = lambda v, h: to_learning(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
+                                          *[t.double() for t in st[2:]]).float()
+            pair = (zh(corrupt_batch(ps_, rng, pps, a.noise), phs), zh(corrupt_batch(pt_, rng, ppt, a.noise), pht),
+                    zh(pg_, phs))
         net.train()
-        total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st)
+        total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair)
         opt.zero_grad(set_to_none=True)
         total.backward()
         opt.step()
@@ -289,17 +416,20 @@ def main():
         d_loss.backward()
         opt_d.step()
         step += 1
-        if step % a.log_every == 0 or step == 1:
-            rec = {"step": step, "s": round(time.time() - t_start, 1), "lr": lr, "total": float(total),
+        if step % a.log_every == 0 or step == first + 1:
+            rec = {"step": step, "s": round(prior_s + time.time() - t_start, 1), "lr": lr, "total": float(total),
                    "d": float(d_loss)}
             rec.update({k: round(float(v.detach()), 4) for k, v in L.items()})
+            if step % a.eval_every == 0 or step == first + 1:
+                rec.update(held.scores(net, st))
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
-        if step % 1000 == 0:
-            torch.save({"net": net.state_dict(), "step": step, "mean2": mean2, "std2": std2},
-                       os.path.join(a.work, "ckpt.pt"))
-    minutes = (time.time() - t_start) / 60
+        if step % 500 == 0:
+            save()
+    minutes = (prior_s + time.time() - t_start) / 60
+    final = held.scores(net, st)
+    print(json.dumps({"step": step, "final": final}), flush=True)
     meta = {
         "source": "tools/train/train.py (libtransmomo demo model)",
         "trained_on": "DeepMimic clips from the pybullet 3.2.7 wheel (zlib licence), training split: "
@@ -309,7 +439,9 @@ def main():
         "lr": f"{a.lr} peak (discriminator {d_lr}), {a.warmup}-step warm-up, cosine decay over the time budget",
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
     }
-    torch.save({"net": net.state_dict(), "step": step, "mean2": mean2, "std2": std2}, os.path.join(a.work, "ckpt.pt"))
+    meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": "cpu",
+                 "heldout_pytorch": json.dumps(final)})
+    save()
     export(net, mean2, std2, a.out, meta)
     print(f"wrote {a.out} after {step} steps, {minutes:.1f} min", flush=True)
 

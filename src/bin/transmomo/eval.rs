@@ -5,6 +5,7 @@
 //! `frame.txt` (`WxH`). A case is source = clip A on skeleton P, target = clip B on
 //! skeleton Q, ground truth = clip A on skeleton Q, for all A ≠ B and P ≠ Q; the noisy
 //! variant reads its inputs from `noisy.npy` and its ground truth from `clean.npy`.
+#![forbid(unsafe_code)]
 
 use transmomo::pipeline::{Options, Units};
 use transmomo::skeleton::{self, HIP, JOINTS};

@@ -10,6 +10,7 @@
 //! Without `--model` the bundled demo model (`models/demo_f16.safetensors`, compiled into
 //! the binary) runs.
 //! Bad input gets a one-line error on stderr and exit code 1 (2 for usage errors).
+#![forbid(unsafe_code)]
 
 mod eval;
 mod npy;

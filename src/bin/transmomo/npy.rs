@@ -1,5 +1,6 @@
 //! Reading and writing the `.npy` files of the official tools: float32 or float64 arrays,
 //! either byte order, C or Fortran order. Output is always little-endian float32, C order.
+#![forbid(unsafe_code)]
 
 use std::fmt;
 

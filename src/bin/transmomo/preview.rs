@@ -1,5 +1,6 @@
 //! Animated SVG previews: stick figures side by side, played by the browser itself (SMIL
 //! `<animate>` on polyline points; no script, no dependency).
+#![forbid(unsafe_code)]
 
 use std::fmt::Write;
 
