@@ -49,6 +49,9 @@ impl fmt::Display for Name {
 pub enum Error {
     /// The bytes are not a well-formed safetensors file (truncated, bad header, bad offsets).
     InvalidFile(&'static str),
+    /// The header entry of tensor `name` is malformed (dtype, shape, or data offsets that
+    /// disagree with them): the file is invalid, and this says where.
+    InvalidEntry { name: Name, reason: &'static str },
     /// A tensor the model needs is absent from the file.
     MissingTensor(Name),
     /// A tensor is present but has the wrong dtype, rank or shape for the architecture.
@@ -78,6 +81,9 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::InvalidFile(why) => write!(f, "invalid safetensors file: {why}"),
+            Error::InvalidEntry { name, reason } => {
+                write!(f, "invalid safetensors file: tensor `{name}`: {reason}")
+            }
             Error::MissingTensor(name) => write!(f, "missing tensor `{name}`"),
             Error::BadTensor { name, reason } => write!(f, "tensor `{name}`: {reason}"),
             Error::BadMetadata { key, reason } => write!(f, "metadata `{key}`: {reason}"),
@@ -113,6 +119,17 @@ pub(crate) fn check_len(slice_len: usize, expected: usize, what: &'static str) -
     } else {
         Err(Error::InvalidShape(what))
     }
+}
+
+/// The element count of a shape, or [`Error::InvalidArgument`] where the product overflows
+/// (a hostile batch or group size must not wrap into a plausible length).
+pub(crate) fn elems(dims: &[usize]) -> Result<usize> {
+    dims.iter()
+        .try_fold(1usize, |a, &d| a.checked_mul(d))
+        .filter(|&n| n <= isize::MAX as usize / 4)
+        .ok_or(Error::InvalidArgument(
+            "size overflows (batch or group too large)",
+        ))
 }
 
 /// Fails with [`Error::NonFinite`] if any value is NaN or infinite.

@@ -36,9 +36,10 @@ pub enum Units {
 /// How to run [`Model::retarget_pixels`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// Height in pixels of the source's frame (its scale is `512 / height`).
+    /// Height in pixels of the source's frame (its scale is `512 / height`), within
+    /// [`FRAME_HEIGHT_RANGE`](crate::skeleton::FRAME_HEIGHT_RANGE) (1 to 1e6).
     pub source_height: f64,
-    /// Height in pixels of the target's frame.
+    /// Height in pixels of the target's frame, in the same range.
     pub target_height: f64,
     /// Units of the output.
     pub units: Units,
@@ -373,6 +374,9 @@ impl<S: AsRef<[f32]>> Model<S> {
                 }
             }
         }
+        // Finite inputs and in-range options can still overflow f32 (joints far outside any
+        // frame): say so instead of returning infinities.
+        check_finite(out, "output (inputs too large for f32 at this frame scale)")?;
         Ok(n)
     }
 }

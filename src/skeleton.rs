@@ -5,7 +5,7 @@
 
 #![forbid(unsafe_code)]
 
-use crate::error::{check_finite, check_len, Error, Result};
+use crate::error::{check_finite, check_len, elems, Error, Result};
 
 /// Joints per skeleton (the first 15 of OpenPose BODY_25).
 pub const JOINTS: usize = 15;
@@ -98,11 +98,18 @@ fn stat_col(dims: usize, c: usize) -> usize {
     }
 }
 
+/// Smallest and largest frame height accepted, in pixels: every real frame (a thumbnail to
+/// a gigapixel scan) fits, and the scale `512 / height` keeps every intermediate finite in
+/// `f32` for joints inside a frame of that size.
+pub const FRAME_HEIGHT_RANGE: (f64, f64) = (1.0, 1.0e6);
+
 /// The official frame scale: `512 / frame_height` (`pad_to_height` in the official code).
+/// Heights outside [`FRAME_HEIGHT_RANGE`] are refused.
 pub fn unit_for_height(height: f64) -> Result<f64> {
-    if !(height.is_finite() && height > 0.0) {
+    let (lo, hi) = FRAME_HEIGHT_RANGE;
+    if !(height.is_finite() && (lo..=hi).contains(&height)) {
         return Err(Error::InvalidArgument(
-            "frame height must be positive and finite",
+            "frame height must be finite and within 1 to 1e6 pixels",
         ));
     }
     Ok(512.0 / height)
@@ -139,7 +146,7 @@ pub fn preprocess_prefix(
     }
     check_len(
         raw.len(),
-        JOINTS * 2 * raw_frames,
+        elems(&[JOINTS, 2, raw_frames])?,
         "raw sequence must be (15, 2, frames)",
     )?;
     check_len(
@@ -196,14 +203,21 @@ pub fn postprocess(
     if dims != 2 && dims != 3 {
         return Err(Error::InvalidArgument("dims must be 2 or 3"));
     }
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
     check_len(
         learn.len(),
-        dims * JOINTS * frames,
+        elems(&[dims, JOINTS, frames])?,
         "learning-space input must be (15*dims, frames)",
     )?;
+    check_finite(learn, "learning-space input")?;
+    if !start[..dims].iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite("start"));
+    }
     check_len(
         out.len(),
-        dims * JOINTS * frames,
+        elems(&[dims, JOINTS, frames])?,
         "joint output must be (15, dims, frames)",
     )?;
     if !(div.is_finite() && div != 0.0) {
@@ -231,9 +245,12 @@ pub fn postprocess(
 
 /// `x` is `(15, dims, frames)` and `out` the same size.
 fn check_same_shape(x: &[f32], dims: usize, frames: usize, out: &[f32]) -> Result<()> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
     check_len(
         x.len(),
-        JOINTS * dims * frames,
+        elems(&[JOINTS, dims, frames])?,
         "sequence must be (15, dims, frames)",
     )?;
     check_len(out.len(), x.len(), "output must match the input")
@@ -281,7 +298,7 @@ pub fn scale_limbs(
 pub fn limb_lengths_2d(x: &[f32], frames: usize) -> Result<[f64; 8]> {
     check_len(
         x.len(),
-        JOINTS * 2 * frames,
+        elems(&[JOINTS, 2, frames])?,
         "sequence must be (15, 2, frames)",
     )?;
     if frames == 0 {
@@ -333,7 +350,7 @@ pub fn limb_norm(
 pub fn limb_lengths_quantile_2d(x: &[f32], frames: usize, q: f64) -> Result<[f64; 8]> {
     check_len(
         x.len(),
-        JOINTS * 2 * frames,
+        elems(&[JOINTS, 2, frames])?,
         "sequence must be (15, 2, frames)",
     )?;
     if frames == 0 {
@@ -428,7 +445,13 @@ pub fn limb_norm_robust(
     out: &mut [f32],
     scratch: &mut [f32],
 ) -> Result<()> {
-    let (ns, nt) = (JOINTS * 2 * source_frames, JOINTS * 2 * target_frames);
+    if source_frames == 0 || target_frames == 0 {
+        return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+    }
+    let (ns, nt) = (
+        elems(&[JOINTS, 2, source_frames])?,
+        elems(&[JOINTS, 2, target_frames])?,
+    );
     check_len(
         scratch.len(),
         ns.max(nt),
@@ -463,12 +486,12 @@ pub fn global_norm(
 ) -> Result<()> {
     check_len(
         source.len(),
-        JOINTS * 2 * source_frames,
+        elems(&[JOINTS, 2, source_frames])?,
         "source must be (15, 2, frames)",
     )?;
     check_len(
         target.len(),
-        JOINTS * 2 * target_frames,
+        elems(&[JOINTS, 2, target_frames])?,
         "target must be (15, 2, frames)",
     )?;
     check_len(out.len(), source.len(), "output must match the source")?;

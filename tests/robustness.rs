@@ -345,6 +345,127 @@ fn bad_arguments_are_errors() {
     ));
 }
 
+/// The defects of issue 15, each as a C user found it, from Rust.
+#[test]
+fn hostile_sizes_counts_and_values_are_errors_not_panics() {
+    use transmomo::skeleton;
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    // A group whose workspace size overflows, and the run with it.
+    let huge = (1usize << 61) + 1;
+    assert!(matches!(
+        m.retarget_grouped_workspace_len(64, 64, huge),
+        Err(Error::InvalidLength { .. })
+    ));
+    let (x, xb) = (c.get("x"), c.get("x_body"));
+    let mut out = vec![0f32; 3 * 30 * 64];
+    let mut ws = vec![0f32; m.retarget_grouped_workspace_len(64, 40, 1).unwrap()];
+    assert!(m
+        .retarget_grouped(&x, &xb, 3, 64, 40, &mut out, &mut ws, huge)
+        .is_err());
+    // A batch whose element count wraps.
+    let wrap = usize::MAX / 30 + 2;
+    assert!(m
+        .retarget(&x, &xb, wrap, 64, 40, &mut out, &mut ws)
+        .is_err());
+    // Zero frames (and radius 0) in the array ops.
+    let mut none: [f32; 0] = [];
+    assert!(skeleton::median_filter(&[], 2, 0, 0, &mut none).is_err());
+    assert!(skeleton::scale_limbs(&[], 2, 0, 1.0, &[1.0; 8], &mut none).is_err());
+    let src = c.get("p_eq64_src");
+    let mut o = vec![0f32; src.len()];
+    let mut scratch = vec![0f32; src.len()];
+    assert!(skeleton::limb_norm_robust(&[], 0, &src, 64, 3, 0.9, &mut none, &mut scratch).is_err());
+    assert!(skeleton::limb_norm_robust(&src, 64, &[], 0, 3, 0.9, &mut o, &mut scratch).is_err());
+    // postprocess refuses NaN/Inf anywhere in its input and in `start`, and zero frames.
+    let learn = vec![0.1f32; 45 * 8];
+    let mut world = vec![0f32; 45 * 8];
+    for dims in [2, 3] {
+        let n = 15 * dims * 8;
+        for pos in [0, n / 2, n - 1] {
+            for bad in [f32::NAN, f32::INFINITY] {
+                let mut l = learn[..n].to_vec();
+                l[pos] = bad;
+                assert!(matches!(
+                    skeleton::postprocess(&l, dims, 8, [0.0; 3], 1.0, m.stats(), &mut world[..n]),
+                    Err(Error::NonFinite(_))
+                ));
+            }
+        }
+        assert!(matches!(
+            skeleton::postprocess(
+                &learn[..n],
+                dims,
+                8,
+                [f64::NAN, 0.0, 0.0],
+                1.0,
+                m.stats(),
+                &mut world[..n]
+            ),
+            Err(Error::NonFinite(_))
+        ));
+        assert!(skeleton::postprocess(&[], dims, 0, [0.0; 3], 1.0, m.stats(), &mut []).is_err());
+    }
+    // Frame heights outside 1..1e6 pixels, which made non-finite outputs.
+    let mut pws = vec![0f32; 1 << 22];
+    for (sh, th, units, angles) in [
+        (1e-300, 512.0, Units::Official, None),
+        (512.0, 1e-300, Units::Official, None),
+        (512.0, 1e300, Units::Target, Some([0.1, 0.0, 0.3])),
+        (0.5, 512.0, Units::Source, None),
+        (2e6, 512.0, Units::Source, None),
+    ] {
+        let opts = Options {
+            source_height: sh,
+            target_height: th,
+            units,
+            angles,
+            ..Options::default()
+        };
+        assert!(
+            matches!(
+                m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut pws),
+                Err(Error::InvalidArgument(_))
+            ),
+            "heights {sh} {th} accepted"
+        );
+    }
+}
+
+/// A tensor whose data offsets disagree with its shape is named in the error.
+#[test]
+fn a_malformed_tensor_entry_is_named() {
+    let bytes = fixture("official_f16");
+    let key = b"\"decoder.model.12.weight\"";
+    let hlen = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
+    let header = std::str::from_utf8(&bytes[8..8 + hlen])
+        .unwrap()
+        .to_string();
+    let at = header.find(std::str::from_utf8(key).unwrap()).unwrap();
+    let shape_at = at
+        + header[at..]
+            .find("\"shape\":[45,128,7]")
+            .expect("shape as written");
+    let mut h = header.clone();
+    h.replace_range(
+        shape_at..shape_at + "\"shape\":[45,128,7]".len(),
+        "\"shape\":[45,128,8]",
+    );
+    let mut c = Vec::new();
+    c.extend_from_slice(&(h.len() as u64).to_le_bytes());
+    c.extend_from_slice(h.as_bytes());
+    c.extend_from_slice(&bytes[8 + hlen..]);
+    let e = load_err(&c);
+    assert!(matches!(e, Error::InvalidEntry { .. }), "{e:?}");
+    assert!(e.to_string().contains("decoder.model.12.weight"), "{e}");
+}
+
+fn load_err(bytes: &[u8]) -> Error {
+    storage_len(bytes)
+        .and_then(|n| Model::load(bytes, vec![0f32; n]).map(|_| ()))
+        .unwrap_err()
+}
+
 #[test]
 fn every_length_from_1_to_130_runs_and_keeps_the_source_length() {
     let m = model("official_f16");

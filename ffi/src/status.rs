@@ -47,7 +47,7 @@ impl From<tm::Error> for tm_status {
     fn from(e: tm::Error) -> Self {
         use tm::Error as E;
         match e {
-            E::InvalidFile(_) => tm_status::TM_INVALID_FILE,
+            E::InvalidFile(_) | E::InvalidEntry { .. } => tm_status::TM_INVALID_FILE,
             E::MissingTensor(_) => tm_status::TM_MISSING_TENSOR,
             E::BadTensor { .. } => tm_status::TM_BAD_TENSOR,
             E::BadMetadata { .. } => tm_status::TM_BAD_METADATA,

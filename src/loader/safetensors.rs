@@ -111,8 +111,19 @@ pub struct SafeTensors<'a> {
     data: &'a [u8],
 }
 
+/// Parses the entry of tensor `name`; a malformed one is an [`Error::InvalidEntry`] naming it.
+fn parse_entry<'a>(c: &mut Cursor<'_>, data: &'a [u8], name: &str) -> Result<TensorView<'a>> {
+    parse_entry_of(c, data).map_err(|e| match e {
+        Error::InvalidFile(reason) => Error::InvalidEntry {
+            name: Name::new(name),
+            reason,
+        },
+        e => e,
+    })
+}
+
 /// Parses one tensor entry `{"dtype":..,"shape":[..],"data_offsets":[b,e]}` after its key.
-fn parse_entry<'a>(c: &mut Cursor<'_>, data: &'a [u8]) -> Result<TensorView<'a>> {
+fn parse_entry_of<'a>(c: &mut Cursor<'_>, data: &'a [u8]) -> Result<TensorView<'a>> {
     let mut dtype = None;
     let mut shape = [0usize; MAX_RANK];
     let mut rank = None;
@@ -240,7 +251,7 @@ impl<'a> SafeTensors<'a> {
                     if f(key, &mut probe)? {
                         return Ok(true);
                     }
-                    parse_entry(&mut c, self.data)?;
+                    parse_entry(&mut c, self.data, key)?;
                 }
                 if c.eat(b'}') {
                     break;
@@ -258,7 +269,7 @@ impl<'a> SafeTensors<'a> {
     pub fn for_each(&self, mut f: impl FnMut(&str, TensorView<'a>) -> Result<()>) -> Result<()> {
         let data = self.data;
         self.walk(|key, c| {
-            f(key, parse_entry(c, data)?)?;
+            f(key, parse_entry(c, data, key)?)?;
             Ok(false)
         })?;
         Ok(())
@@ -270,7 +281,7 @@ impl<'a> SafeTensors<'a> {
         let data = self.data;
         self.walk(|key, c| {
             if key == name {
-                found = Some(parse_entry(c, data)?);
+                found = Some(parse_entry(c, data, key)?);
                 Ok(true)
             } else {
                 Ok(false)

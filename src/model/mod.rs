@@ -10,7 +10,7 @@
 pub mod arch;
 pub mod tasks;
 
-use crate::error::{check_finite, check_len, Error, Name, Result};
+use crate::error::{check_finite, check_len, elems, Error, Name, Result};
 use crate::kernels::generic::{conv1d, conv1d_up2, global_pool, pool2_in_place};
 use crate::kernels::{packed, ConvShape, Isa, Pool};
 use crate::loader::SafeTensors;
@@ -512,7 +512,13 @@ impl<S: AsRef<[f32]>> Model<S> {
             .max(a.motion.max_act(fs))
             .max(a.view.max_act(fs))
             .max(a.decoder.max_act(lm));
-        Ok(group * (per_item + 2 * act))
+        group
+            .checked_mul(per_item + 2 * act)
+            .filter(|&n| n <= isize::MAX as usize / 4)
+            .ok_or(Error::InvalidLength {
+                frames: frames_src,
+                reason: "the workspace of so large a group overflows",
+            })
     }
 
     /// [`Model::retarget`] running `group` items through each layer together, so a batch
@@ -537,7 +543,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
         check_len(
             out.len(),
-            batch * LEARN_2D * frames_src,
+            elems(&[batch, LEARN_2D, frames_src])?,
             "output must be (batch, 30, frames)",
         )?;
         let (fs, ft) = (frames_src, frames_tgt);
@@ -687,7 +693,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         if batch == 0 {
             return Err(Error::InvalidArgument("batch must be at least 1"));
         }
-        check_len(x.len(), batch * LEARN_2D * frames, what)?;
+        check_len(x.len(), elems(&[batch, LEARN_2D, frames])?, what)?;
         check_finite(x, what)
     }
 
@@ -705,7 +711,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(x, batch, frames, "input must be (batch, 30, frames)")?;
         check_len(
             out.len(),
-            batch * c * len,
+            elems(&[batch, c, len])?,
             "code sequence output must be (batch, channels, code_len)",
         )?;
         check_ws(ws, self.encode_workspace_len(part, frames)?)?;
@@ -757,7 +763,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let len = self.code_len(part, frames)?;
         check_len(
             code.len(),
-            batch * c,
+            elems(&[batch, c])?,
             "pooled code output must be (batch, channels)",
         )?;
         self.encode_seq(part, x, batch, frames, seq, ws)?;
@@ -860,14 +866,22 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         check_len(
             motion.len(),
-            batch * cm * code_len,
+            elems(&[batch, cm, code_len])?,
             "motion code must be (batch, Cm, code_len)",
         )?;
-        check_len(body.len(), batch * cb, "body code must be (batch, Cb)")?;
-        check_len(view.len(), batch * cv, "view code must be (batch, Cv)")?;
+        check_len(
+            body.len(),
+            elems(&[batch, cb])?,
+            "body code must be (batch, Cb)",
+        )?;
+        check_len(
+            view.len(),
+            elems(&[batch, cv])?,
+            "view code must be (batch, Cv)",
+        )?;
         check_len(
             out.len(),
-            batch * LEARN_3D * frames,
+            elems(&[batch, LEARN_3D, frames])?,
             "decoded output must be (batch, 45, frames)",
         )?;
         for (v, what) in [
@@ -1030,7 +1044,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(c, batch, fc, "view input must be (batch, 30, frames)")?;
         check_len(
             out.len(),
-            batch * LEARN_3D * fa,
+            elems(&[batch, LEARN_3D, fa])?,
             "output must be (batch, 45, frames)",
         )?;
         check_ws(ws, needed)?;
@@ -1079,7 +1093,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
         check_len(
             out.len(),
-            batch * LEARN_2D * frames_src,
+            elems(&[batch, LEARN_2D, frames_src])?,
             "output must be (batch, 30, frames)",
         )?;
         let (dec, rest) = ws.split_at_mut(LEARN_3D * frames_src);
@@ -1138,7 +1152,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
         check_len(
             out.len(),
-            batch * LEARN_2D * frames_src,
+            elems(&[batch, LEARN_2D, frames_src])?,
             "output must be (batch, 30, frames)",
         )?;
         let (fs, ft) = (frames_src, frames_tgt);

@@ -27,6 +27,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bvh  # noqa: E402
 import deepmimic as dm  # noqa: E402
 
 FRAME = (1920, 1080)
@@ -35,6 +36,10 @@ PERSON_FRACTION = 0.65  # base skeleton's standing height / frame height
 SEEDS = {"train": 1001, "test": 2002, "cameras": 3003, "noise": 4004}
 NOISE = {"sigma": 0.01, "outlier_rate": 1 / 16, "outlier_len": (1, 4), "outlier_mag": (0.1, 0.3)}
 LIMB_RANGE = (0.75, 1.35)
+# The BVH take held out of training; its evaluation family (fixtures/eval/cmu) uses windows
+# of it as clips.
+HELD_OUT_BVH = ["01_03"]
+BVH_WINDOWS = [120, 360, 600, 840]
 GLOBAL_RANGE = (0.85, 1.2)
 
 
@@ -91,6 +96,62 @@ def eval_set():
     return clean, noisy, manifest
 
 
+def bvh_height(x):
+    """Standing nose-to-ankle height (metres) of a BVH take: the 95th percentile over frames."""
+    return float(np.percentile(x[:, 0, 1] - x[:, [11, 14], 1].min(1), 95))
+
+
+def eval_set_bvh():
+    """The second family: windows of the held-out CMU take on the held-out skeletons, the
+    same protocol, cameras and noise as `eval_set`."""
+    name = HELD_OUT_BVH[0]
+    path = next(p for n, p, _ in bvh.clips() if n == name)
+    base = bvh.load(path)
+    fac, glob = skeletons("test")
+    rng = np.random.default_rng(SEEDS["cameras"] + 1)
+    cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, math.radians(15))) for _ in BVH_WINDOWS]
+    h = bvh_height(base)
+    ppm = PERSON_FRACTION * FRAME[1] / h
+    clean = np.zeros((len(BVH_WINDOWS), len(glob), dm.J, 2, T_EVAL), np.float32)
+    persons = np.zeros(len(glob))
+    for p in range(len(glob)):
+        x = bvh.scale_skeleton(base, fac[p], glob[p])
+        persons[p] = ppm * bvh_height(x)
+        for a, (t0, (yaw, pitch)) in enumerate(zip(BVH_WINDOWS, cams)):
+            w = base[t0:t0 + T_EVAL]
+            centre = w[:, 8].mean(0)
+            centre[1] = 0.45 * h + w[..., 1].min()
+            clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, FRAME)
+    nrng = np.random.default_rng(SEEDS["noise"] + 1)
+    noisy = np.zeros_like(clean)
+    for a in range(clean.shape[0]):
+        for p in range(clean.shape[1]):
+            noisy[a, p] = dm.corrupt(clean[a, p], nrng, persons[p], **NOISE)
+    manifest = {
+        "protocol": "source = window A on skeleton P, target = window B on skeleton Q (B's camera), "
+                    "ground truth = window A on skeleton Q (A's camera); all A != B, P != Q",
+        "take": name, "windows_start_frame_30fps": BVH_WINDOWS,
+        "skeletons": [{"limb_factors": dict(zip(dm.GROUPS, map(float, f))), "global": float(g)}
+                      for f, g in zip(fac, glob)],
+        "cameras": [{"yaw_deg": math.degrees(y), "pitch_deg": math.degrees(p)} for y, p in cams],
+        "frames": T_EVAL, "fps": dm.FPS, "frame": list(FRAME), "noise": NOISE,
+        "source": "CMU motion capture take 01_03 (cgspeed BVH) from Debian's assimp-testmodels; "
+                  "see tools/motion/LICENSE-mocap.md",
+    }
+    return clean, noisy, manifest
+
+
+def write_set(out, clean, noisy, manifest):
+    os.makedirs(out, exist_ok=True)
+    np.save(os.path.join(out, "clean.npy"), clean)
+    np.save(os.path.join(out, "noisy.npy"), noisy)
+    with open(os.path.join(out, "frame.txt"), "w") as f:
+        f.write(f"{FRAME[0]}x{FRAME[1]}\n")
+    with open(os.path.join(out, "manifest.json"), "w") as f:
+        json.dump(manifest, f, indent=1)
+        f.write("\n")
+
+
 def examples(out):
     """The README's demo pair: a dance on a short skeleton (1280x720 camera) and a walk on a
     long-legged one (1440x1080 camera), both held out from training."""
@@ -111,18 +172,11 @@ def main():
     p.add_argument("--out", default=os.path.join(root, "fixtures", "eval"))
     p.add_argument("--examples", default=os.path.join(root, "examples", "data"))
     a = p.parse_args()
-    os.makedirs(a.out, exist_ok=True)
-    clean, noisy, manifest = eval_set()
-    np.save(os.path.join(a.out, "clean.npy"), clean)
-    np.save(os.path.join(a.out, "noisy.npy"), noisy)
-    with open(os.path.join(a.out, "frame.txt"), "w") as f:
-        f.write(f"{FRAME[0]}x{FRAME[1]}\n")
-    with open(os.path.join(a.out, "manifest.json"), "w") as f:
-        json.dump(manifest, f, indent=1)
-        f.write("\n")
+    write_set(a.out, *eval_set())
+    write_set(os.path.join(a.out, "cmu"), *eval_set_bvh())
     os.makedirs(a.examples, exist_ok=True)
     examples(a.examples)
-    print(f"wrote {a.out} ({clean.shape}) and {a.examples}", file=sys.stderr)
+    print(f"wrote {a.out}, {a.out}/cmu and {a.examples}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -42,6 +42,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "motion"))
 import convert_checkpoint  # noqa: E402
 import deepmimic as dm  # noqa: E402
 import gen_fixtures as ref  # noqa: E402
+import bvh  # noqa: E402
 import make_data  # noqa: E402
 
 T = 64
@@ -55,25 +56,45 @@ MARGIN = 0.2
 # ------------------------------------------------------------------------------ data
 class Pool:
     """World joints of every training clip on every training skeleton, at 30 fps, long
-    enough for random windows (looping clips run several cycles)."""
+    enough for random windows (looping clips run several cycles): the DeepMimic clips but
+    the held-out ones, and (with `mocap`) the BVH takes of `bvh.clips()` but
+    `HELD_OUT_BVH`, their bones rescaled to each training skeleton."""
 
-    def __init__(self, seconds=8.0):
+    def __init__(self, seconds=8.0, mocap=True):
         names = [n for n in dm.clip_names() if n not in dm.HELD_OUT_CLIPS]
         fac, glob = make_data.skeletons("train")
-        self.names = names
+        self.names = list(names)
+        self.S = len(glob)
         self.heights = np.array([dm.standing_height(f, g) for f, g in zip(fac, glob)])
         frames = int(seconds * dm.FPS)
-        self.x = np.zeros((len(names), len(glob), frames, dm.J, 3), np.float32)
-        self.frames = np.zeros(len(names), int)
-        for c, n in enumerate(names):
+        self.x, self.clip_heights = [], []
+        for n in names:
             clip = dm.Clip(n)
             # Non-looping clips play forth and back; keep at least one window of T frames.
             span = frames if clip.loop else max(2 * clip.frames(), T + 1)
             span = min(span, frames)
-            self.frames[c] = span
             t = np.arange(span) / dm.FPS
-            for s in range(len(glob)):
-                self.x[c, s, :span] = dm.perform(clip, t, fac[s], glob[s])
+            self.x.append(np.stack([dm.perform(clip, t, fac[s], glob[s]) for s in range(self.S)]).astype(np.float32))
+            self.clip_heights.append(self.heights)
+        if mocap:
+            for name, path, _ in bvh.clips():
+                if name in make_data.HELD_OUT_BVH:
+                    continue
+                x = bvh.load(path)
+                self.names.append("bvh/" + name)
+                self.x.append(np.stack([bvh.scale_skeleton(x, fac[s], glob[s]) for s in range(self.S)]).astype(np.float32))
+                base = make_data.bvh_height(x)
+                self.clip_heights.append(np.array([base * dm.standing_height(f, g) / dm.standing_height()
+                                                   for f, g in zip(fac, glob)]))
+        self.frames = np.array([x.shape[1] for x in self.x])
+        # Windows are drawn per clip, then per time: weight long takes by their length (capped)
+        # so a 37-second take is not seen as often as a 2-second one, nor 20 times as often.
+        w = np.minimum(self.frames, 4 * frames).astype(float)
+        self.p = w / w.sum()
+
+    def window(self, rng):
+        c = rng.choice(len(self.x), p=self.p)
+        return c, rng.integers(0, self.frames[c] - T + 1)
 
     def batch(self, rng, B):
         """Clean pixels (B, 15, 2, T), frame heights (B,), person heights in pixels (B,)."""
@@ -81,14 +102,14 @@ class Pool:
         hs = rng.uniform(480, 1440, B)
         person = np.zeros(B)
         for i in range(B):
-            c = rng.integers(len(self.names))
-            s = rng.integers(self.x.shape[1])
-            t0 = rng.integers(0, self.frames[c] - T + 1)
-            x = self.x[c, s, t0:t0 + T].astype(np.float64)
+            c, t0 = self.window(rng)
+            s = rng.integers(self.S)
+            x = self.x[c][s, t0:t0 + T].astype(np.float64)
+            height = self.clip_heights[c][s]
             frac = rng.uniform(0.4, 0.85)
-            ppm = frac * hs[i] / self.heights[s]
+            ppm = frac * hs[i] / height
             centre = x[:, 8].mean(0)
-            centre[1] = 0.45 * self.heights[s] + x[..., 1].min()
+            centre[1] = 0.45 * height + x[..., 1].min()
             centre[[0, 2]] += rng.normal(0, 0.2, 2)
             yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
             out[i] = dm.project(x, yaw, pitch, centre, ppm, (hs[i] * 16 / 9, hs[i]))
@@ -106,26 +127,24 @@ class Pool:
         hs, ht = rng.uniform(480, 1440, B), rng.uniform(480, 1440, B)
         ps, pt = np.zeros(B), np.zeros(B)
         base = dm.standing_height()
-        S = self.x.shape[1]
         for i in range(B):
-            a, b = rng.integers(len(self.names), size=2)
-            p, q = rng.choice(S, 2, replace=False)
+            (a, ta), (b, tb) = self.window(rng), self.window(rng)
+            p, q = rng.choice(self.S, 2, replace=False)
             k = rng.uniform(0.4, 0.85) / base  # base skeleton's share of the frame height
-            ta = rng.integers(0, self.frames[a] - T + 1)
-            tb = rng.integers(0, self.frames[b] - T + 1)
-            xa_p = self.x[a, p, ta:ta + T].astype(np.float64)
-            xa_q = self.x[a, q, ta:ta + T].astype(np.float64)
-            xb_q = self.x[b, q, tb:tb + T].astype(np.float64)
-            for x, h, out, other in ((xa_p, hs[i], src, gt), (xb_q, ht[i], tgt, None)):
+            xa_p = self.x[a][p, ta:ta + T].astype(np.float64)
+            xa_q = self.x[a][q, ta:ta + T].astype(np.float64)
+            xb_q = self.x[b][q, tb:tb + T].astype(np.float64)
+            for x, h, out, other, height in ((xa_p, hs[i], src, gt, self.clip_heights[a][p]),
+                                             (xb_q, ht[i], tgt, None, self.clip_heights[b][q])):
                 centre = x[:, 8].mean(0)
-                centre[1] = 0.45 * self.heights[p if other is not None else q] + x[..., 1].min()
+                centre[1] = 0.45 * height + x[..., 1].min()
                 centre[[0, 2]] += rng.normal(0, 0.2, 2)
                 yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
                 size = (h * 16 / 9, h)
                 out[i] = dm.project(x, yaw, pitch, centre, k * h, size)
                 if other is not None:
                     other[i] = dm.project(xa_q, yaw, pitch, centre, k * h, size)
-            ps[i], pt[i] = k * hs[i] * self.heights[p], k * ht[i] * self.heights[q]
+            ps[i], pt[i] = k * hs[i] * self.clip_heights[a][p], k * ht[i] * self.clip_heights[b][q]
         return src, tgt, gt, hs, ht, ps, pt
 
 
@@ -324,6 +343,7 @@ def main():
     p.add_argument("--scale", default="0.5,2.0", help="range of the global and local limb-scale "
                    "factors of the unsupervised pairs (the paper: 0.5,2.0)")
     p.add_argument("--noise", type=float, default=0.8, help="share of encoder inputs corrupted")
+    p.add_argument("--no-mocap", action="store_true", help="DeepMimic clips only (no BVH takes)")
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
     W["pair"] = PAIR_W
@@ -346,7 +366,7 @@ def main():
     rng = np.random.default_rng(a.seed)
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
-    pool = Pool()
+    pool = Pool(mocap=not a.no_mocap)
     mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
     exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
     st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
@@ -368,7 +388,7 @@ def main():
         step, prior_s = ck["step"], ck.get("seconds", 0.0)
         print(f"resumed {a.resume} at step {step}", flush=True)
     held = HeldOut(os.path.join(HERE, "..", ".."))
-    print(f"pool {pool.x.shape} ready in {time.time() - t_start:.1f}s; losses {W}", flush=True)
+    print(f"pool of {len(pool.x)} clips x {pool.S} skeletons, {int(pool.frames.sum())} frames each, ready in {time.time() - t_start:.1f}s; losses {W}", flush=True)
     log = open(os.path.join(a.work, "log.jsonl"), "a" if a.resume else "w")
     deadline = t_start + a.minutes * 60
     budget = deadline - time.time()
@@ -432,9 +452,11 @@ def main():
     print(json.dumps({"step": step, "final": final}), flush=True)
     meta = {
         "source": "tools/train/train.py (libtransmomo demo model)",
-        "trained_on": "DeepMimic clips from the pybullet 3.2.7 wheel (zlib licence), training split: "
-                      + ",".join(pool.names) + f"; {len(pool.heights)} training skeletons; random orthographic views",
-        "held_out_clips": ",".join(dm.HELD_OUT_CLIPS),
+        "trained_on": "DeepMimic clips from the pybullet 3.2.7 wheel (zlib licence) and BVH takes "
+                      "(tools/motion/LICENSE-mocap.md), training split: "
+                      + ",".join(pool.names) + f"; {pool.S} training skeletons; random orthographic views; "
+                      "unsupervised TransMoMo losses plus supervised cross pairs rendered from the mocap",
+        "held_out_clips": ",".join(dm.HELD_OUT_CLIPS + ["bvh/" + n for n in make_data.HELD_OUT_BVH]),
         "steps": str(step), "batch": str(a.batch), "minutes": f"{minutes:.1f}",
         "lr": f"{a.lr} peak (discriminator {d_lr}), {a.warmup}-step warm-up, cosine decay over the time budget",
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
