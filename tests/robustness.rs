@@ -345,6 +345,149 @@ fn bad_arguments_are_errors() {
     ));
 }
 
+/// A workspace filled with a sentinel NaN payload: after a run, the last element that no
+/// longer holds it is the furthest offset the run wrote.
+const SENTINEL: u32 = 0x7fc0_5a5a;
+
+fn sentinel_ws(n: usize) -> Vec<f32> {
+    vec![f32::from_bits(SENTINEL); n]
+}
+
+fn high_water(ws: &[f32]) -> usize {
+    ws.iter()
+        .rposition(|v| v.to_bits() != SENTINEL)
+        .map_or(0, |i| i + 1)
+}
+
+/// Every size query is the exact high-water mark of its run: the furthest workspace offset
+/// a run writes equals the declared size, for every op, batch and length class (an inflated
+/// or a short query fails here).
+#[test]
+fn workspace_sizes_are_the_runs_high_water_marks() {
+    for name in ["official_f16", "small_f32"] {
+        let m = model(name);
+        let c = Cases::new(name);
+        let (x, xb) = (c.get("x"), c.get("x_body"));
+        let check = |what: &str, declared: usize, used: usize| {
+            assert_eq!(
+                used, declared,
+                "{name}: {what}: declared {declared}, a run reaches {used}"
+            );
+        };
+        for batch in [1, 3] {
+            for part in [Part::Motion, Part::Body, Part::View] {
+                let n = m.encode_workspace_len(part, 64).unwrap();
+                let mut ws = sentinel_ws(n);
+                let cc = m.code_channels(part);
+                let l = m.code_len(part, 64).unwrap();
+                let (mut code, mut seq) = (vec![0.0; batch * cc], vec![0.0; batch * cc * l]);
+                let xs = &x[..batch * 30 * 64];
+                match part {
+                    Part::Motion => m.encode_motion(xs, batch, 64, &mut seq, &mut ws).unwrap(),
+                    Part::Body => m
+                        .encode_body(xs, batch, 64, &mut code, &mut seq, &mut ws)
+                        .unwrap(),
+                    Part::View => m
+                        .encode_view(xs, batch, 64, &mut code, &mut seq, &mut ws)
+                        .unwrap(),
+                    Part::Decoder => unreachable!(),
+                }
+                check(
+                    &format!("encode {part:?} batch {batch}"),
+                    n,
+                    high_water(&ws),
+                );
+            }
+            let n = m.retarget_workspace_len(64, 40).unwrap();
+            let mut ws = sentinel_ws(n);
+            let mut r = vec![0.0; batch * 30 * 64];
+            m.retarget(
+                &x[..batch * 1920],
+                &xb[..batch * 1200],
+                batch,
+                64,
+                40,
+                &mut r,
+                &mut ws,
+            )
+            .unwrap();
+            check(&format!("retarget batch {batch}"), n, high_water(&ws));
+            for group in 1..=3 {
+                let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
+                let mut ws = sentinel_ws(n);
+                m.retarget_grouped(
+                    &x[..batch * 1920],
+                    &xb[..batch * 1200],
+                    batch,
+                    64,
+                    40,
+                    &mut r,
+                    &mut ws,
+                    group,
+                )
+                .unwrap();
+                // A group larger than the batch leaves its last slots unused: the size is
+                // exact for full groups.
+                if group <= batch {
+                    check(
+                        &format!("grouped {group} batch {batch}"),
+                        n,
+                        high_water(&ws),
+                    );
+                }
+            }
+        }
+        let src = c.get("p_eq64_src");
+        for angles in [None, Some([0.1, 0.0, 0.2])] {
+            for (ts, tt) in [(64, 64), (1, 64), (23, 40), (37, 64), (64, 7), (130, 24)] {
+                let opts = Options {
+                    angles,
+                    ..Options::default()
+                };
+                let s = cyc(&src, 64, ts);
+                let t = cyc(&src, 64, tt);
+                let n = m.pipeline_workspace_len(ts, tt, &opts).unwrap();
+                let mut ws = sentinel_ws(n);
+                let mut o = vec![0.0; 30 * ts];
+                m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
+                    .unwrap();
+                check(
+                    &format!("pixels {ts}<-{tt} angles {angles:?}"),
+                    n,
+                    high_water(&ws),
+                );
+                let n = m.source_workspace_len(ts, &opts).unwrap();
+                let mut body = vec![0.0; m.code_channels(Part::Body)];
+                let mut tws = vec![0.0; m.target_workspace_len(tt).unwrap()];
+                let info = m.encode_target(&t, tt, 512.0, &mut body, &mut tws).unwrap();
+                let mut ws = sentinel_ws(n);
+                m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
+                    .unwrap();
+                check(
+                    &format!("reused target {ts} angles {angles:?}"),
+                    n,
+                    high_water(&ws),
+                );
+                let n = m.target_workspace_len(tt).unwrap();
+                let mut ws = sentinel_ws(n);
+                m.encode_target(&t, tt, 512.0, &mut body, &mut ws).unwrap();
+                check(&format!("encode target {tt}"), n, high_water(&ws));
+            }
+        }
+    }
+}
+
+/// `(15, 2, n)` frames cycled from a `(15, 2, t)` sequence.
+fn cyc(x: &[f32], t: usize, n: usize) -> Vec<f32> {
+    let mut out = vec![0.0; 30 * n];
+    for r in 0..30 {
+        for f in 0..n {
+            out[r * n + f] = x[r * t + f % t];
+        }
+    }
+    out
+}
+
 /// The defects of issue 15, each as a C user found it, from Rust.
 #[test]
 fn hostile_sizes_counts_and_values_are_errors_not_panics() {

@@ -17,6 +17,8 @@ export TRANSMOMO_EXPECT_ISA="${best:-generic}"
 
 echo "== cargo test (default features: std)"
 TRANSMOMO_REQUIRE_ISA="$req" cargo test --release
+echo "== cargo test --features checked-kernels: every microkernel address bounds-checked"
+TRANSMOMO_REQUIRE_ISA="$req" cargo test --release --features checked-kernels
 echo "== benches: each criterion benchmark run once"
 cargo test --release --benches
 echo "== cargo test --no-default-features --features alloc"

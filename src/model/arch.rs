@@ -128,11 +128,23 @@ impl Net {
         self.walk(frames, |_, _, _| ())
     }
 
-    /// Largest activation (`channels × length`) of any layer, before pooling.
-    pub(crate) fn max_act(&self, frames: usize) -> usize {
-        let mut m = 0;
-        self.walk(frames, |l, _, lc| m = m.max(l.cout * lc));
-        m
+    /// The two ping-pong activation buffers (`f32`s): layers 0, 2, 4, ... write the first,
+    /// layers 1, 3, ... the second; each is the largest output (`channels × length`, before
+    /// pooling) written to it. Their sum is exactly what a run of the stack touches.
+    pub(crate) fn ping_pong(&self, frames: usize) -> (usize, usize) {
+        let (mut even, mut odd, mut i) = (0, 0, 0);
+        self.walk(frames, |l, _, lc| {
+            let m = if i % 2 == 0 { &mut even } else { &mut odd };
+            *m = (*m).max(l.cout * lc);
+            i += 1;
+        });
+        (even, odd)
+    }
+
+    /// Scratch of one run of the stack: both ping-pong buffers.
+    pub(crate) fn act_len(&self, frames: usize) -> usize {
+        let (a, b) = self.ping_pong(frames);
+        a + b
     }
 
     /// Fewest input frames the network can take.

@@ -414,9 +414,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
         threads: usize,
     ) {
-        let act = net.max_act(frames);
-        let (p, rest) = ws.split_at_mut(act);
-        let q = &mut rest[..act];
+        let (pe, po) = net.ping_pong(frames);
+        let (p, rest) = ws.split_at_mut(pe);
+        let q = &mut rest[..po];
         let mut len = frames;
         let mut in_p = false; // where the current input lives: x (first layer), p or q
         for (i, l) in net.layers().iter().enumerate() {
@@ -453,9 +453,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) {
-        let act = n * net.max_act(frames);
-        let (p, rest) = ws.split_at_mut(act);
-        let q = &mut rest[..act];
+        let (pe, po) = net.ping_pong(frames);
+        let (p, rest) = ws.split_at_mut(n * pe);
+        let q = &mut rest[..n * po];
         let mut len = frames;
         let mut in_p = false;
         for (i, l) in net.layers().iter().enumerate() {
@@ -508,12 +508,12 @@ impl<S: AsRef<[f32]>> Model<S> {
             cb * (lb + 1) + cm * lm + cv * (lv + 1) + a.decoder.in_channels() * lm + LEARN_3D * fs;
         let act = a
             .body
-            .max_act(ft)
-            .max(a.motion.max_act(fs))
-            .max(a.view.max_act(fs))
-            .max(a.decoder.max_act(lm));
+            .act_len(ft)
+            .max(a.motion.act_len(fs))
+            .max(a.view.act_len(fs))
+            .max(a.decoder.act_len(lm));
         group
-            .checked_mul(per_item + 2 * act)
+            .checked_mul(per_item + act)
             .filter(|&n| n <= isize::MAX as usize / 4)
             .ok_or(Error::InvalidLength {
                 frames: frames_src,
@@ -680,7 +680,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("the decoder is not an encoder"));
         }
         self.code_len(part, frames)?;
-        Ok(2 * self.encoder(part).max_act(frames))
+        Ok(self.encoder(part).act_len(frames))
     }
 
     fn check_batch_input(
@@ -814,7 +814,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// Workspace of [`Model::decode`] for a motion code of `code_len`.
     pub fn decode_workspace_len(&self, code_len: usize) -> Result<usize> {
         self.decoded_len(code_len)?;
-        Ok(self.arch.decoder.in_channels() * code_len + 2 * self.arch.decoder.max_act(code_len))
+        Ok(self.arch.decoder.in_channels() * code_len + self.arch.decoder.act_len(code_len))
     }
 
     /// Decodes one item: `motion` `(Cm, L)`, pooled `body` `(Cb)` and `view` `(Cv)`.

@@ -118,8 +118,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.encode_workspace_len(Part::Motion, fs)?
                 .max(self.encode_workspace_len(Part::View, fs)?),
             dec.in_channels() * lm,
-            dec.max_act(lm),
-            dec.max_act(lm),
+            dec.ping_pong(lm).0,
+            dec.ping_pong(lm).1,
         ];
         let mut off = [0; 9];
         let mut next = 0;
