@@ -748,6 +748,91 @@ static void test_tasks(void) {
   tm_model_free(m);
 }
 
+/* tm_model_init_static: the model in caller memory, no allocation at all; same numbers as
+ * tm_model_new; exact allocation counts of tm_model_new and tm_target_new. */
+static void test_static_model(void) {
+  char path[640], msg[256];
+  size_t len, need = 0, ws_size = 0, frames = 0;
+  unsigned char *bytes, *mem, *raw;
+  tm_model *m = NULL, *heap = NULL;
+  tm_target *t = NULL;
+  tm_options opt;
+  tt_cases c;
+  float *src, *tgt, *want, out[1920];
+  void *ws;
+  long before;
+  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  if (!bytes) exit(2);
+  tt_check(tm_model_storage_size(bytes, len, &need) == TM_OK && need > 0, "static: storage size");
+  tt_check(tm_model_storage_size(bytes, 10, &need) == TM_INVALID_FILE, "static: size of a bad file");
+  tt_check(tm_model_storage_size(bytes, len, &need) == TM_OK, "static: size again");
+  raw = (unsigned char *)malloc(need + TM_MODEL_ALIGN);
+  mem = raw + ((TM_MODEL_ALIGN - (uintptr_t)raw % TM_MODEL_ALIGN) % TM_MODEL_ALIGN);
+  tt_check(tm_model_init_static(bytes, len, mem, need - 1, msg, sizeof msg, &m) == TM_BUFFER_TOO_SMALL && !m,
+           "static: short memory");
+  tt_check(tm_model_init_static(bytes, len, mem + 4, need, msg, sizeof msg, &m) == TM_MISALIGNED && !m,
+           "static: misaligned memory");
+  tt_check(tm_model_init_static(bytes, len, NULL, need, msg, sizeof msg, &m) == TM_NULL_PARAMETER,
+           "static: null memory");
+  tt_check(tm_model_init_static(bytes, 100, mem, need, msg, sizeof msg, &m) == TM_INVALID_FILE && msg[0],
+           "static: bad file with a message");
+  before = ALLOCS();
+  tt_check(tm_model_init_static(bytes, len, mem, need, msg, sizeof msg, &m) == TM_OK && m, "static: init");
+#ifdef TT_COUNT_ALLOC
+  tt_check(ALLOCS() == before, "static: tm_model_init_static allocates nothing");
+  before = ALLOCS();
+  tt_check(tm_model_new(bytes, len, msg, sizeof msg, &heap) == TM_OK, "static: heap model");
+  tt_check(ALLOCS() - before == 2, "tm_model_new allocates exactly twice, as documented");
+  before = ALLOCS();
+  tt_check(tm_model_new(bytes, 100, msg, sizeof msg, &heap) != TM_OK, "static: failed load");
+  tt_check(ALLOCS() == before, "a failed tm_model_new allocates nothing");
+#else
+  (void)before;
+  tt_check(tm_model_new(bytes, len, msg, sizeof msg, &heap) == TM_OK, "static: heap model");
+#endif
+  free(bytes);
+  open_cases(&c, "official_f16");
+  src = get(&c, "p_eq64_src", NULL);
+  tgt = get(&c, "p_eq64_tgt", NULL);
+  want = get(&c, "p_eq64_out", NULL);
+  tm_options_default(&opt);
+  opt.source_height = 720.0; /* as the fixture's case `eq64` */
+  opt.target_height = 1080.0;
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &opt, &ws_size) == TM_OK, "static: ws size");
+  ws = malloc(ws_size);
+  tt_check(RUN(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, out, 1920, ws, ws_size, &frames)) == TM_OK,
+           "static: retarget");
+  tt_close("static model vs fixture", out, want, 1920, 1e-3);
+  {
+    float out2[1920];
+    tt_check(RUN(tm_retarget_pixels(heap, src, 64, tgt, 64, &opt, out2, 1920, ws, ws_size, &frames)) == TM_OK,
+             "heap: retarget");
+    tt_check(memcmp(out, out2, sizeof out) == 0, "static and heap models give identical results");
+  }
+  {
+    size_t tws = 0;
+    void *w;
+    tt_check(tm_target_workspace_size(m, 64, &tws) == TM_OK, "static: target ws");
+    w = malloc(tws);
+    before = ALLOCS();
+    tt_check(tm_target_new(m, tgt, 64, 1080.0, w, tws, &t) == TM_OK, "static: target");
+#ifdef TT_COUNT_ALLOC
+    tt_check(ALLOCS() - before == 2, "tm_target_new allocates exactly twice, as documented");
+#endif
+    tm_target_free(t);
+    free(w);
+  }
+  free(ws);
+  free(src);
+  free(tgt);
+  free(want);
+  tt_cases_close(&c);
+  tm_model_free(m); /* frees nothing: the memory is ours */
+  tm_model_free(heap);
+  free(raw);
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -766,6 +851,7 @@ int main(int argc, char **argv) {
   test_errors();
   test_threads();
   test_tasks();
+  test_static_model();
 #ifdef TT_COUNT_ALLOC
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);

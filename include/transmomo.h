@@ -95,6 +95,9 @@
 // The view encoder.
 #define TM_PART_VIEW 2
 
+// Alignment (bytes) tm_model_init_static() needs of its memory.
+#define TM_MODEL_ALIGN 16
+
 // Most stages of a plan.
 #define TM_MAX_STAGES 16
 
@@ -243,7 +246,9 @@ tm_status tm_options_default(struct tm_options *options);
 // @param model_out   receives the new model on success; untouched on failure.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_FILE, TM_MISSING_TENSOR, TM_BAD_TENSOR,
 //         TM_BAD_METADATA or TM_ALLOCATION_FAILED.
-// Free with tm_model_free(). Allocates (once); no other call of this library does.
+// Free with tm_model_free(). Allocates twice (the handle and its weight storage, each
+// checked: TM_ALLOCATION_FAILED, never an abort); besides tm_target_new(), no other call of
+// this library allocates. To allocate nothing, see tm_model_init_static().
 //
 // # Safety
 // `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
@@ -252,6 +257,36 @@ tm_status tm_model_new(const uint8_t *bytes,
                        char *message,
                        size_t message_len,
                        struct tm_model **model_out);
+
+// tm_model_storage_size() :
+// Bytes of caller memory tm_model_init_static() needs for this weight file (the handle
+// and the weights, repacked), aligned to TM_MODEL_ALIGN.
+// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
+//
+// # Safety
+// `bytes` must point to `len` readable bytes; `size_out` writable.
+tm_status tm_model_storage_size(const uint8_t *bytes, size_t len, size_t *size_out);
+
+// tm_model_init_static() :
+// tm_model_new() in caller memory (zstd's initStatic): the model is built inside `memory`
+// (`memory_size` >= tm_model_storage_size() bytes, aligned to TM_MODEL_ALIGN) and nothing
+// is allocated, for engines with their own allocator and console builds. The model lives
+// as long as `memory` does: keep it alive and unchanged, and stop using the model before
+// reusing it. tm_model_free() on such a model frees nothing (it may be called or not).
+// @param model_out receives the model (it points into `memory`); untouched on failure.
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL or the statuses of
+//         tm_model_new().
+//
+// # Safety
+// `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
+// used otherwise while the model is in use; `message` as in tm_model_new().
+tm_status tm_model_init_static(const uint8_t *bytes,
+                               size_t len,
+                               void *memory,
+                               size_t memory_size,
+                               char *message,
+                               size_t message_len,
+                               struct tm_model **model_out);
 
 // tm_model_free() :
 // Frees a model from tm_model_new(). NULL is accepted and ignored. No call may be using the

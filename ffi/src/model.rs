@@ -8,7 +8,51 @@ use tm::{Model, Part};
 
 /// A loaded model (opaque). Immutable after `tm_model_new()`: share one between threads.
 pub struct tm_model {
-    pub(crate) inner: Model<Vec<f32>>,
+    pub(crate) inner: Model<Storage>,
+    /// Made by tm_model_init_static(): lives in the caller's memory, never freed here.
+    in_caller_memory: bool,
+}
+
+/// A model's weight storage: allocated by tm_model_new(), or the caller's memory.
+pub(crate) enum Storage {
+    Owned(Vec<f32>),
+    Caller(&'static mut [f32]),
+}
+
+impl AsRef<[f32]> for Storage {
+    fn as_ref(&self) -> &[f32] {
+        match self {
+            Storage::Owned(v) => v,
+            Storage::Caller(s) => s,
+        }
+    }
+}
+
+impl AsMut<[f32]> for Storage {
+    fn as_mut(&mut self) -> &mut [f32] {
+        match self {
+            Storage::Owned(v) => v,
+            Storage::Caller(s) => s,
+        }
+    }
+}
+
+/// Moves `v` to the heap, or TM_ALLOCATION_FAILED (where `Box::new` would abort the host).
+pub(crate) fn try_box<T>(v: T) -> Result<*mut T, tm_status> {
+    let layout = std::alloc::Layout::new::<T>();
+    if layout.size() == 0 {
+        return Ok(Box::into_raw(Box::new(v)));
+    }
+    // SAFETY: a non-zero-sized layout; the pointer is checked, then initialised with `v`,
+    // and has the layout `Box<T>` expects, so `Box::from_raw` may free it.
+    unsafe {
+        let p = std::alloc::alloc(layout).cast::<T>();
+        if p.is_null() {
+            return Err(tm_status::TM_ALLOCATION_FAILED);
+        }
+        p.write(v);
+        Ok(p)
+    }
 }
 
 /// A target performer encoded once (opaque): its body code, frame scale and first hip.
@@ -60,16 +104,28 @@ pub(crate) fn bytes(n: usize) -> usize {
     n * 4
 }
 
-fn write_message(buf: *mut c_char, len: usize, msg: &str) {
+/// Writes `msg` (formatted in place: nothing allocates) NUL-terminated into the caller's
+/// buffer, cut to fit.
+pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Display) {
     if buf.is_null() || len == 0 {
         return;
     }
-    let n = msg.len().min(len - 1);
-    // SAFETY: the caller promises `len` writable bytes at `buf` (documented).
-    unsafe {
-        std::ptr::copy_nonoverlapping(msg.as_ptr(), buf.cast::<u8>(), n);
-        *buf.add(n) = 0;
+    struct Cut<'a>(&'a mut [u8], usize);
+    impl std::fmt::Write for Cut<'_> {
+        fn write_str(&mut self, s: &str) -> std::fmt::Result {
+            let room = self.0.len() - 1 - self.1;
+            let n = s.len().min(room);
+            self.0[self.1..self.1 + n].copy_from_slice(&s.as_bytes()[..n]);
+            self.1 += n;
+            Ok(())
+        }
     }
+    // SAFETY: the caller promises `len` writable bytes at `buf` (documented).
+    let out = unsafe { std::slice::from_raw_parts_mut(buf.cast::<u8>(), len) };
+    let mut w = Cut(out, 0);
+    let _ = std::fmt::Write::write_fmt(&mut w, format_args!("{msg}"));
+    let end = w.1;
+    out[end] = 0;
 }
 
 /// tm_model_new() :
@@ -81,7 +137,9 @@ fn write_message(buf: *mut c_char, len: usize, msg: &str) {
 /// @param model_out   receives the new model on success; untouched on failure.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_FILE, TM_MISSING_TENSOR, TM_BAD_TENSOR,
 ///         TM_BAD_METADATA or TM_ALLOCATION_FAILED.
-/// Free with tm_model_free(). Allocates (once); no other call of this library does.
+/// Free with tm_model_free(). Allocates twice (the handle and its weight storage, each
+/// checked: TM_ALLOCATION_FAILED, never an abort); besides tm_target_new(), no other call of
+/// this library allocates. To allocate nothing, see tm_model_init_static().
 ///
 /// # Safety
 /// `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
@@ -100,7 +158,7 @@ pub unsafe extern "C" fn tm_model_new(
         // SAFETY: forwarded contract.
         let data = unsafe { slice(bytes, len) }?;
         let fail = |e: tm::Error| {
-            write_message(message, message_len, &e.to_string());
+            write_message(message, message_len, e);
             tm_status::from(e)
         };
         let n = tm::model::storage_len(data).map_err(fail)?;
@@ -109,10 +167,116 @@ pub unsafe extern "C" fn tm_model_new(
             .try_reserve_exact(n)
             .map_err(|_| tm_status::TM_ALLOCATION_FAILED)?;
         storage.resize(n, 0.0f32);
-        let inner = Model::load(data, storage).map_err(fail)?;
-        let boxed = Box::new(tm_model { inner });
+        let inner = Model::load(data, Storage::Owned(storage)).map_err(fail)?;
+        let p = try_box(tm_model {
+            inner,
+            in_caller_memory: false,
+        })?;
         // SAFETY: checked non-null above.
-        unsafe { put(model_out, Box::into_raw(boxed)) }
+        unsafe { put(model_out, p) }
+    })
+}
+
+/// Where a model placed in caller memory starts: the handle, then its weights.
+fn static_layout(data: &[u8]) -> Result<(usize, usize), tm_status> {
+    let n = tm::model::storage_len(data)?;
+    let head = std::mem::size_of::<tm_model>().next_multiple_of(std::mem::align_of::<f32>());
+    let total = n
+        .checked_mul(4)
+        .and_then(|b| b.checked_add(head))
+        .ok_or(tm_status::TM_INVALID_FILE)?;
+    Ok((head, total))
+}
+
+/// tm_model_storage_size() :
+/// Bytes of caller memory tm_model_init_static() needs for this weight file (the handle
+/// and the weights, repacked), aligned to TM_MODEL_ALIGN.
+/// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
+///
+/// # Safety
+/// `bytes` must point to `len` readable bytes; `size_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_storage_size(
+    bytes: *const u8,
+    len: usize,
+    size_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let data = unsafe { slice(bytes, len) }?;
+        let (_, total) = static_layout(data)?;
+        // SAFETY: forwarded contract.
+        unsafe { put(size_out, total) }
+    })
+}
+
+/// Alignment (bytes) tm_model_init_static() needs of its memory.
+pub const TM_MODEL_ALIGN: usize = 16;
+
+/// tm_model_init_static() :
+/// tm_model_new() in caller memory (zstd's initStatic): the model is built inside `memory`
+/// (`memory_size` >= tm_model_storage_size() bytes, aligned to TM_MODEL_ALIGN) and nothing
+/// is allocated, for engines with their own allocator and console builds. The model lives
+/// as long as `memory` does: keep it alive and unchanged, and stop using the model before
+/// reusing it. tm_model_free() on such a model frees nothing (it may be called or not).
+/// @param model_out receives the model (it points into `memory`); untouched on failure.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL or the statuses of
+///         tm_model_new().
+///
+/// # Safety
+/// `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
+/// used otherwise while the model is in use; `message` as in tm_model_new().
+#[no_mangle]
+pub unsafe extern "C" fn tm_model_init_static(
+    bytes: *const u8,
+    len: usize,
+    memory: *mut c_void,
+    memory_size: usize,
+    message: *mut c_char,
+    message_len: usize,
+    model_out: *mut *mut tm_model,
+) -> tm_status {
+    guard(|| {
+        if model_out.is_null() || memory.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        if !(memory as usize).is_multiple_of(TM_MODEL_ALIGN.max(std::mem::align_of::<tm_model>())) {
+            return Err(tm_status::TM_MISALIGNED);
+        }
+        // SAFETY: forwarded contract.
+        let data = unsafe { slice(bytes, len) }?;
+        let fail = |e: tm::Error| {
+            write_message(message, message_len, e);
+            tm_status::from(e)
+        };
+        let (head, total) = static_layout(data).inspect_err(|_| {
+            if let Err(e) = tm::model::storage_len(data) {
+                write_message(message, message_len, e);
+            }
+        })?;
+        if memory_size < total {
+            return Err(tm_status::TM_BUFFER_TOO_SMALL);
+        }
+        // SAFETY: `memory` holds `total` writable bytes (checked) that the caller lends for
+        // the model's life; the weights start `head` bytes in, f32-aligned (`head` is a
+        // multiple of 4 and `memory` is 16-aligned), and do not overlap the handle.
+        let storage: &'static mut [f32] = unsafe {
+            std::slice::from_raw_parts_mut(
+                memory.cast::<u8>().add(head).cast::<f32>(),
+                (total - head) / 4,
+            )
+        };
+        storage.fill(0.0);
+        let inner = Model::load(data, Storage::Caller(storage)).map_err(fail)?;
+        let p = memory.cast::<tm_model>();
+        // SAFETY: aligned for tm_model (checked) and `head >= size_of::<tm_model>()` bytes.
+        unsafe {
+            p.write(tm_model {
+                inner,
+                in_caller_memory: true,
+            });
+            put(model_out, p)
+        }
     })
 }
 
@@ -126,8 +290,14 @@ pub unsafe extern "C" fn tm_model_new(
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_free(model: *mut tm_model) {
     if !model.is_null() {
-        // SAFETY: the caller passes a live model from tm_model_new(), freed once.
-        let _ = std::panic::catch_unwind(|| drop(unsafe { Box::from_raw(model) }));
+        // SAFETY: the caller passes a live model from tm_model_new() (freed once) or from
+        // tm_model_init_static() (whose memory is the caller's: nothing to free or drop,
+        // as its storage borrows that memory).
+        let _ = std::panic::catch_unwind(|| unsafe {
+            if !(*model).in_caller_memory {
+                drop(Box::from_raw(model))
+            }
+        });
     }
 }
 
@@ -191,7 +361,7 @@ pub unsafe extern "C" fn tm_model_isa(
 fn query(
     model: *const tm_model,
     out: *mut usize,
-    f: impl FnOnce(&Model<Vec<f32>>) -> tm::Result<usize>,
+    f: impl FnOnce(&Model<Storage>) -> tm::Result<usize>,
 ) -> tm_status {
     guard(|| {
         // SAFETY: the exported callers document a live model and a writable `out`.
@@ -422,7 +592,8 @@ pub unsafe extern "C" fn tm_source_workspace_size(
 /// pixels from a frame `height` pixels high; its body code is pooled over the whole clip.
 /// @param workspace   tm_target_workspace_size() bytes, 4-byte aligned.
 /// @param target_out  receives the new target on success.
-/// @return TM_OK or an error status. Allocates the (small) handle; free with tm_target_free().
+/// @return TM_OK or an error status. Allocates twice (the handle and its body code, each
+/// checked); free with tm_target_free().
 ///
 /// # Safety
 /// `model` live; `target` readable for `30*frames` floats; `workspace` writable for
@@ -454,12 +625,9 @@ pub unsafe extern "C" fn tm_target_new(
         body.resize(cb, 0.0);
         let info = m.encode_target(x, frames, height, &mut body, ws)?;
         // SAFETY: checked non-null above.
-        unsafe {
-            put(
-                target_out,
-                Box::into_raw(Box::new(tm_target { body, info })),
-            )
-        }
+        let p = try_box(tm_target { body, info })?;
+        // SAFETY: checked non-null above.
+        unsafe { put(target_out, p) }
     })
 }
 

@@ -9,7 +9,7 @@ use crate::tm_options;
 use std::ffi::c_void;
 use tm::{Model, Part};
 
-type M = Model<Vec<f32>>;
+type M = Model<crate::model::Storage>;
 
 /// The first `needed` floats of an output of capacity `len`.
 ///
