@@ -504,6 +504,10 @@ static void test_errors(void) {
   for (k = 0; k < 40; k++) tt_check(tm_status_str(k) != NULL && strlen(tm_status_str(k)) > 0, "status str");
   tt_check(strcmp(tm_status_str(TM_OK), "ok") == 0, "ok string");
   tt_check(strcmp(tm_status_str(1000), "unknown status") == 0, "unknown string");
+  /* Every status the header declares has its own message (none falls to "unknown"). */
+  for (k = TM_OK; k <= TM_MISSING_JOINT; k++)
+    tt_check(strcmp(tm_status_str(k), "unknown status") != 0, "every declared status has a message");
+  tt_check(strcmp(tm_status_str(TM_MISSING_JOINT + 1), "unknown status") == 0, "past the last status");
   /* freeing NULL is fine */
   tm_model_free(NULL);
   tm_target_free(NULL);

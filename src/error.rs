@@ -72,6 +72,9 @@ pub enum Error {
     InvalidLength { frames: usize, reason: &'static str },
     /// Any other argument out of its range.
     InvalidArgument(&'static str),
+    /// A joint is below the confidence threshold in every frame of a detector track
+    /// (`joint` in SPEC.md order): it cannot be filled from the clip.
+    MissingJoint { joint: usize },
 }
 
 /// Shorthand used throughout the crate.
@@ -105,6 +108,14 @@ impl fmt::Display for Error {
                 write!(f, "invalid sequence length {frames}: {reason}")
             }
             Error::InvalidArgument(why) => write!(f, "invalid argument: {why}"),
+            Error::MissingJoint { joint } => write!(
+                f,
+                "joint {joint} ({}) is below the confidence threshold in every frame",
+                crate::skeleton::JOINT_NAMES
+                    .get(*joint)
+                    .copied()
+                    .unwrap_or("?")
+            ),
         }
     }
 }

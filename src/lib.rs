@@ -50,6 +50,7 @@ extern crate alloc;
 
 mod error;
 pub mod geometry;
+pub mod input;
 pub mod kernels;
 pub mod loader;
 pub mod model;

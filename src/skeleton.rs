@@ -11,6 +11,24 @@ use crate::error::{check_finite, check_len, elems, Error, Result};
 pub const JOINTS: usize = 15;
 /// The root joint (MidHip).
 pub const HIP: usize = 8;
+/// The joints' names, OpenPose BODY_25's first 15.
+pub const JOINT_NAMES: [&str; JOINTS] = [
+    "Nose",
+    "Neck",
+    "RShoulder",
+    "RElbow",
+    "RWrist",
+    "LShoulder",
+    "LElbow",
+    "LWrist",
+    "MidHip",
+    "RHip",
+    "RKnee",
+    "RAnkle",
+    "LHip",
+    "LKnee",
+    "LAnkle",
+];
 /// Channels of the 2D learning space: 14 local joints and the hip velocity, x and y each.
 pub const LEARN_2D: usize = 2 * JOINTS;
 /// Channels of the network output: the same 15 rows with horizontal, depth, vertical.

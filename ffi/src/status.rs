@@ -41,6 +41,8 @@ pub enum tm_status {
     TM_PANIC = 14,
     /// Memory for a handle could not be allocated (only `_new` functions allocate).
     TM_ALLOCATION_FAILED = 15,
+    /// A joint of a detector track is below the confidence threshold in every frame.
+    TM_MISSING_JOINT = 16,
 }
 
 impl From<tm::Error> for tm_status {
@@ -58,6 +60,7 @@ impl From<tm::Error> for tm_status {
             E::SequenceTooShort { .. } => tm_status::TM_SEQUENCE_TOO_SHORT,
             E::InvalidLength { .. } => tm_status::TM_INVALID_LENGTH,
             E::InvalidArgument(_) => tm_status::TM_INVALID_ARGUMENT,
+            E::MissingJoint { .. } => tm_status::TM_MISSING_JOINT,
         }
     }
 }
@@ -67,24 +70,56 @@ impl From<tm::Error> for tm_status {
 ///         ones give "unknown status"). Never NULL; the caller must not free it.
 #[no_mangle]
 pub extern "C" fn tm_status_str(status: u32) -> *const c_char {
-    let s: &'static [u8] = match status {
-        0 => b"ok\0",
-        1 => b"a required pointer argument is NULL\0",
-        2 => b"invalid safetensors file\0",
-        3 => b"a tensor is missing from the weight file\0",
-        4 => b"a tensor has the wrong dtype or shape, or contains NaN/Inf\0",
-        5 => b"invalid metadata in the weight file\0",
-        6 => b"a buffer length does not match its shape\0",
-        7 => b"workspace too small\0",
-        8 => b"output buffer too small\0",
-        9 => b"input contains NaN or infinity\0",
-        10 => b"sequence too short\0",
-        11 => b"sequence length not supported by this operation\0",
-        12 => b"invalid argument\0",
-        13 => b"misaligned pointer\0",
-        14 => b"internal panic (please report)\0",
-        15 => b"allocation failed\0",
-        _ => b"unknown status\0",
-    };
-    s.as_ptr().cast()
+    tm_status::ALL
+        .iter()
+        .find(|&&s| s as u32 == status)
+        .map_or(c"unknown status", |s| s.message())
+        .as_ptr()
+}
+
+impl tm_status {
+    /// Every status, so that tm_status_str() maps numbers through the enum itself.
+    pub(crate) const ALL: [tm_status; 17] = [
+        tm_status::TM_OK,
+        tm_status::TM_NULL_PARAMETER,
+        tm_status::TM_INVALID_FILE,
+        tm_status::TM_MISSING_TENSOR,
+        tm_status::TM_BAD_TENSOR,
+        tm_status::TM_BAD_METADATA,
+        tm_status::TM_INVALID_SHAPE,
+        tm_status::TM_WORKSPACE_TOO_SMALL,
+        tm_status::TM_BUFFER_TOO_SMALL,
+        tm_status::TM_NON_FINITE,
+        tm_status::TM_SEQUENCE_TOO_SHORT,
+        tm_status::TM_INVALID_LENGTH,
+        tm_status::TM_INVALID_ARGUMENT,
+        tm_status::TM_MISALIGNED,
+        tm_status::TM_PANIC,
+        tm_status::TM_ALLOCATION_FAILED,
+        tm_status::TM_MISSING_JOINT,
+    ];
+
+    fn message(self) -> &'static std::ffi::CStr {
+        match self {
+            tm_status::TM_OK => c"ok",
+            tm_status::TM_NULL_PARAMETER => c"a required pointer argument is NULL",
+            tm_status::TM_INVALID_FILE => c"invalid safetensors file",
+            tm_status::TM_MISSING_TENSOR => c"a tensor is missing from the weight file",
+            tm_status::TM_BAD_TENSOR => {
+                c"a tensor has the wrong dtype or shape, or contains NaN/Inf"
+            }
+            tm_status::TM_BAD_METADATA => c"invalid metadata in the weight file",
+            tm_status::TM_INVALID_SHAPE => c"a buffer length does not match its shape",
+            tm_status::TM_WORKSPACE_TOO_SMALL => c"workspace too small",
+            tm_status::TM_BUFFER_TOO_SMALL => c"output buffer too small",
+            tm_status::TM_NON_FINITE => c"input contains NaN or infinity",
+            tm_status::TM_SEQUENCE_TOO_SHORT => c"sequence too short",
+            tm_status::TM_INVALID_LENGTH => c"sequence length not supported by this operation",
+            tm_status::TM_INVALID_ARGUMENT => c"invalid argument",
+            tm_status::TM_MISALIGNED => c"misaligned pointer",
+            tm_status::TM_PANIC => c"internal panic (please report)",
+            tm_status::TM_ALLOCATION_FAILED => c"allocation failed",
+            tm_status::TM_MISSING_JOINT => c"a joint is missing in every frame of the track",
+        }
+    }
 }

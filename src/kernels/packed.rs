@@ -579,7 +579,9 @@ mod tests {
     #[test]
     fn packed_convs_match_the_reference_on_every_isa() {
         let mut ran = 0;
-        for isa in Isa::available().filter(|&i| i != Isa::GENERIC) {
+        // GENERIC here is the packed path's portable microkernel (`run_tile`'s fallback,
+        // what a non-x86 target runs through these drivers), tested like the SIMD ones.
+        for isa in Isa::available() {
             std::println!("packed conv: testing {isa:?}");
             ran += 1;
             for &(cin, cout) in &[
@@ -788,6 +790,10 @@ mod tests {
                 assert!(Isa::from_name(r).is_some(), "required ISA {r} missing");
             }
         }
-        std::println!("packed conv: {ran} SIMD ISA(s) tested");
+        let skipped: std::vec::Vec<_> = crate::kernels::isa::NAMES
+            .iter()
+            .filter(|n| Isa::from_name(n).is_none())
+            .collect();
+        std::println!("packed conv: {ran} ISA(s) tested; not on this CPU: {skipped:?}");
     }
 }

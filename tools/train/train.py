@@ -112,7 +112,7 @@ class Pool:
             centre[1] = 0.45 * height + x[..., 1].min()
             centre[[0, 2]] += rng.normal(0, 0.2, 2)
             yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
-            out[i] = dm.project(x, yaw, pitch, centre, ppm, (hs[i] * 16 / 9, hs[i]))
+            out[i] = project(x, camera(yaw, pitch), centre, ppm, (hs[i] * 16 / 9, hs[i]))
             person[i] = frac * hs[i]
         return out, hs, person
 
@@ -141,11 +141,31 @@ class Pool:
                 centre[[0, 2]] += rng.normal(0, 0.2, 2)
                 yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
                 size = (h * 16 / 9, h)
-                out[i] = dm.project(x, yaw, pitch, centre, k * h, size)
+                ru = camera(yaw, pitch)
+                out[i] = project(x, ru, centre, k * h, size)
                 if other is not None:
-                    other[i] = dm.project(xa_q, yaw, pitch, centre, k * h, size)
+                    other[i] = project(xa_q, ru, centre, k * h, size)
             ps[i], pt[i] = k * hs[i] * self.clip_heights[a][p], k * ht[i] * self.clip_heights[b][q]
         return src, tgt, gt, hs, ht, ps, pt
+
+
+def camera(yaw, pitch):
+    """`deepmimic.camera` in closed form (its quaternion maths was a fifth of a step):
+    rows right and up of an orthographic camera, world y up, pitch > 0 looks down."""
+    cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+    rot = lambda v: np.array([v[0] * cy + v[2] * sy, v[1], -v[0] * sy + v[2] * cy])  # noqa: E731
+    f, u = rot((0.0, -sp, -cp)), rot((0.0, cp, -sp))
+    return np.stack([np.cross(f, u), u])
+
+
+def project(x, ru, centre, ppm, size):
+    """`deepmimic.project` with a camera basis from `camera`."""
+    w, h = size
+    uv = (x - centre) @ ru.T * ppm
+    px = np.empty(uv.shape)
+    px[..., 0] = w / 2 + uv[..., 0]
+    px[..., 1] = h / 2 - uv[..., 1]
+    return np.ascontiguousarray(px.transpose(1, 2, 0)).astype(np.float32)
 
 
 def corrupt_batch(x, rng, person, share=0.8):
@@ -244,27 +264,38 @@ def encode(net, x):
 
 
 def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair=None):
+    """Every loss term of one step; the terms whose weight is 0 are not computed. With
+    `pair` (noisy source, noisy target, clean ground truth), the pair's encoders and decoder
+    run in the same batched calls as the unsupervised terms'."""
     B = x_in.shape[0]
-    m, b, bs, v, vs = encode(net, torch.cat([x_in, xp_in]))
-    (m1, m2), (b1, b2), (bs1, bs2), (v1, v2), (vs1, vs2) = [t.split(B) for t in (m, b, bs, v, vs)]
-    Xall = net.decode(torch.cat([m1, m2, m1]), torch.cat([b1, b1, b2]), torch.cat([v1, v1, v2]))
-    X, Xc1, Xc2 = Xall.split(B)
+    on = lambda k: W.get(k, 0.0) > 0  # noqa: E731
+    ins = [x_in, xp_in] + (list(pair[:2]) if pair is not None else [])
+    m, b, bs, v, vs = encode(net, torch.cat(ins))
+    parts = [t.split(B) for t in (m, b, bs, v, vs)]
+    (m1, m2), (b1, b2), (bs1, bs2), (v1, v2), (vs1, vs2) = [p[:2] for p in parts]
+    codes = [[m1, m2, m1], [b1, b1, b2], [v1, v1, v2]]
+    if pair is not None:
+        # Motion and view of the pair's source (item 2), body of its target (item 3).
+        for c, extra in zip(codes, (parts[0][2], parts[1][3], parts[3][2])):
+            c.append(extra)
+    Xall = net.decode(*[torch.cat(c) for c in codes])
+    X, Xc1, Xc2 = Xall[:3 * B].split(B)
     proj0 = lambda Y: rotate_project(Y, 0.0, *st)  # noqa: E731
     L = {}
     L["rec"] = F.l1_loss(proj0(X), x_cl)
     L["crs"] = 0.5 * F.l1_loss(proj0(Xc1), x_cl) + 0.5 * F.l1_loss(proj0(Xc2), xp_cl)
-    xr = torch.cat([rotate_project(X, k * math.pi / (K + 1), *st) for k in range(1, K + 1)])
-    mr, br, bsr, vr, vsr = encode(net, xr)
-    L["inv"] = (F.l1_loss(m1, m2) + F.l1_loss(m1.repeat(K, 1, 1), mr) + F.l1_loss(b1.repeat(K, 1, 1), br)
-                + F.l1_loss(v1, v2))
-    L["trip"] = triplet(bs1, bs2) + triplet(vs1.repeat(K, 1, 1), vsr)
-    logits = disc(xr)
-    L["adv"] = F.binary_cross_entropy_with_logits(logits, torch.ones_like(logits))
     if pair is not None:
-        s_in, t_in, g_cl = pair
-        Y = net.decode(net.motion(s_in), net.body(t_in)[0], net.view(s_in)[0])
-        L["pair"] = F.l1_loss(proj0(Y), g_cl)
-    total = sum(W[k] * L[k] for k in L if W.get(k, 0.0) > 0)
+        L["pair"] = F.l1_loss(proj0(Xall[3 * B:]), pair[2])
+    xr = None
+    if on("inv") or on("trip") or on("adv"):
+        xr = torch.cat([rotate_project(X, k * math.pi / (K + 1), *st) for k in range(1, K + 1)])
+        mr, br, bsr, vr, vsr = encode(net, xr)
+        L["inv"] = (F.l1_loss(m1, m2) + F.l1_loss(m1.repeat(K, 1, 1), mr) + F.l1_loss(b1.repeat(K, 1, 1), br)
+                    + F.l1_loss(v1, v2))
+        L["trip"] = triplet(bs1, bs2) + triplet(vs1.repeat(K, 1, 1), vsr)
+        logits = disc(xr)
+        L["adv"] = F.binary_cross_entropy_with_logits(logits, torch.ones_like(logits))
+    total = sum(W[k] * L[k] for k in L if on(k))
     return total, L, xr
 
 
@@ -327,6 +358,7 @@ def main():
     p.add_argument("--batch", type=int, default=64)
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--warmup", type=int, default=200)
+    p.add_argument("--beta1", type=float, default=0.5, help="Adam beta1 of the autoencoder (the paper's 0.5)")
     # At the generator's rate the discriminator wins: its loss falls, the adversarial term
     # becomes the largest and the held-out error rises (seen in a 60-minute run at 1e-3).
     p.add_argument("--d-lr", type=float, default=1e-4, help="discriminator peak lr")
@@ -372,7 +404,7 @@ def main():
     st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
     net = ref.Net(ref.OFFICIAL)
     disc = Discriminator()
-    opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(0.5, 0.999))
+    opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(a.beta1, 0.999))
     d_lr = a.d_lr
     opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
     step, prior_s, prog0 = 0, 0.0, 0.0
@@ -429,12 +461,14 @@ def main():
         opt.zero_grad(set_to_none=True)
         total.backward()
         opt.step()
-        real, fake = disc(x_cl), disc(xr.detach())
-        d_loss = 0.5 * (F.binary_cross_entropy_with_logits(real, torch.ones_like(real))
-                        + F.binary_cross_entropy_with_logits(fake, torch.zeros_like(fake)))
-        opt_d.zero_grad(set_to_none=True)
-        d_loss.backward()
-        opt_d.step()
+        d_loss = torch.zeros(())
+        if xr is not None and W["adv"] > 0:
+            real, fake = disc(x_cl), disc(xr.detach())
+            d_loss = 0.5 * (F.binary_cross_entropy_with_logits(real, torch.ones_like(real))
+                            + F.binary_cross_entropy_with_logits(fake, torch.zeros_like(fake)))
+            opt_d.zero_grad(set_to_none=True)
+            d_loss.backward()
+            opt_d.step()
         step += 1
         if step % a.log_every == 0 or step == first + 1:
             rec = {"step": step, "s": round(prior_s + time.time() - t_start, 1), "lr": lr, "total": float(total),

@@ -1,0 +1,234 @@
+//! Pose-detector input as detectors give it: per-joint confidences, joints missing for a
+//! few frames, jitter. [`fill_missing`] treats joints below a confidence as missing and
+//! fills them in time; [`smooth`] is the temporal Gaussian the paper applies to its
+//! detector tracks (supplementary material: nearest-neighbour filling, then σ = 2 frames).
+//! Plain slices, in place or into the caller's buffer; nothing allocates.
+//!
+//! ```
+//! use transmomo::input::{fill_missing, smooth, Fill};
+//! let frames = 4;
+//! // (15, 2, T) pixels and (15, T) confidences; joint 3 is unreliable in frames 1 and 2.
+//! let mut x: Vec<f32> = (0..30 * frames).map(|i| (i % 7) as f32 * 10.0).collect();
+//! let mut conf = vec![0.9f32; 15 * frames];
+//! conf[3 * frames + 1] = 0.1;
+//! conf[3 * frames + 2] = 0.0;
+//! let report = fill_missing(&mut x, &conf, frames, 0.3, Fill::Linear)?;
+//! assert_eq!(report.filled[3], 2);
+//! let mut out = vec![0f32; x.len()];
+//! smooth(&x, 2, frames, 2.0, &mut out)?;
+//! # Ok::<(), transmomo::Error>(())
+//! ```
+#![forbid(unsafe_code)]
+
+use crate::error::{check_len, elems, Error, Result};
+use crate::skeleton::{HIP, JOINTS};
+
+/// How a missing joint is filled between the nearest confident frames before and after it
+/// (at the clip's ends, where only one side exists, both modes copy the nearest).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fill {
+    /// Linear in time between the two nearest confident frames (the default).
+    Linear,
+    /// The nearest confident frame's position (the paper's rule; the earlier one on ties).
+    Nearest,
+}
+
+/// What [`fill_missing`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FillReport {
+    /// Frames filled, per joint (SPEC.md order).
+    pub filled: [usize; JOINTS],
+    /// Frames where no joint was confident (no person): every joint of them was filled.
+    pub empty_frames: usize,
+}
+
+const NECK: usize = 1;
+const SHOULDERS: (usize, usize) = (2, 5);
+const HIPS: (usize, usize) = (9, 12);
+
+/// Fills, in place, the joints of `x` `(15, 2, frames)` whose confidence in `conf`
+/// `(15, frames)` is below `min_conf` (or is NaN), from the same joint's confident frames
+/// (see [`Fill`]). Their coordinates may hold anything (detectors write 0 or NaN there);
+/// confident ones must be finite. Neck and mid-hip, which the learning space rebuilds from
+/// the shoulders and hips, are taken as those midpoints in frames where they are missing
+/// (and both shoulders, or hips, are not). A joint confident in no frame is
+/// [`Error::MissingJoint`] naming it: guessing a whole limb would be worse than refusing.
+pub fn fill_missing(
+    x: &mut [f32],
+    conf: &[f32],
+    frames: usize,
+    min_conf: f32,
+    mode: Fill,
+) -> Result<FillReport> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_len(
+        x.len(),
+        elems(&[JOINTS, 2, frames])?,
+        "joints must be (15, 2, frames)",
+    )?;
+    check_len(
+        conf.len(),
+        JOINTS * frames,
+        "confidences must be (15, frames)",
+    )?;
+    if !min_conf.is_finite() {
+        return Err(Error::NonFinite("minimum confidence"));
+    }
+    let ok = |j: usize, t: usize| conf[j * frames + t] >= min_conf; // false for NaN
+    for j in 0..JOINTS {
+        for t in (0..frames).filter(|&t| ok(j, t)) {
+            for c in 0..2 {
+                if !x[(2 * j + c) * frames + t].is_finite() {
+                    return Err(Error::NonFinite("a confident joint"));
+                }
+            }
+        }
+    }
+    let mut report = FillReport {
+        empty_frames: (0..frames)
+            .filter(|&t| (0..JOINTS).all(|j| !ok(j, t)))
+            .count(),
+        ..FillReport::default()
+    };
+    // Every joint but the two midpoints, from its own confident frames.
+    for j in (0..JOINTS).filter(|&j| j != NECK && j != HIP) {
+        report.filled[j] = fill_joint(x, frames, j, |t| ok(j, t), mode)?;
+    }
+    // Neck and mid-hip: their own confident frames where they have some, the midpoint of
+    // the (now complete) pair elsewhere.
+    for (j, (a, b)) in [(NECK, SHOULDERS), (HIP, HIPS)] {
+        let mut n = 0;
+        for t in (0..frames).filter(|&t| !ok(j, t)) {
+            for c in 0..2 {
+                let at = |k: usize| x[(2 * k + c) * frames + t];
+                x[(2 * j + c) * frames + t] = 0.5 * (at(a) + at(b));
+            }
+            n += 1;
+        }
+        report.filled[j] = n;
+    }
+    Ok(report)
+}
+
+/// Fills joint `j` where `valid(t)` is false; returns the frames filled.
+fn fill_joint(
+    x: &mut [f32],
+    frames: usize,
+    j: usize,
+    valid: impl Fn(usize) -> bool,
+    mode: Fill,
+) -> Result<usize> {
+    let first = (0..frames)
+        .find(|&t| valid(t))
+        .ok_or(Error::MissingJoint { joint: j })?;
+    let mut filled = 0;
+    let mut prev = None::<usize>; // last confident frame before t
+    let mut t = 0;
+    while t < frames {
+        if valid(t) {
+            prev = Some(t);
+            t += 1;
+            continue;
+        }
+        // A gap [t, end): bounded by `prev` (if any) and `next` (if any).
+        let end = (t..frames).find(|&u| valid(u)).unwrap_or(frames);
+        let next = (end < frames).then_some(end);
+        for u in t..end {
+            for c in 0..2 {
+                let row = (2 * j + c) * frames;
+                let v = match (prev, next) {
+                    (Some(a), Some(b)) => {
+                        let (xa, xb) = (f64::from(x[row + a]), f64::from(x[row + b]));
+                        match mode {
+                            Fill::Linear => xa + (xb - xa) * (u - a) as f64 / (b - a) as f64,
+                            Fill::Nearest if u - a <= b - u => xa,
+                            Fill::Nearest => xb,
+                        }
+                    }
+                    (Some(a), None) => f64::from(x[row + a]),
+                    (None, _) => f64::from(x[row + first]),
+                };
+                x[row + u] = v as f32;
+            }
+        }
+        filled += end - t;
+        t = end;
+    }
+    Ok(filled)
+}
+
+/// Largest σ (frames) [`smooth`] takes: a window of ±3σ = 48 frames (1.6 s at 30 fps).
+pub const MAX_SIGMA: f64 = 16.0;
+
+/// Temporal Gaussian smoothing of a `(15, dims, frames)` sequence into `out` (same shape):
+/// taps `exp(-k²/2σ²)` for |k| ≤ ⌈3σ⌉, normalised. Beyond the clip's ends the sequence is
+/// continued by point reflection about the end value (`x[-k] = 2·x[0] − x[k]`), so motion
+/// that runs through an end is not pulled back (a constant-velocity track is unchanged, and
+/// the clip keeps its extent). `sigma = 0` copies. `dims` is 2 or 3.
+pub fn smooth(x: &[f32], dims: usize, frames: usize, sigma: f64, out: &mut [f32]) -> Result<()> {
+    if dims != 2 && dims != 3 {
+        return Err(Error::InvalidArgument("dims must be 2 or 3"));
+    }
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_len(
+        x.len(),
+        elems(&[JOINTS, dims, frames])?,
+        "sequence must be (15, dims, frames)",
+    )?;
+    check_len(out.len(), x.len(), "output must match the input")?;
+    if !(sigma.is_finite() && (0.0..=MAX_SIGMA).contains(&sigma)) {
+        return Err(Error::InvalidArgument(
+            "sigma must be within 0 to 16 frames",
+        ));
+    }
+    crate::error::check_finite(x, "sequence")?;
+    if sigma == 0.0 {
+        out.copy_from_slice(x);
+        return Ok(());
+    }
+    let r = libm::ceil(3.0 * sigma) as usize;
+    let mut taps = [0f64; 3 * MAX_SIGMA as usize + 1];
+    for (k, w) in taps.iter_mut().enumerate().take(r + 1) {
+        let k = k as f64;
+        *w = libm::exp(-k * k / (2.0 * sigma * sigma));
+    }
+    let norm = taps[0] + 2.0 * taps[1..=r].iter().sum::<f64>();
+    let last = frames as isize - 1;
+    for (src, dst) in x.chunks_exact(frames).zip(out.chunks_exact_mut(frames)) {
+        // The value at any integer time, reflected through the ends as often as needed.
+        let at = |t: isize| -> f64 {
+            let (mut t, mut base, mut sign) = (t, 0.0f64, 1.0f64);
+            loop {
+                if t < 0 {
+                    // x[-k] = 2 x[0] - x[k]
+                    base += sign * 2.0 * f64::from(src[0]);
+                    sign = -sign;
+                    t = -t;
+                } else if t > last {
+                    base += sign * 2.0 * f64::from(src[last as usize]);
+                    sign = -sign;
+                    t = 2 * last - t;
+                } else {
+                    return base + sign * f64::from(src[t as usize]);
+                }
+                if last == 0 {
+                    // One frame: every reflection lands on it.
+                    return base + sign * f64::from(src[0]);
+                }
+            }
+        };
+        for (t, o) in dst.iter_mut().enumerate() {
+            let t = t as isize;
+            let mut acc = taps[0] * at(t);
+            for (k, &w) in taps.iter().enumerate().take(r + 1).skip(1) {
+                acc += w * (at(t - k as isize) + at(t + k as isize));
+            }
+            *o = (acc / norm) as f32;
+        }
+    }
+    Ok(())
+}

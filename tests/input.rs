@@ -1,0 +1,115 @@
+//! Detector input: missing-joint filling and temporal smoothing against the numpy reference
+//! (tools/gen_input_fixtures.py), and their errors.
+
+mod common;
+
+use common::{assert_close, Cases};
+use transmomo::input::{fill_missing, smooth, Fill};
+use transmomo::Error;
+
+#[test]
+fn filling_matches_the_numpy_reference() {
+    let c = Cases::new("input");
+    for k in 0..3 {
+        let x = c.get(&format!("fill_{k}_x"));
+        let conf = c.get(&format!("fill_{k}_conf"));
+        let min = c.get(&format!("fill_{k}_min"))[0];
+        let frames = conf.len() / 15;
+        for (mode, key) in [(Fill::Linear, "linear"), (Fill::Nearest, "nearest")] {
+            let mut got = x.clone();
+            let report = fill_missing(&mut got, &conf, frames, min, mode).unwrap();
+            let want = c.get(&format!("fill_{k}_{key}"));
+            assert_close(&got, &want, 1e-4, &format!("fill {k} {key}"));
+            let filled: Vec<usize> = c
+                .get(&format!("fill_{k}_filled"))
+                .iter()
+                .map(|&v| v as usize)
+                .collect();
+            assert_eq!(
+                report.filled.to_vec(),
+                filled,
+                "fill {k}: frames filled per joint"
+            );
+            if frames > 1 {
+                assert_eq!(
+                    report.empty_frames, 1,
+                    "fill {k}: the fixture's empty frame"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn smoothing_matches_the_numpy_reference_and_keeps_linear_motion() {
+    let c = Cases::new("input");
+    for k in 0..5 {
+        let x = c.get(&format!("smooth_{k}_x"));
+        let sigma = f64::from(c.get(&format!("smooth_{k}_sigma"))[0]);
+        let dims = c.shape(&format!("smooth_{k}_x"))[1];
+        let frames = x.len() / (15 * dims);
+        let mut out = vec![0f32; x.len()];
+        smooth(&x, dims, frames, sigma, &mut out).unwrap();
+        assert_close(
+            &out,
+            &c.get(&format!("smooth_{k}_out")),
+            1e-3,
+            &format!("smooth {k}"),
+        );
+    }
+    // A constant-velocity track passes unchanged, ends included (no shrinking at the edges).
+    let frames = 30;
+    let x: Vec<f32> = (0..30 * frames)
+        .map(|i| (i / frames) as f32 * 3.0 + 2.5 * (i % frames) as f32)
+        .collect();
+    let mut out = vec![0f32; x.len()];
+    smooth(&x, 2, frames, 2.0, &mut out).unwrap();
+    assert_close(&out, &x, 1e-3, "linear track");
+}
+
+#[test]
+fn bad_detector_input_gets_clear_errors() {
+    let frames = 5;
+    let mut x = vec![1f32; 30 * frames];
+    let mut conf = vec![1f32; 15 * frames];
+    // A joint never confident is named, not guessed.
+    for t in 0..frames {
+        conf[4 * frames + t] = 0.0;
+    }
+    let e = fill_missing(&mut x, &conf, frames, 0.5, Fill::Linear).unwrap_err();
+    assert_eq!(e, Error::MissingJoint { joint: 4 });
+    assert!(e.to_string().contains("RWrist"), "{e}");
+    // Neck and mid-hip are rebuilt from their pairs, so they may be missing throughout.
+    let mut conf = vec![1f32; 15 * frames];
+    for t in 0..frames {
+        conf[frames + t] = 0.0;
+        conf[8 * frames + t] = 0.0;
+    }
+    let r = fill_missing(&mut x, &conf, frames, 0.5, Fill::Linear).unwrap();
+    assert_eq!((r.filled[1], r.filled[8]), (frames, frames));
+    // A confident NaN, zero frames, wrong lengths, a NaN threshold.
+    let mut bad = vec![1f32; 30 * frames];
+    bad[3] = f32::NAN;
+    let ones = vec![1f32; 15 * frames];
+    assert!(matches!(
+        fill_missing(&mut bad, &ones, frames, 0.5, Fill::Linear),
+        Err(Error::NonFinite(_))
+    ));
+    assert!(fill_missing(&mut [], &[], 0, 0.5, Fill::Linear).is_err());
+    assert!(matches!(
+        fill_missing(&mut x[1..], &ones, frames, 0.5, Fill::Linear),
+        Err(Error::InvalidShape(_))
+    ));
+    assert!(fill_missing(&mut x, &ones, frames, f32::NAN, Fill::Linear).is_err());
+    // Smoothing: sigma out of range, NaN input, bad dims, zero frames.
+    let mut out = vec![0f32; 30 * frames];
+    for s in [-1.0, 17.0, f64::NAN] {
+        assert!(smooth(&x, 2, frames, s, &mut out).is_err(), "sigma {s}");
+    }
+    assert!(matches!(
+        smooth(&bad, 2, frames, 2.0, &mut out),
+        Err(Error::NonFinite(_))
+    ));
+    assert!(smooth(&x, 4, frames, 2.0, &mut out).is_err());
+    assert!(smooth(&[], 2, 0, 2.0, &mut []).is_err());
+}

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Reference cases for `transmomo::input` (missing-joint filling and temporal smoothing),
+computed with numpy by code written apart from the Rust (loops over gaps, explicit padded
+convolution), so the two implementations check each other.
+
+    pip install numpy safetensors
+    python tools/gen_input_fixtures.py [--out fixtures/input_cases.safetensors]
+
+Cases `fill_{k}_x`, `fill_{k}_conf`, `fill_{k}_min`, `fill_{k}_linear`, `fill_{k}_nearest`,
+`fill_{k}_filled` (frames filled per joint, linear), and `smooth_{k}_x`, `smooth_{k}_sigma`,
+`smooth_{k}_out` (dims from the shape).
+"""
+import argparse
+import math
+import os
+
+import numpy as np
+from safetensors.numpy import save_file
+
+J = 15
+NECK, HIP = 1, 8
+
+
+def fill(x, conf, min_conf, mode):
+    """(15, 2, T) and (15, T): joints below min_conf filled from their confident frames."""
+    x = x.astype(np.float64).copy()
+    T = x.shape[-1]
+    valid = conf >= min_conf
+    filled = np.zeros(J, np.int64)
+    for j in range(J):
+        if j in (NECK, HIP):
+            continue
+        good = np.flatnonzero(valid[j])
+        assert good.size, "fixture joints are seen at least once"
+        for t in np.flatnonzero(~valid[j]):
+            before, after = good[good < t], good[good > t]
+            if before.size and after.size:
+                a, b = before[-1], after[0]
+                if mode == "linear":
+                    x[j, :, t] = x[j, :, a] + (x[j, :, b] - x[j, :, a]) * (t - a) / (b - a)
+                else:
+                    x[j, :, t] = x[j, :, a] if t - a <= b - t else x[j, :, b]
+            else:
+                x[j, :, t] = x[j, :, (before[-1] if before.size else after[0])]
+            filled[j] += 1
+    for j, (a, b) in ((NECK, (2, 5)), (HIP, (9, 12))):
+        miss = ~valid[j]
+        x[j][:, miss] = 0.5 * (x[a][:, miss] + x[b][:, miss])
+        filled[j] = miss.sum()
+    return x.astype(np.float32), filled
+
+
+def smooth(x, sigma):
+    """(15, dims, T): Gaussian over time, the sequence continued by point reflection."""
+    x = x.astype(np.float64)
+    T = x.shape[-1]
+    if sigma == 0:
+        return x.astype(np.float32)
+    r = int(math.ceil(3 * sigma))
+    k = np.exp(-np.arange(-r, r + 1) ** 2 / (2 * sigma ** 2))
+    k /= k.sum()
+
+    def value(row, t):
+        # Unfold reflections x[-k] = 2 x[0] - x[k], x[L + k] = 2 x[L] - x[L - k].
+        if T == 1:
+            return row[0]
+        if t < 0:
+            return 2 * row[0] - value(row, -t)
+        if t > T - 1:
+            return 2 * row[T - 1] - value(row, 2 * (T - 1) - t)
+        return row[t]
+
+    out = np.zeros_like(x)
+    for j in range(x.shape[0]):
+        for c in range(x.shape[1]):
+            row = x[j, c]
+            padded = np.array([value(row, t) for t in range(-r, T + r)])
+            out[j, c] = np.convolve(padded, k, mode="valid")
+    return out.astype(np.float32)
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", default=os.path.join(here, "..", "fixtures", "input_cases.safetensors"))
+    a = p.parse_args()
+    rng = np.random.default_rng(7)
+    c = {}
+    for k, T in enumerate([40, 9, 1]):
+        t = np.arange(T)
+        base = rng.uniform(100, 600, (J, 2, 1)) + 30 * np.sin(0.2 * t + rng.uniform(0, 6, (J, 2, 1)))
+        conf = rng.uniform(0.4, 1.0, (J, T))
+        if T > 1:
+            # Gaps: one inside, one at each end, a whole empty frame, neck missing often.
+            for j in rng.choice(J, 6, replace=False):
+                s = rng.integers(0, T)
+                conf[j, s:s + rng.integers(1, max(2, T // 3))] = rng.uniform(0, 0.25)
+            conf[3, :2] = 0.0
+            conf[11, -3:] = 0.05
+            conf[:, T // 2] = 0.0
+            conf[NECK, ::2] = 0.1
+            conf[4, T // 2 + 1] = np.nan
+        x = base.copy()
+        # What detectors write for joints they did not find: 0, and NaN where conf is NaN.
+        x[np.broadcast_to((conf < 0.3)[:, None, :], x.shape)] = 0.0
+        x[np.broadcast_to(np.isnan(conf)[:, None, :], x.shape)] = np.nan
+        conf_cmp = np.where(np.isnan(conf), -1.0, conf)
+        lin, filled = fill(x, conf_cmp, 0.3, "linear")
+        near, _ = fill(x, conf_cmp, 0.3, "nearest")
+        c[f"fill_{k}_x"] = x.astype(np.float32)
+        c[f"fill_{k}_conf"] = conf.astype(np.float32)
+        c[f"fill_{k}_min"] = np.array([0.3], np.float32)
+        c[f"fill_{k}_linear"] = lin
+        c[f"fill_{k}_nearest"] = near
+        c[f"fill_{k}_filled"] = filled.astype(np.float32)
+    for k, (T, dims, sigma) in enumerate([(40, 2, 2.0), (40, 3, 1.5), (5, 2, 2.0), (1, 2, 2.0), (64, 2, 0.6)]):
+        t = np.arange(T)
+        x = rng.uniform(-50, 50, (J, dims, 1)) + 4.0 * t + rng.normal(0, 3, (J, dims, T))
+        c[f"smooth_{k}_x"] = x.astype(np.float32)
+        c[f"smooth_{k}_sigma"] = np.array([sigma], np.float32)
+        c[f"smooth_{k}_out"] = smooth(x.astype(np.float32), sigma)
+    save_file({k: np.ascontiguousarray(v) for k, v in c.items()}, a.out)
+    print(f"wrote {a.out}: {len(c)} tensors")
+
+
+if __name__ == "__main__":
+    main()
