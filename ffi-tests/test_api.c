@@ -334,6 +334,72 @@ static void test_numbers(const char *name) {
 
 /* Every error path returns its status; nothing crashes. */
 /* The robust limb-normalisation baseline against numpy, and its error paths. */
+/* Detector input: tm_fill_missing and tm_smooth against the numpy reference. */
+static void test_input(void) {
+  tt_cases c;
+  size_t n, nc, frames, i, filled[15];
+  float *x, *conf, *min, *want, *fl, *out;
+  char key[40];
+  int k;
+  const char *modes[2] = {"linear", "nearest"};
+  unsigned mode;
+  open_cases(&c, "input");
+  for (k = 0; k < 3; k++) {
+    snprintf(key, sizeof key, "fill_%d_conf", k);
+    conf = get(&c, key, &nc);
+    frames = nc / 15;
+    snprintf(key, sizeof key, "fill_%d_min", k);
+    min = get(&c, key, NULL);
+    snprintf(key, sizeof key, "fill_%d_filled", k);
+    fl = get(&c, key, NULL);
+    for (mode = TM_FILL_LINEAR; mode <= TM_FILL_NEAREST; mode++) {
+      snprintf(key, sizeof key, "fill_%d_x", k);
+      x = get(&c, key, &n);
+      tt_check(RUN(tm_fill_missing(x, conf, frames, min[0], mode, filled)) == TM_OK, "fill_missing");
+      snprintf(key, sizeof key, "fill_%d_%s", k, modes[mode]);
+      want = get(&c, key, NULL);
+      tt_close(key, x, want, n, 1e-4);
+      for (i = 0; i < 15; i++) tt_check(filled[i] == (size_t)fl[i], "frames filled per joint");
+      free(x);
+      free(want);
+    }
+    free(conf);
+    free(min);
+    free(fl);
+  }
+  for (k = 0; k < 5; k++) {
+    float *sig;
+    snprintf(key, sizeof key, "smooth_%d_x", k);
+    x = get(&c, key, &n);
+    snprintf(key, sizeof key, "smooth_%d_sigma", k);
+    sig = get(&c, key, NULL);
+    snprintf(key, sizeof key, "smooth_%d_out", k);
+    want = get(&c, key, NULL);
+    out = (float *)malloc(n * sizeof(float));
+    /* Shape from the reference: the dims-3 case is case 1. */
+    tt_check(RUN(tm_smooth(x, k == 1 ? 3 : 2, n / (15 * (k == 1 ? 3 : 2)), sig[0], out, n)) == TM_OK, "smooth");
+    tt_close(key, out, want, n, 1e-3);
+    tt_check(tm_smooth(x, 2, n / 30, sig[0], out, n - 1) != TM_OK || k == 1, "smooth: short output");
+    free(x);
+    free(sig);
+    free(want);
+    free(out);
+  }
+  {
+    float xs[30], cs[15];
+    for (i = 0; i < 30; i++) xs[i] = 1.0f;
+    for (i = 0; i < 15; i++) cs[i] = 1.0f;
+    cs[7] = 0.0f;
+    tt_check(tm_fill_missing(xs, cs, 1, 0.5f, TM_FILL_LINEAR, NULL) == TM_MISSING_JOINT, "joint never seen");
+    tt_check(tm_fill_missing(xs, cs, 1, 0.5f, 7, NULL) == TM_INVALID_ARGUMENT, "unknown fill mode");
+    tt_check(tm_fill_missing(NULL, cs, 1, 0.5f, TM_FILL_LINEAR, NULL) == TM_NULL_PARAMETER, "null joints");
+    tt_check(tm_fill_missing(xs, cs, 0, 0.5f, TM_FILL_LINEAR, NULL) == TM_SEQUENCE_TOO_SHORT, "zero frames");
+    tt_check(tm_smooth(xs, 2, 1, 99.0, xs, 30) == TM_INVALID_ARGUMENT, "sigma out of range");
+    tt_check(tm_smooth(xs, 2, 0, 2.0, xs, 30) == TM_SEQUENCE_TOO_SHORT, "smooth zero frames");
+  }
+  tt_cases_close(&c);
+}
+
 static void test_baselines(void) {
   tt_cases c;
   size_t ns, nt, n, ws_bytes = 0;
@@ -852,6 +918,7 @@ int main(int argc, char **argv) {
   test_numbers("small_bf16");
   test_target_reuse();
   test_baselines();
+  test_input();
   test_errors();
   test_threads();
   test_tasks();

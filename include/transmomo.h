@@ -71,8 +71,9 @@
 // Patch version.
 #define TM_VERSION_PATCH 0
 
-// `MAJOR * 10000 + MINOR * 100 + PATCH`, what tm_version_number() returns.
-#define TM_VERSION_NUMBER (((TM_VERSION_MAJOR * 10000) + (TM_VERSION_MINOR * 100)) + TM_VERSION_PATCH)
+// `MAJOR * 10000 + MINOR * 100 + PATCH`, what tm_version_number() returns (a literal, so
+// that header parsers such as cffi read it; checked against the parts at compile time).
+#define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
 #define TM_ABI_VERSION 1
@@ -97,6 +98,12 @@
 
 // Alignment (bytes) tm_model_init_static() needs of its memory.
 #define TM_MODEL_ALIGN 16
+
+// How tm_fill_missing() fills a missing joint between confident frames.
+#define TM_FILL_LINEAR 0
+
+// The nearest confident frame's position (the paper's rule).
+#define TM_FILL_NEAREST 1
 
 // Most stages of a plan.
 #define TM_MAX_STAGES 16
@@ -141,6 +148,8 @@ enum tm_status
   TM_PANIC = 14,
   // Memory for a handle could not be allocated (only `_new` functions allocate).
   TM_ALLOCATION_FAILED = 15,
+  // A joint of a detector track is below the confidence threshold in every frame.
+  TM_MISSING_JOINT = 16,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -435,7 +444,8 @@ tm_status tm_source_workspace_size(const struct tm_model *model,
 // pixels from a frame `height` pixels high; its body code is pooled over the whole clip.
 // @param workspace   tm_target_workspace_size() bytes, 4-byte aligned.
 // @param target_out  receives the new target on success.
-// @return TM_OK or an error status. Allocates the (small) handle; free with tm_target_free().
+// @return TM_OK or an error status. Allocates twice (the handle and its body code, each
+// checked); free with tm_target_free().
 //
 // # Safety
 // `model` live; `target` readable for `30*frames` floats; `workspace` writable for
@@ -777,6 +787,44 @@ tm_status tm_limb_norm_robust(const float *src,
                               size_t out_len,
                               void *workspace,
                               size_t workspace_size);
+
+// tm_fill_missing() :
+// Pose-detector tracks: joints of `x` `(15, 2, frames)` whose confidence in `conf`
+// `(15, frames)` is below `min_confidence` (or NaN) are missing and are filled in place
+// from the same joint's confident frames: TM_FILL_LINEAR in time between the nearest ones
+// before and after, or TM_FILL_NEAREST; at the clip's ends the nearest is copied. Their
+// coordinates may hold anything (0 or NaN); confident ones must be finite. Neck and
+// mid-hip missing are taken as the midpoints of the shoulders and hips. Needs no model.
+// @param filled_out NULL, or 15 counts: frames filled per joint.
+// @return TM_OK, TM_MISSING_JOINT (a joint below the threshold in every frame),
+//         TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+//
+// # Safety
+// `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
+// `filled_out` NULL or writable for 15 `size_t`.
+tm_status tm_fill_missing(float *x,
+                          const float *conf,
+                          size_t frames,
+                          float min_confidence,
+                          uint32_t mode,
+                          size_t *filled_out);
+
+// tm_smooth() :
+// Temporal Gaussian smoothing of `x` `(15, dims, frames)` into `out` (same shape), σ in
+// frames within 0 to 16 (the paper smooths detector tracks with σ = 2; 0 copies). The
+// ends are continued by point reflection, so motion through them is not pulled back.
+// Needs no model.
+// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL,
+//         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+//
+// # Safety
+// `x` readable as shaped; `out` writable for `out_len` floats.
+tm_status tm_smooth(const float *x,
+                    uint32_t dims,
+                    size_t frames,
+                    double sigma,
+                    float *out,
+                    size_t out_len);
 
 // tm_status_str() :
 // @return a static, NUL-terminated English description of `status` (any value: unknown

@@ -31,9 +31,12 @@ pub const TM_VERSION_MAJOR: u32 = 0;
 pub const TM_VERSION_MINOR: u32 = 1;
 /// Patch version.
 pub const TM_VERSION_PATCH: u32 = 0;
-/// `MAJOR * 10000 + MINOR * 100 + PATCH`, what tm_version_number() returns.
-pub const TM_VERSION_NUMBER: u32 =
-    TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH;
+/// `MAJOR * 10000 + MINOR * 100 + PATCH`, what tm_version_number() returns (a literal, so
+/// that header parsers such as cffi read it; checked against the parts at compile time).
+pub const TM_VERSION_NUMBER: u32 = 100;
+const _: () = assert!(
+    TM_VERSION_NUMBER == TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH
+);
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
 pub const TM_ABI_VERSION: u32 = 1;
 

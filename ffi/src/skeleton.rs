@@ -318,3 +318,87 @@ pub unsafe extern "C" fn tm_limb_norm_robust(
         )?)
     })
 }
+
+/// How tm_fill_missing() fills a missing joint between confident frames.
+pub const TM_FILL_LINEAR: u32 = 0;
+/// The nearest confident frame's position (the paper's rule).
+pub const TM_FILL_NEAREST: u32 = 1;
+
+/// tm_fill_missing() :
+/// Pose-detector tracks: joints of `x` `(15, 2, frames)` whose confidence in `conf`
+/// `(15, frames)` is below `min_confidence` (or NaN) are missing and are filled in place
+/// from the same joint's confident frames: TM_FILL_LINEAR in time between the nearest ones
+/// before and after, or TM_FILL_NEAREST; at the clip's ends the nearest is copied. Their
+/// coordinates may hold anything (0 or NaN); confident ones must be finite. Neck and
+/// mid-hip missing are taken as the midpoints of the shoulders and hips. Needs no model.
+/// @param filled_out NULL, or 15 counts: frames filled per joint.
+/// @return TM_OK, TM_MISSING_JOINT (a joint below the threshold in every frame),
+///         TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+///
+/// # Safety
+/// `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
+/// `filled_out` NULL or writable for 15 `size_t`.
+#[no_mangle]
+pub unsafe extern "C" fn tm_fill_missing(
+    x: *mut f32,
+    conf: *const f32,
+    frames: usize,
+    min_confidence: f32,
+    mode: u32,
+    filled_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        let mode = match mode {
+            TM_FILL_LINEAR => tm::input::Fill::Linear,
+            TM_FILL_NEAREST => tm::input::Fill::Nearest,
+            _ => return Err(tm_status::TM_INVALID_ARGUMENT),
+        };
+        if frames == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
+        // SAFETY: forwarded contracts.
+        let (x, c) = unsafe {
+            (
+                crate::boundary::slice_mut(x, count(&[30, frames])?)?,
+                slice(conf, count(&[15, frames])?)?,
+            )
+        };
+        let r = tm::input::fill_missing(x, c, frames, min_confidence, mode)?;
+        if !filled_out.is_null() {
+            // SAFETY: forwarded contract: 15 writable counts.
+            let f = unsafe { crate::boundary::slice_mut(filled_out, 15) }?;
+            f.copy_from_slice(&r.filled);
+        }
+        Ok(())
+    })
+}
+
+/// tm_smooth() :
+/// Temporal Gaussian smoothing of `x` `(15, dims, frames)` into `out` (same shape), σ in
+/// frames within 0 to 16 (the paper smooths detector tracks with σ = 2; 0 copies). The
+/// ends are continued by point reflection, so motion through them is not pulled back.
+/// Needs no model.
+/// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL,
+///         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+///
+/// # Safety
+/// `x` readable as shaped; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_smooth(
+    x: *const f32,
+    dims: u32,
+    frames: usize,
+    sigma: f64,
+    out: *mut f32,
+    out_len: usize,
+) -> tm_status {
+    guard(|| {
+        if frames == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
+        let n = count(&[15, dims2or3(dims)?, frames])?;
+        // SAFETY: forwarded contracts.
+        let (x, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
+        Ok(tm::input::smooth(x, dims as usize, frames, sigma, o)?)
+    })
+}
