@@ -232,3 +232,202 @@ pub fn smooth(x: &[f32], dims: usize, frames: usize, sigma: f64, out: &mut [f32]
     }
     Ok(())
 }
+
+/// Keypoint layouts of pose detectors, and how each gives the 15 joints of SPEC.md.
+///
+/// | joint | BODY_25 | BODY_25B, COCO-17, Halpe-26 | COCO-18 | MediaPipe 33 |
+/// |---|---|---|---|---|
+/// | 0 Nose | 0 | 0 | 0 | 0 |
+/// | 1 Neck | 1 | mid(5, 6) | mid(2, 5) | mid(11, 12) |
+/// | 2 RShoulder | 2 | 6 | 2 | 12 |
+/// | 3 RElbow | 3 | 8 | 3 | 14 |
+/// | 4 RWrist | 4 | 10 | 4 | 16 |
+/// | 5 LShoulder | 5 | 5 | 5 | 11 |
+/// | 6 LElbow | 6 | 7 | 6 | 13 |
+/// | 7 LWrist | 7 | 9 | 7 | 15 |
+/// | 8 MidHip | 8 | mid(11, 12) | mid(8, 11) | mid(23, 24) |
+/// | 9 RHip | 9 | 12 | 8 | 24 |
+/// | 10 RKnee | 10 | 14 | 9 | 26 |
+/// | 11 RAnkle | 11 | 16 | 10 | 28 |
+/// | 12 LHip | 12 | 11 | 11 | 23 |
+/// | 13 LKnee | 13 | 13 | 12 | 25 |
+/// | 14 LAnkle | 14 | 15 | 13 | 27 |
+///
+/// `mid(a, b)` is the midpoint with the lower of the two confidences: the neck and mid-hip
+/// are what the learning space rebuilds from the shoulders and hips anyway (BODY_25B's
+/// "upper neck" and Halpe's neck and hip points are not used for that reason).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// This library's 15 joints, `(T, 15, 3)` with a confidence column.
+    Body15,
+    /// OpenPose BODY_25 (its first 15 points are the 15 joints).
+    Body25,
+    /// OpenPose BODY_25B (COCO order for its first 17 points).
+    Body25B,
+    /// OpenPose COCO (18 points).
+    Coco18,
+    /// COCO keypoints (17 points: MMPose, Detectron2, YOLO-pose).
+    Coco17,
+    /// Halpe-26 (AlphaPose): COCO-17 plus head, neck, hip and feet.
+    Halpe26,
+    /// MediaPipe Pose landmarks (33 points, normalised coordinates).
+    MediaPipe33,
+}
+
+/// Where a joint comes from in a layout.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Src {
+    Point(u8),
+    Mid(u8, u8),
+}
+
+impl Layout {
+    /// Every layout, with the name [`Layout::from_name`] takes.
+    pub const ALL: [(Layout, &'static str); 7] = [
+        (Layout::Body15, "body15"),
+        (Layout::Body25, "openpose"),
+        (Layout::Body25B, "openpose-body25b"),
+        (Layout::Coco18, "openpose-coco18"),
+        (Layout::Coco17, "coco17"),
+        (Layout::Halpe26, "halpe26"),
+        (Layout::MediaPipe33, "mediapipe33"),
+    ];
+
+    /// `body15`, `openpose` (BODY_25), `openpose-body25b`, `openpose-coco18`, `coco17`,
+    /// `halpe26` or `mediapipe33`.
+    pub fn from_name(s: &str) -> Option<Layout> {
+        Layout::ALL.iter().find(|(_, n)| *n == s).map(|(l, _)| *l)
+    }
+
+    /// The name of [`Layout::from_name`].
+    pub fn name(self) -> &'static str {
+        Layout::ALL
+            .iter()
+            .find(|(l, _)| *l == self)
+            .map_or("?", |(_, n)| n)
+    }
+
+    /// Keypoints per person in this layout.
+    pub fn points(self) -> usize {
+        match self {
+            Layout::Body15 => 15,
+            Layout::Body25 | Layout::Body25B => 25,
+            Layout::Coco18 => 18,
+            Layout::Coco17 => 17,
+            Layout::Halpe26 => 26,
+            Layout::MediaPipe33 => 33,
+        }
+    }
+
+    fn sources(self) -> [Src; JOINTS] {
+        use Src::{Mid, Point as P};
+        // Right side then left side: shoulder, elbow, wrist, hip, knee, ankle.
+        let (r, l, nose, neck, mid_hip): ([u8; 6], [u8; 6], u8, Src, Src) = match self {
+            Layout::Body15 | Layout::Body25 => {
+                ([2, 3, 4, 9, 10, 11], [5, 6, 7, 12, 13, 14], 0, P(1), P(8))
+            }
+            Layout::Body25B | Layout::Coco17 | Layout::Halpe26 => (
+                [6, 8, 10, 12, 14, 16],
+                [5, 7, 9, 11, 13, 15],
+                0,
+                Mid(5, 6),
+                Mid(11, 12),
+            ),
+            Layout::Coco18 => (
+                [2, 3, 4, 8, 9, 10],
+                [5, 6, 7, 11, 12, 13],
+                0,
+                Mid(2, 5),
+                Mid(8, 11),
+            ),
+            Layout::MediaPipe33 => (
+                [12, 14, 16, 24, 26, 28],
+                [11, 13, 15, 23, 25, 27],
+                0,
+                Mid(11, 12),
+                Mid(23, 24),
+            ),
+        };
+        [
+            P(nose),
+            neck,
+            P(r[0]),
+            P(r[1]),
+            P(r[2]),
+            P(l[0]),
+            P(l[1]),
+            P(l[2]),
+            mid_hip,
+            P(r[3]),
+            P(r[4]),
+            P(r[5]),
+            P(l[3]),
+            P(l[4]),
+            P(l[5]),
+        ]
+    }
+}
+
+/// One person's keypoints of one frame, `points` rows of `cols` values (x, y, then the
+/// confidence in column `conf_col`), to the 15 joints of frame `t` of `x` `(15, 2, frames)`
+/// and `conf` `(15, frames)`; coordinates are multiplied by `scale` (the image size for
+/// MediaPipe's normalised coordinates, else 1). A keypoint with a NaN coordinate gets
+/// confidence 0.
+pub fn map_keypoints(
+    layout: Layout,
+    kp: &[f32],
+    cols: usize,
+    conf_col: usize,
+    scale: [f32; 2],
+    t: usize,
+    frames: usize,
+    x: &mut [f32],
+    conf: &mut [f32],
+) -> Result<()> {
+    if cols < 3 || conf_col < 2 || conf_col >= cols {
+        return Err(Error::InvalidArgument(
+            "keypoints need x, y and a confidence column",
+        ));
+    }
+    check_len(
+        kp.len(),
+        layout.points() * cols,
+        "keypoints must be (points, cols)",
+    )?;
+    check_len(
+        x.len(),
+        elems(&[JOINTS, 2, frames])?,
+        "joints must be (15, 2, frames)",
+    )?;
+    check_len(
+        conf.len(),
+        JOINTS * frames,
+        "confidences must be (15, frames)",
+    )?;
+    if t >= frames {
+        return Err(Error::InvalidArgument("frame index past the sequence"));
+    }
+    let point = |i: u8| {
+        let r = &kp[i as usize * cols..][..cols];
+        let (px, py) = (r[0] * scale[0], r[1] * scale[1]);
+        let c = if px.is_finite() && py.is_finite() && r[conf_col].is_finite() {
+            r[conf_col]
+        } else {
+            0.0
+        };
+        (px, py, c)
+    };
+    for (j, src) in layout.sources().iter().enumerate() {
+        let (px, py, c) = match *src {
+            Src::Point(i) => point(i),
+            Src::Mid(a, b) => {
+                let (p, q) = (point(a), point(b));
+                (0.5 * (p.0 + q.0), 0.5 * (p.1 + q.1), p.2.min(q.2))
+            }
+        };
+        x[2 * j * frames + t] = px;
+        x[(2 * j + 1) * frames + t] = py;
+        conf[j * frames + t] = c;
+    }
+    Ok(())
+}

@@ -418,3 +418,200 @@ fn eval_bad_set_is_an_error() {
     assert_eq!(code, 1);
     assert!(err.contains("expected shape (clips >= 2"), "{err}");
 }
+
+/// Every detector format of `--source-format`, read from the fixtures of
+/// tools/gen_detector_fixtures.py (lost joints, an empty frame, a second person, OpenPose
+/// files whose names sort apart from their numbers): the cleaned track equals the Python
+/// reference's.
+#[test]
+fn detector_formats_read_clean_and_agree_with_the_reference() {
+    let dir = format!("{}/fixtures/detector", env!("CARGO_MANIFEST_DIR"));
+    let want = read_npy(Path::new(&format!("{dir}/expected.npy")));
+    for (file, format, size) in [
+        ("body15.npy", "body15", None),
+        ("coco17.npy", "coco17", None),
+        ("coco17.json", "coco17", None),
+        ("coco18.npy", "openpose-coco18", None),
+        ("body25b.npy", "openpose-body25b", None),
+        ("halpe26.npy", "halpe26", None),
+        ("mediapipe33.npy", "mediapipe33", Some("1280x720")),
+        ("openpose", "openpose", None),
+    ] {
+        let out = tmp(&format!("det-{file}.npy"));
+        let src = format!("{dir}/{file}");
+        let mut args = vec![
+            "convert",
+            "--source",
+            &src,
+            "--source-format",
+            format,
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        if let Some(s) = size {
+            args.extend(["--source-size", s]);
+        }
+        let (code, err) = run(&args);
+        assert_eq!(code, 0, "{file}: {err}");
+        assert!(
+            err.contains("48 frames") && err.contains("1 without a person"),
+            "{file}: {err}"
+        );
+        assert_close(&read_npy(&out), &want, 1e-3, file);
+    }
+    // The same track retargets from its detector form as from the clean array.
+    let out = tmp("det-retarget.npy");
+    let (code, err) = run(&[
+        "retarget",
+        "--source",
+        &format!("{dir}/openpose"),
+        "--source-format",
+        "openpose",
+        "--quiet",
+        "--target",
+        &format!(
+            "{}/examples/data/target_1440x1080.npy",
+            env!("CARGO_MANIFEST_DIR")
+        ),
+        "--source-size",
+        "1280x720",
+        "--target-size",
+        "1440x1080",
+        "--units",
+        "source",
+        "--smooth",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        !err.contains("without a person"),
+        "--quiet prints no summary: {err}"
+    );
+    assert!(read_npy(&out).iter().all(|v| v.is_finite()));
+    // OpenPose JSON out, read back in.
+    let jdir = tmp("det-json-out");
+    let (code, err) = run(&[
+        "convert",
+        "--source",
+        &format!("{dir}/coco17.npy"),
+        "--source-format",
+        "coco17",
+        "--out",
+        jdir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let back = tmp("det-json-back.npy");
+    let (code, err) = run(&[
+        "convert",
+        "--source",
+        jdir.to_str().unwrap(),
+        "--source-format",
+        "openpose",
+        "--out",
+        back.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_close(
+        &read_npy(&back),
+        &want,
+        1e-3,
+        "OpenPose JSON written and read back",
+    );
+}
+
+#[test]
+fn bad_detector_input_gets_one_line_and_exit_1() {
+    let dir = format!("{}/fixtures/detector", env!("CARGO_MANIFEST_DIR"));
+    let out = tmp("det-bad.npy");
+    let o = out.to_str().unwrap();
+    let bad_json = tmp("det-bad.json");
+    std::fs::write(&bad_json, "[{\"image_id\": 1, \"keypoints\": [1, 2,").unwrap();
+    let empty_dir = tmp("det-empty-dir");
+    std::fs::create_dir_all(&empty_dir).unwrap();
+    std::fs::write(empty_dir.join("f_1_keypoints.json"), "{\"people\": []}").unwrap();
+    let coco = format!("{dir}/coco17.npy");
+    let mp = format!("{dir}/mediapipe33.npy");
+    // A wrist the detector never finds.
+    let mut b15 = read_npy(Path::new(&format!("{dir}/body15.npy")));
+    for t in 0..48 {
+        b15[(t * 15 + 7) * 3 + 2] = 0.0;
+    }
+    let no_wrist = tmp("det-no-wrist.npy");
+    std::fs::write(&no_wrist, npy(&[48, 15, 3], &b15)).unwrap();
+    for (args, needle) in [
+        (
+            vec![
+                "--source",
+                &coco,
+                "--source-format",
+                "mediapipe33",
+                "--source-size",
+                "9x9",
+            ],
+            "keypoints per person",
+        ),
+        (
+            vec!["--source", &mp, "--source-format", "mediapipe33"],
+            "image size",
+        ),
+        (
+            vec![
+                "--source",
+                bad_json.to_str().unwrap(),
+                "--source-format",
+                "coco17",
+            ],
+            "det-bad.json",
+        ),
+        (
+            vec![
+                "--source",
+                empty_dir.to_str().unwrap(),
+                "--source-format",
+                "openpose",
+            ],
+            "no person in any frame",
+        ),
+        (
+            vec![
+                "--source",
+                &coco,
+                "--source-format",
+                "coco17",
+                "--min-confidence",
+                "1.0",
+            ],
+            "no person",
+        ),
+        (
+            vec![
+                "--source",
+                no_wrist.to_str().unwrap(),
+                "--source-format",
+                "body15",
+            ],
+            "LWrist",
+        ),
+    ] {
+        let mut a = vec!["convert"];
+        a.extend(args.iter().copied());
+        a.extend(["--out", o]);
+        let (code, err) = run(&a);
+        assert_eq!(code, 1, "{a:?}: {err}");
+        assert!(err.contains(needle), "{a:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{a:?}: one line: {err}");
+    }
+    let (code, err) = run(&[
+        "convert",
+        "--source",
+        &coco,
+        "--source-format",
+        "coco99",
+        "--out",
+        o,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("coco17"), "{err}");
+}

@@ -50,6 +50,11 @@ K = 3
 W = {"rec": 10.0, "crs": 4.0, "adv": 2.0, "trip": 10.0, "inv": 2.0}
 # Supervised cross pairs rendered from the mocap (the evaluation's protocol on training data).
 PAIR_W = 10.0
+# Playback speeds of training windows (frame-rate augmentation).
+SPEED = (0.7, 1.5)
+# Share of corrupted items that also lose joints (confidence 0 for 1-10 frames, then filled
+# as `transmomo::input::fill_missing` does, linear in time).
+MISSING_SHARE = 0.5
 MARGIN = 0.2
 
 
@@ -93,8 +98,22 @@ class Pool:
         self.p = w / w.sum()
 
     def window(self, rng):
+        """A random clip and a window of T frames of it at a random playback speed (frame
+        rate augmentation: 0.7x to 1.5x): (clip, start, speed)."""
         c = rng.choice(len(self.x), p=self.p)
-        return c, rng.integers(0, self.frames[c] - T + 1)
+        speed = math.exp(rng.uniform(math.log(SPEED[0]), math.log(SPEED[1])))
+        speed = min(speed, (self.frames[c] - 1) / (T - 1))
+        span = speed * (T - 1)
+        return c, rng.uniform(0, self.frames[c] - 1 - span), speed
+
+    def read(self, c, s, w):
+        """Skeleton s of clip c over window w = (clip, start, speed), linearly resampled."""
+        _, t0, speed = w
+        t = t0 + speed * np.arange(T)
+        i = np.minimum(t.astype(int), self.frames[c] - 2)
+        f = (t - i)[:, None, None]
+        x = self.x[c][s]
+        return (x[i] * (1 - f) + x[i + 1] * f).astype(np.float64)
 
     def batch(self, rng, B):
         """Clean pixels (B, 15, 2, T), frame heights (B,), person heights in pixels (B,)."""
@@ -102,9 +121,10 @@ class Pool:
         hs = rng.uniform(480, 1440, B)
         person = np.zeros(B)
         for i in range(B):
-            c, t0 = self.window(rng)
+            w = self.window(rng)
+            c = w[0]
             s = rng.integers(self.S)
-            x = self.x[c][s, t0:t0 + T].astype(np.float64)
+            x = self.read(c, s, w)
             height = self.clip_heights[c][s]
             frac = rng.uniform(0.4, 0.85)
             ppm = frac * hs[i] / height
@@ -128,12 +148,11 @@ class Pool:
         ps, pt = np.zeros(B), np.zeros(B)
         base = dm.standing_height()
         for i in range(B):
-            (a, ta), (b, tb) = self.window(rng), self.window(rng)
+            wa, wb = self.window(rng), self.window(rng)
+            a, b = wa[0], wb[0]
             p, q = rng.choice(self.S, 2, replace=False)
             k = rng.uniform(0.4, 0.85) / base  # base skeleton's share of the frame height
-            xa_p = self.x[a][p, ta:ta + T].astype(np.float64)
-            xa_q = self.x[a][q, ta:ta + T].astype(np.float64)
-            xb_q = self.x[b][q, tb:tb + T].astype(np.float64)
+            xa_p, xa_q, xb_q = self.read(a, p, wa), self.read(a, q, wa), self.read(b, q, wb)
             for x, h, out, other, height in ((xa_p, hs[i], src, gt, self.clip_heights[a][p]),
                                              (xb_q, ht[i], tgt, None, self.clip_heights[b][q])):
                 centre = x[:, 8].mean(0)
@@ -178,7 +197,27 @@ def corrupt_batch(x, rng, person, share=0.8):
             continue
         out[i] = dm.corrupt(x[i], rng, person[i], sigma=rng.uniform(0, 0.015),
                             outlier_rate=rng.uniform(0, 0.1), outlier_mag=(0.05, 0.35))
+        if rng.random() < MISSING_SHARE:
+            out[i] = drop_and_fill(out[i], rng)
     return out
+
+
+def drop_and_fill(x, rng):
+    """A detector losing joints: 1-4 spans of 1-10 frames of one joint each (never the
+    neck or mid-hip, rebuilt from their pairs anyway), filled linearly in time from the
+    joint's remaining frames, nearest at the ends (the core's `Fill::Linear`)."""
+    x = x.copy()
+    Tn = x.shape[-1]
+    for _ in range(rng.integers(1, 5)):
+        j = rng.choice([0, 2, 3, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14])
+        n = rng.integers(1, 11)
+        t0 = rng.integers(0, Tn - n + 1)
+        keep = np.ones(Tn, bool)
+        keep[t0:t0 + n] = False
+        t = np.arange(Tn)
+        for c in range(2):
+            x[j, c, ~keep] = np.interp(t[~keep], t[keep], x[j, c, keep])
+    return x
 
 
 # ------------------------------------------------------------------- learning space
@@ -471,7 +510,7 @@ def main():
             opt_d.step()
         step += 1
         if step % a.log_every == 0 or step == first + 1:
-            rec = {"step": step, "s": round(prior_s + time.time() - t_start, 1), "lr": lr, "total": float(total),
+            rec = {"step": step, "s": round(prior_s + time.time() - t_start, 1), "lr": lr, "total": float(total.detach()),
                    "d": float(d_loss)}
             rec.update({k: round(float(v.detach()), 4) for k, v in L.items()})
             if step % a.eval_every == 0 or step == first + 1:

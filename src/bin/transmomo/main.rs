@@ -12,7 +12,9 @@
 //! Bad input gets a one-line error on stderr and exit code 1 (2 for usage errors).
 #![forbid(unsafe_code)]
 
+mod detect;
 mod eval;
+mod json;
 mod npy;
 mod preview;
 
@@ -25,9 +27,11 @@ use transmomo::{Model, Part};
 const DEMO_MODEL: &[u8] = include_bytes!("../../../models/demo_f16.safetensors");
 
 const USAGE: &str = "usage:
-  transmomo retarget [--model M.safetensors] --source S.npy --target T.npy
+  transmomo retarget [--model M.safetensors] --source S --target T
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
+                     [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
                      [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+  transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
   transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
@@ -35,7 +39,9 @@ const USAGE: &str = "usage:
 Without --model the bundled demo model runs (models/demo_f16.safetensors, built in).
 
 Inputs are (15, 2, T) float32/float64 .npy files in pixels (OpenPose BODY_25's first 15
-joints); the output is float32 (15, 2, T_source).
+joints); the output is float32 (15, 2, T_source), or OpenPose BODY_25 per-frame JSON files
+when --out is not a .npy path (a folder). convert writes a detector track cleaned as
+retarget reads it.
   --units official   the source's 512-px-high units, as the official infer_pair.py (default)
   --units source     source-frame pixels
   --units target     target-frame pixels, hip track starting at the target's first hip
@@ -44,6 +50,17 @@ joints); the output is float32 (15, 2, T_source).
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
+Detector output (see the README's joint mapping table):
+  --source-format F / --target-format F   npy (default: the (15, 2, T) array), body15
+                     ((T, 15, 3) npy with confidences), openpose (BODY_25), openpose-body25b,
+                     openpose-coco18 (a folder of per-frame JSON files, ordered by frame
+                     number), coco17, halpe26 ((T, K, 3) npy or a COCO-style JSON list),
+                     mediapipe33 ((T, 33, 3|4) npy or JSON, normalised: needs the size)
+  --min-confidence C joints below C are missing and filled in time (default 0.3)
+  --fill linear|nearest  between the nearest confident frames (default linear)
+  --smooth SIGMA     temporal Gaussian in frames after filling (default 0: off; paper 2)
+  --person N         follow person N of the first frame with people (default: largest)
+  --quiet            no summary of the reading on stderr
 eval scores the model and the rule-based baselines (limb normalisation, a robust variant,
 the Everybody-Dance-Now global transform, identity) on a ground-truth set (default
 fixtures/eval): MSE and MAE after per-frame hip alignment, clean and noisy inputs.
@@ -79,6 +96,13 @@ struct Args {
     batch: usize,
     iters: usize,
     threads: usize,
+    source_format: Option<String>,
+    target_format: Option<String>,
+    min_confidence: Option<f32>,
+    fill_nearest: bool,
+    smooth: f64,
+    person: Option<usize>,
+    quiet: bool,
 }
 
 fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
@@ -103,6 +127,10 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             a.official_length = true;
             continue;
         }
+        if flag == "--quiet" {
+            a.quiet = true;
+            continue;
+        }
         if flag == "-h" || flag == "--help" {
             return Err(Fail(0, USAGE.into()));
         }
@@ -117,6 +145,50 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             "--preview" => a.preview = Some(value),
             "--turntable" => a.turntable = Some(value),
             "--set" => a.set = Some(value),
+            "--source-format" => a.source_format = Some(format_flag(&flag, value)?),
+            "--target-format" => a.target_format = Some(format_flag(&flag, value)?),
+            "--min-confidence" => {
+                a.min_confidence = Some(
+                    value
+                        .parse::<f32>()
+                        .ok()
+                        .filter(|c| c.is_finite() && (0.0..=1.0).contains(c))
+                        .ok_or_else(|| {
+                            usage(format!(
+                                "--min-confidence expects a number in [0, 1], got {value:?}"
+                            ))
+                        })?,
+                )
+            }
+            "--fill" => {
+                a.fill_nearest = match value.as_str() {
+                    "linear" => false,
+                    "nearest" => true,
+                    _ => {
+                        return Err(usage(format!(
+                            "--fill must be linear or nearest, got {value:?}"
+                        )))
+                    }
+                }
+            }
+            "--smooth" => {
+                a.smooth = value
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|s| s.is_finite() && (0.0..=transmomo::input::MAX_SIGMA).contains(s))
+                    .ok_or_else(|| {
+                        usage(format!(
+                            "--smooth expects a sigma in frames from 0 to 16, got {value:?}"
+                        ))
+                    })?
+            }
+            "--person" => {
+                a.person = Some(
+                    value
+                        .parse()
+                        .map_err(|_| usage("--person expects an index (0 = first)"))?,
+                )
+            }
             "--source-size" => a.source_size = Some(parse_size(&flag, &value)?),
             "--target-size" => a.target_size = Some(parse_size(&flag, &value)?),
             "--frames" => {
@@ -180,6 +252,51 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
     Ok(a)
 }
 
+fn format_flag(flag: &str, v: String) -> Result<String, Fail> {
+    if v == "npy" || transmomo::input::Layout::from_name(&v).is_some() {
+        Ok(v)
+    } else {
+        Err(usage(format!(
+            "{flag} must be one of {}, got {v:?}",
+            detect::FORMATS
+        )))
+    }
+}
+
+/// Default `--min-confidence`: OpenPose's and MMPose's usual display threshold.
+const MIN_CONFIDENCE: f32 = 0.3;
+
+/// A source or target: the `(15, 2, T)` npy, or a detector's output cleaned into one.
+fn load_input(
+    a: &Args,
+    path: &str,
+    format: &Option<String>,
+    size: Option<(f64, f64)>,
+) -> Result<(Vec<f32>, usize), Fail> {
+    match format.as_deref() {
+        None | Some("npy") => load_sequence(path),
+        Some(f) => {
+            let r = detect::Reading {
+                format: f.to_string(),
+                min_confidence: a.min_confidence.unwrap_or(MIN_CONFIDENCE),
+                fill: if a.fill_nearest {
+                    transmomo::input::Fill::Nearest
+                } else {
+                    transmomo::input::Fill::Linear
+                },
+                smooth: a.smooth,
+                person: a.person,
+                size,
+            };
+            let t = detect::read(path, &r).map_err(fail)?;
+            if !a.quiet {
+                eprintln!("{}", t.summary);
+            }
+            Ok((t.x, t.frames))
+        }
+    }
+}
+
 fn read(path: &str) -> Result<Vec<u8>, Fail> {
     std::fs::read(path).map_err(|e| fail(format!("{path}: {e}")))
 }
@@ -235,8 +352,8 @@ fn retarget(a: Args) -> Result<(), Fail> {
     let out_path = required(&a.out, "--out")?;
     let (_, sh) = required(&a.source_size, "--source-size")?;
     let (_, th) = required(&a.target_size, "--target-size")?;
-    let (src, ts) = load_sequence(&src_path)?;
-    let (tgt, tt) = load_sequence(&tgt_path)?;
+    let (src, ts) = load_input(&a, &src_path, &a.source_format, a.source_size)?;
+    let (tgt, tt) = load_input(&a, &tgt_path, &a.target_format, a.target_size)?;
     let opts = Options {
         source_height: sh,
         target_height: th,
@@ -255,9 +372,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
     let n = model
         .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
         .map_err(|e| fail(e.to_string()))?;
-    std::fs::write(&out_path, npy::write(&[15, 2, n], &out))
-        .map_err(|e| fail(format!("{out_path}: {e}")))?;
-    eprintln!("wrote {out_path}: (15, 2, {n}) float32");
+    write_output(&out_path, &out[..30 * n], n)?;
     // Output pixels are of a frame this high (for the previews' common scale).
     let out_h = match a.units {
         Units::Official => 512.0,
@@ -304,6 +419,46 @@ fn retarget(a: Args) -> Result<(), Fail> {
         eprintln!("wrote {path}: animated SVG turntable");
     }
     Ok(())
+}
+
+/// Writes a `(15, 2, n)` track: an `.npy` file, or else a folder of OpenPose BODY_25
+/// per-frame JSON files (`{frame:012}_keypoints.json`, confidence 1 for the 15 joints, 0
+/// for BODY_25's feet and face points), which OpenPose viewers and tools read.
+fn write_output(path: &str, x: &[f32], n: usize) -> Result<(), Fail> {
+    if path.ends_with(".npy") {
+        std::fs::write(path, npy::write(&[15, 2, n], x))
+            .map_err(|e| fail(format!("{path}: {e}")))?;
+        eprintln!("wrote {path}: (15, 2, {n}) float32");
+        return Ok(());
+    }
+    std::fs::create_dir_all(path).map_err(|e| fail(format!("{path}: {e}")))?;
+    for t in 0..n {
+        let mut kp = Vec::with_capacity(75);
+        for j in 0..25 {
+            if j < 15 {
+                kp.push(format!("{},{},1", x[2 * j * n + t], x[(2 * j + 1) * n + t]));
+            } else {
+                kp.push("0,0,0".to_string());
+            }
+        }
+        let text = format!(
+            "{{\"version\":1.3,\"people\":[{{\"person_id\":[-1],\"pose_keypoints_2d\":[{}]}}]}}\n",
+            kp.join(",")
+        );
+        let f = format!("{path}/{t:012}_keypoints.json");
+        std::fs::write(&f, text).map_err(|e| fail(format!("{f}: {e}")))?;
+    }
+    eprintln!("wrote {path}/: {n} OpenPose BODY_25 frame files");
+    Ok(())
+}
+
+/// `transmomo convert`: a detector track cleaned into the `(15, 2, T)` array (or OpenPose
+/// frame files), with no model: what `retarget` would feed the network.
+fn convert(a: Args) -> Result<(), Fail> {
+    let src = required(&a.source, "--source")?;
+    let out = required(&a.out, "--out")?;
+    let (x, t) = load_input(&a, &src, &a.source_format, a.source_size)?;
+    write_output(&out, &x, t)
 }
 
 fn info(a: Args) -> Result<(), Fail> {
@@ -563,6 +718,7 @@ fn run() -> Result<(), Fail> {
         .ok_or_else(|| usage("missing command (see transmomo --help)"))?;
     match cmd.as_str() {
         "retarget" => retarget(parse_args(it)?),
+        "convert" => convert(parse_args(it)?),
         "info" => info(parse_args(it)?),
         "bench" => bench(parse_args(it)?),
         "eval" => evaluate(parse_args(it)?),
