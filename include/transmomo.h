@@ -21,6 +21,11 @@
  *   5. The paper's rule-based baselines (no model needed): tm_limb_norm(),
  *      tm_global_norm(), and a variant robust to detector outliers, tm_median_filter() +
  *      tm_limb_norm_robust().
+ *   6. Pose-detector tracks (no model needed): tm_fill_missing() (joints below a
+ *      confidence filled in time), tm_smooth() (temporal Gaussian).
+ *   A model may also live in caller memory: tm_model_storage_size() +
+ *   tm_model_init_static() (nothing allocated). tm_model_isa() names the kernels it runs
+ *   (AVX-512, AVX2 or portable, detected from the CPU at load).
  *
  * Layout
  *   Every array is float, C order, channel-major. Raw joint sequences are (15, 2, T)
@@ -30,14 +35,17 @@
  *   Float buffers are sized in floats; workspaces in bytes.
  *
  * Conventions
- *   - Every fallible call returns tm_status (TM_OK == 0); tm_status_str() gives its text.
+ *   - Every fallible call returns tm_status (TM_OK == 0); tm_status_str() gives its text,
+ *     and tm_model_new() / tm_model_init_static() write the core's message (naming the
+ *     tensor at fault) into a caller buffer.
  *     Results go through out-parameters. On error, outputs are unspecified but nothing
  *     outside the buffers given is touched.
  *   - Size first, then run: each run has an exact *_workspace_size() query. A run uses only
  *     the caller's workspace and output buffers: it never allocates. Workspaces must be
  *     4-byte aligned (any malloc'd or float-array buffer is); 64 is recommended.
- *   - Only tm_model_new() and tm_target_new() allocate; free with the matching _free()
- *     (NULL accepted).
+ *   - Only tm_model_new() and tm_target_new() allocate (twice each: the handle and its
+ *     storage; a failure is TM_ALLOCATION_FAILED, never an abort); free with the matching
+ *     _free() (NULL accepted). tm_model_init_static() allocates nothing.
  *   - NULL pointers, short buffers, misaligned pointers, bad lengths, NaN/Inf inputs and
  *     malformed weight files return a status; a Rust panic is caught at the boundary and
  *     returned as TM_PANIC. The library never aborts the host.
@@ -242,8 +250,7 @@ uint32_t tm_abi_version(void);
 // Writes the defaults (512-px frames, official units, no view, no cut) into `*options`.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
-// # Safety
-// `options` must be NULL or writable.
+// Pointers: `options` must be NULL or writable.
 tm_status tm_options_default(struct tm_options *options);
 
 // tm_model_new() :
@@ -259,8 +266,7 @@ tm_status tm_options_default(struct tm_options *options);
 // checked: TM_ALLOCATION_FAILED, never an abort); besides tm_target_new(), no other call of
 // this library allocates. To allocate nothing, see tm_model_init_static().
 //
-// # Safety
-// `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
+// Pointers: `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
 tm_status tm_model_new(const uint8_t *bytes,
                        size_t len,
                        char *message,
@@ -272,8 +278,7 @@ tm_status tm_model_new(const uint8_t *bytes,
 // and the weights, repacked), aligned to TM_MODEL_ALIGN.
 // @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
 //
-// # Safety
-// `bytes` must point to `len` readable bytes; `size_out` writable.
+// Pointers: `bytes` must point to `len` readable bytes; `size_out` writable.
 tm_status tm_model_storage_size(const uint8_t *bytes, size_t len, size_t *size_out);
 
 // tm_model_init_static() :
@@ -286,8 +291,7 @@ tm_status tm_model_storage_size(const uint8_t *bytes, size_t len, size_t *size_o
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL or the statuses of
 //         tm_model_new().
 //
-// # Safety
-// `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
+// Pointers: `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
 // used otherwise while the model is in use; `message` as in tm_model_new().
 tm_status tm_model_init_static(const uint8_t *bytes,
                                size_t len,
@@ -302,16 +306,14 @@ tm_status tm_model_init_static(const uint8_t *bytes,
 // model (from any thread) when it is freed; targets made with it stay valid memory but
 // must not be used with another model.
 //
-// # Safety
-// `model` must be NULL or a model from tm_model_new() not yet freed.
+// Pointers: `model` must be NULL or a model from tm_model_new() not yet freed.
 void tm_model_free(struct tm_model *model);
 
 // tm_model_get_info() :
 // Writes the model's code sizes and length limits into `*info`.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
-// # Safety
-// `model` must be a live model; `info` writable.
+// Pointers: `model` must be a live model; `info` writable.
 tm_status tm_model_get_info(const struct tm_model *model, struct tm_model_info *info);
 
 // tm_model_isa() :
@@ -321,8 +323,7 @@ tm_status tm_model_get_info(const struct tm_model *model, struct tm_model_info *
 // crate makes. The string is static: never free it.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
-// # Safety
-// `model` must be a live model; `name` writable.
+// Pointers: `model` must be a live model; `name` writable.
 tm_status tm_model_isa(const struct tm_model *model, const char **name);
 
 // tm_code_len() :
@@ -330,8 +331,7 @@ tm_status tm_model_isa(const struct tm_model *model, const char **name);
 // input frames (motion: the code's time length; body/view: the per-window sequence).
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT or TM_SEQUENCE_TOO_SHORT.
 //
-// # Safety
-// `model` must be a live model; `len_out` writable.
+// Pointers: `model` must be a live model; `len_out` writable.
 tm_status tm_code_len(const struct tm_model *model, uint32_t part, size_t frames, size_t *len_out);
 
 // tm_motion_frames() :
@@ -339,16 +339,14 @@ tm_status tm_code_len(const struct tm_model *model, uint32_t part, size_t frames
 // (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
 // themselves).
 //
-// # Safety
-// `model` must be a live model; `frames_out` writable.
+// Pointers: `model` must be a live model; `frames_out` writable.
 tm_status tm_motion_frames(const struct tm_model *model, size_t frames, size_t *frames_out);
 
 // tm_encode_workspace_size() :
-// Bytes of workspace tm_encode_motion() / tm_encode_body() / tm_encode_view() need for
+// Bytes of workspace tm_encode_motion() / tm_encode_pooled() need for
 // sequences of `frames` (any batch: items run one after another).
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_encode_workspace_size(const struct tm_model *model,
                                    uint32_t part,
                                    size_t frames,
@@ -357,8 +355,7 @@ tm_status tm_encode_workspace_size(const struct tm_model *model,
 // tm_decode_workspace_size() :
 // Bytes of workspace tm_decode() needs for a motion code of length `code_len`.
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_decode_workspace_size(const struct tm_model *model,
                                    size_t code_len,
                                    size_t *bytes_out);
@@ -367,8 +364,7 @@ tm_status tm_decode_workspace_size(const struct tm_model *model,
 // Bytes of workspace tm_cross3d() needs (motion from `frames_a`, body from `frames_b`, view
 // from `frames_c` frames); tm_reconstruct3d() uses it with all three equal.
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_cross_workspace_size(const struct tm_model *model,
                                   size_t frames_a,
                                   size_t frames_b,
@@ -379,8 +375,7 @@ tm_status tm_cross_workspace_size(const struct tm_model *model,
 // Bytes of workspace tm_retarget() needs for a source of `frames_src` and a target of
 // `frames_tgt` frames.
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_retarget_workspace_size(const struct tm_model *model,
                                      size_t frames_src,
                                      size_t frames_tgt,
@@ -390,8 +385,7 @@ tm_status tm_retarget_workspace_size(const struct tm_model *model,
 // Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 // `group`).
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,
                                              size_t frames_src,
                                              size_t frames_tgt,
@@ -401,8 +395,7 @@ tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,
 // tm_pipeline_workspace_size() :
 // Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
 //
-// # Safety
-// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 tm_status tm_pipeline_workspace_size(const struct tm_model *model,
                                      size_t frames_src,
                                      size_t frames_tgt,
@@ -413,8 +406,7 @@ tm_status tm_pipeline_workspace_size(const struct tm_model *model,
 // Frames tm_retarget_pixels() writes: `frames_src`, or the official cut
 // `8*(min(Ts, Tt, 120)/8)` with `official_length`. The output holds `15*2*frames` floats.
 //
-// # Safety
-// `model` must be a live model; `options` NULL or readable; `frames_out` writable.
+// Pointers: `model` must be a live model; `options` NULL or readable; `frames_out` writable.
 tm_status tm_pipeline_output_frames(const struct tm_model *model,
                                     size_t frames_src,
                                     size_t frames_tgt,
@@ -424,15 +416,13 @@ tm_status tm_pipeline_output_frames(const struct tm_model *model,
 // tm_target_workspace_size() :
 // Bytes of workspace tm_target_new() needs for a target of `frames` frames.
 //
-// # Safety
-// `model` must be a live model; `bytes_out` writable.
+// Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_target_workspace_size(const struct tm_model *model, size_t frames, size_t *bytes_out);
 
 // tm_source_workspace_size() :
 // Bytes of workspace tm_target_retarget() needs for a source of `frames` frames.
 //
-// # Safety
-// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 tm_status tm_source_workspace_size(const struct tm_model *model,
                                    size_t frames,
                                    const struct tm_options *options,
@@ -447,8 +437,7 @@ tm_status tm_source_workspace_size(const struct tm_model *model,
 // @return TM_OK or an error status. Allocates twice (the handle and its body code, each
 // checked); free with tm_target_free().
 //
-// # Safety
-// `model` live; `target` readable for `30*frames` floats; `workspace` writable for
+// Pointers: `model` live; `target` readable for `30*frames` floats; `workspace` writable for
 // `workspace_size` bytes; `target_out` writable.
 tm_status tm_target_new(const struct tm_model *model,
                         const float *target,
@@ -461,8 +450,7 @@ tm_status tm_target_new(const struct tm_model *model,
 // tm_target_free() :
 // Frees a target from tm_target_new(). NULL is accepted and ignored.
 //
-// # Safety
-// `target` must be NULL or a live target, freed once, not in use by another thread.
+// Pointers: `target` must be NULL or a live target, freed once, not in use by another thread.
 void tm_target_free(struct tm_target *target);
 
 // tm_target_body_code() :
@@ -470,8 +458,7 @@ void tm_target_free(struct tm_target *target);
 // for the learning-space tm_decode().
 // @return TM_OK, TM_NULL_PARAMETER or TM_BUFFER_TOO_SMALL.
 //
-// # Safety
-// `target` live; `out` writable for `out_len` floats.
+// Pointers: `target` live; `out` writable for `out_len` floats.
 tm_status tm_target_body_code(const struct tm_target *target, float *out, size_t out_len);
 
 // tm_encode_motion() :
@@ -481,8 +468,7 @@ tm_status tm_target_body_code(const struct tm_target *target, float *out, size_t
 // @return TM_OK or an error status (then `out` is unspecified; nothing past `out_len` or
 //         `workspace_size` is ever touched). The same holds for every run below.
 //
-// # Safety
-// `model` live; `x` readable as shaped; `out` writable for `out_len` floats; `workspace`
+// Pointers: `model` live; `x` readable as shaped; `out` writable for `out_len` floats; `workspace`
 // writable for `workspace_size` bytes and not shared with another running call.
 tm_status tm_encode_motion(const struct tm_model *model,
                            const float *x,
@@ -499,8 +485,7 @@ tm_status tm_encode_motion(const struct tm_model *model,
 // `seq` (both required; `seq` doubles as scratch).
 // @param workspace tm_encode_workspace_size(part) bytes.
 //
-// # Safety
-// As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
+// Pointers: As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
 tm_status tm_encode_pooled(const struct tm_model *model,
                            uint32_t part,
                            const float *x,
@@ -519,8 +504,7 @@ tm_status tm_encode_pooled(const struct tm_model *model,
 // are repeated along time.
 // @param workspace tm_decode_workspace_size(code_len) bytes.
 //
-// # Safety
-// As tm_encode_motion(); the three codes readable as shaped.
+// Pointers: As tm_encode_motion(); the three codes readable as shaped.
 tm_status tm_decode(const struct tm_model *model,
                     const float *motion,
                     const float *body,
@@ -537,8 +521,7 @@ tm_status tm_decode(const struct tm_model *model,
 // batches `(batch, 30, frames_*)`. `frames_a` must be a motion length (tm_motion_frames()).
 // @param workspace tm_cross_workspace_size(frames_a, frames_b, frames_c) bytes.
 //
-// # Safety
-// As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
+// Pointers: As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
 tm_status tm_cross3d(const struct tm_model *model,
                      const float *a,
                      const float *b,
@@ -556,8 +539,7 @@ tm_status tm_cross3d(const struct tm_model *model,
 // `cross3d(x, x, x)`: the network's 3D reading of `x`, `(batch, 45, frames)`.
 // @param workspace tm_cross_workspace_size(frames, frames, frames) bytes.
 //
-// # Safety
-// As tm_encode_motion().
+// Pointers: As tm_encode_motion().
 tm_status tm_reconstruct3d(const struct tm_model *model,
                            const float *x,
                            size_t batch,
@@ -573,8 +555,7 @@ tm_status tm_reconstruct3d(const struct tm_model *model,
 // dropped: `(batch, 30, frames_src)`.
 // @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
 //
-// # Safety
-// As tm_encode_motion().
+// Pointers: As tm_encode_motion().
 tm_status tm_retarget(const struct tm_model *model,
                       const float *src,
                       const float *tgt,
@@ -592,8 +573,7 @@ tm_status tm_retarget(const struct tm_model *model,
 // with `group`). Bit-identical to tm_retarget().
 // @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
 //
-// # Safety
-// As tm_retarget().
+// Pointers: As tm_retarget().
 tm_status tm_retarget_grouped(const struct tm_model *model,
                               const float *src,
                               const float *tgt,
@@ -614,8 +594,7 @@ tm_status tm_retarget_grouped(const struct tm_model *model,
 // @param workspace   tm_pipeline_workspace_size() bytes.
 // @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
 //
-// # Safety
-// `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
+// Pointers: `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
 tm_status tm_retarget_pixels(const struct tm_model *model,
                              const float *src,
                              size_t frames_src,
@@ -635,8 +614,7 @@ tm_status tm_retarget_pixels(const struct tm_model *model,
 // (TM_INVALID_ARGUMENT: the cut needs the target clip).
 // @param workspace tm_source_workspace_size(frames_src, options) bytes.
 //
-// # Safety
-// `target` a live target of this model; others as tm_retarget_pixels().
+// Pointers: `target` a live target of this model; others as tm_retarget_pixels().
 tm_status tm_target_retarget(const struct tm_model *model,
                              const struct tm_target *target,
                              const float *src,
@@ -654,8 +632,7 @@ tm_status tm_target_retarget(const struct tm_model *model,
 // velocity row, normalised with the model's statistics).
 // @param start_out NULL, or receives the frame-0 hip (scaled units) tm_postprocess() needs.
 //
-// # Safety
-// `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
+// Pointers: `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
 // writable for 2 doubles.
 tm_status tm_preprocess(const struct tm_model *model,
                         const float *raw,
@@ -673,8 +650,7 @@ tm_status tm_preprocess(const struct tm_model *model,
 // 3: a decoder output; `start` NULL and divisor 1 give the official 3D world space.
 // @param start NULL (zeros) or `dims` doubles.
 //
-// # Safety
-// `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
+// Pointers: `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
 tm_status tm_postprocess(const struct tm_model *model,
                          const float *learn,
                          uint32_t dims,
@@ -690,8 +666,7 @@ tm_status tm_postprocess(const struct tm_model *model,
 // `rotate_and_maybe_project_world`). `project` non-zero: `(15, 2, frames)`; zero: the
 // rotated `(15, 3, frames)`. Needs no model.
 //
-// # Safety
-// `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
+// Pointers: `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
 tm_status tm_rotate_project(const float *world,
                             size_t frames,
                             const double *angles,
@@ -704,8 +679,7 @@ tm_status tm_rotate_project(const float *world,
 // each limb scaled by `global * local[coef]` (8 coefficients: neck, shoulders, arms,
 // forearms, spine, pelvis, thighs, shins), the joints below it moved along. Needs no model.
 //
-// # Safety
-// `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
+// Pointers: `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
 tm_status tm_scale_limbs(const float *x,
                          uint32_t dims,
                          size_t frames,
@@ -719,8 +693,7 @@ tm_status tm_scale_limbs(const float *x,
 // `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
 // paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
 //
-// # Safety
-// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_limb_norm(const float *src,
                        size_t frames_src,
                        const float *tgt,
@@ -734,8 +707,7 @@ tm_status tm_limb_norm(const float *src,
 // nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
 // `(15, 2, frames_src)`. Needs no model.
 //
-// # Safety
-// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_global_norm(const float *src,
                          size_t frames_src,
                          const float *tgt,
@@ -748,8 +720,7 @@ tm_status tm_global_norm(const float *src,
 // `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
 // last at most `radius` frames. Output has the input's shape. Needs no model.
 //
-// # Safety
-// `x` readable as shaped; `out` writable for `out_len` floats.
+// Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_median_filter(const float *x,
                            uint32_t dims,
                            size_t frames,
@@ -760,8 +731,7 @@ tm_status tm_median_filter(const float *x,
 // tm_limb_norm_robust_workspace_size() :
 // Bytes of workspace tm_limb_norm_robust() needs.
 //
-// # Safety
-// `bytes_out` writable.
+// Pointers: `bytes_out` writable.
 tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
                                              size_t frames_tgt,
                                              size_t *bytes_out);
@@ -774,8 +744,7 @@ tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
 // `(15, 2, frames_src)`. Needs no model.
 // @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
 //
-// # Safety
-// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
+// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
 // writable for `workspace_size` bytes.
 tm_status tm_limb_norm_robust(const float *src,
                               size_t frames_src,
@@ -799,8 +768,7 @@ tm_status tm_limb_norm_robust(const float *src,
 // @return TM_OK, TM_MISSING_JOINT (a joint below the threshold in every frame),
 //         TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 //
-// # Safety
-// `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
+// Pointers: `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
 // `filled_out` NULL or writable for 15 `size_t`.
 tm_status tm_fill_missing(float *x,
                           const float *conf,
@@ -817,8 +785,7 @@ tm_status tm_fill_missing(float *x,
 // @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL,
 //         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 //
-// # Safety
-// `x` readable as shaped; `out` writable for `out_len` floats.
+// Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_smooth(const float *x,
                     uint32_t dims,
                     size_t frames,
@@ -839,8 +806,7 @@ const char *tm_status_str(uint32_t status);
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
 //         TM_SEQUENCE_TOO_SHORT.
 //
-// # Safety
-// `model` live; `plan_out` writable.
+// Pointers: `model` live; `plan_out` writable.
 tm_status tm_retarget_task_plan(const struct tm_model *model,
                                 size_t frames_src,
                                 size_t frames_tgt,
@@ -856,8 +822,7 @@ tm_status tm_retarget_task_plan(const struct tm_model *model,
 //         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
 //         TM_MISALIGNED or TM_NON_FINITE.
 //
-// # Safety
-// `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
+// Pointers: `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
 // the sizes above; stages run in order (running a task before the previous stage has
 // finished is a data race).
 tm_status tm_retarget_task_run(const struct tm_model *model,

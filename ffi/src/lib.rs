@@ -6,6 +6,9 @@
 //! and calls the core.
 
 #![allow(non_camel_case_types)]
+// The header is read by C programmers: each unsafe function's contract is a "Pointers:"
+// paragraph (what every pointer must be), not a Rust `# Safety` heading.
+#![allow(clippy::missing_safety_doc)]
 #![allow(clippy::too_many_arguments)]
 
 mod boundary;
@@ -94,8 +97,7 @@ pub struct tm_options {
 /// Writes the defaults (512-px frames, official units, no view, no cut) into `*options`.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
-/// # Safety
-/// `options` must be NULL or writable.
+/// Pointers: `options` must be NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_status {
     guard(|| {
@@ -114,8 +116,7 @@ pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_stat
 
 /// Core options from C options (NULL: defaults).
 ///
-/// # Safety
-/// `o` must be NULL or readable.
+/// Pointers: `o` must be NULL or readable.
 pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status> {
     // SAFETY: forwarded contract.
     let Some(o) = (unsafe { o.as_ref() }) else {

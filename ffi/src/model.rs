@@ -141,8 +141,7 @@ pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Di
 /// checked: TM_ALLOCATION_FAILED, never an abort); besides tm_target_new(), no other call of
 /// this library allocates. To allocate nothing, see tm_model_init_static().
 ///
-/// # Safety
-/// `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
+/// Pointers: `bytes` must point to `len` readable bytes; `message` to `message_len` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_new(
     bytes: *const u8,
@@ -193,8 +192,7 @@ fn static_layout(data: &[u8]) -> Result<(usize, usize), tm_status> {
 /// and the weights, repacked), aligned to TM_MODEL_ALIGN.
 /// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
 ///
-/// # Safety
-/// `bytes` must point to `len` readable bytes; `size_out` writable.
+/// Pointers: `bytes` must point to `len` readable bytes; `size_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_storage_size(
     bytes: *const u8,
@@ -223,8 +221,7 @@ pub const TM_MODEL_ALIGN: usize = 16;
 /// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL or the statuses of
 ///         tm_model_new().
 ///
-/// # Safety
-/// `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
+/// Pointers: `bytes` readable for `len` bytes; `memory` writable for `memory_size` bytes and not
 /// used otherwise while the model is in use; `message` as in tm_model_new().
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_init_static(
@@ -285,8 +282,7 @@ pub unsafe extern "C" fn tm_model_init_static(
 /// model (from any thread) when it is freed; targets made with it stay valid memory but
 /// must not be used with another model.
 ///
-/// # Safety
-/// `model` must be NULL or a model from tm_model_new() not yet freed.
+/// Pointers: `model` must be NULL or a model from tm_model_new() not yet freed.
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_free(model: *mut tm_model) {
     if !model.is_null() {
@@ -305,8 +301,7 @@ pub unsafe extern "C" fn tm_model_free(model: *mut tm_model) {
 /// Writes the model's code sizes and length limits into `*info`.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
-/// # Safety
-/// `model` must be a live model; `info` writable.
+/// Pointers: `model` must be a live model; `info` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_get_info(
     model: *const tm_model,
@@ -337,8 +332,7 @@ pub unsafe extern "C" fn tm_model_get_info(
 /// crate makes. The string is static: never free it.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
-/// # Safety
-/// `model` must be a live model; `name` writable.
+/// Pointers: `model` must be a live model; `name` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_model_isa(
     model: *const tm_model,
@@ -377,8 +371,7 @@ fn query(
 /// input frames (motion: the code's time length; body/view: the per-window sequence).
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT or TM_SEQUENCE_TOO_SHORT.
 ///
-/// # Safety
-/// `model` must be a live model; `len_out` writable.
+/// Pointers: `model` must be a live model; `len_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_code_len(
     model: *const tm_model,
@@ -397,8 +390,7 @@ pub unsafe extern "C" fn tm_code_len(
 /// (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
 /// themselves).
 ///
-/// # Safety
-/// `model` must be a live model; `frames_out` writable.
+/// Pointers: `model` must be a live model; `frames_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_motion_frames(
     model: *const tm_model,
@@ -409,11 +401,10 @@ pub unsafe extern "C" fn tm_motion_frames(
 }
 
 /// tm_encode_workspace_size() :
-/// Bytes of workspace tm_encode_motion() / tm_encode_body() / tm_encode_view() need for
+/// Bytes of workspace tm_encode_motion() / tm_encode_pooled() need for
 /// sequences of `frames` (any batch: items run one after another).
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_encode_workspace_size(
     model: *const tm_model,
@@ -432,8 +423,7 @@ pub unsafe extern "C" fn tm_encode_workspace_size(
 /// tm_decode_workspace_size() :
 /// Bytes of workspace tm_decode() needs for a motion code of length `code_len`.
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_decode_workspace_size(
     model: *const tm_model,
@@ -449,8 +439,7 @@ pub unsafe extern "C" fn tm_decode_workspace_size(
 /// Bytes of workspace tm_cross3d() needs (motion from `frames_a`, body from `frames_b`, view
 /// from `frames_c` frames); tm_reconstruct3d() uses it with all three equal.
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_cross_workspace_size(
     model: *const tm_model,
@@ -469,8 +458,7 @@ pub unsafe extern "C" fn tm_cross_workspace_size(
 /// Bytes of workspace tm_retarget() needs for a source of `frames_src` and a target of
 /// `frames_tgt` frames.
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_workspace_size(
     model: *const tm_model,
@@ -487,8 +475,7 @@ pub unsafe extern "C" fn tm_retarget_workspace_size(
 /// Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 /// `group`).
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
     model: *const tm_model,
@@ -506,8 +493,7 @@ pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
 /// tm_pipeline_workspace_size() :
 /// Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
 ///
-/// # Safety
-/// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_pipeline_workspace_size(
     model: *const tm_model,
@@ -530,8 +516,7 @@ pub unsafe extern "C" fn tm_pipeline_workspace_size(
 /// Frames tm_retarget_pixels() writes: `frames_src`, or the official cut
 /// `8*(min(Ts, Tt, 120)/8)` with `official_length`. The output holds `15*2*frames` floats.
 ///
-/// # Safety
-/// `model` must be a live model; `options` NULL or readable; `frames_out` writable.
+/// Pointers: `model` must be a live model; `options` NULL or readable; `frames_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_pipeline_output_frames(
     model: *const tm_model,
@@ -552,8 +537,7 @@ pub unsafe extern "C" fn tm_pipeline_output_frames(
 /// tm_target_workspace_size() :
 /// Bytes of workspace tm_target_new() needs for a target of `frames` frames.
 ///
-/// # Safety
-/// `model` must be a live model; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_target_workspace_size(
     model: *const tm_model,
@@ -568,8 +552,7 @@ pub unsafe extern "C" fn tm_target_workspace_size(
 /// tm_source_workspace_size() :
 /// Bytes of workspace tm_target_retarget() needs for a source of `frames` frames.
 ///
-/// # Safety
-/// `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+/// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_source_workspace_size(
     model: *const tm_model,
@@ -595,8 +578,7 @@ pub unsafe extern "C" fn tm_source_workspace_size(
 /// @return TM_OK or an error status. Allocates twice (the handle and its body code, each
 /// checked); free with tm_target_free().
 ///
-/// # Safety
-/// `model` live; `target` readable for `30*frames` floats; `workspace` writable for
+/// Pointers: `model` live; `target` readable for `30*frames` floats; `workspace` writable for
 /// `workspace_size` bytes; `target_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_target_new(
@@ -634,8 +616,7 @@ pub unsafe extern "C" fn tm_target_new(
 /// tm_target_free() :
 /// Frees a target from tm_target_new(). NULL is accepted and ignored.
 ///
-/// # Safety
-/// `target` must be NULL or a live target, freed once, not in use by another thread.
+/// Pointers: `target` must be NULL or a live target, freed once, not in use by another thread.
 #[no_mangle]
 pub unsafe extern "C" fn tm_target_free(target: *mut tm_target) {
     if !target.is_null() {
@@ -649,8 +630,7 @@ pub unsafe extern "C" fn tm_target_free(target: *mut tm_target) {
 /// for the learning-space tm_decode().
 /// @return TM_OK, TM_NULL_PARAMETER or TM_BUFFER_TOO_SMALL.
 ///
-/// # Safety
-/// `target` live; `out` writable for `out_len` floats.
+/// Pointers: `target` live; `out` writable for `out_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_target_body_code(
     target: *const tm_target,

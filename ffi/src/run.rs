@@ -13,8 +13,7 @@ type M = Model<crate::model::Storage>;
 
 /// The first `needed` floats of an output of capacity `len`.
 ///
-/// # Safety
-/// `p` must be writable for `len` floats.
+/// Pointers: `p` must be writable for `len` floats.
 pub(crate) unsafe fn output<'a>(
     p: *mut f32,
     len: usize,
@@ -29,8 +28,7 @@ pub(crate) unsafe fn output<'a>(
 
 /// Learning-space input `(batch, 30, frames)`.
 ///
-/// # Safety
-/// `p` must be readable for `batch * 30 * frames` floats.
+/// Pointers: `p` must be readable for `batch * 30 * frames` floats.
 unsafe fn input<'a>(p: *const f32, batch: usize, frames: usize) -> Result<&'a [f32], tm_status> {
     if batch == 0 {
         return Err(tm_status::TM_INVALID_ARGUMENT);
@@ -46,8 +44,7 @@ unsafe fn input<'a>(p: *const f32, batch: usize, frames: usize) -> Result<&'a [f
 /// @return TM_OK or an error status (then `out` is unspecified; nothing past `out_len` or
 ///         `workspace_size` is ever touched). The same holds for every run below.
 ///
-/// # Safety
-/// `model` live; `x` readable as shaped; `out` writable for `out_len` floats; `workspace`
+/// Pointers: `model` live; `x` readable as shaped; `out` writable for `out_len` floats; `workspace`
 /// writable for `workspace_size` bytes and not shared with another running call.
 #[no_mangle]
 pub unsafe extern "C" fn tm_encode_motion(
@@ -85,8 +82,7 @@ pub unsafe extern "C" fn tm_encode_motion(
 /// `seq` (both required; `seq` doubles as scratch).
 /// @param workspace tm_encode_workspace_size(part) bytes.
 ///
-/// # Safety
-/// As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
+/// Pointers: As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_encode_pooled(
     model: *const tm_model,
@@ -129,8 +125,7 @@ pub unsafe extern "C" fn tm_encode_pooled(
 /// are repeated along time.
 /// @param workspace tm_decode_workspace_size(code_len) bytes.
 ///
-/// # Safety
-/// As tm_encode_motion(); the three codes readable as shaped.
+/// Pointers: As tm_encode_motion(); the three codes readable as shaped.
 #[no_mangle]
 pub unsafe extern "C" fn tm_decode(
     model: *const tm_model,
@@ -174,8 +169,7 @@ pub unsafe extern "C" fn tm_decode(
 /// batches `(batch, 30, frames_*)`. `frames_a` must be a motion length (tm_motion_frames()).
 /// @param workspace tm_cross_workspace_size(frames_a, frames_b, frames_c) bytes.
 ///
-/// # Safety
-/// As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
+/// Pointers: As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
 #[no_mangle]
 pub unsafe extern "C" fn tm_cross3d(
     model: *const tm_model,
@@ -211,8 +205,7 @@ pub unsafe extern "C" fn tm_cross3d(
 /// `cross3d(x, x, x)`: the network's 3D reading of `x`, `(batch, 45, frames)`.
 /// @param workspace tm_cross_workspace_size(frames, frames, frames) bytes.
 ///
-/// # Safety
-/// As tm_encode_motion().
+/// Pointers: As tm_encode_motion().
 #[no_mangle]
 pub unsafe extern "C" fn tm_reconstruct3d(
     model: *const tm_model,
@@ -249,8 +242,7 @@ pub unsafe extern "C" fn tm_reconstruct3d(
 /// dropped: `(batch, 30, frames_src)`.
 /// @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
 ///
-/// # Safety
-/// As tm_encode_motion().
+/// Pointers: As tm_encode_motion().
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget(
     model: *const tm_model,
@@ -285,8 +277,7 @@ pub unsafe extern "C" fn tm_retarget(
 /// with `group`). Bit-identical to tm_retarget().
 /// @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
 ///
-/// # Safety
-/// As tm_retarget().
+/// Pointers: As tm_retarget().
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_grouped(
     model: *const tm_model,
@@ -324,8 +315,7 @@ pub unsafe extern "C" fn tm_retarget_grouped(
 /// @param workspace   tm_pipeline_workspace_size() bytes.
 /// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
 ///
-/// # Safety
-/// `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
+/// Pointers: `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_pixels(
     model: *const tm_model,
@@ -370,8 +360,7 @@ pub unsafe extern "C" fn tm_retarget_pixels(
 /// (TM_INVALID_ARGUMENT: the cut needs the target clip).
 /// @param workspace tm_source_workspace_size(frames_src, options) bytes.
 ///
-/// # Safety
-/// `target` a live target of this model; others as tm_retarget_pixels().
+/// Pointers: `target` a live target of this model; others as tm_retarget_pixels().
 #[no_mangle]
 pub unsafe extern "C" fn tm_target_retarget(
     model: *const tm_model,

@@ -12,8 +12,7 @@ use crate::status::tm_status;
 /// velocity row, normalised with the model's statistics).
 /// @param start_out NULL, or receives the frame-0 hip (scaled units) tm_postprocess() needs.
 ///
-/// # Safety
-/// `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
+/// Pointers: `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
 /// writable for 2 doubles.
 #[no_mangle]
 pub unsafe extern "C" fn tm_preprocess(
@@ -53,8 +52,7 @@ pub unsafe extern "C" fn tm_preprocess(
 /// 3: a decoder output; `start` NULL and divisor 1 give the official 3D world space.
 /// @param start NULL (zeros) or `dims` doubles.
 ///
-/// # Safety
-/// `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
+/// Pointers: `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
 #[no_mangle]
 pub unsafe extern "C" fn tm_postprocess(
     model: *const tm_model,
@@ -99,8 +97,7 @@ pub unsafe extern "C" fn tm_postprocess(
 /// `rotate_and_maybe_project_world`). `project` non-zero: `(15, 2, frames)`; zero: the
 /// rotated `(15, 3, frames)`. Needs no model.
 ///
-/// # Safety
-/// `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
+/// Pointers: `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_rotate_project(
     world: *const f32,
@@ -135,8 +132,7 @@ pub unsafe extern "C" fn tm_rotate_project(
 /// each limb scaled by `global * local[coef]` (8 coefficients: neck, shoulders, arms,
 /// forearms, spine, pelvis, thighs, shins), the joints below it moved along. Needs no model.
 ///
-/// # Safety
-/// `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
+/// Pointers: `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_scale_limbs(
     x: *const f32,
@@ -176,8 +172,7 @@ fn dims2or3(dims: u32) -> Result<usize, tm_status> {
 /// `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
 /// paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
 ///
-/// # Safety
-/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+/// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_limb_norm(
     src: *const f32,
@@ -201,8 +196,7 @@ pub unsafe extern "C" fn tm_limb_norm(
 /// nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
 /// `(15, 2, frames_src)`. Needs no model.
 ///
-/// # Safety
-/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
+/// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_global_norm(
     src: *const f32,
@@ -225,8 +219,7 @@ pub unsafe extern "C" fn tm_global_norm(
 /// `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
 /// last at most `radius` frames. Output has the input's shape. Needs no model.
 ///
-/// # Safety
-/// `x` readable as shaped; `out` writable for `out_len` floats.
+/// Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_median_filter(
     x: *const f32,
@@ -253,8 +246,7 @@ pub unsafe extern "C" fn tm_median_filter(
 /// tm_limb_norm_robust_workspace_size() :
 /// Bytes of workspace tm_limb_norm_robust() needs.
 ///
-/// # Safety
-/// `bytes_out` writable.
+/// Pointers: `bytes_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_limb_norm_robust_workspace_size(
     frames_src: usize,
@@ -276,8 +268,7 @@ pub unsafe extern "C" fn tm_limb_norm_robust_workspace_size(
 /// `(15, 2, frames_src)`. Needs no model.
 /// @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
 ///
-/// # Safety
-/// `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
+/// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
 /// writable for `workspace_size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn tm_limb_norm_robust(
@@ -335,8 +326,7 @@ pub const TM_FILL_NEAREST: u32 = 1;
 /// @return TM_OK, TM_MISSING_JOINT (a joint below the threshold in every frame),
 ///         TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 ///
-/// # Safety
-/// `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
+/// Pointers: `x` readable and writable for `30*frames` floats, `conf` readable for `15*frames`;
 /// `filled_out` NULL or writable for 15 `size_t`.
 #[no_mangle]
 pub unsafe extern "C" fn tm_fill_missing(
@@ -381,8 +371,7 @@ pub unsafe extern "C" fn tm_fill_missing(
 /// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL,
 ///         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 ///
-/// # Safety
-/// `x` readable as shaped; `out` writable for `out_len` floats.
+/// Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
 pub unsafe extern "C" fn tm_smooth(
     x: *const f32,

@@ -49,8 +49,7 @@ fn to_c(p: &TaskPlan) -> tm_task_plan {
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
 ///         TM_SEQUENCE_TOO_SHORT.
 ///
-/// # Safety
-/// `model` live; `plan_out` writable.
+/// Pointers: `model` live; `plan_out` writable.
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_task_plan(
     model: *const tm_model,
@@ -76,8 +75,7 @@ pub unsafe extern "C" fn tm_retarget_task_plan(
 ///         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
 ///         TM_MISALIGNED or TM_NON_FINITE.
 ///
-/// # Safety
-/// `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
+/// Pointers: `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
 /// the sizes above; stages run in order (running a task before the previous stage has
 /// finished is a data race).
 #[no_mangle]
