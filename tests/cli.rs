@@ -615,3 +615,38 @@ fn bad_detector_input_gets_one_line_and_exit_1() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("coco17"), "{err}");
 }
+
+/// Real MediaPipe output of a real video (tools/detect_video.py): the three readers agree
+/// on the frames the fixture holds in all three forms (the COCO and OpenPose versions were
+/// mapped from the landmarks by the script's own tables), and the whole track is usable.
+#[test]
+fn real_detector_output_reads_the_same_in_every_format() {
+    let dir = format!("{}/fixtures/detector/real", env!("CARGO_MANIFEST_DIR"));
+    let conv = |src: &str, format: &str, extra: &[&str], name: &str| {
+        let out = tmp(name);
+        let s = format!("{dir}/{src}");
+        let mut a = vec![
+            "convert",
+            "--source",
+            &s,
+            "--source-format",
+            format,
+            "--quiet",
+        ];
+        a.extend_from_slice(extra);
+        a.extend(["--out", out.to_str().unwrap()]);
+        let (code, err) = run(&a);
+        assert_eq!(code, 0, "{src}: {err}");
+        read_npy(&out)
+    };
+    let size = ["--source-size", "1768x994"];
+    let range = ["--source-size", "1768x994", "--range", "8:56"];
+    let mp = conv("mediapipe33.npy", "mediapipe33", &range, "real-mp.npy");
+    let op = conv("openpose", "openpose", &["--range", "8:56"], "real-op.npy");
+    let cj = conv("coco17.json", "coco17", &["--range", "8:56"], "real-cj.npy");
+    assert_close(&op, &mp, 0.05, "OpenPose reader vs MediaPipe reader");
+    assert_close(&cj, &mp, 0.05, "COCO-17 reader vs MediaPipe reader");
+    let all = conv("mediapipe33.npy", "mediapipe33", &size, "real-all.npy");
+    assert_eq!(all.len(), 30 * 230);
+    assert!(all.iter().all(|v| v.is_finite()));
+}

@@ -23,6 +23,8 @@ pub struct Reading {
     pub person: Option<usize>,
     /// Image size, for MediaPipe's normalised coordinates.
     pub size: Option<(f64, f64)>,
+    /// Frames `start..end` of the file only (before tracking and filling).
+    pub range: Option<(usize, usize)>,
 }
 
 /// A cleaned track and what was done to get it.
@@ -50,13 +52,23 @@ pub fn read(path: &str, r: &Reading) -> Result<Track, String> {
     }
     let layout = Layout::from_name(&r.format)
         .ok_or_else(|| format!("unknown format {:?}: one of {FORMATS}", r.format))?;
-    let frames = if Path::new(path).is_dir() {
+    let mut frames = if Path::new(path).is_dir() {
         read_openpose_dir(path, layout)?
     } else if path.ends_with(".json") {
         read_json_file(path, layout)?
     } else {
         read_npy(path, layout)?
     };
+    if let Some((a, b)) = r.range {
+        let n = frames.people.len();
+        if a >= b || b > n {
+            return Err(bad(
+                path,
+                format!("--range {a}:{b} is not within its {n} frames"),
+            ));
+        }
+        frames.people = frames.people.drain(a..b).collect();
+    }
     let scale = match layout {
         Layout::MediaPipe33 => {
             let (w, h) = r.size.ok_or_else(|| {

@@ -60,6 +60,7 @@ Detector output (see the README's joint mapping table):
   --fill linear|nearest  between the nearest confident frames (default linear)
   --smooth SIGMA     temporal Gaussian in frames after filling (default 0: off; paper 2)
   --person N         follow person N of the first frame with people (default: largest)
+  --range A:B        read frames A..B (end exclusive) of a detector file
   --quiet            no summary of the reading on stderr
 eval scores the model and the rule-based baselines (limb normalisation, a robust variant,
 the Everybody-Dance-Now global transform, identity) on a ground-truth set (default
@@ -102,6 +103,7 @@ struct Args {
     fill_nearest: bool,
     smooth: f64,
     person: Option<usize>,
+    range: Option<(usize, usize)>,
     quiet: bool,
 }
 
@@ -181,6 +183,18 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                             "--smooth expects a sigma in frames from 0 to 16, got {value:?}"
                         ))
                     })?
+            }
+            "--range" => {
+                let r = value
+                    .split_once(':')
+                    .and_then(|(a, b)| Some((a.trim().parse().ok()?, b.trim().parse().ok()?)))
+                    .filter(|(a, b): &(usize, usize)| a < b)
+                    .ok_or_else(|| {
+                        usage(format!(
+                            "--range expects START:END frames, START < END, got {value:?}"
+                        ))
+                    })?;
+                a.range = Some(r);
             }
             "--person" => {
                 a.person = Some(
@@ -287,6 +301,7 @@ fn load_input(
                 smooth: a.smooth,
                 person: a.person,
                 size,
+                range: a.range,
             };
             let t = detect::read(path, &r).map_err(fail)?;
             if !a.quiet {
