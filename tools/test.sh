@@ -67,6 +67,17 @@ cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --c
 "$prefix/example_static"
 rm -rf "$prefix"
 
+echo "== Python package (maturin, cffi over the C ABI): wheel built, installed in a fresh venv, pytest"
+venv=target/pyvenv
+rm -rf "$venv" target/wheels
+python3 -m venv "$venv"
+"$venv/bin/pip" install -q --upgrade pip
+"$venv/bin/pip" install -q "maturin>=1.5,<2" "cffi>=1.15" numpy pytest
+(cd python && "../$venv/bin/maturin" build --release -o ../target/wheels --interpreter "../$venv/bin/python")
+"$venv/bin/pip" install -q --force-reinstall --no-deps target/wheels/transmomo-*.whl
+# Run from outside python/ so the installed package (with its native library) is imported.
+(cd target && "pyvenv/bin/python" -m pytest -q ../python/tests)
+
 if cargo clippy --version >/dev/null 2>&1; then
   echo "== cargo clippy"
   cargo clippy --release --workspace --all-targets -- -D warnings

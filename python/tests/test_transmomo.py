@@ -1,0 +1,113 @@
+"""The Python package against the CLI and the fixtures (run from the repository: the CLI
+binary is target/release/transmomo, built by tools/test.sh before these tests)."""
+import os
+import subprocess
+import tempfile
+import threading
+
+import numpy as np
+import pytest
+
+import transmomo
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.path.join(ROOT, "target", "release", "transmomo")
+SRC = os.path.join(ROOT, "examples", "data", "source_1280x720.npy")
+TGT = os.path.join(ROOT, "examples", "data", "target_1440x1080.npy")
+
+
+def cli_retarget(*extra):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "out.npy")
+        subprocess.run([CLI, "retarget", "--source", SRC, "--target", TGT, "--source-size", "1280x720",
+                        "--target-size", "1440x1080", "--out", out, *extra], check=True, capture_output=True)
+        return np.load(out)
+
+
+@pytest.fixture(scope="module")
+def model():
+    return transmomo.Model()
+
+
+def test_numpy_equals_cli_on_the_bundled_pair(model):
+    s, t = np.load(SRC), np.load(TGT)
+    for units in ["official", "source", "target"]:
+        got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units=units)
+        want = cli_retarget("--units", units)
+        assert got.shape == want.shape == (15, 2, 96)
+        np.testing.assert_array_equal(got, want)
+    got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                         angles=(0.0, 0.0, 1.0))
+    np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1"))
+
+
+def test_layouts_and_dtypes_are_converted(model):
+    s, t = np.load(SRC), np.load(TGT)
+    base = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080))
+    f64 = model.retarget(s.astype(np.float64), t, source_size=(1280, 720), target_size=(1440, 1080))
+    fortran = model.retarget(np.asfortranarray(s), t, source_size=(1280, 720), target_size=(1440, 1080))
+    np.testing.assert_array_equal(base, f64)
+    np.testing.assert_array_equal(base, fortran)
+
+
+def test_cached_target_equals_one_shot(model):
+    s, t = np.load(SRC), np.load(TGT)
+    tg = model.target(t, target_size=(1440, 1080))
+    np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source"),
+                                  model.retarget(s, t, (1280, 720), (1440, 1080), units="source"))
+
+
+def test_errors_carry_the_library_status(model):
+    s, t = np.load(SRC), np.load(TGT)
+    bad = s.copy()
+    bad[3, 1, 7] = np.nan
+    with pytest.raises(transmomo.Error) as e:
+        model.retarget(bad, t)
+    assert e.value.status == transmomo.lib.TM_NON_FINITE
+    with pytest.raises(ValueError):
+        model.retarget(s[:14], t)
+    with pytest.raises(transmomo.Error) as e:
+        transmomo.Model(data=b"not a model at all")
+    assert e.value.status == transmomo.lib.TM_INVALID_FILE
+    assert "safetensors" in str(e.value)
+    with pytest.raises(transmomo.Error):
+        model.retarget(s, t, source_size=(1280, 1e-300))
+
+
+def test_two_threads_on_one_model_give_the_serial_results(model):
+    s, t = np.load(SRC), np.load(TGT)
+    want = model.retarget(s, t, (1280, 720), (1440, 1080), units="source")
+    results = [None] * 4
+
+    def work(i):
+        results[i] = [model.retarget(s, t, (1280, 720), (1440, 1080), units="source") for _ in range(5)]
+
+    ts = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for th in ts:
+        th.start()
+    for th in ts:
+        th.join()
+    for r in results:
+        for got in r:
+            np.testing.assert_array_equal(got, want)
+
+
+def test_baselines_and_detector_helpers():
+    s, t = np.load(SRC), np.load(TGT)
+    assert transmomo.limb_norm(s, t).shape == s.shape
+    assert transmomo.global_norm(s, t).shape == s.shape
+    assert np.isfinite(transmomo.limb_norm_robust(s, t)).all()
+    det = os.path.join(ROOT, "fixtures", "detector")
+    kp = np.load(os.path.join(det, "body15.npy"))  # (T, 15, 3)
+    x = np.ascontiguousarray(kp[..., :2].transpose(1, 2, 0))
+    c = np.ascontiguousarray(kp[..., 2].T)
+    filled, per_joint = transmomo.fill_missing(x, c, 0.3)
+    np.testing.assert_allclose(filled, np.load(os.path.join(det, "expected.npy")), atol=1e-3)
+    assert per_joint.sum() > 0
+    sm = transmomo.smooth(filled, 2.0)
+    assert sm.shape == filled.shape and np.isfinite(sm).all()
+
+
+def test_model_reports_its_kernels(model):
+    assert model.isa in ("avx512", "avx2", "generic")
+    assert transmomo.version().count(".") == 2

@@ -1,0 +1,213 @@
+"""TransMoMo motion retargeting with numpy arrays: a thin layer over libtransmomo's C ABI
+(the cffi module `transmomo._native`, generated from include/transmomo.h by maturin).
+
+    import numpy as np, transmomo
+    model = transmomo.Model()                      # the bundled demo model
+    out = model.retarget(source, target, source_size=(1280, 720), target_size=(1440, 1080),
+                         units="source")           # (15, 2, T) arrays in and out
+
+Arrays are `(15, 2, T)` pixels (OpenPose BODY_25's first 15 joints, y down). float32
+C-contiguous input is passed without a copy; other dtypes and layouts are converted. Errors
+raise `transmomo.Error` with the library's status and message. The GIL is released during
+every call into the library (cffi does so), so threads sharing one model run in parallel.
+"""
+import os
+import threading
+
+import numpy as np
+
+from ._native import ffi, lib
+
+__all__ = ["Model", "Target", "Error", "limb_norm", "limb_norm_robust", "global_norm", "fill_missing",
+           "smooth", "version"]
+
+UNITS = {"official": lib.TM_UNITS_OFFICIAL, "source": lib.TM_UNITS_SOURCE, "target": lib.TM_UNITS_TARGET}
+_HERE = os.path.dirname(os.path.abspath(__file__))
+DEMO_MODEL = os.path.join(_HERE, "demo_f16.safetensors")
+
+
+class Error(Exception):
+    """A libtransmomo call failed: `status` is the tm_status number."""
+
+    def __init__(self, status, message=None):
+        self.status = int(status)
+        text = ffi.string(lib.tm_status_str(status)).decode()
+        super().__init__(f"{text}: {message}" if message else text)
+
+
+def _check(status, message=None):
+    if status != lib.TM_OK:
+        raise Error(status, message)
+
+
+def version():
+    """The library's version string."""
+    return ffi.string(lib.tm_version_string()).decode()
+
+
+def _seq(x, name):
+    """A (15, 2, T) float32 C-contiguous array (no copy when it already is one)."""
+    a = np.ascontiguousarray(x, dtype=np.float32)
+    if a.ndim != 3 or a.shape[:2] != (15, 2) or a.shape[2] < 1:
+        raise ValueError(f"{name} must be (15, 2, T) with T >= 1, got shape {a.shape}")
+    return a
+
+
+def _fp(a):
+    return ffi.cast("float *", ffi.from_buffer(a))
+
+
+class _Workspaces(threading.local):
+    """One growing workspace per thread: runs on one model from several threads never share."""
+
+    def get(self, n):
+        buf = getattr(self, "buf", None)
+        if buf is None or buf.nbytes < n:
+            buf = self.buf = np.empty(max(n, 4) // 4 + 16, np.float32)
+        return ffi.cast("void *", ffi.from_buffer(buf)), buf.nbytes
+
+
+def _options(source_size, target_size, units, angles, official_length):
+    o = ffi.new("tm_options *")
+    _check(lib.tm_options_default(o))
+    if source_size is not None:
+        o.source_height = float(source_size[1])
+    if target_size is not None:
+        o.target_height = float(target_size[1])
+    if units not in UNITS:
+        raise ValueError(f"units must be one of {sorted(UNITS)}, got {units!r}")
+    o.units = UNITS[units]
+    if angles is not None:
+        if len(angles) != 3:
+            raise ValueError("angles must be (ax, ay, az) in radians")
+        o.use_angles = 1
+        o.angles = [float(v) for v in angles]
+    o.official_length = 1 if official_length else 0
+    return o
+
+
+class Model:
+    """A loaded model (immutable; share it between threads). `path=None` loads the bundled
+    demo model; `data` (bytes) loads from memory."""
+
+    def __init__(self, path=None, data=None):
+        if data is None:
+            with open(path or DEMO_MODEL, "rb") as f:
+                data = f.read()
+        msg = ffi.new("char[512]")
+        out = ffi.new("tm_model **")
+        _check(lib.tm_model_new(data, len(data), msg, 512, out), ffi.string(msg).decode(errors="replace"))
+        self._m = ffi.gc(out[0], lib.tm_model_free)
+        self._ws = _Workspaces()
+
+    @property
+    def isa(self):
+        """The kernels the model runs: "avx512", "avx2" or "generic"."""
+        p = ffi.new("const char **")
+        _check(lib.tm_model_isa(self._m, p))
+        return ffi.string(p[0]).decode()
+
+    def retarget(self, source, target, source_size=None, target_size=None, units="official", angles=None,
+                 official_length=False):
+        """The source's motion on the target's body: (15, 2, T_source) (or the official cut
+        with `official_length`). Sizes are (width, height) of each video frame (only the
+        heights matter; default 512). `units`: "official", "source" or "target" pixels;
+        `angles` (radians, relative to the body basis) for a novel view."""
+        s, t = _seq(source, "source"), _seq(target, "target")
+        o = _options(source_size, target_size, units, angles, official_length)
+        ts, tt = s.shape[2], t.shape[2]
+        n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
+        _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
+        _check(lib.tm_pipeline_workspace_size(self._m, ts, tt, o, wsz))
+        out = np.empty((15, 2, n[0]), np.float32)
+        ws, wlen = self._ws.get(wsz[0])
+        _check(lib.tm_retarget_pixels(self._m, _fp(s), ts, _fp(t), tt, o, _fp(out), out.size, ws, wlen, ffi.NULL))
+        return out
+
+    def target(self, target, target_size=None):
+        """Encodes a target performer once for many `Target.retarget` calls."""
+        return Target(self, target, target_size)
+
+
+class Target:
+    """A target performer encoded once (its body code): retarget any number of sources."""
+
+    def __init__(self, model, target, target_size=None):
+        t = _seq(target, "target")
+        height = float(target_size[1]) if target_size is not None else 512.0
+        wsz = ffi.new("size_t *")
+        _check(lib.tm_target_workspace_size(model._m, t.shape[2], wsz))
+        ws, wlen = model._ws.get(wsz[0])
+        out = ffi.new("tm_target **")
+        _check(lib.tm_target_new(model._m, _fp(t), t.shape[2], height, ws, wlen, out))
+        self._t = ffi.gc(out[0], lib.tm_target_free)
+        self.model = model
+
+    def retarget(self, source, source_size=None, units="official", angles=None):
+        """As `Model.retarget` with this target: (15, 2, T_source)."""
+        m = self.model
+        s = _seq(source, "source")
+        o = _options(source_size, None, units, angles, False)
+        wsz = ffi.new("size_t *")
+        _check(lib.tm_source_workspace_size(m._m, s.shape[2], o, wsz))
+        out = np.empty((15, 2, s.shape[2]), np.float32)
+        ws, wlen = m._ws.get(wsz[0])
+        _check(lib.tm_target_retarget(m._m, self._t, _fp(s), s.shape[2], o, _fp(out), out.size, ws, wlen,
+                                      ffi.NULL))
+        return out
+
+
+def limb_norm(source, target):
+    """The paper's limb-normalisation baseline: (15, 2, Ts) with the target's limb lengths."""
+    s, t = _seq(source, "source"), _seq(target, "target")
+    out = np.empty_like(s)
+    _check(lib.tm_limb_norm(_fp(s), s.shape[2], _fp(t), t.shape[2], _fp(out), out.size))
+    return out
+
+
+def limb_norm_robust(source, target, radius=2, quantile=0.9):
+    """Limb normalisation robust to detector outliers (median filter, quantile lengths)."""
+    s, t = _seq(source, "source"), _seq(target, "target")
+    out = np.empty_like(s)
+    n = ffi.new("size_t *")
+    _check(lib.tm_limb_norm_robust_workspace_size(s.shape[2], t.shape[2], n))
+    ws = np.empty(n[0] // 4 + 1, np.float32)
+    _check(lib.tm_limb_norm_robust(_fp(s), s.shape[2], _fp(t), t.shape[2], radius, quantile, _fp(out), out.size,
+                                   ffi.cast("void *", ffi.from_buffer(ws)), ws.nbytes))
+    return out
+
+
+def global_norm(source, target):
+    """The Everybody-Dance-Now global transform baseline."""
+    s, t = _seq(source, "source"), _seq(target, "target")
+    out = np.empty_like(s)
+    _check(lib.tm_global_norm(_fp(s), s.shape[2], _fp(t), t.shape[2], _fp(out), out.size))
+    return out
+
+
+def fill_missing(joints, confidence, min_confidence=0.3, mode="linear"):
+    """A detector track `(15, 2, T)` with confidences `(15, T)`: joints below
+    `min_confidence` filled in time ("linear" or "nearest"). Returns (joints, filled per
+    joint)."""
+    x = np.array(joints, dtype=np.float32, order="C", copy=True)
+    if x.ndim != 3 or x.shape[:2] != (15, 2):
+        raise ValueError(f"joints must be (15, 2, T), got {x.shape}")
+    c = np.ascontiguousarray(confidence, dtype=np.float32)
+    if c.shape != (15, x.shape[2]):
+        raise ValueError(f"confidence must be (15, {x.shape[2]}), got {c.shape}")
+    modes = {"linear": lib.TM_FILL_LINEAR, "nearest": lib.TM_FILL_NEAREST}
+    if mode not in modes:
+        raise ValueError(f"mode must be linear or nearest, got {mode!r}")
+    filled = ffi.new("size_t[15]")
+    _check(lib.tm_fill_missing(_fp(x), _fp(c), x.shape[2], float(min_confidence), modes[mode], filled))
+    return x, np.array(list(filled))
+
+
+def smooth(joints, sigma=2.0):
+    """Temporal Gaussian (sigma in frames) of a (15, 2|3, T) sequence."""
+    x = np.ascontiguousarray(joints, dtype=np.float32)
+    if x.ndim != 3 or x.shape[0] != 15 or x.shape[1] not in (2, 3):
+        raise ValueError(f"joints must be (15, 2|3, T), got {x.shape}")
+    out = np.empty_like(x)
+    _check(lib.tm_smooth(_fp(x), x.shape[1], x.shape[2], float(sigma), _fp(out), out.size))
+    return out
