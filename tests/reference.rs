@@ -405,7 +405,7 @@ fn foreign_or_hand_made_layer_tasks_are_refused() {
         (7, 8, 0..1),
         (0, 0, 0..1),
         (0, usize::MAX, 0..1),
-        (0, 3, 1..0),
+        (0, 3, std::ops::Range { start: 1, end: 0 }), // reversed
     ] {
         bad.push(Task::Layer {
             layer,
