@@ -686,6 +686,81 @@ static void *worker(void *arg) {
   return NULL;
 }
 
+/* A batch on N threads from C (the README's pattern): the items cut into contiguous
+ * chunks, each thread running tm_retarget_grouped on its chunk with its own workspace. */
+typedef struct chunk {
+  const tm_model *m;
+  const float *src, *tgt;
+  size_t items, ts, tt, group;
+  float *out;
+  tm_status status;
+} chunk;
+
+static void *run_chunk(void *arg) {
+  chunk *c = (chunk *)arg;
+  size_t ws_size = 0;
+  void *ws;
+  c->status = tm_retarget_grouped_workspace_size(c->m, c->ts, c->tt, c->group, &ws_size);
+  if (c->status != TM_OK) return NULL;
+  ws = ws_alloc(ws_size);
+  c->status = tm_retarget_grouped(c->m, c->src, c->tgt, c->items, c->ts, c->tt, c->group, c->out,
+                                  c->items * 30 * c->ts, ws, ws_size);
+  free(ws);
+  return NULL;
+}
+
+static void test_batch_threads(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  size_t nx, nb, ws_size, batch, threads, t;
+  float *x, *xb, *one, *par, *want;
+  void *ws;
+  open_cases(&c, "official_f16");
+  x = get(&c, "x", &nx);
+  xb = get(&c, "x_body", &nb);
+  want = get(&c, "retarget", NULL);
+  batch = nx / (30 * 64);
+  one = (float *)malloc(sizeof(float) * nx);
+  par = (float *)malloc(sizeof(float) * nx);
+  tm_retarget_workspace_size(m, 64, 40, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(tm_retarget(m, x, xb, batch, 64, 40, one, nx, ws, ws_size) == TM_OK, "batch: one thread");
+  tt_close("batch: one thread vs PyTorch", one, want, nx, 1e-4);
+  for (threads = 1; threads <= 3; threads++) {
+    pthread_t th[3];
+    chunk ch[3];
+    size_t per = (batch + threads - 1) / threads;
+    for (t = 0; t < threads; t++) {
+      size_t a = t * per < batch ? t * per : batch, b = (t + 1) * per < batch ? (t + 1) * per : batch;
+      ch[t].m = m;
+      ch[t].src = x + a * 30 * 64;
+      ch[t].tgt = xb + a * 30 * 40;
+      ch[t].items = b - a;
+      ch[t].ts = 64;
+      ch[t].tt = 40;
+      ch[t].group = 2;
+      ch[t].out = par + a * 30 * 64;
+      ch[t].status = TM_OK;
+      if (b > a) pthread_create(&th[t], NULL, run_chunk, &ch[t]);
+    }
+    for (t = 0; t < threads; t++) {
+      if (ch[t].items > 0) {
+        pthread_join(th[t], NULL);
+        tt_check(ch[t].status == TM_OK, "batch chunk ran");
+      }
+    }
+    tt_check(memcmp(one, par, sizeof(float) * nx) == 0, "batch on threads is bit-identical to one thread");
+  }
+  free(ws);
+  free(x);
+  free(xb);
+  free(one);
+  free(par);
+  free(want);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 static void test_threads(void) {
   tm_model *m = load("official_f16");
   tt_cases c;
@@ -921,6 +996,7 @@ int main(int argc, char **argv) {
   test_input();
   test_errors();
   test_threads();
+  test_batch_threads();
   test_tasks();
   test_static_model();
 #ifdef TT_COUNT_ALLOC

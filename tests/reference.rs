@@ -428,6 +428,44 @@ fn foreign_or_hand_made_layer_tasks_are_refused() {
 }
 
 #[test]
+fn batch_on_threads_is_bit_identical_and_checked_against_pytorch() {
+    for name in ["official_f16", "small_f32"] {
+        let c = Cases::new(name);
+        let (x, xb) = (c.get("x"), c.get("x_body"));
+        let want = c.get("retarget");
+        for (label, m) in models_per_isa(name) {
+            for threads in 1..=4 {
+                for group in [1, 2] {
+                    let n = m
+                        .retarget_batch_threads_workspace_len(64, 40, threads, group)
+                        .unwrap();
+                    let mut ws = vec![f32::NAN; n];
+                    let mut got = vec![0.0; 3 * 30 * 64];
+                    m.retarget_batch_threads(&x, &xb, 3, 64, 40, &mut got, &mut ws, threads, group)
+                        .unwrap();
+                    let mut one = vec![0.0; 3 * 30 * 64];
+                    let mut ws1 = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
+                    m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws1).unwrap();
+                    assert!(
+                        got == one,
+                        "{label}: {threads} threads, group {group} differ"
+                    );
+                    assert_close(
+                        &got,
+                        &want,
+                        1e-4,
+                        &format!("{label}: batch threads vs PyTorch"),
+                    );
+                }
+            }
+            assert!(m
+                .retarget_batch_threads_workspace_len(64, 40, 0, 1)
+                .is_err());
+        }
+    }
+}
+
+#[test]
 fn grouped_retarget_is_bit_identical_to_item_by_item() {
     for name in ["official_f16", "small_f32", "small_bf16"] {
         let c = Cases::new(name);

@@ -1195,6 +1195,93 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 }
 
+impl<S: AsRef<[f32]>> Model<S> {
+    /// Workspace of [`Model::retarget_batch_threads`]: one grouped workspace per thread.
+    pub fn retarget_batch_threads_workspace_len(
+        &self,
+        frames_src: usize,
+        frames_tgt: usize,
+        threads: usize,
+        group: usize,
+    ) -> Result<usize> {
+        if threads == 0 {
+            return Err(Error::InvalidArgument("threads must be at least 1"));
+        }
+        elems(&[
+            threads,
+            self.retarget_grouped_workspace_len(frames_src, frames_tgt, group)?,
+        ])
+    }
+
+    /// A batch on up to `threads` threads (scoped, std): the items are cut into contiguous
+    /// chunks, one a thread, each run by [`Model::retarget_grouped`] (`group` items a layer)
+    /// in its own slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and
+    /// `group`; allocates nothing but the threads. For one long clip, see
+    /// [`Model::retarget_threads`].
+    #[cfg(feature = "std")]
+    pub fn retarget_batch_threads(
+        &self,
+        src: &[f32],
+        tgt: &[f32],
+        batch: usize,
+        frames_src: usize,
+        frames_tgt: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+        threads: usize,
+        group: usize,
+    ) -> Result<()>
+    where
+        S: Sync,
+    {
+        let per_ws = self.retarget_grouped_workspace_len(frames_src, frames_tgt, group)?;
+        check_ws(
+            ws,
+            self.retarget_batch_threads_workspace_len(frames_src, frames_tgt, threads, group)?,
+        )?;
+        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
+        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        check_len(
+            out.len(),
+            elems(&[batch, LEARN_2D, frames_src])?,
+            "output must be (batch, 30, frames)",
+        )?;
+        let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
+        let tasks = threads.clamp(1, batch);
+        let per = batch.div_ceil(tasks);
+        std::thread::scope(|scope| -> Result<()> {
+            let mut jobs = Vec::with_capacity(tasks);
+            let (mut out, mut ws) = (&mut out[..], &mut ws[..]);
+            for t in 0..tasks {
+                let items = (t * per).min(batch)..((t + 1) * per).min(batch);
+                let n = items.len();
+                let (o, o_rest) = core::mem::take(&mut out).split_at_mut(n * ns);
+                let (w, w_rest) = core::mem::take(&mut ws).split_at_mut(per_ws);
+                (out, ws) = (o_rest, w_rest);
+                if n == 0 {
+                    continue;
+                }
+                let (s, g) = (
+                    &src[items.start * ns..items.end * ns],
+                    &tgt[items.start * nt..items.end * nt],
+                );
+                let mut run =
+                    move || self.retarget_grouped(s, g, n, frames_src, frames_tgt, o, w, group);
+                if t + 1 == tasks {
+                    run()?;
+                } else {
+                    jobs.push(scope.spawn(run));
+                }
+            }
+            for j in jobs {
+                j.join()
+                    .map_err(|_| Error::InvalidArgument("a batch thread panicked"))??;
+            }
+            Ok(())
+        })
+    }
+}
+
 #[cfg(feature = "std")]
 fn layer_parallel(
     ex: Exec<'_>,

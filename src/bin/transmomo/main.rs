@@ -615,6 +615,23 @@ fn bench(a: Args) -> Result<(), Fail> {
                 r#"{{"impl":"transmomo","case":"retarget_grouped","frames":{t},"batch":{batch},"group":{group},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
             );
         }
+        if a.threads > 1 && batch > 1 {
+            let group = batch.div_ceil(a.threads).min(16);
+            let mut bws = vec![
+                0f32;
+                m.retarget_batch_threads_workspace_len(t, t, a.threads, group)
+                    .map_err(e)?
+            ];
+            let (med, min) = time_ms(iters, || {
+                let _ = m.retarget_batch_threads(
+                    &x, &x, batch, t, t, &mut out, &mut bws, a.threads, group,
+                );
+            });
+            out!(
+                r#"{{"impl":"transmomo","case":"retarget_batch_threads{}","frames":{t},"batch":{batch},"group":{group},"median_ms":{med:.4},"min_ms":{min:.4}}}"#,
+                a.threads
+            );
+        }
         if a.threads > 1 {
             let mut pws = vec![0f32; m.retarget_threads_workspace_len(t, t).map_err(e)?];
             let (med, min) = time_ms(iters, || {
