@@ -427,6 +427,7 @@ fn foreign_or_hand_made_layer_tasks_are_refused() {
         .is_ok());
 }
 
+#[cfg(feature = "std")]
 #[test]
 fn batch_on_threads_is_bit_identical_and_checked_against_pytorch() {
     for name in ["official_f16", "small_f32"] {

@@ -1,0 +1,326 @@
+//! Running the conv stacks: one layer on the kernels the model was loaded for (the packed
+//! SIMD path, or the scalar reference), a whole stack on ping-pong buffers, and a layer's
+//! output blocks split among threads.
+
+#![forbid(unsafe_code)]
+
+use super::*;
+
+/// Widest decoder first layer whose time-constant channels are folded into the bias (a
+/// stack buffer holds the folded bias; wider layers convolve every channel).
+pub(super) const MAX_FOLDED_BIAS: usize = 4096;
+
+/// What a layer needs from the model, shareable across threads whatever the storage type.
+#[derive(Clone, Copy)]
+pub(super) struct Exec<'m> {
+    pub(super) store: &'m [f32],
+    pub(super) isa: Isa,
+    pub(super) slope: f32,
+}
+
+impl Exec<'_> {
+    /// One conv layer (`i` of `net`) on an input of `len` frames (before upsampling),
+    /// computing output blocks `blocks` (16 channels each) into `y`, which holds exactly
+    /// those rows. Returns the output length (before pooling).
+    pub(super) fn run_layer(
+        &self,
+        net: &Net,
+        i: usize,
+        src: &[f32],
+        len: usize,
+        blocks: Range<usize>,
+        y: &mut [f32],
+    ) -> usize {
+        self.run_layer_items(net, i, src, packed::Items::ONE, len, blocks, y)
+    }
+
+    /// [`Exec::run_layer`] for `items.n` sequences at once (all blocks when `n > 1`): input
+    /// `g` starts at `g * items.x_stride`, output `g` at `g * cout * len_out`.
+    pub(super) fn run_layer_items(
+        &self,
+        net: &Net,
+        i: usize,
+        src: &[f32],
+        items: packed::Items,
+        len: usize,
+        blocks: Range<usize>,
+        y: &mut [f32],
+    ) -> usize {
+        let l = &net.layers()[i];
+        let store = self.store;
+        let lin = if net.upsample { 2 * len } else { len };
+        let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
+        let s = ConvShape {
+            cin: l.cin,
+            cout: l.cout,
+            k: l.k,
+            stride: l.stride,
+            pad: l.pad,
+            len,
+            len_out,
+        };
+        let slope = if net.upsample && i + 1 == net.layers().len() {
+            None
+        } else {
+            Some(self.slope)
+        };
+        let rows = blocks.start * packed::NB..(blocks.end * packed::NB).min(l.cout);
+        debug_assert!(items.n == 1 || rows.len() == l.cout);
+        let items = packed::Items {
+            y_stride: l.cout * len_out,
+            ..items
+        };
+        let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
+        if self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS {
+            let pn = l
+                .wfmt
+                .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
+            let pw = &store[l.packed..][..pn];
+            let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
+            match l.up {
+                Some((taps, _)) => {
+                    if let Some(off) = l.wsum {
+                        // The decoder's first layer: its body and view channels are constant
+                        // over time, so (reflection and upsampling keep them constant) they
+                        // add `Σ_i c_i Σ_k w[o, i, k]` to every output: fold them into the
+                        // bias and convolve only the motion channels (a third of the work).
+                        let nc = l.cin - l.const_from;
+                        let wsum = &store[off..][..packed::packed_len(l.cout, nc, 1)];
+                        let nbias = l.cout.div_ceil(packed::NB) * packed::NB;
+                        let mut bias = [0f32; MAX_FOLDED_BIAS];
+                        for g in 0..items.n {
+                            let x = &src[g * items.x_stride..][..l.cin * len];
+                            let consts = &x[l.const_from * len..];
+                            let constant = consts
+                                .chunks_exact(len)
+                                .all(|row| row.iter().all(|&v| v == row[0]));
+                            if !constant || nbias > MAX_FOLDED_BIAS {
+                                let r = rows.clone();
+                                self.reference_layer(l, &s, r, slope, src, items, g..g + 1, y);
+                                continue;
+                            }
+                            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+                            // bias + Σ_i c_i wsum[o, i]: a one-tap conv of one time step
+                            // (reading each constant row's first sample) on the same kernels.
+                            packed::fold_constants(
+                                self.isa,
+                                consts,
+                                len,
+                                nc,
+                                wsum,
+                                pb,
+                                &mut bias[..nbias],
+                            );
+                            let one = packed::Items::ONE;
+                            let b = &bias[..nbias];
+                            let cm = l.const_from;
+                            packed::conv1d_up2(
+                                self.isa,
+                                &s,
+                                &taps,
+                                one,
+                                x,
+                                pw,
+                                l.wfmt,
+                                b,
+                                slope,
+                                blocks.clone(),
+                                cm,
+                                yg,
+                            );
+                        }
+                    } else {
+                        packed::conv1d_up2(
+                            self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin,
+                            y,
+                        )
+                    }
+                }
+                None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
+            }
+        } else {
+            self.reference_layer(l, &s, rows, slope, src, items, 0..items.n, y);
+        }
+        len_out
+    }
+
+    /// Layer `l` on the reference kernels (output rows `rows` of items `which`): the
+    /// generic ISA, kernels too large for the SIMD tiles, and decoder inputs whose body and
+    /// view channels are not constant over time (only possible through a misuse; the
+    /// packed layout of that layer holds the motion channels alone).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn reference_layer(
+        &self,
+        l: &Layer,
+        s: &ConvShape,
+        rows: Range<usize>,
+        slope: Option<f32>,
+        src: &[f32],
+        items: packed::Items,
+        which: Range<usize>,
+        y: &mut [f32],
+    ) {
+        let (store, len, len_out) = (self.store, s.len, s.len_out);
+        let sr = ConvShape {
+            cout: rows.len(),
+            ..*s
+        };
+        let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
+        let b = &store[l.b + rows.start..][..rows.len()];
+        for g in which {
+            let x = &src[g * items.x_stride..][..l.cin * len];
+            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+            match l.up {
+                Some((taps, moff)) => {
+                    let width = 2 * taps.width();
+                    let merged =
+                        &store[moff + rows.start * l.cin * width..][..rows.len() * l.cin * width];
+                    conv1d_up2(&sr, &taps, x, w, merged, b, slope, yg);
+                }
+                None => conv1d(&sr, x, w, b, slope, yg),
+            }
+        }
+    }
+}
+
+impl<S: AsRef<[f32]>> Model<S> {
+    /// Runs one conv stack on one sequence: `x` is `(>=cin, frames)` of which the first
+    /// `cin` channels are read, `out` gets the final `(cout, len)` activation. With
+    /// `threads > 1` (std), each layer's output blocks are split among scoped threads;
+    /// every channel is computed by the same code either way, so results are identical.
+    pub(super) fn run_net_on(
+        &self,
+        net: &Net,
+        x: &[f32],
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+        threads: usize,
+    ) {
+        let (pe, po) = net.ping_pong(frames);
+        let (p, rest) = ws.split_at_mut(pe);
+        let q = &mut rest[..po];
+        let mut len = frames;
+        let mut in_p = false; // where the current input lives: x (first layer), p or q
+        for (i, l) in net.layers().iter().enumerate() {
+            let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
+                (&x[..l.cin * frames], &mut *p)
+            } else if in_p {
+                (&p[..l.cin * len], &mut *q)
+            } else {
+                (&q[..l.cin * len], &mut *p)
+            };
+            let nb = l.cout.div_ceil(packed::NB);
+            let len_out = layer_parallel(self.exec(), net, i, src, len, nb, dst, threads);
+            len = len_out;
+            if let Some(kind) = net.pool {
+                pool2_in_place(dst, l.cout, len, kind);
+                len /= 2;
+            }
+            in_p = i == 0 || !in_p;
+        }
+        let res = if in_p { &p[..] } else { &q[..] };
+        out.copy_from_slice(&res[..out.len()]);
+    }
+
+    /// One conv stack on `n` sequences at once (inputs `x_stride` apart, the first `cin`
+    /// channels of each read): `out` gets `(n, cout, len)`. Weights are streamed once per
+    /// group instead of once per item; each row is computed exactly as by [`Model::run_net`].
+    pub(super) fn run_net_items(
+        &self,
+        net: &Net,
+        x: &[f32],
+        x_stride: usize,
+        n: usize,
+        frames: usize,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) {
+        let (pe, po) = net.ping_pong(frames);
+        let (p, rest) = ws.split_at_mut(n * pe);
+        let q = &mut rest[..n * po];
+        let mut len = frames;
+        let mut in_p = false;
+        for (i, l) in net.layers().iter().enumerate() {
+            let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
+                (&x[..(n - 1) * x_stride + l.cin * frames], &mut *p)
+            } else if in_p {
+                (&p[..n * l.cin * len], &mut *q)
+            } else {
+                (&q[..n * l.cin * len], &mut *p)
+            };
+            let stride = if i == 0 { x_stride } else { l.cin * len };
+            let items = packed::Items {
+                n,
+                x_stride: stride,
+                y_stride: 0,
+            };
+            let nb = l.cout.div_ceil(packed::NB);
+            len = self
+                .exec()
+                .run_layer_items(net, i, src, items, len, 0..nb, dst);
+            if let Some(kind) = net.pool {
+                pool2_in_place(dst, n * l.cout, len, kind);
+                len /= 2;
+            }
+            in_p = i == 0 || !in_p;
+        }
+        let res = if in_p { &p[..] } else { &q[..] };
+        out.copy_from_slice(&res[..out.len()]);
+    }
+}
+
+#[cfg(feature = "std")]
+pub(super) fn layer_parallel(
+    ex: Exec<'_>,
+    net: &Net,
+    i: usize,
+    src: &[f32],
+    len: usize,
+    nb: usize,
+    dst: &mut [f32],
+    threads: usize,
+) -> usize {
+    let l = &net.layers()[i];
+    let lin = if net.upsample { 2 * len } else { len };
+    let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
+    let tasks = threads.clamp(1, nb);
+    if tasks == 1 {
+        return ex.run_layer(net, i, src, len, 0..nb, dst);
+    }
+    let per = nb.div_ceil(tasks);
+    let dst = &mut dst[..l.cout * len_out];
+    std::thread::scope(|scope| {
+        let mut rest = dst;
+        for t in 0..tasks {
+            let blocks = (t * per).min(nb)..((t + 1) * per).min(nb);
+            let rows =
+                (blocks.end * packed::NB).min(l.cout) - (blocks.start * packed::NB).min(l.cout);
+            let (mine, tail) = core::mem::take(&mut rest).split_at_mut(rows * len_out);
+            rest = tail;
+            if blocks.is_empty() {
+                continue;
+            }
+            if t + 1 == tasks {
+                ex.run_layer(net, i, src, len, blocks, mine);
+            } else {
+                scope.spawn(move || ex.run_layer(net, i, src, len, blocks, mine));
+            }
+        }
+    });
+    len_out
+}
+
+#[cfg(not(feature = "std"))]
+pub(super) fn layer_parallel(
+    ex: Exec<'_>,
+    net: &Net,
+    i: usize,
+    src: &[f32],
+    len: usize,
+    nb: usize,
+    dst: &mut [f32],
+    _threads: usize,
+) -> usize {
+    ex.run_layer(net, i, src, len, 0..nb, dst)
+}
