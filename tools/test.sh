@@ -67,6 +67,11 @@ cc -std=c99 -Wall -Wextra -Werror -pedantic ffi-tests/example.c $(pkg-config --c
 "$prefix/example_static"
 rm -rf "$prefix"
 
+echo "== C# bindings (bindings/csharp/Transmomo.cs) with Mono: the fixtures through P/Invoke"
+mkdir -p target/csharp
+mcs -out:target/csharp/test.exe bindings/csharp/Transmomo.cs bindings/csharp/test/Test.cs
+LD_LIBRARY_PATH=target/release mono target/csharp/test.exe fixtures
+
 echo "== Python package (maturin, cffi over the C ABI): wheel built, installed in a fresh venv, pytest"
 venv=target/pyvenv
 rm -rf "$venv" target/wheels

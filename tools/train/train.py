@@ -407,8 +407,9 @@ def main():
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
     p.add_argument("--log-every", type=int, default=50)
     p.add_argument("--export", metavar="CKPT", help="only convert a checkpoint of a run to --out")
-    p.add_argument("--resume", metavar="CKPT", help="continue a run from its checkpoint (weights, "
-                   "optimisers, step); --minutes is then the time of this leg")
+    p.add_argument("--resume", metavar="CKPT", help="continue a run from its checkpoint (ckpt.pt: weights, "
+                   "optimisers, step) or from a converted .safetensors model (weights only, e.g. the "
+                   "bundled one); --minutes is then the time of this leg")
     p.add_argument("--w", default="", help="loss weights to override, e.g. pair=10,adv=0 "
                    f"(defaults {W}, pair {PAIR_W}; 0 drops a term)")
     p.add_argument("--scale", default="0.5,2.0", help="range of the global and local limb-scale "
@@ -447,7 +448,21 @@ def main():
     d_lr = a.d_lr
     opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
     step, prior_s, prog0 = 0, 0.0, 0.0
-    if a.resume:
+    if a.resume and a.resume.endswith(".safetensors"):
+        # A converted model (the bundled one, f16 or f32): weights and statistics only; the
+        # optimisers start afresh. The step count comes from its metadata.
+        from safetensors import safe_open
+        with safe_open(a.resume, "pt") as f:
+            meta = f.metadata() or {}
+            sd = {k: f.get_tensor(k).float() for k in f.keys() if k not in ("meanpose", "stdpose")}
+            mean3, std3 = f.get_tensor("meanpose").double().numpy(), f.get_tensor("stdpose").double().numpy()
+        net.load_state_dict(sd)
+        mean2, std2 = mean3[:, [0, 2]], std3[:, [0, 2]]
+        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+        step = int(meta.get("steps", "0"))
+        prior_s = 60.0 * float(meta.get("minutes", "0"))
+        print(f"resumed weights of {a.resume} (step {step}; fresh optimisers)", flush=True)
+    elif a.resume:
         ck = torch.load(a.resume, map_location="cpu", weights_only=False)
         net.load_state_dict(ck["net"])
         if "disc" in ck:
