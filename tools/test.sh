@@ -77,7 +77,7 @@ venv=target/pyvenv
 rm -rf "$venv" target/wheels
 python3 -m venv "$venv"
 "$venv/bin/pip" install -q --upgrade pip
-"$venv/bin/pip" install -q "maturin>=1.5,<2" "cffi>=1.15" numpy pytest
+"$venv/bin/pip" install -q "maturin>=1.5,<2" "cffi>=1.15" numpy pytest ray
 (cd python && "../$venv/bin/maturin" build --release -o ../target/wheels --interpreter "../$venv/bin/python")
 "$venv/bin/pip" install -q --force-reinstall --no-deps target/wheels/transmomo-*.whl
 # Run from outside python/ so the installed package (with its native library) is imported.
