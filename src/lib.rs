@@ -56,6 +56,7 @@ pub mod loader;
 pub mod model;
 pub mod pipeline;
 pub mod skeleton;
+pub mod stream;
 
 pub use error::{Error, Name, Result};
 pub use model::{Model, Part};

@@ -90,7 +90,7 @@ pub struct TargetInfo {
 
 /// Mirror-extends `(C, len)` rows to `(C, len2)` (`len2 ≥ len`), reflecting without
 /// repeating the edge frame, as `ReflectionPad1d` does, as often as needed.
-fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
+pub(crate) fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
     let period = 2 * (len - 1);
     for (s, d) in src.chunks_exact(len).zip(dst.chunks_exact_mut(len2)) {
         for (t, v) in d.iter_mut().enumerate() {

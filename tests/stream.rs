@@ -1,0 +1,206 @@
+//! Live retargeting: a stream's frames equal the offline pipeline's for the whole clip (same
+//! body and view codes), for every clip length, in every unit; latency as documented.
+
+mod common;
+
+use common::{model, Cases};
+use transmomo::pipeline::{Options, Units};
+use transmomo::Part;
+
+/// `(15, 2, T)` → frame `t` as 30 joint-major values.
+fn frame(x: &[f32], frames: usize, t: usize) -> [f32; 30] {
+    core::array::from_fn(|i| x[i * frames + t])
+}
+
+/// Prefix of `t` frames of a `(15, 2, T)` sequence.
+fn prefix(x: &[f32], frames: usize, t: usize) -> Vec<f32> {
+    (0..30)
+        .flat_map(|r| x[r * frames..r * frames + t].to_vec())
+        .collect()
+}
+
+#[test]
+fn a_stream_equals_the_offline_pipeline_for_every_length() {
+    for name in ["official_f16", "small_f32"] {
+        let m = model(name);
+        let c = Cases::new(name);
+        let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+        let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
+        let (hs, ht) = (1080.0, 720.0);
+        let mut body = vec![0f32; m.code_channels(Part::Body)];
+        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+        let info = m.encode_target(&tgt, tt, ht, &mut body, &mut tws).unwrap();
+        let latency = m.stream_latency().unwrap();
+        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let mut worst_delay = 0;
+        for ts in [
+            1, 2, 7, 8, 15, 16, 17, 23, 24, 25, 40, 63, 64, 65, 100, 129, 200,
+        ] {
+            assert!(ts <= ts_all);
+            let s = prefix(&src, ts_all, ts);
+            let mut view = vec![0f32; m.code_channels(Part::View)];
+            let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+            m.source_view_code(&s, ts, hs, &mut view, &mut vws).unwrap();
+            for units in [Units::Official, Units::Source, Units::Target] {
+                let opts = Options {
+                    source_height: hs,
+                    target_height: ht,
+                    units,
+                    ..Options::default()
+                };
+                let mut want = vec![0f32; 30 * ts];
+                let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+                m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+                    .unwrap();
+                let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+                let mut got = Vec::new();
+                let mut buf = vec![0f32; 30 * (latency + 1)];
+                for t in 0..ts {
+                    let n = st.push(&frame(&s, ts, t), &mut buf).unwrap();
+                    got.extend_from_slice(&buf[..30 * n]);
+                    worst_delay = worst_delay.max(st.frames_in() - st.frames_out());
+                }
+                let mut tail = vec![0f32; 30 * (latency + 16)];
+                let n = st.flush(&mut tail).unwrap();
+                got.extend_from_slice(&tail[..30 * n]);
+                assert_eq!(
+                    got.len(),
+                    30 * ts,
+                    "{name} T={ts}: every frame comes out once"
+                );
+                let mut worst = 0f32;
+                for t in 0..ts {
+                    let w = frame(&want, ts, t);
+                    for i in 0..30 {
+                        worst = worst.max((got[30 * t + i] - w[i]).abs());
+                    }
+                }
+                assert!(
+                    worst <= 1e-3,
+                    "{name} T={ts} {units:?}: stream differs from offline by {worst} px"
+                );
+                if ts == 200 && units == Units::Source {
+                    println!(
+                        "{name} T=200: max diff {worst} px; a value {} vs {}",
+                        got[30 * 150 + 3],
+                        frame(&want, ts, 150)[3]
+                    );
+                }
+                assert!(
+                    st.push(&frame(&s, ts, 0), &mut buf).is_err(),
+                    "no push after flush"
+                );
+            }
+        }
+        assert!(
+            worst_delay <= latency,
+            "{name}: a frame waited {worst_delay} > latency {latency}"
+        );
+        if name == "official_f16" {
+            println!(
+                "official model: stream latency {latency} frames ({:.2} s at 30 fps)",
+                latency as f64 / 30.0
+            );
+            assert!((40..=56).contains(&latency), "latency {latency}");
+        }
+    }
+}
+
+/// Every length from 1 to 260, and a 2,000-frame clip (the fixture played forth and back).
+#[test]
+fn every_length_and_a_long_clip() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let (src0, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (t0, tt) = (src0.len() / 30, tgt.len() / 30);
+    let long: Vec<f32> = (0..30)
+        .flat_map(|r| {
+            (0..2000).map(move |t| {
+                let k = t % (2 * t0 - 2);
+                let k = if k < t0 { k } else { 2 * t0 - 2 - k };
+                (r, k)
+            })
+        })
+        .map(|(r, k)| src0[r * t0 + k])
+        .collect();
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m
+        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
+        .unwrap();
+    let latency = m.stream_latency().unwrap();
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let opts = Options {
+        source_height: 1080.0,
+        target_height: 720.0,
+        units: Units::Source,
+        ..Options::default()
+    };
+    for ts in (1..=260).chain([2000]) {
+        let s = prefix(&long, 2000, ts);
+        let mut view = vec![0f32; m.code_channels(Part::View)];
+        let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+        m.source_view_code(&s, ts, 1080.0, &mut view, &mut vws)
+            .unwrap();
+        let mut want = vec![0f32; 30 * ts];
+        let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+        m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+            .unwrap();
+        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 1)]);
+        for t in 0..ts {
+            let n = st.push(&frame(&s, ts, t), &mut buf).unwrap();
+            got.extend_from_slice(&buf[..30 * n]);
+        }
+        let mut tail = vec![0f32; 30 * (latency + 16)];
+        let n = st.flush(&mut tail).unwrap();
+        got.extend_from_slice(&tail[..30 * n]);
+        assert_eq!(got.len(), 30 * ts);
+        for t in 0..ts {
+            let w = frame(&want, ts, t);
+            for i in 0..30 {
+                assert!(
+                    (got[30 * t + i] - w[i]).abs() <= 1e-3,
+                    "T={ts}: frame {t} differs"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_stream_refuses_bad_input() {
+    let m = model("official_f16");
+    let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+    let info = transmomo::pipeline::TargetInfo {
+        unit: 1.0,
+        hip0: [0.0, 0.0],
+    };
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let opts = Options::default();
+    let (body, view) = (vec![0.1f32; cb], vec![0.1f32; cv]);
+    assert!(
+        m.stream(&body, &view, &info, &opts, &mut state[1..])
+            .is_err(),
+        "short state"
+    );
+    assert!(
+        m.stream(&body[1..], &view, &info, &opts, &mut state)
+            .is_err(),
+        "short body"
+    );
+    let angles = Options {
+        angles: Some([0.0; 3]),
+        ..opts
+    };
+    assert!(
+        m.stream(&body, &view, &info, &angles, &mut state).is_err(),
+        "angles"
+    );
+    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut out = vec![0f32; 30 * 64];
+    assert!(st.push(&[f32::NAN; 30], &mut out).is_err(), "NaN frame");
+    assert!(st.push(&[1.0; 29], &mut out).is_err(), "short frame");
+    let mut empty = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    assert!(empty.flush(&mut out).is_err(), "flush of nothing");
+}
