@@ -300,5 +300,65 @@ fn retarget_reuse(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, stages, layers, retarget, retarget_reuse);
+/// Live retargeting: the amortised cost of one pushed frame in exact mode (256 frames
+/// pushed, then flushed, per iteration; throughput in frames), beside what a naive plug-in
+/// would do per frame (re-run the last 64 frames through `retarget_pixels_with`).
+fn stream(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let t = 256;
+    let raw: Vec<f32> = (0..30 * t)
+        .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
+        .collect();
+    let opts = Options::default();
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut view = vec![0f32; m.code_channels(Part::View)];
+    let mut ws = vec![
+        0f32;
+        m.target_workspace_len(t)
+            .unwrap()
+            .max(m.source_view_workspace_len(t).unwrap())
+            .max(m.source_workspace_len(64, &opts).unwrap())
+    ];
+    let info = m.encode_target(&raw, t, 512.0, &mut body, &mut ws).unwrap();
+    m.source_view_code(&raw, t, 512.0, &mut view, &mut ws)
+        .unwrap();
+    let frames: Vec<[f32; 30]> = (0..t)
+        .map(|f| core::array::from_fn(|i| raw[i * t + f]))
+        .collect();
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let mut out = vec![0f32; 30 * 128];
+    let mut g = c.benchmark_group("stream");
+    g.throughput(Throughput::Elements(t as u64));
+    g.bench_function("exact/256 frames", |b| {
+        b.iter(|| {
+            let mut s = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+            for f in &frames {
+                black_box(s.push(black_box(f), &mut out).unwrap());
+            }
+            s.flush(&mut out).unwrap()
+        })
+    });
+    let window: Vec<f32> = (0..30)
+        .flat_map(|r| raw[r * t..r * t + 64].to_vec())
+        .collect();
+    let mut wout = vec![0f32; 30 * 64];
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("naive/64-frame window per frame", |b| {
+        b.iter(|| {
+            m.retarget_pixels_with(
+                black_box(&window),
+                64,
+                &body,
+                &info,
+                &opts,
+                &mut wout,
+                &mut ws,
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, stages, layers, retarget, retarget_reuse, stream);
 criterion_main!(benches);

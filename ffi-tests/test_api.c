@@ -761,6 +761,80 @@ static void test_batch_threads(void) {
   tm_model_free(m);
 }
 
+/* A live stream equals tm_target_retarget() of the whole clip with the same view code. */
+static void test_stream(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_model_info info;
+  tm_target *t = NULL;
+  tm_stream *st = NULL;
+  tm_options opt;
+  size_t ns, nt, ts, tsz, vsz, ssz, psz, lat = 0, n, got = 0, i, j;
+  float *src, *tgt, *want, *out, *buf, *view, frame[30];
+  unsigned char *raw, *mem;
+  void *ws;
+  double worst = 0;
+  open_cases(&c, "official_f16");
+  src = get(&c, "p_long_src", &ns);
+  tgt = get(&c, "p_long_tgt", &nt);
+  ts = ns / 30;
+  tm_model_get_info(m, &info);
+  tm_options_default(&opt);
+  opt.source_height = 1080;
+  opt.target_height = 720;
+  opt.units = TM_UNITS_SOURCE;
+  tt_check(tm_target_workspace_size(m, nt / 30, &tsz) == TM_OK && tm_source_view_workspace_size(m, ts, &vsz) == TM_OK &&
+               tm_source_workspace_size(m, ts, &opt, &psz) == TM_OK,
+           "stream: sizes");
+  ws = ws_alloc(tsz > vsz ? (tsz > psz ? tsz : psz) : (vsz > psz ? vsz : psz));
+  tt_check(tm_target_new(m, tgt, nt / 30, 720, ws, tsz, &t) == TM_OK, "stream: target");
+  view = (float *)malloc(sizeof(float) * info.view_channels);
+  tt_check(RUN(tm_source_view_code(m, src, ts, 1080, view, info.view_channels, ws, vsz)) == TM_OK, "stream: view code");
+  want = (float *)malloc(sizeof(float) * ns);
+  tt_check(tm_target_retarget(m, t, src, ts, &opt, want, ns, ws, psz, NULL) == TM_OK, "stream: offline");
+  tt_check(tm_stream_latency(m, &lat) == TM_OK && lat >= 40 && lat <= 56, "stream: latency");
+  tt_check(tm_stream_state_size(m, &ssz) == TM_OK, "stream: state size");
+  raw = (unsigned char *)malloc(ssz + TM_STREAM_ALIGN);
+  mem = raw + ((TM_STREAM_ALIGN - (uintptr_t)raw % TM_STREAM_ALIGN) % TM_STREAM_ALIGN);
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz - 1, &st) == TM_WORKSPACE_TOO_SMALL,
+           "stream: short memory");
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem + 4, ssz, &st) == TM_MISALIGNED,
+           "stream: misaligned memory");
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_OK, "stream: init");
+  out = (float *)malloc(sizeof(float) * ns);
+  buf = (float *)malloc(sizeof(float) * 30 * (lat + 16));
+  for (i = 0; i < ts; i++) {
+    for (j = 0; j < 30; j++) frame[j] = src[j * ts + i];
+    tt_check(RUN(tm_stream_push(st, frame, buf, 30 * (lat + 1), &n)) == TM_OK, "stream: push");
+    memcpy(out + 30 * got, buf, sizeof(float) * 30 * n);
+    got += n;
+    tt_check(i + 1 - got <= lat, "stream: a frame within the latency");
+  }
+  tt_check(RUN(tm_stream_flush(st, buf, 30 * (lat + 16), &n)) == TM_OK, "stream: flush");
+  memcpy(out + 30 * got, buf, sizeof(float) * 30 * n);
+  got += n;
+  tt_check(got == ts, "stream: every frame once");
+  for (i = 0; i < ts; i++)
+    for (j = 0; j < 30; j++) {
+      double d = fabs((double)out[30 * i + j] - want[j * ts + i]);
+      if (d > worst) worst = d;
+    }
+  tt_check(worst <= 1e-3, "stream equals the offline retarget");
+  tt_check(tm_stream_push(st, frame, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "stream: push after flush");
+  tt_check(tm_stream_push(NULL, frame, buf, 30, &n) == TM_NULL_PARAMETER, "stream: null");
+  free(raw);
+  free(out);
+  free(buf);
+  free(view);
+  free(want);
+  free(ws);
+  free(src);
+  free(tgt);
+  tm_target_free(t);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 static void test_threads(void) {
   tm_model *m = load("official_f16");
   tt_cases c;
@@ -999,6 +1073,7 @@ int main(int argc, char **argv) {
   test_batch_threads();
   test_tasks();
   test_static_model();
+  test_stream();
 #ifdef TT_COUNT_ALLOC
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);

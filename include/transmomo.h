@@ -113,6 +113,9 @@
 // The nearest confident frame's position (the paper's rule).
 #define TM_FILL_NEAREST 1
 
+// Alignment (bytes) tm_stream_init() needs of its memory.
+#define TM_STREAM_ALIGN 16
+
 // Most stages of a plan.
 #define TM_MAX_STAGES 16
 
@@ -169,6 +172,9 @@ typedef uint32_t tm_status;
 
 // A loaded model (opaque). Immutable after `tm_model_new()`: share one between threads.
 typedef struct tm_model tm_model;
+
+// A live retarget (opaque), built by tm_stream_init() inside caller memory.
+typedef struct tm_stream tm_stream;
 
 // A target performer encoded once (opaque): its body code, frame scale and first hip.
 // Immutable: share between threads; use only with the model that made it.
@@ -797,6 +803,93 @@ tm_status tm_smooth(const float *x,
 // @return a static, NUL-terminated English description of `status` (any value: unknown
 //         ones give "unknown status"). Never NULL; the caller must not free it.
 const char *tm_status_str(uint32_t status);
+
+// tm_stream_state_size() :
+// Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
+//         pools cannot stream).
+//
+// Pointers: `model` live; `bytes_out` writable.
+tm_status tm_stream_state_size(const struct tm_model *model, size_t *bytes_out);
+
+// tm_stream_latency() :
+// Most frames a pushed frame waits before tm_stream_push() returns it (52 for the
+// official model: 1.73 s at 30 fps, 0.87 s at 60 fps); tm_stream_flush() returns the rest.
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+//
+// Pointers: `model` live; `frames_out` writable.
+tm_status tm_stream_latency(const struct tm_model *model, size_t *frames_out);
+
+// tm_source_view_workspace_size() :
+// Bytes of workspace tm_source_view_code() needs for a clip of `frames`.
+//
+// Pointers: `model` live; `bytes_out` writable.
+tm_status tm_source_view_workspace_size(const struct tm_model *model,
+                                        size_t frames,
+                                        size_t *bytes_out);
+
+// tm_source_view_code() :
+// The view code tm_retarget_pixels() pools over a source clip `src` `(15, 2, frames)` from
+// a frame `height` pixels high (`tm_model_info.view_channels` floats into `view`): a
+// stream's fixed view, from a calibration clip.
+// @return TM_OK or an error status.
+//
+// Pointers: `src` readable for `30*frames` floats; `view` writable for `view_len`;
+// `workspace` tm_source_view_workspace_size() bytes.
+tm_status tm_source_view_code(const struct tm_model *model,
+                              const float *src,
+                              size_t frames,
+                              double height,
+                              float *view,
+                              size_t view_len,
+                              void *workspace,
+                              size_t workspace_size);
+
+// tm_stream_init() :
+// Starts a live retarget onto `target` (tm_target_new()) with the fixed view code `view`
+// (`view_len` = tm_model_info.view_channels floats, e.g. from tm_source_view_code()), in
+// `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
+// comes out once it is final, equal to tm_target_retarget() of the whole clip with that
+// view. `options`: the source frame height and units (2D only: `use_angles` and
+// `official_length` are refused). The stream needs no freeing: it lives in `memory`,
+// which must stay untouched, like `model`, while the stream is used.
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
+//         TM_NON_FINITE or TM_INVALID_ARGUMENT.
+//
+// Pointers: `model`, `target` live; `view` readable; `memory` writable for `memory_size`
+// bytes; `stream_out` writable.
+tm_status tm_stream_init(const struct tm_model *model,
+                         const struct tm_target *target,
+                         const float *view,
+                         size_t view_len,
+                         const struct tm_options *options,
+                         void *memory,
+                         size_t memory_size,
+                         struct tm_stream **stream_out);
+
+// tm_stream_push() :
+// Pushes one source frame, 30 floats `[x0, y0, ..., x14, y14]` (pixels); writes the frames
+// that became final into `out` (30 floats each; room for tm_stream_latency() + 1 frames is
+// always enough) and their count into `*frames_out`.
+// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
+//         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
+//
+// Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
+// for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.
+tm_status tm_stream_push(struct tm_stream *stream,
+                         const float *frame,
+                         float *out,
+                         size_t out_len,
+                         size_t *frames_out);
+
+// tm_stream_flush() :
+// Ends the clip: writes the frames not yet returned (at most tm_stream_latency() + 8) into
+// `out` and their count into `*frames_out`. The stream takes no more frames.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (nothing pushed),
+//         TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (flushed already).
+//
+// Pointers: as tm_stream_push().
+tm_status tm_stream_flush(struct tm_stream *stream, float *out, size_t out_len, size_t *frames_out);
 
 // tm_retarget_task_plan() :
 // Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`

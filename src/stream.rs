@@ -244,11 +244,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     }
 
     /// The state's regions: the two codes, the learning-space buffer, the rest (scratch).
-    fn layout<'s>(
-        state: &'s mut [f32],
-        codes: usize,
-        cap: usize,
-    ) -> (&'s mut [f32], &'s mut [f32], &'s mut [f32]) {
+    fn layout(state: &mut [f32], codes: usize, cap: usize) -> (&mut [f32], &mut [f32], &mut [f32]) {
         let (c, rest) = state.split_at_mut(codes);
         let (buf, rest) = rest.split_at_mut(LEARN_2D * cap);
         (c, buf, rest)
@@ -326,7 +322,6 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     /// Runs the window [w0, w1) and emits its final frames.
     fn run(&mut self, last: bool, out: &mut [f32]) -> Result<usize> {
         let model = self.model;
-        self.runs_at = self.n;
         let w0 = self.w0;
         let avail = self.n - w0;
         // The window: up to the last valid length before flush; everything at flush, mirrored
@@ -340,6 +335,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
                 w -= 1;
             }
             if w == 0 {
+                self.runs_at = self.n;
                 return Ok(0);
             }
             (w, w)
@@ -353,15 +349,18 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             (w0 + w).saturating_sub(model.right_margin(we))
         };
         if end <= self.done {
+            self.runs_at = self.n;
             return Ok(0);
         }
         let count = end - self.done;
         if out.len() < LEARN_2D * count {
+            // Nothing is lost: the next push runs the window again.
             return Err(Error::BufferTooSmall {
                 needed: LEARN_2D * count,
                 got: out.len(),
             });
         }
+        self.runs_at = self.n;
         let lm = model.check_motion_frames(we)?;
         let (cm, cb, cv) = (
             model.code_channels(Part::Motion),

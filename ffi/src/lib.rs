@@ -16,12 +16,14 @@ mod model;
 mod run;
 mod skeleton;
 mod status;
+mod stream;
 mod tasks;
 
 pub use model::*;
 pub use run::*;
 pub use skeleton::*;
 pub use status::*;
+pub use stream::*;
 pub use tasks::*;
 
 use boundary::{guard, put};

@@ -1,0 +1,241 @@
+//! Live retargeting from C: a stream built in caller memory (no allocation, no `_free`).
+
+use crate::boundary::{guard, handle, put, slice};
+use crate::model::{bytes, tm_model, tm_target, Storage};
+use crate::run::output;
+use crate::status::tm_status;
+use crate::tm_options;
+use std::ffi::c_void;
+use tm::stream::Stream;
+
+/// A live retarget (opaque), built by tm_stream_init() inside caller memory.
+pub struct tm_stream {
+    inner: Stream<'static, Storage>,
+}
+
+/// Where the handle ends and the float state starts in the caller's memory.
+fn head() -> usize {
+    std::mem::size_of::<tm_stream>().next_multiple_of(16)
+}
+
+/// Alignment (bytes) tm_stream_init() needs of its memory.
+pub const TM_STREAM_ALIGN: usize = 16;
+
+/// tm_stream_state_size() :
+/// Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
+/// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
+///         pools cannot stream).
+///
+/// Pointers: `model` live; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_state_size(
+    model: *const tm_model,
+    bytes_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let n = head() + bytes(m.stream_state_len()?);
+        // SAFETY: forwarded contract.
+        unsafe { put(bytes_out, n) }
+    })
+}
+
+/// tm_stream_latency() :
+/// Most frames a pushed frame waits before tm_stream_push() returns it (52 for the
+/// official model: 1.73 s at 30 fps, 0.87 s at 60 fps); tm_stream_flush() returns the rest.
+/// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
+///
+/// Pointers: `model` live; `frames_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_latency(
+    model: *const tm_model,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let n = m.stream_latency()?;
+        // SAFETY: forwarded contract.
+        unsafe { put(frames_out, n) }
+    })
+}
+
+/// tm_source_view_workspace_size() :
+/// Bytes of workspace tm_source_view_code() needs for a clip of `frames`.
+///
+/// Pointers: `model` live; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_source_view_workspace_size(
+    model: *const tm_model,
+    frames: usize,
+    bytes_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let n = bytes(m.source_view_workspace_len(frames)?);
+        // SAFETY: forwarded contract.
+        unsafe { put(bytes_out, n) }
+    })
+}
+
+/// tm_source_view_code() :
+/// The view code tm_retarget_pixels() pools over a source clip `src` `(15, 2, frames)` from
+/// a frame `height` pixels high (`tm_model_info.view_channels` floats into `view`): a
+/// stream's fixed view, from a calibration clip.
+/// @return TM_OK or an error status.
+///
+/// Pointers: `src` readable for `30*frames` floats; `view` writable for `view_len`;
+/// `workspace` tm_source_view_workspace_size() bytes.
+#[no_mangle]
+pub unsafe extern "C" fn tm_source_view_code(
+    model: *const tm_model,
+    src: *const f32,
+    frames: usize,
+    height: f64,
+    view: *mut f32,
+    view_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let cv = m.code_channels(tm::Part::View);
+        // SAFETY: forwarded contracts.
+        let (s, v, ws) = unsafe {
+            (
+                slice(src, crate::boundary::count(&[30, frames])?)?,
+                output(view, view_len, cv)?,
+                crate::boundary::workspace(workspace, workspace_size)?,
+            )
+        };
+        Ok(m.source_view_code(s, frames, height, v, ws)?)
+    })
+}
+
+/// tm_stream_init() :
+/// Starts a live retarget onto `target` (tm_target_new()) with the fixed view code `view`
+/// (`view_len` = tm_model_info.view_channels floats, e.g. from tm_source_view_code()), in
+/// `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
+/// comes out once it is final, equal to tm_target_retarget() of the whole clip with that
+/// view. `options`: the source frame height and units (2D only: `use_angles` and
+/// `official_length` are refused). The stream needs no freeing: it lives in `memory`,
+/// which must stay untouched, like `model`, while the stream is used.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
+///         TM_NON_FINITE or TM_INVALID_ARGUMENT.
+///
+/// Pointers: `model`, `target` live; `view` readable; `memory` writable for `memory_size`
+/// bytes; `stream_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_init(
+    model: *const tm_model,
+    target: *const tm_target,
+    view: *const f32,
+    view_len: usize,
+    options: *const tm_options,
+    memory: *mut c_void,
+    memory_size: usize,
+    stream_out: *mut *mut tm_stream,
+) -> tm_status {
+    guard(|| {
+        if stream_out.is_null() || memory.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        if !(memory as usize).is_multiple_of(TM_STREAM_ALIGN.max(std::mem::align_of::<tm_stream>()))
+        {
+            return Err(tm_status::TM_MISALIGNED);
+        }
+        // SAFETY: forwarded contracts: the model and target outlive the stream (documented).
+        let (m, t): (&'static tm_model, &'static tm_target) = unsafe {
+            (
+                handle(model)?,
+                target.as_ref().ok_or(tm_status::TM_NULL_PARAMETER)?,
+            )
+        };
+        // SAFETY: forwarded contract.
+        let v = unsafe { slice(view, view_len) }?;
+        // SAFETY: forwarded contract.
+        let opts = unsafe { crate::options(options) }?;
+        let need = head() + bytes(m.inner.stream_state_len()?);
+        if memory_size < need {
+            return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
+        }
+        // SAFETY: `memory` holds `need` writable bytes that the caller lends for the stream's
+        // life (documented); the floats start `head()` bytes in (16-aligned), after the
+        // handle, and do not overlap it.
+        let state: &'static mut [f32] = unsafe {
+            std::slice::from_raw_parts_mut(
+                memory.cast::<u8>().add(head()).cast::<f32>(),
+                (need - head()) / 4,
+            )
+        };
+        let inner = m.inner.stream(&t.body, v, &t.info, &opts, state)?;
+        let p = memory.cast::<tm_stream>();
+        // SAFETY: aligned for tm_stream (checked), `head()` bytes reserved for it.
+        unsafe {
+            p.write(tm_stream { inner });
+            put(stream_out, p)
+        }
+    })
+}
+
+/// tm_stream_push() :
+/// Pushes one source frame, 30 floats `[x0, y0, ..., x14, y14]` (pixels); writes the frames
+/// that became final into `out` (30 floats each; room for tm_stream_latency() + 1 frames is
+/// always enough) and their count into `*frames_out`.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
+///         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
+///
+/// Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
+/// for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_push(
+    stream: *mut tm_stream,
+    frame: *const f32,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let s = unsafe { stream.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
+        // SAFETY: forwarded contracts.
+        let (f, o) = unsafe { (slice(frame, 30)?, crate::boundary::slice_mut(out, out_len)?) };
+        if frames_out.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        let n = s.inner.push(f, o)?;
+        // SAFETY: checked non-null.
+        unsafe { put(frames_out, n) }
+    })
+}
+
+/// tm_stream_flush() :
+/// Ends the clip: writes the frames not yet returned (at most tm_stream_latency() + 8) into
+/// `out` and their count into `*frames_out`. The stream takes no more frames.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (nothing pushed),
+///         TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (flushed already).
+///
+/// Pointers: as tm_stream_push().
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_flush(
+    stream: *mut tm_stream,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let s = unsafe { stream.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
+        // SAFETY: forwarded contract.
+        let o = unsafe { crate::boundary::slice_mut(out, out_len) }?;
+        if frames_out.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        let n = s.inner.flush(o)?;
+        // SAFETY: checked non-null.
+        unsafe { put(frames_out, n) }
+    })
+}
