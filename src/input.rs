@@ -171,15 +171,7 @@ pub fn smooth(x: &[f32], dims: usize, frames: usize, sigma: f64, out: &mut [f32]
     if dims != 2 && dims != 3 {
         return Err(Error::InvalidArgument("dims must be 2 or 3"));
     }
-    if frames == 0 {
-        return Err(Error::SequenceTooShort { frames, min: 1 });
-    }
-    check_len(
-        x.len(),
-        elems(&[JOINTS, dims, frames])?,
-        "sequence must be (15, dims, frames)",
-    )?;
-    check_len(out.len(), x.len(), "output must match the input")?;
+    crate::skeleton::check_same_shape(x, dims, frames, out)?;
     if !(sigma.is_finite() && (0.0..=MAX_SIGMA).contains(&sigma)) {
         return Err(Error::InvalidArgument(
             "sigma must be within 0 to 16 frames",

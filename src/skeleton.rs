@@ -262,7 +262,7 @@ pub fn postprocess(
 }
 
 /// `x` is `(15, dims, frames)` and `out` the same size.
-fn check_same_shape(x: &[f32], dims: usize, frames: usize, out: &[f32]) -> Result<()> {
+pub(crate) fn check_same_shape(x: &[f32], dims: usize, frames: usize, out: &[f32]) -> Result<()> {
     if frames == 0 {
         return Err(Error::SequenceTooShort { frames, min: 1 });
     }

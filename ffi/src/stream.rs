@@ -198,18 +198,13 @@ pub unsafe extern "C" fn tm_stream_push(
     out_len: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    guard(|| {
-        // SAFETY: forwarded contract.
-        let s = unsafe { stream.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
-        // SAFETY: forwarded contracts.
-        let (f, o) = unsafe { (slice(frame, 30)?, crate::boundary::slice_mut(out, out_len)?) };
-        if frames_out.is_null() {
-            return Err(tm_status::TM_NULL_PARAMETER);
-        }
-        let n = s.inner.push(f, o)?;
-        // SAFETY: checked non-null.
-        unsafe { put(frames_out, n) }
-    })
+    // SAFETY: forwarded contract.
+    let f = match unsafe { slice(frame, 30) } {
+        Ok(f) => f,
+        Err(e) => return e,
+    };
+    // SAFETY: forwarded contract.
+    unsafe { emit(stream, out, out_len, frames_out, |s, o| s.push(f, o)) }
 }
 
 /// tm_stream_flush() :
@@ -226,6 +221,22 @@ pub unsafe extern "C" fn tm_stream_flush(
     out_len: usize,
     frames_out: *mut usize,
 ) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe { emit(stream, out, out_len, frames_out, |s, o| s.flush(o)) }
+}
+
+/// Runs `f` (push or flush) on the stream with the caller's output buffer and writes the
+/// frames it returned into `*frames_out`.
+///
+/// # Safety
+/// As tm_stream_push().
+unsafe fn emit(
+    stream: *mut tm_stream,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+    f: impl FnOnce(&mut Stream<'static, Storage>, &mut [f32]) -> tm::Result<usize>,
+) -> tm_status {
     guard(|| {
         // SAFETY: forwarded contract.
         let s = unsafe { stream.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
@@ -234,7 +245,7 @@ pub unsafe extern "C" fn tm_stream_flush(
         if frames_out.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
-        let n = s.inner.flush(o)?;
+        let n = f(&mut s.inner, o)?;
         // SAFETY: checked non-null.
         unsafe { put(frames_out, n) }
     })

@@ -61,13 +61,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             ws,
             self.retarget_grouped_workspace_len(frames_src, frames_tgt, group)?,
         )?;
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(
-            out.len(),
-            elems(&[batch, LEARN_2D, frames_src])?,
-            "output must be (batch, 30, frames)",
-        )?;
+        self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (fs, ft) = (frames_src, frames_tgt);
         let lm = self.check_motion_frames(fs)?;
         let (lb, lv) = (
@@ -200,13 +194,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             ws,
             self.retarget_threads_workspace_len(frames_src, frames_tgt)?,
         )?;
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(
-            out.len(),
-            elems(&[batch, LEARN_2D, frames_src])?,
-            "output must be (batch, 30, frames)",
-        )?;
+        self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (fs, ft) = (frames_src, frames_tgt);
         let lm = self.check_motion_frames(fs)?;
         let lv = self.code_len(Part::View, fs)?;
@@ -291,13 +279,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             ws,
             self.retarget_batch_threads_workspace_len(frames_src, frames_tgt, threads, group)?,
         )?;
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(
-            out.len(),
-            elems(&[batch, LEARN_2D, frames_src])?,
-            "output must be (batch, 30, frames)",
-        )?;
+        self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
         let tasks = threads.clamp(1, batch);
         let per = batch.div_ceil(tasks);

@@ -273,6 +273,26 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(self.encoder(part).act_len(frames))
     }
 
+    /// The checks every learning-space retarget makes of its inputs and output: `(batch,
+    /// 30, frames)` each, finite.
+    fn check_retarget_io(
+        &self,
+        src: &[f32],
+        tgt: &[f32],
+        batch: usize,
+        frames_src: usize,
+        frames_tgt: usize,
+        out: &[f32],
+    ) -> Result<()> {
+        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
+        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        check_len(
+            out.len(),
+            elems(&[batch, LEARN_2D, frames_src])?,
+            "output must be (batch, 30, frames)",
+        )
+    }
+
     fn check_batch_input(
         &self,
         x: &[f32],
@@ -679,13 +699,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<()> {
         check_ws(ws, self.retarget_workspace_len(frames_src, frames_tgt)?)?;
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(
-            out.len(),
-            elems(&[batch, LEARN_2D, frames_src])?,
-            "output must be (batch, 30, frames)",
-        )?;
+        self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (dec, rest) = ws.split_at_mut(LEARN_3D * frames_src);
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
         for i in 0..batch {
