@@ -9,7 +9,7 @@ CC       ?= cc
 CXX      ?= c++
 WARN      = -Wall -Wextra -Werror -pedantic
 CFLAGS   ?= -O1 -g
-CPPFLAGS  = -I$(ROOT)/include -I.
+CPPFLAGS  = -I$(ROOT)/include -I. -DTM_EXPERIMENTAL
 SYSLIBS   = -lpthread -ldl -lm -lrt -lutil
 WRAP      = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=posix_memalign
 SAN       = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

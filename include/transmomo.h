@@ -14,6 +14,8 @@
  *      tm_source_workspace_size(), tm_target_retarget().
  *   3. A retarget cut into tasks for a job system: tm_retarget_task_plan(),
  *      tm_retarget_task_run() (stages in order, a stage's tasks on any threads).
+ *      Experimental (may change): declared only with `#define TM_EXPERIMENTAL` before
+ *      including this header, as is tm_retarget_grouped().
  *   4. The network in its learning space, batched: tm_encode_motion(), tm_encode_pooled(),
  *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry:
  *      tm_preprocess(), tm_postprocess(), tm_rotate_project(), tm_scale_limbs(),
@@ -239,6 +241,10 @@ typedef struct tm_task_plan {
 extern "C" {
 #endif // __cplusplus
 
+// ======================================================================================
+// Version and options
+// ======================================================================================
+//
 // tm_version_number() :
 // @return the runtime library's `TM_VERSION_NUMBER` (compare with the header's macro).
 uint32_t tm_version_number(void);
@@ -259,6 +265,19 @@ uint32_t tm_abi_version(void);
 // Pointers: `options` must be NULL or writable.
 tm_status tm_options_default(struct tm_options *options);
 
+// ======================================================================================
+// Status and errors (every fallible call returns a tm_status)
+// ======================================================================================
+//
+// tm_status_str() :
+// @return a static, NUL-terminated English description of `status` (any value: unknown
+//         ones give "unknown status"). Never NULL; the caller must not free it.
+const char *tm_status_str(uint32_t status);
+
+// ======================================================================================
+// Model (heap or caller memory), encoded targets, and the exact size of every workspace
+// ======================================================================================
+//
 // tm_model_new() :
 // Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
 // plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied (widened to
@@ -344,6 +363,8 @@ tm_status tm_code_len(const struct tm_model *model, uint32_t part, size_t frames
 // The smallest length >= `frames` that the motion encoder and decoder map onto itself
 // (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
 // themselves).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `frames_out` writable.
 tm_status tm_motion_frames(const struct tm_model *model, size_t frames, size_t *frames_out);
@@ -351,6 +372,8 @@ tm_status tm_motion_frames(const struct tm_model *model, size_t frames, size_t *
 // tm_encode_workspace_size() :
 // Bytes of workspace tm_encode_motion() / tm_encode_pooled() need for
 // sequences of `frames` (any batch: items run one after another).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_encode_workspace_size(const struct tm_model *model,
@@ -360,6 +383,8 @@ tm_status tm_encode_workspace_size(const struct tm_model *model,
 
 // tm_decode_workspace_size() :
 // Bytes of workspace tm_decode() needs for a motion code of length `code_len`.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_decode_workspace_size(const struct tm_model *model,
@@ -369,6 +394,8 @@ tm_status tm_decode_workspace_size(const struct tm_model *model,
 // tm_cross_workspace_size() :
 // Bytes of workspace tm_cross3d() needs (motion from `frames_a`, body from `frames_b`, view
 // from `frames_c` frames); tm_reconstruct3d() uses it with all three equal.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_cross_workspace_size(const struct tm_model *model,
@@ -380,6 +407,8 @@ tm_status tm_cross_workspace_size(const struct tm_model *model,
 // tm_retarget_workspace_size() :
 // Bytes of workspace tm_retarget() needs for a source of `frames_src` and a target of
 // `frames_tgt` frames.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_retarget_workspace_size(const struct tm_model *model,
@@ -387,9 +416,12 @@ tm_status tm_retarget_workspace_size(const struct tm_model *model,
                                      size_t frames_tgt,
                                      size_t *bytes_out);
 
+#if defined(TM_EXPERIMENTAL)
 // tm_retarget_grouped_workspace_size() :
 // Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 // `group`).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,
@@ -397,9 +429,12 @@ tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,
                                              size_t frames_tgt,
                                              size_t group,
                                              size_t *bytes_out);
+#endif
 
 // tm_pipeline_workspace_size() :
 // Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 tm_status tm_pipeline_workspace_size(const struct tm_model *model,
@@ -411,6 +446,8 @@ tm_status tm_pipeline_workspace_size(const struct tm_model *model,
 // tm_pipeline_output_frames() :
 // Frames tm_retarget_pixels() writes: `frames_src`, or the official cut
 // `8*(min(Ts, Tt, 120)/8)` with `official_length`. The output holds `15*2*frames` floats.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `options` NULL or readable; `frames_out` writable.
 tm_status tm_pipeline_output_frames(const struct tm_model *model,
@@ -421,12 +458,16 @@ tm_status tm_pipeline_output_frames(const struct tm_model *model,
 
 // tm_target_workspace_size() :
 // Bytes of workspace tm_target_new() needs for a target of `frames` frames.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_target_workspace_size(const struct tm_model *model, size_t frames, size_t *bytes_out);
 
 // tm_source_workspace_size() :
 // Bytes of workspace tm_target_retarget() needs for a source of `frames` frames.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 tm_status tm_source_workspace_size(const struct tm_model *model,
@@ -467,6 +508,10 @@ void tm_target_free(struct tm_target *target);
 // Pointers: `target` live; `out` writable for `out_len` floats.
 tm_status tm_target_body_code(const struct tm_target *target, float *out, size_t out_len);
 
+// ======================================================================================
+// Runs: the network in its learning space (batched), pixels to pixels, onto an encoded target
+// ======================================================================================
+//
 // tm_encode_motion() :
 // Motion codes `(batch, Cm, L)` (L from tm_code_len(TM_PART_MOTION)) of learning-space
 // sequences `x` `(batch, 30, frames)`.
@@ -490,6 +535,9 @@ tm_status tm_encode_motion(const struct tm_model *model,
 // the pooled code `(batch, C)` into `code` and the per-window sequence `(batch, C, L)` into
 // `seq` (both required; `seq` doubles as scratch).
 // @param workspace tm_encode_workspace_size(part) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
 tm_status tm_encode_pooled(const struct tm_model *model,
@@ -509,6 +557,9 @@ tm_status tm_encode_pooled(const struct tm_model *model,
 // into `(batch, 45, frames)` (frames = code_len * 8 for the official model); body and view
 // are repeated along time.
 // @param workspace tm_decode_workspace_size(code_len) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_encode_motion(); the three codes readable as shaped.
 tm_status tm_decode(const struct tm_model *model,
@@ -526,6 +577,9 @@ tm_status tm_decode(const struct tm_model *model,
 // `decode(motion(a), body(b), view(c))`: `(batch, 45, frames_a)` from three learning-space
 // batches `(batch, 30, frames_*)`. `frames_a` must be a motion length (tm_motion_frames()).
 // @param workspace tm_cross_workspace_size(frames_a, frames_b, frames_c) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
 tm_status tm_cross3d(const struct tm_model *model,
@@ -544,6 +598,9 @@ tm_status tm_cross3d(const struct tm_model *model,
 // tm_reconstruct3d() :
 // `cross3d(x, x, x)`: the network's 3D reading of `x`, `(batch, 45, frames)`.
 // @param workspace tm_cross_workspace_size(frames, frames, frames) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_encode_motion().
 tm_status tm_reconstruct3d(const struct tm_model *model,
@@ -560,6 +617,9 @@ tm_status tm_reconstruct3d(const struct tm_model *model,
 // from `src` `(batch, 30, frames_src)`, body from `tgt` `(batch, 30, frames_tgt)`, depth
 // dropped: `(batch, 30, frames_src)`.
 // @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_encode_motion().
 tm_status tm_retarget(const struct tm_model *model,
@@ -573,11 +633,15 @@ tm_status tm_retarget(const struct tm_model *model,
                       void *workspace,
                       size_t workspace_size);
 
+#if defined(TM_EXPERIMENTAL)
 // tm_retarget_grouped() :
 // tm_retarget() running `group` items through each layer together, so a batch streams each
 // weight once per group instead of once per item (faster for batches; the workspace grows
 // with `group`). Bit-identical to tm_retarget().
 // @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: As tm_retarget().
 tm_status tm_retarget_grouped(const struct tm_model *model,
@@ -591,6 +655,7 @@ tm_status tm_retarget_grouped(const struct tm_model *model,
                               size_t out_len,
                               void *workspace,
                               size_t workspace_size);
+#endif
 
 // tm_retarget_pixels() :
 // Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
@@ -599,6 +664,9 @@ tm_status tm_retarget_grouped(const struct tm_model *model,
 // to a valid length and cropped back; see README). `options` may be NULL (defaults).
 // @param workspace   tm_pipeline_workspace_size() bytes.
 // @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
 tm_status tm_retarget_pixels(const struct tm_model *model,
@@ -619,6 +687,9 @@ tm_status tm_retarget_pixels(const struct tm_model *model,
 // tm_retarget_pixels() with that target. `options->official_length` is refused
 // (TM_INVALID_ARGUMENT: the cut needs the target clip).
 // @param workspace tm_source_workspace_size(frames_src, options) bytes.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: `target` a live target of this model; others as tm_retarget_pixels().
 tm_status tm_target_retarget(const struct tm_model *model,
@@ -632,11 +703,18 @@ tm_status tm_target_retarget(const struct tm_model *model,
                              size_t workspace_size,
                              size_t *frames_out);
 
+// ======================================================================================
+// Learning space, geometry, the rule-based baselines, pose-detector tracks
+// ======================================================================================
+//
 // tm_preprocess() :
 // Raw `(15, 2, frames)` pixels from a frame `height` pixels high -> the 2D learning space
 // `(30, frames)` (unit scale 512/height, neck and mid-hip recomputed, localised with the
 // velocity row, normalised with the model's statistics).
 // @param start_out NULL, or receives the frame-0 hip (scaled units) tm_postprocess() needs.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
 // writable for 2 doubles.
@@ -655,6 +733,9 @@ tm_status tm_preprocess(const struct tm_model *model,
 // divisor 1, this is the official `postprocess`; divisor 512/height gives pixels). `dims`
 // 3: a decoder output; `start` NULL and divisor 1 give the official 3D world space.
 // @param start NULL (zeros) or `dims` doubles.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+//         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 //
 // Pointers: `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
 tm_status tm_postprocess(const struct tm_model *model,
@@ -671,6 +752,9 @@ tm_status tm_postprocess(const struct tm_model *model,
 // (3 doubles, radians, relative to the body basis; `angles[1]` ignored, as the official
 // `rotate_and_maybe_project_world`). `project` non-zero: `(15, 2, frames)`; zero: the
 // rotated `(15, 3, frames)`. Needs no model.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
 tm_status tm_rotate_project(const float *world,
@@ -684,6 +768,9 @@ tm_status tm_rotate_project(const float *world,
 // Structural perturbation (official `scale_limbs`) of `x` `(15, dims, frames)`, dims 2 or 3:
 // each limb scaled by `global * local[coef]` (8 coefficients: neck, shoulders, arms,
 // forearms, spine, pelvis, thighs, shins), the joints below it moved along. Needs no model.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
 tm_status tm_scale_limbs(const float *x,
@@ -698,6 +785,9 @@ tm_status tm_scale_limbs(const float *x,
 // The paper's "limb normalisation" baseline (official `limb_norm`): each limb of `src`
 // `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
 // paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_limb_norm(const float *src,
@@ -712,6 +802,9 @@ tm_status tm_limb_norm(const float *src,
 // `(15, 2, frames_src)` scaled vertically by the ratio of the target's to the source's
 // nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
 // `(15, 2, frames_src)`. Needs no model.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_global_norm(const float *src,
@@ -725,6 +818,9 @@ tm_status tm_global_norm(const float *src,
 // Temporal median of every coordinate of `x` `(15, dims, frames)` over windows of
 // `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
 // last at most `radius` frames. Output has the input's shape. Needs no model.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 tm_status tm_median_filter(const float *x,
@@ -736,6 +832,8 @@ tm_status tm_median_filter(const float *x,
 
 // tm_limb_norm_robust_workspace_size() :
 // Bytes of workspace tm_limb_norm_robust() needs.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `bytes_out` writable.
 tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
@@ -749,6 +847,9 @@ tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
 // are scaled to the target's. `radius = 0, quantile = 1` is tm_limb_norm(). Output
 // `(15, 2, frames_src)`. Needs no model.
 // @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+//         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+//         TM_INVALID_ARGUMENT.
 //
 // Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
 // writable for `workspace_size` bytes.
@@ -799,11 +900,10 @@ tm_status tm_smooth(const float *x,
                     float *out,
                     size_t out_len);
 
-// tm_status_str() :
-// @return a static, NUL-terminated English description of `status` (any value: unknown
-//         ones give "unknown status"). Never NULL; the caller must not free it.
-const char *tm_status_str(uint32_t status);
-
+// ======================================================================================
+// Live retargeting, a frame at a time
+// ======================================================================================
+//
 // tm_stream_state_size() :
 // Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
@@ -822,6 +922,8 @@ tm_status tm_stream_latency(const struct tm_model *model, size_t *frames_out);
 
 // tm_source_view_workspace_size() :
 // Bytes of workspace tm_source_view_code() needs for a clip of `frames`.
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 //
 // Pointers: `model` live; `bytes_out` writable.
 tm_status tm_source_view_workspace_size(const struct tm_model *model,
@@ -891,6 +993,11 @@ tm_status tm_stream_push(struct tm_stream *stream,
 // Pointers: as tm_stream_push().
 tm_status tm_stream_flush(struct tm_stream *stream, float *out, size_t out_len, size_t *frames_out);
 
+#if defined(TM_EXPERIMENTAL)
+// ======================================================================================
+// A retarget cut into tasks for a job system (experimental)
+// ======================================================================================
+//
 // tm_retarget_task_plan() :
 // Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
 // onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
@@ -905,7 +1012,9 @@ tm_status tm_retarget_task_plan(const struct tm_model *model,
                                 size_t frames_tgt,
                                 size_t parts,
                                 struct tm_task_plan *plan_out);
+#endif
 
+#if defined(TM_EXPERIMENTAL)
 // tm_retarget_task_run() :
 // Runs task `task` of stage `stage`. `src` `(30, frames_src)` is read by stage 0, `tgt`
 // `(30, frames_tgt)` by stage 0, `out` `(30, frames_src)` written by the last stage; other
@@ -928,6 +1037,7 @@ tm_status tm_retarget_task_run(const struct tm_model *model,
                                size_t out_len,
                                void *workspace,
                                size_t workspace_size);
+#endif
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -12,10 +12,10 @@
 #![allow(clippy::too_many_arguments)]
 
 mod boundary;
+mod status;
 mod model;
 mod run;
 mod skeleton;
-mod status;
 mod stream;
 mod tasks;
 
@@ -45,6 +45,10 @@ const _: () = assert!(
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
 pub const TM_ABI_VERSION: u32 = 1;
 
+/// ======================================================================================
+/// Version and options
+/// ======================================================================================
+///
 /// tm_version_number() :
 /// @return the runtime library's `TM_VERSION_NUMBER` (compare with the header's macro).
 #[no_mangle]

@@ -128,6 +128,10 @@ pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Di
     out[end] = 0;
 }
 
+/// ======================================================================================
+/// Model (heap or caller memory), encoded targets, and the exact size of every workspace
+/// ======================================================================================
+///
 /// tm_model_new() :
 /// Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
 /// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied (widened to
@@ -389,6 +393,8 @@ pub unsafe extern "C" fn tm_code_len(
 /// The smallest length >= `frames` that the motion encoder and decoder map onto itself
 /// (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
 /// themselves).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `frames_out` writable.
 #[no_mangle]
@@ -403,6 +409,8 @@ pub unsafe extern "C" fn tm_motion_frames(
 /// tm_encode_workspace_size() :
 /// Bytes of workspace tm_encode_motion() / tm_encode_pooled() need for
 /// sequences of `frames` (any batch: items run one after another).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
@@ -422,6 +430,8 @@ pub unsafe extern "C" fn tm_encode_workspace_size(
 
 /// tm_decode_workspace_size() :
 /// Bytes of workspace tm_decode() needs for a motion code of length `code_len`.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
@@ -438,6 +448,8 @@ pub unsafe extern "C" fn tm_decode_workspace_size(
 /// tm_cross_workspace_size() :
 /// Bytes of workspace tm_cross3d() needs (motion from `frames_a`, body from `frames_b`, view
 /// from `frames_c` frames); tm_reconstruct3d() uses it with all three equal.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
@@ -457,6 +469,8 @@ pub unsafe extern "C" fn tm_cross_workspace_size(
 /// tm_retarget_workspace_size() :
 /// Bytes of workspace tm_retarget() needs for a source of `frames_src` and a target of
 /// `frames_tgt` frames.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
@@ -474,8 +488,11 @@ pub unsafe extern "C" fn tm_retarget_workspace_size(
 /// tm_retarget_grouped_workspace_size() :
 /// Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 /// `group`).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
+#[cfg(feature = "experimental")]
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
     model: *const tm_model,
@@ -492,6 +509,8 @@ pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
 
 /// tm_pipeline_workspace_size() :
 /// Bytes of workspace tm_retarget_pixels() needs. `options` may be NULL (defaults).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 #[no_mangle]
@@ -515,6 +534,8 @@ pub unsafe extern "C" fn tm_pipeline_workspace_size(
 /// tm_pipeline_output_frames() :
 /// Frames tm_retarget_pixels() writes: `frames_src`, or the official cut
 /// `8*(min(Ts, Tt, 120)/8)` with `official_length`. The output holds `15*2*frames` floats.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `options` NULL or readable; `frames_out` writable.
 #[no_mangle]
@@ -536,6 +557,8 @@ pub unsafe extern "C" fn tm_pipeline_output_frames(
 
 /// tm_target_workspace_size() :
 /// Bytes of workspace tm_target_new() needs for a target of `frames` frames.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[no_mangle]
@@ -551,6 +574,8 @@ pub unsafe extern "C" fn tm_target_workspace_size(
 
 /// tm_source_workspace_size() :
 /// Bytes of workspace tm_target_retarget() needs for a source of `frames` frames.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
 #[no_mangle]

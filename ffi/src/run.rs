@@ -37,6 +37,10 @@ unsafe fn input<'a>(p: *const f32, batch: usize, frames: usize) -> Result<&'a [f
     unsafe { slice(p, count(&[batch, 30, frames])?) }
 }
 
+/// ======================================================================================
+/// Runs: the network in its learning space (batched), pixels to pixels, onto an encoded target
+/// ======================================================================================
+///
 /// tm_encode_motion() :
 /// Motion codes `(batch, Cm, L)` (L from tm_code_len(TM_PART_MOTION)) of learning-space
 /// sequences `x` `(batch, 30, frames)`.
@@ -81,6 +85,9 @@ pub unsafe extern "C" fn tm_encode_motion(
 /// the pooled code `(batch, C)` into `code` and the per-window sequence `(batch, C, L)` into
 /// `seq` (both required; `seq` doubles as scratch).
 /// @param workspace tm_encode_workspace_size(part) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_encode_motion(); `code`/`seq` writable for `code_len`/`seq_len` floats.
 #[no_mangle]
@@ -124,6 +131,9 @@ pub unsafe extern "C" fn tm_encode_pooled(
 /// into `(batch, 45, frames)` (frames = code_len * 8 for the official model); body and view
 /// are repeated along time.
 /// @param workspace tm_decode_workspace_size(code_len) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_encode_motion(); the three codes readable as shaped.
 #[no_mangle]
@@ -168,6 +178,9 @@ pub unsafe extern "C" fn tm_decode(
 /// `decode(motion(a), body(b), view(c))`: `(batch, 45, frames_a)` from three learning-space
 /// batches `(batch, 30, frames_*)`. `frames_a` must be a motion length (tm_motion_frames()).
 /// @param workspace tm_cross_workspace_size(frames_a, frames_b, frames_c) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_encode_motion(); `a`, `b`, `c` readable as shaped.
 #[no_mangle]
@@ -204,6 +217,9 @@ pub unsafe extern "C" fn tm_cross3d(
 /// tm_reconstruct3d() :
 /// `cross3d(x, x, x)`: the network's 3D reading of `x`, `(batch, 45, frames)`.
 /// @param workspace tm_cross_workspace_size(frames, frames, frames) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_encode_motion().
 #[no_mangle]
@@ -241,6 +257,9 @@ pub unsafe extern "C" fn tm_reconstruct3d(
 /// from `src` `(batch, 30, frames_src)`, body from `tgt` `(batch, 30, frames_tgt)`, depth
 /// dropped: `(batch, 30, frames_src)`.
 /// @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_encode_motion().
 #[no_mangle]
@@ -276,8 +295,12 @@ pub unsafe extern "C" fn tm_retarget(
 /// weight once per group instead of once per item (faster for batches; the workspace grows
 /// with `group`). Bit-identical to tm_retarget().
 /// @param workspace tm_retarget_grouped_workspace_size(frames_src, frames_tgt, group) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: As tm_retarget().
+#[cfg(feature = "experimental")]
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_grouped(
     model: *const tm_model,
@@ -314,6 +337,9 @@ pub unsafe extern "C" fn tm_retarget_grouped(
 /// to a valid length and cropped back; see README). `options` may be NULL (defaults).
 /// @param workspace   tm_pipeline_workspace_size() bytes.
 /// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `src`/`tgt` readable for `30*frames_*` floats; others as tm_encode_motion().
 #[no_mangle]
@@ -359,6 +385,9 @@ pub unsafe extern "C" fn tm_retarget_pixels(
 /// tm_retarget_pixels() with that target. `options->official_length` is refused
 /// (TM_INVALID_ARGUMENT: the cut needs the target clip).
 /// @param workspace tm_source_workspace_size(frames_src, options) bytes.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `target` a live target of this model; others as tm_retarget_pixels().
 #[no_mangle]

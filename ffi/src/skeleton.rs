@@ -6,11 +6,18 @@ use crate::model::tm_model;
 use crate::run::output;
 use crate::status::tm_status;
 
+/// ======================================================================================
+/// Learning space, geometry, the rule-based baselines, pose-detector tracks
+/// ======================================================================================
+///
 /// tm_preprocess() :
 /// Raw `(15, 2, frames)` pixels from a frame `height` pixels high -> the 2D learning space
 /// `(30, frames)` (unit scale 512/height, neck and mid-hip recomputed, localised with the
 /// velocity row, normalised with the model's statistics).
 /// @param start_out NULL, or receives the frame-0 hip (scaled units) tm_postprocess() needs.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `raw` readable for `30*frames` floats; `out` writable for `out_len`; `start_out` NULL or
 /// writable for 2 doubles.
@@ -51,6 +58,9 @@ pub unsafe extern "C" fn tm_preprocess(
 /// divisor 1, this is the official `postprocess`; divisor 512/height gives pixels). `dims`
 /// 3: a decoder output; `start` NULL and divisor 1 give the official 3D world space.
 /// @param start NULL (zeros) or `dims` doubles.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
+///         TM_SEQUENCE_TOO_SHORT, TM_INVALID_LENGTH or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `learn` readable for `15*dims*frames` floats; `out` writable for `out_len`.
 #[no_mangle]
@@ -96,6 +106,9 @@ pub unsafe extern "C" fn tm_postprocess(
 /// (3 doubles, radians, relative to the body basis; `angles[1]` ignored, as the official
 /// `rotate_and_maybe_project_world`). `project` non-zero: `(15, 2, frames)`; zero: the
 /// rotated `(15, 3, frames)`. Needs no model.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `world` readable for `45*frames` floats; `angles` for 3 doubles; `out` writable.
 #[no_mangle]
@@ -131,6 +144,9 @@ pub unsafe extern "C" fn tm_rotate_project(
 /// Structural perturbation (official `scale_limbs`) of `x` `(15, dims, frames)`, dims 2 or 3:
 /// each limb scaled by `global * local[coef]` (8 coefficients: neck, shoulders, arms,
 /// forearms, spine, pelvis, thighs, shins), the joints below it moved along. Needs no model.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `x` readable for `15*dims*frames` floats; `local` for 8 doubles; `out` writable.
 #[no_mangle]
@@ -171,6 +187,9 @@ fn dims2or3(dims: u32) -> Result<usize, tm_status> {
 /// The paper's "limb normalisation" baseline (official `limb_norm`): each limb of `src`
 /// `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
 /// paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
@@ -195,6 +214,9 @@ pub unsafe extern "C" fn tm_limb_norm(
 /// `(15, 2, frames_src)` scaled vertically by the ratio of the target's to the source's
 /// nose-to-ankle heights of the mean poses, its base point moved onto the target's. Output
 /// `(15, 2, frames_src)`. Needs no model.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
@@ -218,6 +240,9 @@ pub unsafe extern "C" fn tm_global_norm(
 /// Temporal median of every coordinate of `x` `(15, dims, frames)` over windows of
 /// `2*radius + 1` frames (shrunk at the ends), `radius <= 8`: removes outlier joints that
 /// last at most `radius` frames. Output has the input's shape. Needs no model.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `x` readable as shaped; `out` writable for `out_len` floats.
 #[no_mangle]
@@ -245,6 +270,8 @@ pub unsafe extern "C" fn tm_median_filter(
 
 /// tm_limb_norm_robust_workspace_size() :
 /// Bytes of workspace tm_limb_norm_robust() needs.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `bytes_out` writable.
 #[no_mangle]
@@ -267,6 +294,9 @@ pub unsafe extern "C" fn tm_limb_norm_robust_workspace_size(
 /// are scaled to the target's. `radius = 0, quantile = 1` is tm_limb_norm(). Output
 /// `(15, 2, frames_src)`. Needs no model.
 /// @param workspace tm_limb_norm_robust_workspace_size() bytes, 4-byte aligned.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
+///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
+///         TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `src`/`tgt` readable as shaped; `out` writable for `out_len` floats; `workspace`
 /// writable for `workspace_size` bytes.

@@ -65,6 +65,10 @@ impl From<tm::Error> for tm_status {
     }
 }
 
+/// ======================================================================================
+/// Status and errors (every fallible call returns a tm_status)
+/// ======================================================================================
+///
 /// tm_status_str() :
 /// @return a static, NUL-terminated English description of `status` (any value: unknown
 ///         ones give "unknown status"). Never NULL; the caller must not free it.

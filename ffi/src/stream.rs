@@ -21,6 +21,10 @@ fn head() -> usize {
 /// Alignment (bytes) tm_stream_init() needs of its memory.
 pub const TM_STREAM_ALIGN: usize = 16;
 
+/// ======================================================================================
+/// Live retargeting, a frame at a time
+/// ======================================================================================
+///
 /// tm_stream_state_size() :
 /// Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
@@ -63,6 +67,8 @@ pub unsafe extern "C" fn tm_stream_latency(
 
 /// tm_source_view_workspace_size() :
 /// Bytes of workspace tm_source_view_code() needs for a clip of `frames`.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
+///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
 ///
 /// Pointers: `model` live; `bytes_out` writable.
 #[no_mangle]

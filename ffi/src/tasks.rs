@@ -41,6 +41,10 @@ fn to_c(p: &TaskPlan) -> tm_task_plan {
     }
 }
 
+/// ======================================================================================
+/// A retarget cut into tasks for a job system (experimental)
+/// ======================================================================================
+///
 /// tm_retarget_task_plan() :
 /// Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
 /// onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
@@ -50,6 +54,7 @@ fn to_c(p: &TaskPlan) -> tm_task_plan {
 ///         TM_SEQUENCE_TOO_SHORT.
 ///
 /// Pointers: `model` live; `plan_out` writable.
+#[cfg(feature = "experimental")]
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_task_plan(
     model: *const tm_model,
@@ -78,6 +83,7 @@ pub unsafe extern "C" fn tm_retarget_task_plan(
 /// Pointers: `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
 /// the sizes above; stages run in order (running a task before the previous stage has
 /// finished is a data race).
+#[cfg(feature = "experimental")]
 #[no_mangle]
 pub unsafe extern "C" fn tm_retarget_task_run(
     model: *const tm_model,
