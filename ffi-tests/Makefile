@@ -16,7 +16,7 @@ SAN       = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible -q
 
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
-        $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static
+        $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example
 
 .PHONY: all check bench lib clean
 all: $(PROGS)
@@ -63,6 +63,10 @@ bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
 	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS)
 	$(ROOT)/target/release/transmomo bench --model $(BENCH_MODEL) --frames $(BENCH_FRAMES) --iters $(BENCH_ITERS)
 
+# The README's streaming example, compiled as the README shows it.
+$(BUILD)/stream_example: stream_example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) -I$(ROOT)/include stream_example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
+
 check: lib all
 	$(BUILD)/c_static $(FIXTURES)
 	$(BUILD)/c_shared $(FIXTURES)
@@ -73,6 +77,8 @@ check: lib all
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
+	cd $(ROOT) && $(abspath $(BUILD))/stream_example
+	cd $(ROOT) && $(VALGRIND) $(abspath $(BUILD))/stream_example > /dev/null
 	@echo "ffi-tests: all programs passed"
 
 clean:
