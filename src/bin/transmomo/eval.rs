@@ -170,6 +170,22 @@ pub fn score(
     Ok(rows)
 }
 
+/// The model retargeting each source onto itself (target = source, ground truth = source):
+/// its reconstruction error, the floor under every retargeting number of the table.
+pub fn score_self(set: &Set, method: &Method<'_>) -> Result<(Score, Score), String> {
+    let mut errs = [Score::default(); 2];
+    for (v, input) in [&set.clean, &set.noisy].into_iter().enumerate() {
+        for a in 0..set.clips {
+            for p in 0..set.skeletons {
+                let s = set.seq(input, a, p);
+                let out = method(s, s, set.frames)?;
+                errs[v].add(&out, set.seq(&set.clean, a, p), set.frames);
+            }
+        }
+    }
+    Ok((errs[0], errs[1]))
+}
+
 /// The table, paper Table 1 style: MSE in px², MAE in px and in % of the frame height.
 pub fn table(rows: &[(&'static str, Score, Score)], height: f64) -> String {
     let mut s = String::new();
