@@ -94,7 +94,10 @@
 // Output in source-frame pixels.
 #define TM_UNITS_SOURCE 1
 
-// Output in target-frame pixels, hip track starting at the target's first hip.
+// Output in target-frame pixels: the result is scaled to the target's frame (divided by
+// its `512 / target_height` unit) and shifted so that the hip of the first output frame
+// sits where the target clip's hip is in its first frame; later frames keep their motion
+// relative to that.
 #define TM_UNITS_TARGET 2
 
 // Which encoder a query or call is about.
@@ -195,9 +198,10 @@ typedef struct tm_options {
   uint32_t use_angles;
   // Radians relative to the body basis (official `rotate_and_maybe_project_world`):
   // `angles[2]` turns about the vertical, `angles[0]` about the basis' first row,
-  // `angles[1]` is ignored.
+  // `angles[1]` is ignored (any value, NaN included).
   double angles[3];
-  // Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`.
+  // Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
+  // (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
   uint32_t official_length;
 } tm_options;
 
@@ -266,22 +270,14 @@ uint32_t tm_abi_version(void);
 tm_status tm_options_default(struct tm_options *options);
 
 // ======================================================================================
-// Status and errors (every fallible call returns a tm_status)
-// ======================================================================================
-//
-// tm_status_str() :
-// @return a static, NUL-terminated English description of `status` (any value: unknown
-//         ones give "unknown status"). Never NULL; the caller must not free it.
-const char *tm_status_str(uint32_t status);
-
-// ======================================================================================
 // Model (heap or caller memory), encoded targets, and the exact size of every workspace
 // ======================================================================================
 //
 // tm_model_new() :
 // Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
-// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied (widened to
-// float and repacked), so `bytes` may be freed as soon as this returns.
+// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied and repacked
+// (F16/BF16 weights stay 16-bit, exactly, and are widened in registers; F64 becomes f32),
+// so `bytes` may be freed as soon as this returns.
 // @param message     NULL, or a buffer of `message_len` bytes that receives a
 //                    NUL-terminated explanation on failure (names the tensor at fault).
 // @param model_out   receives the new model on success; untouched on failure.
@@ -660,7 +656,7 @@ tm_status tm_retarget_grouped(const struct tm_model *model,
 // tm_retarget_pixels() :
 // Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
 // and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
-// from `options->angles` if `use_angles`. Any lengths >= 1 (short or odd clips are mirrored
+// from `options->angles` if `use_angles`. Any lengths >= 1 (8 with `official_length`; short or odd clips are mirrored
 // to a valid length and cropped back; see README). `options` may be NULL (defaults).
 // @param workspace   tm_pipeline_workspace_size() bytes.
 // @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
@@ -899,6 +895,15 @@ tm_status tm_smooth(const float *x,
                     double sigma,
                     float *out,
                     size_t out_len);
+
+// ======================================================================================
+// Status and errors (every fallible call returns a tm_status)
+// ======================================================================================
+//
+// tm_status_str() :
+// @return a static, NUL-terminated English description of `status` (any value: unknown
+//         ones give "unknown status"). Never NULL; the caller must not free it.
+const char *tm_status_str(uint32_t status);
 
 // ======================================================================================
 // Live retargeting, a frame at a time

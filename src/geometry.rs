@@ -91,7 +91,8 @@ pub fn rotate_and_project(
     project: bool,
     out: &mut [f32],
 ) -> Result<()> {
-    if angles.iter().any(|a| !a.is_finite()) {
+    // angles[1] is ignored (the official code ignores it), so any value passes.
+    if !(angles[0].is_finite() && angles[2].is_finite()) {
         return Err(Error::NonFinite("angles"));
     }
     let basis = rotate_basis(&body_basis(x, frames)?, angles);

@@ -305,7 +305,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         )?;
         let su = unit_for_height(opts.source_height)?;
         if let Some(a) = opts.angles {
-            if a.iter().any(|v| !v.is_finite()) {
+            // angles[1] is ignored (as in the official code), so any value passes.
+            if !(a[0].is_finite() && a[2].is_finite()) {
                 return Err(Error::NonFinite("angles"));
             }
         }

@@ -575,6 +575,32 @@ fn hostile_sizes_counts_and_values_are_errors_not_panics() {
     }
 }
 
+/// `angles[1]` is ignored, so a NaN there is accepted and changes nothing.
+#[test]
+fn the_ignored_angle_may_be_anything() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let src = c.get("p_eq64_src");
+    let mut ws = vec![0f32; 1 << 22];
+    let (mut a, mut b) = (vec![0f32; 30 * 64], vec![0f32; 30 * 64]);
+    let o = |y: f64| Options {
+        angles: Some([0.3, y, 1.0]),
+        ..Options::default()
+    };
+    m.retarget_pixels(&src, 64, &src, 64, &o(0.0), &mut a, &mut ws)
+        .unwrap();
+    m.retarget_pixels(&src, 64, &src, 64, &o(f64::NAN), &mut b, &mut ws)
+        .unwrap();
+    assert!(a == b);
+    let bad = Options {
+        angles: Some([f64::NAN, 0.0, 1.0]),
+        ..Options::default()
+    };
+    assert!(m
+        .retarget_pixels(&src, 64, &src, 64, &bad, &mut a, &mut ws)
+        .is_err());
+}
+
 /// A tensor whose data offsets disagree with its shape is named in the error.
 #[test]
 fn a_malformed_tensor_entry_is_named() {
@@ -705,4 +731,33 @@ fn an_encoded_target_is_reused_with_identical_results() {
     let mut o = vec![0.0; 30 * 64];
     let r = m.retarget_pixels_with(&tgt, 64, &body, &info, &cut, &mut o, &mut ws);
     assert!(matches!(r, Err(Error::InvalidArgument(_))));
+}
+
+/// The data section as the reference reader requires it: tensors tile it exactly, names are
+/// unique, and names with escapes (which this reader does not decode) are refused.
+#[test]
+fn safetensors_layout_holes_overlaps_duplicates_and_escapes_are_refused() {
+    let file = |header: &str, data: usize| {
+        let mut b = (header.len() as u64).to_le_bytes().to_vec();
+        b.extend_from_slice(header.as_bytes());
+        b.extend(std::iter::repeat_n(0u8, data));
+        b
+    };
+    let e = |h: &str, n: usize| {
+        SafeTensors::parse(&file(h, n))
+            .map(|_| ())
+            .unwrap_err()
+            .to_string()
+    };
+    let ok = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F32","shape":[1],"data_offsets":[8,12]}}"#;
+    assert!(SafeTensors::parse(&file(ok, 12)).is_ok());
+    assert!(e(ok, 16).contains("holes or trailing"), "trailing bytes");
+    let hole = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F32","shape":[1],"data_offsets":[12,16]}}"#;
+    assert!(e(hole, 16).contains("holes or trailing"), "a hole");
+    let overlap = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F32","shape":[2],"data_offsets":[4,12]}}"#;
+    assert!(e(overlap, 16).contains("overlaps"), "an overlap");
+    let dup = r#"{"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"a":{"dtype":"F32","shape":[1],"data_offsets":[8,12]}}"#;
+    assert!(e(dup, 12).contains("twice"), "a duplicate name");
+    let esc = r#"{"\u0061":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}}"#;
+    assert!(e(esc, 8).contains("escaped"), "an escaped name");
 }

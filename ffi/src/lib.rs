@@ -12,10 +12,10 @@
 #![allow(clippy::too_many_arguments)]
 
 mod boundary;
-mod status;
 mod model;
 mod run;
 mod skeleton;
+mod status;
 mod stream;
 mod tasks;
 
@@ -75,7 +75,10 @@ pub extern "C" fn tm_abi_version() -> u32 {
 pub const TM_UNITS_OFFICIAL: u32 = 0;
 /// Output in source-frame pixels.
 pub const TM_UNITS_SOURCE: u32 = 1;
-/// Output in target-frame pixels, hip track starting at the target's first hip.
+/// Output in target-frame pixels: the result is scaled to the target's frame (divided by
+/// its `512 / target_height` unit) and shifted so that the hip of the first output frame
+/// sits where the target clip's hip is in its first frame; later frames keep their motion
+/// relative to that.
 pub const TM_UNITS_TARGET: u32 = 2;
 
 /// Options of the pixel pipeline (tm_retarget_pixels(), tm_target_retarget()). Fill with
@@ -93,9 +96,10 @@ pub struct tm_options {
     pub use_angles: u32,
     /// Radians relative to the body basis (official `rotate_and_maybe_project_world`):
     /// `angles[2]` turns about the vertical, `angles[0]` about the basis' first row,
-    /// `angles[1]` is ignored.
+    /// `angles[1]` is ignored (any value, NaN included).
     pub angles: [f64; 3],
-    /// Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`.
+    /// Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
+    /// (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
     pub official_length: u32,
 }
 

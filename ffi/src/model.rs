@@ -134,8 +134,9 @@ pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Di
 ///
 /// tm_model_new() :
 /// Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
-/// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied (widened to
-/// float and repacked), so `bytes` may be freed as soon as this returns.
+/// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied and repacked
+/// (F16/BF16 weights stay 16-bit, exactly, and are widened in registers; F64 becomes f32),
+/// so `bytes` may be freed as soon as this returns.
 /// @param message     NULL, or a buffer of `message_len` bytes that receives a
 ///                    NUL-terminated explanation on failure (names the tensor at fault).
 /// @param model_out   receives the new model on success; untouched on failure.

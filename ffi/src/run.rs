@@ -333,7 +333,7 @@ pub unsafe extern "C" fn tm_retarget_grouped(
 /// tm_retarget_pixels() :
 /// Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
 /// and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
-/// from `options->angles` if `use_angles`. Any lengths >= 1 (short or odd clips are mirrored
+/// from `options->angles` if `use_angles`. Any lengths >= 1 (8 with `official_length`; short or odd clips are mirrored
 /// to a valid length and cropped back; see README). `options` may be NULL (defaults).
 /// @param workspace   tm_pipeline_workspace_size() bytes.
 /// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).

@@ -220,7 +220,60 @@ impl<'a> SafeTensors<'a> {
             data: &bytes[8 + n as usize..],
         };
         file.walk(|_, _| Ok(false))?;
+        file.check_layout()?;
         Ok(file)
+    }
+
+    /// What the reference reader requires of the data section: the tensors tile it exactly
+    /// (no holes, no overlaps, no trailing bytes) and names are unique. Names with JSON
+    /// escapes are refused (this reader does not decode them). Quadratic in the tensor
+    /// count (tens for a model), allocation-free.
+    fn check_layout(&self) -> Result<()> {
+        let base = self.data.as_ptr() as usize;
+        let span = |t: &TensorView<'_>| {
+            let b = t.data.as_ptr() as usize - base;
+            (b, b + t.data.len())
+        };
+        let mut total = 0usize;
+        let mut i = 0usize;
+        self.for_each(|name, ti| {
+            if name.contains('\\') {
+                return Err(Error::InvalidEntry {
+                    name: Name::new(name),
+                    reason: "escaped characters in tensor names are not supported",
+                });
+            }
+            total += ti.data.len();
+            let (bi, ei) = span(&ti);
+            let mut j = 0usize;
+            self.for_each(|other, tj| {
+                if j > i {
+                    if other == name {
+                        return Err(Error::InvalidEntry {
+                            name: Name::new(name),
+                            reason: "tensor name appears twice",
+                        });
+                    }
+                    let (bj, ej) = span(&tj);
+                    if bi < ej && bj < ei {
+                        return Err(Error::InvalidEntry {
+                            name: Name::new(other),
+                            reason: "tensor data overlaps another tensor's",
+                        });
+                    }
+                }
+                j += 1;
+                Ok(())
+            })?;
+            i += 1;
+            Ok(())
+        })?;
+        if total != self.data.len() {
+            return Err(Error::InvalidFile(
+                "data section has holes or trailing bytes (tensors must tile it)",
+            ));
+        }
+        Ok(())
     }
 
     /// Visits every entry in order; `f(key, cursor at its value)` must consume the value and

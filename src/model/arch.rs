@@ -303,12 +303,22 @@ impl Arch {
             name: Name::new(part.prefix()),
             reason,
         };
-        if motion.in_channels() > 2 * JOINTS {
-            return Err(bad(Part::Motion, "reads more than the 30 input channels"));
+        // What an architecture may read (SPEC.md): the motion encoder all 30 learning-space
+        // channels; body and view the 28 joint channels (the official model) or all 30.
+        // Anything else (a transposed `[out, k, in]` weight reads as another network) is
+        // refused rather than run.
+        if motion.in_channels() != 2 * JOINTS {
+            return Err(bad(
+                Part::Motion,
+                "must read the 30 learning-space channels",
+            ));
         }
         for (part, net) in [(Part::Body, &body), (Part::View, &view)] {
-            if net.in_channels() > 2 * JOINTS {
-                return Err(bad(part, "reads more than the 30 input channels"));
+            if net.in_channels() != 2 * JOINTS - 2 && net.in_channels() != 2 * JOINTS {
+                return Err(bad(
+                    part,
+                    "must read 28 (joints, no velocity) or 30 channels",
+                ));
             }
             if net.global.is_none() {
                 return Err(bad_meta(part, "global_pool must be avg or max"));

@@ -733,7 +733,10 @@ fn evaluate(a: Args) -> Result<(), Fail> {
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
     let (c, n) = eval::score_self(&set, &methods[0].1).map_err(fail)?;
-    rows.insert(1, ("TransMoMo, target = source (self-reconstruction)", c, n));
+    rows.insert(
+        1,
+        ("TransMoMo, target = source (self-reconstruction)", c, n),
+    );
     out!(
         "{} cases ({} clips x {} skeletons, A != B, P != Q), {} frames, {frame} frame; model: {}\n",
         set.cases().len(),
