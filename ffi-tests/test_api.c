@@ -821,6 +821,23 @@ static void test_stream(void) {
     }
   tt_check(worst <= 1e-3, "stream equals the offline retarget");
   tt_check(tm_stream_push(st, frame, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "stream: push after flush");
+  {
+    /* A given view code: the source's own gives tm_target_retarget()'s numbers. */
+    float *again = (float *)malloc(sizeof(float) * ns), *mid = (float *)malloc(sizeof(float) * info.view_channels);
+    tt_check(RUN(tm_target_retarget_view(m, t, view, info.view_channels, src, ts, &opt, again, ns, ws, psz, NULL)) ==
+                 TM_OK,
+             "retarget with a view code");
+    tt_check(memcmp(again, want, sizeof(float) * ns) == 0, "the source's view code gives tm_target_retarget()");
+    tt_check(RUN(tm_interpolate_codes(view, view, info.view_channels, 0.3f, mid)) == TM_OK &&
+                 fabs(mid[0] - view[0]) < 1e-6,
+             "interpolate codes");
+    tt_check(tm_interpolate_codes(view, view, info.view_channels, (float)NAN, mid) == TM_NON_FINITE, "NaN alpha");
+    tt_check(tm_target_retarget_view(m, t, view, info.view_channels - 1, src, ts, &opt, again, ns, ws, psz, NULL) !=
+                 TM_OK,
+             "short view code");
+    free(again);
+    free(mid);
+  }
   tt_check(tm_stream_push(NULL, frame, buf, 30, &n) == TM_NULL_PARAMETER, "stream: null");
   free(raw);
   free(out);

@@ -699,6 +699,36 @@ tm_status tm_target_retarget(const struct tm_model *model,
                              size_t workspace_size,
                              size_t *frames_out);
 
+// tm_target_retarget_view() :
+// tm_target_retarget() with a given view code (`view_len` = tm_model_info.view_channels
+// floats) instead of the source's own: to hold a view fixed, or to interpolate views
+// (tm_interpolate_codes()). With the code tm_source_view_code() gives for `src`, the
+// result is tm_target_retarget()'s.
+// @param workspace tm_source_workspace_size(frames_src, options) bytes.
+// @return as tm_target_retarget().
+//
+// Pointers: `view` readable for `view_len` floats; others as tm_target_retarget().
+tm_status tm_target_retarget_view(const struct tm_model *model,
+                                  const struct tm_target *target,
+                                  const float *view,
+                                  size_t view_len,
+                                  const float *src,
+                                  size_t frames_src,
+                                  const struct tm_options *options,
+                                  float *out,
+                                  size_t out_len,
+                                  void *workspace,
+                                  size_t workspace_size,
+                                  size_t *frames_out);
+
+// tm_interpolate_codes() :
+// `out = (1 - alpha) * a + alpha * b` over `len` floats: a point between two body codes
+// (tm_target_body_code()) or two view codes, for the paper's latent-space interpolation.
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED or TM_NON_FINITE.
+//
+// Pointers: `a`, `b` readable and `out` writable for `len` floats.
+tm_status tm_interpolate_codes(const float *a, const float *b, size_t len, float alpha, float *out);
+
 // ======================================================================================
 // Learning space, geometry, the rule-based baselines, pose-detector tracks
 // ======================================================================================

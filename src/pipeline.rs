@@ -88,6 +88,23 @@ pub struct TargetInfo {
     pub hip0: [f64; 2],
 }
 
+/// `(1 - alpha)·a + alpha·b`, element by element: a point between two codes (body or view)
+/// of the same model, for [`Model::retarget_pixels_codes`]. `alpha` outside [0, 1]
+/// extrapolates.
+pub fn interpolate_codes(a: &[f32], b: &[f32], alpha: f32, out: &mut [f32]) -> Result<()> {
+    check_len(b.len(), a.len(), "codes must have the same length")?;
+    check_len(out.len(), a.len(), "output must have the codes' length")?;
+    if !alpha.is_finite() {
+        return Err(Error::NonFinite("alpha"));
+    }
+    check_finite(a, "code")?;
+    check_finite(b, "code")?;
+    for ((o, &x), &y) in out.iter_mut().zip(a).zip(b) {
+        *o = (1.0 - alpha) * x + alpha * y;
+    }
+    Ok(())
+}
+
 /// Mirror-extends `(C, len)` rows to `(C, len2)` (`len2 ≥ len`), reflecting without
 /// repeating the edge frame, as `ReflectionPad1d` does, as often as needed.
 pub(crate) fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
@@ -241,7 +258,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
         let info =
             self.encode_target_prefix(target, tt, p.target, opts.target_height, body, rest)?;
-        self.retarget_prefix(source, ts, p.source, body, &info, opts, out, rest)
+        self.retarget_prefix(source, ts, p.source, body, None, &info, opts, out, rest)
     }
 
     /// Retargets `source` `(15, 2, ts)` onto a target encoded by [`Model::encode_target`]
@@ -277,7 +294,42 @@ impl<S: AsRef<[f32]>> Model<S> {
                 "target info must be finite with a positive unit",
             ));
         }
-        self.retarget_prefix(source, ts, ts, body, target, opts, out, ws)
+        self.retarget_prefix(source, ts, ts, body, None, target, opts, out, ws)
+    }
+
+    /// [`Model::retarget_pixels_with`] with a given view code too (`code_channels(View)`
+    /// values) instead of the source's own: to hold a view fixed, or to interpolate views
+    /// ([`interpolate_codes`]) as in the paper's latent-space figures.
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget_pixels_codes(
+        &self,
+        source: &[f32],
+        ts: usize,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        check_len(
+            view.len(),
+            self.code_channels(Part::View),
+            "view code must hold the view channels",
+        )?;
+        check_finite(view, "view code")?;
+        if opts.official_length {
+            return Err(Error::InvalidArgument(
+                "official_length needs the target clip: use retarget_pixels",
+            ));
+        }
+        check_len(
+            body.len(),
+            self.code_channels(Part::Body),
+            "body code must hold the body channels",
+        )?;
+        check_finite(body, "body code")?;
+        self.retarget_prefix(source, ts, ts, body, Some(view), target, opts, out, ws)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -287,6 +339,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         raw_frames: usize,
         n: usize,
         body: &[f32],
+        view: Option<&[f32]>,
         target: &TargetInfo,
         opts: &Options,
         out: &mut [f32],
@@ -329,7 +382,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
         extend_reflect(tmp, n, src_m, tm);
         extend_reflect(tmp, n, src_v, tv);
-        self.cross_one(src_m, tm, body, src_v, tv, dec, rest)?;
+        self.cross_one(src_m, tm, body, src_v, tv, view, dec, rest)?;
 
         let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
             for (r, row) in dst.chunks_exact_mut(n).enumerate().take(rows) {

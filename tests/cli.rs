@@ -650,3 +650,51 @@ fn real_detector_output_reads_the_same_in_every_format() {
     assert_eq!(all.len(), 30 * 230);
     assert!(all.iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn grid_draws_the_latent_interpolation() {
+    let out = tmp("grid.svg");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let (code, err) = run(&[
+        "grid",
+        "--source",
+        &format!("{root}/examples/data/source_1280x720.npy"),
+        "--target",
+        &format!("{root}/examples/data/target_1440x1080.npy"),
+        "--source-size",
+        "1280x720",
+        "--target-size",
+        "1440x1080",
+        "--steps",
+        "3",
+        "--preview",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&out).unwrap();
+    for t in [
+        "body 0.00",
+        "body 0.50",
+        "body 1.00",
+        "view 0.00",
+        "view 1.00",
+    ] {
+        assert!(svg.contains(t), "{t} missing");
+    }
+    let (code, _) = run(&[
+        "grid",
+        "--source",
+        "x.npy",
+        "--target",
+        "y.npy",
+        "--source-size",
+        "9x9",
+        "--target-size",
+        "9x9",
+        "--steps",
+        "1",
+        "--preview",
+        out.to_str().unwrap(),
+    ]);
+    assert_ne!(code, 0);
+}

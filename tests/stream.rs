@@ -204,3 +204,58 @@ fn a_stream_refuses_bad_input() {
     let mut empty = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
     assert!(empty.flush(&mut out).is_err(), "flush of nothing");
 }
+
+/// Given codes: the source's own view code reproduces retarget_pixels_with exactly; an
+/// interpolation's ends are its two codes.
+#[test]
+fn given_codes_and_their_interpolation() {
+    use transmomo::pipeline::interpolate_codes;
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_eq64_src"), c.get("p_eq64_tgt"));
+    let opts = Options {
+        source_height: 720.0,
+        target_height: 1080.0,
+        units: Units::Source,
+        ..Options::default()
+    };
+    let mut ws = vec![0f32; 1 << 22];
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let info = m
+        .encode_target(&tgt, 64, 1080.0, &mut body, &mut ws)
+        .unwrap();
+    let mut view = vec![0f32; m.code_channels(Part::View)];
+    m.source_view_code(&src, 64, 720.0, &mut view, &mut ws)
+        .unwrap();
+    let (mut a, mut b) = (vec![0f32; 1920], vec![0f32; 1920]);
+    m.retarget_pixels_with(&src, 64, &body, &info, &opts, &mut a, &mut ws)
+        .unwrap();
+    m.retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws)
+        .unwrap();
+    assert!(
+        a == b,
+        "the source's own view code is what retarget_pixels_with uses"
+    );
+    let other: Vec<f32> = view.iter().map(|v| v + 1.0).collect();
+    let mut mid = vec![0f32; view.len()];
+    interpolate_codes(&view, &other, 0.0, &mut mid).unwrap();
+    assert!(mid == view);
+    interpolate_codes(&view, &other, 1.0, &mut mid).unwrap();
+    assert!(mid == other);
+    interpolate_codes(&view, &other, 0.5, &mut mid).unwrap();
+    assert!(mid
+        .iter()
+        .zip(&view)
+        .all(|(m, v)| (m - v - 0.5).abs() < 1e-6));
+    assert!(interpolate_codes(&view, &other[1..], 0.5, &mut mid).is_err());
+    assert!(interpolate_codes(&view, &other, f32::NAN, &mut mid).is_err());
+    m.retarget_pixels_codes(&src, 64, &body, &mid, &info, &opts, &mut b, &mut ws)
+        .unwrap();
+    assert!(
+        b.iter().all(|v| v.is_finite()) && a != b,
+        "another view moves the result"
+    );
+    assert!(m
+        .retarget_pixels_codes(&src, 64, &body, &view[1..], &info, &opts, &mut b, &mut ws)
+        .is_err());
+}

@@ -423,3 +423,70 @@ pub unsafe extern "C" fn tm_target_retarget(
         Ok(())
     })
 }
+
+/// tm_target_retarget_view() :
+/// tm_target_retarget() with a given view code (`view_len` = tm_model_info.view_channels
+/// floats) instead of the source's own: to hold a view fixed, or to interpolate views
+/// (tm_interpolate_codes()). With the code tm_source_view_code() gives for `src`, the
+/// result is tm_target_retarget()'s.
+/// @param workspace tm_source_workspace_size(frames_src, options) bytes.
+/// @return as tm_target_retarget().
+///
+/// Pointers: `view` readable for `view_len` floats; others as tm_target_retarget().
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_retarget_view(
+    model: *const tm_model,
+    target: *const tm_target,
+    view: *const f32,
+    view_len: usize,
+    src: *const f32,
+    frames_src: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let t = unsafe { handle(target) }?;
+        let opts = unsafe { crate::options(options) }?;
+        let (v, s, o, ws) = unsafe {
+            (
+                slice(view, view_len)?,
+                slice(src, count(&[30, frames_src])?)?,
+                output(out, out_len, count(&[30, frames_src])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        let n = m.retarget_pixels_codes(s, frames_src, &t.body, v, &t.info, &opts, o, ws)?;
+        if !frames_out.is_null() {
+            // SAFETY: non-null; the caller promises it is writable.
+            unsafe { put(frames_out, n) }?;
+        }
+        Ok(())
+    })
+}
+
+/// tm_interpolate_codes() :
+/// `out = (1 - alpha) * a + alpha * b` over `len` floats: a point between two body codes
+/// (tm_target_body_code()) or two view codes, for the paper's latent-space interpolation.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED or TM_NON_FINITE.
+///
+/// Pointers: `a`, `b` readable and `out` writable for `len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_interpolate_codes(
+    a: *const f32,
+    b: *const f32,
+    len: usize,
+    alpha: f32,
+    out: *mut f32,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let (x, y, o) = unsafe { (slice(a, len)?, slice(b, len)?, slice_mut(out, len)?) };
+        Ok(tm::pipeline::interpolate_codes(x, y, alpha, o)?)
+    })
+}

@@ -586,6 +586,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// `decode(motion(a), body, view(c))` for one item whose inputs were validated.
+    /// `decode(motion(a), body, view(c))`, or with `fixed_view` instead of `view(c)`.
     pub(crate) fn cross_one(
         &self,
         a: &[f32],
@@ -593,6 +594,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         body: &[f32],
         c: &[f32],
         frames_c: usize,
+        fixed_view: Option<&[f32]>,
         out: &mut [f32],
         mut ws: &mut [f32],
     ) -> Result<()> {
@@ -606,14 +608,19 @@ impl<S: AsRef<[f32]>> Model<S> {
         let view = take(&mut ws, cv);
         let view_seq = take(&mut ws, cv * lv);
         self.run_net(&self.arch.motion, a, frames_a, motion, ws);
-        self.run_net(&self.arch.view, c, frames_c, view_seq, ws);
-        global_pool(
-            view_seq,
-            cv,
-            lv,
-            self.arch.view.global.unwrap_or(Pool::Max),
-            view,
-        );
+        match fixed_view {
+            Some(v) => view.copy_from_slice(v),
+            None => {
+                self.run_net(&self.arch.view, c, frames_c, view_seq, ws);
+                global_pool(
+                    view_seq,
+                    cv,
+                    lv,
+                    self.arch.view.global.unwrap_or(Pool::Max),
+                    view,
+                );
+            }
+        }
         self.decode_one(motion, body, view, lm, out, ws);
         Ok(())
     }
@@ -662,7 +669,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         for i in 0..batch {
             self.body_code_into(item(b, fb, i), fb, body, rest)?;
             let o = &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa];
-            self.cross_one(item(a, fa, i), fa, body, item(c, fc, i), fc, o, rest)?;
+            self.cross_one(item(a, fa, i), fa, body, item(c, fc, i), fc, None, o, rest)?;
         }
         Ok(())
     }

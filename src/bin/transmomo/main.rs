@@ -32,6 +32,7 @@ const USAGE: &str = "usage:
                      [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
                      [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
+  transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
   transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
@@ -104,6 +105,7 @@ struct Args {
     smooth: f64,
     person: Option<usize>,
     range: Option<(usize, usize)>,
+    steps: usize,
     quiet: bool,
 }
 
@@ -183,6 +185,11 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                             "--smooth expects a sigma in frames from 0 to 16, got {value:?}"
                         ))
                     })?
+            }
+            "--steps" => {
+                a.steps = value
+                    .parse()
+                    .map_err(|_| usage("--steps expects an integer >= 2"))?
             }
             "--range" => {
                 let r = value
@@ -464,6 +471,83 @@ fn write_output(path: &str, x: &[f32], n: usize) -> Result<(), Fail> {
         std::fs::write(&f, text).map_err(|e| fail(format!("{f}: {e}")))?;
     }
     eprintln!("wrote {path}/: {n} OpenPose BODY_25 frame files");
+    Ok(())
+}
+
+/// `transmomo grid`: the paper's latent-space figure. The source's motion with body codes
+/// interpolated from the source's to the target's (view held), then with view codes
+/// interpolated likewise (body held): `2 x steps` panels.
+fn grid(a: Args) -> Result<(), Fail> {
+    let m = load_model(&a.model)?;
+    let e = |e: transmomo::Error| fail(e.to_string());
+    let (sp, tp) = (
+        required(&a.source, "--source")?,
+        required(&a.target, "--target")?,
+    );
+    let (_, sh) = required(&a.source_size, "--source-size")?;
+    let (_, th) = required(&a.target_size, "--target-size")?;
+    let out_path = required(&a.preview, "--preview")?;
+    let (src, ts) = load_input(&a, &sp, &a.source_format, a.source_size)?;
+    let (tgt, tt) = load_input(&a, &tp, &a.target_format, a.target_size)?;
+    let steps = if a.steps == 0 { 5 } else { a.steps };
+    if steps < 2 {
+        return Err(usage("--steps must be at least 2"));
+    }
+    let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+    let opts = Options {
+        source_height: sh,
+        target_height: th,
+        units: Units::Source,
+        ..Options::default()
+    };
+    let mut ws = vec![
+        0f32;
+        m.target_workspace_len(ts.max(tt))
+            .map_err(e)?
+            .max(m.source_view_workspace_len(ts.max(tt)).map_err(e)?)
+            .max(m.source_workspace_len(ts, &opts).map_err(e)?)
+    ];
+    let (mut body_s, mut body_t) = (vec![0f32; cb], vec![0f32; cb]);
+    let info = m
+        .encode_target(&src, ts, sh, &mut body_s, &mut ws)
+        .map_err(e)?;
+    m.encode_target(&tgt, tt, th, &mut body_t, &mut ws)
+        .map_err(e)?;
+    let (mut view_s, mut view_t) = (vec![0f32; cv], vec![0f32; cv]);
+    m.source_view_code(&src, ts, sh, &mut view_s, &mut ws)
+        .map_err(e)?;
+    m.source_view_code(&tgt, tt, th, &mut view_t, &mut ws)
+        .map_err(e)?;
+    let mut titles = Vec::new();
+    let mut seqs = Vec::new();
+    for kind in ["body", "view"] {
+        for i in 0..steps {
+            let alpha = i as f32 / (steps - 1) as f32;
+            let (mut body, mut view) = (body_s.clone(), view_s.clone());
+            let (code, (a0, a1)) = if kind == "body" {
+                (&mut body, (&body_s, &body_t))
+            } else {
+                (&mut view, (&view_s, &view_t))
+            };
+            transmomo::pipeline::interpolate_codes(a0, a1, alpha, code).map_err(e)?;
+            let mut out = vec![0f32; 30 * ts];
+            m.retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws)
+                .map_err(e)?;
+            titles.push(format!("{kind} {alpha:.2}"));
+            seqs.push(out);
+        }
+    }
+    let panels: Vec<preview::Panel<'_>> = titles
+        .iter()
+        .zip(&seqs)
+        .map(|(t, s)| preview::Panel::new(t, s, ts, sh))
+        .collect();
+    std::fs::write(&out_path, preview::svg(&panels, 30.0))
+        .map_err(|err| fail(format!("{out_path}: {err}")))?;
+    eprintln!(
+        "wrote {out_path}: {} panels (body, then view, from the source's codes to the target's)",
+        panels.len()
+    );
     Ok(())
 }
 
@@ -757,6 +841,7 @@ fn run() -> Result<(), Fail> {
     match cmd.as_str() {
         "retarget" => retarget(parse_args(it)?),
         "convert" => convert(parse_args(it)?),
+        "grid" => grid(parse_args(it)?),
         "info" => info(parse_args(it)?),
         "bench" => bench(parse_args(it)?),
         "eval" => evaluate(parse_args(it)?),
