@@ -400,6 +400,71 @@ static void test_input(void) {
   tt_cases_close(&c);
 }
 
+/* tm_retarget_tracks: confidences travel through; equal to fill + smooth + retarget. */
+static void test_tracks(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  size_t ns, nt, ts, tt, wsz = 0, psz = 0, i;
+  float *src, *tgt, *conf, *clean, *sm, *a, *b;
+  void *ws;
+  tm_options opt;
+  open_cases(&c, "official_f16");
+  src = get(&c, "p_long_src", &ns);
+  tgt = get(&c, "p_long_tgt", &nt);
+  ts = ns / 30;
+  tt = nt / 30;
+  conf = (float *)malloc(sizeof(float) * 15 * ts);
+  for (i = 0; i < 15 * ts; i++) conf[i] = 0.9f;
+  for (i = 10; i < 16; i++) {
+    conf[4 * ts + i] = 0.0f;
+    src[(2 * 4) * ts + i] = 12345.0f; /* what the detector wrote there: garbage */
+  }
+  tm_options_default(&opt);
+  opt.source_height = 1080;
+  opt.target_height = 720;
+  tt_check(tm_track_workspace_size(m, ts, tt, &opt, &wsz) == TM_OK &&
+               tm_pipeline_workspace_size(m, ts, tt, &opt, &psz) == TM_OK && wsz > psz,
+           "tracks: workspace");
+  ws = ws_alloc(wsz);
+  a = (float *)malloc(sizeof(float) * ns);
+  b = (float *)malloc(sizeof(float) * ns);
+  clean = (float *)malloc(sizeof(float) * ns);
+  sm = (float *)malloc(sizeof(float) * ns);
+  tt_check(RUN(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, TM_FILL_LINEAR, 2.0, &opt, a, ns, ws, wsz,
+                                  NULL)) == TM_OK,
+           "tracks: run");
+  memcpy(clean, src, sizeof(float) * ns);
+  tt_check(tm_fill_missing(clean, conf, ts, 0.3f, TM_FILL_LINEAR, NULL) == TM_OK, "tracks: fill");
+  tt_check(tm_smooth(clean, 2, ts, 2.0, sm, ns) == TM_OK, "tracks: smooth");
+  {
+    float *tsm = (float *)malloc(sizeof(float) * nt);
+    tt_check(tm_smooth(tgt, 2, tt, 2.0, tsm, nt) == TM_OK, "tracks: smooth target");
+    tt_check(tm_retarget_pixels(m, sm, ts, tsm, tt, &opt, b, ns, ws, psz, NULL) == TM_OK, "tracks: by hand");
+    free(tsm);
+  }
+  tt_check(memcmp(a, b, sizeof(float) * ns) == 0, "tracks: equal to fill + smooth + retarget");
+  tt_check(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, 9, 0.0, &opt, a, ns, ws, wsz, NULL) ==
+               TM_INVALID_ARGUMENT,
+           "tracks: bad fill mode");
+  tt_check(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, TM_FILL_LINEAR, 0.0, &opt, a, ns, ws, psz, NULL) ==
+               TM_WORKSPACE_TOO_SMALL,
+           "tracks: the pipeline's workspace is not enough");
+  for (i = 0; i < ts; i++) conf[4 * ts + i] = 0.0f;
+  tt_check(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, TM_FILL_LINEAR, 0.0, &opt, a, ns, ws, wsz, NULL) ==
+               TM_MISSING_JOINT,
+           "tracks: a joint never seen");
+  free(a);
+  free(b);
+  free(clean);
+  free(sm);
+  free(conf);
+  free(ws);
+  free(src);
+  free(tgt);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 static void test_baselines(void) {
   tt_cases c;
   size_t ns, nt, n, ws_bytes = 0;
@@ -1085,6 +1150,7 @@ int main(int argc, char **argv) {
   test_target_reuse();
   test_baselines();
   test_input();
+  test_tracks();
   test_errors();
   test_threads();
   test_batch_threads();

@@ -677,6 +677,46 @@ tm_status tm_retarget_pixels(const struct tm_model *model,
                              size_t workspace_size,
                              size_t *frames_out);
 
+// tm_track_workspace_size() :
+// Bytes of workspace tm_retarget_tracks() needs: tm_pipeline_workspace_size() plus room
+// for the cleaned copies of both tracks.
+// @return as tm_pipeline_workspace_size().
+//
+// Pointers: `model` live; `options` NULL or readable; `bytes_out` writable.
+tm_status tm_track_workspace_size(const struct tm_model *model,
+                                  size_t frames_src,
+                                  size_t frames_tgt,
+                                  const struct tm_options *options,
+                                  size_t *bytes_out);
+
+// tm_retarget_tracks() :
+// tm_retarget_pixels() for pose-detector tracks with per-joint confidences: `src_conf`
+// `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
+// confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
+// TM_FILL_LINEAR or TM_FILL_NEAREST) and, if `sigma > 0`, both tracks are smoothed
+// (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
+// @param workspace tm_track_workspace_size() bytes.
+// @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
+//
+// Pointers: as tm_retarget_pixels(); `src_conf`/`tgt_conf` NULL or readable for
+// `15*frames_*` floats.
+tm_status tm_retarget_tracks(const struct tm_model *model,
+                             const float *src,
+                             const float *src_conf,
+                             size_t frames_src,
+                             const float *tgt,
+                             const float *tgt_conf,
+                             size_t frames_tgt,
+                             float min_confidence,
+                             uint32_t fill,
+                             double sigma,
+                             const struct tm_options *options,
+                             float *out,
+                             size_t out_len,
+                             void *workspace,
+                             size_t workspace_size,
+                             size_t *frames_out);
+
 // tm_target_retarget() :
 // tm_retarget_pixels() onto a target encoded once by tm_target_new(): `src`
 // `(15, 2, frames_src)` -> `(15, 2, frames_src)`. Gives the same numbers as

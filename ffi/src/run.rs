@@ -379,6 +379,120 @@ pub unsafe extern "C" fn tm_retarget_pixels(
     })
 }
 
+/// tm_track_workspace_size() :
+/// Bytes of workspace tm_retarget_tracks() needs: tm_pipeline_workspace_size() plus room
+/// for the cleaned copies of both tracks.
+/// @return as tm_pipeline_workspace_size().
+///
+/// Pointers: `model` live; `options` NULL or readable; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_track_workspace_size(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    options: *const tm_options,
+    bytes_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let opts = unsafe { crate::options(options) }?;
+        let n = m.pipeline_workspace_len(frames_src, frames_tgt, &opts)?
+            + count(&[30, frames_src])?
+            + count(&[30, frames_tgt])?;
+        // SAFETY: forwarded contract.
+        unsafe { put(bytes_out, crate::model::bytes(n)) }
+    })
+}
+
+/// tm_retarget_tracks() :
+/// tm_retarget_pixels() for pose-detector tracks with per-joint confidences: `src_conf`
+/// `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
+/// confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
+/// TM_FILL_LINEAR or TM_FILL_NEAREST) and, if `sigma > 0`, both tracks are smoothed
+/// (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
+/// @param workspace tm_track_workspace_size() bytes.
+/// @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
+///
+/// Pointers: as tm_retarget_pixels(); `src_conf`/`tgt_conf` NULL or readable for
+/// `15*frames_*` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_tracks(
+    model: *const tm_model,
+    src: *const f32,
+    src_conf: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    tgt_conf: *const f32,
+    frames_tgt: usize,
+    min_confidence: f32,
+    fill: u32,
+    sigma: f64,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let opts = unsafe { crate::options(options) }?;
+        let mode = crate::skeleton::fill_mode(fill)?;
+        if frames_src == 0 || frames_tgt == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
+        let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+        let n = m.plan(frames_src, frames_tgt, &opts)?.source;
+        let need = m.pipeline_workspace_len(frames_src, frames_tgt, &opts)? + ns + nt;
+        let (s, t, o, ws) = unsafe {
+            (
+                slice(src, ns)?,
+                slice(tgt, nt)?,
+                output(out, out_len, count(&[30, n])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        if ws.len() < need {
+            return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
+        }
+        let (cs, rest) = ws.split_at_mut(ns);
+        let (ct, rest) = rest.split_at_mut(nt);
+        for (clean, raw, conf, frames) in [
+            (&mut *cs, s, src_conf, frames_src),
+            (&mut *ct, t, tgt_conf, frames_tgt),
+        ] {
+            // SAFETY: forwarded contract (NULL means all confident).
+            let c = if conf.is_null() {
+                None
+            } else {
+                Some(unsafe { slice(conf, count(&[15, frames])?) }?)
+            };
+            match c {
+                Some(c) => {
+                    clean.copy_from_slice(raw);
+                    tm::input::fill_missing(clean, c, frames, min_confidence, mode)?;
+                }
+                None => clean.copy_from_slice(raw),
+            }
+            if sigma > 0.0 {
+                let (tmp, _) = rest.split_at_mut(clean.len());
+                tm::input::smooth(clean, 2, frames, sigma, tmp)?;
+                clean.copy_from_slice(tmp);
+            } else if !sigma.is_finite() || sigma < 0.0 {
+                return Err(tm_status::TM_INVALID_ARGUMENT);
+            }
+        }
+        let n = m.retarget_pixels(cs, frames_src, ct, frames_tgt, &opts, o, rest)?;
+        if !frames_out.is_null() {
+            // SAFETY: non-null; the caller promises it is writable.
+            unsafe { put(frames_out, n) }?;
+        }
+        Ok(())
+    })
+}
+
 /// tm_target_retarget() :
 /// tm_retarget_pixels() onto a target encoded once by tm_target_new(): `src`
 /// `(15, 2, frames_src)` -> `(15, 2, frames_src)`. Gives the same numbers as

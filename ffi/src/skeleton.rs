@@ -345,6 +345,14 @@ pub const TM_FILL_LINEAR: u32 = 0;
 /// The nearest confident frame's position (the paper's rule).
 pub const TM_FILL_NEAREST: u32 = 1;
 
+pub(crate) fn fill_mode(mode: u32) -> Result<tm::input::Fill, tm_status> {
+    match mode {
+        TM_FILL_LINEAR => Ok(tm::input::Fill::Linear),
+        TM_FILL_NEAREST => Ok(tm::input::Fill::Nearest),
+        _ => Err(tm_status::TM_INVALID_ARGUMENT),
+    }
+}
+
 /// tm_fill_missing() :
 /// Pose-detector tracks: joints of `x` `(15, 2, frames)` whose confidence in `conf`
 /// `(15, frames)` is below `min_confidence` (or NaN) are missing and are filled in place
@@ -368,11 +376,7 @@ pub unsafe extern "C" fn tm_fill_missing(
     filled_out: *mut usize,
 ) -> tm_status {
     guard(|| {
-        let mode = match mode {
-            TM_FILL_LINEAR => tm::input::Fill::Linear,
-            TM_FILL_NEAREST => tm::input::Fill::Nearest,
-            _ => return Err(tm_status::TM_INVALID_ARGUMENT),
-        };
+        let mode = fill_mode(mode)?;
         if frames == 0 {
             return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
         }
