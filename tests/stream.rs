@@ -107,7 +107,10 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
 }
 
 /// Every length from 1 to 260, and a 2,000-frame clip (the fixture played forth and back).
+/// (Not under aarch64 emulation, where it takes minutes: the window logic it checks does
+/// not depend on the instruction set, which the other stream tests cover there.)
 #[test]
+#[cfg_attr(target_arch = "aarch64", ignore = "slow under qemu; ISA-independent")]
 fn every_length_and_a_long_clip() {
     let m = model("official_f16");
     let c = Cases::new("official_f16");

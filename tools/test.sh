@@ -83,6 +83,24 @@ python3 -m venv "$venv"
 # Run from outside python/ so the installed package (with its native library) is imported.
 (cd target && "pyvenv/bin/python" -m pytest -q ../python/tests)
 
+if [ -x /usr/bin/rustc ] && [ -d /usr/lib/rustlib/aarch64-unknown-linux-gnu ] && command -v qemu-aarch64 >/dev/null; then
+  echo "== aarch64 (NEON) under qemu: the core's tests with Debian's rustc and an arm64 std"
+  (
+    export RUSTC=/usr/bin/rustc
+    export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
+    export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER=qemu-aarch64
+    arm=(--release --target aarch64-unknown-linux-gnu --target-dir target/aarch64)
+    start=$(date +%s)
+    # The CLI tests spawn the binary, which needs binfmt_misc: the library's tests run here.
+    TRANSMOMO_REQUIRE_ISA=neon /usr/bin/cargo test "${arm[@]}" --lib --test reference --test robustness \
+      --test stream --test input --test properties
+    /usr/bin/cargo build "${arm[@]}" --no-default-features
+    echo "aarch64 tests under qemu took $(( $(date +%s) - start )) s"
+  )
+else
+  echo "== aarch64: skipped (no Debian rustc with an arm64 std, or no qemu-aarch64; .ci/run installs them)"
+fi
+
 if cargo clippy --version >/dev/null 2>&1; then
   echo "== cargo clippy"
   cargo clippy --release --workspace --all-targets -- -D warnings

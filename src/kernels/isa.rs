@@ -21,6 +21,8 @@ pub(crate) enum Kind {
     Avx2Fma,
     /// x86_64 AVX-512F.
     Avx512,
+    /// aarch64 NEON (Advanced SIMD, part of every aarch64 CPU).
+    Neon,
 }
 
 /// A kernel family this CPU can run (see the module docs for why it is a token).
@@ -40,7 +42,7 @@ impl core::fmt::Display for Isa {
 }
 
 /// Every ISA name [`Isa::from_name`] knows, slowest first.
-pub const NAMES: [&str; 3] = ["generic", "avx2", "avx512"];
+pub const NAMES: [&str; 4] = ["generic", "avx2", "avx512", "neon"];
 
 impl Isa {
     /// The portable scalar kernels: every CPU runs them.
@@ -53,13 +55,14 @@ impl Isa {
             Some(Isa(Kind::Generic)),
             f.avx2_fma.then_some(Isa(Kind::Avx2Fma)),
             f.avx512f.then_some(Isa(Kind::Avx512)),
+            f.neon.then_some(Isa(Kind::Neon)),
         ]
         .into_iter()
         .flatten()
     }
 
     /// The fastest ISA this CPU can run. With `std`, the environment variable
-    /// `TRANSMOMO_ISA` (`generic`, `avx2`, `avx512`) picks a slower one when it is available.
+    /// `TRANSMOMO_ISA` (`generic`, `avx2`, `avx512`, `neon`) picks another available one.
     ///
     /// Measured (`transmomo bench`, official widths, f16 file, retarget T = 64, one thread,
     /// this project's 2-core Xeon VM, 2026-12-13): generic 16–18 ms, AVX2+FMA 0.48 ms,
@@ -88,6 +91,7 @@ impl Isa {
             Kind::Generic => NAMES[0],
             Kind::Avx2Fma => NAMES[1],
             Kind::Avx512 => NAMES[2],
+            Kind::Neon => NAMES[3],
         }
     }
 
@@ -104,6 +108,8 @@ pub struct Features {
     /// AVX-512F (and AVX2+FMA+F16C, which its kernels use too), with the OS saving `zmm`
     /// and mask state.
     pub avx512f: bool,
+    /// NEON (aarch64: always).
+    pub neon: bool,
 }
 
 impl Features {
@@ -113,7 +119,14 @@ impl Features {
         {
             x86::detect()
         }
-        #[cfg(not(target_arch = "x86_64"))]
+        #[cfg(target_arch = "aarch64")]
+        {
+            Features {
+                neon: true,
+                ..Features::default()
+            }
+        }
+        #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
         {
             Features::default()
         }
@@ -163,6 +176,7 @@ mod x86 {
             return Features {
                 avx2_fma: true,
                 avx512f: true,
+                neon: false,
             };
         }
         let max_leaf = cpuid(0, 0).eax;
@@ -193,6 +207,7 @@ mod x86 {
         Features {
             avx2_fma,
             avx512f: avx2_fma && zmm && avx512f,
+            neon: false,
         }
     }
 }

@@ -5,6 +5,9 @@
 //! weight layout and safe drivers; `x86_64` its AVX2+FMA and AVX-512 microkernels, chosen
 //! once per model load ([`Isa::best`]), never per call.
 
+#[cfg(target_arch = "aarch64")]
+mod aarch64;
+mod contract;
 pub mod generic;
 pub mod isa;
 pub mod packed;

@@ -86,8 +86,9 @@ impl Isa {
             (Kind::Avx512, 1..=2) => 8,
             (Kind::Avx512, 3..=6) => 4,
             (Kind::Avx512, _) => 2,
-            (Kind::Avx2Fma, 1) => 3,
-            (Kind::Avx2Fma, 2) => 2,
+            // 16 ymm (AVX2) or 32 q (NEON, 4 a block) registers: the same shapes.
+            (Kind::Avx2Fma | Kind::Neon, 1) => 3,
+            (Kind::Avx2Fma | Kind::Neon, 2) => 2,
             _ => 1,
         }
     }
@@ -225,6 +226,10 @@ pub fn pack_bias(bias: &[f32], out: &mut [f32]) {
 fn run_tile(isa: Isa, t: &Tile<'_>, acc: &mut Acc) {
     #[cfg(target_arch = "x86_64")]
     if super::x86_64::tile(isa, t, acc) {
+        return;
+    }
+    #[cfg(target_arch = "aarch64")]
+    if super::aarch64::tile(isa, t, acc) {
         return;
     }
     // Portable fallback with the same arithmetic (used only if an ISA is unavailable).

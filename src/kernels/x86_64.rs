@@ -11,31 +11,14 @@
 
 use core::arch::x86_64::*;
 
+use super::contract::{at, check, group, halves, BF16, F16, F32};
 use super::isa::{Isa, Kind};
-use super::packed::{Acc, Tile, WFormat, MAX_R, MAX_TAPS, NB, NO_TAP};
+use super::packed::{Acc, Tile, WFormat, NB};
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
 pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
-    assert!(t.nr >= 1 && t.nr <= MAX_R.min(isa.max_rows()) && t.ntaps >= 1 && t.ntaps <= MAX_TAPS);
-    assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
-    assert!(t.x.len() >= t.cin * t.len && t.bias.len() >= t.nblk * NB);
-    assert!(t.wstride >= t.cin * NB && t.bstride >= t.taps_total * t.wstride);
-    for group in &t.taps[..t.ntaps] {
-        assert!(group[0] != NO_TAP);
-        assert!(group
-            .iter()
-            .all(|&q| q == NO_TAP || (q as usize) < t.taps_total));
-    }
-    assert!(t.taps_total >= 1);
-    let last = (t.nblk - 1) * t.bstride + (t.taps_total - 1) * t.wstride + t.cin * NB;
-    assert!(t.w.len() >= t.fmt.slots(last));
-    for row in &t.idx[..t.nr] {
-        // Reads reach `idx + (cin - 1) * len` (rows may belong to different items).
-        assert!(row[..t.ntaps]
-            .iter()
-            .all(|&i| (i as usize) + (t.cin - 1) * t.len < t.x.len()));
-    }
+    check(isa, t);
     macro_rules! pick {
         ($f:ident; $($r:literal, $b:literal);*) => {
             match (t.nr, t.nblk, t.fmt) {
@@ -58,49 +41,10 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
                 1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2; 9,2; 10,2; 11,2; 12,2; 13,2; 14,2;
                 1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
                 1,8; 2,8),
-            Kind::Generic => return false,
+            Kind::Generic | Kind::Neon => return false,
         }
     }
     true
-}
-
-/// A tap group's weight offsets (`wstride` weights per tap) and its size.
-#[inline(always)]
-fn group(g: &[u8; 4], wstride: usize) -> ([usize; 4], usize) {
-    let n = g.iter().take_while(|&&q| q != NO_TAP).count();
-    let off = core::array::from_fn(|q| if q < n { g[q] as usize * wstride } else { 0 });
-    (off, n)
-}
-
-const F32: u8 = 0;
-const F16: u8 = 1;
-const BF16: u8 = 2;
-
-/// The address of `s[i]`, where `n` elements are read from it. With the `checked-kernels`
-/// feature every address the microkernels form is bounds-checked here (the stable stand-in
-/// for Miri, which CI cannot install); without it the asserts of [`tile`] are the proof.
-///
-/// # Safety
-/// `i + n <= s.len()`.
-#[inline(always)]
-unsafe fn at<T>(s: &[T], i: usize, n: usize) -> *const T {
-    #[cfg(feature = "checked-kernels")]
-    assert!(
-        i.checked_add(n).is_some_and(|e| e <= s.len()),
-        "microkernel address {i}+{n} outside a slice of {}",
-        s.len()
-    );
-    let _ = n;
-    // SAFETY: the caller keeps `i` inside the slice.
-    unsafe { s.as_ptr().add(i) }
-}
-
-/// The packed weights as 16-bit elements (two per `f32` slot).
-#[inline(always)]
-fn halves(w: &[f32]) -> &[u16] {
-    // SAFETY: `u16` has no invalid bit patterns and a smaller alignment than `f32`; the
-    // view covers exactly the slice's bytes.
-    unsafe { core::slice::from_raw_parts(w.as_ptr().cast::<u16>(), 2 * w.len()) }
 }
 
 /// Eight weights from element `e` of `w` stored as format `F`.
@@ -295,13 +239,13 @@ mod tests {
     fn checked_kernels_refuse_an_address_past_the_slice() {
         let x = [1f32, 2.0];
         // SAFETY: not upheld on purpose; the checked build panics before forming it.
-        let _ = unsafe { super::at(&x, 2, 1) };
+        let _ = unsafe { super::super::contract::at(&x, 2, 1) };
     }
 
     #[test]
     fn checked_kernels_accept_the_last_element() {
         let x = [1f32, 2.0];
         // SAFETY: index 1 of 2.
-        assert_eq!(unsafe { *super::at(&x, 1, 1) }, 2.0);
+        assert_eq!(unsafe { *super::super::contract::at(&x, 1, 1) }, 2.0);
     }
 }
