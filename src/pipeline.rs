@@ -276,25 +276,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        if opts.official_length {
-            return Err(Error::InvalidArgument(
-                "official_length needs the target clip: use retarget_pixels",
-            ));
-        }
-        check_len(
-            body.len(),
-            self.code_channels(Part::Body),
-            "body code must hold the body channels",
-        )?;
-        check_finite(body, "body code")?;
-        if !(target.unit.is_finite() && target.unit > 0.0)
-            || target.hip0.iter().any(|v| !v.is_finite())
-        {
-            return Err(Error::InvalidArgument(
-                "target info must be finite with a positive unit",
-            ));
-        }
-        self.retarget_prefix(source, ts, ts, body, None, target, opts, out, ws)
+        self.retarget_onto(source, ts, body, None, target, opts, out, ws)
     }
 
     /// [`Model::retarget_pixels_with`] with a given view code too (`code_channels(View)`
@@ -318,6 +300,22 @@ impl<S: AsRef<[f32]>> Model<S> {
             "view code must hold the view channels",
         )?;
         check_finite(view, "view code")?;
+        self.retarget_onto(source, ts, body, Some(view), target, opts, out, ws)
+    }
+
+    /// The checks of an encoded target's run, then the run.
+    #[allow(clippy::too_many_arguments)]
+    fn retarget_onto(
+        &self,
+        source: &[f32],
+        ts: usize,
+        body: &[f32],
+        view: Option<&[f32]>,
+        target: &TargetInfo,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
         if opts.official_length {
             return Err(Error::InvalidArgument(
                 "official_length needs the target clip: use retarget_pixels",
@@ -329,7 +327,14 @@ impl<S: AsRef<[f32]>> Model<S> {
             "body code must hold the body channels",
         )?;
         check_finite(body, "body code")?;
-        self.retarget_prefix(source, ts, ts, body, Some(view), target, opts, out, ws)
+        if !(target.unit.is_finite() && target.unit > 0.0)
+            || target.hip0.iter().any(|v| !v.is_finite())
+        {
+            return Err(Error::InvalidArgument(
+                "target info must be finite with a positive unit",
+            ));
+        }
+        self.retarget_prefix(source, ts, ts, body, view, target, opts, out, ws)
     }
 
     #[allow(clippy::too_many_arguments)]

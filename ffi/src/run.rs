@@ -330,6 +330,18 @@ pub unsafe extern "C" fn tm_retarget_grouped(
     })
 }
 
+/// Writes `n` into `frames_out` unless it is NULL.
+///
+/// # Safety
+/// `frames_out` NULL or writable.
+unsafe fn put_frames(frames_out: *mut usize, n: usize) -> Result<(), tm_status> {
+    if frames_out.is_null() {
+        return Ok(());
+    }
+    // SAFETY: non-null; the caller promises it is writable.
+    unsafe { put(frames_out, n) }
+}
+
 /// tm_retarget_pixels() :
 /// Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
 /// and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
@@ -371,11 +383,8 @@ pub unsafe extern "C" fn tm_retarget_pixels(
             )
         };
         let n = m.retarget_pixels(s, frames_src, t, frames_tgt, &opts, o, ws)?;
-        if !frames_out.is_null() {
-            // SAFETY: non-null; the caller promises it is writable.
-            unsafe { put(frames_out, n) }?;
-        }
-        Ok(())
+        // SAFETY: forwarded contract (NULL or writable).
+        unsafe { put_frames(frames_out, n) }
     })
 }
 
@@ -485,11 +494,8 @@ pub unsafe extern "C" fn tm_retarget_tracks(
             }
         }
         let n = m.retarget_pixels(cs, frames_src, ct, frames_tgt, &opts, o, rest)?;
-        if !frames_out.is_null() {
-            // SAFETY: non-null; the caller promises it is writable.
-            unsafe { put(frames_out, n) }?;
-        }
-        Ok(())
+        // SAFETY: forwarded contract (NULL or writable).
+        unsafe { put_frames(frames_out, n) }
     })
 }
 
@@ -530,11 +536,8 @@ pub unsafe extern "C" fn tm_target_retarget(
             )
         };
         let n = m.retarget_pixels_with(s, frames_src, &t.body, &t.info, &opts, o, ws)?;
-        if !frames_out.is_null() {
-            // SAFETY: non-null; the caller promises it is writable.
-            unsafe { put(frames_out, n) }?;
-        }
-        Ok(())
+        // SAFETY: forwarded contract (NULL or writable).
+        unsafe { put_frames(frames_out, n) }
     })
 }
 
@@ -576,11 +579,8 @@ pub unsafe extern "C" fn tm_target_retarget_view(
             )
         };
         let n = m.retarget_pixels_codes(s, frames_src, &t.body, v, &t.info, &opts, o, ws)?;
-        if !frames_out.is_null() {
-            // SAFETY: non-null; the caller promises it is writable.
-            unsafe { put(frames_out, n) }?;
-        }
-        Ok(())
+        // SAFETY: forwarded contract (NULL or writable).
+        unsafe { put_frames(frames_out, n) }
     })
 }
 
