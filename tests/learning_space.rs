@@ -1,0 +1,34 @@
+//! The inference pipeline feeds the network what training fed it: `skeleton::preprocess`
+//! with the bundled model's statistics equals the training script's own transform
+//! (`tools/train/train.py` `to_learning`, fixture by `tools/train/gen_learning_fixture.py`)
+//! on the same arrays and frame heights.
+
+mod common;
+
+use common::{assert_close, Cases};
+use transmomo::skeleton::{preprocess, unit_for_height};
+
+#[test]
+fn training_and_inference_share_one_learning_space() {
+    let bytes = std::fs::read(format!(
+        "{}/models/demo_f16.safetensors",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let m = common::load(&bytes).unwrap();
+    let c = Cases::new("learning_space");
+    let (raw, heights, want) = (c.get("raw"), c.get("heights"), c.get("learn"));
+    let n = heights.len();
+    let t = raw.len() / (n * 30);
+    for i in 0..n {
+        let mut got = vec![0f32; 30 * t];
+        let unit = unit_for_height(f64::from(heights[i])).unwrap();
+        preprocess(&raw[i * 30 * t..][..30 * t], t, unit, m.stats(), &mut got).unwrap();
+        assert_close(
+            &got,
+            &want[i * 30 * t..][..30 * t],
+            1e-4,
+            &format!("item {i} (height {})", heights[i]),
+        );
+    }
+}
