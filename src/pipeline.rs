@@ -294,13 +294,39 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        check_len(
-            view.len(),
-            self.code_channels(Part::View),
-            "view code must hold the view channels",
-        )?;
-        check_finite(view, "view code")?;
         self.retarget_onto(source, ts, body, Some(view), target, opts, out, ws)
+    }
+
+    /// The checks every run onto given codes makes: the body code (and the view code, if
+    /// given) of this model's sizes and finite, the target info finite with a positive unit.
+    pub(crate) fn check_codes(
+        &self,
+        body: &[f32],
+        view: Option<&[f32]>,
+        target: &TargetInfo,
+    ) -> Result<()> {
+        check_len(
+            body.len(),
+            self.code_channels(Part::Body),
+            "body code must hold the body channels",
+        )?;
+        check_finite(body, "body code")?;
+        if let Some(v) = view {
+            check_len(
+                v.len(),
+                self.code_channels(Part::View),
+                "view code must hold the view channels",
+            )?;
+            check_finite(v, "view code")?;
+        }
+        if !(target.unit.is_finite() && target.unit > 0.0)
+            || target.hip0.iter().any(|v| !v.is_finite())
+        {
+            return Err(Error::InvalidArgument(
+                "target info must be finite with a positive unit",
+            ));
+        }
+        Ok(())
     }
 
     /// The checks of an encoded target's run, then the run.
@@ -321,19 +347,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 "official_length needs the target clip: use retarget_pixels",
             ));
         }
-        check_len(
-            body.len(),
-            self.code_channels(Part::Body),
-            "body code must hold the body channels",
-        )?;
-        check_finite(body, "body code")?;
-        if !(target.unit.is_finite() && target.unit > 0.0)
-            || target.hip0.iter().any(|v| !v.is_finite())
-        {
-            return Err(Error::InvalidArgument(
-                "target info must be finite with a positive unit",
-            ));
-        }
+        self.check_codes(body, view, target)?;
         self.retarget_prefix(source, ts, ts, body, view, target, opts, out, ws)
     }
 

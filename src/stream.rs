@@ -167,17 +167,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.code_channels(Part::Body),
             self.code_channels(Part::View),
         );
-        check_len(body.len(), cb, "body code must hold the body channels")?;
-        check_len(view.len(), cv, "view code must hold the view channels")?;
-        check_finite(body, "body code")?;
-        check_finite(view, "view code")?;
-        if !(target.unit.is_finite() && target.unit > 0.0)
-            || target.hip0.iter().any(|v| !v.is_finite())
-        {
-            return Err(Error::InvalidArgument(
-                "target info must be finite with a positive unit",
-            ));
-        }
+        self.check_codes(body, Some(view), target)?;
         let su = unit_for_height(opts.source_height)?;
         state[..cb].copy_from_slice(body);
         state[cb..cb + cv].copy_from_slice(view);

@@ -523,22 +523,22 @@ pub unsafe extern "C" fn tm_target_retarget(
     workspace_size: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    guard(|| {
-        // SAFETY: forwarded contracts.
-        let m: &M = &unsafe { handle(model) }?.inner;
-        let t = unsafe { handle(target) }?;
-        let opts = unsafe { crate::options(options) }?;
-        let (s, o, ws) = unsafe {
-            (
-                slice(src, count(&[30, frames_src])?)?,
-                output(out, out_len, count(&[30, frames_src])?)?,
-                self::workspace(workspace, workspace_size)?,
-            )
-        };
-        let n = m.retarget_pixels_with(s, frames_src, &t.body, &t.info, &opts, o, ws)?;
-        // SAFETY: forwarded contract (NULL or writable).
-        unsafe { put_frames(frames_out, n) }
-    })
+    // SAFETY: forwarded contract.
+    unsafe {
+        target_run(
+            model,
+            target,
+            None,
+            src,
+            frames_src,
+            options,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+            frames_out,
+        )
+    }
 }
 
 /// tm_target_retarget_view() :
@@ -566,19 +566,65 @@ pub unsafe extern "C" fn tm_target_retarget_view(
     frames_out: *mut usize,
 ) -> tm_status {
     guard(|| {
+        // SAFETY: forwarded contract.
+        let v = unsafe { slice(view, view_len) }?;
+        // SAFETY: forwarded contract.
+        let status = unsafe {
+            target_run(
+                model,
+                target,
+                Some(v),
+                src,
+                frames_src,
+                options,
+                out,
+                out_len,
+                workspace,
+                workspace_size,
+                frames_out,
+            )
+        };
+        match status {
+            tm_status::TM_OK => Ok(()),
+            s => Err(s),
+        }
+    })
+}
+
+/// The body of tm_target_retarget() and tm_target_retarget_view(): onto an encoded
+/// target, with its source's own view code or a given one.
+///
+/// # Safety
+/// As tm_target_retarget().
+unsafe fn target_run(
+    model: *const tm_model,
+    target: *const tm_target,
+    view: Option<&[f32]>,
+    src: *const f32,
+    frames_src: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    guard(|| {
         // SAFETY: forwarded contracts.
         let m: &M = &unsafe { handle(model) }?.inner;
         let t = unsafe { handle(target) }?;
         let opts = unsafe { crate::options(options) }?;
-        let (v, s, o, ws) = unsafe {
+        let (s, o, ws) = unsafe {
             (
-                slice(view, view_len)?,
                 slice(src, count(&[30, frames_src])?)?,
                 output(out, out_len, count(&[30, frames_src])?)?,
                 self::workspace(workspace, workspace_size)?,
             )
         };
-        let n = m.retarget_pixels_codes(s, frames_src, &t.body, v, &t.info, &opts, o, ws)?;
+        let n = match view {
+            None => m.retarget_pixels_with(s, frames_src, &t.body, &t.info, &opts, o, ws)?,
+            Some(v) => m.retarget_pixels_codes(s, frames_src, &t.body, v, &t.info, &opts, o, ws)?,
+        };
         // SAFETY: forwarded contract (NULL or writable).
         unsafe { put_frames(frames_out, n) }
     })
