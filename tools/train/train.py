@@ -56,6 +56,10 @@ SPEED = (0.7, 1.5)
 # as `transmomo::input::fill_missing` does, linear in time).
 MISSING_SHARE = 0.5
 MARGIN = 0.2
+# Motion augmentation (`--no-aug` turns it off): share of windows played backwards, share
+# whose arms come from another window (`swap_arms`); mirrored clips are added to the pool.
+REVERSE = 0.3
+ARMS_SHARE = 0.4
 
 
 # ------------------------------------------------------------------------------ data
@@ -65,7 +69,7 @@ class Pool:
     the held-out ones, and (with `mocap`) the BVH takes of `bvh.clips()` but
     `HELD_OUT_BVH`, their bones rescaled to each training skeleton."""
 
-    def __init__(self, seconds=8.0, mocap=True):
+    def __init__(self, seconds=8.0, mocap=True, aug=True):
         names = [n for n in dm.clip_names() if n not in dm.HELD_OUT_CLIPS]
         fac, glob = make_data.skeletons("train")
         self.names = list(names)
@@ -91,6 +95,14 @@ class Pool:
                 base = make_data.bvh_height(x)
                 self.clip_heights.append(np.array([base * dm.standing_height(f, g) / dm.standing_height()
                                                    for f, g in zip(fac, glob)]))
+        if aug:
+            # Mirror images of every training motion (left and right swapped): new motions of
+            # the same bodies, never a held-out clip's.
+            for i in range(len(self.x)):
+                self.x.append(mirror(self.x[i]))
+                self.names.append(self.names[i] + "~mirror")
+                self.clip_heights.append(self.clip_heights[i])
+        self.aug = aug
         self.frames = np.array([x.shape[1] for x in self.x])
         # Windows are drawn per clip, then per time: weight long takes by their length (capped)
         # so a 37-second take is not seen as often as a 2-second one, nor 20 times as often.
@@ -99,17 +111,29 @@ class Pool:
 
     def window(self, rng):
         """A random clip and a window of T frames of it at a random playback speed (frame
-        rate augmentation: 0.7x to 1.5x): (clip, start, speed)."""
+        rate augmentation: 0.7x to 1.5x): (clip, start, speed, reversed, arms). With the
+        motion augmentation on, REVERSE of the windows play backwards and ARMS_SHARE take
+        their arms from another window (`swap_arms`); `arms` is that window or None."""
         c = rng.choice(len(self.x), p=self.p)
         speed = math.exp(rng.uniform(math.log(SPEED[0]), math.log(SPEED[1])))
         speed = min(speed, (self.frames[c] - 1) / (T - 1))
         span = speed * (T - 1)
-        return c, rng.uniform(0, self.frames[c] - 1 - span), speed
+        rev = bool(self.aug and rng.random() < REVERSE)
+        arms = self.window(rng)[:4] + (None,) if self.aug and rng.random() < ARMS_SHARE else None
+        return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms
 
     def read(self, c, s, w):
-        """Skeleton s of clip c over window w = (clip, start, speed), linearly resampled."""
-        _, t0, speed = w
+        """Skeleton s of clip c over window w (from `window`), linearly resampled."""
+        x = self._read(w[0], s, w)
+        if w[4] is not None:
+            x = swap_arms(x, self._read(w[4][0], s, w[4]))
+        return x
+
+    def _read(self, c, s, w):
+        _, t0, speed, rev = w[:4]
         t = t0 + speed * np.arange(T)
+        if rev:
+            t = t[::-1]
         i = np.minimum(t.astype(int), self.frames[c] - 2)
         f = (t - i)[:, None, None]
         x = self.x[c][s]
@@ -166,6 +190,44 @@ class Pool:
                     other[i] = project(xa_q, ru, centre, k * h, size)
             ps[i], pt[i] = k * hs[i] * self.clip_heights[a][p], k * ht[i] * self.clip_heights[b][q]
         return src, tgt, gt, hs, ht, ps, pt
+
+
+# Left-right swap of the 15 joints (SPEC.md order).
+MIRROR = [0, 1, 5, 6, 7, 2, 3, 4, 8, 12, 13, 14, 9, 10, 11]
+
+
+def mirror(x):
+    """World joints (..., 15, 3), y up, mirrored in the plane x = 0, left and right swapped."""
+    m = x[..., MIRROR, :].copy()
+    m[..., 0] = -m[..., 0]
+    return m
+
+
+def torso_frame(x):
+    """(T, 3, 3) rotations whose columns are the torso's across (right to left shoulder), up
+    (mid-hip to neck, made orthogonal) and forward axes."""
+    a = x[:, 5] - x[:, 2]
+    a /= np.linalg.norm(a, axis=-1, keepdims=True) + 1e-9
+    u = x[:, 1] - x[:, 8]
+    u = u - (u * a).sum(-1, keepdims=True) * a
+    u /= np.linalg.norm(u, axis=-1, keepdims=True) + 1e-9
+    return np.stack([a, u, np.cross(a, u)], -1)
+
+
+def swap_arms(x, donor):
+    """x (T, 15, 3) with the arms of `donor` (another motion): each upper arm and forearm
+    takes the donor's direction in the donor's torso frame, turned into x's torso frame, at
+    x's own bone length, so the body stays x's and the arms move with x's torso. A
+    combination of two real motions that no clip holds."""
+    ra, rd = torso_frame(x), torso_frame(donor)
+    out = x.copy()
+    for chain in ((2, 3, 4), (5, 6, 7)):
+        for p, j in zip(chain[:-1], chain[1:]):
+            d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
+            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
+            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
+            out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
+    return out
 
 
 def camera(yaw, pitch):
@@ -416,6 +478,8 @@ def main():
                    "factors of the unsupervised pairs (the paper: 0.5,2.0)")
     p.add_argument("--noise", type=float, default=0.8, help="share of encoder inputs corrupted")
     p.add_argument("--no-mocap", action="store_true", help="DeepMimic clips only (no BVH takes)")
+    p.add_argument("--no-aug", action="store_true", help="no motion augmentation (mirrored clips, "
+                   "reversed windows, arms from another window)")
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
     W["pair"] = PAIR_W
@@ -438,7 +502,7 @@ def main():
     rng = np.random.default_rng(a.seed)
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
-    pool = Pool(mocap=not a.no_mocap)
+    pool = Pool(mocap=not a.no_mocap, aug=not a.no_aug)
     mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
     exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
     st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
