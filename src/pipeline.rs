@@ -16,6 +16,7 @@
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
+use crate::model::plan::{Code, Input};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
     postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
@@ -219,10 +220,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         } else {
             0
         };
-        Ok(LEARN_2D * (tm + tv)
-            + LEARN_3D * tm
-            + view
-            + self.cross_with_body_workspace_len(tm, tv)?)
+        let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1, false)?;
+        Ok(LEARN_2D * (tm + tv) + view + net.workspace_len())
     }
 
     /// Workspace (`f32`s) of [`Model::retarget_pixels`].
@@ -390,18 +389,29 @@ impl<S: AsRef<[f32]>> Model<S> {
 
         let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
-        let (dec, rest) = rest.split_at_mut(LEARN_3D * tm);
         let (view_ws, rest) = rest.split_at_mut(if opts.angles.is_some() {
             2 * LEARN_3D * n
         } else {
             0
         });
+        let view_code = match view {
+            Some(_) => Code::Given,
+            None => Code::Encode(tv),
+        };
+        let net = self.retarget_plan(tm, view_code, Code::Given, 1, false)?;
+        let mut r = net.split(rest);
 
-        let tmp = &mut dec[..LEARN_2D * n];
+        let tmp = &mut r.dec[..LEARN_2D * n];
         let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
         extend_reflect(tmp, n, src_m, tm);
         extend_reflect(tmp, n, src_v, tv);
-        self.cross_one(src_m, tm, body, src_v, tv, view, dec, rest)?;
+        let view_x = match view {
+            Some(v) => Input::shared(v),
+            None => Input::items(src_v, src_v.len()),
+        };
+        let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
+        self.run_plan(&net, m, view_x, b, 1, &mut r);
+        let dec = &r.dec[..LEARN_3D * tm];
 
         let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
             for (r, row) in dst.chunks_exact_mut(n).enumerate().take(rows) {

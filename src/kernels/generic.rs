@@ -189,7 +189,9 @@ pub fn conv1d_up2(
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     let ulen = 2 * len;
     debug_assert_eq!(s.stride, 1);
-    debug_assert_eq!(x.len(), s.cin * len);
+    // `x` may hold only the first input channels: the rest add nothing (the decoder's
+    // first layer folds its constant channels into `b`).
+    debug_assert!(x.len() <= s.cin * len && x.len().is_multiple_of(len));
     debug_assert_eq!(y.len(), s.cout * ulen);
     let width = taps.width();
     debug_assert_eq!(merged.len(), s.cout * s.cin * 2 * width);

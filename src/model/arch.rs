@@ -53,6 +53,9 @@ impl Layer {
     }
 }
 
+/// Widest decoder first layer (its folded bias lives in a stack buffer of this size).
+pub(crate) const MAX_FOLDED_BIAS: usize = 4096;
+
 /// Which of the four networks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Part {
@@ -96,6 +99,17 @@ impl Net {
     /// Channels read from the input.
     pub fn in_channels(&self) -> usize {
         self.layers[0].cin
+    }
+
+    /// `f32`s of one input of `frames`. The decoder's is compact: the motion code `(Cm,
+    /// frames)`, then the pooled body and view codes once (`Cb + Cv`), which the first layer
+    /// folds into its bias rather than reading them repeated along time.
+    pub(crate) fn input_len(&self, frames: usize) -> usize {
+        let l = &self.layers[0];
+        match l.wsum {
+            Some(_) => l.const_from * frames + (l.cin - l.const_from),
+            None => l.cin * frames,
+        }
     }
 
     /// Channels of the output (the code, for encoders).
@@ -330,6 +344,9 @@ impl Arch {
                 Part::Decoder,
                 "input channels differ from motion + body + view codes",
             ));
+        }
+        if decoder.layers()[0].cout > MAX_FOLDED_BIAS {
+            return Err(bad(Part::Decoder, "first layer wider than 4096 channels"));
         }
         if decoder.out_channels() != 3 * JOINTS {
             return Err(bad(

@@ -4,11 +4,8 @@
 
 #![forbid(unsafe_code)]
 
+use super::arch::MAX_FOLDED_BIAS;
 use super::*;
-
-/// Widest decoder first layer whose time-constant channels are folded into the bias (a
-/// stack buffer holds the folded bias; wider layers convolve every channel).
-pub(super) const MAX_FOLDED_BIAS: usize = 4096;
 
 /// What a layer needs from the model, shareable across threads whatever the storage type.
 #[derive(Clone, Copy)]
@@ -71,6 +68,10 @@ impl Exec<'_> {
             ..items
         };
         let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
+        if let Some(off) = l.wsum {
+            self.first_decoder_layer(l, off, &s, slope, src, items, blocks, y);
+            return len_out;
+        }
         if self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS {
             let pn = l
                 .wfmt
@@ -78,64 +79,9 @@ impl Exec<'_> {
             let pw = &store[l.packed..][..pn];
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
-                Some((taps, _)) => {
-                    if let Some(off) = l.wsum {
-                        // The decoder's first layer: its body and view channels are constant
-                        // over time, so (reflection and upsampling keep them constant) they
-                        // add `Σ_i c_i Σ_k w[o, i, k]` to every output: fold them into the
-                        // bias and convolve only the motion channels (a third of the work).
-                        let nc = l.cin - l.const_from;
-                        let wsum = &store[off..][..packed::packed_len(l.cout, nc, 1)];
-                        let nbias = l.cout.div_ceil(packed::NB) * packed::NB;
-                        let mut bias = [0f32; MAX_FOLDED_BIAS];
-                        for g in 0..items.n {
-                            let x = &src[g * items.x_stride..][..l.cin * len];
-                            let consts = &x[l.const_from * len..];
-                            let constant = consts
-                                .chunks_exact(len)
-                                .all(|row| row.iter().all(|&v| v == row[0]));
-                            if !constant || nbias > MAX_FOLDED_BIAS {
-                                let r = rows.clone();
-                                self.reference_layer(l, &s, r, slope, src, items, g..g + 1, y);
-                                continue;
-                            }
-                            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
-                            // bias + Σ_i c_i wsum[o, i]: a one-tap conv of one time step
-                            // (reading each constant row's first sample) on the same kernels.
-                            packed::fold_constants(
-                                self.isa,
-                                consts,
-                                len,
-                                nc,
-                                wsum,
-                                pb,
-                                &mut bias[..nbias],
-                            );
-                            let one = packed::Items::ONE;
-                            let b = &bias[..nbias];
-                            let cm = l.const_from;
-                            packed::conv1d_up2(
-                                self.isa,
-                                &s,
-                                &taps,
-                                one,
-                                x,
-                                pw,
-                                l.wfmt,
-                                b,
-                                slope,
-                                blocks.clone(),
-                                cm,
-                                yg,
-                            );
-                        }
-                    } else {
-                        packed::conv1d_up2(
-                            self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin,
-                            y,
-                        )
-                    }
-                }
+                Some((taps, _)) => packed::conv1d_up2(
+                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, y,
+                ),
                 None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
         } else {
@@ -144,10 +90,93 @@ impl Exec<'_> {
         len_out
     }
 
+    /// The decoder's first layer on its compact input ([`Net::input_len`]): the body and
+    /// view codes are constant over time, and reflection and upsampling keep them so; they
+    /// add `Σ_i c_i Σ_k w[o, i, k]` to every output, so they are folded into a per-item bias
+    /// and only the motion channels are convolved (a third of the work).
+    #[allow(clippy::too_many_arguments)]
+    fn first_decoder_layer(
+        &self,
+        l: &Layer,
+        wsum: usize,
+        s: &ConvShape,
+        slope: Option<f32>,
+        src: &[f32],
+        items: packed::Items,
+        blocks: Range<usize>,
+        y: &mut [f32],
+    ) {
+        let Some((taps, moff)) = l.up else {
+            unreachable!("only the decoder's first layer folds constants, and it upsamples")
+        };
+        let store = self.store;
+        let (cm, nc, len, len_out) = (l.const_from, l.cin - l.const_from, s.len, s.len_out);
+        let rows = blocks.start * packed::NB..(blocks.end * packed::NB).min(l.cout);
+        let nbias = l.cout.div_ceil(packed::NB) * packed::NB;
+        let mut bias = [0f32; MAX_FOLDED_BIAS];
+        let simd = self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS;
+        for g in 0..items.n {
+            let (motion, consts) = src[g * items.x_stride..][..cm * len + nc].split_at(cm * len);
+            let yg = &mut y[g * items.y_stride..][..rows.len() * len_out];
+            if simd {
+                let pn = l
+                    .wfmt
+                    .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
+                let pw = &store[l.packed..][..pn];
+                let pb = &store[l.bias_p..][..nbias];
+                let ws = &store[wsum..][..packed::packed_len(l.cout, nc, 1)];
+                // bias + Σ_i c_i wsum[o, i]: a one-tap conv of one time step on the same kernels.
+                packed::fold_constants(self.isa, consts, 1, nc, ws, pb, &mut bias[..nbias]);
+                let (one, b) = (packed::Items::ONE, &bias[..nbias]);
+                packed::conv1d_up2(
+                    self.isa,
+                    s,
+                    &taps,
+                    one,
+                    motion,
+                    pw,
+                    l.wfmt,
+                    b,
+                    slope,
+                    blocks.clone(),
+                    cm,
+                    yg,
+                );
+            } else {
+                for (r, o) in rows.clone().enumerate() {
+                    let w = &store[l.w + (o * l.cin + cm) * l.k..][..nc * l.k];
+                    bias[r] = store[l.b + o]
+                        + consts
+                            .iter()
+                            .zip(w.chunks_exact(l.k))
+                            .map(|(&c, wk)| c * wk.iter().sum::<f32>())
+                            .sum::<f32>();
+                }
+                let sr = ConvShape {
+                    cout: rows.len(),
+                    ..*s
+                };
+                let width = 2 * taps.width();
+                let w = &store[l.w + rows.start * l.cin * l.k..][..rows.len() * l.cin * l.k];
+                let merged =
+                    &store[moff + rows.start * l.cin * width..][..rows.len() * l.cin * width];
+                // The reference kernel reads the motion rows only (the first `cm` channels).
+                conv1d_up2(
+                    &sr,
+                    &taps,
+                    motion,
+                    w,
+                    merged,
+                    &bias[..rows.len()],
+                    slope,
+                    yg,
+                );
+            }
+        }
+    }
+
     /// Layer `l` on the reference kernels (output rows `rows` of items `which`): the
-    /// generic ISA, kernels too large for the SIMD tiles, and decoder inputs whose body and
-    /// view channels are not constant over time (only possible through a misuse; the
-    /// packed layout of that layer holds the motion channels alone).
+    /// generic ISA, and kernels too large for the SIMD tiles.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn reference_layer(
         &self,
@@ -204,7 +233,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let mut in_p = false; // where the current input lives: x (first layer), p or q
         for (i, l) in net.layers().iter().enumerate() {
             let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
-                (&x[..l.cin * frames], &mut *p)
+                (&x[..net.input_len(frames)], &mut *p)
             } else if in_p {
                 (&p[..l.cin * len], &mut *q)
             } else {
@@ -243,7 +272,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let mut in_p = false;
         for (i, l) in net.layers().iter().enumerate() {
             let (src, dst): (&[f32], &mut [f32]) = if i == 0 {
-                (&x[..(n - 1) * x_stride + l.cin * frames], &mut *p)
+                (&x[..(n - 1) * x_stride + net.input_len(frames)], &mut *p)
             } else if in_p {
                 (&p[..n * l.cin * len], &mut *q)
             } else {

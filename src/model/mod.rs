@@ -10,6 +10,7 @@
 pub mod arch;
 mod batch;
 mod exec;
+pub mod plan;
 pub mod tasks;
 
 use crate::error::{check_finite, check_len, elems, Error, Name, Result};
@@ -20,6 +21,8 @@ use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
 pub use arch::{Arch, Layer, Net, Part};
 use core::ops::Range;
 use exec::Exec;
+pub use plan::{Code, RetargetPlan};
+use plan::{Input, Regions};
 pub use tasks::{Task, TaskPlan};
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`
@@ -273,26 +276,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(self.encoder(part).act_len(frames))
     }
 
-    /// The checks every learning-space retarget makes of its inputs and output: `(batch,
-    /// 30, frames)` each, finite.
-    fn check_retarget_io(
-        &self,
-        src: &[f32],
-        tgt: &[f32],
-        batch: usize,
-        frames_src: usize,
-        frames_tgt: usize,
-        out: &[f32],
-    ) -> Result<()> {
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
-        check_len(
-            out.len(),
-            elems(&[batch, LEARN_2D, frames_src])?,
-            "output must be (batch, 30, frames)",
-        )
-    }
-
     fn check_batch_input(
         &self,
         x: &[f32],
@@ -424,7 +407,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// Workspace of [`Model::decode`] for a motion code of `code_len`.
     pub fn decode_workspace_len(&self, code_len: usize) -> Result<usize> {
         self.decoded_len(code_len)?;
-        Ok(self.arch.decoder.in_channels() * code_len + self.arch.decoder.act_len(code_len))
+        Ok(self.arch.decoder.input_len(code_len) + self.arch.decoder.act_len(code_len))
     }
 
     /// Decodes one item: `motion` `(Cm, L)`, pooled `body` `(Cb)` and `view` `(Cv)`.
@@ -435,29 +418,15 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: &[f32],
         code_len: usize,
         out: &mut [f32],
-        ws: &mut [f32],
-    ) {
-        self.decode_one_on(motion, body, view, code_len, out, ws, 1)
-    }
-
-    fn decode_one_on(
-        &self,
-        motion: &[f32],
-        body: &[f32],
-        view: &[f32],
-        code_len: usize,
-        out: &mut [f32],
         mut ws: &mut [f32],
-        threads: usize,
     ) {
-        let cin = self.arch.decoder.in_channels();
-        let input = take(&mut ws, cin * code_len);
-        decoder_input(motion, body, view, code_len, input);
-        self.run_net_on(&self.arch.decoder, input, code_len, out, ws, threads);
+        let input = take(&mut ws, self.arch.decoder.input_len(code_len));
+        decoder_input(motion, body, view, input);
+        self.run_net(&self.arch.decoder, input, code_len, out, ws);
     }
 
     /// Decodes a batch: `motion` `(B, Cm, code_len)`, `body` `(B, Cb)`, `view` `(B, Cv)` →
-    /// `(B, 45, decoded_len)`. The body and view codes are repeated along time.
+    /// `(B, 45, decoded_len)`. The body and view codes hold for every time step.
     #[allow(clippy::too_many_arguments)]
     pub fn decode(
         &self,
@@ -569,76 +538,22 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(())
     }
 
-    /// Workspace of the source half of a cross run: motion of `frames_a`, view of
-    /// `frames_c`, decoding with a given body code.
-    pub fn cross_with_body_workspace_len(&self, frames_a: usize, frames_c: usize) -> Result<usize> {
-        let lm = self.check_motion_frames(frames_a)?;
-        let lv = self.code_len(Part::View, frames_c)?;
-        let (cm, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::View),
-        );
-        let scratch = self
-            .encode_workspace_len(Part::Motion, frames_a)?
-            .max(self.encode_workspace_len(Part::View, frames_c)?)
-            .max(self.decode_workspace_len(lm)?);
-        Ok(cm * lm + cv * (lv + 1) + scratch)
-    }
-
-    /// `decode(motion(a), body, view(c))` for one item whose inputs were validated.
-    /// `decode(motion(a), body, view(c))`, or with `fixed_view` instead of `view(c)`.
-    pub(crate) fn cross_one(
-        &self,
-        a: &[f32],
-        frames_a: usize,
-        body: &[f32],
-        c: &[f32],
-        frames_c: usize,
-        fixed_view: Option<&[f32]>,
-        out: &mut [f32],
-        mut ws: &mut [f32],
-    ) -> Result<()> {
-        let lm = self.check_motion_frames(frames_a)?;
-        let lv = self.code_len(Part::View, frames_c)?;
-        let (cm, cv) = (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::View),
-        );
-        let motion = take(&mut ws, cm * lm);
-        let view = take(&mut ws, cv);
-        let view_seq = take(&mut ws, cv * lv);
-        self.run_net(&self.arch.motion, a, frames_a, motion, ws);
-        match fixed_view {
-            Some(v) => view.copy_from_slice(v),
-            None => {
-                self.run_net(&self.arch.view, c, frames_c, view_seq, ws);
-                global_pool(
-                    view_seq,
-                    cv,
-                    lv,
-                    self.arch.view.global.unwrap_or(Pool::Max),
-                    view,
-                );
-            }
-        }
-        self.decode_one(motion, body, view, lm, out, ws);
-        Ok(())
-    }
-
     /// Workspace of [`Model::cross3d`] / [`Model::reconstruct3d`] with the three sequences'
-    /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view). The body code is
-    /// computed first, so its scratch is reused by the rest.
+    /// lengths (`frames_a`: motion, `frames_b`: body, `frames_c`: view).
     pub fn cross_workspace_len(
         &self,
         frames_a: usize,
         frames_b: usize,
         frames_c: usize,
     ) -> Result<usize> {
-        let cb = self.code_channels(Part::Body);
-        Ok(cb
-            + self
-                .body_workspace_len(frames_b)?
-                .max(self.cross_with_body_workspace_len(frames_a, frames_c)?))
+        let p = self.retarget_plan(
+            frames_a,
+            Code::Encode(frames_c),
+            Code::Encode(frames_b),
+            1,
+            false,
+        )?;
+        Ok(p.workspace_len())
     }
 
     /// `decode(motion(a), body(b), view(c))` for a batch: `(B, 45, frames_a)`. The three
@@ -655,7 +570,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<()> {
         let [fa, fb, fc] = frames;
-        let needed = self.cross_workspace_len(fa, fb, fc)?;
+        let p = self.retarget_plan(fa, Code::Encode(fc), Code::Encode(fb), 1, false)?;
+        check_ws(ws, p.workspace_len())?;
         self.check_batch_input(a, batch, fa, "motion input must be (batch, 30, frames)")?;
         self.check_batch_input(b, batch, fb, "body input must be (batch, 30, frames)")?;
         self.check_batch_input(c, batch, fc, "view input must be (batch, 30, frames)")?;
@@ -664,12 +580,13 @@ impl<S: AsRef<[f32]>> Model<S> {
             elems(&[batch, LEARN_3D, fa])?,
             "output must be (batch, 45, frames)",
         )?;
-        check_ws(ws, needed)?;
-        let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
-        for i in 0..batch {
-            self.body_code_into(item(b, fb, i), fb, body, rest)?;
-            let o = &mut out[i * LEARN_3D * fa..][..LEARN_3D * fa];
-            self.cross_one(item(a, fa, i), fa, body, item(c, fc, i), fc, None, o, rest)?;
+        let mut r = p.split(ws);
+        let n3 = LEARN_3D * fa;
+        for (i, o) in out.chunks_exact_mut(n3).enumerate() {
+            let (xa, xb, xc) = (item(a, fa, i), item(b, fb, i), item(c, fc, i));
+            let inputs = [xa, xc, xb].map(|x| Input::items(x, x.len()));
+            self.run_plan(&p, inputs[0], inputs[1], inputs[2], 1, &mut r);
+            o.copy_from_slice(&r.dec[..n3]);
         }
         Ok(())
     }
@@ -686,9 +603,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.cross3d(x, x, x, batch, [frames; 3], out, ws)
     }
 
-    /// Workspace of [`Model::retarget`]: [`Model::cross_workspace_len`] plus one decoded item.
+    /// Workspace of [`Model::retarget`].
     pub fn retarget_workspace_len(&self, frames_src: usize, frames_tgt: usize) -> Result<usize> {
-        Ok(self.cross_workspace_len(frames_src, frames_tgt, frames_src)? + LEARN_3D * frames_src)
+        self.retarget_grouped_workspace_len(frames_src, frames_tgt, 1)
     }
 
     /// The official retarget `cross2d(source, target, source)`: motion and view from the
@@ -705,34 +622,18 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<()> {
-        check_ws(ws, self.retarget_workspace_len(frames_src, frames_tgt)?)?;
-        self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
-        let (dec, rest) = ws.split_at_mut(LEARN_3D * frames_src);
-        let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
-        for i in 0..batch {
-            let s = &src[i * ns..][..ns];
-            let t = &tgt[i * nt..][..nt];
-            self.cross3d(s, t, s, 1, [frames_src, frames_tgt, frames_src], dec, rest)?;
-            drop_depth(dec, frames_src, &mut out[i * ns..][..ns]);
-        }
-        Ok(())
+        self.retarget_grouped(src, tgt, batch, frames_src, frames_tgt, out, ws, 1)
     }
 }
 
-/// The decoder input `(Cm + Cb + Cv, L)`: the motion code, then the pooled body and view
-/// codes repeated along time.
-pub(crate) fn decoder_input(
-    motion: &[f32],
-    body: &[f32],
-    view: &[f32],
-    code_len: usize,
-    input: &mut [f32],
-) {
+/// The decoder's compact input ([`Net::input_len`]): the motion code `(Cm, L)`, then the
+/// pooled body and view codes once.
+pub(crate) fn decoder_input(motion: &[f32], body: &[f32], view: &[f32], input: &mut [f32]) {
     let (m, rest) = input.split_at_mut(motion.len());
     m.copy_from_slice(motion);
-    for (row, &v) in rest.chunks_exact_mut(code_len).zip(body.iter().chain(view)) {
-        row.fill(v);
-    }
+    let (b, v) = rest.split_at_mut(body.len());
+    b.copy_from_slice(body);
+    v.copy_from_slice(view);
 }
 
 /// Item `i` of a `(B, 30, frames)` batch.
@@ -764,38 +665,35 @@ mod tests {
         Model::from_safetensors(&std::fs::read(path).unwrap()).unwrap()
     }
 
-    /// Decoder layer 0 on every SIMD path against the reference, with the body and view
-    /// channels constant over time (folded into the bias) and not (the reference fallback).
+    /// Decoder layer 0 (compact input: the body and view channels folded into the bias) on
+    /// every SIMD path against the reference kernel.
     #[test]
-    fn decoder_first_layer_fold_and_its_fallback_match_the_reference() {
+    fn decoder_first_layer_fold_matches_the_reference() {
         let reference = official().with_isa(Isa::GENERIC);
         let net = reference.arch().decoder;
         let l = net.layers()[0];
         let len = 9;
+        let x: std::vec::Vec<f32> = (0..net.input_len(len))
+            .map(|e| ((e * 31 + e / len * 17) % 101) as f32 / 50.0 - 1.0)
+            .collect();
+        let nb = l.cout.div_ceil(packed::NB);
+        let mut want = vec![0f32; l.cout * 2 * len];
+        reference
+            .exec()
+            .run_layer(&net, 0, &x, len, 0..nb, &mut want);
+        let mut tested = 0;
         for isa in Isa::available().filter(|&i| i != Isa::GENERIC) {
             let m = official().with_isa(isa);
-            for constant in [true, false] {
-                let x: std::vec::Vec<f32> = (0..l.cin * len)
-                    .map(|e| {
-                        let (i, t) = (e / len, e % len);
-                        let t = if constant && i >= l.const_from { 0 } else { t };
-                        ((i * 31 + t * 17) % 101) as f32 / 50.0 - 1.0
-                    })
-                    .collect();
-                let nb = l.cout.div_ceil(packed::NB);
-                let mut want = vec![0f32; l.cout * 2 * len];
-                let mut got = vec![f32::NAN; l.cout * 2 * len];
-                reference
-                    .exec()
-                    .run_layer(&net, 0, &x, len, 0..nb, &mut want);
-                m.exec().run_layer(&net, 0, &x, len, 0..nb, &mut got);
-                for (g, w) in got.iter().zip(&want) {
-                    assert!(
-                        (g - w).abs() <= 1e-4 * (1.0 + w.abs()),
-                        "{isa:?} constant={constant}: {g} vs {w}"
-                    );
-                }
+            let mut got = vec![f32::NAN; l.cout * 2 * len];
+            m.exec().run_layer(&net, 0, &x, len, 0..nb, &mut got);
+            for (g, w) in got.iter().zip(&want) {
+                assert!(
+                    (g - w).abs() <= 1e-4 * (1.0 + w.abs()),
+                    "{isa:?}: {g} vs {w}"
+                );
             }
+            tested += 1;
         }
+        std::eprintln!("decoder layer 0 fold checked on {tested} SIMD ISA(s)");
     }
 }

@@ -9,9 +9,10 @@
 
 use core::ops::Range;
 
-use super::{arch::MAX_LAYERS, decoder_input, drop_depth, Model, Part};
+use super::plan::{Code, Input, Region, RetargetPlan};
+use super::{arch::MAX_LAYERS, decoder_input, drop_depth, Model};
 use crate::error::{check_finite, check_len, Error, Result};
-use crate::kernels::{packed::NB, Pool};
+use crate::kernels::packed::NB;
 use crate::skeleton::{LEARN_2D, LEARN_3D};
 
 /// Most stages a plan has (encoders, decoder input, one per decoder layer, output).
@@ -65,31 +66,23 @@ pub struct TaskPlan {
     pub tasks: [usize; MAX_STAGES],
     /// `f32`s of workspace the tasks share.
     pub workspace_len: usize,
-    /// Region starts: body, body scratch, motion, view, view seq, source scratch, decoder
-    /// input, and the two decoder activations.
-    off: [usize; 9],
-    lens: [usize; 9],
+    /// The retarget's plan (the body encoder with scratch of its own), whose regions the
+    /// tasks use; the decoder's two activations share its scratch.
+    net: RetargetPlan,
 }
 
-const BODY: usize = 0;
-const BODY_WS: usize = 1;
-const MOTION: usize = 2;
-const VIEW: usize = 3;
-const VIEW_SEQ: usize = 4;
-const SRC_WS: usize = 5;
-const DEC_IN: usize = 6;
-const ACT0: usize = 7;
-
 impl TaskPlan {
-    fn region(&self, r: usize) -> Range<usize> {
-        self.off[r]..self.off[r] + self.lens[r]
-    }
-
     /// The blocks of decoder layer `cout` channels handled by task `t` of `n`.
     fn blocks(cout: usize, n: usize, t: usize) -> Range<usize> {
         let nb = cout.div_ceil(NB);
         let per = nb.div_ceil(n);
         (t * per).min(nb)..((t + 1) * per).min(nb)
+    }
+
+    /// Decoder activation `i` (0 or 1) within the scratch region.
+    fn act(&self, dec: &crate::model::Net, i: usize) -> usize {
+        let (even, _) = dec.ping_pong(self.net.lm);
+        self.net.range(Region::Scratch).start + if i == 0 { 0 } else { even }
     }
 }
 
@@ -106,27 +99,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("parts must be at least 1"));
         }
         let (fs, ft) = (frames_src, frames_tgt);
-        let lm = self.check_motion_frames(fs)?;
-        let lv = self.code_len(Part::View, fs)?;
+        let net = self.retarget_plan(fs, Code::Encode(fs), Code::Encode(ft), 1, true)?;
         let dec = &self.arch().decoder;
-        let lens = [
-            self.code_channels(Part::Body),
-            self.body_workspace_len(ft)?,
-            self.code_channels(Part::Motion) * lm,
-            self.code_channels(Part::View),
-            self.code_channels(Part::View) * lv,
-            self.encode_workspace_len(Part::Motion, fs)?
-                .max(self.encode_workspace_len(Part::View, fs)?),
-            dec.in_channels() * lm,
-            dec.ping_pong(lm).0,
-            dec.ping_pong(lm).1,
-        ];
-        let mut off = [0; 9];
-        let mut next = 0;
-        for (o, l) in off.iter_mut().zip(lens) {
-            *o = next;
-            next += l;
-        }
         let mut tasks = [0; MAX_STAGES];
         tasks[0] = 2;
         tasks[1] = 1;
@@ -141,9 +115,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             parts,
             stages: n + 3,
             tasks,
-            workspace_len: next,
-            off,
-            lens,
+            workspace_len: net.workspace_len(),
+            net,
         })
     }
 
@@ -154,23 +127,23 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         let dec = &self.arch().decoder;
         let n = dec.layers().len();
-        let lm = self.check_motion_frames(plan.frames_src)?;
+        let (net, lm) = (&plan.net, plan.net.lm);
         Ok(match stage {
             0 if task == 0 => Task::Body {
-                code: plan.region(BODY),
-                scratch: plan.region(BODY_WS),
+                code: net.range(Region::Body),
+                scratch: net.range(Region::BodySeq).start..net.range(Region::BodyScratch).end,
             },
             0 => Task::Source {
-                motion: plan.region(MOTION),
-                view: plan.region(VIEW),
-                view_seq: plan.region(VIEW_SEQ),
-                scratch: plan.region(SRC_WS),
+                motion: net.range(Region::Motion),
+                view: net.range(Region::View),
+                view_seq: net.range(Region::ViewSeq),
+                scratch: net.range(Region::Scratch),
             },
             1 => Task::Concat {
-                motion: plan.region(MOTION),
-                body: plan.region(BODY),
-                view: plan.region(VIEW),
-                input: plan.region(DEC_IN),
+                motion: net.range(Region::Motion),
+                body: net.range(Region::Body),
+                view: net.range(Region::View),
+                input: net.range(Region::DecIn),
             },
             s if s < 2 + n => {
                 let layer = s - 2;
@@ -183,12 +156,17 @@ impl<S: AsRef<[f32]>> Model<S> {
                 let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
                 let out_len = 2 * len;
                 let input = if layer == 0 {
-                    plan.region(DEC_IN)
+                    net.range(Region::DecIn)
                 } else {
-                    plan.region(ACT0 + (layer - 1) % 2)
+                    let a = plan.act(dec, (layer - 1) % 2);
+                    a..a + l.cin * len
                 };
-                let input = input.start..input.start + l.cin * len;
-                let act = plan.region(ACT0 + layer % 2).start;
+                // The last layer writes the decoded sequence's region.
+                let act = if layer + 1 == n {
+                    net.range(Region::Dec).start
+                } else {
+                    plan.act(dec, layer % 2)
+                };
                 Task::Layer {
                     layer,
                     len,
@@ -197,12 +175,9 @@ impl<S: AsRef<[f32]>> Model<S> {
                     output: act + rows.start * out_len..act + rows.end * out_len,
                 }
             }
-            _ => {
-                let act = plan.region(ACT0 + (n - 1) % 2).start;
-                Task::Output {
-                    input: act..act + LEARN_3D * plan.frames_src,
-                }
-            }
+            _ => Task::Output {
+                input: net.range(Region::Dec),
+            },
         })
     }
 
@@ -220,9 +195,22 @@ impl<S: AsRef<[f32]>> Model<S> {
             "target must be (30, frames)",
         )?;
         check_finite(tgt, "target")?;
-        check_len(code.len(), plan.lens[BODY], "body code region")?;
-        check_len(scratch.len(), plan.lens[BODY_WS], "body scratch region")?;
-        self.body_code_into(tgt, plan.frames_tgt, code, scratch)
+        let net = &plan.net;
+        check_len(
+            code.len(),
+            net.range(Region::Body).len(),
+            "body code region",
+        )?;
+        let seq = net.range(Region::BodySeq).len();
+        check_len(
+            scratch.len(),
+            seq + net.range(Region::BodyScratch).len(),
+            "body scratch region",
+        )?;
+        let (seq, scratch) = scratch.split_at_mut(seq);
+        let x = Input::items(tgt, tgt.len());
+        self.body_stage(net, x, 1, code, seq, scratch);
+        Ok(())
     }
 
     /// Runs a [`Task::Source`]: `src` `(30, frames_src)` learning space.
@@ -241,28 +229,17 @@ impl<S: AsRef<[f32]>> Model<S> {
             "source must be (30, frames)",
         )?;
         check_finite(src, "source")?;
+        let net = &plan.net;
         for (got, r, what) in [
-            (motion.len(), MOTION, "motion region"),
-            (view.len(), VIEW, "view region"),
-            (view_seq.len(), VIEW_SEQ, "view sequence region"),
-            (scratch.len(), SRC_WS, "source scratch region"),
+            (motion.len(), Region::Motion, "motion region"),
+            (view.len(), Region::View, "view region"),
+            (view_seq.len(), Region::ViewSeq, "view sequence region"),
+            (scratch.len(), Region::Scratch, "source scratch region"),
         ] {
-            check_len(got, plan.lens[r], what)?;
+            check_len(got, net.range(r).len(), what)?;
         }
-        let fs = plan.frames_src;
-        self.run_net(&self.arch.motion, src, fs, motion, scratch);
-        self.run_net(&self.arch.view, src, fs, view_seq, scratch);
-        let (cv, lv) = (
-            self.code_channels(Part::View),
-            self.code_len(Part::View, fs)?,
-        );
-        crate::kernels::generic::global_pool(
-            view_seq,
-            cv,
-            lv,
-            self.arch.view.global.unwrap_or(Pool::Max),
-            view,
-        );
+        let x = Input::items(src, src.len());
+        self.source_stage(net, x, x, 1, motion, view, view_seq, scratch);
         Ok(())
     }
 
@@ -275,14 +252,16 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: &[f32],
         input: &mut [f32],
     ) -> Result<()> {
-        check_len(input.len(), plan.lens[DEC_IN], "decoder input region")?;
-        check_len(
-            motion.len() + body.len() + view.len(),
-            plan.lens[MOTION] + plan.lens[BODY] + plan.lens[VIEW],
-            "code regions",
-        )?;
-        let lm = self.check_motion_frames(plan.frames_src)?;
-        decoder_input(motion, body, view, lm, input);
+        let net = &plan.net;
+        for (got, r, what) in [
+            (input.len(), Region::DecIn, "decoder input region"),
+            (motion.len(), Region::Motion, "motion region"),
+            (body.len(), Region::Body, "body region"),
+            (view.len(), Region::View, "view region"),
+        ] {
+            check_len(got, net.range(r).len(), what)?;
+        }
+        decoder_input(motion, body, view, input);
         Ok(())
     }
 
@@ -317,7 +296,13 @@ impl<S: AsRef<[f32]>> Model<S> {
         };
         let len_out = lin.and_then(|n| crate::kernels::conv_out_len(n, l.k, l.stride, l.pad));
         let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
-        let (Some(len_out), Some(want_in)) = (len_out, l.cin.checked_mul(*len)) else {
+        let want_in = if *layer == 0 {
+            len.checked_mul(l.cin)
+                .map(|_| self.arch.decoder.input_len(*len))
+        } else {
+            l.cin.checked_mul(*len)
+        };
+        let (Some(len_out), Some(want_in)) = (len_out, want_in) else {
             return Err(Error::InvalidArgument(
                 "layer task length is not valid for this layer",
             ));
