@@ -1,6 +1,6 @@
 //! The inference pipeline feeds the network what training fed it: `skeleton::preprocess`
 //! with the bundled model's statistics equals the training script's own transform
-//! (`tools/train/train.py` `to_learning`, fixture by `tools/train/gen_learning_fixture.py`)
+//! (`tools/transmomo_ref/learning.py` `to_learning_batch`, which `tools/train/train.py` uses; fixture by `tools/train/gen_learning_fixture.py`)
 //! on the same arrays and frame heights.
 
 mod common;

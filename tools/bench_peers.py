@@ -25,9 +25,9 @@ import time
 import numpy as np
 import torch
 
+from transmomo_ref.net import OFFICIAL, Net
+
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gen_fixtures import OFFICIAL, Net  # noqa: E402
 
 
 class Retarget(torch.nn.Module):

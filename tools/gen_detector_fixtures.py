@@ -13,12 +13,10 @@ tables, tools/gen_input_fixtures.py's filling).
 import argparse
 import json
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gen_input_fixtures import fill  # noqa: E402
+from gen_input_fixtures import fill  # a sibling script: its folder, tools/, is on sys.path
 
 T = 48
 SIZE = (1280, 720)

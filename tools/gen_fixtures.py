@@ -3,118 +3,40 @@
 
     python tools/gen_fixtures.py [--out fixtures]
 
-It builds the TransMoMo autoencoder in PyTorch (our own module code, laid out so the
-state-dict names equal the official checkpoint's), initialises it from a fixed seed, saves
-it as an official-style `.pt` plus `.npy` statistics, converts those with
-`convert_checkpoint.py`, reloads the converted weights (so f16/bf16 rounding is what both
-sides use), and records inputs and outputs of every operation:
+It builds the TransMoMo autoencoder in PyTorch (`transmomo_ref.net`: our own module code,
+laid out so the state-dict names equal the official checkpoint's), initialises it from a
+fixed seed, saves it as an official-style `.pt` plus `.npy` statistics, converts those with
+`transmomo_ref.convert` (tools/convert_checkpoint.py), reloads the converted weights (so
+f16/bf16 rounding is what both sides use), and records inputs and outputs of every
+operation, computed by the references in tools/transmomo_ref/:
 
 - `<model>.safetensors`: the weights, as the library reads them;
-- `<model>_cases.safetensors`: float32 inputs and expected outputs (see `CASES` below).
+- `<model>_cases.safetensors`: float32 inputs and expected outputs (see `cases` below);
+- `baselines_cases.safetensors`: the rule-based baselines (`transmomo_ref.baselines`).
 
 Models: `official_f16` (official widths, default architecture, f16, (15, 2) statistics),
 `small_f32` (other widths, kernels, pools and layer counts set through `__metadata__`),
 `small_bf16` (the same network in bf16). Only CI-sized tensors are written.
 """
 import argparse
-import math
 import os
 import sys
 import tempfile
 
 import numpy as np
 import torch
-import torch.nn as nn
-import torch.nn.functional as F
 from safetensors.torch import load_file, save_file
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import convert_checkpoint  # noqa: E402
+from transmomo_ref import convert
+from transmomo_ref.baselines import global_norm, limb_norm, limb_norm_robust, median_filter
+from transmomo_ref.learning import J, from_learning, learning_rows, to_learning
+from transmomo_ref.limbs import limb_lengths_quantile, scale_limbs
+from transmomo_ref.net import OFFICIAL, Net, init
+from transmomo_ref.pipeline import pipeline
+from transmomo_ref.view import rotate_project_torch
 
-J = 15
-SLOPE = 0.2
-
-
-# ----------------------------------------------------------------------------- network
-class Encoder(nn.Module):
-    """Reflection-padded conv stack; module order gives `model.{1,4,7}` (no pool) or
-    `model.{1,5,9}` (pool) as in the official checkpoint."""
-
-    def __init__(self, channels, kernel, stride, pad, pool):
-        super().__init__()
-        mods = []
-        for cin, cout in zip(channels[:-1], channels[1:]):
-            mods += [nn.ReflectionPad1d(pad), nn.Conv1d(cin, cout, kernel, stride=stride), nn.LeakyReLU(SLOPE)]
-            if pool == "avg":
-                mods.append(nn.AvgPool1d(2, 2))
-            elif pool == "max":
-                mods.append(nn.MaxPool1d(2, 2))
-        self.cin = channels[0]
-        self.model = nn.Sequential(*mods)
-
-    def forward(self, x):
-        return self.model(x[:, : self.cin])
-
-
-class Decoder(nn.Module):
-    """Upsample, pad, conv, [dropout for the first two], [lrelu unless last]."""
-
-    def __init__(self, channels, kernel):
-        super().__init__()
-        mods = []
-        n = len(channels) - 1
-        for i, (cin, cout) in enumerate(zip(channels[:-1], channels[1:])):
-            mods += [nn.Upsample(scale_factor=2, mode="nearest"), nn.ReflectionPad1d((kernel - 1) // 2),
-                     nn.Conv1d(cin, cout, kernel)]
-            if i < 2:
-                mods.append(nn.Dropout(0.2))
-            if i != n - 1:
-                mods.append(nn.LeakyReLU(SLOPE))
-        self.model = nn.Sequential(*mods)
-
-    def forward(self, x):
-        return self.model(x)
-
-
-class Net(nn.Module):
-    def __init__(self, cfg):
-        super().__init__()
-        self.cfg = cfg
-        m, b, v, d = cfg["motion"], cfg["body"], cfg["view"], cfg["decoder"]
-        self.motion_encoder = Encoder(m["ch"], m["k"], m["s"], m["p"], None)
-        self.body_encoder = Encoder(b["ch"], b["k"], 1, b["p"], b["pool"])
-        self.view_encoder = Encoder(v["ch"], v["k"], 1, v["p"], v["pool"])
-        self.decoder = Decoder(d["ch"], d["k"])
-
-    def motion(self, x):
-        return self.motion_encoder(x)
-
-    def pooled(self, enc, glob, x):
-        seq = enc(x)
-        code = seq.mean(-1, keepdim=True) if glob == "avg" else seq.amax(-1, keepdim=True)
-        return code, seq
-
-    def body(self, x):
-        return self.pooled(self.body_encoder, self.cfg["body"]["global"], x)
-
-    def view(self, x):
-        return self.pooled(self.view_encoder, self.cfg["view"]["global"], x)
-
-    def decode(self, m, b, v):
-        L = m.shape[-1]
-        return self.decoder(torch.cat([m, b.expand(-1, -1, L), v.expand(-1, -1, L)], 1))
-
-    def cross3d(self, a, b, c):
-        return self.decode(self.motion(a), self.body(b)[0], self.view(c)[0])
-
-
-OFFICIAL = {
-    "motion": {"ch": [30, 64, 128, 128], "k": 8, "s": 2, "p": 3},
-    "body": {"ch": [28, 64, 128, 256], "k": 7, "p": 2, "pool": "avg", "global": "avg"},
-    "view": {"ch": [28, 64, 32, 8], "k": 7, "p": 2, "pool": "max", "global": "max"},
-    "decoder": {"ch": [392, 256, 128, 45], "k": 7},
-}
-# Other widths, kernels, pools and depths: every architecture field goes through metadata.
+# The fixtures' second architecture: other widths, kernels, pools and depths, every field
+# going through metadata.
 SMALL = {
     "motion": {"ch": [30, 24, 16], "k": 6, "s": 2, "p": 2},
     "body": {"ch": [28, 20, 32, 40], "k": 5, "p": 1, "pool": "max", "global": "avg"},
@@ -127,50 +49,6 @@ SMALL_META = {
     "view_encoder.padding": "2", "view_encoder.conv_pool": "avg", "view_encoder.global_pool": "max",
     "decoder.padding": "2",
 }
-
-
-def init(net, seed):
-    g = torch.Generator().manual_seed(seed)
-    for mod in net.modules():
-        if isinstance(mod, nn.Conv1d):
-            fan_in = mod.in_channels * mod.kernel_size[0]
-            with torch.no_grad():
-                mod.weight.copy_(torch.randn(mod.weight.shape, generator=g) * math.sqrt(2.0 / fan_in))
-                mod.bias.copy_((torch.rand(mod.bias.shape, generator=g) - 0.5) * 0.2)
-
-
-def valid_len(enc_cfg, pooled, t):
-    """Output length of an encoder for input t, or None (pad >= input or empty output)."""
-    for _ in enc_cfg["ch"][1:]:
-        k, p, s = enc_cfg["k"], enc_cfg["p"], enc_cfg.get("s", 1)
-        if p >= t or t + 2 * p < k:
-            return None
-        t = (t + 2 * p - k) // s + 1
-        if pooled:
-            t //= 2
-        if t == 0:
-            return None
-    return t
-
-
-def decoder_len(cfg, lm):
-    k = cfg["decoder"]["k"]
-    p = (k - 1) // 2
-    for _ in cfg["decoder"]["ch"][1:]:
-        u = 2 * lm
-        if p >= u or u + 2 * p < k:
-            return None
-        lm = u + 2 * p - k + 1
-    return lm
-
-
-def motion_ok(cfg, t):
-    lm = valid_len(cfg["motion"], False, t)
-    return lm is not None and decoder_len(cfg, lm) == t
-
-
-def min_len(cfg, part):
-    return next(t for t in range(1, 10000) if valid_len(cfg[part], True, t) is not None)
 
 
 # --------------------------------------------------------------------------- skeletons
@@ -207,134 +85,6 @@ def synth_sequence(rng, frames, height, width):
     return x.astype(np.float32)
 
 
-# ------------------------------------------------------------ learning space (float64)
-def to_learning(raw, unit, mean, std):
-    """SPEC.md learning space: returns (30, T) float64 and the frame-0 hip."""
-    m = raw.astype(np.float64) * unit
-    m[1] = (m[2] + m[5]) / 2
-    m[8] = (m[9] + m[12]) / 2
-    start = m[8, :, 0].copy()
-    local = m - m[8:9]
-    vel = np.zeros_like(m[8])
-    vel[:, 1:] = m[8, :, 1:] - m[8, :, :-1]
-    rows = np.concatenate([local[:8], local[9:], vel[None]], 0)
-    rows = (rows - mean[:, [0, 2], None]) / std[:, [0, 2], None]
-    return rows.reshape(30, -1), start
-
-
-def from_learning(learn, dims, start, mean, std):
-    """Inverse: (15*dims, T) -> (15, dims, T) with the hip track start + cumsum(v)."""
-    T = learn.shape[-1]
-    cols = [0, 2] if dims == 2 else [0, 1, 2]
-    v = learn.astype(np.float64).reshape(J, dims, T) * std[:, cols, None] + mean[:, cols, None]
-    hip = np.asarray(start, dtype=np.float64).reshape(dims, 1) + np.cumsum(v[-1], axis=-1)
-    out = np.zeros((J, dims, T))
-    out[:8] = v[:8]
-    out[9:] = v[8:14]
-    return out + hip[None]
-
-
-def body_basis(x3):
-    """x3: (15, 3, T) float64 -> basis with columns x, y, z (official get_body_basis)."""
-    h = ((x3[2] - x3[5] + x3[9] - x3[12]) / 2).mean(-1)
-    h /= np.linalg.norm(h)
-    z = np.array([0.0, 0.0, 1.0])
-    y = np.cross(h, z)
-    y /= np.linalg.norm(y)
-    xa = np.cross(y, z)
-    return np.stack([xa, y, z], axis=1)
-
-
-def rotate(basis, angles):
-    ax, _, az = angles
-    a = basis[0]
-    cpm = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    rx = math.cos(ax) * np.eye(3) + math.sin(ax) * cpm + (1 - math.cos(ax)) * np.outer(a, a)
-    rz = np.array([[math.cos(az), math.sin(az), 0], [-math.sin(az), math.cos(az), 0], [0, 0, 1]])
-    return basis @ rx.T @ rz
-
-
-def rotate_project_torch(x3, angles, project):
-    """The same in float32 torch ops, one sequence at a time (B=1): the reference the
-    official rotate_and_maybe_project_world computes without its batch-of-3 defect."""
-    b = torch.from_numpy(rotate(body_basis(x3.astype(np.float64)), angles)).float()
-    rows = b[[0, 2]] if project else b
-    return torch.einsum("rc,jct->jrt", rows, torch.from_numpy(x3).float()).numpy()
-
-
-def limbs_of(x):
-    pairs = [(0, 1), (2, 1), (3, 2), (4, 3), (5, 1), (6, 5), (7, 6), (1, 8), (9, 8), (10, 9), (11, 10),
-             (12, 8), (13, 12), (14, 13)]
-    return pairs, np.stack([x[c] - x[p] for c, p in pairs])
-
-
-COEF = [0, 1, 2, 3, 1, 2, 3, 4, 5, 6, 7, 5, 6, 7]
-BELOW = [[0], [2, 3, 4], [3, 4], [4], [5, 6, 7], [6, 7], [7], [0, 1, 2, 3, 4, 5, 6, 7], [9, 10, 11], [10, 11],
-         [11], [12, 13, 14], [13, 14], [14]]
-
-
-def scale_limbs(x, g, s):
-    x = x.astype(np.float64)
-    _, limbs = limbs_of(x)
-    out = x.copy()
-    for l in [7, 1, 4, 2, 5, 3, 6, 0, 8, 11, 9, 12, 10, 13]:
-        out[BELOW[l]] += limbs[l] * g * s[COEF[l]] - limbs[l]
-    return out
-
-
-def limb_lengths(x):
-    _, limbs = limbs_of(x.astype(np.float64))
-    longest = np.linalg.norm(limbs, axis=1).max(-1)
-    out = np.zeros(8)
-    for l, c in enumerate(COEF):
-        out[c] = max(out[c], longest[l])
-    return out
-
-
-def global_norm(xa, xb):
-    """Everybody-Dance-Now global transform (official lib/util/global_norm.py semantics):
-    mean poses over time; vertical scale = ratio of nose-to-mid-ankle heights; the source's
-    base point (box centre x, lowest y) moved onto the target's. x is not scaled."""
-    xa, xb = xa.astype(np.float64), xb.astype(np.float64)
-    ma, mb = xa.mean(-1), xb.mean(-1)
-    height = lambda p: np.linalg.norm((p[14] + p[11]) / 2 - p[0])  # noqa: E731
-    base = lambda p: np.array([(p[:, 0].min() + p[:, 0].max()) / 2, p[:, 1].max()])  # noqa: E731
-    k = np.array([1.0, height(mb) / height(ma)])
-    return (xa - base(ma)[None, :, None]) * k[None, :, None] + base(mb)[None, :, None]
-
-
-def limb_norm(xa, xb):
-    la, lb = limb_lengths(xa), limb_lengths(xb)
-    return scale_limbs(xa, 1.0, lb / np.maximum(la, 1e-3))
-
-
-def median_filter(x, radius):
-    """Per-coordinate temporal median over windows of 2r+1 frames, shrunk at the ends."""
-    T = x.shape[-1]
-    out = np.empty(x.shape, dtype=np.float64)
-    for t in range(T):
-        out[..., t] = np.median(x[..., max(t - radius, 0):t + radius + 1].astype(np.float64), axis=-1)
-    return out
-
-
-def limb_lengths_quantile(x, q):
-    """Each limb's length at rank ceil(q*T) over frames; left/right paired by max."""
-    _, limbs = limbs_of(x.astype(np.float64))
-    lens = np.sort(np.linalg.norm(limbs, axis=1), axis=-1)
-    T = x.shape[-1]
-    k = min(max(int(math.ceil(q * T)), 1), T) - 1
-    out = np.zeros(8)
-    for l, c in enumerate(COEF):
-        out[c] = max(out[c], lens[l, k])
-    return out
-
-
-def limb_norm_robust(xa, xb, radius, q):
-    fa, fb = median_filter(xa, radius), median_filter(xb, radius)
-    la, lb = limb_lengths_quantile(fa, q), limb_lengths_quantile(fb, q)
-    return scale_limbs(fa, 1.0, lb / np.maximum(la, 1e-3))
-
-
 def baseline_cases(rng):
     """Rule-based baselines on sequences with detector-like outliers."""
     c = {}
@@ -356,58 +106,13 @@ def baseline_cases(rng):
     return c
 
 
-# --------------------------------------------------------------------- the pipeline
-def mirror(x, n):
-    """(C, T) -> (C, n) by reflection without repeating the edge (ReflectionPad1d style)."""
-    T = x.shape[-1]
-    if T == 1:
-        return np.repeat(x, n, axis=-1)
-    p = 2 * (T - 1)
-    idx = [(t % p) if (t % p) < T else p - (t % p) for t in range(n)]
-    return x[:, idx]
-
-
-def pipeline(net, cfg, mean, std, src, tgt, hs, ht, units="official", angles=None, official_length=False):
-    ts, tt = src.shape[-1], tgt.shape[-1]
-    if official_length:
-        ts = tt = 8 * (min(ts, tt, 120) // 8)
-        src, tgt = src[..., :ts], tgt[..., :tt]
-    su, tu = 512.0 / hs, 512.0 / ht
-    ls, start = to_learning(src, su, mean, std)
-    lt, tstart = to_learning(tgt, tu, mean, std)
-    tm = next(t for t in range(ts, ts + 4096) if motion_ok(cfg, t))
-    tv, tb = max(ts, min_len(cfg, "view")), max(tt, min_len(cfg, "body"))
-    f = lambda a: torch.from_numpy(a[None]).float()  # noqa: E731
-    with torch.no_grad():
-        dec = net.cross3d(f(mirror(ls, tm)), f(mirror(lt, tb)), f(mirror(ls, tv)))[0].numpy()[:, :ts]
-    if angles is None:
-        d2 = dec.reshape(J, 3, ts)[:, [0, 2]].reshape(30, ts)
-        out = from_learning(d2, 2, start, mean, std)
-    else:
-        world = from_learning(dec, 3, np.zeros(3), mean, std).astype(np.float32)
-        out = rotate_project_torch(world, angles, True).astype(np.float64)
-        v0 = dec.reshape(J, 3, ts)[14, [0, 2], 0] * std[14, [0, 2]] + mean[14, [0, 2]]
-        out += (start + v0 - out[8, :, 0])[None, :, None]
-    if units == "source":
-        out = out / su
-    elif units == "target":
-        out = (out - out[8:9, :, :1]) / tu + (tstart / tu)[None, :, None]
-    return out.astype(np.float32)
-
-
 # ------------------------------------------------------------------------- writing
-def stats_from(rng, cfg_units):
+def stats_from(rng):
     """Mean and std of the learning space over synthetic clips, as gen_meanpose does."""
     rows = []
     for _ in range(24):
-        x = synth_sequence(rng, 64, 720, 1280)
-        m = x.astype(np.float64) * (512 / 720)
-        m[1] = (m[2] + m[5]) / 2
-        m[8] = (m[9] + m[12]) / 2
-        local = m - m[8:9]
-        vel = np.zeros_like(m[8])
-        vel[:, 1:] = m[8, :, 1:] - m[8, :, :-1]
-        rows.append(np.concatenate([local[:8], local[9:], vel[None]], 0))
+        x = torch.from_numpy(synth_sequence(rng, 64, 720, 1280).astype(np.float64))[None]
+        rows.append(learning_rows(x, torch.tensor([720.0], dtype=torch.float64))[0].numpy())
     allj = np.concatenate(rows, -1)
     return allj.mean(-1), allj.std(-1)
 
@@ -418,7 +123,7 @@ def build(name, cfg, dtype, meta, seed, out_dir, stats_2col):
     net = Net(cfg)
     init(net, seed)
     net.eval()
-    mean2, std2 = stats_from(rng, None)
+    mean2, std2 = stats_from(rng)
     with tempfile.TemporaryDirectory() as tmp:
         ckpt = os.path.join(tmp, "autoencoder.pt")
         torch.save(net.state_dict(), ckpt)
@@ -434,7 +139,7 @@ def build(name, cfg, dtype, meta, seed, out_dir, stats_2col):
                 os.path.join(tmp, "stdpose.npy"), "--out", path, "--dtype", dtype]
         for k, v in meta.items():
             argv += ["--meta", f"{k}={v}"]
-        convert_checkpoint.main(argv)
+        convert.main(argv)
     # Reload what the library will read, so both sides use the same rounded weights.
     loaded = load_file(path)
     net.load_state_dict({k: v.float() for k, v in loaded.items() if k not in ("meanpose", "stdpose")})
@@ -449,7 +154,7 @@ def cases(net, cfg, mean, std, rng, full):
     T = 64
     # Learning-space batch built from real-looking skeletons.
     def learn_batch(n, frames):
-        return np.stack([to_learning(synth_sequence(rng, frames, 720, 1280), 512 / 720, mean, std)[0]
+        return np.stack([to_learning(synth_sequence(rng, frames, 720, 1280), 720, mean, std)[0]
                          for _ in range(n)]).astype(np.float32)
 
     x = learn_batch(3, T)
@@ -508,7 +213,7 @@ def cases(net, cfg, mean, std, rng, full):
 
     # Preprocessing, limb scaling and the limb-normalisation baseline.
     raw = synth_sequence(rng, 30, 720, 1280)
-    learn, start = to_learning(raw, 512 / 720, mean, std)
+    learn, start = to_learning(raw, 720, mean, std)
     c["pre_raw"], c["pre_learn"], c["pre_start"] = f32(raw), f32(learn), f32(start)
     s = rng.uniform(0.5, 2.0, size=8)
     c["limb_g"], c["limb_s"] = f32(np.array([1.3])), f32(s)

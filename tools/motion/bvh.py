@@ -45,8 +45,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import deepmimic  # noqa: E402  (FPS, GROUPS, project for the self-check)
+if __name__ == "__main__":  # the self-check below: tools/ onto the path, as in transmomo_ref/__init__.py
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from motion import deepmimic  # noqa: E402  (FPS, GROUPS, project for the self-check)
 
 NOSE_FWD, NOSE_UP = 0.10, 0.06
 UNITS = {"m": 1.0, "cm": 0.01, "in": 0.0254, "cmu": 0.0254 / 0.45, "mm": 0.001}

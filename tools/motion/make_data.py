@@ -26,9 +26,10 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bvh  # noqa: E402
-import deepmimic as dm  # noqa: E402
+if __name__ == "__main__":  # run as a script: tools/ onto the path, as in transmomo_ref/__init__.py
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from motion import bvh  # noqa: E402
+from motion import deepmimic as dm  # noqa: E402
 
 FRAME = (1920, 1080)
 T_EVAL = 64

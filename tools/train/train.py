@@ -21,8 +21,10 @@ too slow for an hour, so lr 1e-3 (discriminator 1e-4) with a 200-step warm-up an
 decay over the time budget, for as many steps as fit in --minutes (7,314 in 55 minutes on
 the 2-core CI machine for the bundled model).
 
-The result is exported with tools/convert_checkpoint.py (same state-dict names as the
-official checkpoint) with metadata saying what it was trained on and for how long.
+The network, the learning space, the limb scaling and the export are those of the shared
+references in tools/transmomo_ref/ (`net`, `learning`, `limbs`, `convert`: same state-dict
+names as the official checkpoint), with metadata saying what it was trained on and for how
+long.
 """
 import argparse
 import json
@@ -37,13 +39,13 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, ".."))
-sys.path.insert(0, os.path.join(HERE, "..", "motion"))
-import convert_checkpoint  # noqa: E402
-import deepmimic as dm  # noqa: E402
-import gen_fixtures as ref  # noqa: E402
-import bvh  # noqa: E402
-import make_data  # noqa: E402
+sys.path.insert(0, os.path.dirname(HERE))  # tools/: see transmomo_ref/__init__.py
+from motion import bvh, make_data  # noqa: E402
+from motion import deepmimic as dm  # noqa: E402
+from transmomo_ref import convert  # noqa: E402
+from transmomo_ref.learning import learning_rows, rotate_project, to_learning_batch  # noqa: E402
+from transmomo_ref.limbs import scale_limbs_batch  # noqa: E402
+from transmomo_ref.net import OFFICIAL, Net  # noqa: E402
 
 T = 64
 K = 3
@@ -282,47 +284,12 @@ def drop_and_fill(x, rng):
     return x
 
 
-# ------------------------------------------------------------------- learning space
-def limbs_scale(x, g, s):
-    """Batched SPEC.md limb scaling of (B, 15, 2, T) with g (B,), s (B, 8)."""
-    limbs = torch.stack([x[:, c] - x[:, p] for c, p in ref.limbs_of(np.zeros((15, 2, 1)))[0]], 1)
-    out = x.clone()
-    for l in [7, 1, 4, 2, 5, 3, 6, 0, 8, 11, 9, 12, 10, 13]:
-        f = (g * s[:, ref.COEF[l]])[:, None, None]
-        out[:, ref.BELOW[l]] += (limbs[:, l] * f - limbs[:, l])[:, None]
-    return out
-
-
-def to_learning(x, heights, mean2, std2):
-    """(B, 15, 2, T) pixels -> (B, 30, T) normalised learning space (SPEC.md)."""
-    m = x * (512.0 / heights)[:, None, None, None]
-    m = m.clone()
-    m[:, 1] = (m[:, 2] + m[:, 5]) / 2
-    m[:, 8] = (m[:, 9] + m[:, 12]) / 2
-    local = m - m[:, 8:9]
-    vel = torch.zeros_like(m[:, 8])
-    vel[..., 1:] = m[:, 8, :, 1:] - m[:, 8, :, :-1]
-    rows = torch.cat([local[:, :8], local[:, 9:], vel[:, None]], 1)
-    rows = (rows - mean2[None, :, :, None]) / std2[None, :, :, None]
-    return rows.reshape(x.shape[0], 30, -1)
-
-
-def rotate_project(X, theta, mean3, std3, mean2, std2):
-    """Decoder output (B, 45, T) -> rotate about the vertical by theta -> (B, 30, T)."""
-    B, _, Tn = X.shape
-    v = X.reshape(B, 15, 3, Tn) * std3[None, :, :, None] + mean3[None, :, :, None]
-    c, s = math.cos(theta), math.sin(theta)
-    h = c * v[:, :, 0] + s * v[:, :, 1]
-    p = torch.stack([h, v[:, :, 2]], 2)
-    return ((p - mean2[None, :, :, None]) / std2[None, :, :, None]).reshape(B, 30, Tn)
-
-
+# ------------------------------------------------------------------- statistics
 def stats(pool, rng, n=20000):
     xs = []
     for _ in range(n // 500):
         x, hs, _ = pool.batch(rng, 500)
-        xs.append(to_learning(torch.from_numpy(x).double(), torch.from_numpy(hs), torch.zeros(15, 2, dtype=torch.float64),
-                              torch.ones(15, 2, dtype=torch.float64)).reshape(-1, 15, 2, T))
+        xs.append(learning_rows(torch.from_numpy(x).double(), torch.from_numpy(hs)))
     a = torch.cat(xs).permute(1, 2, 0, 3).reshape(15, 2, -1)
     return a.mean(-1).numpy(), np.maximum(a.std(-1).numpy(), 1e-2)
 
@@ -422,7 +389,7 @@ class HeldOut:
         tgt = torch.from_numpy(np.stack([inputs[b, q] for _, _, b, q in cases]))
         gt = np.stack([self.clean[a, q] for a, _, _, q in cases])
         h = torch.full((len(cases),), self.H, dtype=torch.float64)
-        z = lambda v: to_learning(v, h, *[t.double() for t in st[2:]]).float()  # noqa: E731
+        z = lambda v: to_learning_batch(v, h, *[t.double() for t in st[2:]]).float()  # noqa: E731
         with torch.no_grad():
             zs, zt = z(src), z(tgt)
             dec = net.decode(net.motion(zs), net.body(zt)[0], net.view(zs)[0])
@@ -449,7 +416,7 @@ class HeldOut:
 # ------------------------------------------------------------------------------ main
 def export(net, mean2, std2, out, meta, dtype="f16"):
     sd = {k: v for k, v in net.state_dict().items()}
-    convert_checkpoint.convert(sd, mean2, std2, out, dtype, meta)
+    convert.convert(sd, mean2, std2, out, dtype, meta)
 
 
 def main():
@@ -491,7 +458,7 @@ def main():
     lo, hi = map(float, a.scale.split(","))
     if a.export:
         ck = torch.load(a.export, map_location="cpu", weights_only=False)
-        net = ref.Net(ref.OFFICIAL)
+        net = Net(OFFICIAL)
         net.load_state_dict(ck["net"])
         export(net, ck["mean2"], ck["std2"], a.out, {"source": "tools/train/train.py checkpoint",
                                                      "steps": str(ck["step"])})
@@ -506,7 +473,7 @@ def main():
     mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
     exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
     st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
-    net = ref.Net(ref.OFFICIAL)
+    net = Net(OFFICIAL)
     disc = Discriminator()
     opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(a.beta1, 0.999))
     d_lr = a.d_lr
@@ -561,17 +528,17 @@ def main():
         g = rng.uniform(lo, hi, a.batch)
         s = rng.uniform(lo, hi, (a.batch, 8))
         xt = torch.from_numpy(x).double()
-        xp = limbs_scale(xt, torch.from_numpy(g), torch.from_numpy(s))
+        xp = scale_limbs_batch(xt, torch.from_numpy(g), torch.from_numpy(s))
         xn = torch.from_numpy(corrupt_batch(x, rng, person, a.noise)).double()
         xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g, a.noise)).double()
         hs_t = torch.from_numpy(hs)
-        z = lambda v: to_learning(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
+        z = lambda v: to_learning_batch(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
         x_cl, xp_cl, x_in, xp_in = z(xt), z(xp), z(xn), z(xpn)
         pair = None
         if W["pair"] > 0:
             ps_, pt_, pg_, phs, pht, pps, ppt = pool.pairs(rng, a.batch)
-            zh = lambda v, h: to_learning(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
-                                          *[t.double() for t in st[2:]]).float()
+            zh = lambda v, h: to_learning_batch(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
+                                                *[t.double() for t in st[2:]]).float()
             pair = (zh(corrupt_batch(ps_, rng, pps, a.noise), phs), zh(corrupt_batch(pt_, rng, ppt, a.noise), pht),
                     zh(pg_, phs))
         net.train()
