@@ -298,10 +298,6 @@ fn bad_arguments_are_errors() {
         Err(Error::SequenceTooShort { min: 22, .. })
     ));
     assert!(matches!(
-        m.check_motion_frames(60),
-        Err(Error::InvalidLength { .. })
-    ));
-    assert!(matches!(
         m.retarget_workspace_len(60, 64),
         Err(Error::InvalidLength { .. })
     ));

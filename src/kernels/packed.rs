@@ -109,34 +109,34 @@ impl Isa {
 /// One microkernel call: see `kernels::x86_64` for the formula.
 pub struct Tile<'a> {
     /// Input `(cin, len)`.
-    pub x: &'a [f32],
-    pub len: usize,
-    pub cin: usize,
+    pub(crate) x: &'a [f32],
+    pub(crate) len: usize,
+    pub(crate) cin: usize,
     /// The output blocks' packed weights `(nblk, taps_total, cin_total, NB)` (in `fmt`;
     /// strides count weights, not slots). Only the first `cin` input channels are read.
-    pub w: &'a [f32],
-    pub fmt: WFormat,
+    pub(crate) w: &'a [f32],
+    pub(crate) fmt: WFormat,
     /// Weights per tap in `w` (`cin_total · NB`), and taps stored per block.
-    pub wstride: usize,
-    pub taps_total: usize,
+    pub(crate) wstride: usize,
+    pub(crate) taps_total: usize,
     /// The taps read: tap `j` weighs with the sum of packed kernel taps `taps[j]` (up to 4,
     /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps; the sums are formed
     /// in registers, so only the `k` kernel taps are stored and streamed. (Reflected border
     /// outputs read single taps, several border rows to a tile: cheaper here than forming
     /// per-row sums.)
-    pub taps: [[u8; 4]; MAX_TAPS],
-    pub ntaps: usize,
+    pub(crate) taps: [[u8; 4]; MAX_TAPS],
+    pub(crate) ntaps: usize,
     /// Input time of each (output row, tap).
-    pub idx: [[u32; MAX_TAPS]; MAX_R],
+    pub(crate) idx: [[u32; MAX_TAPS]; MAX_R],
     /// Valid output rows.
-    pub nr: usize,
+    pub(crate) nr: usize,
     /// Output blocks computed, and floats between consecutive blocks' weights in `w`.
-    pub nblk: usize,
-    pub bstride: usize,
+    pub(crate) nblk: usize,
+    pub(crate) bstride: usize,
     /// The block's 16 biases.
-    pub bias: &'a [f32],
+    pub(crate) bias: &'a [f32],
     /// Leaky ReLU slope applied to the results, if any.
-    pub slope: Option<f32>,
+    pub(crate) slope: Option<f32>,
 }
 
 impl<'a> Tile<'a> {

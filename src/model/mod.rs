@@ -485,7 +485,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// Checks that `frames` suits the motion encoder and decoder (output as long as input).
-    pub fn check_motion_frames(&self, frames: usize) -> Result<usize> {
+    pub(crate) fn check_motion_frames(&self, frames: usize) -> Result<usize> {
         let len = self.code_len(Part::Motion, frames)?;
         let out = self.decoded_len(len)?;
         if out != frames {
@@ -557,7 +557,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// `decode(motion(a), body(b), view(c))` for a batch: `(B, 45, frames_a)`. The three
-    /// inputs are `(B, 30, frames_·)`; `frames_a` must pass [`Model::check_motion_frames`].
+    /// inputs are `(B, 30, frames_·)`; `frames_a` must be a motion length ([`Model::motion_frames_at_least`]).
     #[allow(clippy::too_many_arguments)]
     pub fn cross3d(
         &self,
@@ -642,7 +642,7 @@ fn item(x: &[f32], frames: usize, i: usize) -> &[f32] {
 }
 
 /// `(45, T)` → `(30, T)`: keep columns horizontal and vertical of each row.
-pub fn drop_depth(x3: &[f32], frames: usize, out: &mut [f32]) {
+pub(crate) fn drop_depth(x3: &[f32], frames: usize, out: &mut [f32]) {
     for r in 0..JOINTS {
         for (c, src) in [(0, 0), (1, 2)] {
             out[(2 * r + c) * frames..][..frames]

@@ -130,9 +130,10 @@ fn mul(a: usize, b: usize) -> Result<usize> {
 }
 
 impl<S: AsRef<[f32]>> Model<S> {
-    /// Plans a retarget: motion of `frames` (a length [`Model::check_motion_frames`]
-    /// accepts), the view and body codes encoded from inputs of their lengths or given,
-    /// `group` items through each layer together.
+    /// Plans a retarget: motion of `frames` (a length the motion encoder and decoder map
+    /// onto itself: [`Model::motion_frames_at_least`]), the view and body codes encoded from
+    /// inputs of their lengths or given, `group` items through each layer together. Every
+    /// length is checked here, once.
     pub fn retarget_plan(
         &self,
         frames: usize,

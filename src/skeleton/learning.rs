@@ -1,0 +1,176 @@
+//! The learning space the network reads (SPEC.md): pixels to normalised rows, and back.
+
+use super::*;
+
+/// The dataset statistics of the learning space: `(15, 3)` each, rows in learning-space
+/// order, columns horizontal, depth, vertical.
+#[derive(Clone, Copy, Debug)]
+pub struct Stats<'a> {
+    pub mean: &'a [f32],
+    pub std: &'a [f32],
+}
+
+impl Stats<'_> {
+    #[inline]
+    fn get(&self, row: usize, col: usize) -> (f64, f64) {
+        (
+            f64::from(self.mean[row * 3 + col]),
+            f64::from(self.std[row * 3 + col]),
+        )
+    }
+}
+
+/// Statistics column of coordinate `c` of a `dims`-D sequence (2D uses columns 0 and 2).
+#[inline]
+fn stat_col(dims: usize, c: usize) -> usize {
+    if dims == 2 {
+        2 * c
+    } else {
+        c
+    }
+}
+
+/// Smallest and largest frame height accepted, in pixels: every real frame (a thumbnail to
+/// a gigapixel scan) fits, and the scale `512 / height` keeps every intermediate finite in
+/// `f32` for joints inside a frame of that size.
+pub const FRAME_HEIGHT_RANGE: (f64, f64) = (1.0, 1.0e6);
+
+/// The official frame scale: `512 / frame_height` (`pad_to_height` in the official code).
+/// Heights outside [`FRAME_HEIGHT_RANGE`] are refused.
+pub fn unit_for_height(height: f64) -> Result<f64> {
+    let (lo, hi) = FRAME_HEIGHT_RANGE;
+    if !(height.is_finite() && (lo..=hi).contains(&height)) {
+        return Err(Error::InvalidArgument(
+            "frame height must be finite and within 1 to 1e6 pixels",
+        ));
+    }
+    Ok(512.0 / height)
+}
+
+/// Raw `(15, 2, T)` pixels → 2D learning space `(30, T)`, returning the hip position of
+/// frame 0 (in scaled units), which [`postprocess`] needs. `unit` is the frame scale
+/// ([`unit_for_height`]). Neck and mid-hip are recomputed from shoulders and hips, as
+/// the official `preprocess_test` does.
+pub fn preprocess(
+    raw: &[f32],
+    frames: usize,
+    unit: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<[f64; 2]> {
+    preprocess_prefix(raw, frames, frames, unit, stats, out)
+}
+
+/// [`preprocess`] of the first `frames` of a raw sequence `(15, 2, raw_frames)`.
+pub fn preprocess_prefix(
+    raw: &[f32],
+    raw_frames: usize,
+    frames: usize,
+    unit: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<[f64; 2]> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    if frames > raw_frames {
+        return Err(Error::InvalidArgument("prefix longer than the sequence"));
+    }
+    check_len(
+        raw.len(),
+        elems(&[JOINTS, 2, raw_frames])?,
+        "raw sequence must be (15, 2, frames)",
+    )?;
+    check_len(
+        out.len(),
+        LEARN_2D * frames,
+        "learning-space output must be (30, frames)",
+    )?;
+    check_finite(raw, "raw sequence")?;
+    if !(unit.is_finite() && unit > 0.0) {
+        return Err(Error::InvalidArgument("unit must be positive and finite"));
+    }
+    let t_n = frames;
+    let at = |j: usize, c: usize, t: usize| f64::from(raw[(j * 2 + c) * raw_frames + t]) * unit;
+    let hip = |c: usize, t: usize| (at(9, c, t) + at(12, c, t)) / 2.0;
+    let joint = |j: usize, c: usize, t: usize| match j {
+        1 => (at(2, c, t) + at(5, c, t)) / 2.0,
+        HIP => hip(c, t),
+        _ => at(j, c, t),
+    };
+    for t in 0..frames {
+        for c in 0..2 {
+            let h = hip(c, t);
+            for r in 0..JOINTS {
+                let v = if r == JOINTS - 1 {
+                    if t == 0 {
+                        0.0
+                    } else {
+                        h - hip(c, t - 1)
+                    }
+                } else {
+                    joint(row_joint(r), c, t) - h
+                };
+                let (m, s) = stats.get(r, stat_col(2, c));
+                out[(2 * r + c) * t_n + t] = ((v - m) / s) as f32;
+            }
+        }
+    }
+    Ok([hip(0, 0), hip(1, 0)])
+}
+
+/// Learning space `(dims·15, T)` → joints `(15, dims, T)`: un-normalise, rebuild the hip
+/// track `start + Σ_{i≤t} v[i]` in `f64`, re-insert the hip, then divide by `div`.
+/// `dims` is 2 (channels `2·row + c`) or 3 (`3·row + c`, the network output). With
+/// `start = 0` and `dims = 3` this is the official `restore_world_space`.
+pub fn postprocess(
+    learn: &[f32],
+    dims: usize,
+    frames: usize,
+    start: [f64; 3],
+    div: f64,
+    stats: Stats<'_>,
+    out: &mut [f32],
+) -> Result<()> {
+    if dims != 2 && dims != 3 {
+        return Err(Error::InvalidArgument("dims must be 2 or 3"));
+    }
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_len(
+        learn.len(),
+        elems(&[dims, JOINTS, frames])?,
+        "learning-space input must be (15*dims, frames)",
+    )?;
+    check_finite(learn, "learning-space input")?;
+    if !start[..dims].iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite("start"));
+    }
+    check_len(
+        out.len(),
+        elems(&[dims, JOINTS, frames])?,
+        "joint output must be (15, dims, frames)",
+    )?;
+    if !(div.is_finite() && div != 0.0) {
+        return Err(Error::InvalidArgument(
+            "divisor must be finite and non-zero",
+        ));
+    }
+    let value = |r: usize, c: usize, t: usize| {
+        let (m, s) = stats.get(r, stat_col(dims, c));
+        f64::from(learn[(dims * r + c) * frames + t]) * s + m
+    };
+    for c in 0..dims {
+        let mut hip = start[c];
+        for t in 0..frames {
+            hip += value(JOINTS - 1, c, t);
+            out[(HIP * dims + c) * frames + t] = (hip / div) as f32;
+            for r in 0..JOINTS - 1 {
+                let j = row_joint(r);
+                out[(j * dims + c) * frames + t] = ((value(r, c, t) + hip) / div) as f32;
+            }
+        }
+    }
+    Ok(())
+}
