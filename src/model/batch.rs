@@ -8,6 +8,8 @@
 #![forbid(unsafe_code)]
 
 use super::*;
+#[cfg(feature = "std")]
+use plan::Regions;
 
 impl<S: AsRef<[f32]>> Model<S> {
     /// The checks every learning-space retarget makes of its inputs and output: `(batch,

@@ -22,7 +22,7 @@ pub use arch::{Arch, Layer, Net, Part};
 use core::ops::Range;
 use exec::Exec;
 pub use plan::{Code, RetargetPlan};
-use plan::{Input, Regions};
+use plan::Input;
 pub use tasks::{Task, TaskPlan};
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`

@@ -69,6 +69,8 @@ pub(crate) struct Regions<'w> {
     pub dec_in: &'w mut [f32],
     pub dec: &'w mut [f32],
     pub scratch: &'w mut [f32],
+    /// Only the threaded schedule (std) runs the body encoder in its own scratch.
+    #[cfg_attr(not(feature = "std"), allow(dead_code))]
     pub body_scratch: &'w mut [f32],
 }
 
