@@ -408,6 +408,33 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             )
             .unwrap();
             check(&format!("retarget batch {batch}"), n, high_water(&ws));
+            for threads in [1, 2] {
+                let n = m.retarget_threads_workspace_len(64, 40).unwrap();
+                let mut ws = sentinel_ws(n);
+                let (s, t) = (&x[..batch * 1920], &xb[..batch * 1200]);
+                m.retarget_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads)
+                    .unwrap();
+                check(
+                    &format!("threads {threads} batch {batch}"),
+                    n,
+                    high_water(&ws),
+                );
+                let n = m
+                    .retarget_batch_threads_workspace_len(64, 40, threads, 1)
+                    .unwrap();
+                let mut ws = sentinel_ws(n);
+                m.retarget_batch_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads, 1)
+                    .unwrap();
+                // Each thread's slice is exact; the last thread's ends the workspace when
+                // every thread has items.
+                if threads <= batch {
+                    check(
+                        &format!("batch threads {threads} batch {batch}"),
+                        n,
+                        high_water(&ws),
+                    );
+                }
+            }
             for group in 1..=3 {
                 let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
                 let mut ws = sentinel_ws(n);

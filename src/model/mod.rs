@@ -21,8 +21,8 @@ use crate::skeleton::{Stats, JOINTS, LEARN_2D, LEARN_3D};
 pub use arch::{Arch, Layer, Net, Part};
 use core::ops::Range;
 use exec::Exec;
-pub use plan::{Code, RetargetPlan};
 use plan::Input;
+pub use plan::{Code, RetargetPlan};
 pub use tasks::{Task, TaskPlan};
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`
