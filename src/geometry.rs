@@ -146,3 +146,113 @@ mod tests {
         }
     }
 }
+
+/// The chain whose mean length over a clip measures the body in [`joints3d_to_metres`]:
+/// nose–neck–mid-hip, then each leg's hip–knee–ankle (the two legs averaged).
+const HEIGHT_SPINE: [(usize, usize); 2] = [(0, 1), (1, 8)];
+const HEIGHT_LEGS: [(usize, usize); 4] = [(9, 10), (10, 11), (12, 13), (13, 14)];
+
+/// Share of an adult's stature that chain spans (nose at about 0.93 of the stature, ankles
+/// at 0.04, the segments nearly straight when standing).
+pub const CHAIN_PER_STATURE: f64 = 0.9;
+
+/// Rescales 3D joints `(15, 3, T)` (as [`crate::Model::retarget_joints3d`] writes them, y up)
+/// to metres for a person `stature_m` tall: the mean length over the clip of the chain
+/// nose–neck–mid-hip–knee–ankle becomes [`CHAIN_PER_STATURE`]` · stature_m` (segment
+/// lengths, so the pose does not matter). The origin moves to the first frame's mid-hip in x
+/// and z and to the lowest ankle of the clip in y (the floor). Returns the factor applied
+/// (metres per input unit).
+pub fn joints3d_to_metres(
+    x: &[f32],
+    frames: usize,
+    stature_m: f64,
+    out: &mut [f32],
+) -> Result<f64> {
+    crate::skeleton::check_same_shape(x, 3, frames, out)?;
+    check_finite(x, "joints")?;
+    if !(stature_m.is_finite() && stature_m > 0.0) {
+        return Err(Error::InvalidArgument(
+            "stature must be a positive number of metres",
+        ));
+    }
+    let at = |j: usize, c: usize, t: usize| f64::from(x[(j * 3 + c) * frames + t]);
+    let dist = |(a, b): (usize, usize), t: usize| {
+        (0..3)
+            .map(|c| (at(a, c, t) - at(b, c, t)).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let mut chain = 0.0;
+    for t in 0..frames {
+        chain += HEIGHT_SPINE.iter().map(|&p| dist(p, t)).sum::<f64>()
+            + 0.5 * HEIGHT_LEGS.iter().map(|&p| dist(p, t)).sum::<f64>();
+    }
+    let chain = chain / frames as f64;
+    if !(chain.is_finite() && chain > 0.0) {
+        return Err(Error::InvalidArgument("the body has no extent to scale"));
+    }
+    let k = CHAIN_PER_STATURE * stature_m / chain;
+    let floor = (0..frames)
+        .flat_map(|t| [at(11, 1, t), at(14, 1, t)])
+        .fold(f64::INFINITY, f64::min);
+    let origin = [at(8, 0, 0), floor, at(8, 2, 0)];
+    for j in 0..15 {
+        for (c, o) in origin.iter().enumerate() {
+            for t in 0..frames {
+                out[(j * 3 + c) * frames + t] = ((at(j, c, t) - o) * k) as f32;
+            }
+        }
+    }
+    Ok(k)
+}
+
+#[cfg(test)]
+mod metres_tests {
+    use super::*;
+
+    /// A standing body whose chain is 90 units: at stature 1.8 m every unit is 1.8 cm, the
+    /// floor is the ankles and the first mid-hip is the origin in x and z.
+    #[test]
+    fn joints3d_to_metres_scales_to_the_stature() {
+        // (x, y up, z) of the 15 joints, nose 10 above the neck, neck 30 above the
+        // mid-hip, thigh and shin 25 each (chain 10 + 30 + 50 = 90).
+        let pose: [[f32; 3]; 15] = [
+            [0.0, 140.0, 0.0],
+            [0.0, 130.0, 0.0],
+            [-20.0, 130.0, 0.0],
+            [-40.0, 130.0, 0.0],
+            [-60.0, 130.0, 0.0],
+            [20.0, 130.0, 0.0],
+            [40.0, 130.0, 0.0],
+            [60.0, 130.0, 0.0],
+            [0.0, 100.0, 0.0],
+            [-10.0, 100.0, 0.0],
+            [-10.0, 75.0, 0.0],
+            [-10.0, 50.0, 0.0],
+            [10.0, 100.0, 0.0],
+            [10.0, 75.0, 0.0],
+            [10.0, 50.0, 0.0],
+        ];
+        let frames = 2;
+        let mut x = [0f32; 90];
+        for (j, p) in pose.iter().enumerate() {
+            for c in 0..3 {
+                for t in 0..frames {
+                    x[(j * 3 + c) * frames + t] = p[c] + t as f32;
+                }
+            }
+        }
+        let mut out = [0f32; 90];
+        let k = joints3d_to_metres(&x, frames, 1.8, &mut out).unwrap();
+        assert!((k - 0.018).abs() < 1e-12);
+        // Mid-hip at frame 0: x, z origin; ankles at frame 0 on the floor; frame 1 moved
+        // by one unit in each axis.
+        assert!(out[(8 * 3) * frames].abs() < 1e-6 && out[(8 * 3 + 2) * frames].abs() < 1e-6);
+        assert!(out[(11 * 3 + 1) * frames].abs() < 1e-6);
+        assert!((out[(3 + 1) * frames] - 80.0 * 0.018).abs() < 1e-5);
+        assert!((out[(8 * 3) * frames + 1] - 0.018).abs() < 1e-6);
+        assert!(joints3d_to_metres(&x, frames, 0.0, &mut out).is_err());
+        assert!(joints3d_to_metres(&x, frames, f64::NAN, &mut out).is_err());
+        assert!(joints3d_to_metres(&x[..60], frames, 1.8, &mut out).is_err());
+    }
+}

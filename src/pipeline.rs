@@ -89,6 +89,25 @@ pub struct TargetInfo {
     pub hip0: [f64; 2],
 }
 
+/// What a pixel-pipeline run writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Output {
+    /// `(15, 2, n)` joints in the frame's pixel axes (y down), seen from `opts.angles`.
+    Pixels,
+    /// `(15, 3, n)` joints of the decoder's 3D reading: right-handed, y up (see
+    /// [`Model::retarget_joints3d`]).
+    Joints3d,
+}
+
+impl Output {
+    fn dims(self) -> usize {
+        match self {
+            Output::Pixels => 2,
+            Output::Joints3d => 3,
+        }
+    }
+}
+
 /// `(1 - alpha)·a + alpha·b`, element by element: a point between two codes (body or view)
 /// of the same model, for [`Model::retarget_pixels_codes`]. `alpha` outside [0, 1]
 /// extrapolates.
@@ -207,6 +226,15 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Workspace of [`Model::retarget_pixels_with`] for a source of `ts` frames.
     pub fn source_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
+        self.source_len(ts, opts, Output::Pixels)
+    }
+
+    /// Workspace of [`Model::retarget_joints3d_with`] for a source of `ts` frames.
+    pub fn source_joints3d_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
+        self.source_len(ts, opts, Output::Joints3d)
+    }
+
+    fn source_len(&self, ts: usize, opts: &Options, kind: Output) -> Result<usize> {
         if ts == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
@@ -215,20 +243,34 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.motion_frames_at_least(ts)?,
             ts.max(self.arch().view.min_frames()),
         );
-        let view = if opts.angles.is_some() {
-            2 * LEARN_3D * ts
-        } else {
-            0
-        };
         let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1, false)?;
-        Ok(LEARN_2D * (tm + tv) + view + net.workspace_len())
+        Ok(LEARN_2D * (tm + tv) + Self::post_len(ts, opts, kind) + net.workspace_len())
+    }
+
+    /// Postprocessing scratch: the novel view's 3D learning rows and world joints, or the
+    /// 3D output's learning rows.
+    fn post_len(n: usize, opts: &Options, kind: Output) -> usize {
+        match (kind, opts.angles) {
+            (Output::Joints3d, _) => LEARN_3D * n,
+            (Output::Pixels, Some(_)) => 2 * LEARN_3D * n,
+            (Output::Pixels, None) => 0,
+        }
     }
 
     /// Workspace (`f32`s) of [`Model::retarget_pixels`].
     pub fn pipeline_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
+        self.pipeline_len(ts, tt, opts, Output::Pixels)
+    }
+
+    /// Workspace (`f32`s) of [`Model::retarget_joints3d`].
+    pub fn joints3d_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
+        self.pipeline_len(ts, tt, opts, Output::Joints3d)
+    }
+
+    fn pipeline_len(&self, ts: usize, tt: usize, opts: &Options, kind: Output) -> Result<usize> {
         let p = self.plan(ts, tt, opts)?;
         let target = self.target_workspace_len(p.target)?;
-        let source = self.source_workspace_len(p.source, opts)?;
+        let source = self.source_len(p.source, opts, kind)?;
         Ok(self.code_channels(Part::Body) + target.max(source))
     }
 
@@ -247,8 +289,44 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
+        self.pixels_run(source, ts, target, tt, opts, Output::Pixels, out, ws)
+    }
+
+    /// [`Model::retarget_pixels`] returning the decoder's 3D joints `(15, 3, plan.source)`
+    /// instead of their projection, for an engine to animate a 3D character. The frame is
+    /// right-handed with y up: x is the image's x, y the negated image y, z the network's
+    /// depth negated (towards the camera); units as `opts.units` (the hip track, x and y, is
+    /// the 2D result's, negated in y; with [`Units::Target`] depth is in target pixels from
+    /// the first hip). `opts.angles` is refused (turn the joints instead:
+    /// [`crate::geometry`]). [`crate::geometry::joints3d_to_metres`] rescales to metres.
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget_joints3d(
+        &self,
+        source: &[f32],
+        ts: usize,
+        target: &[f32],
+        tt: usize,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        self.pixels_run(source, ts, target, tt, opts, Output::Joints3d, out, ws)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn pixels_run(
+        &self,
+        source: &[f32],
+        ts: usize,
+        target: &[f32],
+        tt: usize,
+        opts: &Options,
+        kind: Output,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
         let p = self.plan(ts, tt, opts)?;
-        check_ws(ws, self.pipeline_workspace_len(ts, tt, opts)?)?;
+        check_ws(ws, self.pipeline_len(ts, tt, opts, kind)?)?;
         check_len(
             source.len(),
             JOINTS * 2 * ts,
@@ -257,7 +335,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
         let info =
             self.encode_target_prefix(target, tt, p.target, opts.target_height, body, rest)?;
-        self.retarget_prefix(source, ts, p.source, body, None, &info, opts, out, rest)
+        self.retarget_prefix(
+            source, ts, p.source, body, None, &info, opts, kind, out, rest,
+        )
     }
 
     /// Retargets `source` `(15, 2, ts)` onto a target encoded by [`Model::encode_target`]
@@ -275,7 +355,43 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        self.retarget_onto(source, ts, body, None, target, opts, out, ws)
+        self.retarget_onto(
+            source,
+            ts,
+            body,
+            None,
+            target,
+            opts,
+            Output::Pixels,
+            out,
+            ws,
+        )
+    }
+
+    /// [`Model::retarget_pixels_with`] returning 3D joints `(15, 3, ts)`, as
+    /// [`Model::retarget_joints3d`] does.
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget_joints3d_with(
+        &self,
+        source: &[f32],
+        ts: usize,
+        body: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        self.retarget_onto(
+            source,
+            ts,
+            body,
+            None,
+            target,
+            opts,
+            Output::Joints3d,
+            out,
+            ws,
+        )
     }
 
     /// [`Model::retarget_pixels_with`] with a given view code too (`code_channels(View)`
@@ -293,7 +409,17 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        self.retarget_onto(source, ts, body, Some(view), target, opts, out, ws)
+        self.retarget_onto(
+            source,
+            ts,
+            body,
+            Some(view),
+            target,
+            opts,
+            Output::Pixels,
+            out,
+            ws,
+        )
     }
 
     /// The checks every run onto given codes makes: the body code (and the view code, if
@@ -338,6 +464,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: Option<&[f32]>,
         target: &TargetInfo,
         opts: &Options,
+        kind: Output,
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
@@ -347,7 +474,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             ));
         }
         self.check_codes(body, view, target)?;
-        self.retarget_prefix(source, ts, ts, body, view, target, opts, out, ws)
+        self.retarget_prefix(source, ts, ts, body, view, target, opts, kind, out, ws)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -360,10 +487,16 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: Option<&[f32]>,
         target: &TargetInfo,
         opts: &Options,
+        kind: Output,
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        check_ws(ws, self.source_workspace_len(n, opts)?)?;
+        if kind == Output::Joints3d && opts.angles.is_some() {
+            return Err(Error::InvalidArgument(
+                "3D joints have no view: leave angles unset and turn the joints",
+            ));
+        }
+        check_ws(ws, self.source_len(n, opts, kind)?)?;
         check_len(
             source.len(),
             JOINTS * 2 * raw_frames,
@@ -371,8 +504,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         )?;
         check_len(
             out.len(),
-            JOINTS * 2 * n,
-            "output must be (15, 2, source frames)",
+            JOINTS * kind.dims() * n,
+            "output must be (15, dims, source frames)",
         )?;
         let su = unit_for_height(opts.source_height)?;
         if let Some(a) = opts.angles {
@@ -389,11 +522,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
         let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
-        let (view_ws, rest) = rest.split_at_mut(if opts.angles.is_some() {
-            2 * LEARN_3D * n
-        } else {
-            0
-        });
+        let (view_ws, rest) = rest.split_at_mut(Self::post_len(n, opts, kind));
         let view_code = match view {
             Some(_) => Code::Given,
             None => Code::Encode(tv),
@@ -418,6 +547,33 @@ impl<S: AsRef<[f32]>> Model<S> {
                 row.copy_from_slice(&dec[r * tm..][..n]);
             }
         };
+        if kind == Output::Joints3d {
+            let learn = &mut view_ws[..LEARN_3D * n];
+            crop(learn, LEARN_3D, dec);
+            // Columns x, depth, vertical; the hip's x and vertical tracks are the 2D ones.
+            postprocess(learn, 3, n, [start[0], 0.0, start[1]], 1.0, stats, out)?;
+            match opts.units {
+                Units::Official => {}
+                Units::Source => out
+                    .iter_mut()
+                    .for_each(|v| *v = (f64::from(*v) / su) as f32),
+                Units::Target => {
+                    for (c, anchor) in [(0, target.hip0[0]), (1, 0.0), (2, target.hip0[1])] {
+                        let hip0 = f64::from(out[(HIP * 3 + c) * n]);
+                        map_coord(out, 3, n, c, |v| (v - hip0) / target.unit + anchor);
+                    }
+                }
+            }
+            // (x, depth, y down) → right-handed, y up: (x, −y, −depth).
+            for j in 0..JOINTS {
+                let (d, v) = out[(j * 3 + 1) * n..(j * 3 + 3) * n].split_at_mut(n);
+                for (dz, vy) in d.iter_mut().zip(v.iter_mut()) {
+                    (*dz, *vy) = (-*vy, -*dz);
+                }
+            }
+            check_finite(out, "output (inputs too large for f32 at this frame scale)")?;
+            return Ok(n);
+        }
         match opts.angles {
             None => {
                 let full = &mut src_m[..LEARN_2D * tm];
@@ -439,7 +595,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 let want = [start[0] + v0(0), start[1] + v0(2)];
                 for (c, w) in want.iter().enumerate() {
                     let shift = w - f64::from(out[(HIP * 2 + c) * n]);
-                    map_coord(out, n, c, |v| v + shift);
+                    map_coord(out, 2, n, c, |v| v + shift);
                 }
             }
         }
@@ -453,7 +609,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 for c in 0..2 {
                     let hip0 = f64::from(out[(HIP * 2 + c) * n]);
                     let anchor = target.hip0[c];
-                    map_coord(out, n, c, |v| (v - hip0) / target.unit + anchor);
+                    map_coord(out, 2, n, c, |v| (v - hip0) / target.unit + anchor);
                 }
             }
         }
@@ -464,10 +620,10 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 }
 
-/// Applies `f` (in `f64`) to coordinate `c` of every joint of a `(15, 2, n)` sequence.
-fn map_coord(x: &mut [f32], n: usize, c: usize, f: impl Fn(f64) -> f64) {
+/// Applies `f` (in `f64`) to coordinate `c` of every joint of a `(15, dims, n)` sequence.
+fn map_coord(x: &mut [f32], dims: usize, n: usize, c: usize, f: impl Fn(f64) -> f64) {
     for j in 0..JOINTS {
-        for v in &mut x[(j * 2 + c) * n..][..n] {
+        for v in &mut x[(j * dims + c) * n..][..n] {
             *v = f(f64::from(*v)) as f32;
         }
     }

@@ -214,6 +214,89 @@ fn pixel_pipeline_matches_pytorch_for_every_length_unit_and_view() {
     );
 }
 
+/// The decoder's 3D joints through the pixel pipeline (`retarget_joints3d`, one-shot and
+/// onto an encoded target) against PyTorch, for every length and unit case; their x and −y
+/// are the 2D result.
+#[test]
+fn joints3d_match_pytorch_for_every_length_and_unit() {
+    let mut checked = 0;
+    for name in MODELS {
+        let c = Cases::new(name);
+        for (label, m) in models_per_isa(name) {
+            let name = label.as_str();
+            for key in [
+                "eq64",
+                "eq24",
+                "eq120",
+                "neq_official",
+                "neq",
+                "short",
+                "one",
+                "long",
+                "units_source",
+                "units_target",
+            ] {
+                if !c.has(&format!("p_{key}_out3d")) {
+                    continue;
+                }
+                let src = c.get(&format!("p_{key}_src"));
+                let tgt = c.get(&format!("p_{key}_tgt"));
+                let want = c.get(&format!("p_{key}_out3d"));
+                let want2 = c.get(&format!("p_{key}_out"));
+                let opts = options(&c.get(&format!("p_{key}_opts")));
+                let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+                let mut ws = vec![0.0; m.joints3d_workspace_len(ts, tt, &opts).unwrap()];
+                let mut out = vec![0.0; want.len()];
+                let n = m
+                    .retarget_joints3d(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
+                    .unwrap();
+                assert_eq!(n * 45, want.len(), "{name} {key}: frames");
+                assert_close(&out, &want, 1e-2, &format!("{name} joints3d {key}"));
+                for j in 0..15 {
+                    for (c2, sign) in [(0, 1.0), (1, -1.0)] {
+                        for t in 0..n {
+                            let (a, b) = (
+                                out[(j * 3 + c2) * n + t] * sign,
+                                want2[(j * 2 + c2) * n + t],
+                            );
+                            assert!(
+                                (a - b).abs() <= 1e-3 * (1.0 + b.abs()),
+                                "{name} {key}: 3D vs 2D"
+                            );
+                        }
+                    }
+                }
+                if !opts.official_length {
+                    let mut body = vec![0.0; m.code_channels(transmomo::Part::Body)];
+                    let mut tws = vec![0.0; m.target_workspace_len(tt).unwrap()];
+                    let info = m
+                        .encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
+                        .unwrap();
+                    let mut sws = vec![0.0; m.source_joints3d_workspace_len(ts, &opts).unwrap()];
+                    let mut again = vec![0.0; want.len()];
+                    m.retarget_joints3d_with(&src, ts, &body, &info, &opts, &mut again, &mut sws)
+                        .unwrap();
+                    assert!(again == out, "{name} {key}: encoded target differs");
+                }
+                checked += 1;
+            }
+            let opts = transmomo::pipeline::Options {
+                angles: Some([0.1, 0.0, 0.2]),
+                ..Default::default()
+            };
+            let src = c.get("p_eq64_src");
+            let mut ws = vec![0.0; m.joints3d_workspace_len(64, 64, &opts).unwrap()];
+            let r =
+                m.retarget_joints3d(&src, 64, &src, 64, &opts, &mut vec![0.0; 45 * 64], &mut ws);
+            assert!(r.is_err(), "angles with 3D joints are refused");
+        }
+    }
+    assert_eq!(
+        checked,
+        (10 + 10 + 3) * transmomo::kernels::Isa::available().count()
+    );
+}
+
 #[test]
 fn preprocessing_and_limb_scaling_match_numpy() {
     for name in ["official_f16", "small_f32"] {

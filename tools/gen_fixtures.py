@@ -210,6 +210,8 @@ def cases(net, cfg, mean, std, rng, full):
                 int(kw.get("official_length", False)), int("angles" in kw)] + list(kw.get("angles", (0, 0, 0)))
         c[f"p_{key}_opts"] = f32(np.array(opts, dtype=np.float64))
         c[f"p_{key}_out"] = f32(pipeline(net, cfg, mean, std, src, tgt, hs, ht, **kw))
+        if "angles" not in kw:
+            c[f"p_{key}_out3d"] = f32(pipeline(net, cfg, mean, std, src, tgt, hs, ht, joints3d=True, **kw))
 
     # Preprocessing, limb scaling and the limb-normalisation baseline.
     raw = synth_sequence(rng, 30, 720, 1280)

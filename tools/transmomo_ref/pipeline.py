@@ -19,9 +19,12 @@ def mirror(x, n):
     return x[:, idx]
 
 
-def pipeline(net, cfg, mean, std, src, tgt, hs, ht, units="official", angles=None, official_length=False):
+def pipeline(net, cfg, mean, std, src, tgt, hs, ht, units="official", angles=None, official_length=False,
+             joints3d=False):
     """Source (15, 2, Ts) in a frame hs high retargeted onto the body of target (15, 2, Tt)
-    (frame ht high) -> (15, 2, Ts) float32 pixels."""
+    (frame ht high) -> (15, 2, Ts) float32 pixels; with `joints3d`, the decoder's 3D joints
+    (15, 3, Ts) instead: the hip track of the 2D result, right-handed with y up
+    (x, -image y, -depth), in the same units (depth from the first hip in target units)."""
     ts, tt = src.shape[-1], tgt.shape[-1]
     if official_length:
         ts = tt = 8 * (min(ts, tt, 120) // 8)
@@ -34,6 +37,14 @@ def pipeline(net, cfg, mean, std, src, tgt, hs, ht, units="official", angles=Non
     f = lambda a: torch.from_numpy(a[None]).float()  # noqa: E731
     with torch.no_grad():
         dec = net.cross3d(f(mirror(ls, tm)), f(mirror(lt, tb)), f(mirror(ls, tv)))[0].numpy()[:, :ts]
+    if joints3d:
+        assert angles is None
+        w = from_learning(dec, 3, np.array([start[0], 0.0, start[1]]), mean, std)  # x, depth, vertical
+        if units == "source":
+            w = w / su
+        elif units == "target":
+            w = (w - w[8:9, :, :1]) / tu + (np.array([tstart[0], 0.0, tstart[1]]) / tu)[None, :, None]
+        return np.stack([w[:, 0], -w[:, 2], -w[:, 1]], 1).astype(np.float32)
     if angles is None:
         d2 = dec.reshape(J, 3, ts)[:, [0, 2]].reshape(30, ts)
         out = from_learning(d2, 2, start, mean, std)
