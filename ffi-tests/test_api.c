@@ -283,6 +283,32 @@ static void test_numbers(const char *name) {
     snprintf(what, sizeof what, "%s pipeline %s", name, PIPELINE_KEYS[k]);
     tt_close(what, out, want, nw, 1e-2);
     free(ws);
+    snprintf(ko, sizeof ko, "p_%s_out3d", PIPELINE_KEYS[k]);
+    if (!opt.use_angles) { /* 3D joints: every case without a novel view */
+      size_t n3;
+      float *want3 = get(&c, ko, &n3);
+      tt_check(RUN(tm_joints3d_workspace_size(m, ns / 30, nt / 30, &opt, &ws_size)) == TM_OK, "joints3d size");
+      ws = ws_alloc(ws_size);
+      frames = 0;
+      tt_check(RUN(tm_retarget_joints3d(m, src, ns / 30, tgt, nt / 30, &opt, out, n3, ws, ws_size, &frames)) ==
+                       TM_OK &&
+                   frames * 45 == n3,
+               "retarget_joints3d");
+      snprintf(what, sizeof what, "%s joints3d %s", name, PIPELINE_KEYS[k]);
+      tt_close(what, out, want3, n3, 1e-2);
+      tt_check(tm_retarget_joints3d(m, src, ns / 30, tgt, nt / 30, &opt, out, n3 - 1, ws, ws_size, NULL) ==
+                   TM_BUFFER_TOO_SMALL,
+               "joints3d output too small");
+      free(ws);
+      free(want3);
+    } else {
+      tm_joints3d_workspace_size(m, ns / 30, nt / 30, &opt, &ws_size);
+      ws = ws_alloc(ws_size);
+      tt_check(tm_retarget_joints3d(m, src, ns / 30, tgt, nt / 30, &opt, out, 45 * 200, ws, ws_size, NULL) ==
+                   TM_INVALID_ARGUMENT,
+               "joints3d refuses angles");
+      free(ws);
+    }
     free(src);
     free(tgt);
     free(want);
@@ -695,6 +721,44 @@ static void test_target_reuse(void) {
     free(ws);
     free(a);
     free(b);
+    free(src);
+  }
+  { /* 3D joints onto the encoded target: tm_retarget_joints3d()'s numbers; to metres */
+    size_t n3, sz2;
+    float *j3, *j3b, *metres;
+    double scale = 0;
+    src = get(&c, "p_neq_src", &n);
+    n3 = 45 * (n / 30);
+    j3 = (float *)malloc(sizeof(float) * n3);
+    j3b = (float *)malloc(sizeof(float) * n3);
+    metres = (float *)malloc(sizeof(float) * n3);
+    tm_options_default(&opt);
+    opt.source_height = 720;
+    opt.units = TM_UNITS_TARGET;
+    tt_check(RUN(tm_source_joints3d_workspace_size(m, n / 30, &opt, &ws_size)) == TM_OK, "source joints3d size");
+    ws = ws_alloc(ws_size);
+    tt_check(RUN(tm_target_retarget_joints3d(m, t, src, n / 30, &opt, j3, n3, ws, ws_size, &frames)) == TM_OK &&
+                 frames == n / 30,
+             "target_retarget_joints3d");
+    free(ws);
+    opt.target_height = 1080;
+    tm_joints3d_workspace_size(m, n / 30, nt / 30, &opt, &sz2);
+    ws = ws_alloc(sz2);
+    tt_check(RUN(tm_retarget_joints3d(m, src, n / 30, tgt, nt / 30, &opt, j3b, n3, ws, sz2, NULL)) == TM_OK,
+             "joints3d one-shot");
+    tt_check(memcmp(j3, j3b, sizeof(float) * n3) == 0, "joints3d: encoded target gives identical numbers");
+    free(ws);
+    tt_check(RUN(tm_joints3d_to_metres(j3, n / 30, 1.75, metres, n3, &scale)) == TM_OK && scale > 0, "to metres");
+    tt_check(fabs(metres[(8 * 3) * (n / 30)]) < 1e-5 && fabs(metres[(8 * 3 + 2) * (n / 30)]) < 1e-5,
+             "metres: first mid-hip is the origin in x and z");
+    tt_check(tm_joints3d_to_metres(j3, n / 30, -1.0, metres, n3, NULL) == TM_INVALID_ARGUMENT, "metres: bad stature");
+    tt_check(tm_joints3d_to_metres(NULL, n / 30, 1.75, metres, n3, NULL) == TM_NULL_PARAMETER, "metres: null");
+    tt_check(tm_joints3d_to_metres(j3, n / 30, 1.75, metres, n3 - 1, NULL) == TM_BUFFER_TOO_SMALL,
+             "metres: short output");
+    tt_check(tm_joints3d_to_metres(j3, 0, 1.75, metres, n3, NULL) == TM_SEQUENCE_TOO_SHORT, "metres: 0 frames");
+    free(j3);
+    free(j3b);
+    free(metres);
     free(src);
   }
   /* and against PyTorch for the equal-length case */

@@ -78,6 +78,13 @@ void test_pipeline(const std::string &name) {
     std::vector<float> want = c.get(p + "_out");
     tt_check(out.size() == want.size(), "output size");
     tt_close((name + " pipeline " + k).c_str(), out.data(), want.data(), want.size(), 1e-2);
+    if (c.has(p + "_out3d")) {
+      std::vector<float> j3 =
+          m.retarget_joints3d(c.get(p + "_src"), c.get(p + "_tgt"), options_from(c.get(p + "_opts")), ws);
+      std::vector<float> want3 = c.get(p + "_out3d");
+      tt_check(j3.size() == want3.size(), "joints3d size");
+      tt_close((name + " joints3d " + k).c_str(), j3.data(), want3.data(), want3.size(), 1e-2);
+    }
   }
 }
 
@@ -94,6 +101,9 @@ void test_target_and_errors() {
   tt_close("target reuse vs PyTorch", a.data(), want.data(), want.size(), 1e-2);
   std::vector<float> b = m.retarget_pixels(c.get("p_eq64_src"), c.get("p_eq64_tgt"), o, ws);
   tt_check(a == b, "target reuse identical to the one-shot call");
+  tt_check(t.retarget_joints3d(c.get("p_eq64_src"), o, ws) ==
+               m.retarget_joints3d(c.get("p_eq64_src"), c.get("p_eq64_tgt"), o, ws),
+           "3D joints: target reuse identical to the one-shot call");
   tt_check(m.info().body_channels == 256, "info");
   tt_check(std::string(m.isa()).size() > 0, "isa");
 

@@ -452,6 +452,17 @@ tm_status tm_pipeline_output_frames(const struct tm_model *model,
                                     const struct tm_options *options,
                                     size_t *frames_out);
 
+// tm_joints3d_workspace_size() :
+// Bytes of workspace tm_retarget_joints3d() needs. `options` may be NULL (defaults).
+// @return as tm_pipeline_workspace_size().
+//
+// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+tm_status tm_joints3d_workspace_size(const struct tm_model *model,
+                                     size_t frames_src,
+                                     size_t frames_tgt,
+                                     const struct tm_options *options,
+                                     size_t *bytes_out);
+
 // tm_target_workspace_size() :
 // Bytes of workspace tm_target_new() needs for a target of `frames` frames.
 // @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
@@ -470,6 +481,16 @@ tm_status tm_source_workspace_size(const struct tm_model *model,
                                    size_t frames,
                                    const struct tm_options *options,
                                    size_t *bytes_out);
+
+// tm_source_joints3d_workspace_size() :
+// Bytes of workspace tm_target_retarget_joints3d() needs for a source of `frames` frames.
+// @return as tm_source_workspace_size().
+//
+// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+tm_status tm_source_joints3d_workspace_size(const struct tm_model *model,
+                                            size_t frames,
+                                            const struct tm_options *options,
+                                            size_t *bytes_out);
 
 // tm_target_new() :
 // Encodes a target performer once, for any number of tm_target_retarget() calls (the
@@ -677,6 +698,30 @@ tm_status tm_retarget_pixels(const struct tm_model *model,
                              size_t workspace_size,
                              size_t *frames_out);
 
+// tm_retarget_joints3d() :
+// tm_retarget_pixels() returning the decoder's 3D joints `(15, 3, frames)` instead of their
+// projection, for a 3D character: right-handed, y up (x is the image's x, y the negated
+// image y, z towards the camera), in `options->units`; the hip's x and y tracks are
+// tm_retarget_pixels()'s (y negated). `options->use_angles` must be 0 (TM_INVALID_ARGUMENT:
+// turn the joints instead). tm_joints3d_to_metres() rescales to metres.
+// @param workspace   tm_joints3d_workspace_size() bytes.
+// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
+// @return as tm_retarget_pixels().
+//
+// Pointers: `out` writable for `out_len` floats (at least `45*frames`); others as
+// tm_retarget_pixels().
+tm_status tm_retarget_joints3d(const struct tm_model *model,
+                               const float *src,
+                               size_t frames_src,
+                               const float *tgt,
+                               size_t frames_tgt,
+                               const struct tm_options *options,
+                               float *out,
+                               size_t out_len,
+                               void *workspace,
+                               size_t workspace_size,
+                               size_t *frames_out);
+
 // tm_track_workspace_size() :
 // Bytes of workspace tm_retarget_tracks() needs: tm_pipeline_workspace_size() plus room
 // for the cleaned copies of both tracks.
@@ -760,6 +805,42 @@ tm_status tm_target_retarget_view(const struct tm_model *model,
                                   void *workspace,
                                   size_t workspace_size,
                                   size_t *frames_out);
+
+// tm_target_retarget_joints3d() :
+// tm_target_retarget() returning 3D joints `(15, 3, frames_src)` as tm_retarget_joints3d()
+// does (the same numbers as tm_retarget_joints3d() with that target).
+// @param workspace tm_source_joints3d_workspace_size(frames_src, options) bytes.
+// @return as tm_target_retarget().
+//
+// Pointers: `out` writable for `out_len` floats (at least `45*frames_src`); others as
+// tm_target_retarget().
+tm_status tm_target_retarget_joints3d(const struct tm_model *model,
+                                      const struct tm_target *target,
+                                      const float *src,
+                                      size_t frames_src,
+                                      const struct tm_options *options,
+                                      float *out,
+                                      size_t out_len,
+                                      void *workspace,
+                                      size_t workspace_size,
+                                      size_t *frames_out);
+
+// tm_joints3d_to_metres() :
+// Rescales 3D joints `(15, 3, frames)` (tm_retarget_joints3d()) to metres for a person
+// `stature_m` tall: the clip's mean length of the chain nose-neck-mid-hip-knee-ankle
+// becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
+// the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
+// @param scale_out  NULL, or receives the factor applied (metres per input unit).
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,
+//         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive).
+//
+// Pointers: `x` readable for `45*frames` floats; `out` writable for `out_len` floats.
+tm_status tm_joints3d_to_metres(const float *x,
+                                size_t frames,
+                                double stature_m,
+                                float *out,
+                                size_t out_len,
+                                double *scale_out);
 
 // tm_interpolate_codes() :
 // `out = (1 - alpha) * a + alpha * b` over `len` floats: a point between two body codes

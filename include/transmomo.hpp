@@ -94,6 +94,20 @@ class Model {
     return out;
   }
 
+  /// The decoder's 3D joints (tm_retarget_joints3d()); `src`/`tgt` are (15, 2, T). Returns
+  /// (15, 3, frames), right-handed, y up.
+  std::vector<float> retarget_joints3d(const std::vector<float> &src, const std::vector<float> &tgt,
+                                       const tm_options &o, Workspace &ws) const {
+    std::size_t ts = src.size() / 30, tt = tgt.size() / 30, frames = 0, bytes = 0;
+    if (src.size() != ts * 30 || tgt.size() != tt * 30) throw Error(TM_INVALID_SHAPE, "(15, 2, T) expected");
+    check(tm_pipeline_output_frames(get(), ts, tt, &o, &frames));
+    check(tm_joints3d_workspace_size(get(), ts, tt, &o, &bytes));
+    std::vector<float> out(45 * frames);
+    check(tm_retarget_joints3d(get(), src.data(), ts, tgt.data(), tt, &o, out.data(), out.size(), ws.get(bytes),
+                               bytes, nullptr));
+    return out;
+  }
+
  private:
   struct Free {
     void operator()(tm_model *m) const noexcept { tm_model_free(m); }
@@ -120,6 +134,17 @@ class Target {
     std::vector<float> out(30 * ts);
     check(tm_target_retarget(model_->get(), p_.get(), src.data(), ts, &o, out.data(), out.size(), ws.get(bytes),
                              bytes, nullptr));
+    return out;
+  }
+
+  /// 3D joints (15, 3, T) onto this target (tm_target_retarget_joints3d()).
+  std::vector<float> retarget_joints3d(const std::vector<float> &src, const tm_options &o, Workspace &ws) const {
+    std::size_t ts = src.size() / 30, bytes = 0;
+    if (src.size() != ts * 30) throw Error(TM_INVALID_SHAPE, "(15, 2, T) expected");
+    check(tm_source_joints3d_workspace_size(model_->get(), ts, &o, &bytes));
+    std::vector<float> out(45 * ts);
+    check(tm_target_retarget_joints3d(model_->get(), p_.get(), src.data(), ts, &o, out.data(), out.size(),
+                                      ws.get(bytes), bytes, nullptr));
     return out;
   }
 

@@ -177,10 +177,10 @@ pub fn joints3d_to_metres(
     }
     let at = |j: usize, c: usize, t: usize| f64::from(x[(j * 3 + c) * frames + t]);
     let dist = |(a, b): (usize, usize), t: usize| {
-        (0..3)
-            .map(|c| (at(a, c, t) - at(b, c, t)).powi(2))
-            .sum::<f64>()
-            .sqrt()
+        let d2 = (0..3)
+            .map(|c| (at(a, c, t) - at(b, c, t)) * (at(a, c, t) - at(b, c, t)))
+            .sum::<f64>();
+        libm::sqrt(d2)
     };
     let mut chain = 0.0;
     for t in 0..frames {

@@ -556,6 +556,29 @@ pub unsafe extern "C" fn tm_pipeline_output_frames(
     }
 }
 
+/// tm_joints3d_workspace_size() :
+/// Bytes of workspace tm_retarget_joints3d() needs. `options` may be NULL (defaults).
+/// @return as tm_pipeline_workspace_size().
+///
+/// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_joints3d_workspace_size(
+    model: *const tm_model,
+    frames_src: usize,
+    frames_tgt: usize,
+    options: *const tm_options,
+    bytes_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, bytes_out, |m| {
+            m.joints3d_workspace_len(frames_src, frames_tgt, &o)
+                .map(bytes)
+        }),
+        Err(s) => s,
+    }
+}
+
 /// tm_target_workspace_size() :
 /// Bytes of workspace tm_target_new() needs for a target of `frames` frames.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
@@ -590,6 +613,27 @@ pub unsafe extern "C" fn tm_source_workspace_size(
     match unsafe { crate::options(options) } {
         Ok(o) => query(model, bytes_out, |m| {
             m.source_workspace_len(frames, &o).map(bytes)
+        }),
+        Err(s) => s,
+    }
+}
+
+/// tm_source_joints3d_workspace_size() :
+/// Bytes of workspace tm_target_retarget_joints3d() needs for a source of `frames` frames.
+/// @return as tm_source_workspace_size().
+///
+/// Pointers: `model` must be a live model; `options` NULL or readable; `bytes_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_source_joints3d_workspace_size(
+    model: *const tm_model,
+    frames: usize,
+    options: *const tm_options,
+    bytes_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, bytes_out, |m| {
+            m.source_joints3d_workspace_len(frames, &o).map(bytes)
         }),
         Err(s) => s,
     }

@@ -368,21 +368,110 @@ pub unsafe extern "C" fn tm_retarget_pixels(
     workspace_size: usize,
     frames_out: *mut usize,
 ) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        pixels_run(
+            model,
+            src,
+            frames_src,
+            tgt,
+            frames_tgt,
+            options,
+            false,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+            frames_out,
+        )
+    }
+}
+
+/// tm_retarget_joints3d() :
+/// tm_retarget_pixels() returning the decoder's 3D joints `(15, 3, frames)` instead of their
+/// projection, for a 3D character: right-handed, y up (x is the image's x, y the negated
+/// image y, z towards the camera), in `options->units`; the hip's x and y tracks are
+/// tm_retarget_pixels()'s (y negated). `options->use_angles` must be 0 (TM_INVALID_ARGUMENT:
+/// turn the joints instead). tm_joints3d_to_metres() rescales to metres.
+/// @param workspace   tm_joints3d_workspace_size() bytes.
+/// @param frames_out  NULL, or receives the frames written (tm_pipeline_output_frames()).
+/// @return as tm_retarget_pixels().
+///
+/// Pointers: `out` writable for `out_len` floats (at least `45*frames`); others as
+/// tm_retarget_pixels().
+#[no_mangle]
+pub unsafe extern "C" fn tm_retarget_joints3d(
+    model: *const tm_model,
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        pixels_run(
+            model,
+            src,
+            frames_src,
+            tgt,
+            frames_tgt,
+            options,
+            true,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+            frames_out,
+        )
+    }
+}
+
+/// The body of tm_retarget_pixels() and tm_retarget_joints3d().
+///
+/// # Safety
+/// As tm_retarget_pixels().
+#[allow(clippy::too_many_arguments)]
+unsafe fn pixels_run(
+    model: *const tm_model,
+    src: *const f32,
+    frames_src: usize,
+    tgt: *const f32,
+    frames_tgt: usize,
+    options: *const tm_options,
+    joints3d: bool,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
     guard(|| {
         // SAFETY: forwarded contracts.
         let m: &M = &unsafe { handle(model) }?.inner;
         let opts = unsafe { crate::options(options) }?;
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
         let n = m.plan(frames_src, frames_tgt, &opts)?.source;
+        let dims = if joints3d { 45 } else { 30 };
         let (s, t, o, ws) = unsafe {
             (
                 slice(src, ns)?,
                 slice(tgt, nt)?,
-                output(out, out_len, count(&[30, n])?)?,
+                output(out, out_len, count(&[dims, n])?)?,
                 self::workspace(workspace, workspace_size)?,
             )
         };
-        let n = m.retarget_pixels(s, frames_src, t, frames_tgt, &opts, o, ws)?;
+        let (fs, ft) = (frames_src, frames_tgt);
+        let n = if joints3d {
+            m.retarget_joints3d(s, fs, t, ft, &opts, o, ws)?
+        } else {
+            m.retarget_pixels(s, fs, t, ft, &opts, o, ws)?
+        };
         // SAFETY: forwarded contract (NULL or writable).
         unsafe { put_frames(frames_out, n) }
     })
@@ -529,6 +618,7 @@ pub unsafe extern "C" fn tm_target_retarget(
             model,
             target,
             None,
+            false,
             src,
             frames_src,
             options,
@@ -574,6 +664,7 @@ pub unsafe extern "C" fn tm_target_retarget_view(
                 model,
                 target,
                 Some(v),
+                false,
                 src,
                 frames_src,
                 options,
@@ -591,6 +682,81 @@ pub unsafe extern "C" fn tm_target_retarget_view(
     })
 }
 
+/// tm_target_retarget_joints3d() :
+/// tm_target_retarget() returning 3D joints `(15, 3, frames_src)` as tm_retarget_joints3d()
+/// does (the same numbers as tm_retarget_joints3d() with that target).
+/// @param workspace tm_source_joints3d_workspace_size(frames_src, options) bytes.
+/// @return as tm_target_retarget().
+///
+/// Pointers: `out` writable for `out_len` floats (at least `45*frames_src`); others as
+/// tm_target_retarget().
+#[no_mangle]
+pub unsafe extern "C" fn tm_target_retarget_joints3d(
+    model: *const tm_model,
+    target: *const tm_target,
+    src: *const f32,
+    frames_src: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        target_run(
+            model,
+            target,
+            None,
+            true,
+            src,
+            frames_src,
+            options,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+            frames_out,
+        )
+    }
+}
+
+/// tm_joints3d_to_metres() :
+/// Rescales 3D joints `(15, 3, frames)` (tm_retarget_joints3d()) to metres for a person
+/// `stature_m` tall: the clip's mean length of the chain nose-neck-mid-hip-knee-ankle
+/// becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
+/// the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
+/// @param scale_out  NULL, or receives the factor applied (metres per input unit).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,
+///         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive).
+///
+/// Pointers: `x` readable for `45*frames` floats; `out` writable for `out_len` floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_joints3d_to_metres(
+    x: *const f32,
+    frames: usize,
+    stature_m: f64,
+    out: *mut f32,
+    out_len: usize,
+    scale_out: *mut f64,
+) -> tm_status {
+    guard(|| {
+        if frames == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
+        let n = count(&[45, frames])?;
+        // SAFETY: forwarded contracts.
+        let (xs, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
+        let k = tm::geometry::joints3d_to_metres(xs, frames, stature_m, o)?;
+        if !scale_out.is_null() {
+            // SAFETY: non-null; the caller promises it is writable.
+            unsafe { put(scale_out, k) }?;
+        }
+        Ok(())
+    })
+}
+
 /// The body of tm_target_retarget() and tm_target_retarget_view(): onto an encoded
 /// target, with its source's own view code or a given one.
 ///
@@ -600,6 +766,7 @@ unsafe fn target_run(
     model: *const tm_model,
     target: *const tm_target,
     view: Option<&[f32]>,
+    joints3d: bool,
     src: *const f32,
     frames_src: usize,
     options: *const tm_options,
@@ -614,16 +781,19 @@ unsafe fn target_run(
         let m: &M = &unsafe { handle(model) }?.inner;
         let t = unsafe { handle(target) }?;
         let opts = unsafe { crate::options(options) }?;
+        let dims = if joints3d { 45 } else { 30 };
         let (s, o, ws) = unsafe {
             (
                 slice(src, count(&[30, frames_src])?)?,
-                output(out, out_len, count(&[30, frames_src])?)?,
+                output(out, out_len, count(&[dims, frames_src])?)?,
                 self::workspace(workspace, workspace_size)?,
             )
         };
-        let n = match view {
-            None => m.retarget_pixels_with(s, frames_src, &t.body, &t.info, &opts, o, ws)?,
-            Some(v) => m.retarget_pixels_codes(s, frames_src, &t.body, v, &t.info, &opts, o, ws)?,
+        let (b, i) = (&t.body, &t.info);
+        let n = match (view, joints3d) {
+            (None, false) => m.retarget_pixels_with(s, frames_src, b, i, &opts, o, ws)?,
+            (None, true) => m.retarget_joints3d_with(s, frames_src, b, i, &opts, o, ws)?,
+            (Some(v), _) => m.retarget_pixels_codes(s, frames_src, b, v, i, &opts, o, ws)?,
         };
         // SAFETY: forwarded contract (NULL or writable).
         unsafe { put_frames(frames_out, n) }
