@@ -698,3 +698,95 @@ fn grid_draws_the_latent_interpolation() {
     ]);
     assert_ne!(code, 0);
 }
+
+/// `--out3d` and `--bvh`: the 3D joints match the PyTorch fixture, their x and −y are the 2D
+/// output, `transmomo bvh` converts the npy, and bad combinations are usage errors.
+#[test]
+fn three_d_outputs() {
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (tmp("s3.npy"), tmp("t3.npy"));
+    std::fs::write(&src, npy(&[15, 2, 64], &c.get("p_eq64_src"))).unwrap();
+    std::fs::write(&tgt, npy(&[15, 2, 64], &c.get("p_eq64_tgt"))).unwrap();
+    let (o2, o3, bvh, bvh2) = (tmp("o2.npy"), tmp("o3.npy"), tmp("o.bvh"), tmp("o2.bvh"));
+    let m = model_path("official_f16");
+    let base = [
+        "retarget",
+        "--model",
+        &m,
+        "--source",
+        src.to_str().unwrap(),
+        "--target",
+        tgt.to_str().unwrap(),
+        "--source-size",
+        "1280x720",
+        "--target-size",
+        "1440x1080",
+    ];
+    let mut args = base.to_vec();
+    args.extend([
+        "--out",
+        o2.to_str().unwrap(),
+        "--out3d",
+        o3.to_str().unwrap(),
+    ]);
+    args.extend(["--bvh", bvh.to_str().unwrap(), "--fps", "25"]);
+    let (code, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let (j3, j2) = (read_npy(&o3), read_npy(&o2));
+    assert_close(&j3, &c.get("p_eq64_out3d"), 1e-2, "cli joints3d");
+    for j in 0..15 {
+        for t in 0..64 {
+            assert!((j3[(j * 3) * 64 + t] - j2[(j * 2) * 64 + t]).abs() < 1e-3);
+            assert!((j3[(j * 3 + 1) * 64 + t] + j2[(j * 2 + 1) * 64 + t]).abs() < 1e-3);
+        }
+    }
+    let text = std::fs::read_to_string(&bvh).unwrap();
+    assert!(text.starts_with("HIERARCHY\nROOT MidHip"));
+    assert!(text.contains("Frames: 64\nFrame Time: 0.04000000"));
+    let (code, err) = run(&[
+        "bvh",
+        "--source",
+        o3.to_str().unwrap(),
+        "--out",
+        bvh2.to_str().unwrap(),
+        "--fps",
+        "25",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&bvh2).unwrap(),
+        text,
+        "bvh command = retarget --bvh"
+    );
+    // Metres: floor at 0, first mid-hip at the origin in x and z.
+    let o3m = tmp("o3m.npy");
+    let mut args = base.to_vec();
+    args.extend(["--out3d", o3m.to_str().unwrap(), "--metres", "1.8"]);
+    let (code, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let jm = read_npy(&o3m);
+    assert!(jm[(8 * 3) * 64].abs() < 1e-5 && jm[(8 * 3 + 2) * 64].abs() < 1e-5);
+    let floor = (0..64)
+        .map(|t| jm[(11 * 3 + 1) * 64 + t].min(jm[(14 * 3 + 1) * 64 + t]))
+        .fold(f32::MAX, f32::min);
+    assert!(floor.abs() < 1e-5, "floor {floor}");
+    for bad in [
+        vec!["--out3d", "x.npy", "--angles", "0,0,1"],
+        vec!["--out", "x.npy", "--metres", "1.8"],
+        vec!["--out3d", "x.npy", "--metres", "-1"],
+        vec!["--bvh", "x.bvh", "--fps", "0"],
+    ] {
+        let mut args = base.to_vec();
+        args.extend(bad.iter());
+        let (code, err) = run(&args);
+        assert_eq!(code, 2, "{bad:?}: {err}");
+    }
+    let (code, _) = run(&[
+        "bvh",
+        "--source",
+        o2.to_str().unwrap(),
+        "--out",
+        bvh2.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "a (15, 2, T) file is not 3D joints");
+}

@@ -12,6 +12,7 @@
 //! Bad input gets a one-line error on stderr and exit code 1 (2 for usage errors).
 #![forbid(unsafe_code)]
 
+mod bvh;
 mod detect;
 mod eval;
 mod json;
@@ -31,7 +32,9 @@ const USAGE: &str = "usage:
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
                      [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
                      [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+                     [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
+  transmomo bvh --source JOINTS3D.npy --out OUT.bvh [--fps 30]
   transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
@@ -51,6 +54,11 @@ retarget reads it.
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
+  --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
+                     image's x, y the image's y negated, z towards the camera), in --units
+  --bvh OUT.bvh      the same as a BVH animation (15 joints, mid-hip root) at --fps (30)
+  --metres STATURE   3D outputs in metres for a person STATURE metres tall, floor at y = 0
+                     (--out may be left out when a 3D output is asked for)
 Detector output (see the README's joint mapping table):
   --source-format F / --target-format F   npy (default: the (15, 2, T) array), body15
                      ((T, 15, 3) npy with confidences), openpose (BODY_25), openpose-body25b,
@@ -107,6 +115,10 @@ struct Args {
     range: Option<(usize, usize)>,
     steps: usize,
     quiet: bool,
+    out3d: Option<String>,
+    bvh: Option<String>,
+    metres: Option<f64>,
+    fps: Option<f64>,
 }
 
 fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
@@ -146,6 +158,12 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
             "--source" => a.source = Some(value),
             "--target" => a.target = Some(value),
             "--out" => a.out = Some(value),
+            "--out3d" => a.out3d = Some(value),
+            "--bvh" => a.bvh = Some(value),
+            "--metres" | "--meters" => {
+                a.metres = Some(positive(&flag, &value, "a stature in metres")?);
+            }
+            "--fps" => a.fps = Some(positive(&flag, &value, "frames per second")?),
             "--preview" => a.preview = Some(value),
             "--turntable" => a.turntable = Some(value),
             "--set" => a.set = Some(value),
@@ -273,6 +291,17 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
     Ok(a)
 }
 
+fn positive(flag: &str, v: &str, what: &str) -> Result<f64, Fail> {
+    v.parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite() && *x > 0.0)
+        .ok_or_else(|| {
+            usage(format!(
+                "{flag} expects {what} (a positive number), got {v:?}"
+            ))
+        })
+}
+
 fn format_flag(flag: &str, v: String) -> Result<String, Fail> {
     if v == "npy" || transmomo::input::Layout::from_name(&v).is_some() {
         Ok(v)
@@ -371,7 +400,20 @@ fn retarget(a: Args) -> Result<(), Fail> {
         required(&a.source, "--source")?,
         required(&a.target, "--target")?,
     );
-    let out_path = required(&a.out, "--out")?;
+    let three_d = a.out3d.is_some() || a.bvh.is_some();
+    let out_path = if three_d {
+        a.out.clone()
+    } else {
+        Some(required(&a.out, "--out")?)
+    };
+    if three_d && a.angles.is_some() {
+        return Err(usage(
+            "--out3d/--bvh write the 3D joints, which have no view: drop --angles",
+        ));
+    }
+    if (a.metres.is_some() || a.fps.is_some()) && !three_d {
+        return Err(usage("--metres and --fps apply to --out3d/--bvh"));
+    }
     let (_, sh) = required(&a.source_size, "--source-size")?;
     let (_, th) = required(&a.target_size, "--target-size")?;
     let (src, ts) = load_input(&a, &src_path, &a.source_format, a.source_size)?;
@@ -394,7 +436,12 @@ fn retarget(a: Args) -> Result<(), Fail> {
     let n = model
         .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
         .map_err(|e| fail(e.to_string()))?;
-    write_output(&out_path, &out[..30 * n], n)?;
+    if let Some(p) = &out_path {
+        write_output(p, &out[..30 * n], n)?;
+    }
+    if three_d {
+        write_3d(&a, &model, &src, ts, &tgt, tt, &opts)?;
+    }
     // Output pixels are of a frame this high (for the previews' common scale).
     let out_h = match a.units {
         Units::Official => 512.0,
@@ -439,6 +486,77 @@ fn retarget(a: Args) -> Result<(), Fail> {
         std::fs::write(path, preview::svg(&panels, 30.0))
             .map_err(|e| fail(format!("{path}: {e}")))?;
         eprintln!("wrote {path}: animated SVG turntable");
+    }
+    Ok(())
+}
+
+/// `transmomo bvh --source J.npy --out OUT.bvh [--fps F]`: any `(15, 3, T)` y-up joint track
+/// (`--out3d`, `tm_retarget_joints3d`) as BVH.
+fn bvh_command(a: Args) -> Result<(), Fail> {
+    let path = required(&a.source, "--source")?;
+    let out = required(&a.out, "--out")?;
+    let j = npy::parse(&read(&path)?).map_err(|e| fail(format!("{path}: {e}")))?;
+    let n = match j.shape[..] {
+        [15, 3, t] if t > 0 => t,
+        _ => {
+            return Err(fail(format!(
+                "{path}: expected shape (15, 3, T) with T >= 1, got {:?}",
+                j.shape
+            )))
+        }
+    };
+    if j.data.iter().any(|v| !v.is_finite()) {
+        return Err(fail(format!("{path}: NaN or infinite values")));
+    }
+    let fps = a.fps.unwrap_or(30.0);
+    let (text, err) = bvh::write(&j.data, n, fps);
+    std::fs::write(&out, text).map_err(|e| fail(format!("{out}: {e}")))?;
+    eprintln!("wrote {out}: BVH, 15 joints, {n} frames at {fps} fps; joints within {err:.6} of the positions");
+    Ok(())
+}
+
+/// `--out3d` / `--bvh`: the decoder's 3D joints (right-handed, y up, in `--units`, or in
+/// metres from the floor with `--metres STATURE`) as `(15, 3, T)` npy and as BVH.
+#[allow(clippy::too_many_arguments)]
+fn write_3d(
+    a: &Args,
+    model: &Model<Vec<f32>>,
+    src: &[f32],
+    ts: usize,
+    tgt: &[f32],
+    tt: usize,
+    opts: &Options,
+) -> Result<(), Fail> {
+    let e = |e: transmomo::Error| fail(e.to_string());
+    let n = model.plan(ts, tt, opts).map_err(e)?.source;
+    let mut ws = vec![0f32; model.joints3d_workspace_len(ts, tt, opts).map_err(e)?];
+    let mut x = vec![0f32; 45 * n];
+    model
+        .retarget_joints3d(src, ts, tgt, tt, opts, &mut x, &mut ws)
+        .map_err(e)?;
+    let mut unit = match a.units {
+        Units::Official => "official units (512-px-high source frame)",
+        Units::Source => "source pixels",
+        Units::Target => "target pixels",
+    };
+    if let Some(stature) = a.metres {
+        let mut m = vec![0f32; x.len()];
+        transmomo::geometry::joints3d_to_metres(&x, n, stature, &mut m).map_err(e)?;
+        x = m;
+        unit = "metres, floor at y = 0";
+    }
+    if let Some(path) = &a.out3d {
+        std::fs::write(path, npy::write(&[15, 3, n], &x))
+            .map_err(|e| fail(format!("{path}: {e}")))?;
+        eprintln!("wrote {path}: (15, 3, {n}) float32, right-handed, y up, {unit}");
+    }
+    if let Some(path) = &a.bvh {
+        let fps = a.fps.unwrap_or(30.0);
+        let (text, err) = bvh::write(&x, n, fps);
+        std::fs::write(path, text).map_err(|e| fail(format!("{path}: {e}")))?;
+        eprintln!(
+            "wrote {path}: BVH, 15 joints, {n} frames at {fps} fps, {unit}; joints within {err:.3} of the 3D positions"
+        );
     }
     Ok(())
 }
@@ -842,6 +960,7 @@ fn run() -> Result<(), Fail> {
         "retarget" => retarget(parse_args(it)?),
         "convert" => convert(parse_args(it)?),
         "grid" => grid(parse_args(it)?),
+        "bvh" => bvh_command(parse_args(it)?),
         "info" => info(parse_args(it)?),
         "bench" => bench(parse_args(it)?),
         "eval" => evaluate(parse_args(it)?),
