@@ -967,6 +967,40 @@ static void test_stream(void) {
     free(again);
     free(mid);
   }
+  { /* A 3D-joints stream equals tm_target_retarget_joints3d() of the whole clip. */
+    size_t n3 = 45 * ts, p3;
+    float *w3 = (float *)malloc(sizeof(float) * n3), *o3 = (float *)malloc(sizeof(float) * n3);
+    float *b3 = (float *)malloc(sizeof(float) * 45 * (lat + 16));
+    void *ws3;
+    tm_stream *s3 = NULL;
+    tt_check(tm_source_joints3d_workspace_size(m, ts, &opt, &p3) == TM_OK, "stream 3D: size");
+    ws3 = ws_alloc(p3);
+    tt_check(tm_target_retarget_joints3d(m, t, src, ts, &opt, w3, n3, ws3, p3, NULL) == TM_OK, "stream 3D: offline");
+    tt_check(RUN(tm_stream_init_joints3d(m, t, view, info.view_channels, &opt, mem, ssz, &s3)) == TM_OK,
+             "stream 3D: init");
+    got = 0;
+    for (i = 0; i < ts; i++) {
+      for (j = 0; j < 30; j++) frame[j] = src[j * ts + i];
+      tt_check(tm_stream_push(s3, frame, b3, 45 * (lat + 1), &n) == TM_OK, "stream 3D: push");
+      memcpy(o3 + 45 * got, b3, sizeof(float) * 45 * n);
+      got += n;
+    }
+    tt_check(tm_stream_flush(s3, b3, 45 * (lat + 16), &n) == TM_OK, "stream 3D: flush");
+    memcpy(o3 + 45 * got, b3, sizeof(float) * 45 * n);
+    got += n;
+    tt_check(got == ts, "stream 3D: every frame once");
+    worst = 0;
+    for (i = 0; i < ts; i++)
+      for (j = 0; j < 45; j++) {
+        double d = fabs((double)o3[45 * i + j] - w3[j * ts + i]);
+        if (d > worst) worst = d;
+      }
+    tt_check(worst <= 1e-3, "3D stream equals the offline 3D joints");
+    free(ws3);
+    free(w3);
+    free(o3);
+    free(b3);
+  }
   tt_check(tm_stream_push(NULL, frame, buf, 30, &n) == TM_NULL_PARAMETER, "stream: null");
   free(raw);
   free(out);

@@ -1125,10 +1125,27 @@ tm_status tm_stream_init(const struct tm_model *model,
                          size_t memory_size,
                          struct tm_stream **stream_out);
 
+// tm_stream_init_joints3d() :
+// tm_stream_init() for a stream whose output frames are the decoder's 3D joints, 45 floats
+// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d()): each
+// equal to tm_target_retarget_joints3d() of the whole clip with that view.
+// @return as tm_stream_init().
+//
+// Pointers: as tm_stream_init().
+tm_status tm_stream_init_joints3d(const struct tm_model *model,
+                                  const struct tm_target *target,
+                                  const float *view,
+                                  size_t view_len,
+                                  const struct tm_options *options,
+                                  void *memory,
+                                  size_t memory_size,
+                                  struct tm_stream **stream_out);
+
 // tm_stream_push() :
 // Pushes one source frame, 30 floats `[x0, y0, ..., x14, y14]` (pixels); writes the frames
-// that became final into `out` (30 floats each; room for tm_stream_latency() + 1 frames is
-// always enough) and their count into `*frames_out`.
+// that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
+// room for tm_stream_latency() + 1 frames is always enough) and their count into
+// `*frames_out`.
 // @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
 //         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
 //

@@ -156,6 +156,32 @@ impl<S: AsRef<[f32]>> Model<S> {
         opts: &Options,
         state: &'a mut [f32],
     ) -> Result<Stream<'a, S>> {
+        self.stream_dims(body, view, target, opts, state, 2)
+    }
+
+    /// [`Model::stream`] whose frames are the decoder's 3D joints, 45 values each
+    /// (`[x0, y0, z0, ...]`, right-handed, y up, as [`Model::retarget_joints3d`] writes
+    /// them): equal to [`Model::retarget_joints3d_with`] of the whole clip with that view.
+    pub fn stream_joints3d<'a>(
+        &'a self,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        state: &'a mut [f32],
+    ) -> Result<Stream<'a, S>> {
+        self.stream_dims(body, view, target, opts, state, 3)
+    }
+
+    fn stream_dims<'a>(
+        &'a self,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        state: &'a mut [f32],
+        dims: usize,
+    ) -> Result<Stream<'a, S>> {
         if opts.angles.is_some() || opts.official_length {
             return Err(Error::InvalidArgument(
                 "a stream outputs the 2D view; angles and official_length are refused",
@@ -187,15 +213,17 @@ impl<S: AsRef<[f32]>> Model<S> {
             runs_at: 0,
             prev_raw: [0.0; 30],
             start: [0.0; 2],
-            hip: [0.0; 2],
+            hip: [0.0; 3],
             out_hip0: None,
             flushed: false,
+            dims,
         })
     }
 }
 
-/// A live retarget (see the module docs). Frames in and out are 30 values, joint-major:
-/// `[x0, y0, x1, y1, ..., x14, y14]` in pixels.
+/// A live retarget (see the module docs). Frames in are 30 values, joint-major:
+/// `[x0, y0, x1, y1, ..., x14, y14]` in pixels; frames out the same (45 values, `[x0, y0,
+/// z0, ...]`, for [`Model::stream_joints3d`]).
 pub struct Stream<'a, S> {
     model: &'a Model<S>,
     state: &'a mut [f32],
@@ -217,9 +245,11 @@ pub struct Stream<'a, S> {
     runs_at: usize,
     prev_raw: [f32; 30],
     start: [f64; 2],
-    hip: [f64; 2],
-    out_hip0: Option<[f64; 2]>,
+    hip: [f64; 3],
+    out_hip0: Option<[f64; 3]>,
     flushed: bool,
+    /// Coordinates per output joint: 2 (the projection) or 3 (3D joints, y up).
+    dims: usize,
 }
 
 impl<S: AsRef<[f32]>> Stream<'_, S> {
@@ -245,7 +275,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     }
 
     /// Pushes one source frame (30 values, joint-major pixels, finite); writes the frames
-    /// that became final into `out` (30 values each, frame after frame; room for
+    /// that became final into `out` (30 values each, 45 for 3D joints, frame after frame; room for
     /// [`Model::stream_latency`] + 1 frames is always enough) and returns how many.
     pub fn push(&mut self, frame: &[f32], out: &mut [f32]) -> Result<usize> {
         if self.flushed {
@@ -343,10 +373,11 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             return Ok(0);
         }
         let count = end - self.done;
-        if out.len() < LEARN_2D * count {
+        let fl = JOINTS * self.dims;
+        if out.len() < fl * count {
             // Nothing is lost: the next push runs the window again.
             return Err(Error::BufferTooSmall {
-                needed: LEARN_2D * count,
+                needed: fl * count,
                 got: out.len(),
             });
         }
@@ -392,42 +423,63 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         model.decode(motion, body, &view[..cv], 1, lm, dec, ws)?;
         // Emit [done, end): un-normalise, integrate the hip, convert units.
         let stats = model.stats();
-        let value = |r: usize, c: usize, t: usize| {
-            let col = if c == 0 { 0 } else { 2 };
+        let value = |r: usize, col: usize, t: usize| {
             let (m, s) = (
                 f64::from(stats.mean[3 * r + col]),
                 f64::from(stats.std[3 * r + col]),
             );
             f64::from(dec[(3 * r + col) * we + t]) * s + m
         };
+        let dims = self.dims;
+        // Decoder columns (x, depth, vertical) of each output coordinate, and the hip's
+        // start: the 2D track's, depth from 0.
+        let (cols, start): (&[usize], [f64; 3]) = if dims == 2 {
+            (&[0, 2], [start[0], start[1], 0.0])
+        } else {
+            (&[0, 1, 2], [start[0], 0.0, start[1]])
+        };
+        let anchor = if dims == 2 {
+            [target.hip0[0], target.hip0[1], 0.0]
+        } else {
+            [target.hip0[0], 0.0, target.hip0[1]]
+        };
         for (k, t) in (done..end).enumerate() {
             let tw = t - w0;
-            let o = &mut out[LEARN_2D * k..LEARN_2D * (k + 1)];
-            for c in 0..2 {
-                let hip = if t == 0 { start[c] } else { hips[c] } + value(JOINTS - 1, c, tw);
+            let o = &mut out[fl * k..fl * (k + 1)];
+            for (c, &col) in cols.iter().enumerate() {
+                let hip = if t == 0 { start[c] } else { hips[c] } + value(JOINTS - 1, col, tw);
                 hips[c] = hip;
-                o[2 * HIP + c] = hip as f32;
+                o[dims * HIP + c] = hip as f32;
                 for r in 0..JOINTS - 1 {
-                    o[2 * row_joint(r) + c] = ((value(r, c, tw) + hip) / 1.0) as f32;
+                    o[dims * row_joint(r) + c] = ((value(r, col, tw) + hip) / 1.0) as f32;
                 }
             }
             match units {
                 Units::Official => {}
                 Units::Source => o.iter_mut().for_each(|v| *v = (f64::from(*v) / su) as f32),
                 Units::Target => {
-                    let h0 =
-                        *out_hip0.get_or_insert([f64::from(o[2 * HIP]), f64::from(o[2 * HIP + 1])]);
+                    let mut first = [0.0; 3];
+                    for (c, f) in first.iter_mut().enumerate().take(dims) {
+                        *f = f64::from(o[dims * HIP + c]);
+                    }
+                    let h0 = *out_hip0.get_or_insert(first);
                     for j in 0..JOINTS {
-                        for c in 0..2 {
-                            let v = f64::from(o[2 * j + c]);
-                            o[2 * j + c] = ((v - h0[c]) / target.unit + target.hip0[c]) as f32;
+                        for c in 0..dims {
+                            let v = f64::from(o[dims * j + c]);
+                            o[dims * j + c] = ((v - h0[c]) / target.unit + anchor[c]) as f32;
                         }
                     }
                 }
             }
+            if dims == 3 {
+                // (x, depth, y down) → right-handed, y up: (x, −y, −depth).
+                for j in o.chunks_exact_mut(3) {
+                    (j[1], j[2]) = (-j[2], -j[1]);
+                }
+            }
         }
         check_finite(
-            &out[..LEARN_2D * count],
+            &out[..fl * count],
             "output (inputs too large for f32 at this frame scale)",
         )?;
         self.hip = hips;

@@ -262,3 +262,62 @@ fn given_codes_and_their_interpolation() {
         .retarget_pixels_codes(&src, 64, &body, &view[1..], &info, &opts, &mut b, &mut ws)
         .is_err());
 }
+
+/// A 3D-joints stream (`stream_joints3d`) equals the offline `retarget_joints3d_with` of the
+/// whole clip, in every unit and for lengths across the window schedule.
+#[test]
+fn a_joints3d_stream_equals_the_offline_3d_joints() {
+    for name in ["official_f16", "small_f32"] {
+        let m = model(name);
+        let c = Cases::new(name);
+        let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+        let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
+        let (hs, ht) = (1080.0, 720.0);
+        let mut body = vec![0f32; m.code_channels(Part::Body)];
+        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+        let info = m.encode_target(&tgt, tt, ht, &mut body, &mut tws).unwrap();
+        let latency = m.stream_latency().unwrap();
+        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        for ts in [1, 9, 24, 65, 129, 200] {
+            let s = prefix(&src, ts_all, ts);
+            let mut view = vec![0f32; m.code_channels(Part::View)];
+            let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+            m.source_view_code(&s, ts, hs, &mut view, &mut vws).unwrap();
+            for units in [Units::Official, Units::Source, Units::Target] {
+                let opts = Options {
+                    source_height: hs,
+                    target_height: ht,
+                    units,
+                    ..Options::default()
+                };
+                let mut want = vec![0f32; 45 * ts];
+                let mut ws = vec![0f32; m.source_joints3d_workspace_len(ts, &opts).unwrap()];
+                m.retarget_joints3d_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+                    .unwrap();
+                let mut st = m
+                    .stream_joints3d(&body, &view, &info, &opts, &mut state)
+                    .unwrap();
+                let mut got = Vec::new();
+                let mut buf = vec![0f32; 45 * (latency + 1)];
+                for t in 0..ts {
+                    let n = st.push(&frame(&s, ts, t), &mut buf).unwrap();
+                    got.extend_from_slice(&buf[..45 * n]);
+                }
+                let mut tail = vec![0f32; 45 * (latency + 16)];
+                let n = st.flush(&mut tail).unwrap();
+                got.extend_from_slice(&tail[..45 * n]);
+                assert_eq!(got.len(), 45 * ts, "{name} T={ts}: every frame once");
+                let mut worst = 0f32;
+                for t in 0..ts {
+                    for i in 0..45 {
+                        worst = worst.max((got[45 * t + i] - want[i * ts + t]).abs());
+                    }
+                }
+                assert!(
+                    worst <= 1e-3,
+                    "{name} T={ts} {units:?}: 3D stream differs by {worst}"
+                );
+            }
+        }
+    }
+}

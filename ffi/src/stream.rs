@@ -145,6 +145,72 @@ pub unsafe extern "C" fn tm_stream_init(
     memory_size: usize,
     stream_out: *mut *mut tm_stream,
 ) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        stream_init(
+            model,
+            target,
+            view,
+            view_len,
+            options,
+            memory,
+            memory_size,
+            stream_out,
+            false,
+        )
+    }
+}
+
+/// tm_stream_init_joints3d() :
+/// tm_stream_init() for a stream whose output frames are the decoder's 3D joints, 45 floats
+/// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d()): each
+/// equal to tm_target_retarget_joints3d() of the whole clip with that view.
+/// @return as tm_stream_init().
+///
+/// Pointers: as tm_stream_init().
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_init_joints3d(
+    model: *const tm_model,
+    target: *const tm_target,
+    view: *const f32,
+    view_len: usize,
+    options: *const tm_options,
+    memory: *mut c_void,
+    memory_size: usize,
+    stream_out: *mut *mut tm_stream,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        stream_init(
+            model,
+            target,
+            view,
+            view_len,
+            options,
+            memory,
+            memory_size,
+            stream_out,
+            true,
+        )
+    }
+}
+
+/// The body of tm_stream_init() and tm_stream_init_joints3d().
+///
+/// # Safety
+/// As tm_stream_init().
+#[allow(clippy::too_many_arguments)]
+unsafe fn stream_init(
+    model: *const tm_model,
+    target: *const tm_target,
+    view: *const f32,
+    view_len: usize,
+    options: *const tm_options,
+    memory: *mut c_void,
+    memory_size: usize,
+    stream_out: *mut *mut tm_stream,
+    joints3d: bool,
+) -> tm_status {
     guard(|| {
         if stream_out.is_null() || memory.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
@@ -177,7 +243,11 @@ pub unsafe extern "C" fn tm_stream_init(
                 (need - head()) / 4,
             )
         };
-        let inner = m.inner.stream(&t.body, v, &t.info, &opts, state)?;
+        let inner = if joints3d {
+            m.inner.stream_joints3d(&t.body, v, &t.info, &opts, state)?
+        } else {
+            m.inner.stream(&t.body, v, &t.info, &opts, state)?
+        };
         let p = memory.cast::<tm_stream>();
         // SAFETY: aligned for tm_stream (checked), `head()` bytes reserved for it.
         unsafe {
@@ -189,8 +259,9 @@ pub unsafe extern "C" fn tm_stream_init(
 
 /// tm_stream_push() :
 /// Pushes one source frame, 30 floats `[x0, y0, ..., x14, y14]` (pixels); writes the frames
-/// that became final into `out` (30 floats each; room for tm_stream_latency() + 1 frames is
-/// always enough) and their count into `*frames_out`.
+/// that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
+/// room for tm_stream_latency() + 1 frames is always enough) and their count into
+/// `*frames_out`.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
 ///         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
 ///
