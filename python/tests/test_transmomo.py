@@ -111,3 +111,18 @@ def test_baselines_and_detector_helpers():
 def test_model_reports_its_kernels(model):
     assert model.isa in ("avx512", "avx2", "generic")
     assert transmomo.version().count(".") == 2
+
+
+def test_joints3d_project_to_the_2d_result_and_scale_to_metres(model):
+    src, tgt = np.load(SRC), np.load(TGT)
+    kw = dict(source_size=(1280, 720), target_size=(1440, 1080), units="target")
+    j3 = model.retarget_joints3d(src, tgt, **kw)
+    j2 = model.retarget(src, tgt, **kw)
+    assert j3.shape == (15, 3, src.shape[2])
+    np.testing.assert_allclose(j3[:, 0], j2[:, 0], atol=1e-3)
+    np.testing.assert_allclose(-j3[:, 1], j2[:, 1], atol=1e-3)
+    m = model.retarget_joints3d(src, tgt, stature=1.8, **kw)
+    assert abs(m[8, 0, 0]) < 1e-5 and abs(m[8, 2, 0]) < 1e-5
+    assert abs(min(m[11, 1].min(), m[14, 1].min())) < 1e-5
+    with pytest.raises(ValueError):
+        transmomo.joints3d_to_metres(j2, 1.8)

@@ -124,6 +124,22 @@ class Model:
         _check(lib.tm_retarget_pixels(self._m, _fp(s), ts, _fp(t), tt, o, _fp(out), out.size, ws, wlen, ffi.NULL))
         return out
 
+    def retarget_joints3d(self, source, target, source_size=None, target_size=None, units="official",
+                          official_length=False, stature=None):
+        """The decoder's 3D joints (15, 3, T_source): right-handed, y up (x the image's x,
+        y the image's y negated, z towards the camera), in `units`; with `stature` (metres)
+        in metres, floor at y = 0 (`tm_joints3d_to_metres`)."""
+        s, t = _seq(source, "source"), _seq(target, "target")
+        o = _options(source_size, target_size, units, None, official_length)
+        ts, tt = s.shape[2], t.shape[2]
+        n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
+        _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
+        _check(lib.tm_joints3d_workspace_size(self._m, ts, tt, o, wsz))
+        out = np.empty((15, 3, n[0]), np.float32)
+        ws, wlen = self._ws.get(wsz[0])
+        _check(lib.tm_retarget_joints3d(self._m, _fp(s), ts, _fp(t), tt, o, _fp(out), out.size, ws, wlen, ffi.NULL))
+        return out if stature is None else joints3d_to_metres(out, stature)
+
     def target(self, target, target_size=None):
         """Encodes a target performer once for many `Target.retarget` calls."""
         return Target(self, target, target_size)
@@ -155,6 +171,17 @@ class Target:
         _check(lib.tm_target_retarget(m._m, self._t, _fp(s), s.shape[2], o, _fp(out), out.size, ws, wlen,
                                       ffi.NULL))
         return out
+
+
+def joints3d_to_metres(joints, stature):
+    """3D joints (15, 3, T) in metres for a person `stature` metres tall (see
+    `tm_joints3d_to_metres`): floor at y = 0, the first mid-hip at x = z = 0."""
+    j = np.ascontiguousarray(joints, dtype=np.float32)
+    if j.ndim != 3 or j.shape[:2] != (15, 3):
+        raise ValueError(f"joints must be (15, 3, T), got {j.shape}")
+    out = np.empty_like(j)
+    _check(lib.tm_joints3d_to_metres(_fp(j), j.shape[2], float(stature), _fp(out), out.size, ffi.NULL))
+    return out
 
 
 def limb_norm(source, target):
