@@ -103,6 +103,11 @@ namespace Transmomo
         [DllImport(Lib)] public static extern Status tm_pipeline_output_frames(ModelHandle model, UIntPtr ts, UIntPtr tt, ref Options o, out UIntPtr frames);
         [DllImport(Lib)] public static extern Status tm_pipeline_workspace_size(ModelHandle model, UIntPtr ts, UIntPtr tt, ref Options o, out UIntPtr bytes);
         [DllImport(Lib)] public static extern Status tm_retarget_pixels(ModelHandle model, float[] src, UIntPtr ts, float[] tgt, UIntPtr tt, ref Options o, float[] output, UIntPtr outLen, byte[] ws, UIntPtr wsLen, out UIntPtr framesOut);
+        [DllImport(Lib)] public static extern Status tm_joints3d_workspace_size(ModelHandle model, UIntPtr ts, UIntPtr tt, ref Options o, out UIntPtr bytes);
+        [DllImport(Lib)] public static extern Status tm_retarget_joints3d(ModelHandle model, float[] src, UIntPtr ts, float[] tgt, UIntPtr tt, ref Options o, float[] output, UIntPtr outLen, byte[] ws, UIntPtr wsLen, out UIntPtr framesOut);
+        [DllImport(Lib)] public static extern Status tm_source_joints3d_workspace_size(ModelHandle model, UIntPtr frames, ref Options o, out UIntPtr bytes);
+        [DllImport(Lib)] public static extern Status tm_target_retarget_joints3d(ModelHandle model, TargetHandle target, float[] src, UIntPtr ts, ref Options o, float[] output, UIntPtr outLen, byte[] ws, UIntPtr wsLen, out UIntPtr framesOut);
+        [DllImport(Lib)] public static extern Status tm_joints3d_to_metres(float[] x, UIntPtr frames, double statureM, float[] output, UIntPtr outLen, out double scale);
         [DllImport(Lib)] public static extern Status tm_target_workspace_size(ModelHandle model, UIntPtr frames, out UIntPtr bytes);
         [DllImport(Lib)] public static extern Status tm_target_new(ModelHandle model, float[] target, UIntPtr frames, double height, byte[] ws, UIntPtr wsLen, out TargetHandle target_out);
         [DllImport(Lib)] public static extern void tm_target_free(IntPtr target);
@@ -178,6 +183,35 @@ namespace Transmomo
             return output;
         }
 
+        /// <summary>The decoder's 3D joints (tm_retarget_joints3d): (15, 3, T), right-handed,
+        /// y up (x the image's x, y the image's y negated, z towards the camera). Unity is
+        /// left-handed: negate z for its axes.</summary>
+        public float[] RetargetJoints3d(float[] source, float[] target, Options options)
+        {
+            UIntPtr ts = Native.Frames(source, "source"), tt = Native.Frames(target, "target"), n, ws;
+            Native.Check(Native.tm_pipeline_output_frames(Handle, ts, tt, ref options, out n));
+            Native.Check(Native.tm_joints3d_workspace_size(Handle, ts, tt, ref options, out ws));
+            var output = new float[45 * n.ToUInt64()];
+            var w = Native.Workspace(ws);
+            UIntPtr got;
+            Native.Check(Native.tm_retarget_joints3d(Handle, source, ts, target, tt, ref options, output,
+                (UIntPtr)(ulong)output.Length, w, (UIntPtr)(ulong)w.Length, out got));
+            return output;
+        }
+
+        /// <summary>3D joints (15, 3, T) in metres for a person statureM tall, floor at
+        /// y = 0 (tm_joints3d_to_metres).</summary>
+        public static float[] Joints3dToMetres(float[] joints, double statureM)
+        {
+            if (joints.Length == 0 || joints.Length % 45 != 0)
+                throw new TransmomoException(Status.InvalidShape, "joints must be (15, 3, T)");
+            var output = new float[joints.Length];
+            double k;
+            Native.Check(Native.tm_joints3d_to_metres(joints, (UIntPtr)(ulong)(joints.Length / 45), statureM, output,
+                (UIntPtr)(ulong)output.Length, out k));
+            return output;
+        }
+
         /// <summary>Encodes a target performer once, for many Target.Retarget calls.</summary>
         public Target EncodeTarget(float[] target, double frameHeight)
         {
@@ -211,6 +245,19 @@ namespace Transmomo
             var w = Native.Workspace(ws);
             UIntPtr got;
             Native.Check(Native.tm_target_retarget(model.Handle, handle, source, ts, ref options, output,
+                (UIntPtr)(ulong)output.Length, w, (UIntPtr)(ulong)w.Length, out got));
+            return output;
+        }
+
+        /// <summary>tm_target_retarget_joints3d: 3D joints (15, 3, T_source) onto this target.</summary>
+        public float[] RetargetJoints3d(float[] source, Options options)
+        {
+            UIntPtr ts = Native.Frames(source, "source"), ws;
+            Native.Check(Native.tm_source_joints3d_workspace_size(model.Handle, ts, ref options, out ws));
+            var output = new float[source.Length / 30 * 45];
+            var w = Native.Workspace(ws);
+            UIntPtr got;
+            Native.Check(Native.tm_target_retarget_joints3d(model.Handle, handle, source, ts, ref options, output,
                 (UIntPtr)(ulong)output.Length, w, (UIntPtr)(ulong)w.Length, out got));
             return output;
         }

@@ -81,6 +81,19 @@ static class Test
                     {
                         var again = t.Retarget(src, opt);
                         Check(MaxDiff(again, got) == 0, name + ": cached target bit-identical");
+                        if (cases.ContainsKey(name + "_out3d"))
+                            Check(MaxDiff(t.RetargetJoints3d(src, opt), model.RetargetJoints3d(src, tgt, opt)) == 0,
+                                  name + ": 3D joints, cached target bit-identical");
+                    }
+                }
+                if (cases.ContainsKey(name + "_out3d"))
+                {
+                    double d3 = MaxDiff(model.RetargetJoints3d(src, tgt, opt), cases[name + "_out3d"]);
+                    Check(d3 < 1e-2, name + ": 3D joints max |diff| " + d3 + " vs PyTorch");
+                    if (opt.OfficialLength == 0)
+                    {
+                        var m3 = Model.Joints3dToMetres(model.RetargetJoints3d(src, tgt, opt), 1.8);
+                        Check(Math.Abs(m3[8 * 3 * (src.Length / 30)]) < 1e-5, name + ": metres origin");
                     }
                 }
                 ran++;
