@@ -101,6 +101,13 @@ else
   echo "== aarch64: skipped (no Debian rustc with an arm64 std, or no qemu-aarch64; .ci/run installs them)"
 fi
 
+if command -v cargo-afl >/dev/null 2>&1; then
+  echo "== fuzzing: every target under AFL++ for ${TRANSMOMO_FUZZ_SECONDS:-60} s (the corpus replays in cargo test above)"
+  tools/fuzz.sh "${TRANSMOMO_FUZZ_SECONDS:-60}"
+else
+  echo "== fuzzing skipped: cargo-afl is not installed (cargo install cargo-afl); the corpus was replayed"
+fi
+
 if cargo clippy --version >/dev/null 2>&1; then
   echo "== cargo clippy"
   cargo clippy --release --workspace --all-targets -- -D warnings

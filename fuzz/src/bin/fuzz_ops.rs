@@ -1,0 +1,7 @@
+//! AFL++ harness: `tests/fuzz_targets`' `ops` target (see tools/fuzz.sh).
+#[path = "../../../tests/fuzz_targets/mod.rs"]
+mod fuzz_targets;
+
+fn main() {
+    afl::fuzz!(|data: &[u8]| fuzz_targets::ops(data));
+}
