@@ -44,11 +44,21 @@ fn model_path(name: &str) -> String {
     format!("{}/fixtures/{name}.safetensors", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The tool, run through `TRANSMOMO_TEST_RUNNER` when set (`qemu-aarch64` for the
+/// cross-built tests under emulation, where the binary cannot be spawned directly).
+fn transmomo() -> Command {
+    match std::env::var("TRANSMOMO_TEST_RUNNER") {
+        Ok(runner) if !runner.is_empty() => {
+            let mut c = Command::new(runner);
+            c.arg(env!("CARGO_BIN_EXE_transmomo"));
+            c
+        }
+        _ => Command::new(env!("CARGO_BIN_EXE_transmomo")),
+    }
+}
+
 fn run(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_transmomo"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = transmomo().args(args).output().unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stderr).into_owned(),
@@ -234,7 +244,7 @@ fn bad_input_gets_one_line_and_nonzero_exit() {
 }
 
 fn run_stdout(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_transmomo"))
+    let out = transmomo()
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()

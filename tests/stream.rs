@@ -107,10 +107,9 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
 }
 
 /// Every length from 1 to 260, and a 2,000-frame clip (the fixture played forth and back).
-/// (Not under aarch64 emulation, where it takes minutes: the window logic it checks does
-/// not depend on the instruction set, which the other stream tests cover there.)
+/// (Under aarch64 emulation, where all of it takes many minutes: every 5th length and a
+/// 600-frame clip; the window logic does not depend on the instruction set.)
 #[test]
-#[cfg_attr(target_arch = "aarch64", ignore = "slow under qemu; ISA-independent")]
 fn every_length_and_a_long_clip() {
     let m = model("official_f16");
     let c = Cases::new("official_f16");
@@ -139,7 +138,12 @@ fn every_length_and_a_long_clip() {
         units: Units::Source,
         ..Options::default()
     };
-    for ts in (1..=260).chain([2000]) {
+    let lengths: Vec<usize> = if cfg!(target_arch = "aarch64") {
+        (1..=260).step_by(5).chain([600]).collect()
+    } else {
+        (1..=260).chain([2000]).collect()
+    };
+    for ts in lengths {
         let s = prefix(&long, 2000, ts);
         let mut view = vec![0f32; m.code_channels(Part::View)];
         let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];

@@ -91,9 +91,10 @@ if [ -x /usr/bin/rustc ] && [ -d /usr/lib/rustlib/aarch64-unknown-linux-gnu ] &&
     export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER=qemu-aarch64
     arm=(--release --target aarch64-unknown-linux-gnu --target-dir target/aarch64)
     start=$(date +%s)
-    # The CLI tests spawn the binary, which needs binfmt_misc: the library's tests run here.
-    TRANSMOMO_REQUIRE_ISA=neon /usr/bin/cargo test "${arm[@]}" --lib --test reference --test robustness \
-      --test stream --test input --test properties
+    # The CLI tests spawn the tool through qemu (TRANSMOMO_TEST_RUNNER: no binfmt_misc here).
+    TRANSMOMO_REQUIRE_ISA=neon TRANSMOMO_TEST_RUNNER=qemu-aarch64 /usr/bin/cargo test "${arm[@]}" --lib \
+      --test reference --test robustness --test stream --test input --test properties --test cli \
+      --test learning_space --test fuzz_corpus --bins
     /usr/bin/cargo build "${arm[@]}" --no-default-features
     echo "aarch64 tests under qemu took $(( $(date +%s) - start )) s"
   )
