@@ -939,7 +939,18 @@ static void test_stream(void) {
     got += n;
     tt_check(i + 1 - got <= lat, "stream: a frame within the latency");
   }
-  tt_check(RUN(tm_stream_flush(st, buf, 30 * (lat + 16), &n)) == TM_OK, "stream: flush");
+  { /* at the clip's end, provisional frames with lag 0 are what flush gives */
+    float *prov = (float *)malloc(sizeof(float) * 30 * (lat + 16));
+    size_t k = 0;
+    tt_check(RUN(tm_stream_provisional(st, 0, prov, 30 * (lat + 16), &k)) == TM_OK && k == ts - got,
+             "stream: provisional frames");
+    tt_check(tm_stream_provisional(st, 0, prov, 0, &k) == TM_BUFFER_TOO_SMALL, "stream: provisional, short output");
+    tt_check(RUN(tm_stream_flush(st, buf, 30 * (lat + 16), &n)) == TM_OK && n == k, "stream: flush");
+    tt_check(memcmp(prov, buf, sizeof(float) * 30 * n) == 0, "stream: provisional(0) at the end = flush");
+    tt_check(tm_stream_provisional(st, 0, prov, 30 * (lat + 16), &k) == TM_INVALID_ARGUMENT,
+             "stream: provisional after flush");
+    free(prov);
+  }
   memcpy(out + 30 * got, buf, sizeof(float) * 30 * n);
   got += n;
   tt_check(got == ts, "stream: every frame once");

@@ -1166,6 +1166,23 @@ tm_status tm_stream_push(struct tm_stream *stream,
 // Pointers: as tm_stream_push().
 tm_status tm_stream_flush(struct tm_stream *stream, float *out, size_t out_len, size_t *frames_out);
 
+// tm_stream_provisional() :
+// Low-latency preview: writes provisional frames from the next final one up to the frame
+// `lag` behind the newest pushed (the clip computed as if it ended now) into `out`, as
+// tm_stream_push() lays frames out, and their count into `*frames_out` (0 when none is
+// due). The newest is `lag` frames behind the input instead of up to tm_stream_latency();
+// tm_stream_push() later returns the final frames that supersede them. Changes nothing in
+// the stream. Their error against the final frames by `lag`: see the README.
+// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (after
+//         flush).
+//
+// Pointers: as tm_stream_push().
+tm_status tm_stream_provisional(struct tm_stream *stream,
+                                size_t lag,
+                                float *out,
+                                size_t out_len,
+                                size_t *frames_out);
+
 #if defined(TM_EXPERIMENTAL)
 // ======================================================================================
 // A retarget cut into tasks for a job system (experimental)

@@ -16,6 +16,9 @@
 //! is integrated as offline, in `f64`. Everything lives in the caller's state buffer
 //! ([`Model::stream_state_len`]); nothing allocates.
 //!
+//! [`Stream::provisional`] previews the frames not yet final at a chosen lag (the window
+//! mirrored at its end, as if the clip ended now); the final frames supersede them.
+//!
 //! The window is recomputed every 8 frames, so a frame costs about a window's run / 8 (see
 //! the README); per-layer state would be cheaper and is not done.
 #![forbid(unsafe_code)]
@@ -325,6 +328,23 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         Ok(0)
     }
 
+    /// Low-latency preview: writes provisional frames `frames_out()..frames_in() − lag`
+    /// into `out` (as [`Stream::push`] lays them out) and returns how many. They are what the
+    /// clip would give if it ended now (the window mirrored at its end, as [`Stream::flush`]
+    /// does), so the newest is `lag` frames behind the input instead of up to
+    /// [`Model::stream_latency`]; the final frames that `push` returns later supersede them
+    /// (identical once `lag` reaches the latency). Changes nothing in the stream; costs one
+    /// window run. How far they are from the final ones as a function of `lag`: README.
+    pub fn provisional(&mut self, lag: usize, out: &mut [f32]) -> Result<usize> {
+        if self.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        if self.n == 0 || self.n.saturating_sub(lag) <= self.done {
+            return Ok(0);
+        }
+        self.run_window(true, Some(lag), out)
+    }
+
     /// Ends the clip: writes every frame not yet returned (at most the latency + the last
     /// period) and returns how many. The stream takes no more frames.
     pub fn flush(&mut self, out: &mut [f32]) -> Result<usize> {
@@ -341,7 +361,20 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
 
     /// Runs the window [w0, w1) and emits its final frames.
     fn run(&mut self, last: bool, out: &mut [f32]) -> Result<usize> {
+        self.run_window(last, None, out)
+    }
+
+    /// Runs the window [w0, n) and emits frames from `done`: the final ones (`provisional:
+    /// None`, committing them), or frames up to `n − lag` computed as if the clip ended now
+    /// (`Some(lag)`, with `last`), which changes nothing in the stream.
+    fn run_window(
+        &mut self,
+        last: bool,
+        provisional: Option<usize>,
+        out: &mut [f32],
+    ) -> Result<usize> {
         let model = self.model;
+        let commit = provisional.is_none();
         let w0 = self.w0;
         let avail = self.n - w0;
         // The window: up to the last valid length before flush; everything at flush, mirrored
@@ -363,13 +396,15 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         if !last && model.check_motion_frames(we).is_err() {
             return Ok(0);
         }
-        let end = if last {
-            self.n
-        } else {
-            (w0 + w).saturating_sub(model.right_margin(we))
+        let end = match provisional {
+            Some(lag) => self.n.saturating_sub(lag),
+            None if last => self.n,
+            None => (w0 + w).saturating_sub(model.right_margin(we)),
         };
         if end <= self.done {
-            self.runs_at = self.n;
+            if commit {
+                self.runs_at = self.n;
+            }
             return Ok(0);
         }
         let count = end - self.done;
@@ -381,7 +416,9 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
                 got: out.len(),
             });
         }
-        self.runs_at = self.n;
+        if commit {
+            self.runs_at = self.n;
+        }
         let lm = model.check_motion_frames(we)?;
         let (cm, cb, cv) = (
             model.code_channels(Part::Motion),
@@ -482,6 +519,9 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             &out[..fl * count],
             "output (inputs too large for f32 at this frame scale)",
         )?;
+        if !commit {
+            return Ok(count);
+        }
         self.hip = hips;
         self.out_hip0 = out_hip0;
         self.done = end;

@@ -325,3 +325,111 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
         }
     }
 }
+
+/// Low-latency preview: provisional frames change nothing in the stream, are the flush's
+/// numbers when the clip does end there, and approach the final frames as the lag grows.
+/// Prints the error of the newest provisional frame against its final value for each lag
+/// (the bundled demo model on the bundled pair: the README's table).
+#[test]
+fn provisional_frames_preview_the_final_ones() {
+    let bytes = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/demo_f16.safetensors"
+    ))
+    .unwrap();
+    let m = transmomo::Model::from_safetensors(&bytes).unwrap();
+    let npy = |name: &str| -> Vec<f32> {
+        let b = std::fs::read(format!(
+            "{}/examples/data/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let h = u16::from_le_bytes([b[8], b[9]]) as usize;
+        b[10 + h..]
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect()
+    };
+    let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let opts = Options {
+        source_height: 720.0,
+        target_height: 1080.0,
+        units: Units::Source,
+        ..Options::default()
+    };
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m
+        .encode_target(&tgt, tt, 1080.0, &mut body, &mut tws)
+        .unwrap();
+    let mut view = vec![0f32; m.code_channels(Part::View)];
+    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+    m.source_view_code(&src, ts, 720.0, &mut view, &mut vws)
+        .unwrap();
+    let latency = m.stream_latency().unwrap();
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let mut buf = vec![0f32; 30 * (latency + 16)];
+    // The final frames, without provisional calls.
+    let mut want = Vec::new();
+    {
+        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        for t in 0..ts {
+            let n = st.push(&frame(&src, ts, t), &mut buf).unwrap();
+            want.extend_from_slice(&buf[..30 * n]);
+        }
+        let n = st.flush(&mut buf).unwrap();
+        want.extend_from_slice(&buf[..30 * n]);
+    }
+    let mut table = Vec::new();
+    for lag in [0usize, 4, 8, 16, 24, 32, 40, 48] {
+        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let (mut got, mut err, mut count) = (Vec::new(), 0f64, 0usize);
+        let mut prov = vec![0f32; 30 * (latency + 16)];
+        for t in 0..ts {
+            let n = st.push(&frame(&src, ts, t), &mut buf).unwrap();
+            got.extend_from_slice(&buf[..30 * n]);
+            let k = st.provisional(lag, &mut prov).unwrap();
+            if k > 0 {
+                // The newest provisional frame, t − lag, against its final value.
+                let f = t - lag;
+                assert_eq!(st.frames_out() + k, f + 1);
+                let newest = &prov[30 * (k - 1)..30 * k];
+                err += newest
+                    .iter()
+                    .zip(&want[30 * f..30 * f + 30])
+                    .map(|(a, b)| f64::from((a - b).abs()))
+                    .sum::<f64>()
+                    / 30.0;
+                count += 1;
+            }
+        }
+        // At the clip's end, provisional frames with lag 0 are the flush's.
+        let k = st.provisional(0, &mut prov).unwrap();
+        let n = st.flush(&mut buf).unwrap();
+        assert_eq!(k, n);
+        assert!(
+            prov[..30 * k] == buf[..30 * n],
+            "provisional(0) at the end = flush"
+        );
+        got.extend_from_slice(&buf[..30 * n]);
+        assert!(
+            got == want,
+            "lag {lag}: provisional calls changed the final frames"
+        );
+        let mean = if count > 0 { err / count as f64 } else { 0.0 };
+        table.push((lag, mean, count));
+    }
+    println!("lag (frames) | mean |error| of the newest provisional frame (px, 720-px frame) | % H | frames compared");
+    for (lag, e, c) in &table {
+        println!("{lag} | {e:.2} | {:.3} | {c}", 100.0 * e / 720.0);
+    }
+    assert!(
+        table[0].1 > 0.0,
+        "a provisional frame at lag 0 is an estimate"
+    );
+    assert!(
+        table.last().unwrap().1 < table[0].1,
+        "the error falls with the lag"
+    );
+}

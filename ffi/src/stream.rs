@@ -302,6 +302,33 @@ pub unsafe extern "C" fn tm_stream_flush(
     unsafe { emit(stream, out, out_len, frames_out, |s, o| s.flush(o)) }
 }
 
+/// tm_stream_provisional() :
+/// Low-latency preview: writes provisional frames from the next final one up to the frame
+/// `lag` behind the newest pushed (the clip computed as if it ended now) into `out`, as
+/// tm_stream_push() lays frames out, and their count into `*frames_out` (0 when none is
+/// due). The newest is `lag` frames behind the input instead of up to tm_stream_latency();
+/// tm_stream_push() later returns the final frames that supersede them. Changes nothing in
+/// the stream. Their error against the final frames by `lag`: see the README.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (after
+///         flush).
+///
+/// Pointers: as tm_stream_push().
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_provisional(
+    stream: *mut tm_stream,
+    lag: usize,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        emit(stream, out, out_len, frames_out, |s, o| {
+            s.provisional(lag, o)
+        })
+    }
+}
+
 /// Runs `f` (push or flush) on the stream with the caller's output buffer and writes the
 /// frames it returned into `*frames_out`.
 ///
