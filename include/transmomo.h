@@ -9,15 +9,21 @@
  *
  * Tiers
  *   1. Pixels to pixels:  tm_model_new(), tm_pipeline_workspace_size(),
- *      tm_retarget_pixels(). The official infer_pair.py, generalised.
+ *      tm_retarget_pixels(). The official infer_pair.py, generalised. The same as 3D joints
+ *      for a 3D character (right-handed, y up): tm_joints3d_workspace_size(),
+ *      tm_retarget_joints3d(), tm_joints3d_to_metres().
  *   2. Encode a target once, retarget many sources onto it: tm_target_new(),
- *      tm_source_workspace_size(), tm_target_retarget().
+ *      tm_source_workspace_size(), tm_target_retarget() (3D: tm_target_retarget_joints3d()).
+ *      Live, a frame at a time: tm_stream_init() (3D: tm_stream_init_joints3d()),
+ *      tm_stream_push(), tm_stream_provisional() (low-latency preview), tm_stream_flush().
  *   3. A retarget cut into tasks for a job system: tm_retarget_task_plan(),
  *      tm_retarget_task_run() (stages in order, a stage's tasks on any threads).
  *      Experimental (may change): declared only with `#define TM_EXPERIMENTAL` before
  *      including this header, as is tm_retarget_grouped().
  *   4. The network in its learning space, batched: tm_encode_motion(), tm_encode_pooled(),
- *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry:
+ *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry.
+ *      Mind the names: tm_retarget() is this tier's op on preprocessed (B, 30, T) batches,
+ *      not pixels; pixels go to tm_retarget_pixels() (tier 1). Geometry:
  *      tm_preprocess(), tm_postprocess(), tm_rotate_project(), tm_scale_limbs(),
  *      tm_limb_norm().
  *   5. The paper's rule-based baselines (no model needed): tm_limb_norm(),
