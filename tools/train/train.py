@@ -71,13 +71,30 @@ class Pool:
     the held-out ones, and (with `mocap`) the BVH takes of `bvh.clips()` but
     `HELD_OUT_BVH`, their bones rescaled to each training skeleton."""
 
-    def __init__(self, seconds=8.0, mocap=True, aug=True):
+    def __init__(self, seconds=8.0, mocap=True, aug=True, cache=None):
+        frames = int(seconds * dm.FPS)
+        if cache and os.path.exists(cache):
+            # A pool saved by an earlier run (`--pool-cache`): the same arrays without pybullet
+            # or the BVH files (a GPU machine without network has neither).
+            z = np.load(cache, allow_pickle=False)
+            self.names = [str(n) for n in z["names"]]
+            self.x = [z[f"x{i}"] for i in range(len(self.names))]
+            self.clip_heights = [z[f"h{i}"] for i in range(len(self.names))]
+            self.S = self.x[0].shape[0]
+        else:
+            self._build(frames, mocap)
+            if cache:
+                np.savez_compressed(cache, names=np.array(self.names),
+                                    **{f"x{i}": x for i, x in enumerate(self.x)},
+                                    **{f"h{i}": h for i, h in enumerate(self.clip_heights)})
+        self._finish(frames, aug)
+
+    def _build(self, frames, mocap):
         names = [n for n in dm.clip_names() if n not in dm.HELD_OUT_CLIPS]
         fac, glob = make_data.skeletons("train")
         self.names = list(names)
         self.S = len(glob)
-        self.heights = np.array([dm.standing_height(f, g) for f, g in zip(fac, glob)])
-        frames = int(seconds * dm.FPS)
+        heights = np.array([dm.standing_height(f, g) for f, g in zip(fac, glob)])
         self.x, self.clip_heights = [], []
         for n in names:
             clip = dm.Clip(n)
@@ -86,7 +103,7 @@ class Pool:
             span = min(span, frames)
             t = np.arange(span) / dm.FPS
             self.x.append(np.stack([dm.perform(clip, t, fac[s], glob[s]) for s in range(self.S)]).astype(np.float32))
-            self.clip_heights.append(self.heights)
+            self.clip_heights.append(heights)
         if mocap:
             for name, path, _ in bvh.clips():
                 if name in make_data.HELD_OUT_BVH:
@@ -97,6 +114,8 @@ class Pool:
                 base = make_data.bvh_height(x)
                 self.clip_heights.append(np.array([base * dm.standing_height(f, g) / dm.standing_height()
                                                    for f, g in zip(fac, glob)]))
+
+    def _finish(self, frames, aug):
         if aug:
             # Mirror images of every training motion (left and right swapped): new motions of
             # the same bodies, never a held-out clip's.
@@ -318,7 +337,7 @@ def triplet(a, b):
     bb = torch.einsum("bct,bcu->btu", bn, bn)
     ab = torch.einsum("bct,bcu->btu", an, bn)
     M = a.shape[-1]
-    off = 1.0 - torch.eye(M, dtype=a.dtype)
+    off = 1.0 - torch.eye(M, dtype=a.dtype, device=a.device)
     t1 = F.relu(ab - aa + MARGIN) * off
     t2 = F.relu(ab.transpose(1, 2) - bb + MARGIN) * off
     return ((t1 + t2).sum((1, 2)) / (2 * M)).mean()
@@ -374,7 +393,8 @@ class HeldOut:
     (A on P onto B on Q, ground truth A on Q) and self-reconstruction (A on P onto itself),
     clean and noisy inputs (ground truth always clean)."""
 
-    def __init__(self, root):
+    def __init__(self, root, dev=torch.device("cpu")):
+        self.dev = dev
         ev = os.path.join(root, "fixtures", "eval")
         self.clean = np.load(os.path.join(ev, "clean.npy")).astype(np.float64)
         self.noisy = np.load(os.path.join(ev, "noisy.npy")).astype(np.float64)
@@ -384,16 +404,16 @@ class HeldOut:
                       for p in range(S) for q in range(S) if q != p]
         self.selfs = [(a, p, a, p) for a in range(A) for p in range(S)]
 
-    def mae(self, net, st, inputs, cases):
+    def mae(self, net, st, st_dev, inputs, cases):
         src = torch.from_numpy(np.stack([inputs[a, p] for a, p, _, _ in cases]))
         tgt = torch.from_numpy(np.stack([inputs[b, q] for _, _, b, q in cases]))
         gt = np.stack([self.clean[a, q] for a, _, _, q in cases])
         h = torch.full((len(cases),), self.H, dtype=torch.float64)
         z = lambda v: to_learning_batch(v, h, *[t.double() for t in st[2:]]).float()  # noqa: E731
         with torch.no_grad():
-            zs, zt = z(src), z(tgt)
+            zs, zt = z(src).to(self.dev), z(tgt).to(self.dev)
             dec = net.decode(net.motion(zs), net.body(zt)[0], net.view(zs)[0])
-            rows = rotate_project(dec, 0.0, *st).double()
+            rows = rotate_project(dec, 0.0, *st_dev).double().cpu()
         B, Tn = rows.shape[0], rows.shape[-1]
         local = (rows.reshape(B, 15, 2, Tn) * st[3].double()[None, :, :, None]
                  + st[2].double()[None, :, :, None]).numpy() * self.H / 512.0
@@ -402,20 +422,21 @@ class HeldOut:
         want = gt - gt[:, 8:9]
         return 100.0 * np.abs(out - want).mean() / self.H
 
-    def scores(self, net, st):
+    def scores(self, net, st, st_dev=None):
+        st_dev = st if st_dev is None else st_dev
         was = net.training
         net.eval()
-        r = {"heldout_clean": self.mae(net, st, self.clean, self.cases),
-             "heldout_noisy": self.mae(net, st, self.noisy, self.cases),
-             "self_clean": self.mae(net, st, self.clean, self.selfs),
-             "self_noisy": self.mae(net, st, self.noisy, self.selfs)}
+        r = {"heldout_clean": self.mae(net, st, st_dev, self.clean, self.cases),
+             "heldout_noisy": self.mae(net, st, st_dev, self.noisy, self.cases),
+             "self_clean": self.mae(net, st, st_dev, self.clean, self.selfs),
+             "self_noisy": self.mae(net, st, st_dev, self.noisy, self.selfs)}
         net.train(was)
         return {k: round(float(v), 4) for k, v in r.items()}
 
 
 # ------------------------------------------------------------------------------ main
 def export(net, mean2, std2, out, meta, dtype="f16"):
-    sd = {k: v for k, v in net.state_dict().items()}
+    sd = {k: v.detach().cpu() for k, v in net.state_dict().items()}
     convert.convert(sd, mean2, std2, out, dtype, meta)
 
 
@@ -431,6 +452,10 @@ def main():
     # becomes the largest and the held-out error rises (seen in a 60-minute run at 1e-3).
     p.add_argument("--d-lr", type=float, default=1e-4, help="discriminator peak lr")
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--device", default="cpu", help="torch device: cpu, or cuda where a GPU is (the data "
+                   "is prepared on the CPU, the network runs there)")
+    p.add_argument("--pool-cache", metavar="NPZ", help="load the training pool from NPZ if it exists, "
+                   "else build it and save it there (for a machine without pybullet or the BVH files)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=os.path.join(HERE, "..", "..", "models", "demo_f16.safetensors"))
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
@@ -469,12 +494,13 @@ def main():
     rng = np.random.default_rng(a.seed)
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
-    pool = Pool(mocap=not a.no_mocap, aug=not a.no_aug)
+    pool = Pool(mocap=not a.no_mocap, aug=not a.no_aug, cache=a.pool_cache)
     mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
     exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
     st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
-    net = Net(OFFICIAL)
-    disc = Discriminator()
+    dev = torch.device(a.device)
+    net = Net(OFFICIAL).to(dev)
+    disc = Discriminator().to(dev)
     opt = torch.optim.Adam(net.parameters(), lr=a.lr, betas=(a.beta1, 0.999))
     d_lr = a.d_lr
     opt_d = torch.optim.Adam(disc.parameters(), lr=d_lr, betas=(0.5, 0.999))
@@ -487,14 +513,14 @@ def main():
             meta = f.metadata() or {}
             sd = {k: f.get_tensor(k).float() for k in f.keys() if k not in ("meanpose", "stdpose")}
             mean3, std3 = f.get_tensor("meanpose").double().numpy(), f.get_tensor("stdpose").double().numpy()
-        net.load_state_dict(sd)
+        net.load_state_dict({k: v.to(dev) for k, v in sd.items()})
         mean2, std2 = mean3[:, [0, 2]], std3[:, [0, 2]]
         st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
         step = int(meta.get("steps", "0"))
         prior_s = 60.0 * float(meta.get("minutes", "0"))
         print(f"resumed weights of {a.resume} (step {step}; fresh optimisers)", flush=True)
     elif a.resume:
-        ck = torch.load(a.resume, map_location="cpu", weights_only=False)
+        ck = torch.load(a.resume, map_location=dev, weights_only=False)
         net.load_state_dict(ck["net"])
         if "disc" in ck:
             disc.load_state_dict(ck["disc"])
@@ -504,7 +530,8 @@ def main():
         st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
         step, prior_s = ck["step"], ck.get("seconds", 0.0)
         print(f"resumed {a.resume} at step {step}", flush=True)
-    held = HeldOut(os.path.join(HERE, "..", ".."))
+    st_dev = [t.to(dev) for t in st]
+    held = HeldOut(os.path.join(HERE, "..", ".."), dev)
     print(f"pool of {len(pool.x)} clips x {pool.S} skeletons, {int(pool.frames.sum())} frames each, ready in {time.time() - t_start:.1f}s; losses {W}", flush=True)
     log = open(os.path.join(a.work, "log.jsonl"), "a" if a.resume else "w")
     deadline = t_start + a.minutes * 60
@@ -533,16 +560,16 @@ def main():
         xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g, a.noise)).double()
         hs_t = torch.from_numpy(hs)
         z = lambda v: to_learning_batch(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
-        x_cl, xp_cl, x_in, xp_in = z(xt), z(xp), z(xn), z(xpn)
+        x_cl, xp_cl, x_in, xp_in = (z(v).to(dev) for v in (xt, xp, xn, xpn))
         pair = None
         if W["pair"] > 0:
             ps_, pt_, pg_, phs, pht, pps, ppt = pool.pairs(rng, a.batch)
             zh = lambda v, h: to_learning_batch(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
                                                 *[t.double() for t in st[2:]]).float()
-            pair = (zh(corrupt_batch(ps_, rng, pps, a.noise), phs), zh(corrupt_batch(pt_, rng, ppt, a.noise), pht),
-                    zh(pg_, phs))
+            pair = tuple(v.to(dev) for v in (zh(corrupt_batch(ps_, rng, pps, a.noise), phs),
+                                             zh(corrupt_batch(pt_, rng, ppt, a.noise), pht), zh(pg_, phs)))
         net.train()
-        total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair)
+        total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st_dev, pair)
         opt.zero_grad(set_to_none=True)
         total.backward()
         opt.step()
@@ -557,17 +584,17 @@ def main():
         step += 1
         if step % a.log_every == 0 or step == first + 1:
             rec = {"step": step, "s": round(prior_s + time.time() - t_start, 1), "lr": lr, "total": float(total.detach()),
-                   "d": float(d_loss)}
+                   "d": float(d_loss.detach())}
             rec.update({k: round(float(v.detach()), 4) for k, v in L.items()})
             if step % a.eval_every == 0 or step == first + 1:
-                rec.update(held.scores(net, st))
+                rec.update(held.scores(net, st, st_dev))
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
         if step % 500 == 0:
             save()
     minutes = (prior_s + time.time() - t_start) / 60
-    final = held.scores(net, st)
+    final = held.scores(net, st, st_dev)
     print(json.dumps({"step": step, "final": final}), flush=True)
     meta = {
         "source": "tools/train/train.py (libtransmomo demo model)",
@@ -580,7 +607,7 @@ def main():
         "lr": f"{a.lr} peak (discriminator {d_lr}), {a.warmup}-step warm-up, cosine decay over the time budget",
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
     }
-    meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": "cpu",
+    meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": str(dev),
                  "heldout_pytorch": json.dumps(final)})
     save()
     export(net, mean2, std2, a.out, meta)

@@ -18,7 +18,6 @@ import sys
 
 import numpy as np
 import torch
-from safetensors.torch import save_file
 
 NETS = ("motion_encoder.", "body_encoder.", "view_encoder.", "decoder.")
 DTYPES = {"f32": torch.float32, "f16": torch.float16, "bf16": torch.bfloat16}
@@ -55,6 +54,8 @@ def convert(state_dict, meanpose, stdpose, out, dtype="f32", meta=None):
     tensors["stdpose"] = expand_stats(stdpose)
     metadata = {"format": "transmomo", "dtype": dtype}
     metadata.update(meta or {})
+    from safetensors.torch import save_file  # here: a GPU machine may train without it
+
     save_file(tensors, out, metadata=metadata)
 
 
