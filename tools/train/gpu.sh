@@ -4,7 +4,7 @@
 # beforehand (pybullet and the BVH files are not there), resuming from a checkpoint.
 #
 # Here, once:   python tools/train/train.py --minutes 0 --pool-cache target/train/pool.npz \
-#                   --work /tmp/pool-only          # builds and saves the pool (about 20 MB)
+#                   --work /tmp/pool-only --out /tmp/pool-only/m.safetensors   # the pool (about 20 MB)
 # There:        bash tools/train/gpu.sh MINUTES CKPT   (e.g. 12 target/train3/ckpt.pt; carry
 #               target/train/pool.npz and the checkpoint)
 # Back here:    python tools/train/train.py --export $OUT/ckpt.pt --out models/demo_f16.safetensors
