@@ -496,7 +496,22 @@ impl<S: AsRef<[f32]>> Model<S> {
                 "3D joints have no view: leave angles unset and turn the joints",
             ));
         }
-        check_ws(ws, self.source_len(n, opts, kind)?)?;
+        if n == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        // The lengths and the network's plan, once (`source_len` sizes the same layout, with
+        // the view encoded).
+        let (tm, tv) = (
+            self.motion_frames_at_least(n)?,
+            n.max(self.arch().view.min_frames()),
+        );
+        let view_code = match view {
+            Some(_) => Code::Given,
+            None => Code::Encode(tv),
+        };
+        let net = self.retarget_plan(tm, view_code, Code::Given, 1, false)?;
+        let post = Self::post_len(n, opts, kind);
+        check_ws(ws, LEARN_2D * (tm + tv) + post + net.workspace_len())?;
         check_len(
             source.len(),
             JOINTS * 2 * raw_frames,
@@ -515,19 +530,9 @@ impl<S: AsRef<[f32]>> Model<S> {
             }
         }
         let stats = self.stats();
-        let (tm, tv) = (
-            self.motion_frames_at_least(n)?,
-            n.max(self.arch().view.min_frames()),
-        );
-
         let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
-        let (view_ws, rest) = rest.split_at_mut(Self::post_len(n, opts, kind));
-        let view_code = match view {
-            Some(_) => Code::Given,
-            None => Code::Encode(tv),
-        };
-        let net = self.retarget_plan(tm, view_code, Code::Given, 1, false)?;
+        let (view_ws, rest) = rest.split_at_mut(post);
         let mut r = net.split(rest);
 
         let tmp = &mut r.dec[..LEARN_2D * n];
