@@ -16,23 +16,7 @@ use std::fmt::Write;
 type V = [f64; 3];
 type M = [[f64; 3]; 3]; // rows
 
-const NAMES: [&str; 15] = [
-    "Nose",
-    "Neck",
-    "RShoulder",
-    "RElbow",
-    "RWrist",
-    "LShoulder",
-    "LElbow",
-    "LWrist",
-    "MidHip",
-    "RHip",
-    "RKnee",
-    "RAnkle",
-    "LHip",
-    "LKnee",
-    "LAnkle",
-];
+use transmomo::skeleton::JOINT_NAMES as NAMES;
 const ROOT: usize = 8;
 /// Parent of each joint (the root's is itself).
 const PARENT: [usize; 15] = [1, 8, 1, 2, 3, 1, 5, 6, 8, 8, 9, 10, 8, 12, 13];
@@ -155,6 +139,28 @@ fn min_rotation(u: V, v: V) -> M {
         }
     }
     r
+}
+
+/// The elementary rotations about z, x and y by `a`, `b`, `c` radians (the tests build
+/// motions and read files with them).
+#[cfg(test)]
+fn rotations(a: f64, b: f64, c: f64) -> (M, M, M) {
+    let rz = [
+        [a.cos(), -a.sin(), 0.0],
+        [a.sin(), a.cos(), 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    let rx = [
+        [1.0, 0.0, 0.0],
+        [0.0, b.cos(), -b.sin()],
+        [0.0, b.sin(), b.cos()],
+    ];
+    let ry = [
+        [c.cos(), 0.0, c.sin()],
+        [0.0, 1.0, 0.0],
+        [-c.sin(), 0.0, c.cos()],
+    ];
+    (rz, rx, ry)
 }
 
 /// `R = Rz(a) · Rx(b) · Ry(c)` → `(a, b, c)` in degrees (the "Zrotation Xrotation
@@ -331,21 +337,7 @@ pub fn read_positions(text: &str) -> (Vec<f32>, usize) {
         let v: Vec<f64> = l.split_whitespace().map(|v| v.parse().unwrap()).collect();
         let rot = |k: usize| {
             let [a, b, c] = [v[3 + 3 * k], v[4 + 3 * k], v[5 + 3 * k]].map(f64::to_radians);
-            let rz = [
-                [a.cos(), -a.sin(), 0.0],
-                [a.sin(), a.cos(), 0.0],
-                [0.0, 0.0, 1.0],
-            ];
-            let rx = [
-                [1.0, 0.0, 0.0],
-                [0.0, b.cos(), -b.sin()],
-                [0.0, b.sin(), b.cos()],
-            ];
-            let ry = [
-                [c.cos(), 0.0, c.sin()],
-                [0.0, 1.0, 0.0],
-                [-c.sin(), 0.0, c.cos()],
-            ];
+            let (rz, rx, ry) = rotations(a, b, c);
             mul(&rz, &mul(&rx, &ry))
         };
         let (mut g, mut p) = ([I3; 15], [[0.0; 3]; 15]);
@@ -399,21 +391,7 @@ pub fn rigid_motion(frames: usize) -> Vec<f32> {
                 0.5 * (1.3 * s + 2.0 * j as f64).cos(),
                 0.9 * (0.7 * s - j as f64).sin(),
             );
-            let rz = [
-                [a.cos(), -a.sin(), 0.0],
-                [a.sin(), a.cos(), 0.0],
-                [0.0, 0.0, 1.0],
-            ];
-            let rx = [
-                [1.0, 0.0, 0.0],
-                [0.0, b.cos(), -b.sin()],
-                [0.0, b.sin(), b.cos()],
-            ];
-            let ry = [
-                [c.cos(), 0.0, c.sin()],
-                [0.0, 1.0, 0.0],
-                [-c.sin(), 0.0, c.cos()],
-            ];
+            let (rz, rx, ry) = rotations(a, b, c);
             mul(&ry, &mul(&rx, &rz))
         };
         let (mut g, mut p) = ([I3; 15], [[0.0; 3]; 15]);
@@ -480,21 +458,7 @@ mod tests {
     #[test]
     fn euler_round_trips_and_min_rotation_maps_directions() {
         let (a, b, c) = (0.3f64, -0.4f64, 1.1f64);
-        let rz = [
-            [a.cos(), -a.sin(), 0.0],
-            [a.sin(), a.cos(), 0.0],
-            [0.0, 0.0, 1.0],
-        ];
-        let rx = [
-            [1.0, 0.0, 0.0],
-            [0.0, b.cos(), -b.sin()],
-            [0.0, b.sin(), b.cos()],
-        ];
-        let ry = [
-            [c.cos(), 0.0, c.sin()],
-            [0.0, 1.0, 0.0],
-            [-c.sin(), 0.0, c.cos()],
-        ];
+        let (rz, rx, ry) = rotations(a, b, c);
         let e = euler_zxy(&mul(&rz, &mul(&rx, &ry)));
         for (got, want) in e.iter().zip([a, b, c]) {
             assert!((got - want.to_degrees()).abs() < 1e-9);
