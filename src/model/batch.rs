@@ -11,6 +11,11 @@ use super::*;
 #[cfg(feature = "std")]
 use plan::Regions;
 
+/// Shortest clip [`Model::retarget_threads`] splits among threads: below it, starting and
+/// joining threads costs more than they save (measured on the 2-core CI machine: README,
+/// Performance), so one thread runs it, with the same numbers.
+pub const THREADS_PAY_FROM: usize = 256;
+
 impl<S: AsRef<[f32]>> Model<S> {
     /// The checks every learning-space retarget makes of its inputs and output: `(batch,
     /// 30, frames)` each, finite.
@@ -122,7 +127,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): the body encoder runs
     /// beside the motion and view encoders, then each decoder layer's output channels are
-    /// split among the threads. Bit-identical to [`Model::retarget`] for any `threads`
+    /// split among the threads; clips shorter than [`THREADS_PAY_FROM`] run on one. Bit-identical to [`Model::retarget`] for any `threads`
     /// (every channel is computed by the same code); allocates nothing.
     #[cfg(feature = "std")]
     #[allow(clippy::too_many_arguments)]
@@ -143,6 +148,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         let p = self.learning_plan(frames_src, frames_tgt, 1, true)?;
         check_ws(ws, p.workspace_len())?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
+        // Below the length where a second thread pays for its start, one runs it all.
+        let threads = if frames_src < THREADS_PAY_FROM { 1 } else { threads };
         let (fs, ft) = (frames_src, frames_tgt);
         let (ns, nt) = (LEARN_2D * fs, LEARN_2D * ft);
         let mut r = p.split(ws);
@@ -152,7 +159,11 @@ impl<S: AsRef<[f32]>> Model<S> {
             .zip(out.chunks_exact_mut(ns))
         {
             let (si, ti) = (Input::items(s, ns), Input::items(t, nt));
-            {
+            if threads < 2 {
+                // The same stages on this thread (the body in its own scratch, as planned).
+                self.body_stage(&p, ti, 1, r.body, r.body_seq, r.body_scratch);
+                self.source_stage(&p, si, si, 1, r.motion, r.view, r.view_seq, r.scratch);
+            } else {
                 let Regions {
                     body,
                     body_seq,
