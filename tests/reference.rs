@@ -356,6 +356,33 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
                     .unwrap();
                 assert!(par == one, "{label}: {threads} threads differ from one");
             }
+            // A clip long enough to be split among threads (THREADS_PAY_FROM), built by
+            // playing the first item forth and back.
+            let long = transmomo::model::THREADS_PAY_FROM;
+            let xl: Vec<f32> = (0..30)
+                .flat_map(|r| {
+                    let row = &x[r * 64..(r + 1) * 64];
+                    (0..long).map(move |t| {
+                        let k = t % 126;
+                        row[if k < 64 { k } else { 126 - k }]
+                    })
+                })
+                .collect();
+            let mut ws = vec![0.0; m.retarget_workspace_len(long, 40).unwrap()];
+            let mut one_l = vec![0.0; 30 * long];
+            m.retarget(&xl, &xb[..1200], 1, long, 40, &mut one_l, &mut ws)
+                .unwrap();
+            let nl = m.retarget_threads_workspace_len(long, 40).unwrap();
+            for threads in [2, 3] {
+                let mut ws = vec![f32::NAN; nl];
+                let mut par = vec![0.0; 30 * long];
+                m.retarget_threads(&xl, &xb[..1200], 1, long, 40, &mut par, &mut ws, threads)
+                    .unwrap();
+                assert!(
+                    par == one_l,
+                    "{label}: T={long}, {threads} threads differ from one"
+                );
+            }
             let r = m.retarget_threads(&x, &xb, 3, 64, 40, &mut one, &mut vec![0.0; n - 1], 2);
             assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
         }

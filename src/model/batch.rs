@@ -149,7 +149,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_ws(ws, p.workspace_len())?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         // Below the length where a second thread pays for its start, one runs it all.
-        let threads = if frames_src < THREADS_PAY_FROM { 1 } else { threads };
+        let threads = if frames_src < THREADS_PAY_FROM {
+            1
+        } else {
+            threads
+        };
         let (fs, ft) = (frames_src, frames_tgt);
         let (ns, nt) = (LEARN_2D * fs, LEARN_2D * ft);
         let mut r = p.split(ws);

@@ -9,6 +9,7 @@
 
 pub mod arch;
 mod batch;
+pub use batch::THREADS_PAY_FROM;
 mod exec;
 pub mod plan;
 pub mod tasks;
