@@ -815,6 +815,120 @@ static void *worker(void *arg) {
   return NULL;
 }
 
+/* Stress: 8 threads x M calls on one shared model and one shared target, rotating over six
+ * entry points (pixels, encoded target, 3D joints both ways, learning space, a baseline),
+ * each result compared bit for bit with the single-threaded one. Run under ASan+UBSan and
+ * valgrind too (fewer calls there: TT_QUICK). */
+#define STRESS_KINDS 6
+typedef struct stress {
+  const tm_model *m;
+  const tm_target *t;
+  const float *src, *tgt, *x, *xb;
+  size_t ts, tt, ws_size, out_len;
+  const float *expect[STRESS_KINDS];
+  size_t expect_len[STRESS_KINDS];
+  int id, calls, ok;
+} stress;
+
+static tm_status stress_call(const stress *s, int kind, float *out, void *ws) {
+  tm_options opt;
+  tm_options_default(&opt);
+  opt.source_height = 1080;
+  opt.target_height = 720;
+  opt.units = TM_UNITS_TARGET;
+  switch (kind) {
+    case 0: return tm_retarget_pixels(s->m, s->src, s->ts, s->tgt, s->tt, &opt, out, s->out_len, ws, s->ws_size, NULL);
+    case 1: return tm_target_retarget(s->m, s->t, s->src, s->ts, &opt, out, s->out_len, ws, s->ws_size, NULL);
+    case 2: return tm_retarget_joints3d(s->m, s->src, s->ts, s->tgt, s->tt, &opt, out, s->out_len, ws, s->ws_size, NULL);
+    case 3: return tm_target_retarget_joints3d(s->m, s->t, s->src, s->ts, &opt, out, s->out_len, ws, s->ws_size, NULL);
+    case 4: return tm_retarget(s->m, s->x, s->xb, 1, 64, 40, out, s->out_len, ws, s->ws_size);
+    default: return tm_limb_norm_robust(s->src, s->ts, s->tgt, s->tt, 2, 0.9, out, s->out_len, ws, s->ws_size);
+  }
+}
+
+static void *stress_worker(void *arg) {
+  stress *s = (stress *)arg;
+  void *ws = ws_alloc(s->ws_size);
+  float *out = (float *)malloc(sizeof(float) * s->out_len);
+  int r;
+  s->ok = 1;
+  for (r = 0; r < s->calls; r++) {
+    int kind = (s->id + r) % STRESS_KINDS;
+    if (stress_call(s, kind, out, ws) != TM_OK ||
+        memcmp(out, s->expect[kind], sizeof(float) * s->expect_len[kind]) != 0)
+      s->ok = 0;
+  }
+  free(ws);
+  free(out);
+  return NULL;
+}
+
+static void test_stress(void) {
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_target *t = NULL;
+  tm_options opt;
+  size_t ns, nt, sz, i, k;
+  float *expect[STRESS_KINDS];
+  pthread_t th[8];
+  stress base, jobs[8];
+  void *ws;
+  open_cases(&c, "official_f16");
+  memset(&base, 0, sizeof base);
+  base.m = m;
+  base.src = get(&c, "p_long_src", &ns);
+  base.tgt = get(&c, "p_long_tgt", &nt);
+  base.x = get(&c, "x", NULL);
+  base.xb = get(&c, "x_body", NULL);
+  base.ts = ns / 30;
+  base.tt = nt / 30;
+  base.out_len = 45 * base.ts;
+  tm_options_default(&opt);
+  opt.source_height = 1080;
+  opt.target_height = 720;
+  opt.units = TM_UNITS_TARGET;
+  /* one workspace size that fits every entry point */
+  base.ws_size = 0;
+  tm_pipeline_workspace_size(m, base.ts, base.tt, &opt, &sz);
+  if (sz > base.ws_size) base.ws_size = sz;
+  tm_joints3d_workspace_size(m, base.ts, base.tt, &opt, &sz);
+  if (sz > base.ws_size) base.ws_size = sz;
+  tm_target_workspace_size(m, base.tt, &sz);
+  if (sz > base.ws_size) base.ws_size = sz;
+  tm_retarget_workspace_size(m, 64, 40, &sz);
+  if (sz > base.ws_size) base.ws_size = sz;
+  tm_limb_norm_robust_workspace_size(base.ts, base.tt, &sz);
+  if (sz > base.ws_size) base.ws_size = sz;
+  ws = ws_alloc(base.ws_size);
+  tt_check(tm_target_new(m, base.tgt, base.tt, 720, ws, base.ws_size, &t) == TM_OK, "stress: target");
+  base.t = t;
+  for (k = 0; k < STRESS_KINDS; k++) {
+    expect[k] = (float *)malloc(sizeof(float) * base.out_len);
+    tt_check(stress_call(&base, (int)k, expect[k], ws) == TM_OK, "stress: single-threaded run");
+    base.expect[k] = expect[k];
+    base.expect_len[k] = k == 2 || k == 3 ? 45 * base.ts : (k == 4 ? 30 * 64 : 30 * base.ts);
+  }
+  free(ws);
+  for (i = 0; i < 8; i++) {
+    jobs[i] = base;
+    jobs[i].id = (int)i;
+    jobs[i].calls = quick ? 6 : 24;
+    pthread_create(&th[i], NULL, stress_worker, &jobs[i]);
+  }
+  for (i = 0; i < 8; i++) {
+    pthread_join(th[i], NULL);
+    tt_check(jobs[i].ok, "stress: every call of every thread equals the single-threaded result");
+  }
+  for (k = 0; k < STRESS_KINDS; k++) free(expect[k]);
+  free((void *)base.src);
+  free((void *)base.tgt);
+  free((void *)base.x);
+  free((void *)base.xb);
+  tm_target_free(t);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 /* A batch on N threads from C (the README's pattern): the items cut into contiguous
  * chunks, each thread running tm_retarget_grouped on its chunk with its own workspace. */
 typedef struct chunk {
@@ -1262,6 +1376,7 @@ int main(int argc, char **argv) {
   test_tracks();
   test_errors();
   test_threads();
+  test_stress();
   test_batch_threads();
   test_tasks();
   test_static_model();

@@ -408,6 +408,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             )
             .unwrap();
             check(&format!("retarget batch {batch}"), n, high_water(&ws));
+            #[cfg(feature = "std")]
             for threads in [1, 2] {
                 let n = m.retarget_threads_workspace_len(64, 40).unwrap();
                 let mut ws = sentinel_ws(n);

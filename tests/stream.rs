@@ -337,7 +337,7 @@ fn provisional_frames_preview_the_final_ones() {
         "/models/demo_f16.safetensors"
     ))
     .unwrap();
-    let m = transmomo::Model::from_safetensors(&bytes).unwrap();
+    let m = common::load(&bytes).unwrap();
     let npy = |name: &str| -> Vec<f32> {
         let b = std::fs::read(format!(
             "{}/examples/data/{name}",
