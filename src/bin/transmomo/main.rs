@@ -38,7 +38,7 @@ const USAGE: &str = "usage:
   transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
-  transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N]
+  transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N] [--group G]
 
 Without --model the bundled demo model runs (models/demo_f16.safetensors, built in).
 
@@ -119,6 +119,7 @@ struct Args {
     bvh: Option<String>,
     metres: Option<f64>,
     fps: Option<f64>,
+    group: Option<usize>,
 }
 
 fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
@@ -164,6 +165,15 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                 a.metres = Some(positive(&flag, &value, "a stature in metres")?);
             }
             "--fps" => a.fps = Some(positive(&flag, &value, "frames per second")?),
+            "--group" => {
+                a.group = Some(
+                    value
+                        .parse::<usize>()
+                        .ok()
+                        .filter(|&g| g > 0)
+                        .ok_or_else(|| usage("--group expects a positive integer"))?,
+                )
+            }
             "--preview" => a.preview = Some(value),
             "--turntable" => a.turntable = Some(value),
             "--set" => a.set = Some(value),
@@ -808,7 +818,7 @@ fn bench(a: Args) -> Result<(), Fail> {
             m.isa()
         );
         if batch > 1 {
-            let group = batch.min(16);
+            let group = a.group.unwrap_or(16).min(batch);
             let mut gws = vec![0f32; m.retarget_grouped_workspace_len(t, t, group).map_err(e)?];
             let (med, min) = time_ms(iters, || {
                 let _ = m.retarget_grouped(&x, &x, batch, t, t, &mut out, &mut gws, group);
@@ -818,7 +828,7 @@ fn bench(a: Args) -> Result<(), Fail> {
             );
         }
         if a.threads > 1 && batch > 1 {
-            let group = batch.div_ceil(a.threads).min(16);
+            let group = a.group.unwrap_or(16).min(batch.div_ceil(a.threads));
             let mut bws = vec![
                 0f32;
                 m.retarget_batch_threads_workspace_len(t, t, a.threads, group)
