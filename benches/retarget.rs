@@ -339,16 +339,19 @@ fn stream(c: &mut Criterion) {
         })
     });
     let mut prov = vec![0f32; 30 * 128];
-    g.bench_function("low-latency/256 frames, a lag-8 preview after each push", |b| {
-        b.iter(|| {
-            let mut s = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
-            for f in &frames {
-                black_box(s.push(black_box(f), &mut out).unwrap());
-                black_box(s.provisional(8, &mut prov).unwrap());
-            }
-            s.flush(&mut out).unwrap()
-        })
-    });
+    g.bench_function(
+        "low-latency/256 frames, a lag-8 preview after each push",
+        |b| {
+            b.iter(|| {
+                let mut s = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+                for f in &frames {
+                    black_box(s.push(black_box(f), &mut out).unwrap());
+                    black_box(s.provisional(8, &mut prov).unwrap());
+                }
+                s.flush(&mut out).unwrap()
+            })
+        },
+    );
     let window: Vec<f32> = (0..30)
         .flat_map(|r| raw[r * t..r * t + 64].to_vec())
         .collect();

@@ -838,7 +838,8 @@ tm_status tm_target_retarget_joints3d(const struct tm_model *model,
 // the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
 // @param scale_out  NULL, or receives the factor applied (metres per input unit).
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,
-//         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive).
+//         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive, a
+//         body of no extent, or `frames` too large).
 //
 // Pointers: `x` readable for `45*frames` floats; `out` writable for `out_len` floats.
 tm_status tm_joints3d_to_metres(const float *x,
@@ -1133,8 +1134,9 @@ tm_status tm_stream_init(const struct tm_model *model,
 
 // tm_stream_init_joints3d() :
 // tm_stream_init() for a stream whose output frames are the decoder's 3D joints, 45 floats
-// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d()): each
-// equal to tm_target_retarget_joints3d() of the whole clip with that view.
+// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d())
+// instead of their projection. With the clip's own view code (tm_source_view_code() of
+// the whole clip) the frames equal tm_target_retarget_joints3d() of the whole clip.
 // @return as tm_stream_init().
 //
 // Pointers: as tm_stream_init().
@@ -1179,8 +1181,8 @@ tm_status tm_stream_flush(struct tm_stream *stream, float *out, size_t out_len, 
 // due). The newest is `lag` frames behind the input instead of up to tm_stream_latency();
 // tm_stream_push() later returns the final frames that supersede them. Changes nothing in
 // the stream. Their error against the final frames by `lag`: see the README.
-// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (after
-//         flush).
+// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_NON_FINITE (a frame too large
+//         for f32 at this scale) or TM_INVALID_ARGUMENT (after flush).
 //
 // Pointers: as tm_stream_push().
 tm_status tm_stream_provisional(struct tm_stream *stream,

@@ -203,6 +203,7 @@ pub fn joints3d_to_metres(
             }
         }
     }
+    check_finite(out, "joints in metres (a body too small for its motion)")?;
     Ok(k)
 }
 

@@ -297,8 +297,11 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// right-handed with y up: x is the image's x, y the negated image y, z the network's
     /// depth negated (towards the camera); units as `opts.units` (the hip track, x and y, is
     /// the 2D result's, negated in y; with [`Units::Target`] depth is in target pixels from
-    /// the first hip). `opts.angles` is refused (turn the joints instead:
-    /// [`crate::geometry`]). [`crate::geometry::joints3d_to_metres`] rescales to metres.
+    /// the first hip). `opts.angles` is refused (a 3D character is turned by the engine; the
+    /// [`crate::geometry`] functions work in the decoder's own axes, not these).
+    /// [`crate::geometry::joints3d_to_metres`] rescales to metres. "Right-handed" holds
+    /// for a model whose depth points away from the camera, as the bundled model's does
+    /// (a test checks that the nose lies in front of the shoulders and spine).
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_joints3d(
         &self,

@@ -164,7 +164,9 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// [`Model::stream`] whose frames are the decoder's 3D joints, 45 values each
     /// (`[x0, y0, z0, ...]`, right-handed, y up, as [`Model::retarget_joints3d`] writes
-    /// them): equal to [`Model::retarget_joints3d_with`] of the whole clip with that view.
+    /// them) instead of their projection; with the clip's own view code
+    /// ([`Model::source_view_code`] of the whole clip) equal to
+    /// [`Model::retarget_joints3d_with`] of the whole clip.
     pub fn stream_joints3d<'a>(
         &'a self,
         body: &[f32],

@@ -729,7 +729,8 @@ pub unsafe extern "C" fn tm_target_retarget_joints3d(
 /// the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
 /// @param scale_out  NULL, or receives the factor applied (metres per input unit).
 /// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,
-///         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive).
+///         TM_SEQUENCE_TOO_SHORT (0 frames) or TM_INVALID_ARGUMENT (stature not positive, a
+///         body of no extent, or `frames` too large).
 ///
 /// Pointers: `x` readable for `45*frames` floats; `out` writable for `out_len` floats.
 #[no_mangle]

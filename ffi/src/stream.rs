@@ -163,8 +163,9 @@ pub unsafe extern "C" fn tm_stream_init(
 
 /// tm_stream_init_joints3d() :
 /// tm_stream_init() for a stream whose output frames are the decoder's 3D joints, 45 floats
-/// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d()): each
-/// equal to tm_target_retarget_joints3d() of the whole clip with that view.
+/// `[x0, y0, z0, ..., x14, y14, z14]` (right-handed, y up, as tm_retarget_joints3d())
+/// instead of their projection. With the clip's own view code (tm_source_view_code() of
+/// the whole clip) the frames equal tm_target_retarget_joints3d() of the whole clip.
 /// @return as tm_stream_init().
 ///
 /// Pointers: as tm_stream_init().
@@ -309,8 +310,8 @@ pub unsafe extern "C" fn tm_stream_flush(
 /// due). The newest is `lag` frames behind the input instead of up to tm_stream_latency();
 /// tm_stream_push() later returns the final frames that supersede them. Changes nothing in
 /// the stream. Their error against the final frames by `lag`: see the README.
-/// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL or TM_INVALID_ARGUMENT (after
-///         flush).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_NON_FINITE (a frame too large
+///         for f32 at this scale) or TM_INVALID_ARGUMENT (after flush).
 ///
 /// Pointers: as tm_stream_push().
 #[no_mangle]

@@ -213,8 +213,8 @@ impl Exec<'_> {
 }
 
 impl<S: AsRef<[f32]>> Model<S> {
-    /// Runs one conv stack on one sequence: `x` is `(>=cin, frames)` of which the first
-    /// `cin` channels are read, `out` gets the final `(cout, len)` activation. With
+    /// Runs one conv stack on one sequence: `x` holds at least [`Net::input_len`] values
+    /// (the first `cin` channels; the decoder's compact input), `out` gets the final `(cout, len)` activation. With
     /// `threads > 1` (std), each layer's output blocks are split among scoped threads;
     /// every channel is computed by the same code either way, so results are identical.
     pub(super) fn run_net_on(
@@ -252,8 +252,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         out.copy_from_slice(&res[..out.len()]);
     }
 
-    /// One conv stack on `n` sequences at once (inputs `x_stride` apart, the first `cin`
-    /// channels of each read): `out` gets `(n, cout, len)`. Weights are streamed once per
+    /// One conv stack on `n` sequences at once (inputs `x_stride` apart, [`Net::input_len`]
+    /// values of each read): `out` gets `(n, cout, len)`. Weights are streamed once per
     /// group instead of once per item; each row is computed exactly as by [`Model::run_net`].
     pub(super) fn run_net_items(
         &self,
