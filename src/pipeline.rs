@@ -299,9 +299,10 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// the 2D result's, negated in y; with [`Units::Target`] depth is in target pixels from
     /// the first hip). `opts.angles` is refused (a 3D character is turned by the engine; the
     /// [`crate::geometry`] functions work in the decoder's own axes, not these).
-    /// [`crate::geometry::joints3d_to_metres`] rescales to metres. "Right-handed" holds
-    /// for a model whose depth points away from the camera, as the bundled model's does
-    /// (a test checks that the nose lies in front of the shoulders and spine).
+    /// [`crate::geometry::joints3d_to_metres`] rescales to metres. The depth axis is the
+    /// network's own (learned through the rotation terms of training), so "right-handed"
+    /// holds for a model whose depth points away from the camera; the README says how the
+    /// bundled demo model's depth fares.
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_joints3d(
         &self,

@@ -14,7 +14,7 @@ use plan::Regions;
 /// Shortest clip [`Model::retarget_threads`] splits among threads: below it, starting and
 /// joining threads costs more than they save (measured on the 2-core CI machine: README,
 /// Performance), so one thread runs it, with the same numbers.
-pub const THREADS_PAY_FROM: usize = 256;
+pub const THREADS_PAY_FROM: usize = 512;
 
 impl<S: AsRef<[f32]>> Model<S> {
     /// The checks every learning-space retarget makes of its inputs and output: `(batch,
