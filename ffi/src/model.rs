@@ -371,6 +371,23 @@ fn query(
     })
 }
 
+/// [`query`] of a size that depends on the options (NULL: the defaults).
+///
+/// # Safety
+/// As [`query`], and `options` NULL or readable.
+unsafe fn query_with(
+    model: *const tm_model,
+    options: *const crate::tm_options,
+    out: *mut usize,
+    f: impl FnOnce(&Model<Storage>, &tm::pipeline::Options) -> tm::Result<usize>,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    match unsafe { crate::options(options) } {
+        Ok(o) => query(model, out, |m| f(m, &o)),
+        Err(s) => s,
+    }
+}
+
 /// tm_code_len() :
 /// Length `L` of the code sequence that encoder `part` (TM_PART_*) gives for `frames`
 /// input frames (motion: the code's time length; body/view: the per-window sequence).
@@ -523,12 +540,11 @@ pub unsafe extern "C" fn tm_pipeline_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, bytes_out, |m| {
-            m.pipeline_workspace_len(frames_src, frames_tgt, &o)
+    unsafe {
+        query_with(model, options, bytes_out, |m, o| {
+            m.pipeline_workspace_len(frames_src, frames_tgt, o)
                 .map(bytes)
-        }),
-        Err(s) => s,
+        })
     }
 }
 
@@ -548,11 +564,10 @@ pub unsafe extern "C" fn tm_pipeline_output_frames(
     frames_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, frames_out, |m| {
-            m.plan(frames_src, frames_tgt, &o).map(|p| p.source)
-        }),
-        Err(s) => s,
+    unsafe {
+        query_with(model, options, frames_out, |m, o| {
+            m.plan(frames_src, frames_tgt, o).map(|p| p.source)
+        })
     }
 }
 
@@ -570,12 +585,11 @@ pub unsafe extern "C" fn tm_joints3d_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, bytes_out, |m| {
-            m.joints3d_workspace_len(frames_src, frames_tgt, &o)
+    unsafe {
+        query_with(model, options, bytes_out, |m, o| {
+            m.joints3d_workspace_len(frames_src, frames_tgt, o)
                 .map(bytes)
-        }),
-        Err(s) => s,
+        })
     }
 }
 
@@ -610,11 +624,10 @@ pub unsafe extern "C" fn tm_source_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, bytes_out, |m| {
-            m.source_workspace_len(frames, &o).map(bytes)
-        }),
-        Err(s) => s,
+    unsafe {
+        query_with(model, options, bytes_out, |m, o| {
+            m.source_workspace_len(frames, o).map(bytes)
+        })
     }
 }
 
@@ -631,11 +644,10 @@ pub unsafe extern "C" fn tm_source_joints3d_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, bytes_out, |m| {
-            m.source_joints3d_workspace_len(frames, &o).map(bytes)
-        }),
-        Err(s) => s,
+    unsafe {
+        query_with(model, options, bytes_out, |m, o| {
+            m.source_joints3d_workspace_len(frames, o).map(bytes)
+        })
     }
 }
 
