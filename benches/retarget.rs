@@ -301,8 +301,9 @@ fn retarget_reuse(c: &mut Criterion) {
 }
 
 /// Live retargeting: the amortised cost of one pushed frame in exact mode (256 frames
-/// pushed, then flushed, per iteration; throughput in frames), beside what a naive plug-in
-/// would do per frame (re-run the last 64 frames through `retarget_pixels_with`).
+/// pushed, then flushed, per iteration; throughput in frames), one push in the steady state
+/// of a long session, beside what a naive plug-in would do per frame (re-run the last 64
+/// frames through `retarget_pixels_with`).
 fn stream(c: &mut Criterion) {
     let m = load(&fixture("official_f16"));
     let t = 256;
@@ -338,6 +339,25 @@ fn stream(c: &mut Criterion) {
             s.flush(&mut out).unwrap()
         })
     });
+    // The steady state of a long live session: one stream, pushed frame after frame (the
+    // clip played forth and back), never flushed.
+    g.throughput(Throughput::Elements(1));
+    {
+        let mut live_state = vec![0f32; m.stream_state_len().unwrap()];
+        let mut s = m
+            .stream(&body, &view, &info, &opts, &mut live_state)
+            .unwrap();
+        let mut k = 0usize;
+        g.bench_function("exact/one push, steady state", |b| {
+            b.iter(|| {
+                let f = k % (2 * t - 2);
+                let f = if f < t { f } else { 2 * t - 2 - f };
+                k += 1;
+                s.push(black_box(&frames[f]), &mut out).unwrap()
+            })
+        });
+    }
+    g.throughput(Throughput::Elements(t as u64));
     let mut prov = vec![0f32; 30 * 128];
     g.bench_function(
         "low-latency/256 frames, a lag-8 preview after each push",

@@ -97,11 +97,15 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
             "{name}: a frame waited {worst_delay} > latency {latency}"
         );
         if name == "official_f16" {
+            let bytes = 4 * m.stream_state_len().unwrap();
             println!(
-                "official model: stream latency {latency} frames ({:.2} s at 30 fps)",
+                "official model: stream latency {latency} frames ({:.2} s at 30 fps), state {bytes} bytes",
                 latency as f64 / 30.0
             );
-            assert!((40..=56).contains(&latency), "latency {latency}");
+            // The per-layer schedule: 42-49 frames by phase (the simulation), and
+            // the state the goal allows.
+            assert_eq!(latency, 49, "latency");
+            assert!(bytes <= 64 * 1024, "state {bytes} bytes");
         }
     }
 }
@@ -432,4 +436,111 @@ fn provisional_frames_preview_the_final_ones() {
         table.last().unwrap().1 < table[0].1,
         "the error falls with the lag"
     );
+}
+
+/// The delay of each frame (pushes until the push that returns it) by its phase mod 8, on
+/// the official model: what the docs state (42 to 49 frames), and never above the latency.
+#[test]
+fn the_delay_by_phase_is_as_documented() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m
+        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
+        .unwrap();
+    let view = vec![0f32; m.code_channels(Part::View)];
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let opts = Options::default();
+    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut buf = vec![0f32; 30 * 64];
+    let mut delay = [None::<usize>; 8];
+    let mut out = 0;
+    for t in 0..ts {
+        let n = st.push(&frame(&src, ts, t), &mut buf).unwrap();
+        for f in out..out + n {
+            // Past the start (whose reflection is known at once), each phase's delay is fixed.
+            if f >= 64 {
+                let d = t - f;
+                assert!(delay[f % 8].is_none_or(|e| e == d), "frame {f}: delay {d}");
+                delay[f % 8] = Some(d);
+            }
+        }
+        out += n;
+    }
+    let delay: Vec<usize> = delay.iter().map(|d| d.unwrap()).collect();
+    println!("delay by phase mod 8: {delay:?}");
+    assert_eq!(*delay.iter().min().unwrap(), 42);
+    assert_eq!(*delay.iter().max().unwrap(), m.stream_latency().unwrap());
+}
+
+/// On every instruction set (the scalar fallback, AVX2, AVX-512 or NEON) the stream gives
+/// the offline numbers; an output buffer too small leaves the stream as it was (the frame
+/// pushed again, the result unchanged).
+#[test]
+fn every_isa_and_a_short_output_buffer() {
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let opts = Options {
+        source_height: 1080.0,
+        target_height: 720.0,
+        units: Units::Source,
+        ..Options::default()
+    };
+    for (isa, m) in common::models_per_isa("official_f16") {
+        let mut body = vec![0f32; m.code_channels(Part::Body)];
+        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+        let info = m
+            .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
+            .unwrap();
+        let mut view = vec![0f32; m.code_channels(Part::View)];
+        let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+        m.source_view_code(&src, ts, 1080.0, &mut view, &mut vws)
+            .unwrap();
+        let mut want = vec![0f32; 30 * ts];
+        let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+        m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut want, &mut ws)
+            .unwrap();
+        let latency = m.stream_latency().unwrap();
+        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 16)]);
+        let mut refused = 0;
+        for t in 0..ts {
+            let f = frame(&src, ts, t);
+            // A one-frame buffer: refused whenever more frames are due, then pushed again.
+            match st.push(&f, &mut buf[..30]) {
+                Ok(n) => got.extend_from_slice(&buf[..30 * n]),
+                Err(transmomo::Error::BufferTooSmall { .. }) => {
+                    refused += 1;
+                    assert_eq!(st.frames_in(), t, "{isa}: a refused push takes no frame");
+                    let n = st.push(&f, &mut buf).unwrap();
+                    got.extend_from_slice(&buf[..30 * n]);
+                }
+                Err(e) => panic!("{isa}: {e}"),
+            }
+        }
+        assert!(
+            st.flush(&mut buf[..30]).is_err(),
+            "{isa}: short flush buffer"
+        );
+        let n = st.flush(&mut buf).unwrap();
+        got.extend_from_slice(&buf[..30 * n]);
+        assert!(refused > 0);
+        assert_eq!(got.len(), 30 * ts);
+        let mut worst = 0f32;
+        for t in 0..ts {
+            let w = frame(&want, ts, t);
+            for i in 0..30 {
+                worst = worst.max((got[30 * t + i] - w[i]).abs());
+            }
+        }
+        assert!(
+            worst <= 1e-3,
+            "{isa}: stream differs from offline by {worst} px"
+        );
+    }
 }

@@ -26,7 +26,8 @@ pub const TM_STREAM_ALIGN: usize = 16;
 /// ======================================================================================
 ///
 /// tm_stream_state_size() :
-/// Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
+/// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
+/// recent inputs: 47,128 + the handle for the official model), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 ///         pools cannot stream).
 ///
@@ -46,8 +47,9 @@ pub unsafe extern "C" fn tm_stream_state_size(
 }
 
 /// tm_stream_latency() :
-/// Most frames a pushed frame waits before tm_stream_push() returns it (52 for the
-/// official model: 1.73 s at 30 fps, 0.87 s at 60 fps); tm_stream_flush() returns the rest.
+/// Most frames a pushed frame waits before tm_stream_push() returns it (49 for the
+/// official model: 42 to 49 by the frame's phase mod 8, at most 1.63 s at 30 fps, 0.82 s
+/// at 60 fps); tm_stream_flush() returns the rest.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 ///
 /// Pointers: `model` live; `frames_out` writable.
@@ -263,8 +265,9 @@ unsafe fn stream_init(
 /// that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
 /// room for tm_stream_latency() + 1 frames is always enough) and their count into
 /// `*frames_out`.
-/// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
-///         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (the stream is left
+///         as it was, the frame not taken: push it again with more room) or
+///         TM_INVALID_ARGUMENT (after flush).
 ///
 /// Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
 /// for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.

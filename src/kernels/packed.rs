@@ -425,6 +425,90 @@ pub fn conv1d(
     }
 }
 
+/// The kernel taps making up each phase's merged taps (`UpTaps`), in kernel order (the
+/// order `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
+pub fn merged_groups(taps: &UpTaps, k: usize) -> [[[u8; 4]; MAX_TAPS]; 2] {
+    let mut merged = [[[NO_TAP; 4]; MAX_TAPS]; 2];
+    for (phase, m) in merged.iter_mut().enumerate() {
+        for kk in 0..k {
+            let slot = &mut m[taps.slot[phase][kk] as usize];
+            let free = if slot[0] == NO_TAP { 0 } else { 1 };
+            assert!(
+                slot[free] == NO_TAP,
+                "a merged tap sums at most two kernel taps"
+            );
+            slot[free] = kk as u8;
+        }
+    }
+    merged
+}
+
+/// One output of [`conv_rows`]: its column in the output and the input column each tap
+/// reads.
+#[derive(Clone, Copy, Debug)]
+pub struct Row {
+    pub col: usize,
+    pub idx: [u32; MAX_TAPS],
+}
+
+/// Outputs given one by one, on packed weights (all output blocks): output `r` goes to
+/// column `rows[r].col` of `y` `(cout, ylen)`, and its tap `j` reads column
+/// `rows[r].idx[j]` of `x` `(cin, xlen)` weighed by the sum of the kernel taps in group
+/// `taps[j]` (`ntaps` groups: single taps, or an upsampling phase's merged ones). The
+/// drivers above are this with the index tables of whole sequences; the live stream
+/// computes a few outputs at a time over ring buffers with it.
+#[allow(clippy::too_many_arguments)]
+pub fn conv_rows(
+    isa: Isa,
+    x: &[f32],
+    xlen: usize,
+    cin: usize,
+    packed: &[f32],
+    fmt: WFormat,
+    k: usize,
+    bias: &[f32],
+    slope: Option<f32>,
+    taps: &[[u8; 4]; MAX_TAPS],
+    ntaps: usize,
+    rows: &[Row],
+    cout: usize,
+    ylen: usize,
+    y: &mut [f32],
+) {
+    assert!(x.len() >= cin * xlen && x.len() <= u32::MAX as usize);
+    assert!(ntaps <= MAX_TAPS && y.len() >= cout * ylen);
+    for r in rows {
+        assert!(r.col < ylen && r.idx[..ntaps].iter().all(|&i| (i as usize) < xlen));
+    }
+    let (maxr, nb) = (isa.max_rows(), cout.div_ceil(NB));
+    let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    for g in (0..nb).step_by(GROUP) {
+        let count = GROUP.min(nb - g);
+        let mut q = 0;
+        while q < rows.len() {
+            let nr = balanced(rows.len() - q, maxr);
+            let mut idx = [[0u32; MAX_TAPS]; MAX_R];
+            let mut cols = [0usize; MAX_R];
+            for r in 0..nr {
+                idx[r] = rows[q + r].idx;
+                cols[r] = rows[q + r].col;
+            }
+            let tile = Tile {
+                taps: *taps,
+                ntaps,
+                idx,
+                nr,
+                ..Tile::new(x, xlen, cin, packed, fmt, k)
+            };
+            let time = move |r: usize| cols[r];
+            tiles_over_blocks(
+                isa, tile, packed, bias, g, count, cout, ylen, slope, time, 0, y, &mut acc,
+            );
+            q += nr;
+        }
+    }
+}
+
 /// The upsample-folded conv of `generic::conv1d_up2`, on packed weights (kernel taps only):
 /// interior outputs sum each phase's merged taps in registers; a reflected border output
 /// sums the taps that read the same sample. For each of `items`. Only the first `cin_used`
@@ -449,20 +533,7 @@ pub fn conv1d_up2(
     assert!(cin_used >= 1 && cin_used <= s.cin);
     let ulen = 2 * len;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
-    // Original kernel taps making up each phase's merged taps, in kernel order (the order
-    // `UpTaps::merge` adds them in, so the sums are the reference's bit for bit).
-    let mut merged = [[[NO_TAP; 4]; MAX_TAPS]; 2];
-    for (phase, m) in merged.iter_mut().enumerate() {
-        for kk in 0..k {
-            let slot = &mut m[taps.slot[phase][kk] as usize];
-            let free = if slot[0] == NO_TAP { 0 } else { 1 };
-            assert!(
-                slot[free] == NO_TAP,
-                "a merged tap sums at most two kernel taps"
-            );
-            slot[free] = kk as u8;
-        }
-    }
+    let merged = merged_groups(taps, k);
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     let row0 = blocks.start * NB;

@@ -1,0 +1,640 @@
+//! The stream's per-layer state: each conv layer of the motion encoder and the decoder keeps
+//! its input in a ring of columns and computes an output as soon as every column it reads
+//! is known. Reflection padding applies at the clip's real start at once and at its end
+//! only at flush, where the input is first mirrored to the next valid length as the offline
+//! pipeline does; so every output is the offline one.
+//!
+//! [`Layout`] is computed once per model (at load): the layers' geometry, each ring's
+//! capacity and the stream's latency, found by running the schedule on counters alone
+//! ([`Sched`] without compute) over enough frames to reach its periodic steady state, with
+//! a flush simulated after every push (a provisional preview is such a flush).
+#![forbid(unsafe_code)]
+
+use crate::error::{Error, Result};
+use crate::kernels::packed::{self, Row, WFormat, MAX_TAPS, NB, NO_TAP};
+use crate::kernels::{conv_out_len, Isa, UpTaps};
+use crate::model::arch::MAX_LAYERS;
+use crate::model::Model;
+use core::ops::Range;
+
+/// Layers a stream runs: the motion encoder's, then the decoder's.
+const MAX_STREAM: usize = 2 * MAX_LAYERS;
+/// Most body + view code channels (folded into a stack buffer at init).
+const MAX_CONSTS: usize = 4096;
+/// Most outputs a layer computes per step (bounds the columns a step appends downstream).
+pub(super) const CHUNK: usize = 8;
+
+/// One layer as the schedule sees it.
+#[derive(Clone, Copy, Debug)]
+struct Geo {
+    k: usize,
+    stride: usize,
+    pad: usize,
+    /// Nearest ×2 upsampling before the conv (decoder layers).
+    up: bool,
+    /// Channels the ring holds (the decoder's first layer: the motion code only) and out.
+    cin: usize,
+    cout: usize,
+    /// Storage offsets of the packed weights and padded bias, their format.
+    packed: usize,
+    bias: usize,
+    wfmt: WFormat,
+    /// Leaky ReLU after the conv (all but the decoder's last layer).
+    relu: bool,
+    /// The decoder's first layer: its bias is the stream's folded one.
+    folded: bool,
+    /// Upsampling layers: the merged tap plan.
+    taps: Option<UpTaps>,
+}
+
+impl Geo {
+    /// A slot not holding a layer.
+    const NONE: Geo = Geo {
+        k: 0,
+        stride: 1,
+        pad: 0,
+        up: false,
+        cin: 0,
+        cout: 0,
+        packed: 0,
+        bias: 0,
+        wfmt: WFormat::F32,
+        relu: false,
+        folded: false,
+        taps: None,
+    };
+
+    /// Padded-input indices (upsampled domain for `up`) of output `o`'s first and last taps.
+    fn taps_of(&self, o: usize) -> (isize, isize) {
+        let lo = (self.stride * o) as isize - self.pad as isize;
+        (lo, lo + self.k as isize - 1)
+    }
+
+    /// The input column padded index `j` reads, with `n` columns known (`fin`: all of them).
+    fn column(&self, j: isize, n: usize, fin: bool) -> Option<usize> {
+        let len = if self.up { 2 * n } else { n } as isize;
+        let r = if j < 0 {
+            -j
+        } else if j >= len {
+            if !fin {
+                return None;
+            }
+            2 * (len - 1) - j
+        } else {
+            j
+        };
+        if r < 0 || r >= len {
+            return None;
+        }
+        Some(if self.up { r as usize / 2 } else { r as usize })
+    }
+
+    /// Whether output `o` can be computed from `n` known input columns.
+    fn ready(&self, o: usize, n: usize, fin: bool) -> bool {
+        if fin && Some(o) >= self.out_len(n) {
+            return false;
+        }
+        let (lo, hi) = self.taps_of(o);
+        self.column(lo, n, fin).is_some() && self.column(hi, n, fin).is_some()
+    }
+
+    /// Outputs of a complete input of `n` columns.
+    fn out_len(&self, n: usize) -> Option<usize> {
+        conv_out_len(
+            if self.up { 2 * n } else { n },
+            self.k,
+            self.stride,
+            self.pad,
+        )
+    }
+
+    /// First input column that outputs from `next` on, and the end reflection at flush
+    /// (the input has `n` columns or more by then), may read.
+    fn first_needed(&self, next: usize, n: usize) -> usize {
+        let (lo, _) = self.taps_of(next);
+        let lo = if self.up { lo.div_euclid(2) } else { lo }.max(0) as usize;
+        let end = if self.up {
+            (2 * n).saturating_sub(1 + self.pad) / 2
+        } else {
+            n.saturating_sub(1 + self.pad)
+        };
+        lo.min(end)
+    }
+}
+
+/// A layer's counters: input columns appended, the first still kept, outputs made.
+#[derive(Clone, Copy, Debug, Default)]
+struct Counts {
+    n: usize,
+    keep: usize,
+    done: usize,
+}
+
+/// The schedule's state: the counters of every layer, the frames pushed, whether the clip
+/// ended. `Copy`, so a preview runs a flush on a copy and leaves the stream as it was.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Sched {
+    c: [Counts; MAX_STREAM],
+    /// Frames pushed (the clip's length once `fin`).
+    frames: usize,
+    /// The clip ended: the first ring holds its mirrored extension.
+    fin: bool,
+    /// A preview: columns the stream kept before it (`keep` here) must survive it.
+    floor: [usize; MAX_STREAM],
+    /// Outputs the last layer made.
+    out: usize,
+}
+
+impl Sched {
+    pub(super) fn new() -> Sched {
+        Sched {
+            c: [Counts::default(); MAX_STREAM],
+            frames: 0,
+            fin: false,
+            floor: [usize::MAX; MAX_STREAM],
+            out: 0,
+        }
+    }
+
+    /// Frames pushed.
+    pub(super) fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// Decoded frames made (at most the frames pushed: the mirrored ones are not frames).
+    fn emitted(&self) -> usize {
+        self.out.min(self.frames)
+    }
+
+    /// A copy for a preview: what the stream keeps now is protected from its appends.
+    pub(super) fn preview(&self) -> Sched {
+        let mut p = *self;
+        for (f, c) in p.floor.iter_mut().zip(&self.c) {
+            *f = c.keep;
+        }
+        p
+    }
+}
+
+/// Geometry, ring capacities and the state's regions, per model.
+#[derive(Clone, Copy, Debug)]
+pub struct Layout {
+    geo: [Geo; MAX_STREAM],
+    nl: usize,
+    cap: [usize; MAX_STREAM],
+    /// `f32` offsets of each ring in the state, of the folded bias, of the staging of the
+    /// last layer's outputs, and the state's length.
+    ring: [usize; MAX_STREAM],
+    bias: usize,
+    stage: usize,
+    pub(super) len: usize,
+    /// Most frames a pushed frame waits before it is final.
+    pub(super) latency: usize,
+    /// Frames from the end the first ring keeps for the flush's mirrored extension, and
+    /// below which length it keeps everything.
+    ext_gap: usize,
+    ext_all: usize,
+}
+
+/// Receives each chunk of decoded columns: the staging (slot `t % CHUNK`) and their range.
+pub(super) type Emit<'e> = dyn FnMut(&[f32], Range<usize>) -> Result<()> + 'e;
+
+/// What a step appends and computes: the counters always; with `run`, the rings too.
+struct Run<'r> {
+    isa: Isa,
+    store: &'r [f32],
+    slope: f32,
+    state: &'r mut [f32],
+}
+
+/// Ring capacities and latency seen by a dry run.
+#[derive(Default)]
+struct Seen {
+    cap: [usize; MAX_STREAM],
+    latency: usize,
+}
+
+impl Layout {
+    /// The layout of `model`'s stream, or why it cannot stream.
+    pub(crate) fn new<S: AsRef<[f32]>>(
+        model: &Model<S>,
+    ) -> core::result::Result<Layout, &'static str> {
+        let a = model.arch();
+        if a.motion.pool.is_some() {
+            return Err("streaming needs a motion encoder without pooling");
+        }
+        let mut geo = [Geo::NONE; MAX_STREAM];
+        let mut nl = 0;
+        let mut period = 1;
+        for (net, up) in [(&a.motion, false), (&a.decoder, true)] {
+            let last = net.layers().len() - 1;
+            for (i, l) in net.layers().iter().enumerate() {
+                if l.k > MAX_TAPS {
+                    return Err("streaming needs kernels of at most 32 taps");
+                }
+                if up && (l.up.is_none() || l.stride != 1) {
+                    return Err("streaming needs a decoder of upsampling stride-1 convs");
+                }
+                if !up {
+                    period *= l.stride;
+                }
+                geo[nl] = Geo {
+                    k: l.k,
+                    stride: l.stride,
+                    pad: l.pad,
+                    up,
+                    cin: l.packed_cin(),
+                    cout: l.cout,
+                    packed: l.packed,
+                    bias: l.bias_p,
+                    wfmt: l.wfmt,
+                    relu: !(up && i == last),
+                    folded: l.wsum.is_some(),
+                    taps: l.up.map(|(t, _)| t),
+                };
+                nl += 1;
+            }
+        }
+        if !geo[nl - 1].up || geo[nl - 1].cout != crate::skeleton::LEARN_3D {
+            return Err("streaming needs the decoder's 45 output channels");
+        }
+        let d0 = &a.decoder.layers()[0];
+        if d0.wsum.is_none() || d0.cin - d0.const_from > MAX_CONSTS {
+            return Err("streaming needs a decoder whose first layer folds the codes");
+        }
+        let min = model
+            .motion_frames_at_least(1)
+            .map_err(|_| "no valid motion length")?;
+        let mut gap = 1;
+        for n in 1..=4 * min {
+            let te = model
+                .motion_frames_at_least(n)
+                .map_err(|_| "no valid motion length")?;
+            gap = gap.max(te - n + 1);
+        }
+        let mut lay = Layout {
+            geo,
+            nl,
+            cap: [0; MAX_STREAM],
+            ring: [0; MAX_STREAM],
+            bias: 0,
+            stage: 0,
+            len: 0,
+            latency: 0,
+            ext_gap: gap,
+            ext_all: 2 * min.max(gap),
+        };
+        // The dry run: pushes to a steady state (past the span every layer's taps cover,
+        // whose schedule repeats with the period), a flush simulated after each.
+        let span: usize = geo[..nl].iter().map(|g| g.k).sum::<usize>() * period;
+        let frames = span + 2 * lay.ext_all + 4 * period;
+        let mut seen = Seen::default();
+        let mut s = Sched::new();
+        for _ in 0..frames {
+            let before = s.emitted();
+            s.frames += 1;
+            s.c[0].n += 1;
+            lay.note_append(&s, 0, &mut seen);
+            lay.step_all(&mut s, None, &mut seen, &mut |_, _| Ok(()))
+                .map_err(|_| "stream schedule")?;
+            if s.emitted() > before {
+                seen.latency = seen.latency.max(s.frames - 1 - before);
+            }
+            let mut f = s.preview();
+            lay.finish(model, &mut f, None, &mut seen, &mut |_, _| Ok(()))
+                .map_err(|_| "stream schedule")?;
+            if f.emitted() != f.frames {
+                return Err("stream schedule: a flush left frames");
+            }
+        }
+        // Regions: the folded bias, each ring, the last layer's staging.
+        let mut off = 0;
+        for g in &geo[..nl] {
+            if g.folded {
+                lay.bias = off;
+                off += g.cout.div_ceil(NB) * NB;
+            }
+        }
+        for (l, g) in geo[..nl].iter().enumerate() {
+            lay.cap[l] = seen.cap[l].max(1);
+            lay.ring[l] = off;
+            off += g.cin * lay.cap[l];
+        }
+        lay.stage = off;
+        off += geo[nl - 1].cout * CHUNK;
+        lay.len = off;
+        lay.latency = seen.latency;
+        Ok(lay)
+    }
+
+    /// Folds the body and view codes into the decoder's first bias, in `state`: they are
+    /// constant over time, so the layer convolves the motion code only (as offline).
+    pub(super) fn fold_codes<S: AsRef<[f32]>>(
+        &self,
+        model: &Model<S>,
+        body: &[f32],
+        view: &[f32],
+        state: &mut [f32],
+    ) {
+        let (isa, store, _) = model.kernel_parts();
+        let l = &model.arch().decoder.layers()[0];
+        let Some(wsum) = l.wsum else {
+            unreachable!("Layout::new requires a folding first decoder layer")
+        };
+        let nc = l.cin - l.const_from;
+        let mut consts = [0f32; MAX_CONSTS];
+        consts[..body.len()].copy_from_slice(body);
+        consts[body.len()..nc].copy_from_slice(view);
+        let nbias = l.cout.div_ceil(NB) * NB;
+        packed::fold_constants(
+            isa,
+            &consts[..nc],
+            1,
+            nc,
+            &store[wsum..][..packed::packed_len(l.cout, nc, 1)],
+            &store[l.bias_p..][..nbias],
+            &mut state[self.bias..][..nbias],
+        );
+    }
+
+    /// Appends a pushed frame's learning-space column to the first ring.
+    pub(super) fn push_column(
+        &self,
+        s: &mut Sched,
+        column: &[f32],
+        state: &mut [f32],
+    ) -> Result<()> {
+        let (cap, off, n) = (self.cap[0], self.ring[0], s.c[0].n);
+        self.check_room(s, 0, n)?;
+        for (ch, &v) in column.iter().enumerate().take(self.geo[0].cin) {
+            state[off + ch * cap + n % cap] = v;
+        }
+        s.c[0].n += 1;
+        s.frames += 1;
+        Ok(())
+    }
+
+    /// Decoded frames made once a frame is pushed onto `s` (the schedule on counters).
+    pub(super) fn frames_after_push(&self, mut s: Sched) -> Result<usize> {
+        s.c[0].n += 1;
+        s.frames += 1;
+        self.step_all(&mut s, None, &mut Seen::default(), &mut |_, _| Ok(()))?;
+        Ok(s.emitted())
+    }
+
+    /// Runs every layer as far as its known input allows (to the clip's end with
+    /// `finish`), in `state`, handing each chunk of decoded columns to `emit`.
+    pub(super) fn advance<S: AsRef<[f32]>>(
+        &self,
+        model: &Model<S>,
+        s: &mut Sched,
+        finish: bool,
+        state: &mut [f32],
+        emit: &mut Emit<'_>,
+    ) -> Result<()> {
+        let (isa, store, slope) = model.kernel_parts();
+        let mut run = Run {
+            isa,
+            store,
+            slope,
+            state,
+        };
+        let mut seen = Seen::default();
+        if finish {
+            self.finish(model, s, Some(&mut run), &mut seen, emit)
+        } else {
+            self.step_all(s, Some(&mut run), &mut seen, emit)
+        }
+    }
+
+    /// Records ring `l`'s live span after an append (dry run).
+    fn note_append(&self, s: &Sched, l: usize, seen: &mut Seen) {
+        let floor = s.c[l].keep.min(s.floor[l]);
+        seen.cap[l] = seen.cap[l].max(s.c[l].n - floor);
+    }
+
+    /// Whether layer `l`'s input is complete (the clip ended and the layers above are done).
+    fn input_final(&self, s: &Sched, l: usize) -> bool {
+        if !s.fin {
+            return false;
+        }
+        (0..l).all(|i| Some(s.c[i].done) == self.geo[i].out_len(s.c[i].n))
+    }
+
+    /// Steps every layer until none can compute more.
+    fn step_all(
+        &self,
+        s: &mut Sched,
+        mut run: Option<&mut Run<'_>>,
+        seen: &mut Seen,
+        emit: &mut Emit<'_>,
+    ) -> Result<()> {
+        loop {
+            let mut progress = false;
+            for l in 0..self.nl {
+                progress |= self.step(s, l, run.as_deref_mut(), seen, emit)?;
+            }
+            if !progress {
+                return Ok(());
+            }
+        }
+    }
+
+    /// Ends the clip in `s`: mirrors the first ring to the next valid length, then runs
+    /// every layer to its end.
+    fn finish<S: AsRef<[f32]>>(
+        &self,
+        model: &Model<S>,
+        s: &mut Sched,
+        mut run: Option<&mut Run<'_>>,
+        seen: &mut Seen,
+        emit: &mut Emit<'_>,
+    ) -> Result<()> {
+        let t = s.frames;
+        let te = model.motion_frames_at_least(t)?;
+        let period = 2 * (t - 1);
+        for e in t..te {
+            let m = if period == 0 { 0 } else { e % period };
+            let src = if m < t { m } else { period - m };
+            self.check_room(s, 0, e)?;
+            if let Some(r) = run.as_deref_mut() {
+                let (g, cap, off) = (&self.geo[0], self.cap[0], self.ring[0]);
+                for ch in 0..g.cin {
+                    let row = &mut r.state[off + ch * cap..][..cap];
+                    row[e % cap] = row[src % cap];
+                }
+            }
+            s.c[0].n = e + 1;
+            self.note_append(s, 0, seen);
+        }
+        s.fin = true;
+        self.step_all(s, run, seen, emit)
+    }
+
+    /// Fails if appending column `col` to ring `l` would overwrite one still needed.
+    fn check_room(&self, s: &Sched, l: usize, col: usize) -> Result<()> {
+        let floor = s.c[l].keep.min(s.floor[l]);
+        if self.cap[l] != 0 && col - floor >= self.cap[l] {
+            return Err(Error::InvalidArgument(
+                "stream ring full (internal schedule error)",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Computes up to [`CHUNK`] new outputs of layer `l`; returns whether it made any.
+    fn step(
+        &self,
+        s: &mut Sched,
+        l: usize,
+        run: Option<&mut Run<'_>>,
+        seen: &mut Seen,
+        emit: &mut Emit<'_>,
+    ) -> Result<bool> {
+        let g = &self.geo[l];
+        let fin = self.input_final(s, l);
+        let (n, o0) = (s.c[l].n, s.c[l].done);
+        let mut o1 = o0;
+        while o1 - o0 < CHUNK && g.ready(o1, n, fin) {
+            o1 += 1;
+        }
+        if o1 == o0 {
+            return Ok(false);
+        }
+        let last = l + 1 == self.nl;
+        if !last {
+            for col in o0..o1 {
+                self.check_room(s, l + 1, col)?;
+            }
+        }
+        if let Some(r) = run {
+            self.compute(r, l, o0..o1, n, fin);
+            if last {
+                let stage = &r.state[self.stage..][..g.cout * CHUNK];
+                emit(stage, o0..o1)?;
+            }
+        } else if last {
+            emit(&[], o0..o1)?;
+        }
+        s.c[l].done = o1;
+        // What the layer still reads: from its next output's first tap, and at flush its
+        // end reflection; the first ring also the frames the flush mirrors.
+        let mut keep = if fin && Some(o1) == g.out_len(n) {
+            n
+        } else {
+            g.first_needed(o1, n)
+        };
+        if l == 0 && !fin {
+            let ext = if n < self.ext_all {
+                0
+            } else {
+                n - self.ext_gap
+            };
+            keep = keep.min(ext);
+        }
+        s.c[l].keep = s.c[l].keep.max(keep);
+        if !last {
+            s.c[l + 1].n = o1;
+            self.note_append(s, l + 1, seen);
+        }
+        if last {
+            s.out = o1;
+        }
+        Ok(true)
+    }
+
+    /// Runs layer `l`'s outputs `outs` on the kernels, from its ring into the next one (or
+    /// the staging, for the last layer).
+    fn compute(&self, r: &mut Run<'_>, l: usize, outs: Range<usize>, n: usize, fin: bool) {
+        let g = &self.geo[l];
+        let last = l + 1 == self.nl;
+        let (cap, off) = (self.cap[l], self.ring[l]);
+        let (ycap, yoff) = if last {
+            (CHUNK, self.stage)
+        } else {
+            (self.cap[l + 1], self.ring[l + 1])
+        };
+        // Three kinds of rows, each one tile table: single taps (strided convs and the
+        // reflected borders of upsampling ones), and each upsampling phase's merged taps.
+        let mut rows = [[Row {
+            col: 0,
+            idx: [0; MAX_TAPS],
+        }; CHUNK]; 3];
+        let mut count = [0usize; 3];
+        let ulen = 2 * n as isize;
+        for o in outs {
+            let (lo, hi) = g.taps_of(o);
+            let col = o % ycap;
+            let interior = g.up && lo >= 0 && hi < ulen;
+            let (kind, mut row) = (
+                0,
+                Row {
+                    col,
+                    idx: [0; MAX_TAPS],
+                },
+            );
+            let kind = if interior {
+                let t = g.taps.expect("upsampling layers have a tap plan");
+                let (phase, m) = (o % 2, o / 2);
+                for j in 0..t.n[phase] {
+                    let c = (m as isize + t.off[phase][j]) as usize;
+                    row.idx[j] = (c % cap) as u32;
+                }
+                1 + phase
+            } else {
+                for kk in 0..g.k {
+                    let c = g
+                        .column(lo + kk as isize, n, fin)
+                        .expect("a ready output reads known columns");
+                    row.idx[kk] = (c % cap) as u32;
+                }
+                kind
+            };
+            rows[kind][count[kind]] = row;
+            count[kind] += 1;
+        }
+        let fmt = g.wfmt;
+        let nbias = g.cout.div_ceil(NB) * NB;
+        let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.k));
+        let (head, tail) = r.state.split_at_mut(yoff);
+        let x = &head[off..][..g.cin * cap];
+        let bias = if g.folded {
+            &head[self.bias..][..nbias]
+        } else {
+            &r.store[g.bias..][..nbias]
+        };
+        let y = &mut tail[..g.cout * ycap];
+        let w = &r.store[g.packed..][..pn];
+        let slope = g.relu.then_some(r.slope);
+        let single: [[u8; 4]; MAX_TAPS] =
+            core::array::from_fn(|j| [j as u8, NO_TAP, NO_TAP, NO_TAP]);
+        let merged = g.taps.map(|t| packed::merged_groups(&t, g.k));
+        for kind in 0..3 {
+            if count[kind] == 0 {
+                continue;
+            }
+            let (taps, ntaps) = match (kind, &merged, &g.taps) {
+                (0, _, _) => (&single, g.k),
+                (_, Some(m), Some(t)) => (&m[kind - 1], t.n[kind - 1]),
+                _ => unreachable!("merged rows only in upsampling layers"),
+            };
+            packed::conv_rows(
+                r.isa,
+                x,
+                cap,
+                g.cin,
+                w,
+                fmt,
+                g.k,
+                bias,
+                slope,
+                taps,
+                ntaps,
+                &rows[kind][..count[kind]],
+                g.cout,
+                ycap,
+                y,
+            );
+        }
+    }
+}

@@ -1,0 +1,380 @@
+//! Live retargeting, frame by frame, with the offline result (exact mode).
+//!
+//! A [`Stream`] takes source frames one at a time (a webcam and a pose detector, a network
+//! feed) and returns each retargeted frame once it is final: equal to what
+//! [`Model::retarget_pixels_with`] gives for the whole clip with the same body and view
+//! codes. The view code cannot be causal (offline it is pooled over the whole source), so
+//! it is a parameter: take it from a calibration clip with [`Model::source_view_code`].
+//!
+//! How: each conv layer of the motion encoder and the decoder keeps its own input in a
+//! ring (`layers`) and computes an output as soon as every input it reads has arrived;
+//! reflection padding applies at the real start of the clip, and at its end only at
+//! [`Stream::flush`], which first mirrors the input to the next valid length as the offline
+//! pipeline does. So a pushed frame costs one frame's share of the network, and a frame is
+//! final [`Model::stream_latency`] frames after it arrives at most (49 for the official
+//! model: 42 to 49 by the frame's phase mod 8, 1.4-1.63 s at 30 fps, 0.7-0.82 s at 60 fps).
+//! The hip track is integrated as offline, in `f64`. Everything lives in the caller's state
+//! buffer ([`Model::stream_state_len`]); nothing allocates.
+//!
+//! [`Stream::provisional`] previews the frames not yet final at a chosen lag (a flush run
+//! on a copy of the schedule, as if the clip ended now); the final frames supersede them.
+#![forbid(unsafe_code)]
+
+mod layers;
+
+use crate::error::{check_finite, check_len, Error, Result};
+use crate::model::{Model, Part};
+use crate::pipeline::{extend_reflect, Options, TargetInfo, Units};
+use crate::skeleton::{preprocess, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D};
+pub use layers::Layout;
+use layers::{Sched, CHUNK};
+
+impl<S: AsRef<[f32]>> Model<S> {
+    /// Most frames a pushed frame waits before it is final (before flush): the largest
+    /// difference between the push that returns a frame and the push that brought it.
+    pub fn stream_latency(&self) -> Result<usize> {
+        Ok(self.stream_layout()?.latency)
+    }
+
+    /// `f32`s of state a [`Stream`] needs: each layer's ring, the folded bias, a staging of
+    /// decoded frames.
+    pub fn stream_state_len(&self) -> Result<usize> {
+        Ok(self.stream_layout()?.len)
+    }
+
+    /// The view code [`Model::retarget_pixels`] computes for `source` `(15, 2, ts)` from a
+    /// frame `height` pixels high: for a stream, from a calibration clip.
+    pub fn source_view_code(
+        &self,
+        source: &[f32],
+        ts: usize,
+        height: f64,
+        view: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
+        crate::model::check_ws(ws, self.source_view_workspace_len(ts)?)?;
+        check_len(
+            view.len(),
+            self.code_channels(Part::View),
+            "view code must hold the view channels",
+        )?;
+        let tv = ts.max(self.arch().view.min_frames());
+        let lv = self.code_len(Part::View, tv)?;
+        let (tmp, rest) = ws.split_at_mut(LEARN_2D * ts);
+        let (padded, rest) = rest.split_at_mut(LEARN_2D * tv);
+        let (seq, rest) = rest.split_at_mut(self.code_channels(Part::View) * lv);
+        preprocess(source, ts, unit_for_height(height)?, self.stats(), tmp)?;
+        extend_reflect(tmp, ts, padded, tv);
+        self.encode_view(padded, 1, tv, view, seq, rest)
+    }
+
+    /// Workspace of [`Model::source_view_code`].
+    pub fn source_view_workspace_len(&self, ts: usize) -> Result<usize> {
+        if ts == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        let tv = ts.max(self.arch().view.min_frames());
+        let lv = self.code_len(Part::View, tv)?;
+        Ok(LEARN_2D * (ts + tv)
+            + self.code_channels(Part::View) * lv
+            + self.encode_workspace_len(Part::View, tv)?)
+    }
+
+    /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
+    /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
+    /// source frame height and the output units (`angles` and `official_length` are refused).
+    pub fn stream<'a>(
+        &'a self,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        state: &'a mut [f32],
+    ) -> Result<Stream<'a, S>> {
+        self.stream_dims(body, view, target, opts, state, 2)
+    }
+
+    /// [`Model::stream`] whose frames are the decoder's 3D joints, 45 values each
+    /// (`[x0, y0, z0, ...]`, right-handed, y up, as [`Model::retarget_joints3d`] writes
+    /// them) instead of their projection; with the clip's own view code
+    /// ([`Model::source_view_code`] of the whole clip) equal to
+    /// [`Model::retarget_joints3d_with`] of the whole clip.
+    pub fn stream_joints3d<'a>(
+        &'a self,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        state: &'a mut [f32],
+    ) -> Result<Stream<'a, S>> {
+        self.stream_dims(body, view, target, opts, state, 3)
+    }
+
+    fn stream_dims<'a>(
+        &'a self,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &Options,
+        state: &'a mut [f32],
+        dims: usize,
+    ) -> Result<Stream<'a, S>> {
+        if opts.angles.is_some() || opts.official_length {
+            return Err(Error::InvalidArgument(
+                "a stream outputs the 2D view; angles and official_length are refused",
+            ));
+        }
+        let lay = *self.stream_layout()?;
+        crate::model::check_ws(state, lay.len)?;
+        self.check_codes(body, Some(view), target)?;
+        let su = unit_for_height(opts.source_height)?;
+        lay.fold_codes(self, body, view, state);
+        Ok(Stream {
+            model: self,
+            state,
+            lay,
+            su,
+            units: opts.units,
+            target: *target,
+            dims,
+            live: Live {
+                sched: Sched::new(),
+                done: 0,
+                hip: [0.0; 3],
+                out_hip0: None,
+            },
+            prev_raw: [0.0; 30],
+            start: [0.0; 2],
+            flushed: false,
+        })
+    }
+}
+
+/// What emitting frames changes: the schedule, the frames returned, the hip track.
+#[derive(Clone, Copy, Debug)]
+struct Live {
+    sched: Sched,
+    /// Frames returned as final.
+    done: usize,
+    hip: [f64; 3],
+    out_hip0: Option<[f64; 3]>,
+}
+
+/// A live retarget (see the module docs). Frames in are 30 values, joint-major:
+/// `[x0, y0, x1, y1, ..., x14, y14]` in pixels; frames out the same (45 values, `[x0, y0,
+/// z0, ...]`, for [`Model::stream_joints3d`]).
+pub struct Stream<'a, S> {
+    model: &'a Model<S>,
+    state: &'a mut [f32],
+    lay: Layout,
+    su: f64,
+    units: Units,
+    target: TargetInfo,
+    /// Coordinates per output joint: 2 (the projection) or 3 (3D joints, y up).
+    dims: usize,
+    live: Live,
+    prev_raw: [f32; 30],
+    /// The first frame's hip (learning-space start of the hip track).
+    start: [f64; 2],
+    flushed: bool,
+}
+
+impl<S: AsRef<[f32]>> Stream<'_, S> {
+    /// Frames pushed so far.
+    pub fn frames_in(&self) -> usize {
+        self.live.sched.frames()
+    }
+
+    /// Frames returned so far.
+    pub fn frames_out(&self) -> usize {
+        self.live.done
+    }
+
+    fn not_flushed(&self) -> Result<()> {
+        if self.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        Ok(())
+    }
+
+    /// Pushes one source frame (30 values, joint-major pixels, finite); writes the frames
+    /// that became final into `out` (30 values each, 45 for 3D joints, frame after frame;
+    /// room for [`Model::stream_latency`] + 1 frames is always enough) and returns how many.
+    /// If `out` is too small for them the stream is left as it was: push the frame again.
+    pub fn push(&mut self, frame: &[f32], out: &mut [f32]) -> Result<usize> {
+        self.not_flushed()?;
+        check_len(
+            frame.len(),
+            LEARN_2D,
+            "a frame is 15 joints x 2 coordinates",
+        )?;
+        check_finite(frame, "frame")?;
+        // The frame in the learning space: as `preprocess` of (previous, this) frames, so
+        // the velocity row is the offline one.
+        let mut raw = [0f32; 60];
+        let mut learn = [0f32; 60];
+        let n = self.live.sched.frames();
+        let prev = if n == 0 { frame } else { &self.prev_raw[..] };
+        for j in 0..JOINTS {
+            for c in 0..2 {
+                raw[(2 * j + c) * 2] = prev[2 * j + c];
+                raw[(2 * j + c) * 2 + 1] = frame[2 * j + c];
+            }
+        }
+        let first = preprocess(&raw, 2, self.su, self.model.stats(), &mut learn)?;
+        let col = if n == 0 { 0 } else { 1 };
+        let column: [f32; LEARN_2D] = core::array::from_fn(|ch| learn[ch * 2 + col]);
+        // How many frames this push finishes (the schedule on counters), before anything
+        // changes.
+        let count = self.lay.frames_after_push(self.live.sched)? - self.live.done;
+        self.room(out, count)?;
+        if n == 0 {
+            self.start = first;
+        }
+        self.prev_raw.copy_from_slice(frame);
+        let mut live = self.live;
+        self.lay.push_column(&mut live.sched, &column, self.state)?;
+        let r = self.run(&mut live, false, usize::MAX, out);
+        // A failed run leaves the counters as they were (the rings hold nothing newer).
+        if r.is_ok() {
+            self.live = live;
+        }
+        r
+    }
+
+    /// Fails with [`Error::BufferTooSmall`] unless `out` holds `count` frames.
+    fn room(&self, out: &[f32], count: usize) -> Result<()> {
+        let needed = JOINTS * self.dims * count;
+        if out.len() < needed {
+            return Err(Error::BufferTooSmall {
+                needed,
+                got: out.len(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Low-latency preview: writes provisional frames `frames_out()..frames_in() − lag`
+    /// into `out` (as [`Stream::push`] lays them out) and returns how many. They are what the
+    /// clip would give if it ended now (the input mirrored at its end, as [`Stream::flush`]
+    /// does), so the newest is `lag` frames behind the input instead of up to
+    /// [`Model::stream_latency`]; the final frames that `push` returns later supersede them
+    /// (identical once `lag` reaches the latency). Changes nothing in the stream; costs a
+    /// flush's work (the layers' pending outputs). How far they are from the final ones as
+    /// a function of `lag`: README.
+    pub fn provisional(&mut self, lag: usize, out: &mut [f32]) -> Result<usize> {
+        self.not_flushed()?;
+        let n = self.live.sched.frames();
+        if n == 0 || n.saturating_sub(lag) <= self.live.done {
+            return Ok(0);
+        }
+        let end = n - lag;
+        self.room(out, end - self.live.done)?;
+        // A flush on a copy of the counters: it appends past every ring's newest column
+        // and never over one the stream still keeps (the layout's capacities allow it).
+        let mut live = self.live;
+        live.sched = live.sched.preview();
+        self.run(&mut live, true, end, out)
+    }
+
+    /// Ends the clip: writes every frame not yet returned (at most the latency + the last
+    /// period) and returns how many. The stream takes no more frames.
+    pub fn flush(&mut self, out: &mut [f32]) -> Result<usize> {
+        self.not_flushed()?;
+        let n = self.live.sched.frames();
+        if n == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        self.room(out, n - self.live.done)?;
+        let mut live = self.live;
+        let r = self.run(&mut live, true, n, out)?;
+        self.live = live;
+        self.flushed = true;
+        Ok(r)
+    }
+
+    /// Steps the layers (to the clip's end with `finish`) from `live` and writes the decoded
+    /// frames from `live.done` up to `end` that come out, returning how many.
+    fn run(&mut self, live: &mut Live, finish: bool, end: usize, out: &mut [f32]) -> Result<usize> {
+        let model = self.model;
+        let (frames, dims, su, units, target, start) = (
+            live.sched.frames(),
+            self.dims,
+            self.su,
+            self.units,
+            self.target,
+            self.start,
+        );
+        let stats = model.stats();
+        let fl = JOINTS * dims;
+        let first = live.done;
+        let (mut done, mut hips, mut out_hip0) = (live.done, live.hip, live.out_hip0);
+        // Decoder columns (x, depth, vertical) of each output coordinate, and the hip's
+        // start: the 2D track's, depth from 0.
+        let (cols, start): (&[usize], [f64; 3]) = if dims == 2 {
+            (&[0, 2], [start[0], start[1], 0.0])
+        } else {
+            (&[0, 1, 2], [start[0], 0.0, start[1]])
+        };
+        let anchor = if dims == 2 {
+            [target.hip0[0], target.hip0[1], 0.0]
+        } else {
+            [target.hip0[0], 0.0, target.hip0[1]]
+        };
+        // Un-normalise decoded columns `outs` (in the staging, slot `t % CHUNK`), integrate
+        // the hip, convert units.
+        let mut emit = |stage: &[f32], outs: core::ops::Range<usize>| -> Result<()> {
+            let value = |r: usize, col: usize, t: usize| {
+                let (m, s) = (
+                    f64::from(stats.mean[3 * r + col]),
+                    f64::from(stats.std[3 * r + col]),
+                );
+                f64::from(stage[(3 * r + col) * CHUNK + t % CHUNK]) * s + m
+            };
+            for t in outs.start.max(done)..outs.end.min(frames).min(end) {
+                let o = &mut out[fl * (t - first)..fl * (t - first + 1)];
+                for (c, &col) in cols.iter().enumerate() {
+                    let hip = if t == 0 { start[c] } else { hips[c] } + value(JOINTS - 1, col, t);
+                    hips[c] = hip;
+                    o[dims * HIP + c] = hip as f32;
+                    for r in 0..JOINTS - 1 {
+                        o[dims * row_joint(r) + c] = (value(r, col, t) + hip) as f32;
+                    }
+                }
+                match units {
+                    Units::Official => {}
+                    Units::Source => o.iter_mut().for_each(|v| *v = (f64::from(*v) / su) as f32),
+                    Units::Target => {
+                        let mut first = [0.0; 3];
+                        for (c, f) in first.iter_mut().enumerate().take(dims) {
+                            *f = f64::from(o[dims * HIP + c]);
+                        }
+                        let h0 = *out_hip0.get_or_insert(first);
+                        for j in 0..JOINTS {
+                            for c in 0..dims {
+                                let v = f64::from(o[dims * j + c]);
+                                o[dims * j + c] = ((v - h0[c]) / target.unit + anchor[c]) as f32;
+                            }
+                        }
+                    }
+                }
+                if dims == 3 {
+                    // (x, depth, y down) → right-handed, y up: (x, −y, −depth).
+                    for j in o.chunks_exact_mut(3) {
+                        (j[1], j[2]) = (-j[2], -j[1]);
+                    }
+                }
+                check_finite(o, "output (inputs too large for f32 at this frame scale)")?;
+                done = t + 1;
+            }
+            Ok(())
+        };
+        self.lay
+            .advance(model, &mut live.sched, finish, self.state, &mut emit)?;
+        let count = done - first;
+        live.done = done;
+        live.hip = hips;
+        live.out_hip0 = out_hip0;
+        Ok(count)
+    }
+}
