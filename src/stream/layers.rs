@@ -41,10 +41,10 @@ struct Geo {
     wfmt: WFormat,
     /// Leaky ReLU after the conv (all but the decoder's last layer).
     relu: bool,
-    /// The decoder's first layer: its bias is the stream's folded one.
-    folded: bool,
     /// Upsampling layers: the merged tap plan.
     taps: Option<UpTaps>,
+    /// The decoder's first layer: its bias is the stream's folded one.
+    folded: bool,
 }
 
 impl Geo {
@@ -292,10 +292,10 @@ impl Layout {
         let mut s = Sched::new();
         for _ in 0..frames {
             let before = s.emitted();
-            s.frames += 1;
-            s.c[0].n += 1;
-            lay.note_append(&s, 0, &mut seen);
-            lay.step_all(&mut s, None, &mut seen, &mut |_, _| Ok(()))
+            let due = lay.frames_after_push(s).map_err(|_| "stream schedule")?;
+            lay.append_frame(&mut s, None, &mut seen)
+                .map_err(|_| "stream schedule")?;
+            lay.after_push(&mut s, due, None, &mut seen, &mut |_, _| Ok(()))
                 .map_err(|_| "stream schedule")?;
             if s.emitted() > before {
                 seen.latency = seen.latency.max(s.frames - 1 - before);
@@ -357,20 +357,24 @@ impl Layout {
         );
     }
 
-    /// Appends a pushed frame's learning-space column to the first ring.
-    pub(super) fn push_column(
+    /// Appends a pushed frame to the first ring (with `write`: its learning-space column,
+    /// into the state).
+    fn append_frame(
         &self,
         s: &mut Sched,
-        column: &[f32],
-        state: &mut [f32],
+        write: Option<(&[f32], &mut [f32])>,
+        seen: &mut Seen,
     ) -> Result<()> {
         let (cap, off, n) = (self.cap[0], self.ring[0], s.c[0].n);
         self.check_room(s, 0, n)?;
-        for (ch, &v) in column.iter().enumerate().take(self.geo[0].cin) {
-            state[off + ch * cap + n % cap] = v;
+        if let Some((column, state)) = write {
+            for (ch, &v) in column.iter().enumerate().take(self.geo[0].cin) {
+                state[off + ch * cap + n % cap] = v;
+            }
         }
         s.c[0].n += 1;
         s.frames += 1;
+        self.note_append(s, 0, seen);
         Ok(())
     }
 
@@ -382,28 +386,51 @@ impl Layout {
         Ok(s.emitted())
     }
 
-    /// Runs every layer as far as its known input allows (to the clip's end with
-    /// `finish`), in `state`, handing each chunk of decoded columns to `emit`.
+    /// After a push that makes `due` frames final ([`Layout::frames_after_push`]): runs
+    /// the layers only if that is more than were, so each runs once a period on a period's
+    /// rows (streaming its weights once, not once per output). What is computable depends
+    /// only on the frames pushed, so the frames come out at the same push as computing
+    /// every output at once would give.
+    fn after_push(
+        &self,
+        s: &mut Sched,
+        due: usize,
+        run: Option<&mut Run<'_>>,
+        seen: &mut Seen,
+        emit: &mut Emit<'_>,
+    ) -> Result<()> {
+        if due > s.emitted() {
+            self.step_all(s, run, seen, emit)?;
+        }
+        Ok(())
+    }
+
+    /// Pushes the frame `column` (learning space) after which `due` frames are final, or
+    /// with `finish` ends the clip, running the layers in `state` and handing each chunk of
+    /// decoded columns to `emit`.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn advance<S: AsRef<[f32]>>(
         &self,
         model: &Model<S>,
         s: &mut Sched,
-        finish: bool,
+        push: Option<(&[f32], usize)>,
         state: &mut [f32],
         emit: &mut Emit<'_>,
     ) -> Result<()> {
         let (isa, store, slope) = model.kernel_parts();
+        let mut seen = Seen::default();
+        if let Some((column, _)) = push {
+            self.append_frame(s, Some((column, &mut *state)), &mut seen)?;
+        }
         let mut run = Run {
             isa,
             store,
             slope,
             state,
         };
-        let mut seen = Seen::default();
-        if finish {
-            self.finish(model, s, Some(&mut run), &mut seen, emit)
-        } else {
-            self.step_all(s, Some(&mut run), &mut seen, emit)
+        match push {
+            Some((_, due)) => self.after_push(s, due, Some(&mut run), &mut seen, emit),
+            None => self.finish(model, s, Some(&mut run), &mut seen, emit),
         }
     }
 
@@ -555,7 +582,10 @@ impl Layout {
             (self.cap[l + 1], self.ring[l + 1])
         };
         // Three kinds of rows, each one tile table: single taps (strided convs and the
-        // reflected borders of upsampling ones), and each upsampling phase's merged taps.
+        // reflected borders of upsampling ones), and each upsampling phase's merged taps:
+        // the offline arithmetic bit for bit. (Single taps for every row would stream the
+        // weights once instead of once per phase, but round differently, and the hip track
+        // integrates the decoder's output: 1e-3 px of drift by 2,000 frames, measured.)
         let mut rows = [[Row {
             col: 0,
             idx: [0; MAX_TAPS],

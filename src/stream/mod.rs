@@ -226,15 +226,14 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         let column: [f32; LEARN_2D] = core::array::from_fn(|ch| learn[ch * 2 + col]);
         // How many frames this push finishes (the schedule on counters), before anything
         // changes.
-        let count = self.lay.frames_after_push(self.live.sched)? - self.live.done;
-        self.room(out, count)?;
+        let due = self.lay.frames_after_push(self.live.sched)?;
+        self.room(out, due - self.live.done)?;
         if n == 0 {
             self.start = first;
         }
         self.prev_raw.copy_from_slice(frame);
         let mut live = self.live;
-        self.lay.push_column(&mut live.sched, &column, self.state)?;
-        let r = self.run(&mut live, false, usize::MAX, out);
+        let r = self.run(&mut live, Some((&column, due)), usize::MAX, out);
         // A failed run leaves the counters as they were (the rings hold nothing newer).
         if r.is_ok() {
             self.live = live;
@@ -274,7 +273,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         // and never over one the stream still keeps (the layout's capacities allow it).
         let mut live = self.live;
         live.sched = live.sched.preview();
-        self.run(&mut live, true, end, out)
+        self.run(&mut live, None, end, out)
     }
 
     /// Ends the clip: writes every frame not yet returned (at most the latency + the last
@@ -287,15 +286,22 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         }
         self.room(out, n - self.live.done)?;
         let mut live = self.live;
-        let r = self.run(&mut live, true, n, out)?;
+        let r = self.run(&mut live, None, n, out)?;
         self.live = live;
         self.flushed = true;
         Ok(r)
     }
 
-    /// Steps the layers (to the clip's end with `finish`) from `live` and writes the decoded
-    /// frames from `live.done` up to `end` that come out, returning how many.
-    fn run(&mut self, live: &mut Live, finish: bool, end: usize, out: &mut [f32]) -> Result<usize> {
+    /// Pushes `push` (a learning-space column and the frames final after it) or, without
+    /// one, ends the clip, from `live`; writes the decoded frames from `live.done` up to
+    /// `end` that come out, returning how many.
+    fn run(
+        &mut self,
+        live: &mut Live,
+        push: Option<(&[f32], usize)>,
+        end: usize,
+        out: &mut [f32],
+    ) -> Result<usize> {
         let model = self.model;
         let (frames, dims, su, units, target, start) = (
             live.sched.frames(),
@@ -370,7 +376,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             Ok(())
         };
         self.lay
-            .advance(model, &mut live.sched, finish, self.state, &mut emit)?;
+            .advance(model, &mut live.sched, push, self.state, &mut emit)?;
         let count = done - first;
         live.done = done;
         live.hip = hips;
