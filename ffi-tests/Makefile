@@ -53,14 +53,15 @@ $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 BENCH_MODEL ?= $(ROOT)/models/demo_f16.safetensors
 BENCH_FRAMES ?= 64
 BENCH_ITERS ?= 200
+BENCH_THREADS ?= 1
 $(BUILD)/bench_static: bench.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
-	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) bench.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) -pthread bench.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
 $(BUILD)/bench_shared: bench.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
-	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) bench.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) -pthread bench.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
 bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
 	cd $(ROOT) && cargo build --release --bin transmomo
-	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS)
-	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS)
+	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS)
+	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS)
 	$(ROOT)/target/release/transmomo bench --model $(BENCH_MODEL) --frames $(BENCH_FRAMES) --iters $(BENCH_ITERS)
 
 # The README's streaming example, compiled as the README shows it.

@@ -4,10 +4,15 @@
  * `make bench`), and fails when the library is not on the best instruction set this CPU has
  * (as the compiler's own CPU detection, __builtin_cpu_supports, sees it).
  *
- *   bench LABEL MODEL.safetensors [FRAMES] [ITERS]
+ * With THREADS > 1 it also times the learning-space retarget as the task API's chunks
+ * (tm_retarget_task_plan with THREADS parts), each stage's tasks on THREADS pthreads, as
+ * "retarget_tasksN": a long clip on all cores from C.
+ *
+ *   bench LABEL MODEL.safetensors [FRAMES] [ITERS] [THREADS]
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,6 +94,51 @@ static tm_status run_learning(void *p) {
   return tm_retarget(c->m, c->src, c->src, 1, c->t, c->t, c->out, 30 * c->t, c->ws, c->ws_len);
 }
 
+/* The task API on `threads` pthreads: each stage's tasks dealt round-robin, the stages in
+ * order (a thread per share per stage, joined before the next stage). */
+typedef struct {
+  ctx_t *c;
+  const tm_task_plan *plan;
+  size_t stage, first, step;
+  tm_status status;
+} share_t;
+
+static void *run_share(void *p) {
+  share_t *s = p;
+  ctx_t *c = s->c;
+  s->status = TM_OK;
+  for (size_t t = s->first; t < s->plan->tasks[s->stage] && s->status == TM_OK; t += s->step)
+    s->status = tm_retarget_task_run(c->m, s->plan, s->stage, t, c->src, c->src, c->out, 30 * c->t,
+                                     c->ws, s->plan->workspace_size);
+  return NULL;
+}
+
+typedef struct {
+  ctx_t c;
+  tm_task_plan plan;
+  size_t threads;
+} tasks_ctx_t;
+
+static tm_status run_tasks(void *p) {
+  tasks_ctx_t *k = p;
+  for (size_t stage = 0; stage < k->plan.stages; stage++) {
+    pthread_t th[64];
+    share_t sh[64];
+    size_t n = k->threads < k->plan.tasks[stage] ? k->threads : k->plan.tasks[stage];
+    if (n > 64) n = 64;
+    for (size_t i = 0; i < n; i++) {
+      share_t s = {&k->c, &k->plan, stage, i, n, TM_PANIC};
+      sh[i] = s;
+      if (i + 1 < n && pthread_create(&th[i], NULL, run_share, &sh[i]) != 0) return TM_PANIC;
+    }
+    run_share(&sh[n - 1]);
+    for (size_t i = 0; i + 1 < n; i++) pthread_join(th[i], NULL);
+    for (size_t i = 0; i < n; i++)
+      if (sh[i].status != TM_OK) return sh[i].status;
+  }
+  return TM_OK;
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) {
     fprintf(stderr, "usage: %s LABEL MODEL.safetensors [FRAMES] [ITERS]\n", argv[0]);
@@ -97,7 +147,8 @@ int main(int argc, char **argv) {
   const char *label = argv[1];
   size_t t = argc > 3 ? (size_t)strtoul(argv[3], NULL, 10) : 64;
   size_t iters = argc > 4 ? (size_t)strtoul(argv[4], NULL, 10) : 200;
-  if (t == 0 || iters == 0) return 2;
+  size_t threads = argc > 5 ? (size_t)strtoul(argv[5], NULL, 10) : 1;
+  if (t == 0 || iters == 0 || threads == 0) return 2;
   size_t len = 0;
   unsigned char *bytes = tt_read_file(argv[2], &len);
   if (!bytes) {
@@ -145,6 +196,28 @@ int main(int argc, char **argv) {
     printf("{\"impl\":\"%s\",\"case\":\"retarget\",\"frames\":%zu,\"batch\":1,"
            "\"isa\":\"%s\",\"median_ms\":%.4f,\"min_ms\":%.4f}\n",
            label, t, isa, med, min);
+  }
+  if (threads > 1) {
+    tasks_ctx_t k;
+    k.c = c;
+    k.threads = threads;
+    void *tws = NULL;
+    if (tm_retarget_task_plan(m, t, t, threads, &k.plan) != TM_OK ||
+        !(tws = malloc(k.plan.workspace_size))) {
+      fprintf(stderr, "tm_retarget_task_plan failed\n");
+      failed = 1;
+    } else {
+      k.c.ws = tws;
+      if (time_runs(run_tasks, &k, iters, &med, &min) != 0) {
+        fprintf(stderr, "tm_retarget_task_run failed\n");
+        failed = 1;
+      } else {
+        printf("{\"impl\":\"%s\",\"case\":\"retarget_tasks%zu\",\"frames\":%zu,\"batch\":1,"
+               "\"isa\":\"%s\",\"chunks\":%zu,\"median_ms\":%.4f,\"min_ms\":%.4f}\n",
+               label, threads, t, isa, k.plan.tasks[0], med, min);
+      }
+    }
+    free(tws);
   }
   const char *want = expected_isa();
   if (strcmp(isa, want) != 0) {

@@ -1218,7 +1218,7 @@ static void test_tasks(void) {
   tt_check(tm_retarget(m, x, xb, 1, 64, 40, want, 30 * 64, ws, ws_size) == TM_OK, "retarget for tasks");
   free(ws);
   for (parts = 1; parts <= 4; parts += 3) {
-    tt_check(tm_retarget_task_plan(m, 64, 40, parts, &plan) == TM_OK && plan.stages == 6, "task plan");
+    tt_check(tm_retarget_task_plan(m, 64, 40, parts, &plan) == TM_OK && plan.stages == 4, "task plan");
     ws = ws_alloc(plan.workspace_size);
     memset(got, 0, sizeof got);
     for (stage = 0; stage < plan.stages; stage++) {
@@ -1268,6 +1268,92 @@ static void test_tasks(void) {
   tt_check(tm_retarget_task_plan(m, 60, 40, 2, &plan) == TM_INVALID_LENGTH, "odd length plan");
   free(x);
   free(xb);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
+/* A long clip cut in time: the tasks of each stage on their own threads give tm_retarget()'s
+ * numbers bit for bit, for 2 and 3 chunks, onto a short and a long target. */
+typedef struct long_job {
+  const tm_model *m;
+  const tm_task_plan *plan;
+  size_t stage, task, t;
+  const float *src, *tgt;
+  float *out;
+  void *ws;
+  tm_status status;
+} long_job;
+
+static void *long_worker(void *arg) {
+  long_job *j = (long_job *)arg;
+  j->status = tm_retarget_task_run(j->m, j->plan, j->stage, j->task, j->src, j->tgt, j->out, 30 * j->t,
+                                   j->ws, j->plan->workspace_size);
+  return NULL;
+}
+
+static void test_tasks_long(void) {
+  enum { T = 1024 };
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_task_plan plan;
+  size_t ws_size, stage, t, r, parts, k;
+  float *x, *src, *tgt, *want, *got;
+  void *ws;
+  open_cases(&c, "official_f16");
+  x = get(&c, "x", NULL);
+  src = (float *)malloc(sizeof(float) * 30 * T);
+  tgt = (float *)malloc(sizeof(float) * 30 * 700);
+  want = (float *)malloc(sizeof(float) * 30 * T);
+  got = (float *)malloc(sizeof(float) * 30 * T);
+  /* The fixture's first item played forth and back; the target its second item likewise. */
+  for (r = 0; r < 30; r++) {
+    for (t = 0; t < T; t++) {
+      k = t % 126;
+      src[r * T + t] = x[r * 64 + (k < 64 ? k : 126 - k)];
+      if (t < 700) tgt[r * 700 + t] = x[1920 + r * 64 + (k < 64 ? k : 126 - k)];
+    }
+  }
+  tm_retarget_workspace_size(m, T, 700, &ws_size);
+  ws = ws_alloc(ws_size);
+  tt_check(tm_retarget(m, src, tgt, 1, T, 700, want, 30 * T, ws, ws_size) == TM_OK, "long retarget");
+  free(ws);
+  for (parts = 2; parts <= 3; parts++) {
+    tt_check(tm_retarget_task_plan(m, T, 700, parts, &plan) == TM_OK && plan.stages == 4 &&
+                 plan.tasks[0] == parts && plan.tasks[2] == parts,
+             "long task plan: a chunk a part");
+    ws = ws_alloc(plan.workspace_size);
+    memset(got, 0, sizeof(float) * 30 * T);
+    for (stage = 0; stage < plan.stages; stage++) {
+      pthread_t th[16];
+      long_job jobs[16];
+      for (t = 0; t < plan.tasks[stage]; t++) {
+        long_job j;
+        j.m = m;
+        j.plan = &plan;
+        j.stage = stage;
+        j.task = t;
+        j.t = T;
+        j.src = src;
+        j.tgt = tgt;
+        j.out = got;
+        j.ws = ws;
+        j.status = TM_PANIC;
+        jobs[t] = j;
+        pthread_create(&th[t], NULL, long_worker, &jobs[t]);
+      }
+      for (t = 0; t < plan.tasks[stage]; t++) {
+        pthread_join(th[t], NULL);
+        tt_check(jobs[t].status == TM_OK, "long task ran");
+      }
+    }
+    tt_check(memcmp(got, want, sizeof(float) * 30 * T) == 0, "long clip tasks bit-identical to tm_retarget");
+    free(ws);
+  }
+  free(x);
+  free(src);
+  free(tgt);
+  free(want);
+  free(got);
   tt_cases_close(&c);
   tm_model_free(m);
 }
@@ -1379,6 +1465,7 @@ int main(int argc, char **argv) {
   test_stress();
   test_batch_threads();
   test_tasks();
+  test_tasks_long();
   test_static_model();
   test_stream();
 #ifdef TT_COUNT_ALLOC

@@ -1068,7 +1068,8 @@ const char *tm_status_str(uint32_t status);
 // ======================================================================================
 //
 // tm_stream_state_size() :
-// Bytes of caller memory tm_stream_init() needs (the stream and its window), for this model.
+// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
+// recent inputs: 47,128 + the handle for the official model), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 //         pools cannot stream).
 //
@@ -1076,8 +1077,9 @@ const char *tm_status_str(uint32_t status);
 tm_status tm_stream_state_size(const struct tm_model *model, size_t *bytes_out);
 
 // tm_stream_latency() :
-// Most frames a pushed frame waits before tm_stream_push() returns it (52 for the
-// official model: 1.73 s at 30 fps, 0.87 s at 60 fps); tm_stream_flush() returns the rest.
+// Most frames a pushed frame waits before tm_stream_push() returns it (49 for the
+// official model: 42 to 49 by the frame's phase mod 8, at most 1.63 s at 30 fps, 0.82 s
+// at 60 fps); tm_stream_flush() returns the rest.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT.
 //
 // Pointers: `model` live; `frames_out` writable.
@@ -1154,8 +1156,9 @@ tm_status tm_stream_init_joints3d(const struct tm_model *model,
 // that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
 // room for tm_stream_latency() + 1 frames is always enough) and their count into
 // `*frames_out`.
-// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (nothing is lost:
-//         the frames come out on the next call) or TM_INVALID_ARGUMENT (after flush).
+// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (the stream is left
+//         as it was, the frame not taken: push it again with more room) or
+//         TM_INVALID_ARGUMENT (after flush).
 //
 // Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
 // for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.
@@ -1198,9 +1201,11 @@ tm_status tm_stream_provisional(struct tm_stream *stream,
 //
 // tm_retarget_task_plan() :
 // Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
-// onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
-// (e.g. the job system's worker count). Stage 0 has two tasks (the body encoder; the motion
-// and view encoders), stage 1 one, then one stage per decoder layer, then one output task.
+// onto a target of `frames_tgt`, the clip cut in time into at most `parts` chunks (e.g. the
+// job system's worker count; at least 256 source frames a chunk, so clips under 512
+// frames are one chunk). Four stages: 0, a task a chunk (its encoders, each with a halo of
+// the clip around it); 1, one task (the codes gathered and pooled); 2, a task a chunk (its
+// decoder); 3, one task (the output). `plan_out->tasks[s]` says how many each has.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
 //         TM_SEQUENCE_TOO_SHORT.
 //
@@ -1214,9 +1219,9 @@ tm_status tm_retarget_task_plan(const struct tm_model *model,
 
 #if defined(TM_EXPERIMENTAL)
 // tm_retarget_task_run() :
-// Runs task `task` of stage `stage`. `src` `(30, frames_src)` is read by stage 0, `tgt`
-// `(30, frames_tgt)` by stage 0, `out` `(30, frames_src)` written by the last stage; other
-// stages ignore them (they may be NULL there). Never allocates.
+// Runs task `task` of stage `stage`. `src` `(30, frames_src)` and `tgt` `(30, frames_tgt)`
+// are read by stage 0, `out` `(30, frames_src)` written by the last stage; other stages
+// ignore them (they may be NULL there). Never allocates.
 // @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
 //         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,

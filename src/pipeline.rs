@@ -243,7 +243,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.motion_frames_at_least(ts)?,
             ts.max(self.arch().view.min_frames()),
         );
-        let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1, false)?;
+        let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1)?;
         Ok(LEARN_2D * (tm + tv) + Self::post_len(ts, opts, kind) + net.workspace_len())
     }
 
@@ -513,7 +513,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             Some(_) => Code::Given,
             None => Code::Encode(tv),
         };
-        let net = self.retarget_plan(tm, view_code, Code::Given, 1, false)?;
+        let net = self.retarget_plan(tm, view_code, Code::Given, 1)?;
         let post = Self::post_len(n, opts, kind);
         check_ws(ws, LEARN_2D * (tm + tv) + post + net.workspace_len())?;
         check_len(

@@ -337,6 +337,19 @@ fn preprocessing_and_limb_scaling_match_numpy() {
     }
 }
 
+/// The first item of `x` `(B, 30, 64)` played forth and back to `frames`.
+fn forth_and_back(x: &[f32], frames: usize) -> Vec<f32> {
+    (0..30)
+        .flat_map(|r| {
+            let row = &x[r * 64..(r + 1) * 64];
+            (0..frames).map(move |t| {
+                let k = t % 126;
+                row[if k < 64 { k } else { 126 - k }]
+            })
+        })
+        .collect()
+}
+
 #[cfg(feature = "std")]
 #[test]
 fn threaded_retarget_is_bit_identical_to_one_thread() {
@@ -348,63 +361,45 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
             let mut one = vec![0.0; 3 * 30 * 64];
             m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws).unwrap();
             assert_close(&one, &c.get("retarget"), NET_TOL, &label);
-            let n = m.retarget_threads_workspace_len(64, 40).unwrap();
             for threads in 1..=4 {
+                let n = m.retarget_threads_workspace_len(64, 40, threads).unwrap();
                 let mut ws = vec![f32::NAN; n];
                 let mut par = vec![0.0; 3 * 30 * 64];
                 m.retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws, threads)
                     .unwrap();
                 assert!(par == one, "{label}: {threads} threads differ from one");
+                let r = m.retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws[1..], threads);
+                assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
             }
-            // A clip long enough to be split among threads (THREADS_PAY_FROM), built by
-            // playing the first item forth and back.
+            // Clips long enough to be cut in time among threads (THREADS_PAY_FROM), onto a
+            // short target and onto a long one (whose body encoder is cut too).
             let long = transmomo::model::THREADS_PAY_FROM;
-            let xl: Vec<f32> = (0..30)
-                .flat_map(|r| {
-                    let row = &x[r * 64..(r + 1) * 64];
-                    (0..long).map(move |t| {
-                        let k = t % 126;
-                        row[if k < 64 { k } else { 126 - k }]
-                    })
-                })
-                .collect();
-            let mut ws = vec![0.0; m.retarget_workspace_len(long, 40).unwrap()];
-            let mut one_l = vec![0.0; 30 * long];
-            m.retarget(&xl, &xb[..1200], 1, long, 40, &mut one_l, &mut ws)
-                .unwrap();
-            let nl = m.retarget_threads_workspace_len(long, 40).unwrap();
-            for threads in [2, 3] {
-                let mut ws = vec![f32::NAN; nl];
-                let mut par = vec![0.0; 30 * long];
-                m.retarget_threads(&xl, &xb[..1200], 1, long, 40, &mut par, &mut ws, threads)
+            for (frames, ft) in [(long, 40), (long + 8, long + 3), (2048, 1000)] {
+                let xl = forth_and_back(&x, frames);
+                let tl = if ft == 40 {
+                    xb[..1200].to_vec()
+                } else {
+                    forth_and_back(&x[1920..], ft)
+                };
+                let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
+                let mut one_l = vec![0.0; 30 * frames];
+                m.retarget(&xl, &tl, 1, frames, ft, &mut one_l, &mut ws)
                     .unwrap();
-                assert!(
-                    par == one_l,
-                    "{label}: T={long}, {threads} threads differ from one"
-                );
+                for threads in [2, 3, 5] {
+                    let nl = m
+                        .retarget_threads_workspace_len(frames, ft, threads)
+                        .unwrap();
+                    let mut ws = vec![f32::NAN; nl];
+                    let mut par = vec![0.0; 30 * frames];
+                    m.retarget_threads(&xl, &tl, 1, frames, ft, &mut par, &mut ws, threads)
+                        .unwrap();
+                    assert!(
+                        par == one_l,
+                        "{label}: T={frames} onto {ft}, {threads} threads differ from one"
+                    );
+                }
             }
-            let r = m.retarget_threads(&x, &xb, 3, 64, 40, &mut one, &mut vec![0.0; n - 1], 2);
-            assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
         }
-    }
-}
-
-/// A shared read range and a written range of one workspace (they must not overlap).
-fn read_write(
-    ws: &mut [f32],
-    read: std::ops::Range<usize>,
-    write: std::ops::Range<usize>,
-) -> (&[f32], &mut [f32]) {
-    assert!(
-        read.end <= write.start || write.end <= read.start,
-        "task ranges overlap"
-    );
-    if read.end <= write.start {
-        let (a, b) = ws.split_at_mut(write.start);
-        (&a[read], &mut b[..write.len()])
-    } else {
-        let (a, b) = ws.split_at_mut(read.start);
-        (&b[..read.len()], &mut a[write])
     }
 }
 
@@ -415,67 +410,50 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
         let c = Cases::new(name);
         let (x, xb) = (c.get("x"), c.get("x_body"));
         for (label, m) in models_per_isa(name) {
-            let mut ws = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
-            let mut want = vec![0.0; 30 * 64];
-            m.retarget(&x[..1920], &xb[..1200], 1, 64, 40, &mut want, &mut ws)
-                .unwrap();
-            for parts in [1, 3, 16] {
-                let plan = m.task_plan(64, 40, parts).unwrap();
+            for (frames, ft, parts, chunks) in
+                [(64, 40, 3, 1), (1024, 700, 3, 3), (1024, 40, 16, 4)]
+            {
+                let src = forth_and_back(&x, frames);
+                let tgt = if ft == 40 {
+                    xb[..1200].to_vec()
+                } else {
+                    forth_and_back(&x[1920..], ft)
+                };
+                let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
+                let mut want = vec![0.0; 30 * frames];
+                m.retarget(&src, &tgt, 1, frames, ft, &mut want, &mut ws)
+                    .unwrap();
+                let plan = m.task_plan(frames, ft, parts).unwrap();
+                assert_eq!((plan.chunks, plan.stages), (chunks, 4), "{label}");
                 let mut ws = vec![f32::NAN; plan.workspace_len];
-                let mut out = vec![0.0; 30 * 64];
+                let mut out = vec![0.0; 30 * frames];
                 for stage in 0..plan.stages {
                     // A job system may run a stage's tasks in any order.
                     for task in (0..plan.tasks[stage]).rev() {
                         match m.task(&plan, stage, task).unwrap() {
-                            Task::Body { code, scratch } => {
-                                let (a, b) = ws.split_at_mut(scratch.start);
-                                m.run_body_task(
-                                    &plan,
-                                    &xb[..1200],
-                                    &mut a[code],
-                                    &mut b[..scratch.len()],
-                                )
-                                .unwrap();
+                            Task::Encode { chunk, area } => m
+                                .run_encode_task(&plan, chunk, &src, &tgt, &mut ws[area])
+                                .unwrap(),
+                            Task::Gather { codes, areas } => {
+                                let (c, a) = ws.split_at_mut(areas.start);
+                                m.run_gather_task(&plan, &a[..areas.len()], &mut c[codes])
+                                    .unwrap()
                             }
-                            Task::Source {
-                                motion,
-                                view,
-                                view_seq,
-                                scratch,
-                            } => {
-                                let (a, rest) = ws.split_at_mut(view.start);
-                                let (v, rest) = rest.split_at_mut(view.len());
-                                let (vs, rest) = rest.split_at_mut(view_seq.len());
-                                let s0 = scratch.start - view_seq.end;
-                                let sc = &mut rest[s0..s0 + scratch.len()];
-                                m.run_source_task(&plan, &x[..1920], &mut a[motion], v, vs, sc)
-                                    .unwrap();
+                            Task::Decode { chunk, codes, area } => {
+                                let (c, a) = ws.split_at_mut(area.start);
+                                m.run_decode_task(&plan, chunk, &c[codes], &mut a[..area.len()])
+                                    .unwrap()
                             }
-                            Task::Concat {
-                                motion,
-                                body,
-                                view,
-                                input,
-                            } => {
-                                let (codes, rest) = ws.split_at_mut(input.start);
-                                let (mo, bo, vo) = (&codes[motion], &codes[body], &codes[view]);
-                                m.run_concat_task(&plan, mo, bo, vo, &mut rest[..input.len()])
-                                    .unwrap();
-                            }
-                            t @ Task::Layer { .. } => {
-                                let Task::Layer { input, output, .. } = &t else {
-                                    unreachable!()
-                                };
-                                let (i, o) = read_write(&mut ws, input.clone(), output.clone());
-                                m.run_layer_task(&t, i, o).unwrap();
-                            }
-                            Task::Output { input } => {
-                                m.run_output_task(&plan, &ws[input], &mut out).unwrap()
+                            Task::Output { areas } => {
+                                m.run_output_task(&plan, &ws[areas], &mut out).unwrap()
                             }
                         }
                     }
                 }
-                assert!(out == want, "{label}: {parts} parts differ from retarget");
+                assert!(
+                    out == want,
+                    "{label}: T={frames}, {parts} parts differ from retarget"
+                );
             }
             assert!(m.task(&m.task_plan(64, 40, 2).unwrap(), 99, 0).is_err());
             assert!(m.task_plan(64, 40, 0).is_err());
@@ -483,58 +461,44 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
     }
 }
 
-/// Tasks are plain data: one from another plan, or built by hand, gets an error, never a
-/// panic (the task of a 64-frame plan run on buffers sized for a 24-frame plan panicked).
+/// Plans are plain data: one made for another model or length, or edited by hand, gets an
+/// error from every task, never a panic or a read out of bounds.
 #[test]
-fn foreign_or_hand_made_layer_tasks_are_refused() {
-    use transmomo::model::Task;
+fn foreign_or_hand_made_plans_are_refused() {
     let m = model("official_f16");
-    let (big, small) = (
-        m.task_plan(64, 40, 2).unwrap(),
-        m.task_plan(24, 40, 2).unwrap(),
+    let other = model("small_f32");
+    let c = Cases::new("official_f16");
+    let src = forth_and_back(&c.get("x"), 1024);
+    let tgt = c.get("x_body")[..1200].to_vec();
+    let plan = m.task_plan(1024, 40, 2).unwrap();
+    let mut ws = vec![0f32; plan.workspace_len];
+    let mut edited = plan;
+    edited.chunks = 1;
+    let mut bigger = plan;
+    bigger.workspace_len += 1;
+    for bad in [other.task_plan(1024, 40, 2).unwrap(), edited, bigger] {
+        let area = plan.workspace_len / 2..plan.workspace_len;
+        assert!(m
+            .run_encode_task(&bad, 0, &src, &tgt, &mut ws[area.clone()])
+            .is_err());
+        let (a, b) = ws.split_at_mut(area.start);
+        assert!(m.run_gather_task(&bad, b, a).is_err());
+        assert!(m.run_decode_task(&bad, 0, a, b).is_err());
+        assert!(m
+            .run_output_task(&bad, b, &mut vec![0f32; 30 * 1024])
+            .is_err());
+    }
+    // The plan's own tasks check their ranges and chunk.
+    let (a, b) = ws.split_at_mut(10);
+    assert!(
+        m.run_encode_task(&plan, 0, &src, &tgt, b).is_err(),
+        "wrong area"
     );
-    let Task::Layer { input, output, .. } = m.task(&small, 2, 0).unwrap() else {
-        panic!("stage 2 is decoder layer 0")
-    };
-    let (i, mut o) = (vec![0f32; input.len()], vec![0f32; output.len()]);
-    let foreign = m.task(&big, 2, 0).unwrap();
-    // Regions of the right lengths for the foreign task, but not what the layer needs.
-    let Task::Layer {
-        input: fi,
-        output: fo,
-        ..
-    } = foreign.clone()
-    else {
-        unreachable!()
-    };
-    assert!(m.run_layer_task(&foreign, &i, &mut o).is_err());
-    let (fi, mut fo) = (vec![0f32; fi.len()], vec![0f32; fo.len()]);
-    let mut bad = Vec::new();
-    for (layer, len, blocks) in [
-        (0, 16, 0..99),
-        (7, 8, 0..1),
-        (0, 0, 0..1),
-        (0, usize::MAX, 0..1),
-        (0, 3, std::ops::Range { start: 1, end: 0 }), // reversed
-    ] {
-        bad.push(Task::Layer {
-            layer,
-            len,
-            blocks,
-            input: 0..fi.len(),
-            output: 0..fo.len(),
-        });
-    }
-    for t in bad {
-        assert!(
-            m.run_layer_task(&t, &fi, &mut fo).is_err(),
-            "{t:?} accepted"
-        );
-    }
-    // The plan's own task still runs.
-    assert!(m
-        .run_layer_task(&m.task(&small, 2, 0).unwrap(), &i, &mut o)
-        .is_ok());
+    assert!(m.run_decode_task(&plan, 9, a, b).is_err(), "no such chunk");
+    assert!(
+        m.run_encode_task(&plan, 0, &src[1..], &tgt, b).is_err(),
+        "short source"
+    );
 }
 
 #[cfg(feature = "std")]

@@ -410,7 +410,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             check(&format!("retarget batch {batch}"), n, high_water(&ws));
             #[cfg(feature = "std")]
             for threads in [1, 2] {
-                let n = m.retarget_threads_workspace_len(64, 40).unwrap();
+                let n = m.retarget_threads_workspace_len(64, 40, threads).unwrap();
                 let mut ws = sentinel_ws(n);
                 let (s, t) = (&x[..batch * 1920], &xb[..batch * 1200]);
                 m.retarget_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads)

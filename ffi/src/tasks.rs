@@ -47,9 +47,11 @@ fn to_c(p: &TaskPlan) -> tm_task_plan {
 ///
 /// tm_retarget_task_plan() :
 /// Plans a learning-space retarget (as tm_retarget(), batch 1) of a source of `frames_src`
-/// onto a target of `frames_tgt`, each decoder layer split into at most `parts` tasks
-/// (e.g. the job system's worker count). Stage 0 has two tasks (the body encoder; the motion
-/// and view encoders), stage 1 one, then one stage per decoder layer, then one output task.
+/// onto a target of `frames_tgt`, the clip cut in time into at most `parts` chunks (e.g. the
+/// job system's worker count; at least 256 source frames a chunk, so clips under 512
+/// frames are one chunk). Four stages: 0, a task a chunk (its encoders, each with a halo of
+/// the clip around it); 1, one task (the codes gathered and pooled); 2, a task a chunk (its
+/// decoder); 3, one task (the output). `plan_out->tasks[s]` says how many each has.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (parts == 0), TM_INVALID_LENGTH or
 ///         TM_SEQUENCE_TOO_SHORT.
 ///
@@ -72,9 +74,9 @@ pub unsafe extern "C" fn tm_retarget_task_plan(
 }
 
 /// tm_retarget_task_run() :
-/// Runs task `task` of stage `stage`. `src` `(30, frames_src)` is read by stage 0, `tgt`
-/// `(30, frames_tgt)` by stage 0, `out` `(30, frames_src)` written by the last stage; other
-/// stages ignore them (they may be NULL there). Never allocates.
+/// Runs task `task` of stage `stage`. `src` `(30, frames_src)` and `tgt` `(30, frames_tgt)`
+/// are read by stage 0, `out` `(30, frames_src)` written by the last stage; other stages
+/// ignore them (they may be NULL there). Never allocates.
 /// @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
 ///         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
@@ -123,40 +125,24 @@ pub unsafe extern "C" fn tm_retarget_task_run(
         let rw = |r: &std::ops::Range<usize>| unsafe {
             std::slice::from_raw_parts_mut(base.add(r.start), r.len())
         };
+        // SAFETY: forwarded contracts (read only by the stages that use them).
+        let input = |x: *const f32, n: usize| unsafe { slice(x, n) };
         match m.task(&p, stage, task)? {
-            Task::Body { code, scratch } => {
-                // SAFETY: forwarded contract.
-                let t = unsafe { slice(tgt, 30 * p.frames_tgt) }?;
-                m.run_body_task(&p, t, rw(&code), rw(&scratch))?;
+            Task::Encode { chunk, area } => {
+                let (s, t) = (
+                    input(src, 30 * p.frames_src)?,
+                    input(tgt, 30 * p.frames_tgt)?,
+                );
+                m.run_encode_task(&p, chunk, s, t, rw(&area))?;
             }
-            Task::Source {
-                motion,
-                view,
-                view_seq,
-                scratch,
-            } => {
-                // SAFETY: forwarded contract.
-                let s = unsafe { slice(src, 30 * p.frames_src) }?;
-                m.run_source_task(&p, s, rw(&motion), rw(&view), rw(&view_seq), rw(&scratch))?;
+            Task::Gather { codes, areas } => m.run_gather_task(&p, ro(&areas), rw(&codes))?,
+            Task::Decode { chunk, codes, area } => {
+                m.run_decode_task(&p, chunk, ro(&codes), rw(&area))?
             }
-            Task::Concat {
-                motion,
-                body,
-                view,
-                input,
-            } => {
-                m.run_concat_task(&p, ro(&motion), ro(&body), ro(&view), rw(&input))?;
-            }
-            t @ Task::Layer { .. } => {
-                let Task::Layer { input, output, .. } = &t else {
-                    unreachable!()
-                };
-                m.run_layer_task(&t, ro(input), rw(output))?;
-            }
-            Task::Output { input } => {
+            Task::Output { areas } => {
                 // SAFETY: forwarded contract.
                 let o = unsafe { crate::run::output(out, out_len, 30 * p.frames_src) }?;
-                m.run_output_task(&p, ro(&input), o)?;
+                m.run_output_task(&p, ro(&areas), o)?;
             }
         }
         Ok(())

@@ -8,8 +8,6 @@
 #![forbid(unsafe_code)]
 
 use super::*;
-#[cfg(feature = "std")]
-use plan::Regions;
 
 /// Shortest clip [`Model::retarget_threads`] splits among threads: below it, starting and
 /// joining threads costs more than they save (measured on the 2-core CI machine: README,
@@ -44,10 +42,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         frames_src: usize,
         frames_tgt: usize,
         group: usize,
-        concurrent_body: bool,
     ) -> Result<RetargetPlan> {
         let (view, body) = (Code::Encode(frames_src), Code::Encode(frames_tgt));
-        self.retarget_plan(frames_src, view, body, group, concurrent_body)
+        self.retarget_plan(frames_src, view, body, group)
     }
 
     /// Workspace of [`Model::retarget_grouped`] with groups of `group` items.
@@ -58,7 +55,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         group: usize,
     ) -> Result<usize> {
         Ok(self
-            .learning_plan(frames_src, frames_tgt, group, false)?
+            .learning_plan(frames_src, frames_tgt, group)?
             .workspace_len())
     }
 
@@ -77,7 +74,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
         group: usize,
     ) -> Result<()> {
-        let p = self.learning_plan(frames_src, frames_tgt, group, false)?;
+        let p = self.learning_plan(frames_src, frames_tgt, group)?;
         check_ws(ws, p.workspace_len())?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         self.run_learning(&p, src, tgt, frames_tgt, out, ws);
@@ -113,22 +110,42 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Workspace of [`Model::retarget_threads`]: the body encoder has scratch of its own (it
-    /// runs beside the source encoders).
+    /// Workspace of [`Model::retarget_threads`] on `threads` threads: the clip's
+    /// [`TaskPlan`] with a chunk a thread (one chunk below [`THREADS_PAY_FROM`]).
     pub fn retarget_threads_workspace_len(
         &self,
         frames_src: usize,
         frames_tgt: usize,
+        threads: usize,
     ) -> Result<usize> {
         Ok(self
-            .learning_plan(frames_src, frames_tgt, 1, true)?
-            .workspace_len())
+            .threads_plan(frames_src, frames_tgt, threads)?
+            .workspace_len)
     }
 
-    /// [`Model::retarget`] on up to `threads` threads (scoped, std): the body encoder runs
-    /// beside the motion and view encoders, then each decoder layer's output channels are
-    /// split among the threads; clips shorter than [`THREADS_PAY_FROM`] run on one. Bit-identical to [`Model::retarget`] for any `threads`
-    /// (every channel is computed by the same code); allocates nothing.
+    /// The chunk plan of [`Model::retarget_threads`].
+    fn threads_plan(
+        &self,
+        frames_src: usize,
+        frames_tgt: usize,
+        threads: usize,
+    ) -> Result<TaskPlan> {
+        if threads == 0 {
+            return Err(Error::InvalidArgument("threads must be at least 1"));
+        }
+        let parts = if frames_src < THREADS_PAY_FROM {
+            1
+        } else {
+            threads
+        };
+        self.task_plan(frames_src, frames_tgt, parts)
+    }
+
+    /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
+    /// in time into a chunk a thread (its [`TaskPlan`]), each chunk's encoders and then its
+    /// decoder run on their own thread with a halo of the clip around it; clips shorter than
+    /// [`THREADS_PAY_FROM`] run on one. Bit-identical to [`Model::retarget`] for any
+    /// `threads`; allocates nothing but the threads.
     #[cfg(feature = "std")]
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_threads(
@@ -145,47 +162,16 @@ impl<S: AsRef<[f32]>> Model<S> {
     where
         S: Sync,
     {
-        let p = self.learning_plan(frames_src, frames_tgt, 1, true)?;
-        check_ws(ws, p.workspace_len())?;
+        let p = self.threads_plan(frames_src, frames_tgt, threads)?;
+        check_ws(ws, p.workspace_len)?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
-        // Below the length where a second thread pays for its start, one runs it all.
-        let threads = if frames_src < THREADS_PAY_FROM {
-            1
-        } else {
-            threads
-        };
-        let (fs, ft) = (frames_src, frames_tgt);
-        let (ns, nt) = (LEARN_2D * fs, LEARN_2D * ft);
-        let mut r = p.split(ws);
+        let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
         for ((s, t), o) in src
             .chunks_exact(ns)
             .zip(tgt.chunks_exact(nt))
             .zip(out.chunks_exact_mut(ns))
         {
-            let (si, ti) = (Input::items(s, ns), Input::items(t, nt));
-            if threads < 2 {
-                // The same stages on this thread (the body in its own scratch, as planned).
-                self.body_stage(&p, ti, 1, r.body, r.body_seq, r.body_scratch);
-                self.source_stage(&p, si, si, 1, r.motion, r.view, r.view_seq, r.scratch);
-            } else {
-                let Regions {
-                    body,
-                    body_seq,
-                    motion,
-                    view,
-                    view_seq,
-                    scratch,
-                    body_scratch,
-                    ..
-                } = &mut r;
-                let p = &p;
-                std::thread::scope(|scope| {
-                    scope.spawn(move || self.body_stage(p, ti, 1, body, body_seq, body_scratch));
-                    self.source_stage(p, si, si, 1, motion, view, view_seq, scratch);
-                });
-            }
-            self.decode_stage(&p, 1, &mut r, threads.max(1));
-            drop_depth(&r.dec[..LEARN_3D * fs], fs, o);
+            self.run_chunks(&p, s, t, o, ws);
         }
         Ok(())
     }
@@ -228,7 +214,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     where
         S: Sync,
     {
-        let p = self.learning_plan(frames_src, frames_tgt, group, false)?;
+        let p = self.learning_plan(frames_src, frames_tgt, group)?;
         check_ws(
             ws,
             self.retarget_batch_threads_workspace_len(frames_src, frames_tgt, threads, group)?,

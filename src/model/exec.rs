@@ -1,6 +1,5 @@
 //! Running the conv stacks: one layer on the kernels the model was loaded for (the packed
-//! SIMD path, or the scalar reference), a whole stack on ping-pong buffers, and a layer's
-//! output blocks split among threads.
+//! SIMD path, or the scalar reference), a whole stack on ping-pong buffers.
 
 #![forbid(unsafe_code)]
 
@@ -214,17 +213,15 @@ impl Exec<'_> {
 
 impl<S: AsRef<[f32]>> Model<S> {
     /// Runs one conv stack on one sequence: `x` holds at least [`Net::input_len`] values
-    /// (the first `cin` channels; the decoder's compact input), `out` gets the final `(cout, len)` activation. With
-    /// `threads > 1` (std), each layer's output blocks are split among scoped threads;
-    /// every channel is computed by the same code either way, so results are identical.
-    pub(super) fn run_net_on(
+    /// (the first `cin` channels; the decoder's compact input), `out` gets the final
+    /// `(cout, len)` activation.
+    pub(super) fn run_net(
         &self,
         net: &Net,
         x: &[f32],
         frames: usize,
         out: &mut [f32],
         ws: &mut [f32],
-        threads: usize,
     ) {
         let (pe, po) = net.ping_pong(frames);
         let (p, rest) = ws.split_at_mut(pe);
@@ -240,8 +237,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 (&q[..l.cin * len], &mut *p)
             };
             let nb = l.cout.div_ceil(packed::NB);
-            let len_out = layer_parallel(self.exec(), net, i, src, len, nb, dst, threads);
-            len = len_out;
+            len = self.exec().run_layer(net, i, src, len, 0..nb, dst);
             if let Some(kind) = net.pool {
                 pool2_in_place(dst, l.cout, len, kind);
                 len /= 2;
@@ -297,59 +293,4 @@ impl<S: AsRef<[f32]>> Model<S> {
         let res = if in_p { &p[..] } else { &q[..] };
         out.copy_from_slice(&res[..out.len()]);
     }
-}
-
-#[cfg(feature = "std")]
-pub(super) fn layer_parallel(
-    ex: Exec<'_>,
-    net: &Net,
-    i: usize,
-    src: &[f32],
-    len: usize,
-    nb: usize,
-    dst: &mut [f32],
-    threads: usize,
-) -> usize {
-    let l = &net.layers()[i];
-    let lin = if net.upsample { 2 * len } else { len };
-    let len_out = crate::kernels::conv_out_len(lin, l.k, l.stride, l.pad).unwrap_or(0);
-    let tasks = threads.clamp(1, nb);
-    if tasks == 1 {
-        return ex.run_layer(net, i, src, len, 0..nb, dst);
-    }
-    let per = nb.div_ceil(tasks);
-    let dst = &mut dst[..l.cout * len_out];
-    std::thread::scope(|scope| {
-        let mut rest = dst;
-        for t in 0..tasks {
-            let blocks = (t * per).min(nb)..((t + 1) * per).min(nb);
-            let rows =
-                (blocks.end * packed::NB).min(l.cout) - (blocks.start * packed::NB).min(l.cout);
-            let (mine, tail) = core::mem::take(&mut rest).split_at_mut(rows * len_out);
-            rest = tail;
-            if blocks.is_empty() {
-                continue;
-            }
-            if t + 1 == tasks {
-                ex.run_layer(net, i, src, len, blocks, mine);
-            } else {
-                scope.spawn(move || ex.run_layer(net, i, src, len, blocks, mine));
-            }
-        }
-    });
-    len_out
-}
-
-#[cfg(not(feature = "std"))]
-pub(super) fn layer_parallel(
-    ex: Exec<'_>,
-    net: &Net,
-    i: usize,
-    src: &[f32],
-    len: usize,
-    nb: usize,
-    dst: &mut [f32],
-    _threads: usize,
-) -> usize {
-    ex.run_layer(net, i, src, len, 0..nb, dst)
 }

@@ -254,10 +254,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    fn run_net(&self, net: &Net, x: &[f32], frames: usize, out: &mut [f32], ws: &mut [f32]) {
-        self.run_net_on(net, x, frames, out, ws, 1)
-    }
-
     /// Length of an encoder's code sequence for `frames` input frames.
     pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
         check_frames(frames)?;
@@ -562,13 +558,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         frames_b: usize,
         frames_c: usize,
     ) -> Result<usize> {
-        let p = self.retarget_plan(
-            frames_a,
-            Code::Encode(frames_c),
-            Code::Encode(frames_b),
-            1,
-            false,
-        )?;
+        let p = self.retarget_plan(frames_a, Code::Encode(frames_c), Code::Encode(frames_b), 1)?;
         Ok(p.workspace_len())
     }
 
@@ -586,7 +576,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<()> {
         let [fa, fb, fc] = frames;
-        let p = self.retarget_plan(fa, Code::Encode(fc), Code::Encode(fb), 1, false)?;
+        let p = self.retarget_plan(fa, Code::Encode(fc), Code::Encode(fb), 1)?;
         check_ws(ws, p.workspace_len())?;
         self.check_batch_input(a, batch, fa, "motion input must be (batch, 30, frames)")?;
         self.check_batch_input(b, batch, fb, "body input must be (batch, 30, frames)")?;

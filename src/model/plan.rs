@@ -4,13 +4,11 @@
 //! lengths and the workspace regions a run uses; the exact workspace size is the end of its
 //! last region, so a size query and a run cannot disagree. Every schedule runs the same
 //! stages on it: items one after another, groups of items through each layer together,
-//! one clip's body encoder beside its source encoders and the decoder split among threads,
-//! a batch cut across threads, or an engine's job-system tasks. The public entry points
+//! or a batch cut across threads. (One clip cut in time among threads or an engine's
+//! job-system tasks has a plan of its own: [`crate::model::TaskPlan`].) The public entry points
 //! validate their inputs once and build the plan; the stages below check nothing.
 
 #![forbid(unsafe_code)]
-
-use core::ops::Range;
 
 use super::*;
 
@@ -23,21 +21,9 @@ pub enum Code {
     Given,
 }
 
-/// The workspace regions, in layout order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Region {
-    Body,
-    Motion,
-    View,
-    ViewSeq,
-    DecIn,
-    Dec,
-    Scratch,
-    BodySeq,
-    BodyScratch,
-}
-
-const REGIONS: usize = 9;
+/// Workspace regions: body, motion, view, view sequence, decoder input, decoded, scratch,
+/// body sequence.
+const REGIONS: usize = 8;
 
 /// The lengths and workspace layout of a retarget (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,8 +35,6 @@ pub struct RetargetPlan {
     pub body: Code,
     /// Items run through each layer together.
     pub group: usize,
-    /// Whether the body encoder has scratch of its own (to run beside the source encoders).
-    pub concurrent_body: bool,
     /// Code lengths: motion, body and view sequences (0 for a given code).
     pub(crate) lm: usize,
     pub(crate) lb: usize,
@@ -69,9 +53,6 @@ pub(crate) struct Regions<'w> {
     pub dec_in: &'w mut [f32],
     pub dec: &'w mut [f32],
     pub scratch: &'w mut [f32],
-    /// Only the threaded schedule (std) runs the body encoder in its own scratch.
-    #[cfg_attr(not(feature = "std"), allow(dead_code))]
-    pub body_scratch: &'w mut [f32],
 }
 
 /// One input of a stage: item `g` is `x[g * stride..][..len]` (stride 0: one value shared by
@@ -98,11 +79,6 @@ impl RetargetPlan {
         self.off[REGIONS - 1] + self.len[REGIONS - 1]
     }
 
-    pub(crate) fn range(&self, r: Region) -> Range<usize> {
-        let i = r as usize;
-        self.off[i]..self.off[i] + self.len[i]
-    }
-
     /// Cuts `ws` (at least [`RetargetPlan::workspace_len`] long) into the plan's regions.
     pub(crate) fn split<'w>(&self, ws: &'w mut [f32]) -> Regions<'w> {
         let mut rest = &mut ws[..self.workspace_len()];
@@ -116,7 +92,6 @@ impl RetargetPlan {
             dec: next(5),
             scratch: next(6),
             body_seq: next(7),
-            body_scratch: next(8),
         }
     }
 }
@@ -142,7 +117,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: Code,
         body: Code,
         group: usize,
-        concurrent_body: bool,
     ) -> Result<RetargetPlan> {
         if group == 0 {
             return Err(Error::InvalidArgument("group must be at least 1"));
@@ -158,13 +132,11 @@ impl<S: AsRef<[f32]>> Model<S> {
             Code::Encode(f) => (self.code_len(Part::View, f)?, a.view.act_len(f)),
             Code::Given => (0, 0),
         };
-        let shared_body = if concurrent_body { 0 } else { body_act };
-        let act = shared_body
+        let act = body_act
             .max(a.motion.act_len(frames))
             .max(view_act)
             .max(a.decoder.act_len(lm));
-        // In `Region` order (the body's sequence and scratch last and adjacent: a body task
-        // gets them as one range).
+        // In region order.
         let per_item = [
             cb,
             cm * lm,
@@ -174,7 +146,6 @@ impl<S: AsRef<[f32]>> Model<S> {
             LEARN_3D * frames,
             act,
             cb * lb,
-            if concurrent_body { body_act } else { 0 },
         ];
         let (mut off, mut len) = ([0; REGIONS], [0; REGIONS]);
         let mut next = 0usize;
@@ -192,7 +163,6 @@ impl<S: AsRef<[f32]>> Model<S> {
             view,
             body,
             group,
-            concurrent_body,
             lm,
             lb,
             lv,
@@ -273,15 +243,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Stage 2: the decoder on `n` items' codes into `r.dec` `(n, 45, frames)`; with
-    /// `threads > 1` (one item) each layer's output blocks are split among threads.
-    pub(crate) fn decode_stage(
-        &self,
-        p: &RetargetPlan,
-        n: usize,
-        r: &mut Regions<'_>,
-        threads: usize,
-    ) {
+    /// Stage 2: the decoder on `n` items' codes into `r.dec` `(n, 45, frames)`.
+    pub(crate) fn decode_stage(&self, p: &RetargetPlan, n: usize, r: &mut Regions<'_>) {
         let (cm, cb, cv) = self.code_channels_all();
         let din = self.arch.decoder.input_len(p.lm);
         for g in 0..n {
@@ -294,11 +257,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         let dec = &mut r.dec[..n * LEARN_3D * p.frames];
         let net = &self.arch.decoder;
-        if n == 1 && threads > 1 {
-            self.run_net_on(net, r.dec_in, p.lm, dec, r.scratch, threads);
-        } else {
-            self.run_net_items(net, r.dec_in, din, n, p.lm, dec, r.scratch);
-        }
+        self.run_net_items(net, r.dec_in, din, n, p.lm, dec, r.scratch);
     }
 
     /// All stages for `n ≤ p.group` items, one after another, leaving `(n, 45, frames)` in
@@ -316,6 +275,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.source_stage(
             p, motion_x, view_x, n, r.motion, r.view, r.view_seq, r.scratch,
         );
-        self.decode_stage(p, n, r, 1);
+        self.decode_stage(p, n, r);
     }
 }

@@ -1,94 +1,146 @@
-//! A retarget cut into tasks for an engine's job system: the three encoders are independent,
-//! and each decoder layer splits by output-channel blocks. A [`TaskPlan`] lays the caller's
-//! workspace out so that the tasks of one stage touch disjoint ranges; stage `s` may start
-//! once every task of stage `s - 1` has finished. Every channel is computed by the same code
-//! as [`Model::retarget`], so the result is bit-identical whatever the split or the order of
-//! tasks within a stage. Batch 1; nothing allocates.
+//! One clip's retarget cut in time into chunks, for threads ([`Model::retarget_threads`]) or
+//! an engine's job system (the C API's tasks).
+//!
+//! Each chunk runs every network on its stretch of the clip plus a halo: the outputs that a
+//! cut's reflection padding spoils, found from the layers' kernels, paddings, strides and
+//! pools. The outputs inside are the whole clip's bit for bit (an output's arithmetic
+//! depends only on the inputs it reads), and the chunk keeps those. Four stages:
+//!
+//! 0. one task a chunk: its motion and view encoders on the source, its body encoder on the
+//!    target, keeping its pieces of the three code sequences;
+//! 1. one task: the pieces gathered into whole sequences, the body and view codes pooled
+//!    (as one thread pools them);
+//! 2. one task a chunk: its decoder on its codes plus a halo, keeping its frames;
+//! 3. one task: the frames into the caller's output.
+//!
+//! A [`TaskPlan`] lays the workspace out so that the tasks of a stage touch disjoint ranges;
+//! stage `s` may start once every task of stage `s − 1` has finished, and a stage's tasks
+//! may run in any order. Clips too short for chunks to pay run as one chunk (no halo).
+//! Batch 1; nothing allocates.
 
 #![forbid(unsafe_code)]
 
 use core::ops::Range;
 
-use super::plan::{Code, Input, Region, RetargetPlan};
-use super::{arch::MAX_LAYERS, decoder_input, drop_depth, Model};
+use super::{Model, Net, Part};
 use crate::error::{check_finite, check_len, Error, Result};
-use crate::kernels::packed::NB;
-use crate::skeleton::{LEARN_2D, LEARN_3D};
+use crate::kernels::generic::global_pool;
+use crate::kernels::Pool;
+use crate::skeleton::{JOINTS, LEARN_2D, LEARN_3D};
 
-/// Most stages a plan has (encoders, decoder input, one per decoder layer, output).
-pub const MAX_STAGES: usize = MAX_LAYERS + 3;
+/// Stages of a plan.
+pub const MAX_STAGES: usize = 4;
+/// Most chunks a clip is cut into.
+pub const MAX_CHUNKS: usize = 64;
+/// Fewest source frames a chunk gets: shorter chunks cost more in halos and thread starts
+/// than a second thread saves (measured on the 2-core CI machine: README, Performance).
+pub const CHUNK_FRAMES_MIN: usize = 256;
 
 /// What one task does and which workspace ranges (in `f32`s) it reads and writes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Task {
-    /// Body code of the target: writes `code`, uses `scratch`.
-    Body {
-        code: Range<usize>,
-        scratch: Range<usize>,
+    /// Stage 0: chunk `chunk`'s encoders; writes its code pieces in `area`, its scratch.
+    Encode { chunk: usize, area: Range<usize> },
+    /// Stage 1: reads the code pieces in `areas`, writes the whole code sequences and the
+    /// pooled codes in `codes`.
+    Gather {
+        codes: Range<usize>,
+        areas: Range<usize>,
     },
-    /// Motion and view codes of the source: writes `motion`, `view`, `view_seq`, uses `scratch`.
-    Source {
-        motion: Range<usize>,
-        view: Range<usize>,
-        view_seq: Range<usize>,
-        scratch: Range<usize>,
+    /// Stage 2: chunk `chunk`'s decoder; reads `codes`, writes its frames in `area`.
+    Decode {
+        chunk: usize,
+        codes: Range<usize>,
+        area: Range<usize>,
     },
-    /// The decoder input: reads the three codes, writes `input`.
-    Concat {
-        motion: Range<usize>,
-        body: Range<usize>,
-        view: Range<usize>,
-        input: Range<usize>,
-    },
-    /// Output blocks `blocks` of decoder layer `layer`: reads `input` (`len` frames before
-    /// upsampling), writes `output` (those blocks' rows only).
-    Layer {
-        layer: usize,
-        len: usize,
-        blocks: Range<usize>,
-        input: Range<usize>,
-        output: Range<usize>,
-    },
-    /// Drops depth from the decoded `(45, T)` in `input` into the caller's output.
-    Output { input: Range<usize> },
+    /// Stage 3: reads the frames in `areas` into the caller's output.
+    Output { areas: Range<usize> },
 }
 
-/// The stages and workspace layout of a task-split retarget (see the module docs).
+/// A network run on a stretch: input `sub` (frames, or code columns for the decoder),
+/// keeping outputs `keep` (the whole clip's positions).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Span {
+    sub: (usize, usize),
+    keep: (usize, usize),
+}
+
+impl Span {
+    fn sub_len(&self) -> usize {
+        self.sub.1 - self.sub.0
+    }
+
+    fn keep_len(&self) -> usize {
+        self.keep.1 - self.keep.0
+    }
+}
+
+/// One chunk: its stretch of each network.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Chunk {
+    motion: Span,
+    view: Span,
+    body: Span,
+    decoder: Span,
+    /// Start of its area in the workspace, and the area's length.
+    area: usize,
+    area_len: usize,
+}
+
+/// The chunks and workspace layout of a time-split retarget (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TaskPlan {
     /// Source and target frames (the source a motion length, as for [`Model::retarget`]).
     pub frames_src: usize,
     pub frames_tgt: usize,
-    /// Most tasks a decoder layer is split into.
+    /// The chunks asked for, and made (fewer for a clip too short for them to pay).
     pub parts: usize,
+    pub chunks: usize,
     /// Number of stages, and the tasks of each.
     pub stages: usize,
     pub tasks: [usize; MAX_STAGES],
     /// `f32`s of workspace the tasks share.
     pub workspace_len: usize,
-    /// The retarget's plan (the body encoder with scratch of its own), whose regions the
-    /// tasks use; the decoder's two activations share its scratch.
-    net: RetargetPlan,
+    /// Code lengths (motion, body, view sequences).
+    lm: usize,
+    lb: usize,
+    lv: usize,
+    chunk: [Chunk; MAX_CHUNKS],
 }
 
-impl TaskPlan {
-    /// The blocks of decoder layer `cout` channels handled by task `t` of `n`.
-    fn blocks(cout: usize, n: usize, t: usize) -> Range<usize> {
-        let nb = cout.div_ceil(NB);
-        let per = nb.div_ceil(n);
-        (t * per).min(nb)..((t + 1) * per).min(nb)
+/// Positions at the end of a network's output that a cut of its input spoils (reflection
+/// padding where the clip goes on), a bound: each conv spoils its padding's reach, each
+/// upsampling doubles and each pool halves what is spoiled (rounding up, plus one for where
+/// a stride or pool lands).
+fn edge_margin(net: &Net) -> usize {
+    let mut c = 0usize;
+    for l in net.layers() {
+        if net.upsample {
+            c *= 2;
+        }
+        c = (c + l.pad.max((l.k - 1).saturating_sub(l.pad))).div_ceil(l.stride) + 1;
+        if net.pool.is_some() {
+            c = c.div_ceil(2) + 1;
+        }
     }
+    c
+}
 
-    /// Decoder activation `i` (0 or 1) within the scratch region.
-    fn act(&self, dec: &crate::model::Net, i: usize) -> usize {
-        let (even, _) = dec.ping_pong(self.net.lm);
-        self.net.range(Region::Scratch).start + if i == 0 { 0 } else { even }
-    }
+/// Input frames per output position of an encoder (its strides and pools).
+fn encoder_scale(net: &Net) -> usize {
+    let pools = if net.pool.is_some() { 2 } else { 1 };
+    net.layers().iter().map(|l| l.stride * pools).product()
+}
+
+/// `f32`s a network's run on a stretch needs: its input, its output, its activations.
+fn run_len(net: &Net, cin: usize, len: usize, cout: usize, out_len: usize) -> usize {
+    cin * len + cout * out_len + net.act_len(len)
 }
 
 impl<S: AsRef<[f32]>> Model<S> {
-    /// Plans a retarget of one source of `frames_src` onto one target of `frames_tgt` with
-    /// each decoder layer split into at most `parts` tasks.
+    /// Plans a retarget of one source of `frames_src` onto one target of `frames_tgt` cut
+    /// into at most `parts` chunks (e.g. the threads or the job system's workers); each
+    /// chunk gets at least [`CHUNK_FRAMES_MIN`] source frames.
     pub fn task_plan(
         &self,
         frames_src: usize,
@@ -99,25 +151,150 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("parts must be at least 1"));
         }
         let (fs, ft) = (frames_src, frames_tgt);
-        let net = self.retarget_plan(fs, Code::Encode(fs), Code::Encode(ft), 1, true)?;
-        let dec = &self.arch().decoder;
-        let mut tasks = [0; MAX_STAGES];
-        tasks[0] = 2;
-        tasks[1] = 1;
-        let n = dec.layers().len();
-        for (i, l) in dec.layers().iter().enumerate() {
-            tasks[2 + i] = parts.min(l.cout.div_ceil(NB));
+        let lm = self.check_motion_frames(fs)?;
+        let lb = self.code_len(Part::Body, ft)?;
+        let lv = self.code_len(Part::View, fs)?;
+        let mut n = parts.min(MAX_CHUNKS).min(fs / CHUNK_FRAMES_MIN).max(1);
+        loop {
+            if let Some(p) = self.chunked(fs, ft, parts, n, lm, lb, lv) {
+                return Ok(p);
+            }
+            // A stretch too short for a network (a tiny target): fewer chunks.
+            n -= 1;
+            if n == 0 {
+                return Err(Error::InvalidArgument("no chunking fits this clip"));
+            }
         }
-        tasks[2 + n] = 1;
-        Ok(TaskPlan {
+    }
+
+    /// The plan with `n` chunks, or `None` if a chunk's stretch does not suit a network.
+    #[allow(clippy::too_many_arguments)]
+    fn chunked(
+        &self,
+        fs: usize,
+        ft: usize,
+        parts: usize,
+        n: usize,
+        lm: usize,
+        lb: usize,
+        lv: usize,
+    ) -> Option<TaskPlan> {
+        let a = &self.arch;
+        let (cm, cb, cv) = self.code_channels_all();
+        let period = fs / lm;
+        // Chunk boundaries: source frames on the motion period, target frames on the body
+        // encoder's scale.
+        let cut = |k: usize, total: usize, unit: usize| {
+            if k == n {
+                total
+            } else {
+                k * total / n / unit * unit
+            }
+        };
+        let encoder = |net: &Net, total: usize, keep: (usize, usize)| -> Option<Span> {
+            if keep.0 >= keep.1 {
+                return Some(Span { sub: (0, 0), keep });
+            }
+            if n == 1 {
+                return Some(Span {
+                    sub: (0, total),
+                    keep,
+                });
+            }
+            let (m, scale) = (edge_margin(net), encoder_scale(net));
+            let s = keep.0.saturating_sub(m) * scale;
+            // The stretch ends where its output covers the kept positions and the margin
+            // past them (a network's output can be a few positions short of frames / scale),
+            // or at the clip's end.
+            let mut e = (keep.1 + m) * scale;
+            loop {
+                if e >= total {
+                    let out = net.out_len(total - s)?;
+                    return (keep.1 - s / scale <= out).then_some(Span {
+                        sub: (s, total),
+                        keep,
+                    });
+                }
+                if net
+                    .out_len(e - s)
+                    .is_some_and(|out| keep.1 - s / scale + m <= out)
+                {
+                    return Some(Span { sub: (s, e), keep });
+                }
+                e += scale;
+            }
+        };
+        let dm = edge_margin(&a.decoder).div_ceil(period) + 1;
+        let mut plan = TaskPlan {
             frames_src: fs,
             frames_tgt: ft,
             parts,
-            stages: n + 3,
-            tasks,
-            workspace_len: net.workspace_len(),
-            net,
-        })
+            chunks: n,
+            stages: MAX_STAGES,
+            tasks: [n, 1, n, 1],
+            workspace_len: 0,
+            lm,
+            lb,
+            lv,
+            chunk: [Chunk::default(); MAX_CHUNKS],
+        };
+        // The whole code sequences and pooled codes come first: motion, body, view, the
+        // body and view sequences.
+        let mut off = cm * lm + cb + cv + cb * lb + cv * lv;
+        let sv = encoder_scale(&a.view);
+        let sb = encoder_scale(&a.body);
+        for k in 0..n {
+            let (f0, f1) = (cut(k, fs, period), cut(k + 1, fs, period));
+            let (t0, t1) = (cut(k, ft, sb), cut(k + 1, ft, sb));
+            let last = k + 1 == n;
+            let clip = |v: usize, len: usize| v.min(len);
+            let motion = encoder(&a.motion, fs, (f0 / period, f1 / period))?;
+            let vk = (clip(f0 / sv, lv), if last { lv } else { clip(f1 / sv, lv) });
+            let view = encoder(&a.view, fs, vk)?;
+            let bk = (clip(t0 / sb, lb), if last { lb } else { clip(t1 / sb, lb) });
+            let body = encoder(&a.body, ft, bk)?;
+            let decoder = Span {
+                sub: (
+                    (f0 / period).saturating_sub(if n == 1 { 0 } else { dm }),
+                    lm.min(f1 / period + if n == 1 { 0 } else { dm }),
+                ),
+                keep: (f0, f1),
+            };
+            // Stage 0: the pieces, then the largest encoder run; stage 2: the frames, then
+            // the decoder run.
+            let pieces = cm * motion.keep_len() + cv * view.keep_len() + cb * body.keep_len();
+            let enc = [
+                (&a.motion, motion, cm),
+                (&a.view, view, cv),
+                (&a.body, body, cb),
+            ]
+            .iter()
+            .filter(|(_, s, _)| s.sub_len() > 0)
+            .map(|&(net, s, c)| {
+                let out = net.out_len(s.sub_len()).unwrap_or(0);
+                run_len(net, LEARN_2D, s.sub_len(), c, out)
+            })
+            .max()
+            .unwrap_or(0);
+            let lc = decoder.sub_len();
+            let frames = self.decoded_len(lc).ok().filter(|&f| f == lc * period)?;
+            let dec = LEARN_3D * (f1 - f0)
+                + a.decoder.input_len(lc)
+                + LEARN_3D * frames
+                + a.decoder.act_len(lc);
+            let area_len = (pieces + enc).max(dec);
+            plan.chunk[k] = Chunk {
+                motion,
+                view,
+                body,
+                decoder,
+                area: off,
+                area_len,
+            };
+            off = off.checked_add(area_len)?;
+        }
+        plan.workspace_len = off;
+        Some(plan)
     }
 
     /// Task `task` of stage `stage`, with the workspace ranges it touches.
@@ -125,218 +302,279 @@ impl<S: AsRef<[f32]>> Model<S> {
         if stage >= plan.stages || task >= plan.tasks[stage] {
             return Err(Error::InvalidArgument("no such stage or task in the plan"));
         }
-        let dec = &self.arch().decoder;
-        let n = dec.layers().len();
-        let (net, lm) = (&plan.net, plan.net.lm);
+        let codes = 0..plan.chunk[0].area;
+        let areas = plan.chunk[0].area..plan.workspace_len;
+        let area = |k: usize| {
+            let c = &plan.chunk[k];
+            c.area..c.area + c.area_len
+        };
         Ok(match stage {
-            0 if task == 0 => Task::Body {
-                code: net.range(Region::Body),
-                scratch: net.range(Region::BodySeq).start..net.range(Region::BodyScratch).end,
+            0 => Task::Encode {
+                chunk: task,
+                area: area(task),
             },
-            0 => Task::Source {
-                motion: net.range(Region::Motion),
-                view: net.range(Region::View),
-                view_seq: net.range(Region::ViewSeq),
-                scratch: net.range(Region::Scratch),
+            1 => Task::Gather { codes, areas },
+            2 => Task::Decode {
+                chunk: task,
+                codes,
+                area: area(task),
             },
-            1 => Task::Concat {
-                motion: net.range(Region::Motion),
-                body: net.range(Region::Body),
-                view: net.range(Region::View),
-                input: net.range(Region::DecIn),
-            },
-            s if s < 2 + n => {
-                let layer = s - 2;
-                let mut len = lm;
-                for _ in 0..layer {
-                    len *= 2;
-                }
-                let l = &dec.layers()[layer];
-                let blocks = TaskPlan::blocks(l.cout, plan.tasks[s], task);
-                let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
-                let out_len = 2 * len;
-                let input = if layer == 0 {
-                    net.range(Region::DecIn)
-                } else {
-                    let a = plan.act(dec, (layer - 1) % 2);
-                    a..a + l.cin * len
-                };
-                // The last layer writes the decoded sequence's region.
-                let act = if layer + 1 == n {
-                    net.range(Region::Dec).start
-                } else {
-                    plan.act(dec, layer % 2)
-                };
-                Task::Layer {
-                    layer,
-                    len,
-                    blocks,
-                    input,
-                    output: act + rows.start * out_len..act + rows.end * out_len,
-                }
-            }
-            _ => Task::Output {
-                input: net.range(Region::Dec),
-            },
+            _ => Task::Output { areas },
         })
     }
 
-    /// Runs a [`Task::Body`]: `tgt` `(30, frames_tgt)` learning space.
-    pub fn run_body_task(
-        &self,
-        plan: &TaskPlan,
-        tgt: &[f32],
-        code: &mut [f32],
-        scratch: &mut [f32],
-    ) -> Result<()> {
-        check_len(
-            tgt.len(),
-            LEARN_2D * plan.frames_tgt,
-            "target must be (30, frames)",
-        )?;
-        check_finite(tgt, "target")?;
-        let net = &plan.net;
-        check_len(
-            code.len(),
-            net.range(Region::Body).len(),
-            "body code region",
-        )?;
-        let seq = net.range(Region::BodySeq).len();
-        check_len(
-            scratch.len(),
-            seq + net.range(Region::BodyScratch).len(),
-            "body scratch region",
-        )?;
-        let (seq, scratch) = scratch.split_at_mut(seq);
-        let x = Input::items(tgt, tgt.len());
-        self.body_stage(net, x, 1, code, seq, scratch);
+    /// Checks `plan` against this model (a plan is plain data: it may come from another
+    /// model or be built by hand) by making it again.
+    fn check_plan(&self, plan: &TaskPlan) -> Result<()> {
+        if self.task_plan(plan.frames_src, plan.frames_tgt, plan.parts)? != *plan {
+            return Err(Error::InvalidArgument("the plan does not match this model"));
+        }
         Ok(())
     }
 
-    /// Runs a [`Task::Source`]: `src` `(30, frames_src)` learning space.
-    pub fn run_source_task(
+    /// Runs a [`Task::Encode`]: `src` `(30, frames_src)` and `tgt` `(30, frames_tgt)` in the
+    /// learning space, `area` its range of the workspace.
+    pub fn run_encode_task(
         &self,
         plan: &TaskPlan,
+        chunk: usize,
         src: &[f32],
-        motion: &mut [f32],
-        view: &mut [f32],
-        view_seq: &mut [f32],
-        scratch: &mut [f32],
+        tgt: &[f32],
+        area: &mut [f32],
     ) -> Result<()> {
+        self.check_plan(plan)?;
+        let c = plan
+            .chunk
+            .get(chunk)
+            .filter(|_| chunk < plan.chunks)
+            .ok_or(Error::InvalidArgument("no such chunk in the plan"))?;
         check_len(
             src.len(),
             LEARN_2D * plan.frames_src,
             "source must be (30, frames)",
         )?;
+        check_len(
+            tgt.len(),
+            LEARN_2D * plan.frames_tgt,
+            "target must be (30, frames)",
+        )?;
+        check_len(area.len(), c.area_len, "chunk area")?;
         check_finite(src, "source")?;
-        let net = &plan.net;
-        for (got, r, what) in [
-            (motion.len(), Region::Motion, "motion region"),
-            (view.len(), Region::View, "view region"),
-            (view_seq.len(), Region::ViewSeq, "view sequence region"),
-            (scratch.len(), Region::Scratch, "source scratch region"),
-        ] {
-            check_len(got, net.range(r).len(), what)?;
-        }
-        let x = Input::items(src, src.len());
-        self.source_stage(net, x, x, 1, motion, view, view_seq, scratch);
+        check_finite(tgt, "target")?;
+        self.encode_chunk(plan, c, src, tgt, area);
         Ok(())
     }
 
-    /// Runs a [`Task::Concat`].
-    pub fn run_concat_task(
+    /// Chunk `c`'s encoders into its area: the motion, view and body pieces, then scratch.
+    fn encode_chunk(&self, plan: &TaskPlan, c: &Chunk, src: &[f32], tgt: &[f32], area: &mut [f32]) {
+        let a = &self.arch;
+        let (cm, cb, cv) = self.code_channels_all();
+        let (fs, ft) = (plan.frames_src, plan.frames_tgt);
+        let (pm, rest) = area.split_at_mut(cm * c.motion.keep_len());
+        let (pv, rest) = rest.split_at_mut(cv * c.view.keep_len());
+        let (pb, work) = rest.split_at_mut(cb * c.body.keep_len());
+        for (net, span, x, total, ch, piece) in [
+            (&a.motion, c.motion, src, fs, cm, pm),
+            (&a.view, c.view, src, fs, cv, pv),
+            (&a.body, c.body, tgt, ft, cb, pb),
+        ] {
+            if span.keep_len() == 0 {
+                continue;
+            }
+            let len = span.sub_len();
+            let lo = net.out_len(len).unwrap_or(0);
+            let (input, rest) = work.split_at_mut(LEARN_2D * len);
+            let (out, scratch) = rest.split_at_mut(ch * lo);
+            for (r, row) in input.chunks_exact_mut(len).enumerate() {
+                row.copy_from_slice(&x[r * total + span.sub.0..][..len]);
+            }
+            self.run_net(net, input, len, out, scratch);
+            let (w, shift) = (span.keep_len(), span.sub.0 / encoder_scale(net));
+            for (p, o) in piece.chunks_exact_mut(w).zip(out.chunks_exact(lo)) {
+                p.copy_from_slice(&o[span.keep.0 - shift..][..w]);
+            }
+        }
+    }
+
+    /// Runs a [`Task::Gather`]: `areas` and `codes` its two ranges of the workspace.
+    pub fn run_gather_task(&self, plan: &TaskPlan, areas: &[f32], codes: &mut [f32]) -> Result<()> {
+        self.check_plan(plan)?;
+        check_len(codes.len(), plan.chunk[0].area, "codes region")?;
+        check_len(
+            areas.len(),
+            plan.workspace_len - plan.chunk[0].area,
+            "chunk areas",
+        )?;
+        self.gather_chunks(plan, areas, codes);
+        Ok(())
+    }
+
+    /// The chunks' code pieces into the whole sequences, then the pooled codes.
+    fn gather_chunks(&self, plan: &TaskPlan, areas: &[f32], codes: &mut [f32]) {
+        let a = &self.arch;
+        let (cm, cb, cv) = self.code_channels_all();
+        let (lm, lb, lv) = (plan.lm, plan.lb, plan.lv);
+        let (motion, rest) = codes.split_at_mut(cm * lm);
+        let (body, rest) = rest.split_at_mut(cb);
+        let (view, rest) = rest.split_at_mut(cv);
+        let (body_seq, view_seq) = rest.split_at_mut(cb * lb);
+        let base = plan.chunk[0].area;
+        for c in &plan.chunk[..plan.chunks] {
+            let area = &areas[c.area - base..][..c.area_len];
+            let (pm, rest) = area.split_at(cm * c.motion.keep_len());
+            let (pv, rest) = rest.split_at(cv * c.view.keep_len());
+            let pb = &rest[..cb * c.body.keep_len()];
+            for (seq, len, span, piece) in [
+                (&mut *motion, lm, c.motion, pm),
+                (&mut *view_seq, lv, c.view, pv),
+                (&mut *body_seq, lb, c.body, pb),
+            ] {
+                let w = span.keep_len();
+                if w == 0 {
+                    continue;
+                }
+                for (row, p) in seq.chunks_exact_mut(len).zip(piece.chunks_exact(w)) {
+                    row[span.keep.0..][..w].copy_from_slice(p);
+                }
+            }
+        }
+        global_pool(body_seq, cb, lb, a.body.global.unwrap_or(Pool::Avg), body);
+        global_pool(view_seq, cv, lv, a.view.global.unwrap_or(Pool::Max), view);
+    }
+
+    /// Runs a [`Task::Decode`]: `codes` and `area` its two ranges of the workspace.
+    pub fn run_decode_task(
         &self,
         plan: &TaskPlan,
-        motion: &[f32],
-        body: &[f32],
-        view: &[f32],
-        input: &mut [f32],
+        chunk: usize,
+        codes: &[f32],
+        area: &mut [f32],
     ) -> Result<()> {
-        let net = &plan.net;
-        for (got, r, what) in [
-            (input.len(), Region::DecIn, "decoder input region"),
-            (motion.len(), Region::Motion, "motion region"),
-            (body.len(), Region::Body, "body region"),
-            (view.len(), Region::View, "view region"),
-        ] {
-            check_len(got, net.range(r).len(), what)?;
-        }
-        decoder_input(motion, body, view, input);
+        self.check_plan(plan)?;
+        let c = plan
+            .chunk
+            .get(chunk)
+            .filter(|_| chunk < plan.chunks)
+            .ok_or(Error::InvalidArgument("no such chunk in the plan"))?;
+        check_len(codes.len(), plan.chunk[0].area, "codes region")?;
+        check_len(area.len(), c.area_len, "chunk area")?;
+        self.decode_chunk(plan, c, codes, area);
         Ok(())
     }
 
-    /// Runs a [`Task::Layer`]: `input` and `output` are its two ranges of the workspace.
-    pub fn run_layer_task(&self, task: &Task, input: &[f32], output: &mut [f32]) -> Result<()> {
-        let Task::Layer {
-            layer,
-            len,
-            blocks,
-            input: ri,
-            output: ro,
-        } = task
-        else {
-            return Err(Error::InvalidArgument("not a decoder layer task"));
-        };
-        check_len(input.len(), ri.len(), "layer input region")?;
-        check_len(output.len(), ro.len(), "layer output region")?;
-        // A task is plain data (it may come from another plan or be built by hand): check it
-        // against this model's layer before any kernel indexes with it.
-        let Some(l) = self.arch.decoder.layers().get(*layer) else {
-            return Err(Error::InvalidArgument("no such decoder layer"));
-        };
-        if blocks.start > blocks.end || blocks.end > l.cout.div_ceil(NB) {
-            return Err(Error::InvalidArgument(
-                "no such output blocks in this layer",
-            ));
+    /// Chunk `c`'s decoder into its area: its frames `(45, f1 − f0)`, then scratch.
+    fn decode_chunk(&self, plan: &TaskPlan, c: &Chunk, codes: &[f32], area: &mut [f32]) {
+        let net = &self.arch.decoder;
+        let (cm, cb, cv) = self.code_channels_all();
+        let lm = plan.lm;
+        let (motion, rest) = codes.split_at(cm * lm);
+        let (body, rest) = rest.split_at(cb);
+        let view = &rest[..cv];
+        let span = c.decoder;
+        let (lc, w) = (span.sub_len(), span.keep_len());
+        let period = plan.frames_src / lm;
+        let frames = lc * period;
+        let (piece, rest) = area.split_at_mut(LEARN_3D * w);
+        let (input, rest) = rest.split_at_mut(net.input_len(lc));
+        let (out, scratch) = rest.split_at_mut(LEARN_3D * frames);
+        // The compact input: the motion codes of the stretch, then the pooled codes once.
+        let (m, consts) = input.split_at_mut(cm * lc);
+        for (row, src) in m.chunks_exact_mut(lc).zip(motion.chunks_exact(lm)) {
+            row.copy_from_slice(&src[span.sub.0..][..lc]);
         }
-        let lin = if self.arch.decoder.upsample {
-            len.checked_mul(2)
-        } else {
-            Some(*len)
-        };
-        let len_out = lin.and_then(|n| crate::kernels::conv_out_len(n, l.k, l.stride, l.pad));
-        let rows = (blocks.start * NB).min(l.cout)..(blocks.end * NB).min(l.cout);
-        let want_in = if *layer == 0 {
-            len.checked_mul(l.cin)
-                .map(|_| self.arch.decoder.input_len(*len))
-        } else {
-            l.cin.checked_mul(*len)
-        };
-        let (Some(len_out), Some(want_in)) = (len_out, want_in) else {
-            return Err(Error::InvalidArgument(
-                "layer task length is not valid for this layer",
-            ));
-        };
-        if *len == 0
-            || input.len() != want_in
-            || Some(output.len()) != rows.len().checked_mul(len_out)
-        {
-            return Err(Error::InvalidArgument(
-                "layer task does not match this model's layer",
-            ));
+        consts[..cb].copy_from_slice(body);
+        consts[cb..].copy_from_slice(view);
+        self.run_net(net, input, lc, out, scratch);
+        let shift = span.sub.0 * period;
+        for (p, o) in piece.chunks_exact_mut(w).zip(out.chunks_exact(frames)) {
+            p.copy_from_slice(&o[span.keep.0 - shift..][..w]);
         }
-        if !blocks.is_empty() {
-            self.exec().run_layer(
-                &self.arch.decoder,
-                *layer,
-                input,
-                *len,
-                blocks.clone(),
-                output,
-            );
-        }
-        Ok(())
     }
 
     /// Runs a [`Task::Output`]: writes `(30, frames_src)` into `out`.
-    pub fn run_output_task(&self, plan: &TaskPlan, decoded: &[f32], out: &mut [f32]) -> Result<()> {
-        check_len(decoded.len(), LEARN_3D * plan.frames_src, "decoded region")?;
+    pub fn run_output_task(&self, plan: &TaskPlan, areas: &[f32], out: &mut [f32]) -> Result<()> {
+        self.check_plan(plan)?;
+        check_len(
+            areas.len(),
+            plan.workspace_len - plan.chunk[0].area,
+            "chunk areas",
+        )?;
         check_len(
             out.len(),
             LEARN_2D * plan.frames_src,
             "output must be (30, frames)",
         )?;
-        drop_depth(decoded, plan.frames_src, out);
+        self.output_chunks(plan, areas, out);
         Ok(())
     }
+
+    /// The chunks' frames, depth dropped, into `out` `(30, frames_src)`.
+    fn output_chunks(&self, plan: &TaskPlan, areas: &[f32], out: &mut [f32]) {
+        let (fs, base) = (plan.frames_src, plan.chunk[0].area);
+        for c in &plan.chunk[..plan.chunks] {
+            let (f0, w) = (c.decoder.keep.0, c.decoder.keep_len());
+            let piece = &areas[c.area - base..][..LEARN_3D * w];
+            for r in 0..JOINTS {
+                for (col, src) in [(0, 0), (1, 2)] {
+                    out[(2 * r + col) * fs + f0..][..w]
+                        .copy_from_slice(&piece[(3 * r + src) * w..][..w]);
+                }
+            }
+        }
+    }
+
+    /// A checked one-item retarget on `plan`, each stage's chunks on their own threads
+    /// (std; one chunk runs here).
+    #[cfg(feature = "std")]
+    pub(super) fn run_chunks(
+        &self,
+        plan: &TaskPlan,
+        src: &[f32],
+        tgt: &[f32],
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) where
+        S: Sync,
+    {
+        let (codes, areas) = ws[..plan.workspace_len].split_at_mut(plan.chunk[0].area);
+        let chunks = &plan.chunk[..plan.chunks];
+        std::thread::scope(|scope| {
+            let mut each = split_areas(chunks, areas);
+            for (i, (c, a)) in chunks.iter().zip(each.iter_mut()).enumerate() {
+                let a = a.take().expect("one area a chunk");
+                if i + 1 == chunks.len() {
+                    self.encode_chunk(plan, c, src, tgt, a);
+                } else {
+                    scope.spawn(move || self.encode_chunk(plan, c, src, tgt, a));
+                }
+            }
+        });
+        self.gather_chunks(plan, areas, codes);
+        let codes = &*codes;
+        std::thread::scope(|scope| {
+            let mut each = split_areas(chunks, areas);
+            for (i, (c, a)) in chunks.iter().zip(each.iter_mut()).enumerate() {
+                let a = a.take().expect("one area a chunk");
+                if i + 1 == chunks.len() {
+                    self.decode_chunk(plan, c, codes, a);
+                } else {
+                    scope.spawn(move || self.decode_chunk(plan, c, codes, a));
+                }
+            }
+        });
+        self.output_chunks(plan, areas, out);
+    }
+}
+
+/// Each chunk's area of `areas` (they follow one another), as one slice a chunk.
+#[cfg(feature = "std")]
+fn split_areas<'w>(chunks: &[Chunk], areas: &'w mut [f32]) -> [Option<&'w mut [f32]>; MAX_CHUNKS] {
+    let mut each: [Option<&mut [f32]>; MAX_CHUNKS] = core::array::from_fn(|_| None);
+    let mut rest = areas;
+    for (slot, c) in each.iter_mut().zip(chunks) {
+        let (mine, tail) = core::mem::take(&mut rest).split_at_mut(c.area_len);
+        *slot = Some(mine);
+        rest = tail;
+    }
+    each
 }

@@ -221,16 +221,14 @@ pub fn ops(data: &[u8]) {
                 m.retarget_batch_threads(&s, &t, batch, fs, ft, &mut out, &mut ws, 2, group.max(1));
             let _ = m.retarget_threads(&s, &t, batch, fs, ft, &mut out, &mut ws, 2);
             if let Ok(plan) = m.task_plan(fs, ft, 1 + b.below(4)) {
-                let stage = b.below(plan.stages + 1);
-                let task = b.below(4);
-                if let Ok(transmomo::model::Task::Layer { input, output, .. }) =
-                    m.task(&plan, stage, task)
-                {
-                    let i = vec![0.5f32; b.len_near(input.len())];
-                    let mut o = vec![0f32; b.len_near(output.len())];
-                    let t = m.task(&plan, stage, task).unwrap();
-                    let _ = m.run_layer_task(&t, &i, &mut o);
-                }
+                // Tasks on buffers of near (not exact) sizes: errors, never a panic.
+                let chunk = b.below(3);
+                let mut area = vec![0.5f32; b.len_near(plan.workspace_len / 2)];
+                let mut codes = vec![0.5f32; b.len_near(plan.workspace_len / 2)];
+                let _ = m.run_encode_task(&plan, chunk, &s, &t, &mut area);
+                let _ = m.run_gather_task(&plan, &area, &mut codes);
+                let _ = m.run_decode_task(&plan, chunk, &codes, &mut area);
+                let _ = m.run_output_task(&plan, &area, &mut out);
             }
             let mut dec = vec![0f32; b.len_near(batch * 45 * fs)];
             let cw = m.cross_workspace_len(fs, ft, fs).unwrap_or(64);

@@ -845,7 +845,11 @@ fn bench(a: Args) -> Result<(), Fail> {
             );
         }
         if a.threads > 1 {
-            let mut pws = vec![0f32; m.retarget_threads_workspace_len(t, t).map_err(e)?];
+            let mut pws = vec![
+                0f32;
+                m.retarget_threads_workspace_len(t, t, a.threads)
+                    .map_err(e)?
+            ];
             let (med, min) = time_ms(iters, || {
                 let _ = m.retarget_threads(&x, &x, batch, t, t, &mut out, &mut pws, a.threads);
             });
