@@ -340,15 +340,16 @@ fn stream(c: &mut Criterion) {
         })
     });
     // The steady state of a long live session: one stream, pushed frame after frame (the
-    // clip played forth and back), never flushed.
+    // clip played forth and back), never flushed; the f16 file, and the same weights as F32
+    // (no widening in the kernels).
     g.throughput(Throughput::Elements(1));
-    {
+    for (dtype, m) in &models() {
         let mut live_state = vec![0f32; m.stream_state_len().unwrap()];
         let mut s = m
             .stream(&body, &view, &info, &opts, &mut live_state)
             .unwrap();
         let mut k = 0usize;
-        g.bench_function("exact/one push, steady state", |b| {
+        g.bench_function(format!("exact/one push, steady state, {dtype}"), |b| {
             b.iter(|| {
                 let f = k % (2 * t - 2);
                 let f = if f < t { f } else { 2 * t - 2 - f };
@@ -394,5 +395,71 @@ fn stream(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, stages, layers, retarget, retarget_reuse, stream);
+/// Both cores: a batch of 64 at T = 64 cut into per-thread chunks (`retarget_batch_threads`,
+/// groups of 16), and one long clip cut in time (`retarget_threads`), each on 1 and 2
+/// threads (the f16 file).
+fn threads(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let mut g = c.benchmark_group("threads");
+    let (src, tgt) = (input(64, 64), input(64, 64));
+    let mut out = vec![0f32; 64 * 30 * 64];
+    for n in [1, 2] {
+        let group = 16;
+        let len = m
+            .retarget_batch_threads_workspace_len(64, 64, n, group)
+            .unwrap();
+        let mut ws = vec![0f32; len];
+        g.throughput(Throughput::Elements(macs(&m, 64) * 64));
+        g.bench_function(format!("b64/T64/{n} threads"), |b| {
+            b.iter(|| {
+                m.retarget_batch_threads(
+                    black_box(&src),
+                    black_box(&tgt),
+                    64,
+                    64,
+                    64,
+                    &mut out,
+                    &mut ws,
+                    n,
+                    group,
+                )
+                .unwrap()
+            })
+        });
+    }
+    for t in [512, 2048] {
+        let (src, tgt) = (input(1, t), input(1, t));
+        let mut out = vec![0f32; 30 * t];
+        for n in [1, 2] {
+            let mut ws = vec![0f32; m.retarget_threads_workspace_len(t, t, n).unwrap()];
+            g.throughput(Throughput::Elements(macs(&m, t)));
+            g.bench_function(format!("b1/T{t}/{n} threads"), |b| {
+                b.iter(|| {
+                    m.retarget_threads(
+                        black_box(&src),
+                        black_box(&tgt),
+                        1,
+                        t,
+                        t,
+                        &mut out,
+                        &mut ws,
+                        n,
+                    )
+                    .unwrap()
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    stages,
+    layers,
+    retarget,
+    retarget_reuse,
+    stream,
+    threads
+);
 criterion_main!(benches);
