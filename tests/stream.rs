@@ -174,6 +174,11 @@ fn every_length_and_a_long_clip() {
                     (got[30 * t + i] - w[i]).abs() <= 1e-3,
                     "T={ts}: frame {t} differs"
                 );
+                // On the SIMD kernels (offline's own) the layers compute every output with
+                // the offline arithmetic: bit for bit.
+                if m.isa() != transmomo::kernels::Isa::GENERIC {
+                    assert!(got[30 * t + i] == w[i], "T={ts}: frame {t} not bit-identical");
+                }
             }
         }
     }
