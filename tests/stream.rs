@@ -177,7 +177,10 @@ fn every_length_and_a_long_clip() {
                 // On the SIMD kernels (offline's own) the layers compute every output with
                 // the offline arithmetic: bit for bit.
                 if m.isa() != transmomo::kernels::Isa::GENERIC {
-                    assert!(got[30 * t + i] == w[i], "T={ts}: frame {t} not bit-identical");
+                    assert!(
+                        got[30 * t + i] == w[i],
+                        "T={ts}: frame {t} not bit-identical"
+                    );
                 }
             }
         }
