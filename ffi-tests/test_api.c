@@ -1076,6 +1076,47 @@ static void test_stream(void) {
   tt_check(worst <= 1e-3, "stream equals the offline retarget");
   tt_check(tm_stream_push(st, frame, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "stream: push after flush");
   {
+    /* Detector frames with confidences: a joint missing (NaN) in every third frame after the
+     * first is its last confident position, so the stream equals one fed the filled frames. */
+    unsigned char *raw2 = (unsigned char *)malloc(ssz + TM_STREAM_ALIGN);
+    unsigned char *mem2 = raw2 + ((TM_STREAM_ALIGN - (uintptr_t)raw2 % TM_STREAM_ALIGN) % TM_STREAM_ALIGN);
+    tm_stream *a = NULL, *b = NULL;
+    float conf[15], held[30], fa[30], *oa = (float *)malloc(sizeof(float) * 30 * (lat + 16));
+    float *ob = (float *)malloc(sizeof(float) * 30 * (lat + 16));
+    size_t na = 0, nb = 0, same = 1;
+    tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &a) == TM_OK &&
+                 tm_stream_init(m, t, view, info.view_channels, &opt, mem2, ssz, &b) == TM_OK,
+             "stream: two streams");
+    for (j = 0; j < 15; j++) conf[j] = 0.9f;
+    conf[4] = 0.0f;
+    for (j = 0; j < 30; j++) frame[j] = src[j * ts];
+    tt_check(tm_stream_push_confidence(a, frame, conf, 0.3f, oa, 30 * (lat + 16), &na) == TM_MISSING_JOINT,
+             "stream: a joint never seen is refused");
+    for (i = 0; i < ts; i++) {
+      for (j = 0; j < 30; j++) frame[j] = fa[j] = src[j * ts + i];
+      conf[4] = (i > 0 && i % 3 == 0) ? 0.0f : 0.9f;
+      if (conf[4] < 0.3f) {
+        frame[8] = frame[9] = NAN;
+        fa[8] = held[8];
+        fa[9] = held[9];
+      }
+      memcpy(held, fa, sizeof held);
+      tt_check(RUN(tm_stream_push_confidence(a, frame, conf, 0.3f, oa, 30 * (lat + 16), &na)) == TM_OK &&
+                   RUN(tm_stream_push(b, fa, ob, 30 * (lat + 16), &nb)) == TM_OK && na == nb,
+               "stream: push with confidences");
+      if (memcmp(oa, ob, sizeof(float) * 30 * na) != 0) same = 0;
+    }
+    tt_check(tm_stream_flush(a, oa, 30 * (lat + 16), &na) == TM_OK && tm_stream_flush(b, ob, 30 * (lat + 16), &nb) == TM_OK &&
+                 na == nb && memcmp(oa, ob, sizeof(float) * 30 * na) == 0 && same,
+             "stream: missing joints held, as the filled frames give");
+    tt_check(tm_stream_push_confidence(NULL, frame, conf, 0.3f, oa, 30, &na) == TM_NULL_PARAMETER &&
+                 tm_stream_push_confidence(a, frame, NULL, 0.3f, oa, 30, &na) == TM_NULL_PARAMETER,
+             "stream: confidences, null pointers");
+    free(oa);
+    free(ob);
+    free(raw2);
+  }
+  {
     /* A given view code: the source's own gives tm_target_retarget()'s numbers. */
     float *again = (float *)malloc(sizeof(float) * ns), *mid = (float *)malloc(sizeof(float) * info.view_channels);
     tt_check(RUN(tm_target_retarget_view(m, t, view, info.view_channels, src, ts, &opt, again, ns, ws, psz, NULL)) ==

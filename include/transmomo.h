@@ -1168,6 +1168,25 @@ tm_status tm_stream_push(struct tm_stream *stream,
                          size_t out_len,
                          size_t *frames_out);
 
+// tm_stream_push_confidence() :
+// tm_stream_push() of a detector frame with per-joint confidences `conf` (15 floats): a
+// joint below `min_conf` (or NaN) is missing and filled causally with its last confident
+// position (a missing neck or mid-hip: the midpoint of its shoulders or hips); missing
+// joints' coordinates may hold anything, NaN included.
+// @return as tm_stream_push(), and TM_MISSING_JOINT when a limb joint is missing before
+//         it was ever confident (the frame is not taken: a stream starts at the first
+//         frame in which every limb joint has been seen), TM_NON_FINITE for a NaN
+//         `min_conf` or a confident joint that is not finite.
+//
+// Pointers: as tm_stream_push(); `conf` readable for 15 floats.
+tm_status tm_stream_push_confidence(struct tm_stream *stream,
+                                    const float *frame,
+                                    const float *conf,
+                                    float min_conf,
+                                    float *out,
+                                    size_t out_len,
+                                    size_t *frames_out);
+
 // tm_stream_flush() :
 // Ends the clip: writes the frames not yet returned (at most tm_stream_latency() + 8) into
 // `out` and their count into `*frames_out`. The stream takes no more frames.

@@ -552,3 +552,126 @@ fn every_isa_and_a_short_output_buffer() {
         );
     }
 }
+
+/// Detector frames with confidences: missing joints are filled with their last confident
+/// position, so the stream gives what the offline pipeline gives for the causally filled
+/// clip; a joint missing before it was ever seen is refused, and the frame not taken.
+#[test]
+fn missing_joints_are_filled_causally() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let opts = Options {
+        source_height: 1080.0,
+        target_height: 720.0,
+        units: Units::Source,
+        ..Options::default()
+    };
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m
+        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
+        .unwrap();
+    // Gaps: joint j is missing in frames where (t * 7 + j * 13) % 17 < 3, never in frame 0;
+    // missing coordinates are NaN, as some detectors write.
+    let missing = |j: usize, t: usize| t > 0 && (t * 7 + j * 13) % 17 < 3;
+    let mut filled = src.clone();
+    for j in 0..15 {
+        for t in 1..ts {
+            if missing(j, t) {
+                for k in 0..2 {
+                    let r = (2 * j + k) * ts;
+                    filled[r + t] = if j == 1 || j == 8 {
+                        // The neck and mid-hip: midpoints of the (filled) pairs.
+                        let (a, b) = if j == 1 { (2, 5) } else { (9, 12) };
+                        0.5 * (filled[(2 * a + k) * ts + t] + filled[(2 * b + k) * ts + t])
+                    } else {
+                        filled[r + t - 1]
+                    };
+                }
+            }
+        }
+    }
+    // The pairs first: fill the midpoints again now that every other joint is filled.
+    for (j, (a, b)) in [(1usize, (2usize, 5usize)), (8, (9, 12))] {
+        for t in 1..ts {
+            if missing(j, t) {
+                for k in 0..2 {
+                    filled[(2 * j + k) * ts + t] =
+                        0.5 * (filled[(2 * a + k) * ts + t] + filled[(2 * b + k) * ts + t]);
+                }
+            }
+        }
+    }
+    // The stream's fixed view: the filled clip's own, as offline pools it.
+    let mut view = vec![0f32; m.code_channels(Part::View)];
+    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+    m.source_view_code(&filled, ts, 1080.0, &mut view, &mut vws)
+        .unwrap();
+    let mut want = vec![0f32; 30 * ts];
+    let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+    m.retarget_pixels_with(&filled, ts, &body, &info, &opts, &mut want, &mut ws)
+        .unwrap();
+    let latency = m.stream_latency().unwrap();
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 16)]);
+    for t in 0..ts {
+        let mut f = frame(&src, ts, t);
+        let conf: [f32; 15] = core::array::from_fn(|j| if missing(j, t) { 0.1 } else { 0.9 });
+        for j in (0..15).filter(|&j| missing(j, t)) {
+            f[2 * j] = f32::NAN;
+            f[2 * j + 1] = f32::NAN;
+        }
+        let n = st.push_with_confidence(&f, &conf, 0.3, &mut buf).unwrap();
+        got.extend_from_slice(&buf[..30 * n]);
+    }
+    let n = st.flush(&mut buf).unwrap();
+    got.extend_from_slice(&buf[..30 * n]);
+    assert_eq!(got.len(), 30 * ts);
+    let mut worst = 0f32;
+    for t in 0..ts {
+        let w = frame(&want, ts, t);
+        for i in 0..30 {
+            worst = worst.max((got[30 * t + i] - w[i]).abs());
+        }
+    }
+    assert!(
+        worst <= 1e-3,
+        "filled stream differs from offline by {worst} px"
+    );
+    // A limb joint never seen yet: refused, nothing taken; a missing neck is rebuilt.
+    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut conf = [0.9f32; 15];
+    conf[4] = 0.0;
+    let f = frame(&src, ts, 0);
+    let r = st.push_with_confidence(&f, &conf, 0.3, &mut buf);
+    assert!(
+        matches!(r, Err(transmomo::Error::MissingJoint { joint: 4 })),
+        "{r:?}"
+    );
+    assert_eq!(st.frames_in(), 0);
+    conf[4] = 0.9;
+    conf[1] = f32::NAN;
+    st.push_with_confidence(&f, &conf, 0.3, &mut buf).unwrap();
+    assert_eq!(st.frames_in(), 1);
+    let mut bad = f;
+    bad[6] = f32::NAN;
+    assert!(
+        st.push_with_confidence(&bad, &[0.9; 15], 0.3, &mut buf)
+            .is_err(),
+        "NaN confident"
+    );
+    assert!(
+        st.push_with_confidence(&f, &[0.9; 14], 0.3, &mut buf)
+            .is_err(),
+        "14 confidences"
+    );
+    assert!(
+        st.push_with_confidence(&f, &[0.9; 15], f32::NAN, &mut buf)
+            .is_err(),
+        "NaN threshold"
+    );
+    assert_eq!(st.frames_in(), 1);
+}

@@ -288,6 +288,40 @@ pub unsafe extern "C" fn tm_stream_push(
     unsafe { emit(stream, out, out_len, frames_out, |s, o| s.push(f, o)) }
 }
 
+/// tm_stream_push_confidence() :
+/// tm_stream_push() of a detector frame with per-joint confidences `conf` (15 floats): a
+/// joint below `min_conf` (or NaN) is missing and filled causally with its last confident
+/// position (a missing neck or mid-hip: the midpoint of its shoulders or hips); missing
+/// joints' coordinates may hold anything, NaN included.
+/// @return as tm_stream_push(), and TM_MISSING_JOINT when a limb joint is missing before
+///         it was ever confident (the frame is not taken: a stream starts at the first
+///         frame in which every limb joint has been seen), TM_NON_FINITE for a NaN
+///         `min_conf` or a confident joint that is not finite.
+///
+/// Pointers: as tm_stream_push(); `conf` readable for 15 floats.
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_push_confidence(
+    stream: *mut tm_stream,
+    frame: *const f32,
+    conf: *const f32,
+    min_conf: f32,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contracts.
+    let (f, c) = match unsafe { (slice(frame, 30), slice(conf, 15)) } {
+        (Ok(f), Ok(c)) => (f, c),
+        (Err(e), _) | (_, Err(e)) => return e,
+    };
+    // SAFETY: forwarded contract.
+    unsafe {
+        emit(stream, out, out_len, frames_out, |s, o| {
+            s.push_with_confidence(f, c, min_conf, o)
+        })
+    }
+}
+
 /// tm_stream_flush() :
 /// Ends the clip: writes the frames not yet returned (at most tm_stream_latency() + 8) into
 /// `out` and their count into `*frames_out`. The stream takes no more frames.

@@ -26,6 +26,9 @@ use crate::error::{check_finite, check_len, Error, Result};
 use crate::model::{Model, Part};
 use crate::pipeline::{extend_reflect, Options, TargetInfo, Units};
 use crate::skeleton::{preprocess, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D};
+
+/// The neck (rebuilt from the shoulders, as the mid-hip from the hips).
+const NECK: usize = 1;
 pub use layers::Layout;
 use layers::{Sched, CHUNK};
 
@@ -146,6 +149,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             prev_raw: [0.0; 30],
             start: [0.0; 2],
             flushed: false,
+            held: [None; JOINTS],
         })
     }
 }
@@ -177,6 +181,8 @@ pub struct Stream<'a, S> {
     /// The first frame's hip (learning-space start of the hip track).
     start: [f64; 2],
     flushed: bool,
+    /// [`Stream::push_with_confidence`]: each joint's last confident position, if any.
+    held: [Option<[f32; 2]>; JOINTS],
 }
 
 impl<S: AsRef<[f32]>> Stream<'_, S> {
@@ -239,6 +245,59 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             self.live = live;
         }
         r
+    }
+
+    /// [`Stream::push`] of a detector frame with per-joint confidences `conf` (15 values):
+    /// a joint below `min_conf` (or NaN) is missing, and filled causally, with its last
+    /// confident position (what [`crate::input::fill_missing`] does after a clip's last
+    /// confident frame); a missing neck or mid-hip is the midpoint of its shoulders or hips,
+    /// as the learning space rebuilds them anyway. Missing joints' coordinates may hold
+    /// anything. A joint missing before it was ever confident is
+    /// [`Error::MissingJoint`] naming it, and the frame is not taken (a stream starts at the
+    /// first frame in which every limb joint has been seen).
+    pub fn push_with_confidence(
+        &mut self,
+        frame: &[f32],
+        conf: &[f32],
+        min_conf: f32,
+        out: &mut [f32],
+    ) -> Result<usize> {
+        self.not_flushed()?;
+        check_len(
+            frame.len(),
+            LEARN_2D,
+            "a frame is 15 joints x 2 coordinates",
+        )?;
+        check_len(conf.len(), JOINTS, "confidences are one per joint")?;
+        if !min_conf.is_finite() {
+            return Err(Error::NonFinite("minimum confidence"));
+        }
+        let ok = |j: usize| conf[j] >= min_conf; // false for NaN
+        let mut filled = [0f32; LEARN_2D];
+        let mut held = self.held;
+        for j in 0..JOINTS {
+            let p = [frame[2 * j], frame[2 * j + 1]];
+            let v = if ok(j) {
+                check_finite(&p, "a confident joint")?;
+                held[j] = Some(p);
+                p
+            } else if j == NECK || j == HIP {
+                continue; // rebuilt below
+            } else {
+                held[j].ok_or(Error::MissingJoint { joint: j })?
+            };
+            filled[2 * j..2 * j + 2].copy_from_slice(&v);
+        }
+        for (j, (a, b)) in [(NECK, (2, 5)), (HIP, (9, 12))] {
+            if !ok(j) {
+                for c in 0..2 {
+                    filled[2 * j + c] = 0.5 * (filled[2 * a + c] + filled[2 * b + c]);
+                }
+            }
+        }
+        let n = self.push(&filled, out)?;
+        self.held = held;
+        Ok(n)
     }
 
     /// Fails with [`Error::BufferTooSmall`] unless `out` holds `count` frames.
