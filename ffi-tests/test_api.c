@@ -1230,7 +1230,7 @@ static void test_threads(void) {
 typedef struct task_job {
   const tm_model *m;
   const tm_task_plan *plan;
-  size_t stage, task;
+  size_t stage, task, frames;
   const float *src, *tgt;
   float *out;
   void *ws;
@@ -1239,9 +1239,38 @@ typedef struct task_job {
 
 static void *task_worker(void *arg) {
   task_job *j = (task_job *)arg;
-  j->status = tm_retarget_task_run(j->m, j->plan, j->stage, j->task, j->src, j->tgt, j->out, 30 * 64, j->ws,
-                                   j->plan->workspace_size);
+  j->status = tm_retarget_task_run(j->m, j->plan, j->stage, j->task, j->src, j->tgt, j->out, 30 * j->frames,
+                                   j->ws, j->plan->workspace_size);
   return NULL;
+}
+
+/* Runs every stage of `plan` in order, each stage's tasks on their own pthreads. */
+static void run_stages(const tm_model *m, const tm_task_plan *plan, size_t frames, const float *src,
+                       const float *tgt, float *out, void *ws) {
+  size_t stage, t;
+  for (stage = 0; stage < plan->stages; stage++) {
+    pthread_t th[16];
+    task_job jobs[16];
+    for (t = 0; t < plan->tasks[stage]; t++) {
+      task_job j;
+      j.m = m;
+      j.plan = plan;
+      j.stage = stage;
+      j.task = t;
+      j.frames = frames;
+      j.src = src;
+      j.tgt = tgt;
+      j.out = out;
+      j.ws = ws;
+      j.status = TM_PANIC;
+      jobs[t] = j;
+      pthread_create(&th[t], NULL, task_worker, &jobs[t]);
+    }
+    for (t = 0; t < plan->tasks[stage]; t++) {
+      pthread_join(th[t], NULL);
+      tt_check(jobs[t].status == TM_OK, "task ran");
+    }
+  }
 }
 
 static void test_tasks(void) {
@@ -1262,28 +1291,7 @@ static void test_tasks(void) {
     tt_check(tm_retarget_task_plan(m, 64, 40, parts, &plan) == TM_OK && plan.stages == 4, "task plan");
     ws = ws_alloc(plan.workspace_size);
     memset(got, 0, sizeof got);
-    for (stage = 0; stage < plan.stages; stage++) {
-      pthread_t th[16];
-      task_job jobs[16];
-      for (t = 0; t < plan.tasks[stage]; t++) {
-        task_job j;
-        j.m = m;
-        j.plan = &plan;
-        j.stage = stage;
-        j.task = t;
-        j.src = x;
-        j.tgt = xb;
-        j.out = got;
-        j.ws = ws;
-        j.status = TM_PANIC;
-        jobs[t] = j;
-        pthread_create(&th[t], NULL, task_worker, &jobs[t]);
-      }
-      for (t = 0; t < plan.tasks[stage]; t++) {
-        pthread_join(th[t], NULL);
-        tt_check(jobs[t].status == TM_OK, "task ran");
-      }
-    }
+    run_stages(m, &plan, 64, x, xb, got, ws);
     tt_check(memcmp(got, want, sizeof got) == 0, "tasks bit-identical to tm_retarget");
     /* Once more on this thread, in reverse task order, counting allocations inside. */
     memset(got, 0, sizeof got);
@@ -1315,29 +1323,12 @@ static void test_tasks(void) {
 
 /* A long clip cut in time: the tasks of each stage on their own threads give tm_retarget()'s
  * numbers bit for bit, for 2 and 3 chunks, onto a short and a long target. */
-typedef struct long_job {
-  const tm_model *m;
-  const tm_task_plan *plan;
-  size_t stage, task, t;
-  const float *src, *tgt;
-  float *out;
-  void *ws;
-  tm_status status;
-} long_job;
-
-static void *long_worker(void *arg) {
-  long_job *j = (long_job *)arg;
-  j->status = tm_retarget_task_run(j->m, j->plan, j->stage, j->task, j->src, j->tgt, j->out, 30 * j->t,
-                                   j->ws, j->plan->workspace_size);
-  return NULL;
-}
-
 static void test_tasks_long(void) {
   enum { T = 1024 };
   tm_model *m = load("official_f16");
   tt_cases c;
   tm_task_plan plan;
-  size_t ws_size, stage, t, r, parts, k;
+  size_t ws_size, t, r, parts, k;
   float *x, *src, *tgt, *want, *got;
   void *ws;
   open_cases(&c, "official_f16");
@@ -1364,29 +1355,7 @@ static void test_tasks_long(void) {
              "long task plan: a chunk a part");
     ws = ws_alloc(plan.workspace_size);
     memset(got, 0, sizeof(float) * 30 * T);
-    for (stage = 0; stage < plan.stages; stage++) {
-      pthread_t th[16];
-      long_job jobs[16];
-      for (t = 0; t < plan.tasks[stage]; t++) {
-        long_job j;
-        j.m = m;
-        j.plan = &plan;
-        j.stage = stage;
-        j.task = t;
-        j.t = T;
-        j.src = src;
-        j.tgt = tgt;
-        j.out = got;
-        j.ws = ws;
-        j.status = TM_PANIC;
-        jobs[t] = j;
-        pthread_create(&th[t], NULL, long_worker, &jobs[t]);
-      }
-      for (t = 0; t < plan.tasks[stage]; t++) {
-        pthread_join(th[t], NULL);
-        tt_check(jobs[t].status == TM_OK, "long task ran");
-      }
-    }
+    run_stages(m, &plan, T, src, tgt, got, ws);
     tt_check(memcmp(got, want, sizeof(float) * 30 * T) == 0, "long clip tasks bit-identical to tm_retarget");
     free(ws);
   }

@@ -19,6 +19,41 @@ fn prefix(x: &[f32], frames: usize, t: usize) -> Vec<f32> {
         .collect()
 }
 
+/// Largest difference between stream frames `got` (frame after frame) and an offline
+/// `(15, 2, ts)` result.
+fn worst_diff(got: &[f32], want: &[f32], ts: usize) -> f32 {
+    (0..ts)
+        .flat_map(|t| (0..30).map(move |i| (got[30 * t + i] - want[i * ts + t]).abs()))
+        .fold(0.0, f32::max)
+}
+
+/// The body code and target info of `tgt` `(15, 2, tt)` from a frame `ht` pixels high.
+fn target_code<S: AsRef<[f32]>>(
+    m: &transmomo::Model<S>,
+    tgt: &[f32],
+    tt: usize,
+    ht: f64,
+) -> (Vec<f32>, transmomo::pipeline::TargetInfo) {
+    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m.encode_target(tgt, tt, ht, &mut body, &mut tws).unwrap();
+    (body, info)
+}
+
+/// The view code of `src` `(15, 2, ts)` from a frame `hs` pixels high, as offline pools it.
+fn view_code<S: AsRef<[f32]>>(
+    m: &transmomo::Model<S>,
+    src: &[f32],
+    ts: usize,
+    hs: f64,
+) -> Vec<f32> {
+    let mut view = vec![0f32; m.code_channels(Part::View)];
+    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+    m.source_view_code(src, ts, hs, &mut view, &mut vws)
+        .unwrap();
+    view
+}
+
 #[test]
 fn a_stream_equals_the_offline_pipeline_for_every_length() {
     for name in ["official_f16", "small_f32"] {
@@ -27,9 +62,7 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
         let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
         let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
         let (hs, ht) = (1080.0, 720.0);
-        let mut body = vec![0f32; m.code_channels(Part::Body)];
-        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-        let info = m.encode_target(&tgt, tt, ht, &mut body, &mut tws).unwrap();
+        let (body, info) = target_code(&m, &tgt, tt, ht);
         let latency = m.stream_latency().unwrap();
         let mut state = vec![0f32; m.stream_state_len().unwrap()];
         let mut worst_delay = 0;
@@ -38,9 +71,7 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
         ] {
             assert!(ts <= ts_all);
             let s = prefix(&src, ts_all, ts);
-            let mut view = vec![0f32; m.code_channels(Part::View)];
-            let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-            m.source_view_code(&s, ts, hs, &mut view, &mut vws).unwrap();
+            let view = view_code(&m, &s, ts, hs);
             for units in [Units::Official, Units::Source, Units::Target] {
                 let opts = Options {
                     source_height: hs,
@@ -68,13 +99,7 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
                     30 * ts,
                     "{name} T={ts}: every frame comes out once"
                 );
-                let mut worst = 0f32;
-                for t in 0..ts {
-                    let w = frame(&want, ts, t);
-                    for i in 0..30 {
-                        worst = worst.max((got[30 * t + i] - w[i]).abs());
-                    }
-                }
+                let worst = worst_diff(&got, &want, ts);
                 assert!(
                     worst <= 1e-3,
                     "{name} T={ts} {units:?}: stream differs from offline by {worst} px"
@@ -129,11 +154,7 @@ fn every_length_and_a_long_clip() {
         })
         .map(|(r, k)| src0[r * t0 + k])
         .collect();
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
-        .unwrap();
+    let (body, info) = target_code(&m, &tgt, tt, 720.0);
     let latency = m.stream_latency().unwrap();
     let mut state = vec![0f32; m.stream_state_len().unwrap()];
     let opts = Options {
@@ -149,10 +170,7 @@ fn every_length_and_a_long_clip() {
     };
     for ts in lengths {
         let s = prefix(&long, 2000, ts);
-        let mut view = vec![0f32; m.code_channels(Part::View)];
-        let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-        m.source_view_code(&s, ts, 1080.0, &mut view, &mut vws)
-            .unwrap();
+        let view = view_code(&m, &s, ts, 1080.0);
         let mut want = vec![0f32; 30 * ts];
         let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
         m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
@@ -289,16 +307,12 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
         let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
         let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
         let (hs, ht) = (1080.0, 720.0);
-        let mut body = vec![0f32; m.code_channels(Part::Body)];
-        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-        let info = m.encode_target(&tgt, tt, ht, &mut body, &mut tws).unwrap();
+        let (body, info) = target_code(&m, &tgt, tt, ht);
         let latency = m.stream_latency().unwrap();
         let mut state = vec![0f32; m.stream_state_len().unwrap()];
         for ts in [1, 9, 24, 65, 129, 200] {
             let s = prefix(&src, ts_all, ts);
-            let mut view = vec![0f32; m.code_channels(Part::View)];
-            let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-            m.source_view_code(&s, ts, hs, &mut view, &mut vws).unwrap();
+            let view = view_code(&m, &s, ts, hs);
             for units in [Units::Official, Units::Source, Units::Target] {
                 let opts = Options {
                     source_height: hs,
@@ -370,15 +384,8 @@ fn provisional_frames_preview_the_final_ones() {
         units: Units::Source,
         ..Options::default()
     };
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 1080.0, &mut body, &mut tws)
-        .unwrap();
-    let mut view = vec![0f32; m.code_channels(Part::View)];
-    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-    m.source_view_code(&src, ts, 720.0, &mut view, &mut vws)
-        .unwrap();
+    let (body, info) = target_code(&m, &tgt, tt, 1080.0);
+    let view = view_code(&m, &src, ts, 720.0);
     let latency = m.stream_latency().unwrap();
     let mut state = vec![0f32; m.stream_state_len().unwrap()];
     let mut buf = vec![0f32; 30 * (latency + 16)];
@@ -454,11 +461,7 @@ fn the_delay_by_phase_is_as_documented() {
     let c = Cases::new("official_f16");
     let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
-        .unwrap();
+    let (body, info) = target_code(&m, &tgt, tt, 720.0);
     let view = vec![0f32; m.code_channels(Part::View)];
     let mut state = vec![0f32; m.stream_state_len().unwrap()];
     let opts = Options::default();
@@ -499,15 +502,8 @@ fn every_isa_and_a_short_output_buffer() {
         ..Options::default()
     };
     for (isa, m) in common::models_per_isa("official_f16") {
-        let mut body = vec![0f32; m.code_channels(Part::Body)];
-        let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-        let info = m
-            .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
-            .unwrap();
-        let mut view = vec![0f32; m.code_channels(Part::View)];
-        let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-        m.source_view_code(&src, ts, 1080.0, &mut view, &mut vws)
-            .unwrap();
+        let (body, info) = target_code(&m, &tgt, tt, 720.0);
+        let view = view_code(&m, &src, ts, 1080.0);
         let mut want = vec![0f32; 30 * ts];
         let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
         m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut want, &mut ws)
@@ -539,13 +535,7 @@ fn every_isa_and_a_short_output_buffer() {
         got.extend_from_slice(&buf[..30 * n]);
         assert!(refused > 0);
         assert_eq!(got.len(), 30 * ts);
-        let mut worst = 0f32;
-        for t in 0..ts {
-            let w = frame(&want, ts, t);
-            for i in 0..30 {
-                worst = worst.max((got[30 * t + i] - w[i]).abs());
-            }
-        }
+        let worst = worst_diff(&got, &want, ts);
         assert!(
             worst <= 1e-3,
             "{isa}: stream differs from offline by {worst} px"
@@ -568,11 +558,7 @@ fn missing_joints_are_filled_causally() {
         units: Units::Source,
         ..Options::default()
     };
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 720.0, &mut body, &mut tws)
-        .unwrap();
+    let (body, info) = target_code(&m, &tgt, tt, 720.0);
     // Gaps: joint j is missing in frames where (t * 7 + j * 13) % 17 < 3, never in frame 0;
     // missing coordinates are NaN, as some detectors write.
     let missing = |j: usize, t: usize| t > 0 && (t * 7 + j * 13) % 17 < 3;
@@ -605,10 +591,7 @@ fn missing_joints_are_filled_causally() {
         }
     }
     // The stream's fixed view: the filled clip's own, as offline pools it.
-    let mut view = vec![0f32; m.code_channels(Part::View)];
-    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-    m.source_view_code(&filled, ts, 1080.0, &mut view, &mut vws)
-        .unwrap();
+    let view = view_code(&m, &filled, ts, 1080.0);
     let mut want = vec![0f32; 30 * ts];
     let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
     m.retarget_pixels_with(&filled, ts, &body, &info, &opts, &mut want, &mut ws)
@@ -630,13 +613,7 @@ fn missing_joints_are_filled_causally() {
     let n = st.flush(&mut buf).unwrap();
     got.extend_from_slice(&buf[..30 * n]);
     assert_eq!(got.len(), 30 * ts);
-    let mut worst = 0f32;
-    for t in 0..ts {
-        let w = frame(&want, ts, t);
-        for i in 0..30 {
-            worst = worst.max((got[30 * t + i] - w[i]).abs());
-        }
-    }
+    let worst = worst_diff(&got, &want, ts);
     assert!(
         worst <= 1e-3,
         "filled stream differs from offline by {worst} px"

@@ -108,6 +108,15 @@ pub struct TaskPlan {
     chunk: [Chunk; MAX_CHUNKS],
 }
 
+impl TaskPlan {
+    /// Chunk `chunk` of the plan.
+    fn chunk_at(&self, chunk: usize) -> Result<&Chunk> {
+        self.chunk[..self.chunks]
+            .get(chunk)
+            .ok_or(Error::InvalidArgument("no such chunk in the plan"))
+    }
+}
+
 /// Positions at the end of a network's output that a cut of its input spoils (reflection
 /// padding where the clip goes on), a bound: each conv spoils its padding's reach, each
 /// upsampling doubles and each pool halves what is spoiled (rounding up, plus one for where
@@ -343,11 +352,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         area: &mut [f32],
     ) -> Result<()> {
         self.check_plan(plan)?;
-        let c = plan
-            .chunk
-            .get(chunk)
-            .filter(|_| chunk < plan.chunks)
-            .ok_or(Error::InvalidArgument("no such chunk in the plan"))?;
+        let c = plan.chunk_at(chunk)?;
         check_len(
             src.len(),
             LEARN_2D * plan.frames_src,
@@ -451,11 +456,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         area: &mut [f32],
     ) -> Result<()> {
         self.check_plan(plan)?;
-        let c = plan
-            .chunk
-            .get(chunk)
-            .filter(|_| chunk < plan.chunks)
-            .ok_or(Error::InvalidArgument("no such chunk in the plan"))?;
+        let c = plan.chunk_at(chunk)?;
         check_len(codes.len(), plan.chunk[0].area, "codes region")?;
         check_len(area.len(), c.area_len, "chunk area")?;
         self.decode_chunk(plan, c, codes, area);
