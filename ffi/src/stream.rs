@@ -27,7 +27,7 @@ pub const TM_STREAM_ALIGN: usize = 16;
 ///
 /// tm_stream_state_size() :
 /// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-/// recent inputs: 47,128 + the handle for the official model), for this model.
+/// recent inputs: 52,768 + the handle for the official model), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 ///         pools cannot stream).
 ///

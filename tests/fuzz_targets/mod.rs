@@ -197,8 +197,18 @@ pub fn ops(data: &[u8]) {
                 let mut o = vec![0f32; b.len_near(30 * 80)];
                 for t in 0..ts.min(100) {
                     let f: Vec<f32> = (0..30).map(|i| src[i * ts + t]).collect();
-                    if st.push(&f, &mut o).is_err() && b.u8() % 2 == 0 {
+                    // Some frames with fuzzed confidences (missing joints filled causally).
+                    let r = if b.u8() % 4 == 0 {
+                        let conf = b.vec(15);
+                        st.push_with_confidence(&f, &conf, 0.5, &mut o)
+                    } else {
+                        st.push(&f, &mut o)
+                    };
+                    if r.is_err() && b.u8() % 2 == 0 {
                         break;
+                    }
+                    if b.u8() % 8 == 0 {
+                        let _ = st.provisional(b.below(60), &mut o);
                     }
                 }
                 let _ = st.flush(&mut o);
