@@ -9,10 +9,11 @@
 
 use super::*;
 
-/// Shortest clip [`Model::retarget_threads`] splits among threads: below it, starting and
-/// joining threads costs more than they save (measured on the 2-core CI machine: README,
-/// Performance), so one thread runs it, with the same numbers.
-pub const THREADS_PAY_FROM: usize = 512;
+/// Shortest clip [`Model::retarget_threads`] splits among threads (two chunks of
+/// [`super::tasks::CHUNK_FRAMES_MIN`]): below it, the halos and starting threads cost more
+/// than a second thread saves (measured on the 2-core CI machine: README, Performance), so
+/// one thread runs it, with the same numbers.
+pub const THREADS_PAY_FROM: usize = 2 * super::tasks::CHUNK_FRAMES_MIN;
 
 impl<S: AsRef<[f32]>> Model<S> {
     /// The checks every learning-space retarget makes of its inputs and output: `(batch,
@@ -133,12 +134,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         if threads == 0 {
             return Err(Error::InvalidArgument("threads must be at least 1"));
         }
-        let parts = if frames_src < THREADS_PAY_FROM {
-            1
-        } else {
-            threads
-        };
-        self.task_plan(frames_src, frames_tgt, parts)
+        // The plan gives each chunk at least CHUNK_FRAMES_MIN frames: one below THREADS_PAY_FROM.
+        self.task_plan(frames_src, frames_tgt, threads)
     }
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
