@@ -403,6 +403,44 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
     }
 }
 
+/// The halo bound against every alignment: each source length from 512 to 1208 frames (a
+/// multiple of 8) onto a target of its own length and of 300, on 2 and 3 threads (threads
+/// or not, the arithmetic and the cut are the same on every ISA; the best one runs it).
+#[cfg(feature = "std")]
+#[test]
+fn threaded_retarget_is_bit_identical_at_every_length() {
+    for name in ["official_f16", "small_f32"] {
+        let m = model(name);
+        let c = Cases::new(name);
+        let x = c.get("x");
+        // Under aarch64 emulation (much slower) every 10th length.
+        let step = if cfg!(target_arch = "aarch64") { 80 } else { 8 };
+        for frames in (512..=1208).step_by(step) {
+            let src = forth_and_back(&x, frames);
+            for ft in [frames, 300] {
+                let tgt = forth_and_back(&x[1920..], ft);
+                let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
+                let mut one = vec![0.0; 30 * frames];
+                m.retarget(&src, &tgt, 1, frames, ft, &mut one, &mut ws)
+                    .unwrap();
+                for threads in [2, 3] {
+                    let n = m
+                        .retarget_threads_workspace_len(frames, ft, threads)
+                        .unwrap();
+                    let mut ws = vec![f32::NAN; n];
+                    let mut par = vec![0.0; 30 * frames];
+                    m.retarget_threads(&src, &tgt, 1, frames, ft, &mut par, &mut ws, threads)
+                        .unwrap();
+                    assert!(
+                        par == one,
+                        "{name}: T={frames} onto {ft}, {threads} threads"
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn task_split_retarget_is_bit_identical_in_any_order() {
     use transmomo::model::Task;

@@ -112,16 +112,20 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// Workspace of [`Model::retarget_threads`] on `threads` threads: the clip's
-    /// [`TaskPlan`] with a chunk a thread (one chunk below [`THREADS_PAY_FROM`]).
+    /// [`TaskPlan`] with a chunk a thread, or [`Model::retarget`]'s below
+    /// [`THREADS_PAY_FROM`] (one chunk).
     pub fn retarget_threads_workspace_len(
         &self,
         frames_src: usize,
         frames_tgt: usize,
         threads: usize,
     ) -> Result<usize> {
-        Ok(self
-            .threads_plan(frames_src, frames_tgt, threads)?
-            .workspace_len)
+        let p = self.threads_plan(frames_src, frames_tgt, threads)?;
+        if p.chunks == 1 {
+            // One chunk runs as `retarget` (no copies into chunk areas).
+            return self.retarget_workspace_len(frames_src, frames_tgt);
+        }
+        Ok(p.workspace_len)
     }
 
     /// The chunk plan of [`Model::retarget_threads`].
@@ -160,6 +164,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         S: Sync,
     {
         let p = self.threads_plan(frames_src, frames_tgt, threads)?;
+        if p.chunks == 1 {
+            return self.retarget(src, tgt, batch, frames_src, frames_tgt, out, ws);
+        }
         check_ws(ws, p.workspace_len)?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
