@@ -539,43 +539,31 @@ impl<S: AsRef<[f32]>> Model<S> {
     {
         let (codes, areas) = ws[..plan.workspace_len].split_at_mut(plan.chunk[0].area);
         let chunks = &plan.chunk[..plan.chunks];
-        std::thread::scope(|scope| {
-            let mut each = split_areas(chunks, areas);
-            for (i, (c, a)) in chunks.iter().zip(each.iter_mut()).enumerate() {
-                let a = a.take().expect("one area a chunk");
-                if i + 1 == chunks.len() {
-                    self.encode_chunk(plan, c, src, tgt, a);
-                } else {
-                    scope.spawn(move || self.encode_chunk(plan, c, src, tgt, a));
-                }
-            }
+        on_threads(chunks, areas, |c, a| {
+            self.encode_chunk(plan, c, src, tgt, a)
         });
         self.gather_chunks(plan, areas, codes);
         let codes = &*codes;
-        std::thread::scope(|scope| {
-            let mut each = split_areas(chunks, areas);
-            for (i, (c, a)) in chunks.iter().zip(each.iter_mut()).enumerate() {
-                let a = a.take().expect("one area a chunk");
-                if i + 1 == chunks.len() {
-                    self.decode_chunk(plan, c, codes, a);
-                } else {
-                    scope.spawn(move || self.decode_chunk(plan, c, codes, a));
-                }
-            }
-        });
+        on_threads(chunks, areas, |c, a| self.decode_chunk(plan, c, codes, a));
         self.output_chunks(plan, areas, out);
     }
 }
 
-/// Each chunk's area of `areas` (they follow one another), as one slice a chunk.
+/// Runs `f` on each chunk and its area of `areas` (they follow one another), a scoped thread
+/// a chunk, the last on this one.
 #[cfg(feature = "std")]
-fn split_areas<'w>(chunks: &[Chunk], areas: &'w mut [f32]) -> [Option<&'w mut [f32]>; MAX_CHUNKS] {
-    let mut each: [Option<&mut [f32]>; MAX_CHUNKS] = core::array::from_fn(|_| None);
-    let mut rest = areas;
-    for (slot, c) in each.iter_mut().zip(chunks) {
-        let (mine, tail) = core::mem::take(&mut rest).split_at_mut(c.area_len);
-        *slot = Some(mine);
-        rest = tail;
-    }
-    each
+fn on_threads(chunks: &[Chunk], areas: &mut [f32], f: impl Fn(&Chunk, &mut [f32]) + Sync) {
+    let f = &f;
+    std::thread::scope(|scope| {
+        let mut rest = areas;
+        for (i, c) in chunks.iter().enumerate() {
+            let (mine, tail) = core::mem::take(&mut rest).split_at_mut(c.area_len);
+            rest = tail;
+            if i + 1 == chunks.len() {
+                f(c, mine);
+            } else {
+                scope.spawn(move || f(c, mine));
+            }
+        }
+    });
 }

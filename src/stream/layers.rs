@@ -41,8 +41,9 @@ struct Geo {
     wfmt: WFormat,
     /// Leaky ReLU after the conv (all but the decoder's last layer).
     relu: bool,
-    /// Upsampling layers: the merged tap plan.
+    /// Upsampling layers: the merged tap plan, and each phase's tap groups (made at load).
     taps: Option<UpTaps>,
+    merged: Option<[[[u8; 4]; MAX_TAPS]; 2]>,
     /// The decoder's first layer: its bias is the stream's folded one.
     folded: bool,
 }
@@ -62,6 +63,7 @@ impl Geo {
         relu: false,
         folded: false,
         taps: None,
+        merged: None,
     };
 
     /// Padded-input indices (upsampled domain for `up`) of output `o`'s first and last taps.
@@ -251,6 +253,7 @@ impl Layout {
                     relu: !(up && i == last),
                     folded: l.wsum.is_some(),
                     taps: l.up.map(|(t, _)| t),
+                    merged: l.up.map(|(t, _)| packed::merged_groups(&t, l.k)),
                 };
                 nl += 1;
             }
@@ -638,12 +641,12 @@ impl Layout {
         let slope = g.relu.then_some(r.slope);
         let single: [[u8; 4]; MAX_TAPS] =
             core::array::from_fn(|j| [j as u8, NO_TAP, NO_TAP, NO_TAP]);
-        let merged = g.taps.map(|t| packed::merged_groups(&t, g.k));
+
         for kind in 0..3 {
             if count[kind] == 0 {
                 continue;
             }
-            let (taps, ntaps) = match (kind, &merged, &g.taps) {
+            let (taps, ntaps) = match (kind, &g.merged, &g.taps) {
                 (0, _, _) => (&single, g.k),
                 (_, Some(m), Some(t)) => (&m[kind - 1], t.n[kind - 1]),
                 _ => unreachable!("merged rows only in upsampling layers"),
