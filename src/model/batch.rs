@@ -175,7 +175,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             .zip(tgt.chunks_exact(nt))
             .zip(out.chunks_exact_mut(ns))
         {
-            self.run_chunks(&p, s, t, o, ws);
+            self.run_chunks(&p, s, t, o, ws, threads);
         }
         Ok(())
     }

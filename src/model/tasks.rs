@@ -24,7 +24,7 @@ use core::ops::Range;
 
 use super::{Model, Net, Part};
 use crate::error::{check_finite, check_len, Error, Result};
-use crate::kernels::generic::global_pool;
+use crate::kernels::generic::{conv_out_len, global_pool};
 use crate::kernels::Pool;
 use crate::skeleton::{JOINTS, LEARN_2D, LEARN_3D};
 
@@ -117,22 +117,35 @@ impl TaskPlan {
     }
 }
 
-/// Positions at the end of a network's output that a cut of its input spoils (reflection
-/// padding where the clip goes on), a bound: each conv spoils its padding's reach, each
-/// upsampling doubles and each pool halves what is spoiled (rounding up, plus one for where
-/// a stride or pool lands).
-fn edge_margin(net: &Net) -> usize {
-    let mut c = 0usize;
+/// Outputs at the front and at the back of a network's run on `len` inputs that read the
+/// reflection padding of a cut (exactly: a conv's output is spoiled when one of its taps
+/// reads a spoiled input or the padding; an upsampled input is spoiled where its source
+/// is; a pooled output where one of its pair is). `None` when the network cannot take
+/// `len` inputs.
+fn spoiled(net: &Net, len: usize) -> Option<(usize, usize)> {
+    let (mut front, mut back, mut len) = (0usize, 0usize, len);
     for l in net.layers() {
         if net.upsample {
-            c *= 2;
+            (front, back, len) = (2 * front, 2 * back, 2 * len);
         }
-        c = (c + l.pad.max((l.k - 1).saturating_sub(l.pad))).div_ceil(l.stride) + 1;
+        let out = conv_out_len(len, l.k, l.stride, l.pad)?;
+        // Output o reads inputs o*stride − pad ..= o*stride − pad + k − 1.
+        front = (front + l.pad).div_ceil(l.stride);
+        let last_good = (len + l.pad).checked_sub(back + l.k).map(|v| v / l.stride);
+        back = last_good.map_or(out, |g| out.saturating_sub(g + 1));
+        len = out;
         if net.pool.is_some() {
-            c = c.div_ceil(2) + 1;
+            front = front.div_ceil(2);
+            // Pair o reads 2o and 2o + 1; a trailing odd output is dropped.
+            let pooled = len / 2;
+            let last_good = len.checked_sub(back + 2).map(|v| v / 2);
+            back = last_good.map_or(pooled, |g| pooled.saturating_sub(g + 1));
+            len = pooled;
         }
+        front = front.min(len);
+        back = back.min(len);
     }
-    c
+    Some((front, back))
 }
 
 /// Input frames per output position of an encoder (its strides and pools).
@@ -210,12 +223,13 @@ impl<S: AsRef<[f32]>> Model<S> {
                     keep,
                 });
             }
-            let (m, scale) = (edge_margin(net), encoder_scale(net));
-            let s = keep.0.saturating_sub(m) * scale;
-            // The stretch ends where its output covers the kept positions and the margin
-            // past them (a network's output can be a few positions short of frames / scale),
-            // or at the clip's end.
-            let mut e = (keep.1 + m) * scale;
+            let scale = encoder_scale(net);
+            // The front's spoiled count does not depend on the length.
+            let (front, _) = spoiled(net, total)?;
+            let s = keep.0.saturating_sub(front) * scale;
+            // The stretch ends where its output covers the kept positions and what its back
+            // cut spoils past them, or at the clip's end.
+            let mut e = (keep.1 * scale).max(s + scale);
             loop {
                 if e >= total {
                     let out = net.out_len(total - s)?;
@@ -224,16 +238,41 @@ impl<S: AsRef<[f32]>> Model<S> {
                         keep,
                     });
                 }
-                if net
-                    .out_len(e - s)
-                    .is_some_and(|out| keep.1 - s / scale + m <= out)
-                {
-                    return Some(Span { sub: (s, e), keep });
+                if let (Some(out), Some((_, back))) = (net.out_len(e - s), spoiled(net, e - s)) {
+                    if keep.1 - s / scale + back <= out {
+                        return Some(Span { sub: (s, e), keep });
+                    }
                 }
                 e += scale;
             }
         };
-        let dm = edge_margin(&a.decoder).div_ceil(period) + 1;
+        // The decoder's stretches in code columns: its front cut spoils `dfront` frames
+        // whatever the length.
+        let (dfront, _) = spoiled(&a.decoder, lm)?;
+        let decoder_span = |f0: usize, f1: usize| -> Option<Span> {
+            let keep = (f0, f1);
+            if n == 1 {
+                return Some(Span { sub: (0, lm), keep });
+            }
+            let c0 = f0.saturating_sub(dfront) / period;
+            let mut c1 = f1.div_ceil(period).max(c0 + 1);
+            loop {
+                if c1 >= lm {
+                    return Some(Span {
+                        sub: (c0, lm),
+                        keep,
+                    });
+                }
+                let (_, back) = spoiled(&a.decoder, c1 - c0)?;
+                if f1 + back <= c1 * period {
+                    return Some(Span {
+                        sub: (c0, c1),
+                        keep,
+                    });
+                }
+                c1 += 1;
+            }
+        };
         let mut plan = TaskPlan {
             frames_src: fs,
             frames_tgt: ft,
@@ -262,13 +301,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             let view = encoder(&a.view, fs, vk)?;
             let bk = (clip(t0 / sb, lb), if last { lb } else { clip(t1 / sb, lb) });
             let body = encoder(&a.body, ft, bk)?;
-            let decoder = Span {
-                sub: (
-                    (f0 / period).saturating_sub(if n == 1 { 0 } else { dm }),
-                    lm.min(f1 / period + if n == 1 { 0 } else { dm }),
-                ),
-                keep: (f0, f1),
-            };
+            let decoder = decoder_span(f0, f1)?;
             // Stage 0: the pieces, then the largest encoder run; stage 2: the frames, then
             // the decoder run.
             let pieces = cm * motion.keep_len() + cv * view.keep_len() + cb * body.keep_len();
@@ -524,8 +557,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// A checked one-item retarget on `plan`, each stage's chunks on their own threads
-    /// (std; one chunk runs here).
+    /// A checked one-item retarget on `plan`, each stage's chunks shared among `threads`
+    /// threads (std).
     #[cfg(feature = "std")]
     pub(super) fn run_chunks(
         &self,
@@ -534,36 +567,50 @@ impl<S: AsRef<[f32]>> Model<S> {
         tgt: &[f32],
         out: &mut [f32],
         ws: &mut [f32],
+        threads: usize,
     ) where
         S: Sync,
     {
         let (codes, areas) = ws[..plan.workspace_len].split_at_mut(plan.chunk[0].area);
         let chunks = &plan.chunk[..plan.chunks];
-        on_threads(chunks, areas, |c, a| {
+        on_threads(chunks, areas, threads, |c, a| {
             self.encode_chunk(plan, c, src, tgt, a)
         });
         self.gather_chunks(plan, areas, codes);
         let codes = &*codes;
-        on_threads(chunks, areas, |c, a| self.decode_chunk(plan, c, codes, a));
+        on_threads(chunks, areas, threads, |c, a| {
+            self.decode_chunk(plan, c, codes, a)
+        });
         self.output_chunks(plan, areas, out);
     }
 }
 
-/// Runs `f` on each chunk and its area of `areas` (they follow one another), a scoped thread
-/// a chunk, the last on this one.
+/// Runs `f` on each chunk and its area of `areas` (they follow one another) on `threads`
+/// threads, this one and scoped ones: each takes the next chunk not yet taken, so a slower
+/// core takes fewer.
 #[cfg(feature = "std")]
-fn on_threads(chunks: &[Chunk], areas: &mut [f32], f: impl Fn(&Chunk, &mut [f32]) + Sync) {
-    let f = &f;
+fn on_threads(
+    chunks: &[Chunk],
+    areas: &mut [f32],
+    threads: usize,
+    f: impl Fn(&Chunk, &mut [f32]) + Sync,
+) {
+    // The next chunk and the areas of the chunks from it on.
+    let queue = std::sync::Mutex::new((0usize, areas));
+    let work = || loop {
+        let (c, mine) = {
+            let mut q = queue.lock().unwrap_or_else(|e| e.into_inner());
+            let Some(c) = chunks.get(q.0) else { break };
+            let (mine, rest) = core::mem::take(&mut q.1).split_at_mut(c.area_len);
+            *q = (q.0 + 1, rest);
+            (c, mine)
+        };
+        f(c, mine);
+    };
     std::thread::scope(|scope| {
-        let mut rest = areas;
-        for (i, c) in chunks.iter().enumerate() {
-            let (mine, tail) = core::mem::take(&mut rest).split_at_mut(c.area_len);
-            rest = tail;
-            if i + 1 == chunks.len() {
-                f(c, mine);
-            } else {
-                scope.spawn(move || f(c, mine));
-            }
+        for _ in 1..threads.min(chunks.len()) {
+            scope.spawn(work);
         }
+        work();
     });
 }
