@@ -54,14 +54,15 @@ BENCH_MODEL ?= $(ROOT)/models/demo_f16.safetensors
 BENCH_FRAMES ?= 64
 BENCH_ITERS ?= 200
 BENCH_THREADS ?= 1
+BENCH_PARTS ?= $(BENCH_THREADS)
 $(BUILD)/bench_static: bench.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) -pthread bench.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
 $(BUILD)/bench_shared: bench.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 	$(CC) -std=c99 $(WARN) -O2 $(CPPFLAGS) -pthread bench.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
 bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
 	cd $(ROOT) && cargo build --release --bin transmomo
-	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS)
-	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS)
+	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS) $(BENCH_PARTS)
+	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS) $(BENCH_PARTS)
 	$(ROOT)/target/release/transmomo bench --model $(BENCH_MODEL) --frames $(BENCH_FRAMES) --iters $(BENCH_ITERS)
 
 # The README's streaming example, compiled as the README shows it.

@@ -5,10 +5,10 @@
  * (as the compiler's own CPU detection, __builtin_cpu_supports, sees it).
  *
  * With THREADS > 1 it also times the learning-space retarget as the task API's chunks
- * (tm_retarget_task_plan with THREADS parts), each stage's tasks on THREADS pthreads, as
- * "retarget_tasksN": a long clip on all cores from C.
+ * (tm_retarget_task_plan with PARTS parts, THREADS by default), each stage's tasks taken
+ * by THREADS pthreads, as "retarget_tasksN": a long clip on all cores from C.
  *
- *   bench LABEL MODEL.safetensors [FRAMES] [ITERS] [THREADS]
+ *   bench LABEL MODEL.safetensors [FRAMES] [ITERS] [THREADS] [PARTS]
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -94,47 +94,48 @@ static tm_status run_learning(void *p) {
   return tm_retarget(c->m, c->src, c->src, 1, c->t, c->t, c->out, 30 * c->t, c->ws, c->ws_len);
 }
 
-/* The task API on `threads` pthreads: each stage's tasks dealt round-robin, the stages in
- * order (a thread per share per stage, joined before the next stage). */
-typedef struct {
-  ctx_t *c;
-  const tm_task_plan *plan;
-  size_t stage, first, step;
-  tm_status status;
-} share_t;
-
-static void *run_share(void *p) {
-  share_t *s = p;
-  ctx_t *c = s->c;
-  s->status = TM_OK;
-  for (size_t t = s->first; t < s->plan->tasks[s->stage] && s->status == TM_OK; t += s->step)
-    s->status = tm_retarget_task_run(c->m, s->plan, s->stage, t, c->src, c->src, c->out, 30 * c->t,
-                                     c->ws, s->plan->workspace_size);
-  return NULL;
-}
-
+/* The task API on `threads` pthreads: the stages in order, each stage's tasks taken one at
+ * a time from a shared counter by whichever thread is free (a slower core takes fewer),
+ * each stage's threads joined before the next. */
 typedef struct {
   ctx_t c;
   tm_task_plan plan;
-  size_t threads;
+  size_t threads, stage, next;
+  pthread_mutex_t lock;
+  tm_status status;
 } tasks_ctx_t;
+
+static void *run_share(void *p) {
+  tasks_ctx_t *k = p;
+  for (;;) {
+    pthread_mutex_lock(&k->lock);
+    size_t t = k->next++;
+    int stop = t >= k->plan.tasks[k->stage] || k->status != TM_OK;
+    pthread_mutex_unlock(&k->lock);
+    if (stop) return NULL;
+    tm_status st = tm_retarget_task_run(k->c.m, &k->plan, k->stage, t, k->c.src, k->c.src,
+                                        k->c.out, 30 * k->c.t, k->c.ws, k->plan.workspace_size);
+    if (st != TM_OK) {
+      pthread_mutex_lock(&k->lock);
+      k->status = st;
+      pthread_mutex_unlock(&k->lock);
+    }
+  }
+}
 
 static tm_status run_tasks(void *p) {
   tasks_ctx_t *k = p;
-  for (size_t stage = 0; stage < k->plan.stages; stage++) {
+  k->status = TM_OK;
+  for (k->stage = 0; k->stage < k->plan.stages; k->stage++) {
     pthread_t th[64];
-    share_t sh[64];
-    size_t n = k->threads < k->plan.tasks[stage] ? k->threads : k->plan.tasks[stage];
+    size_t n = k->threads < k->plan.tasks[k->stage] ? k->threads : k->plan.tasks[k->stage];
     if (n > 64) n = 64;
-    for (size_t i = 0; i < n; i++) {
-      share_t s = {&k->c, &k->plan, stage, i, n, TM_PANIC};
-      sh[i] = s;
-      if (i + 1 < n && pthread_create(&th[i], NULL, run_share, &sh[i]) != 0) return TM_PANIC;
-    }
-    run_share(&sh[n - 1]);
+    k->next = 0;
+    for (size_t i = 0; i + 1 < n; i++)
+      if (pthread_create(&th[i], NULL, run_share, k) != 0) return TM_PANIC;
+    run_share(k);
     for (size_t i = 0; i + 1 < n; i++) pthread_join(th[i], NULL);
-    for (size_t i = 0; i < n; i++)
-      if (sh[i].status != TM_OK) return sh[i].status;
+    if (k->status != TM_OK) return k->status;
   }
   return TM_OK;
 }
@@ -148,7 +149,8 @@ int main(int argc, char **argv) {
   size_t t = argc > 3 ? (size_t)strtoul(argv[3], NULL, 10) : 64;
   size_t iters = argc > 4 ? (size_t)strtoul(argv[4], NULL, 10) : 200;
   size_t threads = argc > 5 ? (size_t)strtoul(argv[5], NULL, 10) : 1;
-  if (t == 0 || iters == 0 || threads == 0) return 2;
+  size_t parts = argc > 6 ? (size_t)strtoul(argv[6], NULL, 10) : threads;
+  if (t == 0 || iters == 0 || threads == 0 || parts == 0) return 2;
   size_t len = 0;
   unsigned char *bytes = tt_read_file(argv[2], &len);
   if (!bytes) {
@@ -201,8 +203,9 @@ int main(int argc, char **argv) {
     tasks_ctx_t k;
     k.c = c;
     k.threads = threads;
+    pthread_mutex_init(&k.lock, NULL);
     void *tws = NULL;
-    if (tm_retarget_task_plan(m, t, t, threads, &k.plan) != TM_OK ||
+    if (tm_retarget_task_plan(m, t, t, parts, &k.plan) != TM_OK ||
         !(tws = malloc(k.plan.workspace_size))) {
       fprintf(stderr, "tm_retarget_task_plan failed\n");
       failed = 1;
@@ -218,6 +221,7 @@ int main(int argc, char **argv) {
       }
     }
     free(tws);
+    pthread_mutex_destroy(&k.lock);
   }
   const char *want = expected_isa();
   if (strcmp(isa, want) != 0) {

@@ -139,7 +139,14 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("threads must be at least 1"));
         }
         // The plan gives each chunk at least CHUNK_FRAMES_MIN frames: one below THREADS_PAY_FROM.
-        self.task_plan(frames_src, frames_tgt, threads)
+        #[cfg(feature = "std")]
+        let cpt: usize = std::env::var("TM_CPT")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(1);
+        #[cfg(not(feature = "std"))]
+        let cpt = 1;
+        self.task_plan(frames_src, frames_tgt, threads.saturating_mul(cpt))
     }
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
