@@ -204,9 +204,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         ])
     }
 
-    /// A batch on up to `threads` threads (scoped, std): the items are cut into contiguous
-    /// chunks, one a thread, each run `group` items a layer on the grouped plan in its own
-    /// slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and `group`;
+    /// A batch on up to `threads` threads (scoped, std): the items are cut into pieces of
+    /// `group`, each taken by whichever thread is free and run `group` items a layer on the
+    /// grouped plan in that thread's slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and `group`;
     /// allocates nothing but the threads. For one long clip, see [`Model::retarget_threads`].
     #[cfg(feature = "std")]
     #[allow(clippy::too_many_arguments)]
@@ -232,21 +232,18 @@ impl<S: AsRef<[f32]>> Model<S> {
         )?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
-        let per = batch.div_ceil(threads.clamp(1, batch));
+        // Pieces of `group` items, each taken by whichever thread is free.
+        let piece = group.clamp(1, batch.max(1));
+        let items = src
+            .chunks(piece * ns)
+            .zip(tgt.chunks(piece * nt))
+            .zip(out.chunks_mut(piece * ns));
+        let workers = ws
+            .chunks_mut(p.workspace_len())
+            .take(threads.clamp(1, batch.div_ceil(piece).max(1)));
         let p = &p;
-        std::thread::scope(|scope| {
-            let mut chunks = src
-                .chunks(per * ns)
-                .zip(tgt.chunks(per * nt))
-                .zip(out.chunks_mut(per * ns))
-                .zip(ws.chunks_mut(p.workspace_len()));
-            let last = chunks.next();
-            for (((s, t), o), w) in chunks {
-                scope.spawn(move || self.run_learning(p, s, t, frames_tgt, o, w));
-            }
-            if let Some((((s, t), o), w)) = last {
-                self.run_learning(p, s, t, frames_tgt, o, w);
-            }
+        super::workers::share(items, workers, |w, ((s, t), o)| {
+            self.run_learning(p, s, t, frames_tgt, o, w)
         });
         Ok(())
     }

@@ -13,6 +13,8 @@ pub use batch::THREADS_PAY_FROM;
 mod exec;
 pub mod plan;
 pub mod tasks;
+#[cfg(feature = "std")]
+mod workers;
 
 use crate::error::{check_finite, check_len, elems, Error, Name, Result};
 use crate::kernels::generic::{conv1d, conv1d_up2, global_pool, pool2_in_place};

@@ -586,8 +586,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 }
 
 /// Runs `f` on each chunk and its area of `areas` (they follow one another) on `threads`
-/// threads, this one and scoped ones: each takes the next chunk not yet taken, so a slower
-/// core takes fewer.
+/// threads, this one and scoped ones, each taking the next chunk when it is free.
 #[cfg(feature = "std")]
 fn on_threads(
     chunks: &[Chunk],
@@ -595,22 +594,12 @@ fn on_threads(
     threads: usize,
     f: impl Fn(&Chunk, &mut [f32]) + Sync,
 ) {
-    // The next chunk and the areas of the chunks from it on.
-    let queue = std::sync::Mutex::new((0usize, areas));
-    let work = || loop {
-        let (c, mine) = {
-            let mut q = queue.lock().unwrap_or_else(|e| e.into_inner());
-            let Some(c) = chunks.get(q.0) else { break };
-            let (mine, rest) = core::mem::take(&mut q.1).split_at_mut(c.area_len);
-            *q = (q.0 + 1, rest);
-            (c, mine)
-        };
-        f(c, mine);
-    };
-    std::thread::scope(|scope| {
-        for _ in 1..threads.min(chunks.len()) {
-            scope.spawn(work);
-        }
-        work();
+    let mut rest = areas;
+    let items = chunks.iter().map(move |c| {
+        let (mine, tail) = core::mem::take(&mut rest).split_at_mut(c.area_len);
+        rest = tail;
+        (c, mine)
     });
+    let workers = core::iter::repeat_n((), threads.clamp(1, chunks.len().max(1)));
+    super::workers::share(items, workers, |_, (c, a)| f(c, a));
 }
