@@ -139,9 +139,10 @@ fn stages(c: &mut Criterion) {
     g.finish();
 }
 
-/// Each conv layer of the official network at T = 64 alone, on the packed kernels (F16
-/// weights; the decoder's first layer on its 128 convolved channels). Its weights stay
-/// cached between iterations, so this is the kernel's own speed on that shape.
+/// Each conv layer of the official network at T = 64 alone, on the packed kernels (F16 and
+/// F32 weights; the decoder's first layer on its 128 convolved channels). Its weights stay
+/// cached between iterations, so this is the kernel's own speed on that shape (and F32
+/// against F16 the cost of widening the weights in registers).
 fn layers(c: &mut Criterion) {
     use transmomo::kernels::packed::{self, Isa, Items, WFormat, NB};
     use transmomo::kernels::{conv_out_len, ConvShape, UpTaps};
@@ -160,7 +161,10 @@ fn layers(c: &mut Criterion) {
         ("decoder1", 256, 128, 7, 1, 3, 16, true),
         ("decoder2", 128, 45, 7, 1, 3, 32, true),
     ];
-    for (name, cin, cout, k, stride, pad, len, up) in shapes {
+    for ((name, cin, cout, k, stride, pad, len, up), fmt) in shapes
+        .into_iter()
+        .flat_map(|s| [(s, WFormat::F16), (s, WFormat::F32)])
+    {
         let len_out = if up {
             2 * len
         } else {
@@ -175,7 +179,6 @@ fn layers(c: &mut Criterion) {
             len,
             len_out,
         };
-        let fmt = WFormat::F16;
         let x = &values(cin * len)[..];
         let mut p = vec![0f32; fmt.slots(packed::packed_len(cout, cin, k))];
         let w = |o: usize, i: usize, j: usize| ((o * 31 + i * 7 + j) % 101) as f32 / 512.0 - 0.1;
@@ -187,7 +190,8 @@ fn layers(c: &mut Criterion) {
         g.throughput(Throughput::Elements(
             (cin * cout * if up { 4 } else { k } * len_out) as u64,
         ));
-        g.bench_function(format!("{name}/T64"), |b| {
+        let f = if fmt == WFormat::F16 { "f16" } else { "f32" };
+        g.bench_function(format!("{name}/{f}/T64"), |b| {
             b.iter(|| {
                 if up {
                     packed::conv1d_up2(

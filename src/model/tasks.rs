@@ -263,12 +263,14 @@ impl<S: AsRef<[f32]>> Model<S> {
                         keep,
                     });
                 }
-                let (_, back) = spoiled(&a.decoder, c1 - c0)?;
-                if f1 + back <= c1 * period {
-                    return Some(Span {
-                        sub: (c0, c1),
-                        keep,
-                    });
+                // (A stretch too short for the decoder grows.)
+                if let Some((_, back)) = spoiled(&a.decoder, c1 - c0) {
+                    if f1 + back <= c1 * period {
+                        return Some(Span {
+                            sub: (c0, c1),
+                            keep,
+                        });
+                    }
                 }
                 c1 += 1;
             }
