@@ -206,6 +206,7 @@ fn layers(c: &mut Criterion) {
                         Some(0.2),
                         blocks.clone(),
                         cin,
+                        &[],
                         &mut y,
                     )
                 } else {
@@ -219,6 +220,7 @@ fn layers(c: &mut Criterion) {
                         &bias,
                         Some(0.2),
                         blocks.clone(),
+                        &[],
                         &mut y,
                     )
                 }

@@ -67,8 +67,9 @@ impl Exec<'_> {
             ..items
         };
         let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
+        let then = self.next_weights(net, i);
         if let Some(off) = l.wsum {
-            self.first_decoder_layer(l, off, &s, slope, src, items, blocks, y);
+            self.first_decoder_layer(l, off, &s, slope, src, items, blocks, then, y);
             return len_out;
         }
         if self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS {
@@ -79,14 +80,36 @@ impl Exec<'_> {
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
                 Some((taps, _)) => packed::conv1d_up2(
-                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, y,
+                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, then, y,
                 ),
-                None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
+                None => packed::conv1d(
+                    self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, then, y,
+                ),
             }
         } else {
             self.reference_layer(l, &s, rows, slope, src, items, 0..items.n, y);
         }
         len_out
+    }
+
+    /// The first block group of layer `i + 1`'s packed weights (none after the last layer):
+    /// layer `i` brings it into L2 while its own last group runs.
+    fn next_weights(&self, net: &Net, i: usize) -> &[f32] {
+        let Some(l) = net.layers().get(i + 1) else {
+            return &[];
+        };
+        if self.isa == Isa::GENERIC || l.k > packed::MAX_TAPS {
+            return &[];
+        }
+        let n = l
+            .wfmt
+            .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
+        packed::first_group(
+            &self.store[l.packed..][..n],
+            l.wfmt,
+            l.packed_taps(),
+            l.packed_cin(),
+        )
     }
 
     /// The decoder's first layer on its compact input ([`Net::input_len`]): the body and
@@ -103,6 +126,7 @@ impl Exec<'_> {
         src: &[f32],
         items: packed::Items,
         blocks: Range<usize>,
+        then: &[f32],
         y: &mut [f32],
     ) {
         let Some((taps, moff)) = l.up else {
@@ -139,6 +163,7 @@ impl Exec<'_> {
                     slope,
                     blocks.clone(),
                     cm,
+                    then,
                     yg,
                 );
             } else {
