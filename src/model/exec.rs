@@ -12,6 +12,7 @@ pub(super) struct Exec<'m> {
     pub(super) store: &'m [f32],
     pub(super) isa: Isa,
     pub(super) slope: f32,
+    pub(super) arch: &'m Arch,
 }
 
 impl Exec<'_> {
@@ -92,10 +93,21 @@ impl Exec<'_> {
         len_out
     }
 
-    /// The first block group of layer `i + 1`'s packed weights (none after the last layer):
-    /// layer `i` brings it into L2 while its own last group runs.
+    /// The first block group of the packed weights of the layer after layer `i` of `net`:
+    /// layer `i` brings it into L2 while its own last group runs. After a network's last
+    /// layer, the next network's first in the order a retarget runs them (body, motion,
+    /// view, decoder).
     fn next_weights(&self, net: &Net, i: usize) -> &[f32] {
-        let Some(l) = net.layers().get(i + 1) else {
+        let a = self.arch;
+        let following = [(&a.body, &a.motion), (&a.motion, &a.view), (&a.view, &a.decoder)]
+            .into_iter()
+            .find(|(n, _)| core::ptr::eq(*n, net))
+            .map(|(_, next)| next);
+        let next = match net.layers().get(i + 1) {
+            Some(l) => Some(l),
+            None => following.map(|n| &n.layers()[0]),
+        };
+        let Some(l) = next else {
             return &[];
         };
         if self.isa == Isa::GENERIC || l.k > packed::MAX_TAPS {
