@@ -254,20 +254,30 @@ pub enum Pool {
 pub fn pool2_in_place(buf: &mut [f32], channels: usize, len: usize, kind: Pool) {
     let lp = len / 2;
     debug_assert!(buf.len() >= channels * len);
-    for c in 0..channels {
-        for j in 0..lp {
-            let a = buf[c * len + 2 * j];
-            let b = buf[c * len + 2 * j + 1];
-            buf[c * lp + j] = match kind {
-                Pool::Avg => (a + b) / 2.0,
-                Pool::Max => {
-                    if a >= b || a.is_nan() {
-                        a
-                    } else {
-                        b
-                    }
-                }
-            };
+    let pool = |a: f32, b: f32| match kind {
+        Pool::Avg => (a + b) / 2.0,
+        Pool::Max => {
+            if a >= b || a.is_nan() {
+                a
+            } else {
+                b
+            }
+        }
+    };
+    if channels == 0 {
+        return;
+    }
+    // Channel 0 pools onto itself (each write trails its reads).
+    for j in 0..lp {
+        buf[j] = pool(buf[2 * j], buf[2 * j + 1]);
+    }
+    // Channel c ≥ 1 writes `[c·lp, (c+1)·lp)`, wholly before its input `[c·len, ..)`: two
+    // disjoint slices, a loop the compiler vectorises.
+    for c in 1..channels {
+        let (head, tail) = buf.split_at_mut(c * len);
+        let out = &mut head[c * lp..][..lp];
+        for (o, pair) in out.iter_mut().zip(tail[..2 * lp].chunks_exact(2)) {
+            *o = pool(pair[0], pair[1]);
         }
     }
 }
