@@ -99,10 +99,14 @@ impl Exec<'_> {
     /// view, decoder).
     fn next_weights(&self, net: &Net, i: usize) -> &[f32] {
         let a = self.arch;
-        let following = [(&a.body, &a.motion), (&a.motion, &a.view), (&a.view, &a.decoder)]
-            .into_iter()
-            .find(|(n, _)| core::ptr::eq(*n, net))
-            .map(|(_, next)| next);
+        let following = [
+            (&a.body, &a.motion),
+            (&a.motion, &a.view),
+            (&a.view, &a.decoder),
+        ]
+        .into_iter()
+        .find(|(n, _)| core::ptr::eq(*n, net))
+        .map(|(_, next)| next);
         let next = match net.layers().get(i + 1) {
             Some(l) => Some(l),
             None => following.map(|n| &n.layers()[0]),
