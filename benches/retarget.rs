@@ -401,7 +401,7 @@ fn stream(c: &mut Criterion) {
     g.finish();
 }
 
-/// Both cores: a batch of 64 at T = 64 cut into per-thread chunks (`retarget_batch_threads`,
+/// Both cores: a batch of 64 at T = 64 in pieces that threads take (`retarget_batch_threads`,
 /// groups of 16), and one long clip cut in time (`retarget_threads`), each on 1 and 2
 /// threads (the f16 file).
 fn threads(c: &mut Criterion) {

@@ -131,10 +131,17 @@ static tm_status run_tasks(void *p) {
     size_t n = k->threads < k->plan.tasks[k->stage] ? k->threads : k->plan.tasks[k->stage];
     if (n > 64) n = 64;
     k->next = 0;
-    for (size_t i = 0; i + 1 < n; i++)
-      if (pthread_create(&th[i], NULL, run_share, k) != 0) return TM_PANIC;
-    run_share(k);
-    for (size_t i = 0; i + 1 < n; i++) pthread_join(th[i], NULL);
+    size_t started = 0;
+    while (started + 1 < n && pthread_create(&th[started], NULL, run_share, k) == 0) started++;
+    if (started + 1 < n) {
+      /* No more threads: stop the stage (this thread takes no task) and join the started. */
+      pthread_mutex_lock(&k->lock);
+      k->status = TM_PANIC;
+      pthread_mutex_unlock(&k->lock);
+    } else {
+      run_share(k);
+    }
+    for (size_t i = 0; i < started; i++) pthread_join(th[i], NULL);
     if (k->status != TM_OK) return k->status;
   }
   return TM_OK;

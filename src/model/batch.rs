@@ -1,7 +1,7 @@
 //! The learning-space retarget and its schedules, all on one [`RetargetPlan`]: items one
 //! after another (`retarget`, a group of 1), groups of items through each layer
-//! (`retarget_grouped`), one clip's encoders side by side and its decoder layers split among
-//! threads (`retarget_threads`), and a batch cut into per-thread chunks
+//! (`retarget_grouped`), one clip cut in time among threads (`retarget_threads`, the
+//! [`TaskPlan`]), and a batch in pieces that threads take as they come free
 //! (`retarget_batch_threads`). Each validates its inputs once, then runs the plan's stages;
 //! all are bit-identical to [`Model::retarget`].
 
@@ -112,7 +112,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// Workspace of [`Model::retarget_threads`] on `threads` threads: the clip's
-    /// [`TaskPlan`] with a chunk a thread, or [`Model::retarget`]'s below
+    /// [`TaskPlan`] for them, or [`Model::retarget`]'s below
     /// [`THREADS_PAY_FROM`] (one chunk).
     pub fn retarget_threads_workspace_len(
         &self,
@@ -150,8 +150,8 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
-    /// in time into a chunk a thread (its [`TaskPlan`]), each chunk's encoders and then its
-    /// decoder run on their own thread with a halo of the clip around it; clips shorter than
+    /// in time into chunks (its [`TaskPlan`]), each chunk's encoders and then its decoder run
+    /// with a halo of the clip around it, each chunk taken by whichever thread is free; clips shorter than
     /// [`THREADS_PAY_FROM`] run on one. Bit-identical to [`Model::retarget`] for any
     /// `threads`; allocates nothing but the threads.
     #[cfg(feature = "std")]
@@ -205,8 +205,9 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// A batch on up to `threads` threads (scoped, std): the items are cut into pieces of
-    /// `group`, each taken by whichever thread is free and run `group` items a layer on the
-    /// grouped plan in that thread's slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and `group`;
+    /// `group` (smaller when there would be fewer pieces than threads), each taken by
+    /// whichever thread is free and run a piece a layer on the grouped plan in that
+    /// thread's slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and `group`;
     /// allocates nothing but the threads. For one long clip, see [`Model::retarget_threads`].
     #[cfg(feature = "std")]
     #[allow(clippy::too_many_arguments)]
@@ -232,8 +233,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         )?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         let (ns, nt) = (LEARN_2D * frames_src, LEARN_2D * frames_tgt);
-        // Pieces of `group` items, each taken by whichever thread is free.
-        let piece = group.clamp(1, batch.max(1));
+        // Pieces of up to `group` items (enough for every thread), each taken by whichever
+        // thread is free.
+        let piece = group.min(batch.div_ceil(threads.max(1))).max(1);
         let items = src
             .chunks(piece * ns)
             .zip(tgt.chunks(piece * nt))

@@ -142,6 +142,9 @@ fn spoiled(net: &Net, len: usize) -> Option<(usize, usize)> {
             back = last_good.map_or(pooled, |g| pooled.saturating_sub(g + 1));
             len = pooled;
         }
+        if len == 0 {
+            return None;
+        }
         front = front.min(len);
         back = back.min(len);
     }
@@ -413,10 +416,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (pm, rest) = area.split_at_mut(cm * c.motion.keep_len());
         let (pv, rest) = rest.split_at_mut(cv * c.view.keep_len());
         let (pb, work) = rest.split_at_mut(cb * c.body.keep_len());
+        // In a retarget's order (body, motion, view), which the weight prefetch follows.
         for (net, span, x, total, ch, piece) in [
+            (&a.body, c.body, tgt, ft, cb, pb),
             (&a.motion, c.motion, src, fs, cm, pm),
             (&a.view, c.view, src, fs, cv, pv),
-            (&a.body, c.body, tgt, ft, cb, pb),
         ] {
             if span.keep_len() == 0 {
                 continue;
