@@ -609,3 +609,77 @@ fn on_threads(
     let workers = core::iter::repeat_n((), threads.clamp(1, chunks.len().max(1)));
     super::workers::share(items, workers, |_, (c, a)| f(c, a));
 }
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::vec;
+    use std::vec::Vec;
+
+    /// `spoiled` is exact, for every network of the official widths: cutting a network's
+    /// input at a stretch's start (end) changes exactly the first (last) outputs it counts,
+    /// and no more (random inputs: a spoiled output differs).
+    #[test]
+    fn spoiled_counts_exactly_the_outputs_a_cut_changes() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fixtures/official_f16.safetensors"
+        );
+        let m = Model::from_safetensors(&std::fs::read(path).unwrap()).unwrap();
+        let a = &m.arch;
+        let mut seed = 12345u32;
+        let mut value = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 2001) as f32 / 1000.0 - 1.0
+        };
+        // (network, input length, input positions per output position, outputs per input)
+        let ups = a.decoder.layers().len();
+        for (net, len, scale, up) in [
+            (&a.motion, 200, encoder_scale(&a.motion), 1),
+            (&a.body, 200, encoder_scale(&a.body), 1),
+            (&a.view, 200, encoder_scale(&a.view), 1),
+            (&a.decoder, 30, 1, 1 << ups),
+        ] {
+            let l0 = &net.layers()[0];
+            // Time-varying channels, then (decoder) the constant ones once.
+            let (rows, consts) = match l0.wsum {
+                Some(_) => (l0.const_from, l0.cin - l0.const_from),
+                None => (l0.cin, 0),
+            };
+            let x: Vec<f32> = (0..rows * len + consts).map(|_| value()).collect();
+            let stretch = |s: usize, e: usize| -> Vec<f32> {
+                let mut v: Vec<f32> = (0..rows)
+                    .flat_map(|r| x[r * len + s..r * len + e].iter().copied())
+                    .collect();
+                v.extend_from_slice(&x[rows * len..]);
+                v
+            };
+            let run = |x: &[f32], frames: usize| -> (Vec<f32>, usize) {
+                let lo = net.out_len(frames).unwrap();
+                let mut out = vec![0f32; net.out_channels() * lo];
+                let mut ws = vec![0f32; net.act_len(frames)];
+                m.run_net(net, x, frames, &mut out, &mut ws);
+                (out, lo)
+            };
+            let (whole, lw) = run(&x, len);
+            let column_equal = |sub: &[f32], ls: usize, o: usize, shift: usize| {
+                (0..net.out_channels()).all(|c| sub[c * ls + o] == whole[c * lw + shift + o])
+            };
+            let cut = 4 * scale;
+            let (front, _) = spoiled(net, len - cut).unwrap();
+            let (sub, ls) = run(&stretch(cut, len), len - cut);
+            let shift = cut / scale * up;
+            assert!((front..ls).all(|o| column_equal(&sub, ls, o, shift)));
+            assert!(front == 0 || !column_equal(&sub, ls, front - 1, shift));
+            let end = len - cut;
+            let (_, back) = spoiled(net, end).unwrap();
+            let (sub, ls) = run(&stretch(0, end), end);
+            assert!((0..ls - back).all(|o| column_equal(&sub, ls, o, 0)));
+            assert!(back == 0 || !column_equal(&sub, ls, ls - back, 0));
+            assert!(front > 0 && back > 0, "a cut spoils something");
+        }
+    }
+}
