@@ -206,7 +206,6 @@ fn layers(c: &mut Criterion) {
                         Some(0.2),
                         blocks.clone(),
                         cin,
-                        &[],
                         &mut y,
                     )
                 } else {
@@ -220,7 +219,6 @@ fn layers(c: &mut Criterion) {
                         &bias,
                         Some(0.2),
                         blocks.clone(),
-                        &[],
                         &mut y,
                     )
                 }

@@ -137,10 +137,6 @@ pub struct Tile<'a> {
     pub(crate) bias: &'a [f32],
     /// Leaky ReLU slope applied to the results, if any.
     pub(crate) slope: Option<f32>,
-    /// Weights to bring into L2 meanwhile (the next block group's), one 64-byte line per
-    /// channel step from the start: the L3 stream of a layer spread over the tiles that
-    /// run on weights already in L2, instead of bunched into each group's first tile.
-    pub(crate) pf: &'a [f32],
 }
 
 impl<'a> Tile<'a> {
@@ -164,7 +160,6 @@ impl<'a> Tile<'a> {
             bstride: k * cin * NB,
             bias: &[],
             slope: None,
-            pf: &[],
         }
     }
 }
@@ -293,8 +288,7 @@ fn scatter(
     }
 }
 
-/// Runs one tile over blocks `ob0..ob0 + count` (in kernel-sized groups) and scatters it;
-/// each call prefetches the next lines of `pf` (taken from its front).
+/// Runs one tile over blocks `ob0..ob0 + count` (in kernel-sized groups) and scatters it.
 #[allow(clippy::too_many_arguments)]
 fn tiles_over_blocks<'a>(
     isa: Isa,
@@ -310,7 +304,6 @@ fn tiles_over_blocks<'a>(
     row0: usize,
     y: &mut [f32],
     acc: &mut Acc,
-    pf: &mut &'a [f32],
 ) {
     let bstride = tile.bstride;
     tile.slope = slope;
@@ -321,41 +314,12 @@ fn tiles_over_blocks<'a>(
         tile.w = &packed[tile.fmt.slots(ob * bstride)..][..tile.fmt.slots(nblk * bstride)];
         tile.bias = &bias[ob * NB..][..nblk * NB];
         tile.nblk = nblk;
-        let lines = (tile.ntaps * tile.cin * LINE).min(pf.len());
-        (tile.pf, *pf) = pf.split_at(lines);
         run_tile(isa, &tile, acc);
         for (b, block) in acc.iter().enumerate().take(nblk) {
             scatter(block, tile.nr, ob + b, cout, ylen, time, row0, y);
         }
         b0 += nblk;
     }
-}
-
-/// The first block group of a layer's packed weights (`k` taps, `cin` inputs): what the
-/// layer before it prefetches while its own last group runs (`then` of the drivers).
-pub fn first_group(packed: &[f32], fmt: WFormat, k: usize, cin: usize) -> &[f32] {
-    &packed[..fmt.slots(GROUP * k * cin * NB).min(packed.len())]
-}
-
-/// `f32` slots in a 64-byte cache line (the prefetch step).
-pub(crate) const LINE: usize = 16;
-
-/// The packed weights of the block group after `g` within `blocks` (`then` after the
-/// last): what the tiles of group `g` prefetch.
-fn next_group<'a>(
-    packed: &'a [f32],
-    fmt: WFormat,
-    bstride: usize,
-    g: usize,
-    blocks: &Range<usize>,
-    then: &'a [f32],
-) -> &'a [f32] {
-    let next = g + GROUP;
-    if next >= blocks.end {
-        return then;
-    }
-    let n = GROUP.min(blocks.end - next);
-    &packed[fmt.slots(next * bstride)..][..fmt.slots(n * bstride)]
 }
 
 /// `out = bias + W x` for one time step: `x` holds `cin` rows of `len` samples and only
@@ -411,8 +375,7 @@ impl Items {
 }
 
 /// The strided reflection-padded conv of `generic::conv1d`, on packed weights, for each of
-/// `items` (whose inputs start `items.x_stride` apart in `x`). `then`: weights to bring into
-/// L2 while the last block group runs (the next layer's [`first_group`], or none).
+/// `items` (whose inputs start `items.x_stride` apart in `x`).
 #[allow(clippy::too_many_arguments)]
 pub fn conv1d(
     isa: Isa,
@@ -424,7 +387,6 @@ pub fn conv1d(
     bias: &[f32],
     slope: Option<f32>,
     blocks: Range<usize>,
-    then: &[f32],
     y: &mut [f32],
 ) {
     let (k, lo) = (s.k, s.len_out);
@@ -434,10 +396,8 @@ pub fn conv1d(
     let row0 = blocks.start * NB;
     let total = items.n * lo;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
-    let bstride = k * s.cin * NB;
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
-        let mut pf = next_group(packed, fmt, bstride, g, &blocks, then);
         let mut q = 0;
         while q < total {
             let nr = balanced(total - q, maxr);
@@ -469,7 +429,6 @@ pub fn conv1d(
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
                 isa, tile, packed, bias, g, count, s.cout, lo, slope, time, row0, y, &mut acc,
-                &mut pf,
             );
             q += nr;
         }
@@ -553,20 +512,7 @@ pub fn conv_rows(
             };
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
-                isa,
-                tile,
-                packed,
-                bias,
-                g,
-                count,
-                cout,
-                ylen,
-                slope,
-                time,
-                0,
-                y,
-                &mut acc,
-                &mut &[][..],
+                isa, tile, packed, bias, g, count, cout, ylen, slope, time, 0, y, &mut acc,
             );
             q += nr;
         }
@@ -577,7 +523,7 @@ pub fn conv_rows(
 /// interior outputs sum each phase's merged taps in registers; a reflected border output
 /// sums the taps that read the same sample. For each of `items`. Only the first `cin_used`
 /// input channels are read, and `packed` holds just those (the decoder folds its
-/// time-constant channels into the bias). `then` as for [`conv1d`].
+/// time-constant channels into the bias).
 #[allow(clippy::too_many_arguments)]
 pub fn conv1d_up2(
     isa: Isa,
@@ -591,7 +537,6 @@ pub fn conv1d_up2(
     slope: Option<f32>,
     blocks: Range<usize>,
     cin_used: usize,
-    then: &[f32],
     y: &mut [f32],
 ) {
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
@@ -616,10 +561,8 @@ pub fn conv1d_up2(
         ..Tile::new(x, len, cin_used, packed, fmt, k)
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
-    let bstride = k * cin_used * NB;
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
-        let mut pf = next_group(packed, fmt, bstride, g, &blocks, then);
         // Interior outputs: each phase's merged taps, rows of any item in one tile.
         for phase in 0..2usize {
             let mut q = 0;
@@ -647,7 +590,6 @@ pub fn conv1d_up2(
                 let time = move |r: usize| cols[r];
                 tiles_over_blocks(
                     isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
-                    &mut pf,
                 );
                 q += nr;
             }
@@ -676,7 +618,7 @@ pub fn conv1d_up2(
                         let time = move |r: usize| c[r];
                         tiles_over_blocks(
                             isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y,
-                            &mut acc, &mut pf,
+                            &mut acc,
                         );
                         nr = 0;
                     }
@@ -688,7 +630,6 @@ pub fn conv1d_up2(
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
                 isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
-                &mut pf,
             );
         }
     }
@@ -794,7 +735,6 @@ mod tests {
                             &pb,
                             Some(0.2),
                             0..cout.div_ceil(NB),
-                            &[],
                             &mut got,
                         );
                         close(
@@ -823,7 +763,6 @@ mod tests {
                             &pb,
                             Some(0.2),
                             0..cout.div_ceil(NB),
-                            &p, // any weights: the prefetch changes no result
                             &mut got3,
                         );
                         for g in 0..3 {
@@ -876,7 +815,6 @@ mod tests {
                             None,
                             0..cout.div_ceil(NB),
                             cin,
-                            &[],
                             &mut got,
                         );
                         close(
@@ -908,7 +846,6 @@ mod tests {
                             Some(0.2),
                             b0..nb,
                             cin,
-                            &p,
                             &mut got3,
                         );
                         for g in 0..3 {

@@ -13,7 +13,7 @@ use core::arch::x86_64::*;
 
 use super::contract::{at, check, group, halves, BF16, F16, F32};
 use super::isa::{Isa, Kind};
-use super::packed::{Acc, Tile, WFormat, LINE, NB};
+use super::packed::{Acc, Tile, WFormat, NB};
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
@@ -96,7 +96,6 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
     // b < nblk); the stores go to the fixed-size `out` with r < R <= MAX_R, b < B <= MAX_B.
     unsafe {
         let mut acc = [[[_mm256_setzero_ps(); 2]; B]; R];
-        let mut pf = 0usize;
         for r in 0..R {
             for b in 0..B {
                 acc[r][b][0] = _mm256_loadu_ps(at(t.bias, b * NB, 8));
@@ -114,10 +113,6 @@ unsafe fn avx2<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out: &
             macro_rules! channels {
                 ($n:expr) => {
                     for _ in 0..t.cin {
-                        if pf < t.pf.len() {
-                            _mm_prefetch::<_MM_HINT_T1>(at(t.pf, pf, 1).cast());
-                            pf += LINE;
-                        }
                         let mut wv = [[_mm256_setzero_ps(); 2]; B];
                         for b in 0..B {
                             let wb = we + b * t.bstride;
@@ -178,7 +173,6 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
     // SAFETY (whole body): as in `avx2`.
     unsafe {
         let mut acc = [[_mm512_setzero_ps(); B]; R];
-        let mut pf = 0usize;
         for r in 0..R {
             for b in 0..B {
                 acc[r][b] = _mm512_loadu_ps(at(t.bias, b * NB, 16));
@@ -195,10 +189,6 @@ unsafe fn avx512<const R: usize, const B: usize, const F: u8>(t: &Tile<'_>, out:
             macro_rules! channels {
                 ($n:expr) => {
                     for _ in 0..t.cin {
-                        if pf < t.pf.len() {
-                            _mm_prefetch::<_MM_HINT_T1>(at(t.pf, pf, 1).cast());
-                            pf += LINE;
-                        }
                         let mut wv = [_mm512_setzero_ps(); B];
                         for b in 0..B {
                             let wb = we + b * t.bstride;

@@ -12,7 +12,6 @@ pub(super) struct Exec<'m> {
     pub(super) store: &'m [f32],
     pub(super) isa: Isa,
     pub(super) slope: f32,
-    pub(super) arch: &'m Arch,
 }
 
 impl Exec<'_> {
@@ -68,9 +67,8 @@ impl Exec<'_> {
             ..items
         };
         let y = &mut y[..(items.n - 1) * items.y_stride + rows.len() * len_out];
-        let then = self.next_weights(net, i);
         if let Some(off) = l.wsum {
-            self.first_decoder_layer(l, off, &s, slope, src, items, blocks, then, y);
+            self.first_decoder_layer(l, off, &s, slope, src, items, blocks, y);
             return len_out;
         }
         if self.isa != Isa::GENERIC && l.k <= packed::MAX_TAPS {
@@ -81,51 +79,14 @@ impl Exec<'_> {
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
                 Some((taps, _)) => packed::conv1d_up2(
-                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, then, y,
+                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, y,
                 ),
-                None => packed::conv1d(
-                    self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, then, y,
-                ),
+                None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
         } else {
             self.reference_layer(l, &s, rows, slope, src, items, 0..items.n, y);
         }
         len_out
-    }
-
-    /// The first block group of the packed weights of the layer after layer `i` of `net`:
-    /// layer `i` brings it into L2 while its own last group runs. After a network's last
-    /// layer, the next network's first in the order a retarget runs them (body, motion,
-    /// view, decoder).
-    fn next_weights(&self, net: &Net, i: usize) -> &[f32] {
-        let a = self.arch;
-        let following = [
-            (&a.body, &a.motion),
-            (&a.motion, &a.view),
-            (&a.view, &a.decoder),
-        ]
-        .into_iter()
-        .find(|(n, _)| core::ptr::eq(*n, net))
-        .map(|(_, next)| next);
-        let next = match net.layers().get(i + 1) {
-            Some(l) => Some(l),
-            None => following.map(|n| &n.layers()[0]),
-        };
-        let Some(l) = next else {
-            return &[];
-        };
-        if self.isa == Isa::GENERIC || l.k > packed::MAX_TAPS {
-            return &[];
-        }
-        let n = l
-            .wfmt
-            .slots(packed::packed_len(l.cout, l.packed_cin(), l.packed_taps()));
-        packed::first_group(
-            &self.store[l.packed..][..n],
-            l.wfmt,
-            l.packed_taps(),
-            l.packed_cin(),
-        )
     }
 
     /// The decoder's first layer on its compact input ([`Net::input_len`]): the body and
@@ -142,7 +103,6 @@ impl Exec<'_> {
         src: &[f32],
         items: packed::Items,
         blocks: Range<usize>,
-        then: &[f32],
         y: &mut [f32],
     ) {
         let Some((taps, moff)) = l.up else {
@@ -179,7 +139,6 @@ impl Exec<'_> {
                     slope,
                     blocks.clone(),
                     cm,
-                    then,
                     yg,
                 );
             } else {

@@ -253,7 +253,6 @@ impl<S: AsRef<[f32]>> Model<S> {
             store: self.store(),
             isa: self.isa,
             slope: self.arch.slope,
-            arch: &self.arch,
         }
     }
 

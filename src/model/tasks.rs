@@ -416,7 +416,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (pm, rest) = area.split_at_mut(cm * c.motion.keep_len());
         let (pv, rest) = rest.split_at_mut(cv * c.view.keep_len());
         let (pb, work) = rest.split_at_mut(cb * c.body.keep_len());
-        // In a retarget's order (body, motion, view), which the weight prefetch follows.
+        // In a retarget's order (body, motion, view).
         for (net, span, x, total, ch, piece) in [
             (&a.body, c.body, tgt, ft, cb, pb),
             (&a.motion, c.motion, src, fs, cm, pm),
