@@ -138,15 +138,10 @@ impl<S: AsRef<[f32]>> Model<S> {
         if threads == 0 {
             return Err(Error::InvalidArgument("threads must be at least 1"));
         }
-        // The plan gives each chunk at least CHUNK_FRAMES_MIN frames: one below THREADS_PAY_FROM.
-        #[cfg(feature = "std")]
-        let cpt: usize = std::env::var("TM_CPT")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(1);
-        #[cfg(not(feature = "std"))]
-        let cpt = 1;
-        self.task_plan(frames_src, frames_tgt, threads.saturating_mul(cpt))
+        // A chunk a thread (two a thread measured no better on two cores: README,
+        // Performance); each chunk gets at least CHUNK_FRAMES_MIN frames, so one below
+        // THREADS_PAY_FROM.
+        self.task_plan(frames_src, frames_tgt, threads)
     }
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
