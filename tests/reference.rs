@@ -8,7 +8,7 @@ mod common;
 
 use common::{assert_close, model, models_per_isa, Cases, MODELS};
 use transmomo::pipeline::{Options, Units};
-use transmomo::{geometry, skeleton, Part};
+use transmomo::{geometry, skeleton, Model, Part};
 
 const NET_TOL: f32 = 1e-4;
 
@@ -350,6 +350,37 @@ fn forth_and_back(x: &[f32], frames: usize) -> Vec<f32> {
         .collect()
 }
 
+/// One clip's `retarget` (batch 1).
+#[cfg(feature = "std")]
+fn one_thread(m: &Model<Vec<f32>>, src: &[f32], tgt: &[f32], frames: usize, ft: usize) -> Vec<f32> {
+    let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
+    let mut out = vec![0.0; 30 * frames];
+    m.retarget(src, tgt, 1, frames, ft, &mut out, &mut ws)
+        .unwrap();
+    out
+}
+
+/// One clip's `retarget_threads` on `threads` threads, in a NaN-filled workspace of the
+/// size its query gives.
+#[cfg(feature = "std")]
+fn on_threads(
+    m: &Model<Vec<f32>>,
+    src: &[f32],
+    tgt: &[f32],
+    frames: usize,
+    ft: usize,
+    threads: usize,
+) -> Vec<f32> {
+    let n = m
+        .retarget_threads_workspace_len(frames, ft, threads)
+        .unwrap();
+    let mut ws = vec![f32::NAN; n];
+    let mut out = vec![0.0; 30 * frames];
+    m.retarget_threads(src, tgt, 1, frames, ft, &mut out, &mut ws, threads)
+        .unwrap();
+    out
+}
+
 #[cfg(feature = "std")]
 #[test]
 fn threaded_retarget_is_bit_identical_to_one_thread() {
@@ -381,18 +412,9 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
                 } else {
                     forth_and_back(&x[1920..], ft)
                 };
-                let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
-                let mut one_l = vec![0.0; 30 * frames];
-                m.retarget(&xl, &tl, 1, frames, ft, &mut one_l, &mut ws)
-                    .unwrap();
+                let one_l = one_thread(&m, &xl, &tl, frames, ft);
                 for threads in [2, 3, 5] {
-                    let nl = m
-                        .retarget_threads_workspace_len(frames, ft, threads)
-                        .unwrap();
-                    let mut ws = vec![f32::NAN; nl];
-                    let mut par = vec![0.0; 30 * frames];
-                    m.retarget_threads(&xl, &tl, 1, frames, ft, &mut par, &mut ws, threads)
-                        .unwrap();
+                    let par = on_threads(&m, &xl, &tl, frames, ft, threads);
                     assert!(
                         par == one_l,
                         "{label}: T={frames} onto {ft}, {threads} threads differ from one"
@@ -419,18 +441,9 @@ fn threaded_retarget_is_bit_identical_at_every_length() {
             let src = forth_and_back(&x, frames);
             for ft in [frames, 300] {
                 let tgt = forth_and_back(&x[1920..], ft);
-                let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
-                let mut one = vec![0.0; 30 * frames];
-                m.retarget(&src, &tgt, 1, frames, ft, &mut one, &mut ws)
-                    .unwrap();
+                let one = one_thread(&m, &src, &tgt, frames, ft);
                 for threads in [2, 3] {
-                    let n = m
-                        .retarget_threads_workspace_len(frames, ft, threads)
-                        .unwrap();
-                    let mut ws = vec![f32::NAN; n];
-                    let mut par = vec![0.0; 30 * frames];
-                    m.retarget_threads(&src, &tgt, 1, frames, ft, &mut par, &mut ws, threads)
-                        .unwrap();
+                    let par = on_threads(&m, &src, &tgt, frames, ft, threads);
                     assert!(
                         par == one,
                         "{name}: T={frames} onto {ft}, {threads} threads"
