@@ -8,7 +8,7 @@ mod common;
 
 use common::{assert_close, model, models_per_isa, Cases, MODELS};
 use transmomo::pipeline::{Options, Units};
-use transmomo::{geometry, skeleton, Model, Part};
+use transmomo::{geometry, skeleton, Part};
 
 const NET_TOL: f32 = 1e-4;
 
@@ -352,7 +352,13 @@ fn forth_and_back(x: &[f32], frames: usize) -> Vec<f32> {
 
 /// One clip's `retarget` (batch 1).
 #[cfg(feature = "std")]
-fn one_thread(m: &Model<Vec<f32>>, src: &[f32], tgt: &[f32], frames: usize, ft: usize) -> Vec<f32> {
+fn one_thread(
+    m: &transmomo::Model<Vec<f32>>,
+    src: &[f32],
+    tgt: &[f32],
+    frames: usize,
+    ft: usize,
+) -> Vec<f32> {
     let mut ws = vec![0.0; m.retarget_workspace_len(frames, ft).unwrap()];
     let mut out = vec![0.0; 30 * frames];
     m.retarget(src, tgt, 1, frames, ft, &mut out, &mut ws)
@@ -364,7 +370,7 @@ fn one_thread(m: &Model<Vec<f32>>, src: &[f32], tgt: &[f32], frames: usize, ft: 
 /// size its query gives.
 #[cfg(feature = "std")]
 fn on_threads(
-    m: &Model<Vec<f32>>,
+    m: &transmomo::Model<Vec<f32>>,
     src: &[f32],
     tgt: &[f32],
     frames: usize,
