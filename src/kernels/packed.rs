@@ -406,19 +406,9 @@ pub fn conv1d(
             for (r, row) in idx.iter_mut().enumerate().take(nr) {
                 let (item, t) = ((q + r) / lo, (q + r) % lo);
                 cols[r] = item * items.y_stride + t;
-                let (base, first) = (
-                    item * items.x_stride,
-                    (s.stride * t) as isize - s.pad as isize,
-                );
-                if first >= 0 && first as usize + k <= s.len {
-                    // An interior output: its taps read consecutive samples.
-                    for (kk, v) in row.iter_mut().enumerate().take(k) {
-                        *v = (base + first as usize + kk) as u32;
-                    }
-                } else {
-                    for (kk, v) in row.iter_mut().enumerate().take(k) {
-                        *v = (base + reflect(first + kk as isize, s.len)) as u32;
-                    }
+                for (kk, v) in row.iter_mut().enumerate().take(k) {
+                    let j = reflect((s.stride * t + kk) as isize - s.pad as isize, s.len);
+                    *v = (item * items.x_stride + j) as u32;
                 }
             }
             let tile = Tile {
