@@ -129,8 +129,10 @@ def main():
         for t in frames:
             x = inputs(a.batch, t)
             tx = torch.from_numpy(x)
-            jit = torch.jit.freeze(torch.jit.trace(model, (tx, tx)))
-            run = {"PyTorch eager": lambda tx=tx: model(tx, tx), "PyTorch JIT": lambda tx=tx, jit=jit: jit(tx, tx)}
+            run = {"PyTorch eager": lambda tx=tx: model(tx, tx)}
+            if hasattr(torch.jit, "freeze"):  # TorchScript: gone from recent torch releases
+                jit = torch.jit.freeze(torch.jit.trace(model, (tx, tx)))
+                run["PyTorch JIT"] = lambda tx=tx, jit=jit: jit(tx, tx)
             path = os.path.join(tmp, f"retarget_{t}.onnx")
             torch.onnx.export(model, (tx, tx), path, input_names=["src", "tgt"], output_names=["out"],
                               opset_version=17, dynamo=False)

@@ -135,8 +135,10 @@ pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Di
 /// tm_model_new() :
 /// Loads a model from the bytes of a `.safetensors` weight file (official state-dict names
 /// plus `meanpose`/`stdpose`; F32, F16, BF16 or F64). The weights are copied and repacked
-/// (F16/BF16 weights stay 16-bit, exactly, and are widened in registers; F64 becomes f32),
-/// so `bytes` may be freed as soon as this returns.
+/// (F16/BF16 weights stay 16-bit, exactly, and are widened in registers, except on CPUs
+/// that widen them slowly, AMD's AVX-512, where they are widened once here: the same
+/// values, so the same results; F64 becomes f32), so `bytes` may be freed as soon as this
+/// returns.
 /// @param message     NULL, or a buffer of `message_len` bytes that receives a
 ///                    NUL-terminated explanation on failure (names the tensor at fault).
 /// @param model_out   receives the new model on success; untouched on failure.
@@ -193,8 +195,8 @@ fn static_layout(data: &[u8]) -> Result<(usize, usize), tm_status> {
 }
 
 /// tm_model_storage_size() :
-/// Bytes of caller memory tm_model_init_static() needs for this weight file (the handle
-/// and the weights, repacked), aligned to TM_MODEL_ALIGN.
+/// Bytes of caller memory tm_model_init_static() needs for this weight file on this CPU
+/// (the handle and the weights, repacked as tm_model_new() says), aligned to TM_MODEL_ALIGN.
 /// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
 ///
 /// Pointers: `bytes` must point to `len` readable bytes; `size_out` writable.

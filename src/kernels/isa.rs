@@ -78,6 +78,24 @@ impl Isa {
         Isa::available().last().unwrap_or(Isa::GENERIC)
     }
 
+    /// Whether a model running on this ISA keeps a 16-bit (F16, BF16) file's weights in that
+    /// format (half the bytes streamed per run, widened in registers) rather than widening
+    /// them to `f32` once at load (twice the memory, no conversion in the kernels). The
+    /// values are the same either way, so results are bit for bit the same; only speed
+    /// differs. AMD's AVX-512 (Zen 4) converts a `zmm` of halves slowly: there the widened
+    /// weights ran T = 64 12–20 % faster (2026-12-19, `transmomo bench`, EPYC VM), while on
+    /// Intel's AVX-512 and on every AVX2 path the 16-bit weights are the faster ones. With
+    /// `std`, `TRANSMOMO_WEIGHTS=f32` (always widen) or `=file` (never) overrides this.
+    pub fn keeps_16bit_weights(self) -> bool {
+        #[cfg(feature = "std")]
+        match std::env::var("TRANSMOMO_WEIGHTS").as_deref().map(str::trim) {
+            Ok("f32") => return false,
+            Ok("file") => return true,
+            _ => {}
+        }
+        !(self.0 == Kind::Avx512 && Features::detect().amd)
+    }
+
     /// The ISA named `generic`, `avx2` or `avx512`, if this CPU can run it (`None` for an
     /// unknown name too: see [`NAMES`]).
     pub fn from_name(s: &str) -> Option<Isa> {
@@ -110,6 +128,8 @@ pub struct Features {
     pub avx512f: bool,
     /// NEON (aarch64: always).
     pub neon: bool,
+    /// An AMD CPU (CPUID vendor `AuthenticAMD`): see [`Isa::keeps_16bit_weights`].
+    pub amd: bool,
 }
 
 impl Features {
@@ -177,6 +197,7 @@ mod x86 {
                 avx2_fma: true,
                 avx512f: true,
                 neon: false,
+                amd: amd(),
             };
         }
         let max_leaf = cpuid(0, 0).eax;
@@ -208,7 +229,14 @@ mod x86 {
             avx2_fma,
             avx512f: avx2_fma && zmm && avx512f,
             neon: false,
+            amd: amd(),
         }
+    }
+
+    /// CPUID leaf 0's vendor string is `AuthenticAMD` (in EBX, EDX, ECX).
+    fn amd() -> bool {
+        let l0 = cpuid(0, 0);
+        (l0.ebx, l0.edx, l0.ecx) == (0x6874_7541, 0x6974_6e65, 0x444d_4163)
     }
 }
 

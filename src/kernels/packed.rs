@@ -280,6 +280,17 @@ fn scatter(
         *v = time(r);
     }
     // Channel by channel (times may belong to different items: `time` adds their offsets).
+    // Most tiles are consecutive times of one item: one bounds check per channel then.
+    let t0 = t[0];
+    if (1..nr).all(|r| t[r] == t0 + r) {
+        for c in 0..nc {
+            let dst = &mut y[(ob * NB + c - row0) * ylen + t0..][..nr];
+            for (r, v) in dst.iter_mut().enumerate() {
+                *v = acc[r][c];
+            }
+        }
+        return;
+    }
     for c in 0..nc {
         let base = (ob * NB + c - row0) * ylen;
         for r in 0..nr {
@@ -443,6 +454,40 @@ pub fn merged_groups(taps: &UpTaps, k: usize) -> [[[u8; 4]; MAX_TAPS]; 2] {
     merged
 }
 
+/// The kernel-tap groups of the merged taps a packed upsampling layer stores after its `k`
+/// kernel taps, phase 0's then phase 1's: none when `taps_total == k` (the merged taps are
+/// then summed in registers from the kernel taps, as a 16-bit layout must).
+pub fn premerged(taps: &UpTaps, k: usize, taps_total: usize) -> [[u8; 4]; MAX_TAPS] {
+    let mut g = [[NO_TAP; 4]; MAX_TAPS];
+    if taps_total > k {
+        debug_assert_eq!(taps_total, k + taps.n[0] + taps.n[1]);
+        let merged = merged_groups(taps, k);
+        g[..taps.n[0]].copy_from_slice(&merged[0][..taps.n[0]]);
+        g[taps.n[0]..taps.n[0] + taps.n[1]].copy_from_slice(&merged[1][..taps.n[1]]);
+    }
+    g
+}
+
+/// The sum of the weights `w(q)` of a tap group, in the group's order: what the
+/// microkernels form in registers (so a pre-summed weight gives the same bits).
+pub fn group_sum(group: &[u8; 4], w: impl Fn(usize) -> f32) -> f32 {
+    let mut it = group.iter().take_while(|&&q| q != NO_TAP);
+    let first = it.next().map_or(0.0, |&q| w(q as usize));
+    it.fold(first, |a, &q| a + w(q as usize))
+}
+
+/// The tap groups an upsampling layer's interior outputs of `phase` read: its merged
+/// taps, stored already summed after the `k` kernel taps when `taps_total > k`
+/// ([`premerged`]), else summed in registers from the kernel taps.
+pub fn phase_taps(taps: &UpTaps, k: usize, taps_total: usize, phase: usize) -> [[u8; 4]; MAX_TAPS] {
+    if taps_total > k {
+        let first = k + if phase == 1 { taps.n[0] } else { 0 };
+        core::array::from_fn(|j| single(first + j))
+    } else {
+        merged_groups(taps, k)[phase]
+    }
+}
+
 /// One output of [`conv_rows`]: its column in the output and the input column each tap
 /// reads.
 #[derive(Clone, Copy, Debug)]
@@ -451,7 +496,8 @@ pub struct Row {
     pub idx: [u32; MAX_TAPS],
 }
 
-/// Outputs given one by one, on packed weights (all output blocks): output `r` goes to
+/// Outputs given one by one, on packed weights (all output blocks; `taps_total` taps per
+/// pair, as [`conv1d_up2`]): output `r` goes to
 /// column `rows[r].col` of `y` `(cout, ylen)`, and its tap `j` reads column
 /// `rows[r].idx[j]` of `x` `(cin, xlen)` weighed by the sum of the kernel taps in group
 /// `taps[j]` (`ntaps` groups: single taps, or an upsampling phase's merged ones). The
@@ -465,7 +511,7 @@ pub fn conv_rows(
     cin: usize,
     packed: &[f32],
     fmt: WFormat,
-    k: usize,
+    taps_total: usize,
     bias: &[f32],
     slope: Option<f32>,
     taps: &[[u8; 4]; MAX_TAPS],
@@ -498,7 +544,7 @@ pub fn conv_rows(
                 ntaps,
                 idx,
                 nr,
-                ..Tile::new(x, xlen, cin, packed, fmt, k)
+                ..Tile::new(x, xlen, cin, packed, fmt, taps_total)
             };
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
@@ -509,9 +555,10 @@ pub fn conv_rows(
     }
 }
 
-/// The upsample-folded conv of `generic::conv1d_up2`, on packed weights (kernel taps only):
-/// interior outputs sum each phase's merged taps in registers; a reflected border output
-/// sums the taps that read the same sample. For each of `items`. Only the first `cin_used`
+/// The upsample-folded conv of `generic::conv1d_up2`, on packed weights with `taps_total`
+/// taps per pair (the `k` kernel taps, then maybe the merged ones: [`premerged`]): interior
+/// outputs read each phase's merged taps (pre-summed, or summed in registers); a reflected
+/// border output reads the kernel taps one by one. For each of `items`. Only the first `cin_used`
 /// input channels are read, and `packed` holds just those (the decoder folds its
 /// time-constant channels into the bias).
 #[allow(clippy::too_many_arguments)]
@@ -519,6 +566,7 @@ pub fn conv1d_up2(
     isa: Isa,
     s: &ConvShape,
     taps: &UpTaps,
+    taps_total: usize,
     items: Items,
     x: &[f32],
     packed: &[f32],
@@ -531,9 +579,10 @@ pub fn conv1d_up2(
 ) {
     let (len, k, pad) = (s.len, s.k, s.pad as isize);
     assert!(cin_used >= 1 && cin_used <= s.cin);
+    assert!(taps_total == k || taps_total == k + taps.n[0] + taps.n[1]);
     let ulen = 2 * len;
     assert!(x.len() <= u32::MAX as usize, "inputs are indexed with u32");
-    let merged = merged_groups(taps, k);
+    let merged = [0, 1].map(|phase| phase_taps(taps, k, taps_total, phase));
     let maxr = isa.max_rows();
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     let row0 = blocks.start * NB;
@@ -548,7 +597,7 @@ pub fn conv1d_up2(
         ntaps,
         idx,
         nr,
-        ..Tile::new(x, len, cin_used, packed, fmt, k)
+        ..Tile::new(x, len, cin_used, packed, fmt, taps_total)
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     for g in blocks.clone().step_by(GROUP) {
@@ -790,72 +839,92 @@ mod tests {
                             len_out: 2 * len,
                             ..s
                         };
-                        let mut want = std::vec![0f32; cout * 2 * len];
-                        generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
-                        let mut got = std::vec![f32::NAN; cout * 2 * len];
-                        conv1d_up2(
-                            isa,
-                            &s2,
-                            &taps,
-                            Items::ONE,
-                            &x,
-                            &p,
-                            fmt,
-                            &pb,
-                            None,
-                            0..cout.div_ceil(NB),
-                            cin,
-                            &mut got,
-                        );
-                        close(
-                            &got,
-                            &want,
-                            &std::format!("{isa:?} {fmt:?} up2 {cin}->{cout} k{k} p{pad} len{len}"),
-                        );
-                        // Three items in one call (their border rows share tiles), with the
-                        // activation, over the output blocks from the second on (a task's
-                        // share of a layer).
-                        let nb = cout.div_ceil(NB);
-                        let b0 = usize::from(nb > 1);
-                        let rows = (nb * NB).min(cout) - b0 * NB;
-                        let items = Items {
-                            n: 3,
-                            x_stride: cin * len,
-                            y_stride: rows * 2 * len,
+                        // The kernel taps alone (merged taps summed in registers), and for
+                        // f32 also with the merged taps stored summed after them.
+                        let totals = if fmt == WFormat::F32 {
+                            std::vec![k, k + taps.n[0] + taps.n[1]]
+                        } else {
+                            std::vec![k]
                         };
-                        let mut got3 = std::vec![f32::NAN; 3 * rows * 2 * len];
-                        conv1d_up2(
-                            isa,
-                            &s2,
-                            &taps,
-                            items,
-                            &x3,
-                            &p,
-                            fmt,
-                            &pb,
-                            Some(0.2),
-                            b0..nb,
-                            cin,
-                            &mut got3,
-                        );
-                        for g in 0..3 {
+                        for total in totals {
+                            let groups = premerged(&taps, k, total);
+                            let mut pp = std::vec![0f32; fmt.slots(packed_len(cout, cin, total))];
+                            let wt = |o: usize, i: usize, j: usize| match j.checked_sub(k) {
+                                None => w[(o * cin + i) * k + j],
+                                Some(m) => group_sum(&groups[m], |q| w[(o * cin + i) * k + q]),
+                            };
+                            pack(cout, cin, total, fmt, wt, &mut pp);
                             let mut want = std::vec![0f32; cout * 2 * len];
-                            let xg = &x3[g * cin * len..][..cin * len];
-                            generic::conv1d_up2(
+                            generic::conv1d_up2(&s2, &taps, &x, &w, &merged, &b, None, &mut want);
+                            let mut got = std::vec![f32::NAN; cout * 2 * len];
+                            conv1d_up2(
+                                isa,
                                 &s2,
                                 &taps,
-                                xg,
-                                &w,
-                                &merged,
-                                &b,
-                                Some(0.2),
-                                &mut want,
+                                total,
+                                Items::ONE,
+                                &x,
+                                &pp,
+                                fmt,
+                                &pb,
+                                None,
+                                0..cout.div_ceil(NB),
+                                cin,
+                                &mut got,
                             );
                             close(
-                                &got3[g * rows * 2 * len..][..rows * 2 * len],
-                                &want[b0 * NB * 2 * len..],
-                                &std::format!("{isa:?} up2, three items, blocks {b0}..{nb}"),
+                                &got,
+                                &want,
+                                &std::format!(
+                                    "{isa:?} {fmt:?} up2 {cin}->{cout} k{k} p{pad} len{len}"
+                                ),
                             );
+                            // Three items in one call (their border rows share tiles), with the
+                            // activation, over the output blocks from the second on (a task's
+                            // share of a layer).
+                            let nb = cout.div_ceil(NB);
+                            let b0 = usize::from(nb > 1);
+                            let rows = (nb * NB).min(cout) - b0 * NB;
+                            let items = Items {
+                                n: 3,
+                                x_stride: cin * len,
+                                y_stride: rows * 2 * len,
+                            };
+                            let mut got3 = std::vec![f32::NAN; 3 * rows * 2 * len];
+                            conv1d_up2(
+                                isa,
+                                &s2,
+                                &taps,
+                                total,
+                                items,
+                                &x3,
+                                &pp,
+                                fmt,
+                                &pb,
+                                Some(0.2),
+                                b0..nb,
+                                cin,
+                                &mut got3,
+                            );
+                            for g in 0..3 {
+                                let mut want = std::vec![0f32; cout * 2 * len];
+                                let xg = &x3[g * cin * len..][..cin * len];
+                                generic::conv1d_up2(
+                                    &s2,
+                                    &taps,
+                                    xg,
+                                    &w,
+                                    &merged,
+                                    &b,
+                                    Some(0.2),
+                                    &mut want,
+                                );
+                                close(
+                                    &got3[g * rows * 2 * len..][..rows * 2 * len],
+                                    &want[b0 * NB * 2 * len..],
+                                    &std::format!("{isa:?} up2, three items, blocks {b0}..{nb}"),
+                                );
+                            }
                         }
                     }
                 }

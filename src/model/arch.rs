@@ -36,10 +36,15 @@ pub struct Layer {
 }
 
 impl Layer {
-    /// Taps per (out, in) pair in the packed layout: the kernel's (merged polyphase taps
-    /// are summed in registers).
+    /// Taps per (out, in) pair in the packed layout: the `k` kernel taps, then, for an
+    /// upsampling layer stored as `f32`, each phase's merged taps already summed
+    /// ([`packed::premerged`]: a 16-bit layout sums them in registers, as their sums would
+    /// not be exact in 16 bits).
     pub(crate) fn packed_taps(&self) -> usize {
-        self.k
+        match self.up {
+            Some((t, _)) if self.wfmt == packed::WFormat::F32 => self.k + t.n[0] + t.n[1],
+            _ => self.k,
+        }
     }
 
     /// Input channels in the packed layout: decoder layer 0 packs only the convolved
@@ -293,13 +298,15 @@ pub(crate) fn conv_index(part: Part, i: usize, pooled: bool, n_layers_hint: usiz
 
 impl Arch {
     /// Reads and validates the architecture of a weight file. `storage_len` is then the
-    /// number of `f32`s [`crate::Model::load`] needs.
-    pub fn from_file(st: &SafeTensors<'_>) -> Result<Arch> {
+    /// number of `f32`s [`crate::Model::load`] needs. With `keep16`, a 16-bit file's weights
+    /// stay 16-bit in the kernel layout, else they are widened to `f32`
+    /// ([`crate::Isa::keeps_16bit_weights`]).
+    pub fn from_file(st: &SafeTensors<'_>, keep16: bool) -> Result<Arch> {
         let mut next = 0usize;
-        let motion = Self::read_net(st, Part::Motion, &mut next, 0)?;
-        let body = Self::read_net(st, Part::Body, &mut next, 0)?;
-        let view = Self::read_net(st, Part::View, &mut next, 0)?;
-        let decoder = Self::read_net(st, Part::Decoder, &mut next, motion.out_channels())?;
+        let motion = Self::read_net(st, Part::Motion, &mut next, 0, keep16)?;
+        let body = Self::read_net(st, Part::Body, &mut next, 0, keep16)?;
+        let view = Self::read_net(st, Part::View, &mut next, 0, keep16)?;
+        let decoder = Self::read_net(st, Part::Decoder, &mut next, motion.out_channels(), keep16)?;
 
         let slope = match st.metadata("leaky_relu_slope") {
             None => 0.2,
@@ -375,6 +382,7 @@ impl Arch {
         part: Part,
         next: &mut usize,
         motion_channels: usize,
+        keep16: bool,
     ) -> Result<Net> {
         let (stride, pad, pool, global) = match part {
             Part::Motion => (2, 3, None, None),
@@ -489,8 +497,8 @@ impl Arch {
                 const_from: 0,
                 wsum: None,
                 wfmt: match w.dtype {
-                    crate::loader::Dtype::F16 => packed::WFormat::F16,
-                    crate::loader::Dtype::BF16 => packed::WFormat::Bf16,
+                    crate::loader::Dtype::F16 if keep16 => packed::WFormat::F16,
+                    crate::loader::Dtype::BF16 if keep16 => packed::WFormat::Bf16,
                     _ => packed::WFormat::F32,
                 },
             };

@@ -79,7 +79,19 @@ impl Exec<'_> {
             let pb = &store[l.bias_p..][..l.cout.div_ceil(packed::NB) * packed::NB];
             match l.up {
                 Some((taps, _)) => packed::conv1d_up2(
-                    self.isa, &s, &taps, items, src, pw, l.wfmt, pb, slope, blocks, l.cin, y,
+                    self.isa,
+                    &s,
+                    &taps,
+                    l.packed_taps(),
+                    items,
+                    src,
+                    pw,
+                    l.wfmt,
+                    pb,
+                    slope,
+                    blocks,
+                    l.cin,
+                    y,
                 ),
                 None => packed::conv1d(self.isa, &s, items, src, pw, l.wfmt, pb, slope, blocks, y),
             }
@@ -131,6 +143,7 @@ impl Exec<'_> {
                     self.isa,
                     s,
                     &taps,
+                    l.packed_taps(),
                     one,
                     motion,
                     pw,

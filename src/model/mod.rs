@@ -40,9 +40,16 @@ pub struct Model<S> {
     stream: core::result::Result<crate::stream::Layout, &'static str>,
 }
 
-/// `f32`s of model storage that [`Model::load`] needs for this weight file.
+/// `f32`s of model storage that [`Model::load`] needs for this weight file on this CPU
+/// (16-bit weights are kept or widened as [`Isa::keeps_16bit_weights`] says for
+/// [`Isa::best`]).
 pub fn storage_len(bytes: &[u8]) -> Result<usize> {
-    Ok(Arch::from_file(&SafeTensors::parse(bytes)?)?.storage_len)
+    layout_len(bytes, Isa::best().keeps_16bit_weights())
+}
+
+/// [`storage_len`] for a chosen weight layout (`keep16`: see [`Arch::from_file`]).
+fn layout_len(bytes: &[u8], keep16: bool) -> Result<usize> {
+    Ok(Arch::from_file(&SafeTensors::parse(bytes)?, keep16)?.storage_len)
 }
 
 /// Longest sequence any operation takes (2^24 frames, 77 hours at 60 fps): keeps every
@@ -92,12 +99,20 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// Parses a safetensors file (official state-dict names plus `meanpose`, `stdpose`) and
     /// places its weights, widened to `f32` and repacked, in `storage`, which must hold at
     /// least [`storage_len`] values. The bytes are not kept.
-    pub fn load(bytes: &[u8], mut storage: S) -> Result<Self>
+    pub fn load(bytes: &[u8], storage: S) -> Result<Self>
+    where
+        S: AsMut<[f32]>,
+    {
+        Self::load_as(bytes, storage, Isa::best().keeps_16bit_weights())
+    }
+
+    /// [`Model::load`] with the weight layout chosen (`keep16`: see [`Arch::from_file`]).
+    fn load_as(bytes: &[u8], mut storage: S, keep16: bool) -> Result<Self>
     where
         S: AsMut<[f32]>,
     {
         let st = SafeTensors::parse(bytes)?;
-        let arch = Arch::from_file(&st)?;
+        let arch = Arch::from_file(&st, keep16)?;
         let store = storage.as_mut();
         if store.len() < arch.storage_len {
             return Err(Error::BufferTooSmall {
@@ -155,7 +170,17 @@ impl<S: AsRef<[f32]>> Model<S> {
                 let n = l
                     .wfmt
                     .slots(packed::packed_len(l.cout, pc, l.packed_taps()));
-                let get = |o: usize, i: usize, j: usize| src[l.w + (o * l.cin + i) * l.k + j];
+                let groups =
+                    l.up.map(|(t, _)| packed::premerged(&t, l.k, l.packed_taps()));
+                let get = |o: usize, i: usize, j: usize| {
+                    let w = &src[l.w + (o * l.cin + i) * l.k..][..l.k];
+                    match (j.checked_sub(l.k), &groups) {
+                        (None, _) => w[j],
+                        // A merged tap, summed in the order the kernels sum it in registers.
+                        (Some(m), Some(g)) => packed::group_sum(&g[m], |q| w[q]),
+                        (Some(_), None) => unreachable!("only upsampling layers add taps"),
+                    }
+                };
                 packed::pack(l.cout, pc, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
                 let nb = l.cout.div_ceil(packed::NB) * packed::NB;
                 packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
@@ -202,6 +227,12 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// The kernels this model runs ([`Isa::best`] at load).
     pub fn isa(&self) -> Isa {
         self.isa
+    }
+
+    /// How the kernels' weights are stored: the file's 16-bit format, or `f32` (an F32
+    /// file, or 16-bit weights widened at load: [`Isa::keeps_16bit_weights`]).
+    pub fn kernel_weights(&self) -> packed::WFormat {
+        self.arch.motion.layers()[0].wfmt
     }
 
     /// Runs on `isa` instead (for tests and benchmarks); an [`Isa`] is always one this
@@ -671,6 +702,48 @@ mod tests {
             "/fixtures/official_f16.safetensors"
         );
         Model::from_safetensors(&std::fs::read(path).unwrap()).unwrap()
+    }
+
+    /// 16-bit weights kept as the file stores them or widened to `f32` at load (the layout
+    /// [`Isa::keeps_16bit_weights`] picks per CPU): the same values, so on every ISA the
+    /// retarget is the same bit for bit, and only the widened layout is larger.
+    #[test]
+    fn widened_16bit_weights_give_the_same_bits() {
+        for name in ["official_f16", "small_bf16"] {
+            let path = std::format!("{}/fixtures/{name}.safetensors", env!("CARGO_MANIFEST_DIR"));
+            let bytes = std::fs::read(path).unwrap();
+            let (kept, wide) = (
+                layout_len(&bytes, true).unwrap(),
+                layout_len(&bytes, false).unwrap(),
+            );
+            assert!(
+                wide > kept,
+                "{name}: widened storage {wide} not above {kept}"
+            );
+            let (ts, tt) = (72, 40);
+            let x = |t: usize, seed: usize| -> std::vec::Vec<f32> {
+                (0..LEARN_2D * t)
+                    .map(|e| ((e * 37 + seed) % 211) as f32 / 70.0 - 1.5)
+                    .collect()
+            };
+            let (src, tgt) = (x(ts, 3), x(tt, 11));
+            for isa in Isa::available() {
+                let mut outs = std::vec::Vec::new();
+                for keep16 in [true, false] {
+                    let n = layout_len(&bytes, keep16).unwrap();
+                    let m = Model::load_as(&bytes, vec![0f32; n], keep16)
+                        .unwrap()
+                        .with_isa(isa);
+                    let mut ws = vec![0f32; m.retarget_workspace_len(ts, tt).unwrap()];
+                    let mut out = vec![f32::NAN; LEARN_2D * ts];
+                    m.retarget(&src, &tgt, 1, ts, tt, &mut out, &mut ws)
+                        .unwrap();
+                    assert!(out.iter().all(|v| v.is_finite()));
+                    outs.push(out);
+                }
+                assert!(outs[0] == outs[1], "{name} on {isa:?}: the layouts differ");
+            }
+        }
     }
 
     /// Decoder layer 0 (compact input: the body and view channels folded into the bias) on

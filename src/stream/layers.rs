@@ -44,6 +44,8 @@ struct Geo {
     /// Upsampling layers: the merged tap plan, and each phase's tap groups (made at load).
     taps: Option<UpTaps>,
     merged: Option<[[[u8; 4]; MAX_TAPS]; 2]>,
+    /// Taps per pair in the packed weights (`k`, or more with pre-summed merged taps).
+    taps_total: usize,
     /// The decoder's first layer: its bias is the stream's folded one.
     folded: bool,
 }
@@ -64,6 +66,7 @@ impl Geo {
         folded: false,
         taps: None,
         merged: None,
+        taps_total: 0,
     };
 
     /// Padded-input indices (upsampled domain for `up`) of output `o`'s first and last taps.
@@ -253,7 +256,10 @@ impl Layout {
                     relu: !(up && i == last),
                     folded: l.wsum.is_some(),
                     taps: l.up.map(|(t, _)| t),
-                    merged: l.up.map(|(t, _)| packed::merged_groups(&t, l.k)),
+                    merged: l.up.map(|(t, _)| {
+                        [0, 1].map(|ph| packed::phase_taps(&t, l.k, l.packed_taps(), ph))
+                    }),
+                    taps_total: l.packed_taps(),
                 };
                 nl += 1;
             }
@@ -628,7 +634,7 @@ impl Layout {
         }
         let fmt = g.wfmt;
         let nbias = g.cout.div_ceil(NB) * NB;
-        let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.k));
+        let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.taps_total));
         let (head, tail) = r.state.split_at_mut(yoff);
         let x = &head[off..][..g.cin * cap];
         let bias = if g.folded {
@@ -658,7 +664,7 @@ impl Layout {
                 g.cin,
                 w,
                 fmt,
-                g.k,
+                g.taps_total,
                 bias,
                 slope,
                 taps,

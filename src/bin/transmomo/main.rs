@@ -732,6 +732,11 @@ fn info(a: Args) -> Result<(), Fail> {
         arch.storage_len,
         arch.storage_len as f64 * 4.0 / 1048576.0
     );
+    println!(
+        "  kernels: {}, weights as {:?}",
+        m.isa(),
+        m.kernel_weights()
+    );
     // What the file says about itself (the demo model records its training and scores).
     if let Ok(st) = transmomo::loader::SafeTensors::parse(&bytes) {
         for key in [
