@@ -488,6 +488,29 @@ pub fn phase_taps(taps: &UpTaps, k: usize, taps_total: usize, phase: usize) -> [
     }
 }
 
+/// The input sample each merged tap of an upsampled output of `phase` reads, given the
+/// sample `col(kk)` its kernel tap `kk` reads (after reflection): `Some` when the kernel taps
+/// of every merged tap read one sample, so the merged taps compute the output exactly (all
+/// outputs away from the ends, and the border ones whose reflection keeps pairs together).
+/// The batch drivers and the live stream both pick rows with it, so they sum alike.
+pub fn merged_columns(
+    taps: &UpTaps,
+    k: usize,
+    phase: usize,
+    col: impl Fn(usize) -> usize,
+) -> Option<[usize; MAX_TAPS]> {
+    let mut at = [usize::MAX; MAX_TAPS];
+    for kk in 0..k {
+        let (j, c) = (taps.slot[phase][kk] as usize, col(kk));
+        if at[j] == usize::MAX {
+            at[j] = c;
+        } else if at[j] != c {
+            return None;
+        }
+    }
+    Some(at)
+}
+
 /// One output of [`conv_rows`]: its column in the output and the input column each tap
 /// reads.
 #[derive(Clone, Copy, Debug)]
@@ -587,11 +610,15 @@ pub fn conv1d_up2(
     debug_assert!(blocks.end <= s.cout.div_ceil(NB));
     let row0 = blocks.start * NB;
     let total = items.n * len;
-    // Output `2m + phase` is interior when its window lies inside the upsampled signal.
-    let interior = |phase: usize, m: usize| {
-        let lo = (2 * m + phase) as isize - pad;
-        lo >= 0 && lo + k as isize - 1 < ulen as isize
+    // The samples output `2m + phase`'s merged taps read, when they compute it exactly:
+    // every output whose window lies inside the upsampled signal, and the border ones whose
+    // reflection keeps each merged pair on one sample.
+    let merged_at = |phase: usize, m: usize| {
+        merged_columns(taps, k, phase, |kk| {
+            reflect((2 * m + phase + kk) as isize - pad, ulen) / 2
+        })
     };
+    let interior = |phase: usize, m: usize| merged_at(phase, m).is_some();
     let tile = |taps: [[u8; 4]; MAX_TAPS], ntaps, idx, nr| Tile {
         taps,
         ntaps,
@@ -620,9 +647,11 @@ pub fn conv1d_up2(
                 for (r, row) in idx.iter_mut().enumerate().take(nr) {
                     let (item, m) = ((q + r) / len, (q + r) % len);
                     cols[r] = item * items.y_stride + 2 * m + phase;
-                    for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
-                        *v = (item * items.x_stride + (m as isize + taps.off[phase][j]) as usize)
-                            as u32;
+                    let Some(at) = merged_at(phase, m) else {
+                        unreachable!("a run holds merged rows only")
+                    };
+                    for (v, &xi) in row.iter_mut().zip(&at).take(taps.n[phase]) {
+                        *v = (item * items.x_stride + xi) as u32;
                     }
                 }
                 let t = tile(merged[phase], taps.n[phase], idx, nr);
@@ -696,6 +725,24 @@ mod tests {
                 (x - y).abs() <= 1e-4 * (1.0 + y.abs()),
                 "{what}: at {i}: {x} vs {y}"
             );
+        }
+    }
+
+    /// The official decoder's kernel (7 taps, padding 3): reflection splits a merged pair
+    /// only for the two outputs at each end, so only those read single taps.
+    #[test]
+    fn merged_taps_are_exact_for_all_but_two_outputs_at_each_end() {
+        let (k, pad) = (7, 3);
+        let taps = UpTaps::new(k, pad).unwrap();
+        for len in [4usize, 8, 33] {
+            let ulen = 2 * len;
+            let exact: std::vec::Vec<usize> = (0..ulen)
+                .filter(|&o| {
+                    let col = |kk: usize| reflect((o + kk) as isize - pad as isize, ulen) / 2;
+                    merged_columns(&taps, k, o % 2, col).is_some()
+                })
+                .collect();
+            assert_eq!(exact, (2..ulen - 2).collect::<std::vec::Vec<_>>(), "len {len}");
         }
     }
 

@@ -600,24 +600,26 @@ impl Layout {
             idx: [0; MAX_TAPS],
         }; CHUNK]; 3];
         let mut count = [0usize; 3];
-        let ulen = 2 * n as isize;
         for o in outs {
-            let (lo, hi) = g.taps_of(o);
+            let (lo, _) = g.taps_of(o);
             let col = o % ycap;
-            let interior = g.up && lo >= 0 && hi < ulen;
-            let (kind, mut row) = (
-                0,
-                Row {
-                    col,
-                    idx: [0; MAX_TAPS],
-                },
-            );
-            let kind = if interior {
-                let t = g.taps.expect("upsampling layers have a tap plan");
-                let (phase, m) = (o % 2, o / 2);
+            let mut row = Row {
+                col,
+                idx: [0; MAX_TAPS],
+            };
+            // Rows the merged taps compute exactly, as the batch driver picks them
+            // (`packed::merged_columns`: interior, and borders whose pairs stay together).
+            let merged = g.taps.filter(|_| g.up).and_then(|t| {
+                let col = |kk: usize| {
+                    g.column(lo + kk as isize, n, fin)
+                        .expect("a ready output reads known columns")
+                };
+                packed::merged_columns(&t, g.k, o % 2, col).map(|at| (t, at))
+            });
+            let kind = if let Some((t, at)) = merged {
+                let phase = o % 2;
                 for j in 0..t.n[phase] {
-                    let c = (m as isize + t.off[phase][j]) as usize;
-                    row.idx[j] = (c % cap) as u32;
+                    row.idx[j] = (at[j] % cap) as u32;
                 }
                 1 + phase
             } else {
@@ -627,7 +629,7 @@ impl Layout {
                         .expect("a ready output reads known columns");
                     row.idx[kk] = (c % cap) as u32;
                 }
-                kind
+                0
             };
             rows[kind][count[kind]] = row;
             count[kind] += 1;
