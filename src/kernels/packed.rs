@@ -280,13 +280,15 @@ fn scatter(
         *v = time(r);
     }
     // Channel by channel (times may belong to different items: `time` adds their offsets).
-    // Most tiles are consecutive times of one item: one bounds check per channel then.
+    // Most tiles are evenly spaced times of one item (every time, or every other for an
+    // upsampling phase): one bounds check per channel then.
     let t0 = t[0];
-    if (1..nr).all(|r| t[r] == t0 + r) {
+    let step = if nr > 1 { t[1].wrapping_sub(t0) } else { 1 };
+    if (1..=2).contains(&step) && (1..nr).all(|r| t[r] == t0 + r * step) {
         for c in 0..nc {
-            let dst = &mut y[(ob * NB + c - row0) * ylen + t0..][..nr];
-            for (r, v) in dst.iter_mut().enumerate() {
-                *v = acc[r][c];
+            let dst = &mut y[(ob * NB + c - row0) * ylen + t0..][..(nr - 1) * step + 1];
+            for (r, v) in dst.chunks_mut(step).enumerate() {
+                v[0] = acc[r][c];
             }
         }
         return;
@@ -613,12 +615,16 @@ pub fn conv1d_up2(
     // The samples output `2m + phase`'s merged taps read, when they compute it exactly:
     // every output whose window lies inside the upsampled signal, and the border ones whose
     // reflection keeps each merged pair on one sample.
+    let inside = |phase: usize, m: usize| {
+        let lo = (2 * m + phase) as isize - pad;
+        lo >= 0 && lo + k as isize - 1 < ulen as isize
+    };
     let merged_at = |phase: usize, m: usize| {
         merged_columns(taps, k, phase, |kk| {
             reflect((2 * m + phase + kk) as isize - pad, ulen) / 2
         })
     };
-    let interior = |phase: usize, m: usize| merged_at(phase, m).is_some();
+    let interior = |phase: usize, m: usize| inside(phase, m) || merged_at(phase, m).is_some();
     let tile = |taps: [[u8; 4]; MAX_TAPS], ntaps, idx, nr| Tile {
         taps,
         ntaps,
@@ -647,11 +653,18 @@ pub fn conv1d_up2(
                 for (r, row) in idx.iter_mut().enumerate().take(nr) {
                     let (item, m) = ((q + r) / len, (q + r) % len);
                     cols[r] = item * items.y_stride + 2 * m + phase;
-                    let Some(at) = merged_at(phase, m) else {
-                        unreachable!("a run holds merged rows only")
-                    };
-                    for (v, &xi) in row.iter_mut().zip(&at).take(taps.n[phase]) {
-                        *v = (item * items.x_stride + xi) as u32;
+                    let xi = item * items.x_stride;
+                    if inside(phase, m) {
+                        for (j, v) in row.iter_mut().enumerate().take(taps.n[phase]) {
+                            *v = (xi as isize + m as isize + taps.off[phase][j]) as u32;
+                        }
+                    } else {
+                        let Some(at) = merged_at(phase, m) else {
+                            unreachable!("a run holds merged rows only")
+                        };
+                        for (v, &c) in row.iter_mut().zip(&at).take(taps.n[phase]) {
+                            *v = (xi + c) as u32;
+                        }
                     }
                 }
                 let t = tile(merged[phase], taps.n[phase], idx, nr);
@@ -742,7 +755,11 @@ mod tests {
                     merged_columns(&taps, k, o % 2, col).is_some()
                 })
                 .collect();
-            assert_eq!(exact, (2..ulen - 2).collect::<std::vec::Vec<_>>(), "len {len}");
+            assert_eq!(
+                exact,
+                (2..ulen - 2).collect::<std::vec::Vec<_>>(),
+                "len {len}"
+            );
         }
     }
 
