@@ -68,9 +68,17 @@ def clip_centre(clip, frames, t0=0.0):
     return c
 
 
-def eval_set():
-    clips = [dm.Clip(n) for n in dm.HELD_OUT_CLIPS]
-    fac, glob = skeletons("test")
+# `--train-check`: the same protocol on clips and skeletons the model trained on, to tell a
+# generalisation gap (held-out error well above this) from underfitting (both alike).
+TRAIN_CHECK_CLIPS = ["humanoid3d_walk", "humanoid3d_run", "humanoid3d_kick", "humanoid3d_dance_a",
+                     "walker/turn_left0"]
+
+
+def eval_set(names=None, split="test"):
+    names = names or dm.HELD_OUT_CLIPS
+    clips = [dm.Clip(n) for n in names]
+    fac, glob = skeletons(split)
+    fac, glob = fac[:4], glob[:4]
     rng = np.random.default_rng(SEEDS["cameras"])
     cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, math.radians(15))) for _ in clips]
     clean = np.zeros((len(clips), len(glob), dm.J, 2, T_EVAL), np.float32)
@@ -87,7 +95,7 @@ def eval_set():
     manifest = {
         "protocol": "source = clip A on skeleton P, target = clip B on skeleton Q (B's camera), "
                     "ground truth = clip A on skeleton Q (A's camera); all A != B, P != Q",
-        "clips": dm.HELD_OUT_CLIPS,
+        "clips": list(names),
         "skeletons": [{"limb_factors": dict(zip(dm.GROUPS, map(float, f))), "global": float(g)}
                       for f, g in zip(fac, glob)],
         "cameras": [{"yaw_deg": math.degrees(y), "pitch_deg": math.degrees(p)} for y, p in cams],
@@ -172,7 +180,13 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", default=os.path.join(root, "fixtures", "eval"))
     p.add_argument("--examples", default=os.path.join(root, "examples", "data"))
+    p.add_argument("--train-check", metavar="DIR", help="only write the protocol on training clips "
+                   "and training skeletons to DIR (a diagnostic: not an evaluation)")
     a = p.parse_args()
+    if a.train_check:
+        write_set(a.train_check, *eval_set(TRAIN_CHECK_CLIPS, "train"))
+        print(f"wrote {a.train_check}", file=sys.stderr)
+        return
     write_set(a.out, *eval_set())
     write_set(os.path.join(a.out, "cmu"), *eval_set_bvh())
     os.makedirs(a.examples, exist_ok=True)
