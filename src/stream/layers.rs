@@ -618,8 +618,8 @@ impl Layout {
             });
             let kind = if let Some((t, at)) = merged {
                 let phase = o % 2;
-                for j in 0..t.n[phase] {
-                    row.idx[j] = (at[j] % cap) as u32;
+                for (v, &c) in row.idx.iter_mut().zip(&at).take(t.n[phase]) {
+                    *v = (c % cap) as u32;
                 }
                 1 + phase
             } else {
