@@ -182,18 +182,15 @@ fn layers(c: &mut Criterion) {
         let x = &values(cin * len)[..];
         let taps = UpTaps::new(k, pad).unwrap();
         // As the model lays them out: an f32 upsampling layer stores its merged taps summed.
-        let total = if up && fmt == WFormat::F32 {
-            k + taps.n[0] + taps.n[1]
+        let total = if up {
+            packed::up_taps_total(&taps, k, fmt)
         } else {
             k
         };
         let groups = packed::premerged(&taps, k, total);
         let mut p = vec![0f32; fmt.slots(packed::packed_len(cout, cin, total))];
         let w = |o: usize, i: usize, j: usize| ((o * 31 + i * 7 + j) % 101) as f32 / 512.0 - 0.1;
-        let wt = |o: usize, i: usize, j: usize| match j.checked_sub(k) {
-            None => w(o, i, j),
-            Some(m) => packed::group_sum(&groups[m], |q| w(o, i, q)),
-        };
+        let wt = |o: usize, i: usize, j: usize| packed::packed_tap(&groups, k, j, |q| w(o, i, q));
         packed::pack(cout, cin, total, fmt, wt, &mut p);
         let bias = vec![0.01f32; cout.div_ceil(NB) * NB];
         let mut y = vec![0f32; cout * len_out];

@@ -456,6 +456,30 @@ pub fn merged_groups(taps: &UpTaps, k: usize) -> [[[u8; 4]; MAX_TAPS]; 2] {
     merged
 }
 
+/// Taps per pair a packed upsampling layer stores in `fmt`: the `k` kernel taps, then, for
+/// `f32`, each phase's merged taps already summed ([`premerged`]; a 16-bit layout sums them
+/// in registers, as their sums would not be exact in 16 bits).
+pub fn up_taps_total(taps: &UpTaps, k: usize, fmt: WFormat) -> usize {
+    match fmt {
+        WFormat::F32 => k + taps.n[0] + taps.n[1],
+        _ => k,
+    }
+}
+
+/// Packed tap `j` of one `(out, in)` pair from its kernel weights `w(kk)`: a kernel tap, or
+/// (from `k` on) a merged tap of `groups` ([`premerged`]) summed as the kernels sum it.
+pub fn packed_tap(
+    groups: &[[u8; 4]; MAX_TAPS],
+    k: usize,
+    j: usize,
+    w: impl Fn(usize) -> f32,
+) -> f32 {
+    match j.checked_sub(k) {
+        None => w(j),
+        Some(m) => group_sum(&groups[m], w),
+    }
+}
+
 /// The kernel-tap groups of the merged taps a packed upsampling layer stores after its `k`
 /// kernel taps, phase 0's then phase 1's: none when `taps_total == k` (the merged taps are
 /// then summed in registers from the kernel taps, as a 16-bit layout must).
@@ -906,16 +930,15 @@ mod tests {
                         // The kernel taps alone (merged taps summed in registers), and for
                         // f32 also with the merged taps stored summed after them.
                         let totals = if fmt == WFormat::F32 {
-                            std::vec![k, k + taps.n[0] + taps.n[1]]
+                            std::vec![k, up_taps_total(&taps, k, fmt)]
                         } else {
                             std::vec![k]
                         };
                         for total in totals {
                             let groups = premerged(&taps, k, total);
                             let mut pp = std::vec![0f32; fmt.slots(packed_len(cout, cin, total))];
-                            let wt = |o: usize, i: usize, j: usize| match j.checked_sub(k) {
-                                None => w[(o * cin + i) * k + j],
-                                Some(m) => group_sum(&groups[m], |q| w[(o * cin + i) * k + q]),
+                            let wt = |o: usize, i: usize, j: usize| {
+                                packed_tap(&groups, k, j, |q| w[(o * cin + i) * k + q])
                             };
                             pack(cout, cin, total, fmt, wt, &mut pp);
                             let mut want = std::vec![0f32; cout * 2 * len];

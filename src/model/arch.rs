@@ -36,14 +36,12 @@ pub struct Layer {
 }
 
 impl Layer {
-    /// Taps per (out, in) pair in the packed layout: the `k` kernel taps, then, for an
-    /// upsampling layer stored as `f32`, each phase's merged taps already summed
-    /// ([`packed::premerged`]: a 16-bit layout sums them in registers, as their sums would
-    /// not be exact in 16 bits).
+    /// Taps per (out, in) pair in the packed layout: the `k` kernel taps, and for an `f32`
+    /// upsampling layer its merged taps summed ([`packed::up_taps_total`]).
     pub(crate) fn packed_taps(&self) -> usize {
         match self.up {
-            Some((t, _)) if self.wfmt == packed::WFormat::F32 => self.k + t.n[0] + t.n[1],
-            _ => self.k,
+            Some((t, _)) => packed::up_taps_total(&t, self.k, self.wfmt),
+            None => self.k,
         }
     }
 

@@ -171,15 +171,12 @@ impl<S: AsRef<[f32]>> Model<S> {
                     .wfmt
                     .slots(packed::packed_len(l.cout, pc, l.packed_taps()));
                 let groups =
-                    l.up.map(|(t, _)| packed::premerged(&t, l.k, l.packed_taps()));
+                    l.up.map_or([[packed::NO_TAP; 4]; packed::MAX_TAPS], |(t, _)| {
+                        packed::premerged(&t, l.k, l.packed_taps())
+                    });
                 let get = |o: usize, i: usize, j: usize| {
                     let w = &src[l.w + (o * l.cin + i) * l.k..][..l.k];
-                    match (j.checked_sub(l.k), &groups) {
-                        (None, _) => w[j],
-                        // A merged tap, summed in the order the kernels sum it in registers.
-                        (Some(m), Some(g)) => packed::group_sum(&g[m], |q| w[q]),
-                        (Some(_), None) => unreachable!("only upsampling layers add taps"),
-                    }
+                    packed::packed_tap(&groups, l.k, j, |q| w[q])
                 };
                 packed::pack(l.cout, pc, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
                 let nb = l.cout.div_ceil(packed::NB) * packed::NB;
