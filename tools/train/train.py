@@ -62,6 +62,12 @@ MARGIN = 0.2
 # whose arms come from another window (`swap_arms`); mirrored clips are added to the pool.
 REVERSE = 0.3
 ARMS_SHARE = 0.4
+# Further motion augmentation, off unless asked for (`--legs`, `--bend`; legs 1-8 ran
+# without): share of windows whose legs come from another window (`swap_legs`), share whose
+# limbs are bent by smooth random rotations (`bend_limbs`), and the largest such angle.
+LEGS_SHARE = 0.0
+BEND_SHARE = 0.0
+BEND_DEG = 20.0
 
 
 # ------------------------------------------------------------------------------ data
@@ -130,24 +136,36 @@ class Pool:
         w = np.minimum(self.frames, 4 * frames).astype(float)
         self.p = w / w.sum()
 
-    def window(self, rng):
+    def window(self, rng, plain=False):
         """A random clip and a window of T frames of it at a random playback speed (frame
-        rate augmentation: 0.7x to 1.5x): (clip, start, speed, reversed, arms). With the
-        motion augmentation on, REVERSE of the windows play backwards and ARMS_SHARE take
-        their arms from another window (`swap_arms`); `arms` is that window or None."""
+        rate augmentation: 0.7x to 1.5x): (clip, start, speed, reversed, arms, legs, bend).
+        With the motion augmentation on, REVERSE of the windows play backwards, ARMS_SHARE
+        take their arms from another window (`swap_arms`), LEGS_SHARE their legs
+        (`swap_legs`); `arms` and `legs` are those windows or None. BEND_SHARE are bent
+        (`bend_limbs`): `bend` is the bends' parameters or None. A window's draws are all
+        in the tuple, so every skeleton reading it performs the same motion."""
         c = rng.choice(len(self.x), p=self.p)
         speed = math.exp(rng.uniform(math.log(SPEED[0]), math.log(SPEED[1])))
         speed = min(speed, (self.frames[c] - 1) / (T - 1))
         span = speed * (T - 1)
         rev = bool(self.aug and rng.random() < REVERSE)
-        arms = self.window(rng)[:4] + (None,) if self.aug and rng.random() < ARMS_SHARE else None
-        return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms
+        donor = lambda share: self.window(rng, plain=True) if self.aug and rng.random() < share else None  # noqa: E731
+        if plain:
+            arms = legs = bend = None
+        else:
+            arms, legs = donor(ARMS_SHARE), donor(LEGS_SHARE)
+            bend = bend_params(rng) if self.aug and rng.random() < BEND_SHARE else None
+        return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms, legs, bend
 
     def read(self, c, s, w):
         """Skeleton s of clip c over window w (from `window`), linearly resampled."""
         x = self._read(w[0], s, w)
         if w[4] is not None:
             x = swap_arms(x, self._read(w[4][0], s, w[4]))
+        if w[5] is not None:
+            x = swap_legs(x, self._read(w[5][0], s, w[5]))
+        if w[6] is not None:
+            x = bend_limbs(x, w[6])
         return x
 
     def _read(self, c, s, w):
@@ -248,6 +266,70 @@ def swap_arms(x, donor):
             d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
             length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
             out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
+    return out
+
+
+def pelvis_frame(x):
+    """`torso_frame` of the hips: across (right to left hip), up (mid-hip to neck, made
+    orthogonal), forward."""
+    a = x[:, 12] - x[:, 9]
+    a /= np.linalg.norm(a, axis=-1, keepdims=True) + 1e-9
+    u = x[:, 1] - x[:, 8]
+    u = u - (u * a).sum(-1, keepdims=True) * a
+    u /= np.linalg.norm(u, axis=-1, keepdims=True) + 1e-9
+    return np.stack([a, u, np.cross(a, u)], -1)
+
+
+def swap_legs(x, donor):
+    """`swap_arms` for the legs, in the pelvis frame: x's hips and trunk with the donor's
+    thighs and shins at x's bone lengths (the feet may leave the ground: the 2D inputs only
+    see a body, not a floor)."""
+    ra, rd = pelvis_frame(x), pelvis_frame(donor)
+    out = x.copy()
+    for chain in ((9, 10, 11), (12, 13, 14)):
+        for p, j in zip(chain[:-1], chain[1:]):
+            d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
+            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
+            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
+            out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
+    return out
+
+
+# Bones bent by `bend_limbs`: (joint, child, the joints that turn with the child).
+BENDS = [(1, 0, [0]), (2, 3, [3, 4]), (3, 4, [4]), (5, 6, [6, 7]), (6, 7, [7]),
+         (9, 10, [10, 11]), (10, 11, [11]), (12, 13, [13, 14]), (13, 14, [14])]
+
+
+def bend_params(rng):
+    """Per bone of BENDS: a random unit axis, an angle offset and a slow sine (amplitude,
+    period 1-4 s at 30 fps, phase), angles within BEND_DEG."""
+    n = len(BENDS)
+    axis = rng.normal(size=(n, 3))
+    axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
+    lim = math.radians(BEND_DEG)
+    off = rng.uniform(-0.6, 0.6, n) * lim
+    amp = rng.uniform(0, 0.4, n) * lim
+    period = rng.uniform(30, 120, n)
+    phase = rng.uniform(0, 2 * math.pi, n)
+    return axis, off, amp, period, phase
+
+
+def bend_limbs(x, params):
+    """x (T, 15, 3) with each bone of BENDS turned about its joint by a smooth random
+    rotation (Rodrigues; world axis), its descendants with it, lengths kept: poses no clip
+    holds, every one a body's."""
+    axis, off, amp, period, phase = params
+    t = np.arange(x.shape[0])[:, None]
+    ang = off + amp * np.sin(2 * math.pi * t / period + phase)  # (T, bones)
+    c, s_ = np.cos(ang)[..., None, None], np.sin(ang)[..., None, None]
+    cross = np.zeros((len(BENDS), 3, 3))
+    cross[:, 0, 1], cross[:, 0, 2], cross[:, 1, 2] = -axis[:, 2], axis[:, 1], -axis[:, 0]
+    cross -= cross.transpose(0, 2, 1)
+    rot = c * np.eye(3) + s_ * cross + (1 - c) * np.einsum("bi,bj->bij", axis, axis)  # (T, bones, 3, 3)
+    out = x.copy()
+    for b, (p, _, moved) in enumerate(BENDS):
+        v = out[:, moved] - out[:, p:p + 1]
+        out[:, moved] = out[:, p:p + 1] + np.einsum("tij,tmj->tmi", rot[:, b], v)
     return out
 
 
@@ -441,6 +523,7 @@ def export(net, mean2, std2, out, meta, dtype="f16"):
 
 
 def main():
+    global LEGS_SHARE, BEND_SHARE, BEND_DEG
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--minutes", type=float, default=55.0)
     p.add_argument("--max-steps", type=int, default=200000)
@@ -472,8 +555,14 @@ def main():
     p.add_argument("--no-mocap", action="store_true", help="DeepMimic clips only (no BVH takes)")
     p.add_argument("--no-aug", action="store_true", help="no motion augmentation (mirrored clips, "
                    "reversed windows, arms from another window)")
+    p.add_argument("--legs", type=float, default=LEGS_SHARE, help="share of windows whose legs come from "
+                   "another window")
+    p.add_argument("--bend", type=float, default=BEND_SHARE, help="share of windows whose limbs are bent by "
+                   f"smooth random rotations (up to --bend-deg, default {BEND_DEG})")
+    p.add_argument("--bend-deg", type=float, default=BEND_DEG)
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
+    LEGS_SHARE, BEND_SHARE, BEND_DEG = a.legs, a.bend, a.bend_deg
     W["pair"] = PAIR_W
     for kv in filter(None, a.w.split(",")):
         k, v = kv.split("=")
@@ -608,6 +697,8 @@ def main():
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
     }
     meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": str(dev),
+                 "motion_aug": f"mirror, reverse {REVERSE}, arms {ARMS_SHARE}, legs {LEGS_SHARE}, "
+                               f"bend {BEND_SHARE} (up to {BEND_DEG} deg)" if not a.no_aug else "off",
                  "heldout_pytorch": json.dumps(final)})
     save()
     export(net, mean2, std2, a.out, meta)
