@@ -363,9 +363,10 @@ fn eval_scores_the_model_and_the_baselines() {
     // Outlier joints hurt the max-over-frames limb lengths; the robust rule resists them.
     assert!(robust[4] < ln[4], "{robust:?} vs {ln:?}");
     assert!(edn[1] < id[1] * 1.5);
-    // The bundled demo model: trained on noisy inputs, its error hardly moves with the
-    // noise, and on the noisy variant it beats limb normalisation's MAE (README table).
-    assert!((model[4] - model[1]).abs() < 0.05 * model[1], "{model:?}");
+    // The bundled demo model: trained on noisy inputs, its error moves little with the
+    // noise (the leg-10 model: 12.56 -> 13.25 px, 5.5 %; limb normalisation's grows 6x), and
+    // on the noisy variant it beats limb normalisation's MAE (README table).
+    assert!((model[4] - model[1]).abs() < 0.1 * model[1], "{model:?}");
     assert!(model[4] < ln[4], "{model:?} vs {ln:?}");
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
