@@ -242,57 +242,42 @@ def mirror(x):
     return m
 
 
-def torso_frame(x):
-    """(T, 3, 3) rotations whose columns are the torso's across (right to left shoulder), up
-    (mid-hip to neck, made orthogonal) and forward axes."""
-    a = x[:, 5] - x[:, 2]
+def body_frame(x, right, left):
+    """(T, 3, 3) rotations whose columns are the body's across (joint `right` to joint
+    `left`), up (mid-hip to neck, made orthogonal) and forward axes."""
+    a = x[:, left] - x[:, right]
     a /= np.linalg.norm(a, axis=-1, keepdims=True) + 1e-9
     u = x[:, 1] - x[:, 8]
     u = u - (u * a).sum(-1, keepdims=True) * a
     u /= np.linalg.norm(u, axis=-1, keepdims=True) + 1e-9
     return np.stack([a, u, np.cross(a, u)], -1)
+
+
+def swap_limbs(x, donor, chains, right, left):
+    """x (T, 15, 3) with the limbs `chains` of `donor` (another motion): each bone takes the
+    donor's direction in the donor's body frame (`body_frame(., right, left)`), turned into
+    x's, at x's own bone length, so the body stays x's and the limbs move with it. A
+    combination of two real motions that no clip holds."""
+    ra, rd = body_frame(x, right, left), body_frame(donor, right, left)
+    out = x.copy()
+    for chain in chains:
+        for p, j in zip(chain[:-1], chain[1:]):
+            d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
+            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
+            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
+            out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
+    return out
 
 
 def swap_arms(x, donor):
-    """x (T, 15, 3) with the arms of `donor` (another motion): each upper arm and forearm
-    takes the donor's direction in the donor's torso frame, turned into x's torso frame, at
-    x's own bone length, so the body stays x's and the arms move with x's torso. A
-    combination of two real motions that no clip holds."""
-    ra, rd = torso_frame(x), torso_frame(donor)
-    out = x.copy()
-    for chain in ((2, 3, 4), (5, 6, 7)):
-        for p, j in zip(chain[:-1], chain[1:]):
-            d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
-            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
-            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
-            out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
-    return out
-
-
-def pelvis_frame(x):
-    """`torso_frame` of the hips: across (right to left hip), up (mid-hip to neck, made
-    orthogonal), forward."""
-    a = x[:, 12] - x[:, 9]
-    a /= np.linalg.norm(a, axis=-1, keepdims=True) + 1e-9
-    u = x[:, 1] - x[:, 8]
-    u = u - (u * a).sum(-1, keepdims=True) * a
-    u /= np.linalg.norm(u, axis=-1, keepdims=True) + 1e-9
-    return np.stack([a, u, np.cross(a, u)], -1)
+    """The donor's upper arms and forearms, in the torso's frame (across the shoulders)."""
+    return swap_limbs(x, donor, ((2, 3, 4), (5, 6, 7)), 2, 5)
 
 
 def swap_legs(x, donor):
-    """`swap_arms` for the legs, in the pelvis frame: x's hips and trunk with the donor's
-    thighs and shins at x's bone lengths (the feet may leave the ground: the 2D inputs only
-    see a body, not a floor)."""
-    ra, rd = pelvis_frame(x), pelvis_frame(donor)
-    out = x.copy()
-    for chain in ((9, 10, 11), (12, 13, 14)):
-        for p, j in zip(chain[:-1], chain[1:]):
-            d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
-            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
-            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
-            out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
-    return out
+    """The donor's thighs and shins, in the pelvis's frame (across the hips; the feet may
+    leave the ground: the 2D inputs only see a body, not a floor)."""
+    return swap_limbs(x, donor, ((9, 10, 11), (12, 13, 14)), 9, 12)
 
 
 # Bones bent by `bend_limbs`: (joint, child, the joints that turn with the child).
