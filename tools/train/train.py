@@ -16,6 +16,8 @@ adversarial (a temporal conv discriminator on real vs rotated projections), trip
 margin 0.2) on body and view codes, and the motion/body/view invariance terms, weighted
 rec 10, crs 4, adv 2, trip 10, inv 2. Detector-like noise (jitter, outlier joints) is added
 to the encoder inputs only; reconstruction targets stay clean (a denoising autoencoder).
+Motion augmentation makes motions no clip holds: mirrored clips, reversed windows, arms (and
+with --legs, legs) from another window, and with --bend smooth random limb bends.
 Adam (betas 0.5, 0.999), batch 64 (the paper's); the paper's lr 2e-4 over 200k steps is
 too slow for an hour, so lr 1e-3 (discriminator 1e-4) with a 200-step warm-up and a cosine
 decay over the time budget, for as many steps as fit in --minutes (7,314 in 55 minutes on
@@ -539,7 +541,7 @@ def main():
     p.add_argument("--noise", type=float, default=0.8, help="share of encoder inputs corrupted")
     p.add_argument("--no-mocap", action="store_true", help="DeepMimic clips only (no BVH takes)")
     p.add_argument("--no-aug", action="store_true", help="no motion augmentation (mirrored clips, "
-                   "reversed windows, arms from another window)")
+                   "reversed windows, arms and legs from another window, limb bends)")
     p.add_argument("--legs", type=float, default=LEGS_SHARE, help="share of windows whose legs come from "
                    "another window")
     p.add_argument("--bend", type=float, default=BEND_SHARE, help="share of windows whose limbs are bent by "
