@@ -288,13 +288,15 @@ fn scatter(
         for c in 0..nc {
             let dst = &mut y[(ob * NB + c - row0) * ylen + t0..][..(nr - 1) * step + 1];
             if step == 1 {
-                // The channel's column of the tile gathered whole (fixed size, no checks),
-                // then one copy: measured 40 % less driver time than element by element.
-                let col: [f32; MAX_R] = core::array::from_fn(|r| acc[r][c]);
-                dst.copy_from_slice(&col[..nr]);
+                // Straight from the accumulators: a column gathered on the stack first and
+                // copied stalled on store forwarding, and a `memcpy` per channel was 3.5 %
+                // of a retarget.
+                for (v, row) in dst.iter_mut().zip(acc) {
+                    *v = row[c];
+                }
             } else {
-                for (r, v) in dst.chunks_mut(step).enumerate() {
-                    v[0] = acc[r][c];
+                for (v, row) in dst.iter_mut().step_by(2).zip(acc) {
+                    *v = row[c];
                 }
             }
         }
@@ -312,7 +314,7 @@ fn scatter(
 #[allow(clippy::too_many_arguments)]
 fn tiles_over_blocks<'a>(
     isa: Isa,
-    mut tile: Tile<'a>,
+    tile: &mut Tile<'a>,
     packed: &'a [f32],
     bias: &'a [f32],
     ob0: usize,
@@ -334,7 +336,7 @@ fn tiles_over_blocks<'a>(
         tile.w = &packed[tile.fmt.slots(ob * bstride)..][..tile.fmt.slots(nblk * bstride)];
         tile.bias = &bias[ob * NB..][..nblk * NB];
         tile.nblk = nblk;
-        run_tile(isa, &tile, acc);
+        run_tile(isa, tile, acc);
         for (b, block) in acc.iter().enumerate().take(nblk) {
             scatter(block, tile.nr, ob + b, cout, ylen, time, row0, y);
         }
@@ -416,14 +418,16 @@ pub fn conv1d(
     let row0 = blocks.start * NB;
     let total = items.n * lo;
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    // One tile for the call, its index table rewritten in place for each run of rows (the
+    // table is 1.8 KB: building a fresh one per tile measured 3 % of a retarget in copies).
+    let mut tile = Tile::new(x, s.len, s.cin, packed, fmt, k);
     for g in blocks.clone().step_by(GROUP) {
         let count = GROUP.min(blocks.end - g);
         let mut q = 0;
         while q < total {
             let nr = balanced(total - q, maxr);
-            let mut idx = [[0u32; MAX_TAPS]; MAX_R];
             let mut cols = [0usize; MAX_R];
-            for (r, row) in idx.iter_mut().enumerate().take(nr) {
+            for (r, row) in tile.idx.iter_mut().enumerate().take(nr) {
                 let (item, t) = ((q + r) / lo, (q + r) % lo);
                 cols[r] = item * items.y_stride + t;
                 for (kk, v) in row.iter_mut().enumerate().take(k) {
@@ -431,14 +435,10 @@ pub fn conv1d(
                     *v = (item * items.x_stride + j) as u32;
                 }
             }
-            let tile = Tile {
-                idx,
-                nr,
-                ..Tile::new(x, s.len, s.cin, packed, fmt, k)
-            };
+            tile.nr = nr;
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
-                isa, tile, packed, bias, g, count, s.cout, lo, slope, time, row0, y, &mut acc,
+                isa, &mut tile, packed, bias, g, count, s.cout, lo, slope, time, row0, y, &mut acc,
             );
             q += nr;
         }
@@ -584,27 +584,25 @@ pub fn conv_rows(
     }
     let (maxr, nb) = (isa.max_rows(), cout.div_ceil(NB));
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
+    let mut tile = Tile {
+        taps: *taps,
+        ntaps,
+        ..Tile::new(x, xlen, cin, packed, fmt, taps_total)
+    };
     for g in (0..nb).step_by(GROUP) {
         let count = GROUP.min(nb - g);
         let mut q = 0;
         while q < rows.len() {
             let nr = balanced(rows.len() - q, maxr);
-            let mut idx = [[0u32; MAX_TAPS]; MAX_R];
             let mut cols = [0usize; MAX_R];
             for r in 0..nr {
-                idx[r] = rows[q + r].idx;
+                tile.idx[r][..ntaps].copy_from_slice(&rows[q + r].idx[..ntaps]);
                 cols[r] = rows[q + r].col;
             }
-            let tile = Tile {
-                taps: *taps,
-                ntaps,
-                idx,
-                nr,
-                ..Tile::new(x, xlen, cin, packed, fmt, taps_total)
-            };
+            tile.nr = nr;
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
-                isa, tile, packed, bias, g, count, cout, ylen, slope, time, 0, y, &mut acc,
+                isa, &mut tile, packed, bias, g, count, cout, ylen, slope, time, 0, y, &mut acc,
             );
             q += nr;
         }
@@ -656,11 +654,11 @@ pub fn conv1d_up2(
         })
     };
     let interior = |phase: usize, m: usize| inside(phase, m) || merged_at(phase, m).is_some();
-    let tile = |taps: [[u8; 4]; MAX_TAPS], ntaps, idx, nr| Tile {
-        taps,
-        ntaps,
-        idx,
-        nr,
+    // One tile for the interior runs and one for the border outputs, their index tables
+    // rewritten in place (as in `conv1d`).
+    let mut tile = Tile::new(x, len, cin_used, packed, fmt, taps_total);
+    let mut border = Tile {
+        ntaps: k,
         ..Tile::new(x, len, cin_used, packed, fmt, taps_total)
     };
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
@@ -668,6 +666,8 @@ pub fn conv1d_up2(
         let count = GROUP.min(blocks.end - g);
         // Interior outputs: each phase's merged taps, rows of any item in one tile.
         for phase in 0..2usize {
+            tile.taps = merged[phase];
+            tile.ntaps = taps.n[phase];
             let mut q = 0;
             while q < total {
                 if !interior(phase, q % len) {
@@ -679,9 +679,8 @@ pub fn conv1d_up2(
                     run += 1;
                 }
                 let nr = balanced(run, maxr);
-                let mut idx = [[0u32; MAX_TAPS]; MAX_R];
                 let mut cols = [0usize; MAX_R];
-                for (r, row) in idx.iter_mut().enumerate().take(nr) {
+                for (r, row) in tile.idx.iter_mut().enumerate().take(nr) {
                     let (item, m) = ((q + r) / len, (q + r) % len);
                     cols[r] = item * items.y_stride + 2 * m + phase;
                     let xi = item * items.x_stride;
@@ -698,17 +697,17 @@ pub fn conv1d_up2(
                         }
                     }
                 }
-                let t = tile(merged[phase], taps.n[phase], idx, nr);
+                tile.nr = nr;
                 let time = move |r: usize| cols[r];
                 tiles_over_blocks(
-                    isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
+                    isa, &mut tile, packed, bias, g, count, s.cout, ulen, slope, time, row0, y,
+                    &mut acc,
                 );
                 q += nr;
             }
         }
         // Border outputs (a few at each end of each item, both phases) together, each
         // kernel tap reading its reflected sample: full tiles instead of one per output.
-        let mut idx = [[0u32; MAX_TAPS]; MAX_R];
         let mut cols = [0usize; MAX_R];
         let mut nr = 0;
         let near_ends = (0..len.min(k)).chain(k.max(len.saturating_sub(k))..len);
@@ -719,17 +718,28 @@ pub fn conv1d_up2(
                         continue;
                     }
                     cols[nr] = item * items.y_stride + 2 * m + phase;
-                    for (kk, v) in idx[nr].iter_mut().enumerate().take(k) {
+                    for (kk, v) in border.idx[nr].iter_mut().enumerate().take(k) {
                         let xi = reflect((2 * m + phase + kk) as isize - pad, ulen) / 2;
                         *v = (item * items.x_stride + xi) as u32;
                     }
                     nr += 1;
                     if nr == maxr {
-                        let t = tile(core::array::from_fn(single), k, idx, nr);
+                        border.nr = nr;
                         let c = cols;
                         let time = move |r: usize| c[r];
                         tiles_over_blocks(
-                            isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y,
+                            isa,
+                            &mut border,
+                            packed,
+                            bias,
+                            g,
+                            count,
+                            s.cout,
+                            ulen,
+                            slope,
+                            time,
+                            row0,
+                            y,
                             &mut acc,
                         );
                         nr = 0;
@@ -738,10 +748,22 @@ pub fn conv1d_up2(
             }
         }
         if nr > 0 {
-            let t = tile(core::array::from_fn(single), k, idx, nr);
+            border.nr = nr;
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
-                isa, t, packed, bias, g, count, s.cout, ulen, slope, time, row0, y, &mut acc,
+                isa,
+                &mut border,
+                packed,
+                bias,
+                g,
+                count,
+                s.cout,
+                ulen,
+                slope,
+                time,
+                row0,
+                y,
+                &mut acc,
             );
         }
     }
