@@ -145,7 +145,9 @@ pub(crate) fn elems(dims: &[usize]) -> Result<usize> {
 
 /// Fails with [`Error::NonFinite`] if any value is NaN or infinite.
 pub(crate) fn check_finite(values: &[f32], what: &'static str) -> Result<()> {
-    if values.iter().all(|v| v.is_finite()) {
+    // A branch-free fold over chunks (vectorised), stopping at the first chunk that fails.
+    let finite = |c: &[f32]| c.iter().fold(true, |ok, v| ok & v.is_finite());
+    if values.chunks(256).all(finite) {
         Ok(())
     } else {
         Err(Error::NonFinite(what))

@@ -129,8 +129,12 @@ pub fn interpolate_codes(a: &[f32], b: &[f32], alpha: f32, out: &mut [f32]) -> R
 /// repeating the edge frame, as `ReflectionPad1d` does, as often as needed.
 pub(crate) fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usize) {
     let period = 2 * (len - 1);
+    let head = len.min(len2);
     for (s, d) in src.chunks_exact(len).zip(dst.chunks_exact_mut(len2)) {
-        for (t, v) in d.iter_mut().enumerate() {
+        // The samples themselves, then (only past the end) their reflection: no division
+        // per sample in the common case of a clip already long enough.
+        d[..head].copy_from_slice(&s[..head]);
+        for (t, v) in d.iter_mut().enumerate().skip(head) {
             let m = if period == 0 { 0 } else { t % period };
             *v = s[if m < len { m } else { period - m }];
         }
