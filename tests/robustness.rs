@@ -426,15 +426,27 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 let mut ws = sentinel_ws(n);
                 m.retarget_batch_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads, 1)
                     .unwrap();
-                // Each thread's slice is exact; the last thread's ends the workspace when
-                // every thread has items.
-                if threads <= batch {
-                    check(
-                        &format!("batch threads {threads} batch {batch}"),
-                        n,
-                        high_water(&ws),
-                    );
+                // The workspace is one equal slice a thread, and each slice is exact: a
+                // thread that ran items reaches its slice's end. Threads take items from a
+                // queue as they come free, so on a busy machine one may run them all and
+                // leave the others' slices untouched: those must stay untouched.
+                assert_eq!(n % threads, 0, "{name}: {threads} equal slices");
+                let mut ran = 0;
+                for (i, slice) in ws.chunks(n / threads).enumerate() {
+                    let used = high_water(slice);
+                    if used > 0 {
+                        ran += 1;
+                        check(
+                            &format!("batch threads {threads} batch {batch}, thread {i}"),
+                            n / threads,
+                            used,
+                        );
+                    }
                 }
+                assert!(
+                    ran >= 1 && ran <= threads.min(batch),
+                    "{name}: {ran} threads ran"
+                );
             }
             for group in 1..=3 {
                 let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
