@@ -526,7 +526,9 @@ def main():
                    "is prepared on the CPU, the network runs there)")
     p.add_argument("--pool-cache", metavar="NPZ", help="load the training pool from NPZ if it exists, "
                    "else build it and save it there (for a machine without pybullet or the BVH files)")
-    p.add_argument("--seed", type=int, default=0)
+    # A resumed leg with the seed of the leg before it draws that leg's batches again: give
+    # each leg its own.
+    p.add_argument("--seed", type=int, default=0, help="seed of the batches (give each leg its own)")
     p.add_argument("--out", default=os.path.join(HERE, "..", "..", "models", "demo_f16.safetensors"))
     p.add_argument("--work", default=os.path.join(HERE, "..", "..", "target", "train"))
     p.add_argument("--log-every", type=int, default=50)
@@ -571,9 +573,10 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
     pool = Pool(mocap=not a.no_mocap, aug=not a.no_aug, cache=a.pool_cache)
-    mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
     exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
-    st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+    if not a.resume:  # a resumed run keeps the statistics it was trained with
+        mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
+        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
     dev = torch.device(a.device)
     net = Net(OFFICIAL).to(dev)
     disc = Discriminator().to(dev)
