@@ -29,6 +29,7 @@ names as the official checkpoint), with metadata saying what it was trained on a
 long.
 """
 import argparse
+import copy
 import json
 import math
 import os
@@ -549,6 +550,9 @@ def main():
     p.add_argument("--bend", type=float, default=BEND_SHARE, help="share of windows whose limbs are bent by "
                    f"smooth random rotations (up to --bend-deg, default {BEND_DEG})")
     p.add_argument("--bend-deg", type=float, default=BEND_DEG)
+    p.add_argument("--ema", type=float, default=0.0, help="also keep an exponential moving average of "
+                   "the weights with this decay (e.g. 0.999), scored beside them and exported to "
+                   "WORK/model_ema_f16.safetensors; 0: none")
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
     LEGS_SHARE, BEND_SHARE, BEND_DEG = a.legs, a.bend, a.bend_deg
@@ -610,6 +614,13 @@ def main():
         step, prior_s = ck["step"], ck.get("seconds", 0.0)
         print(f"resumed {a.resume} at step {step}", flush=True)
     st_dev = [t.to(dev) for t in st]
+    # The weights' moving average (a copy of the network), continued from a checkpoint's.
+    ema = None
+    if a.ema > 0:
+        ema = copy.deepcopy(net)
+        if a.resume and not a.resume.endswith(".safetensors") and "ema" in ck:
+            ema.load_state_dict(ck["ema"])
+        ema.requires_grad_(False)
     held = HeldOut(os.path.join(HERE, "..", ".."), dev)
     print(f"pool of {len(pool.x)} clips x {pool.S} skeletons, {int(pool.frames.sum())} frames each, ready in {time.time() - t_start:.1f}s; losses {W}", flush=True)
     log = open(os.path.join(a.work, "log.jsonl"), "a" if a.resume else "w")
@@ -620,6 +631,7 @@ def main():
     def save():
         torch.save({"net": net.state_dict(), "disc": disc.state_dict(), "opt": opt.state_dict(),
                     "opt_d": opt_d.state_dict(), "step": step, "mean2": mean2, "std2": std2,
+                    **({"ema": ema.state_dict()} if ema is not None else {}),
                     "seconds": prior_s + time.time() - t_start}, os.path.join(a.work, "ckpt.pt"))
 
     while step < a.max_steps and time.time() < deadline:
@@ -652,6 +664,10 @@ def main():
         opt.zero_grad(set_to_none=True)
         total.backward()
         opt.step()
+        if ema is not None:
+            with torch.no_grad():
+                for e, w in zip(ema.parameters(), net.parameters()):
+                    e.mul_(a.ema).add_(w, alpha=1.0 - a.ema)
         d_loss = torch.zeros(())
         if xr is not None and W["adv"] > 0:
             real, fake = disc(x_cl), disc(xr.detach())
@@ -667,6 +683,8 @@ def main():
             rec.update({k: round(float(v.detach()), 4) for k, v in L.items()})
             if step % a.eval_every == 0 or step == first + 1:
                 rec.update(held.scores(net, st, st_dev))
+                if ema is not None:
+                    rec.update({"ema_" + k: v for k, v in held.scores(ema, st, st_dev).items()})
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
@@ -692,6 +710,13 @@ def main():
                  "heldout_pytorch": json.dumps(final)})
     save()
     export(net, mean2, std2, a.out, meta)
+    if ema is not None:
+        ema_final = held.scores(ema, st, st_dev)
+        print(json.dumps({"step": step, "final_ema": ema_final}), flush=True)
+        out_ema = os.path.join(a.work, "model_ema_f16.safetensors")
+        export(ema, mean2, std2, out_ema, {**meta, "weights": f"moving average, decay {a.ema}",
+                                           "heldout_pytorch": json.dumps(ema_final)})
+        print(f"wrote {out_ema}", flush=True)
     print(f"wrote {a.out} after {step} steps, {minutes:.1f} min", flush=True)
 
 
