@@ -9,6 +9,7 @@ use super::packed::{Tile, MAX_R, MAX_TAPS, NB, NO_TAP};
 
 /// Checks every index and length of `t` for `isa`'s kernels: after this, the unchecked
 /// loads of the microkernels stay inside the tile's slices.
+#[inline(always)] // so a SIMD module can compile it with its features (`x86_64::checked`)
 pub(super) fn check(isa: Isa, t: &Tile<'_>) {
     assert!(t.nr >= 1 && t.nr <= MAX_R.min(isa.max_rows()) && t.ntaps >= 1 && t.ntaps <= MAX_TAPS);
     assert!(t.nblk >= 1 && t.nblk <= isa.max_blocks(t.nr));
@@ -23,12 +24,18 @@ pub(super) fn check(isa: Isa, t: &Tile<'_>) {
     assert!(t.taps_total >= 1);
     let last = (t.nblk - 1) * t.bstride + (t.taps_total - 1) * t.wstride + t.cin * NB;
     assert!(t.w.len() >= t.fmt.slots(last));
+    // Reads reach `idx + (cin - 1) * len` (rows may belong to different items). Whole rows
+    // are checked, the unused taps too (the drivers leave earlier tiles' indices into the
+    // same input there): a fixed-length max the compiler vectorises, where a loop over
+    // `ntaps` with an early exit was 1.5 % of a retarget.
+    let limit = t.x.len() - (t.cin - 1) * t.len;
+    let mut max = [0u32; MAX_TAPS];
     for row in &t.idx[..t.nr] {
-        // Reads reach `idx + (cin - 1) * len` (rows may belong to different items).
-        assert!(row[..t.ntaps]
-            .iter()
-            .all(|&i| (i as usize) + (t.cin - 1) * t.len < t.x.len()));
+        for (m, &i) in max.iter_mut().zip(row) {
+            *m = (*m).max(i);
+        }
     }
+    assert!((max.into_iter().fold(0, u32::max) as usize) < limit);
 }
 
 /// A tap group's weight offsets (`wstride` weights per tap) and its size.

@@ -18,7 +18,11 @@ use super::packed::{Acc, Tile, WFormat, NB};
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
 pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
-    check(isa, t);
+    match isa.kind() {
+        // SAFETY: an `Isa` of these kinds exists only where AVX2 was detected.
+        Kind::Avx2Fma | Kind::Avx512 => unsafe { checked(isa, t) },
+        Kind::Generic | Kind::Neon => return false,
+    }
     macro_rules! pick {
         ($f:ident; $($r:literal, $b:literal);*) => {
             match (t.nr, t.nblk, t.fmt) {
@@ -45,6 +49,16 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
         }
     }
     true
+}
+
+/// [`check`] compiled with AVX2, whose unsigned compares and maxima vectorise its index
+/// checks (the baseline x86-64 target has none).
+///
+/// # Safety
+/// AVX2 must be available.
+#[target_feature(enable = "avx2")]
+unsafe fn checked(isa: Isa, t: &Tile<'_>) {
+    check(isa, t);
 }
 
 /// Eight weights from element `e` of `w` stored as format `F`.
