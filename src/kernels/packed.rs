@@ -708,46 +708,25 @@ pub fn conv1d_up2(
         }
         // Border outputs (a few at each end of each item, both phases) together, each
         // kernel tap reading its reflected sample: full tiles instead of one per output.
-        let mut cols = [0usize; MAX_R];
-        let mut nr = 0;
         let near_ends = (0..len.min(k)).chain(k.max(len.saturating_sub(k))..len);
-        for item in 0..items.n {
-            for m in near_ends.clone() {
-                for phase in 0..2 {
-                    if interior(phase, m) {
-                        continue;
-                    }
-                    cols[nr] = item * items.y_stride + 2 * m + phase;
-                    for (kk, v) in border.idx[nr].iter_mut().enumerate().take(k) {
-                        let xi = reflect((2 * m + phase + kk) as isize - pad, ulen) / 2;
-                        *v = (item * items.x_stride + xi) as u32;
-                    }
-                    nr += 1;
-                    if nr == maxr {
-                        border.nr = nr;
-                        let c = cols;
-                        let time = move |r: usize| c[r];
-                        tiles_over_blocks(
-                            isa,
-                            &mut border,
-                            packed,
-                            bias,
-                            g,
-                            count,
-                            s.cout,
-                            ulen,
-                            slope,
-                            time,
-                            row0,
-                            y,
-                            &mut acc,
-                        );
-                        nr = 0;
-                    }
+        let mut rows = (0..items.n)
+            .flat_map(|item| {
+                let ends = near_ends.clone();
+                ends.flat_map(move |m| [(item, m, 0), (item, m, 1)])
+            })
+            .filter(|&(_, m, phase)| !interior(phase, m))
+            .peekable();
+        while rows.peek().is_some() {
+            let mut cols = [0usize; MAX_R];
+            let mut nr = 0;
+            for (item, m, phase) in rows.by_ref().take(maxr) {
+                cols[nr] = item * items.y_stride + 2 * m + phase;
+                for (kk, v) in border.idx[nr].iter_mut().enumerate().take(k) {
+                    let xi = reflect((2 * m + phase + kk) as isize - pad, ulen) / 2;
+                    *v = (item * items.x_stride + xi) as u32;
                 }
+                nr += 1;
             }
-        }
-        if nr > 0 {
             border.nr = nr;
             let time = move |r: usize| cols[r];
             tiles_over_blocks(
