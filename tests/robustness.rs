@@ -428,8 +428,8 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                     .unwrap();
                 // The workspace is one equal slice a thread, and each slice is exact: a
                 // thread that ran items reaches its slice's end. Threads take items from a
-                // queue as they come free, so on a busy machine one may run them all and
-                // leave the others' slices untouched: those must stay untouched.
+                // queue as they come free, so on a busy machine one may run them all; a
+                // slice is then either untouched or written to its end.
                 assert_eq!(n % threads, 0, "{name}: {threads} equal slices");
                 let mut ran = 0;
                 for (i, slice) in ws.chunks(n / threads).enumerate() {

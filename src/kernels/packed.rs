@@ -126,7 +126,9 @@ pub struct Tile<'a> {
     /// per-row sums.)
     pub(crate) taps: [[u8; 4]; MAX_TAPS],
     pub(crate) ntaps: usize,
-    /// Input time of each (output row, tap).
+    /// Input time of each (output row, tap). Every entry of rows `..nr` must be a valid
+    /// index into `x`, the unused taps too (`contract::check` checks whole rows): drivers
+    /// leave zeros or an earlier tile's indices into the same input there.
     pub(crate) idx: [[u32; MAX_TAPS]; MAX_R],
     /// Valid output rows.
     pub(crate) nr: usize,
