@@ -245,15 +245,28 @@ def mirror(x):
     return m
 
 
+def norm(v):
+    """`np.linalg.norm(v, axis=-1, keepdims=True)`, the same values, without its overhead
+    (a tenth of a step's data time went to it and to `np.cross` on these tiny arrays)."""
+    return np.sqrt(np.add.reduce(v * v, axis=-1, keepdims=True))
+
+
+def cross(a, b):
+    """`np.cross` of (..., 3) arrays, the same values, without its overhead."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], -1)
+
+
 def body_frame(x, right, left):
     """(T, 3, 3) rotations whose columns are the body's across (joint `right` to joint
     `left`), up (mid-hip to neck, made orthogonal) and forward axes."""
     a = x[:, left] - x[:, right]
-    a /= np.linalg.norm(a, axis=-1, keepdims=True) + 1e-9
+    a /= norm(a) + 1e-9
     u = x[:, 1] - x[:, 8]
     u = u - (u * a).sum(-1, keepdims=True) * a
-    u /= np.linalg.norm(u, axis=-1, keepdims=True) + 1e-9
-    return np.stack([a, u, np.cross(a, u)], -1)
+    u /= norm(u) + 1e-9
+    return np.stack([a, u, cross(a, u)], -1)
 
 
 def swap_limbs(x, donor, chains, right, left):
@@ -266,8 +279,8 @@ def swap_limbs(x, donor, chains, right, left):
     for chain in chains:
         for p, j in zip(chain[:-1], chain[1:]):
             d = np.einsum("tji,tj->ti", rd, donor[:, j] - donor[:, p])
-            d /= np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
-            length = np.linalg.norm(x[:, j] - x[:, p], axis=-1, keepdims=True)
+            d /= norm(d) + 1e-9
+            length = norm(x[:, j] - x[:, p])
             out[:, j] = out[:, p] + np.einsum("tij,tj->ti", ra, d) * length
     return out
 
