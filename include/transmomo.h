@@ -92,7 +92,7 @@
 #define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-#define TM_ABI_VERSION 1
+#define TM_ABI_VERSION 2
 
 // Output in the source's 512-px-high units, as the official `infer_pair.py`.
 #define TM_UNITS_OFFICIAL 0
@@ -209,6 +209,11 @@ typedef struct tm_options {
   // Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
   // (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
   uint32_t official_length;
+  // Non-zero: average 4 runs (the source as given, mirrored left/right, played backwards,
+  // both; 2, reversed only, with a given view code): lower error for 4x the work (README).
+  // Default 0 (one run, the official numbers). Refused by streams. The workspace sizes
+  // grow with it: query them with the same options.
+  uint32_t ensemble;
 } tm_options;
 
 // Sizes of a model's codes and its length limits (`tm_model_get_info()`).
@@ -269,7 +274,8 @@ const char *tm_version_string(void);
 uint32_t tm_abi_version(void);
 
 // tm_options_default() :
-// Writes the defaults (512-px frames, official units, no view, no cut) into `*options`.
+// Writes the defaults (512-px frames, official units, no view, no cut, one run) into
+// `*options`.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
 // Pointers: `options` must be NULL or writable.

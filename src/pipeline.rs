@@ -19,7 +19,7 @@ use crate::geometry::rotate_and_project;
 use crate::model::plan::{Code, Input};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
-    postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
+    flip, postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
 
 /// Units of the retargeted output.
@@ -50,6 +50,12 @@ pub struct Options {
     pub angles: Option<[f64; 3]>,
     /// Cut both sequences to `8·⌊min(Ts, Tt, 120) / 8⌋` leading frames, as `infer_pair` does.
     pub official_length: bool,
+    /// Average the network's reading of the source as given, mirrored left/right, played
+    /// backwards, and both (test-time augmentation: 4 runs; 2, reversed only, with a given
+    /// view code, which a mirror would contradict). The same body code serves all four.
+    /// It cuts the bundled model's errors (README) at 4x the work; off by default, as the
+    /// official numbers are one run's. Not for streams, which have no future frames.
+    pub ensemble: bool,
 }
 
 impl Default for Options {
@@ -60,6 +66,7 @@ impl Default for Options {
             units: Units::Official,
             angles: None,
             official_length: false,
+            ensemble: false,
         }
     }
 }
@@ -248,7 +255,19 @@ impl<S: AsRef<[f32]>> Model<S> {
             ts.max(self.arch().view.min_frames()),
         );
         let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1)?;
-        Ok(LEARN_2D * (tm + tv) + Self::post_len(ts, opts, kind) + net.workspace_len())
+        Ok(LEARN_2D * (tm + tv)
+            + Self::post_len(ts, opts, kind)
+            + Self::ensemble_len(ts, opts)
+            + net.workspace_len())
+    }
+
+    /// The ensemble's scratch: the preprocessed source, one run's output and their sum.
+    fn ensemble_len(n: usize, opts: &Options) -> usize {
+        if opts.ensemble {
+            (LEARN_2D + 2 * LEARN_3D) * n
+        } else {
+            0
+        }
     }
 
     /// Postprocessing scratch: the novel view's 3D learning rows and world joints, or the
@@ -518,8 +537,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             None => Code::Encode(tv),
         };
         let net = self.retarget_plan(tm, view_code, Code::Given, 1)?;
-        let post = Self::post_len(n, opts, kind);
-        check_ws(ws, LEARN_2D * (tm + tv) + post + net.workspace_len())?;
+        let (post, ens) = (Self::post_len(n, opts, kind), Self::ensemble_len(n, opts));
+        check_ws(ws, LEARN_2D * (tm + tv) + post + ens + net.workspace_len())?;
         check_len(
             source.len(),
             JOINTS * 2 * raw_frames,
@@ -541,25 +560,62 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
         let (view_ws, rest) = rest.split_at_mut(post);
+        let (ens_ws, rest) = rest.split_at_mut(ens);
         let mut r = net.split(rest);
-
-        let tmp = &mut r.dec[..LEARN_2D * n];
-        let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
-        extend_reflect(tmp, n, src_m, tm);
-        extend_reflect(tmp, n, src_v, tv);
-        let view_x = match view {
-            Some(v) => Input::shared(v),
-            None => Input::items(src_v, src_v.len()),
-        };
-        let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
-        self.run_plan(&net, m, view_x, b, 1, &mut r);
-        let dec = &r.dec[..LEARN_3D * tm];
 
         let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
             for (r, row) in dst.chunks_exact_mut(n).enumerate().take(rows) {
                 row.copy_from_slice(&dec[r * tm..][..n]);
             }
         };
+        // Mirror-extends a preprocessed source into the motion and view inputs.
+        let extend = |src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
+            extend_reflect(src, n, src_m, tm);
+            extend_reflect(src, n, src_v, tv);
+        };
+        let run = |r: &mut _, src_m: &[f32], src_v: &[f32]| {
+            let view_x = match view {
+                Some(v) => Input::shared(v),
+                None => Input::items(src_v, src_v.len()),
+            };
+            let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
+            self.run_plan(&net, m, view_x, b, 1, r);
+        };
+        let start = if opts.ensemble {
+            // Each member flips the preprocessed source, runs, and flips the output back;
+            // their mean (in normalised space, which is affine per channel: the mean of the
+            // joints) replaces the single run's output.
+            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * n);
+            let (one, sum) = rest.split_at_mut(LEARN_3D * n);
+            let start = preprocess_prefix(source, raw_frames, n, su, stats, base)?;
+            let members: &[(bool, bool)] = match view {
+                None => &[(false, false), (true, false), (false, true), (true, true)],
+                Some(_) => &[(false, false), (false, true)],
+            };
+            sum.fill(0.0);
+            for &(mirror, reverse) in members {
+                let src = &mut r.dec[..LEARN_2D * n];
+                src.copy_from_slice(base);
+                flip(src, 2, n, stats, mirror, reverse);
+                extend(src, src_m, src_v);
+                run(&mut r, src_m, src_v);
+                crop(one, LEARN_3D, &r.dec[..LEARN_3D * tm]);
+                flip(one, 3, n, stats, mirror, reverse);
+                sum.iter_mut().zip(one.iter()).for_each(|(s, v)| *s += v);
+            }
+            let k = 1.0 / members.len() as f32;
+            for (row, s) in r.dec.chunks_exact_mut(tm).zip(sum.chunks_exact(n)) {
+                row[..n].iter_mut().zip(s).for_each(|(d, v)| *d = v * k);
+            }
+            start
+        } else {
+            let tmp = &mut r.dec[..LEARN_2D * n];
+            let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
+            extend(tmp, src_m, src_v);
+            run(&mut r, src_m, src_v);
+            start
+        };
+        let dec = &r.dec[..LEARN_3D * tm];
         if kind == Output::Joints3d {
             let learn = &mut view_ws[..LEARN_3D * n];
             crop(learn, LEARN_3D, dec);

@@ -110,6 +110,8 @@ fn retarget_command_matches_pytorch() {
                 op.to_str().unwrap(),
             ];
             args.extend(extra.iter().copied());
+            // One run: the PyTorch reference is the official single pass.
+            args.push("--single");
             let (code, err) = run(&args);
             assert_eq!(code, 0, "{name} {key}: {err}");
             assert_close(
@@ -347,14 +349,15 @@ fn eval_scores_the_model_and_the_baselines() {
             .map(|c| c.trim().parse().unwrap())
             .collect()
     };
-    let (model, ln, robust, edn, id) = (
-        row("TransMoMo"),
+    let (model, ens, ln, robust, edn, id) = (
+        row("TransMoMo, one run"),
+        row("TransMoMo, 4-run ensemble"),
         row("limb normalisation"),
         row("robust limb normalisation"),
         row("global normalisation"),
         row("identity"),
     );
-    for r in [&model, &ln, &robust, &edn, &id] {
+    for r in [&model, &ens, &ln, &robust, &edn, &id] {
         assert_eq!(r.len(), 6);
         assert!(r.iter().all(|v| v.is_finite() && *v >= 0.0));
     }
@@ -368,6 +371,11 @@ fn eval_scores_the_model_and_the_baselines() {
     // on the noisy variant it beats limb normalisation's MAE (README table).
     assert!((model[4] - model[1]).abs() < 0.1 * model[1], "{model:?}");
     assert!(model[4] < ln[4], "{model:?} vs {ln:?}");
+    // The ensemble (retarget's default) lowers the bundled model's error, clean and noisy.
+    assert!(
+        ens[1] < model[1] && ens[4] < model[4],
+        "{ens:?} vs {model:?}"
+    );
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
     let b = std::fs::read(format!(
@@ -732,6 +740,7 @@ fn three_d_outputs() {
         "1280x720",
         "--target-size",
         "1440x1080",
+        "--single",
     ];
     let mut args = base.to_vec();
     args.extend([

@@ -164,6 +164,7 @@ fn options(o: &[f32]) -> Options {
         units: [Units::Official, Units::Source, Units::Target][o[2] as usize],
         official_length: o[3] != 0.0,
         angles: (o[4] != 0.0).then(|| [f64::from(o[5]), f64::from(o[6]), f64::from(o[7])]),
+        ensemble: false,
     }
 }
 

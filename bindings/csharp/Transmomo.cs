@@ -49,6 +49,7 @@ namespace Transmomo
         public uint UseAngles;
         public double AngleX, AngleY, AngleZ;
         public uint OfficialLength;
+        public uint Ensemble;
 
         /// <summary>tm_options_default(), then the frame heights.</summary>
         public static Options Default(double sourceHeight = 512, double targetHeight = 512)

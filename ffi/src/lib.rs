@@ -43,7 +43,7 @@ const _: () = assert!(
     TM_VERSION_NUMBER == TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH
 );
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-pub const TM_ABI_VERSION: u32 = 1;
+pub const TM_ABI_VERSION: u32 = 2;
 
 /// ======================================================================================
 /// Version and options
@@ -101,10 +101,16 @@ pub struct tm_options {
     /// Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
     /// (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
     pub official_length: u32,
+    /// Non-zero: average 4 runs (the source as given, mirrored left/right, played backwards,
+    /// both; 2, reversed only, with a given view code): lower error for 4x the work (README).
+    /// Default 0 (one run, the official numbers). Refused by streams. The workspace sizes
+    /// grow with it: query them with the same options.
+    pub ensemble: u32,
 }
 
 /// tm_options_default() :
-/// Writes the defaults (512-px frames, official units, no view, no cut) into `*options`.
+/// Writes the defaults (512-px frames, official units, no view, no cut, one run) into
+/// `*options`.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
 /// Pointers: `options` must be NULL or writable.
@@ -118,6 +124,7 @@ pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_stat
             use_angles: 0,
             angles: [0.0; 3],
             official_length: 0,
+            ensemble: 0,
         };
         // SAFETY: forwarded contract.
         unsafe { put(options, d) }
@@ -144,5 +151,6 @@ pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status>
         units,
         angles: (o.use_angles != 0).then_some(o.angles),
         official_length: o.official_length != 0,
+        ensemble: o.ensemble != 0,
     })
 }

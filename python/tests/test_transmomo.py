@@ -33,12 +33,17 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     s, t = np.load(SRC), np.load(TGT)
     for units in ["official", "source", "target"]:
         got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units=units)
-        want = cli_retarget("--units", units)
+        want = cli_retarget("--units", units, "--single")
         assert got.shape == want.shape == (15, 2, 96)
         np.testing.assert_array_equal(got, want)
     got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          angles=(0.0, 0.0, 1.0))
-    np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1"))
+    np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1", "--single"))
+    # The CLI's default is the 4-run ensemble: the same through the C ABI's options field.
+    ens = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                         ensemble=True)
+    np.testing.assert_array_equal(ens, cli_retarget("--units", "source"))
+    assert np.abs(ens - cli_retarget("--units", "source", "--single")).max() > 0.05
 
 
 def test_layouts_and_dtypes_are_converted(model):

@@ -67,7 +67,7 @@ class _Workspaces(threading.local):
         return ffi.cast("void *", ffi.from_buffer(buf)), buf.nbytes
 
 
-def _options(source_size, target_size, units, angles, official_length):
+def _options(source_size, target_size, units, angles, official_length, ensemble=False):
     o = ffi.new("tm_options *")
     _check(lib.tm_options_default(o))
     if source_size is not None:
@@ -83,6 +83,7 @@ def _options(source_size, target_size, units, angles, official_length):
         o.use_angles = 1
         o.angles = [float(v) for v in angles]
     o.official_length = 1 if official_length else 0
+    o.ensemble = 1 if ensemble else 0
     return o
 
 
@@ -108,13 +109,14 @@ class Model:
         return ffi.string(p[0]).decode()
 
     def retarget(self, source, target, source_size=None, target_size=None, units="official", angles=None,
-                 official_length=False):
+                 official_length=False, ensemble=False):
         """The source's motion on the target's body: (15, 2, T_source) (or the official cut
         with `official_length`). Sizes are (width, height) of each video frame (only the
         heights matter; default 512). `units`: "official", "source" or "target" pixels;
-        `angles` (radians, relative to the body basis) for a novel view."""
+        `angles` (radians, relative to the body basis) for a novel view; `ensemble`
+        averages 4 runs (mirrored and reversed) for a lower error at 4x the work."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, angles, official_length)
+        o = _options(source_size, target_size, units, angles, official_length, ensemble)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -125,12 +127,12 @@ class Model:
         return out
 
     def retarget_joints3d(self, source, target, source_size=None, target_size=None, units="official",
-                          official_length=False, stature=None):
+                          official_length=False, stature=None, ensemble=False):
         """The decoder's 3D joints (15, 3, T_source): right-handed, y up (x the image's x,
         y the image's y negated, z towards the camera), in `units`; with `stature` (metres)
         in metres, floor at y = 0 (`tm_joints3d_to_metres`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, None, official_length)
+        o = _options(source_size, target_size, units, None, official_length, ensemble)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))

@@ -174,3 +174,56 @@ pub fn postprocess(
     }
     Ok(())
 }
+
+/// Learning-space rows of a left/right pair of joints (shoulders to wrists, hips to ankles).
+const MIRROR_PAIRS: [(usize, usize); 6] = [(2, 5), (3, 6), (4, 7), (8, 11), (9, 12), (10, 13)];
+
+/// The same motion seen in a mirror (`mirror`: horizontal negated, left and right swapped)
+/// and/or played backwards (`reverse`), in place on normalised learning rows
+/// `(15·dims, frames)` (`dims` 2 or 3; horizontal is coordinate 0). Each is its own
+/// inverse, so the same call maps a network output of a flipped input back. A reversed
+/// velocity row is `v'[t] = −v[frames − t]` (and `v'[0] = −v[0]`): the hip track run
+/// backwards.
+pub(crate) fn flip(
+    x: &mut [f32],
+    dims: usize,
+    frames: usize,
+    stats: Stats<'_>,
+    mirror: bool,
+    reverse: bool,
+) {
+    let n = frames;
+    let rows = |x: &mut [f32], f: &dyn Fn(usize, usize, &mut [f32])| {
+        for (ch, row) in x.chunks_exact_mut(n).enumerate().take(dims * JOINTS) {
+            f(ch / dims, ch % dims, row);
+        }
+    };
+    let vel = JOINTS - 1;
+    rows(x, &|r, c, row| {
+        let (m, s) = stats.get(r, stat_col(dims, c));
+        let sign = if (mirror && c == 0) != (reverse && r == vel) {
+            -1.0
+        } else {
+            1.0
+        };
+        for v in row.iter_mut() {
+            *v = ((f64::from(*v) * s + m) * sign) as f32;
+        }
+        if reverse {
+            let tail = if r == vel { &mut row[1..] } else { row };
+            tail.reverse();
+        }
+    });
+    if mirror {
+        for (a, b) in MIRROR_PAIRS {
+            let (lo, hi) = x.split_at_mut(b * dims * n);
+            lo[a * dims * n..][..dims * n].swap_with_slice(&mut hi[..dims * n]);
+        }
+    }
+    rows(x, &|r, c, row| {
+        let (m, s) = stats.get(r, stat_col(dims, c));
+        for v in row.iter_mut() {
+            *v = ((f64::from(*v) - m) / s) as f32;
+        }
+    });
+}

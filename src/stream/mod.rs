@@ -127,6 +127,11 @@ impl<S: AsRef<[f32]>> Model<S> {
                 "a stream outputs the 2D view; angles and official_length are refused",
             ));
         }
+        if opts.ensemble {
+            return Err(Error::InvalidArgument(
+                "a stream has no future frames to play backwards: ensemble is refused",
+            ));
+        }
         let lay = *self.stream_layout()?;
         crate::model::check_ws(state, lay.len)?;
         self.check_codes(body, Some(view), target)?;

@@ -155,6 +155,7 @@ pub fn ops(data: &[u8]) {
         units,
         angles,
         official_length: b.u8() % 5 == 0,
+        ensemble: b.u8() % 4 == 0,
     };
     let src = b.vec(30 * ts);
     let tgt = b.vec(30 * tt);

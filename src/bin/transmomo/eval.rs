@@ -46,31 +46,38 @@ impl Set {
 /// A retargeting method under test: (source, target) -> source-frame pixels.
 pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
 
-/// The methods of the table: the model (when given) and the rule-based baselines.
+/// The methods of the table: the model (when given: one run, then the ensemble) and the
+/// rule-based baselines.
 pub fn methods<'a>(
     model: Option<&'a Model<Vec<f32>>>,
     height: f64,
 ) -> Vec<(&'static str, Method<'a>)> {
     let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
     if let Some(model) = model {
-        let opts = Options {
-            source_height: height,
-            target_height: height,
-            units: Units::Source,
-            ..Options::default()
-        };
-        m.push((
-            "TransMoMo (this model)",
-            Box::new(move |s, t, n| {
-                let e = |e: transmomo::Error| e.to_string();
-                let mut ws = vec![0f32; model.pipeline_workspace_len(n, n, &opts).map_err(e)?];
-                let mut out = vec![0f32; 30 * n];
-                model
-                    .retarget_pixels(s, n, t, n, &opts, &mut out, &mut ws)
-                    .map_err(e)?;
-                Ok(out)
-            }),
-        ));
+        for (name, ensemble) in [
+            ("TransMoMo, one run (--single)", false),
+            ("TransMoMo, 4-run ensemble (retarget's default)", true),
+        ] {
+            let opts = Options {
+                source_height: height,
+                target_height: height,
+                units: Units::Source,
+                ensemble,
+                ..Options::default()
+            };
+            m.push((
+                name,
+                Box::new(move |s, t, n| {
+                    let e = |e: transmomo::Error| e.to_string();
+                    let len = model.pipeline_workspace_len(n, n, &opts).map_err(e)?;
+                    let (mut ws, mut out) = (vec![0f32; len], vec![0f32; 30 * n]);
+                    model
+                        .retarget_pixels(s, n, t, n, &opts, &mut out, &mut ws)
+                        .map_err(e)?;
+                    Ok(out)
+                }),
+            ));
+        }
     }
     m.push((
         "limb normalisation",

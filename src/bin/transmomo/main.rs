@@ -3,7 +3,7 @@
 //! ```text
 //! transmomo retarget [--model M.safetensors] --source S.npy --target T.npy \
 //!     --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg] \
-//!     [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+//!     [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length] [--single]
 //! transmomo eval [--model M.safetensors] [--set fixtures/eval]
 //! transmomo info [--model M.safetensors]
 //! ```
@@ -32,7 +32,7 @@ const USAGE: &str = "usage:
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
                      [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
                      [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
-                     [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
+                     [--single] [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
   transmomo bvh --source JOINTS3D.npy --out OUT.bvh [--fps 30]
   transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5]
@@ -52,6 +52,8 @@ retarget reads it.
   --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
+  --single           one network run, as infer_pair.py; the default averages four (the source
+                     as given, mirrored, played backwards, both): lower error, 4x the work
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
@@ -102,6 +104,7 @@ struct Args {
     units: Units,
     angles: Option<[f64; 3]>,
     official_length: bool,
+    single: bool,
     frames: Vec<usize>,
     batch: usize,
     iters: usize,
@@ -142,6 +145,10 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
     while let Some(flag) = it.next() {
         if flag == "--official-length" {
             a.official_length = true;
+            continue;
+        }
+        if flag == "--single" {
+            a.single = true;
             continue;
         }
         if flag == "--quiet" {
@@ -434,6 +441,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
         units: a.units,
         angles: a.angles,
         official_length: a.official_length,
+        ensemble: !a.single,
     };
     let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
@@ -626,6 +634,7 @@ fn grid(a: Args) -> Result<(), Fail> {
         source_height: sh,
         target_height: th,
         units: Units::Source,
+        ensemble: !a.single,
         ..Options::default()
     };
     let mut ws = vec![
@@ -954,10 +963,16 @@ fn evaluate(a: Args) -> Result<(), Fail> {
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
     let (c, n) = eval::score_self(&set, &methods[0].1).map_err(fail)?;
+    let (ce, ne) = eval::score_self(&set, &methods[1].1).map_err(fail)?;
     rows.insert(
         1,
-        ("TransMoMo, target = source (self-reconstruction)", c, n),
+        (
+            "TransMoMo, one run, target = source (self-reconstruction)",
+            c,
+            n,
+        ),
     );
+    rows.insert(3, ("TransMoMo, ensemble, target = source", ce, ne));
     out!(
         "{} cases ({} clips x {} skeletons, A != B, P != Q), {} frames, {frame} frame; model: {}\n",
         set.cases().len(),
