@@ -1484,8 +1484,6 @@ static void test_ensemble(void) {
   b = (float *)malloc(sizeof(float) * ns);
   single = (float *)malloc(sizeof(float) * ns);
   ws = ws_alloc(we);
-  tt_check(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &ens, a, ns, ws, we - 4, NULL) == TM_WORKSPACE_TOO_SMALL,
-           "ensemble: one float short");
   tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &ens, a, ns, ws, we, NULL)) == TM_OK, "ensemble: run");
   tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &one, single, ns, ws, w1, NULL)) == TM_OK,
            "ensemble: single run");
@@ -1502,6 +1500,8 @@ static void test_ensemble(void) {
   free(ws);
   tt_check(tm_source_workspace_size(m, ns / 30, &ens, &we) == TM_OK, "ensemble: source workspace");
   ws = ws_alloc(we);
+  tt_check(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we - 4, NULL) == TM_WORKSPACE_TOO_SMALL,
+           "ensemble: one float short");
   tt_check(RUN(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we, NULL)) == TM_OK &&
                memcmp(a, b, sizeof(float) * ns) == 0,
            "ensemble: encoded target bit-identical");

@@ -126,13 +126,10 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
         out
     };
     let mut got = run(&src, &ens);
-    // The workspace query is exact: one float less is refused.
-    let len = m.pipeline_workspace_len(ts, tt, &ens).unwrap();
-    assert!(len > m.pipeline_workspace_len(ts, tt, &single).unwrap());
-    let mut short = vec![0f32; len - 1];
-    assert!(m
-        .retarget_pixels(&src, ts, &tgt, tt, &ens, &mut got.clone(), &mut short)
-        .is_err());
+    assert!(
+        m.pipeline_workspace_len(ts, tt, &ens).unwrap()
+            > m.pipeline_workspace_len(ts, tt, &single).unwrap()
+    );
     let axis = 640.0;
     let members: Vec<Vec<f32>> = [(false, false), (true, false), (false, true), (true, true)]
         .iter()
@@ -159,6 +156,15 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
         out
     };
     got = codes(&src, &ens);
+    // The source-side query is exact (the run itself checks it, with the view encoded): one
+    // float less is refused.
+    let len = m.source_workspace_len(ts, &ens).unwrap();
+    let mut out = vec![0f32; 30 * ts];
+    let mut ws = vec![0f32; len];
+    m.retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws)
+        .unwrap();
+    let r = m.retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws[1..]);
+    assert!(r.is_err());
     let members: Vec<Vec<f32>> = [false, true]
         .iter()
         .map(|&re| {
@@ -197,7 +203,17 @@ fn the_ensemble_runs_on_every_output_and_a_stream_refuses_it() {
     let mut out3 = vec![0f32; 45 * ts];
     m.retarget_joints3d(&src, ts, &tgt, tt, &o3, &mut out3, &mut ws)
         .unwrap();
-    assert!(out3.iter().all(|v| v.is_finite()));
+    // The 3D joints' x and −y are the 2D ensemble's joints, as for one run.
+    let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &o3).unwrap()];
+    let mut out2 = vec![0f32; 30 * ts];
+    m.retarget_pixels(&src, ts, &tgt, tt, &o3, &mut out2, &mut ws)
+        .unwrap();
+    for j in 0..15 {
+        for t in 0..ts {
+            assert!((out3[(j * 3) * ts + t] - out2[(j * 2) * ts + t]).abs() < 1e-3);
+            assert!((out3[(j * 3 + 1) * ts + t] + out2[(j * 2 + 1) * ts + t]).abs() < 1e-3);
+        }
+    }
     let mut body = vec![0f32; m.code_channels(Part::Body)];
     let view = vec![0f32; m.code_channels(Part::View)];
     let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];

@@ -474,10 +474,14 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             }
         }
         let src = c.get("p_eq64_src");
-        for angles in [None, Some([0.1, 0.0, 0.2])] {
+        let runs = [None, Some([0.1, 0.0, 0.2])]
+            .into_iter()
+            .flat_map(|a| [(a, false), (a, true)]);
+        for (angles, ensemble) in runs {
             for (ts, tt) in [(64, 64), (1, 64), (23, 40), (37, 64), (64, 7), (130, 24)] {
                 let opts = Options {
                     angles,
+                    ensemble,
                     ..Options::default()
                 };
                 let s = cyc(&src, 64, ts);
@@ -488,7 +492,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("pixels {ts}<-{tt} angles {angles:?}"),
+                    &format!("pixels {ts}<-{tt} angles {angles:?} ensemble {ensemble}"),
                     n,
                     high_water(&ws),
                 );
@@ -500,7 +504,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("reused target {ts} angles {angles:?}"),
+                    &format!("reused target {ts} angles {angles:?} ensemble {ensemble}"),
                     n,
                     high_water(&ws),
                 );

@@ -161,11 +161,11 @@ class Target:
         self._t = ffi.gc(out[0], lib.tm_target_free)
         self.model = model
 
-    def retarget(self, source, source_size=None, units="official", angles=None):
+    def retarget(self, source, source_size=None, units="official", angles=None, ensemble=False):
         """As `Model.retarget` with this target: (15, 2, T_source)."""
         m = self.model
         s = _seq(source, "source")
-        o = _options(source_size, None, units, angles, False)
+        o = _options(source_size, None, units, angles, False, ensemble)
         wsz = ffi.new("size_t *")
         _check(lib.tm_source_workspace_size(m._m, s.shape[2], o, wsz))
         out = np.empty((15, 2, s.shape[2]), np.float32)

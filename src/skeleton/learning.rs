@@ -192,6 +192,9 @@ pub(crate) fn flip(
     mirror: bool,
     reverse: bool,
 ) {
+    if !(mirror || reverse) {
+        return;
+    }
     let n = frames;
     let rows = |x: &mut [f32], f: &dyn Fn(usize, usize, &mut [f32])| {
         for (ch, row) in x.chunks_exact_mut(n).enumerate().take(dims * JOINTS) {

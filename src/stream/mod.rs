@@ -85,7 +85,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
     /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
-    /// source frame height and the output units (`angles` and `official_length` are refused).
+    /// source frame height and the output units (`angles`, `official_length` and `ensemble`
+    /// are refused).
     pub fn stream<'a>(
         &'a self,
         body: &[f32],

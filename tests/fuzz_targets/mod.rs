@@ -155,10 +155,15 @@ pub fn ops(data: &[u8]) {
         units,
         angles,
         official_length: b.u8() % 5 == 0,
-        ensemble: b.u8() % 4 == 0,
+        ensemble: false,
     };
     let src = b.vec(30 * ts);
     let tgt = b.vec(30 * tt);
+    // Read after the sequences, so that the committed corpus decodes as before.
+    let opts = Options {
+        ensemble: b.u8() % 4 == 1,
+        ..opts
+    };
     let cb = m.code_channels(Part::Body);
     match op {
         0 | 1 => {

@@ -35,7 +35,7 @@ const USAGE: &str = "usage:
                      [--single] [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
   transmomo bvh --source JOINTS3D.npy --out OUT.bvh [--fps 30]
-  transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5]
+  transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5] [--single]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
   transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N] [--group G]
