@@ -9,8 +9,9 @@
 
 mod common;
 
+use common::{demo_model as demo, example_npy as npy};
 use transmomo::pipeline::{Options, Units};
-use transmomo::{Model, Part};
+use transmomo::Part;
 
 const PAIRS: [(usize, usize); 6] = [(2, 5), (3, 6), (4, 7), (9, 12), (10, 13), (11, 14)];
 
@@ -49,24 +50,6 @@ fn shape_and_motion(x: &[f32], n: usize) -> (Vec<f32>, Vec<f32>) {
         .flat_map(|c| (1..n).map(move |t| hip(c, t) - hip(c, t - 1)))
         .collect();
     (rel, motion)
-}
-
-fn npy(name: &str) -> Vec<f32> {
-    let b = std::fs::read(format!(
-        "{}/examples/data/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    let h = u16::from_le_bytes([b[8], b[9]]) as usize;
-    b[10 + h..]
-        .chunks_exact(4)
-        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect()
-}
-
-fn demo() -> Model<Vec<f32>> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/demo_f16.safetensors");
-    common::load(&std::fs::read(path).unwrap()).unwrap()
 }
 
 fn compare(got: &[f32], members: &[Vec<f32>], n: usize, what: &str) {

@@ -10,12 +10,7 @@ use transmomo::skeleton::{preprocess, unit_for_height};
 
 #[test]
 fn training_and_inference_share_one_learning_space() {
-    let bytes = std::fs::read(format!(
-        "{}/models/demo_f16.safetensors",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    let m = common::load(&bytes).unwrap();
+    let m = common::demo_model();
     let c = Cases::new("learning_space");
     let (raw, heights, want) = (c.get("raw"), c.get("heights"), c.get("learn"));
     let n = heights.len();

@@ -358,24 +358,8 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
 /// (the bundled demo model on the bundled pair: the README's table).
 #[test]
 fn provisional_frames_preview_the_final_ones() {
-    let bytes = std::fs::read(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/models/demo_f16.safetensors"
-    ))
-    .unwrap();
-    let m = common::load(&bytes).unwrap();
-    let npy = |name: &str| -> Vec<f32> {
-        let b = std::fs::read(format!(
-            "{}/examples/data/{name}",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap();
-        let h = u16::from_le_bytes([b[8], b[9]]) as usize;
-        b[10 + h..]
-            .chunks_exact(4)
-            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-            .collect()
-    };
+    let m = common::demo_model();
+    let npy = common::example_npy;
     let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
     let opts = Options {

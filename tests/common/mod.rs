@@ -17,6 +17,23 @@ pub fn load(bytes: &[u8]) -> transmomo::Result<Model<Vec<f32>>> {
     Model::load(bytes, vec![0f32; n])
 }
 
+/// The bundled demo model (`models/demo_f16.safetensors`).
+pub fn demo_model() -> Model<Vec<f32>> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/demo_f16.safetensors");
+    load(&std::fs::read(path).unwrap()).unwrap()
+}
+
+/// The data of a little-endian float32 `.npy` under `examples/data/`.
+pub fn example_npy(name: &str) -> Vec<f32> {
+    let path = format!("{}/examples/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    let b = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let h = u16::from_le_bytes([b[8], b[9]]) as usize;
+    b[10 + h..]
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect()
+}
+
 pub fn model(name: &str) -> Model<Vec<f32>> {
     load(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
