@@ -4,7 +4,8 @@
  *
  *     gcc -O3 -funroll-loops -mavx2 -mfma tools/fma_peak.c -o /tmp/fma_peak && /tmp/fma_peak
  *
- * Measured: 111 GFLOP/s (zmm) and 114 (ymm) on the 2-core AMD EPYC (Zen 4) VM, 2026-12-19. */
+ * Measured: 111 GFLOP/s (zmm) and 114 (ymm) on the 2-core AMD EPYC (Zen 4) VM, 2026-12-19;
+ * 101.8 (ymm) on the 2-core AMD EPYC (Zen 3, no AVX-512) VM, 2026-12-23. */
 #include <immintrin.h>
 #include <stdio.h>
 #include <time.h>
