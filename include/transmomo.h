@@ -1125,8 +1125,8 @@ tm_status tm_source_view_code(const struct tm_model *model,
 // (`view_len` = tm_model_info.view_channels floats, e.g. from tm_source_view_code()), in
 // `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 // comes out once it is final, equal to tm_target_retarget() of the whole clip with that
-// view. `options`: the source frame height and units (2D only: `use_angles` and
-// `official_length` are refused). The stream needs no freeing: it lives in `memory`,
+// view. `options`: the source frame height and units (2D only: `use_angles`,
+// `official_length` and `ensemble` are refused). The stream needs no freeing: it lives in `memory`,
 // which must stay untouched, like `model`, while the stream is used.
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 //         TM_NON_FINITE or TM_INVALID_ARGUMENT.
