@@ -71,6 +71,12 @@ ARMS_SHARE = 0.4
 LEGS_SHARE = 0.0
 BEND_SHARE = 0.0
 BEND_DEG = 20.0
+# Off unless asked for (legs 1-12 ran without): share of skeleton reads that get a fresh
+# body drawn from the training skeletons' ranges (`--fresh-bodies`; the 24 training
+# skeletons are 24 samples of those ranges, the held-out ones 4 others), and whether the
+# bends also lean the upper body about the mid-hip (`--bend-spine`).
+FRESH_SHARE = 0.0
+BEND_SPINE = False
 
 
 # ------------------------------------------------------------------------------ data
@@ -96,6 +102,8 @@ class Pool:
                 np.savez_compressed(cache, names=np.array(self.names),
                                     **{f"x{i}": x for i, x in enumerate(self.x)},
                                     **{f"h{i}": h for i, h in enumerate(self.clip_heights)})
+        self.fac, self.glob = make_data.skeletons("train")
+        assert len(self.glob) == self.S, "the pool cache was built on other skeletons"
         self._finish(frames, aug)
 
     def _build(self, frames, mocap):
@@ -160,8 +168,27 @@ class Pool:
             bend = bend_params(rng) if self.aug and rng.random() < BEND_SHARE else None
         return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms, legs, bend
 
-    def read(self, c, s, w):
-        """Skeleton s of clip c over window w (from `window`), linearly resampled."""
+    def body(self, rng, s=None):
+        """A body to read a window on (`read`): (s, None), training skeleton s (a random one
+        unless given), or with FRESH_SHARE (s, fresh): s's clip rebuilt at the bone lengths
+        of a fresh skeleton drawn from the training ranges (`bvh.scale_skeleton` with the
+        ratios to s's factors), and the ratio of the two standing heights."""
+        s = int(rng.integers(self.S)) if s is None else int(s)
+        if not (self.aug and rng.random() < FRESH_SHARE):
+            return s, None
+        f, g = rng.uniform(*make_data.LIMB_RANGE, 8), rng.uniform(*make_data.GLOBAL_RANGE)
+        ratio = dm.standing_height(f, g) / dm.standing_height(self.fac[s], self.glob[s])
+        return s, (f / self.fac[s], g / self.glob[s], ratio)
+
+    def height(self, c, b):
+        """Standing height (metres) of body b (from `body`) in clip c."""
+        s, fresh = b
+        return self.clip_heights[c][s] * (fresh[2] if fresh is not None else 1.0)
+
+    def read(self, c, b, w):
+        """Body b (from `body`) performing window w of clip c (from `window`), linearly
+        resampled."""
+        s, fresh = b
         x = self._read(w[0], s, w)
         if w[4] is not None:
             x = swap_arms(x, self._read(w[4][0], s, w[4]))
@@ -169,6 +196,8 @@ class Pool:
             x = swap_legs(x, self._read(w[5][0], s, w[5]))
         if w[6] is not None:
             x = bend_limbs(x, w[6])
+        if fresh is not None:
+            x = bvh.scale_skeleton(x, fresh[0], fresh[1])
         return x
 
     def _read(self, c, s, w):
@@ -189,9 +218,9 @@ class Pool:
         for i in range(B):
             w = self.window(rng)
             c = w[0]
-            s = rng.integers(self.S)
-            x = self.read(c, s, w)
-            height = self.clip_heights[c][s]
+            b = self.body(rng)
+            x = self.read(c, b, w)
+            height = self.height(c, b)
             frac = rng.uniform(0.4, 0.85)
             ppm = frac * hs[i] / height
             centre = x[:, 8].mean(0)
@@ -216,11 +245,11 @@ class Pool:
         for i in range(B):
             wa, wb = self.window(rng), self.window(rng)
             a, b = wa[0], wb[0]
-            p, q = rng.choice(self.S, 2, replace=False)
+            p, q = (self.body(rng, s) for s in rng.choice(self.S, 2, replace=False))
             k = rng.uniform(0.4, 0.85) / base  # base skeleton's share of the frame height
             xa_p, xa_q, xb_q = self.read(a, p, wa), self.read(a, q, wa), self.read(b, q, wb)
-            for x, h, out, other, height in ((xa_p, hs[i], src, gt, self.clip_heights[a][p]),
-                                             (xb_q, ht[i], tgt, None, self.clip_heights[b][q])):
+            for x, h, out, other, height in ((xa_p, hs[i], src, gt, self.height(a, p)),
+                                             (xb_q, ht[i], tgt, None, self.height(b, q))):
                 centre = x[:, 8].mean(0)
                 centre[1] = 0.45 * height + x[..., 1].min()
                 centre[[0, 2]] += rng.normal(0, 0.2, 2)
@@ -230,7 +259,7 @@ class Pool:
                 out[i] = project(x, ru, centre, k * h, size)
                 if other is not None:
                     other[i] = project(xa_q, ru, centre, k * h, size)
-            ps[i], pt[i] = k * hs[i] * self.clip_heights[a][p], k * ht[i] * self.clip_heights[b][q]
+            ps[i], pt[i] = k * hs[i] * self.height(a, p), k * ht[i] * self.height(b, q)
         return src, tgt, gt, hs, ht, ps, pt
 
 
@@ -299,12 +328,18 @@ def swap_legs(x, donor):
 # Bones bent by `bend_limbs`: (joint, child, the joints that turn with the child).
 BENDS = [(1, 0, [0]), (2, 3, [3, 4]), (3, 4, [4]), (5, 6, [6, 7]), (6, 7, [7]),
          (9, 10, [10, 11]), (10, 11, [11]), (12, 13, [13, 14]), (13, 14, [14])]
+# With BEND_SPINE, first: the upper body leans about the mid-hip.
+SPINE = (8, 1, [0, 1, 2, 3, 4, 5, 6, 7])
+
+
+def bends():
+    return [SPINE] + BENDS if BEND_SPINE else BENDS
 
 
 def bend_params(rng):
     """Per bone of BENDS: a random unit axis, an angle offset and a slow sine (amplitude,
     period 1-4 s at 30 fps, phase), angles within BEND_DEG."""
-    n = len(BENDS)
+    n = len(bends())
     axis = rng.normal(size=(n, 3))
     axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
     lim = math.radians(BEND_DEG)
@@ -323,12 +358,13 @@ def bend_limbs(x, params):
     t = np.arange(x.shape[0])[:, None]
     ang = off + amp * np.sin(2 * math.pi * t / period + phase)  # (T, bones)
     c, s_ = np.cos(ang)[..., None, None], np.sin(ang)[..., None, None]
-    cross = np.zeros((len(BENDS), 3, 3))
+    bones = bends()
+    cross = np.zeros((len(bones), 3, 3))
     cross[:, 0, 1], cross[:, 0, 2], cross[:, 1, 2] = -axis[:, 2], axis[:, 1], -axis[:, 0]
     cross -= cross.transpose(0, 2, 1)
     rot = c * np.eye(3) + s_ * cross + (1 - c) * np.einsum("bi,bj->bij", axis, axis)  # (T, bones, 3, 3)
     out = x.copy()
-    for b, (p, _, moved) in enumerate(BENDS):
+    for b, (p, _, moved) in enumerate(bones):
         v = out[:, moved] - out[:, p:p + 1]
         out[:, moved] = out[:, p:p + 1] + np.einsum("tij,tmj->tmi", rot[:, b], v)
     return out
@@ -524,7 +560,7 @@ def export(net, mean2, std2, out, meta, dtype="f16"):
 
 
 def main():
-    global LEGS_SHARE, BEND_SHARE, BEND_DEG
+    global LEGS_SHARE, BEND_SHARE, BEND_DEG, FRESH_SHARE, BEND_SPINE
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--minutes", type=float, default=55.0)
     p.add_argument("--max-steps", type=int, default=200000)
@@ -563,12 +599,16 @@ def main():
     p.add_argument("--bend", type=float, default=BEND_SHARE, help="share of windows whose limbs are bent by "
                    f"smooth random rotations (up to --bend-deg, default {BEND_DEG})")
     p.add_argument("--bend-deg", type=float, default=BEND_DEG)
+    p.add_argument("--fresh-bodies", type=float, default=FRESH_SHARE, help="share of skeleton reads on a fresh "
+                   "skeleton drawn from the training skeletons' ranges (default: the 24 training skeletons only)")
+    p.add_argument("--bend-spine", action="store_true", help="the bends also lean the upper body about the mid-hip")
     p.add_argument("--ema", type=float, default=0.0, help="also keep an exponential moving average of "
                    "the weights with this decay (e.g. 0.999), scored beside them and exported to "
                    "WORK/model_ema_f16.safetensors; 0: none")
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
     LEGS_SHARE, BEND_SHARE, BEND_DEG = a.legs, a.bend, a.bend_deg
+    FRESH_SHARE, BEND_SPINE = a.fresh_bodies, a.bend_spine
     W["pair"] = PAIR_W
     for kv in filter(None, a.w.split(",")):
         k, v = kv.split("=")
@@ -719,7 +759,8 @@ def main():
     }
     meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": str(dev),
                  "motion_aug": f"mirror, reverse {REVERSE}, arms {ARMS_SHARE}, legs {LEGS_SHARE}, "
-                               f"bend {BEND_SHARE} (up to {BEND_DEG} deg)" if not a.no_aug else "off",
+                               f"bend {BEND_SHARE} (up to {BEND_DEG} deg{', spine too' if BEND_SPINE else ''}), "
+                               f"fresh bodies {FRESH_SHARE}" if not a.no_aug else "off",
                  "heldout_pytorch": json.dumps(final)})
     save()
     export(net, mean2, std2, a.out, meta)
