@@ -174,7 +174,7 @@ class Pool:
         of a fresh skeleton drawn from the training ranges (`bvh.scale_skeleton` with the
         ratios to s's factors), and the ratio of the two standing heights."""
         s = int(rng.integers(self.S)) if s is None else int(s)
-        if not (self.aug and rng.random() < FRESH_SHARE):
+        if not (self.aug and FRESH_SHARE > 0 and rng.random() < FRESH_SHARE):
             return s, None
         f, g = rng.uniform(*make_data.LIMB_RANGE, 8), rng.uniform(*make_data.GLOBAL_RANGE)
         ratio = dm.standing_height(f, g) / dm.standing_height(self.fac[s], self.glob[s])
