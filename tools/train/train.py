@@ -77,6 +77,10 @@ BEND_DEG = 20.0
 # bends also lean the upper body about the mid-hip (`--bend-spine`).
 FRESH_SHARE = 0.0
 BEND_SPINE = False
+# Off unless asked for: share of windows that turn about the vertical through their mean
+# mid-hip at a constant rate (`--turn`, `turn`), up to TURN_DEG_S degrees a second.
+TURN_SHARE = 0.0
+TURN_DEG_S = 540.0
 
 
 # ------------------------------------------------------------------------------ data
@@ -154,19 +158,21 @@ class Pool:
         take their arms from another window (`swap_arms`), LEGS_SHARE their legs
         (`swap_legs`); `arms` and `legs` are those windows or None. BEND_SHARE are bent
         (`bend_limbs`): `bend` is the bends' parameters or None. A window's draws are all
-        in the tuple, so every skeleton reading it performs the same motion."""
+        in the tuple, so every skeleton reading it performs the same motion. TURN_SHARE
+        turn (`turn`): `omega` is their rate in radians a frame, or None."""
         c = rng.choice(len(self.x), p=self.p)
         speed = math.exp(rng.uniform(math.log(SPEED[0]), math.log(SPEED[1])))
         speed = min(speed, (self.frames[c] - 1) / (T - 1))
         span = speed * (T - 1)
         rev = bool(self.aug and rng.random() < REVERSE)
         donor = lambda share: self.window(rng, plain=True) if self.aug and rng.random() < share else None  # noqa: E731
-        if plain:
-            arms = legs = bend = None
-        else:
+        arms = legs = bend = omega = None
+        if not plain:
             arms, legs = donor(ARMS_SHARE), donor(LEGS_SHARE)
             bend = bend_params(rng) if self.aug and rng.random() < BEND_SHARE else None
-        return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms, legs, bend
+            if self.aug and TURN_SHARE > 0 and rng.random() < TURN_SHARE:
+                omega = math.radians(rng.uniform(-TURN_DEG_S, TURN_DEG_S)) / dm.FPS
+        return c, rng.uniform(0, self.frames[c] - 1 - span), speed, rev, arms, legs, bend, omega
 
     def body(self, rng, s=None):
         """A body to read a window on (`read`): (s, None), training skeleton s (a random one
@@ -198,6 +204,8 @@ class Pool:
             x = bend_limbs(x, w[6])
         if fresh is not None:
             x = bvh.scale_skeleton(x, fresh[0], fresh[1])
+        if w[7] is not None:
+            x = turn(x, w[7])
         return x
 
     def _read(self, c, s, w):
@@ -367,6 +375,20 @@ def bend_limbs(x, params):
     for b, (p, _, moved) in enumerate(bones):
         v = out[:, moved] - out[:, p:p + 1]
         out[:, moved] = out[:, p:p + 1] + np.einsum("tij,tmj->tmi", rot[:, b], v)
+    return out
+
+
+def turn(x, omega):
+    """x (T, 15, 3) turned about the vertical through its mean mid-hip by omega radians a
+    frame: every motion also as a spin or a turn (the held-out spin kick was the worst
+    clip). Bodies whose hip tracks are scaled copies (`bvh.scale_skeleton`) stay so."""
+    centre = x[:, 8].mean(0)
+    a = omega * np.arange(x.shape[0])[:, None]
+    c, s_ = np.cos(a), np.sin(a)
+    v = x - centre
+    out = x.copy()
+    out[..., 0] = centre[0] + c * v[..., 0] + s_ * v[..., 2]
+    out[..., 2] = centre[2] - s_ * v[..., 0] + c * v[..., 2]
     return out
 
 
@@ -560,7 +582,7 @@ def export(net, mean2, std2, out, meta, dtype="f16"):
 
 
 def main():
-    global LEGS_SHARE, BEND_SHARE, BEND_DEG, FRESH_SHARE, BEND_SPINE
+    global LEGS_SHARE, BEND_SHARE, BEND_DEG, FRESH_SHARE, BEND_SPINE, TURN_SHARE, TURN_DEG_S
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--minutes", type=float, default=55.0)
     p.add_argument("--max-steps", type=int, default=200000)
@@ -602,13 +624,16 @@ def main():
     p.add_argument("--fresh-bodies", type=float, default=FRESH_SHARE, help="share of skeleton reads on a fresh "
                    "skeleton drawn from the training skeletons' ranges (default: the 24 training skeletons only)")
     p.add_argument("--bend-spine", action="store_true", help="the bends also lean the upper body about the mid-hip")
+    p.add_argument("--turn", type=float, default=TURN_SHARE, help="share of windows turning about the vertical "
+                   "at a constant rate (up to --turn-deg-s)")
+    p.add_argument("--turn-deg-s", type=float, default=TURN_DEG_S)
     p.add_argument("--ema", type=float, default=0.0, help="also keep an exponential moving average of "
                    "the weights with this decay (e.g. 0.999), scored beside them and exported to "
                    "WORK/model_ema_f16.safetensors; 0: none")
     p.add_argument("--eval-every", type=int, default=250, help="held-out scores every N steps")
     a = p.parse_args()
     LEGS_SHARE, BEND_SHARE, BEND_DEG = a.legs, a.bend, a.bend_deg
-    FRESH_SHARE, BEND_SPINE = a.fresh_bodies, a.bend_spine
+    FRESH_SHARE, BEND_SPINE, TURN_SHARE, TURN_DEG_S = a.fresh_bodies, a.bend_spine, a.turn, a.turn_deg_s
     W["pair"] = PAIR_W
     for kv in filter(None, a.w.split(",")):
         k, v = kv.split("=")
@@ -760,7 +785,8 @@ def main():
     meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": str(dev),
                  "motion_aug": f"mirror, reverse {REVERSE}, arms {ARMS_SHARE}, legs {LEGS_SHARE}, "
                                f"bend {BEND_SHARE} (up to {BEND_DEG} deg{', spine too' if BEND_SPINE else ''}), "
-                               f"fresh bodies {FRESH_SHARE}" if not a.no_aug else "off",
+                               f"fresh bodies {FRESH_SHARE}, turn {TURN_SHARE} (up to {TURN_DEG_S} deg/s)"
+                               if not a.no_aug else "off",
                  "heldout_pytorch": json.dumps(final)})
     save()
     export(net, mean2, std2, a.out, meta)
