@@ -534,9 +534,9 @@ class HeldOut:
     (A on P onto B on Q, ground truth A on Q) and self-reconstruction (A on P onto itself),
     clean and noisy inputs (ground truth always clean)."""
 
-    def __init__(self, root, dev=torch.device("cpu")):
+    def __init__(self, root, dev=torch.device("cpu"), ev=None):
         self.dev = dev
-        ev = os.path.join(root, "fixtures", "eval")
+        ev = ev or os.path.join(root, "fixtures", "eval")
         self.clean = np.load(os.path.join(ev, "clean.npy")).astype(np.float64)
         self.noisy = np.load(os.path.join(ev, "noisy.npy")).astype(np.float64)
         self.H = float(open(os.path.join(ev, "frame.txt")).read().split("x")[1])
