@@ -19,6 +19,6 @@ mkdir -p "$out"
 nvidia-smi -L || true
 python3 tools/train/train.py --device cuda --threads 4 --pool-cache target/train/pool.npz \
   --resume "$ckpt" --w adv=0 --beta1 0.9 --lr 5e-4 --minutes "$minutes" --batch 256 \
-  --legs 0.4 --bend 0.8 --bend-deg 30 --ema 0.999 --seed "${SEED:-100}" \
+  --legs 0.4 --bend 0.8 --bend-deg 30 --bend-spine --fresh-bodies 0.5 --turn 0.3 --ema 0.999 --seed "${SEED:-100}" \
   --work "$out" --out "$out/model_f16.safetensors" 2>&1 | tail -40 || true
 ls -la "$out"
