@@ -22,16 +22,12 @@ import train as tr  # noqa: E402
 
 
 def load(path):
-    from safetensors import safe_open
+    """The model at path in eval mode and its statistics (`train.stat_tensors`)."""
+    sd, mean2, std2, _ = tr.load_model(path)
     net = tr.Net(tr.OFFICIAL)
-    with safe_open(path, "pt") as f:
-        sd = {k: f.get_tensor(k).float() for k in f.keys() if k not in ("meanpose", "stdpose")}
-        mean3, std3 = f.get_tensor("meanpose").double().numpy(), f.get_tensor("stdpose").double().numpy()
     net.load_state_dict(sd)
     net.eval()
-    exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731
-    mean2, std2 = mean3[:, [0, 2]], std3[:, [0, 2]]
-    return net, [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+    return net, tr.stat_tensors(mean2, std2)
 
 
 def main():

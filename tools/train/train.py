@@ -576,6 +576,24 @@ class HeldOut:
 
 
 # ------------------------------------------------------------------------------ main
+def stat_tensors(mean2, std2):
+    """The learning space's statistics as the network code takes them: the (15, 3) mean and
+    std poses (horizontal, horizontal, vertical) and the (15, 2) ones, float32 tensors."""
+    exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
+    return [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+
+
+def load_model(path):
+    """A converted model (f16 or f32 safetensors, the bundled one): its state dict (float32),
+    2D mean and std poses, and metadata."""
+    from safetensors import safe_open
+    with safe_open(path, "pt") as f:
+        meta = f.metadata() or {}
+        sd = {k: f.get_tensor(k).float() for k in f.keys() if k not in ("meanpose", "stdpose")}
+        mean3, std3 = f.get_tensor("meanpose").double().numpy(), f.get_tensor("stdpose").double().numpy()
+    return sd, mean3[:, [0, 2]], std3[:, [0, 2]], meta
+
+
 def export(net, mean2, std2, out, meta, dtype="f16"):
     sd = {k: v.detach().cpu() for k, v in net.state_dict().items()}
     convert.convert(sd, mean2, std2, out, dtype, meta)
@@ -655,10 +673,9 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     t_start = time.time()
     pool = Pool(mocap=not a.no_mocap, aug=not a.no_aug, cache=a.pool_cache)
-    exp3 = lambda s: np.stack([s[:, 0], s[:, 0], s[:, 1]], 1)  # noqa: E731  (15,2) -> (15,3)
     if not a.resume:  # a resumed run keeps the statistics it was trained with
         mean2, std2 = stats(pool, np.random.default_rng(a.seed + 1))
-        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+        st = stat_tensors(mean2, std2)
     dev = torch.device(a.device)
     net = Net(OFFICIAL).to(dev)
     disc = Discriminator().to(dev)
@@ -669,14 +686,9 @@ def main():
     if a.resume and a.resume.endswith(".safetensors"):
         # A converted model (the bundled one, f16 or f32): weights and statistics only; the
         # optimisers start afresh. The step count comes from its metadata.
-        from safetensors import safe_open
-        with safe_open(a.resume, "pt") as f:
-            meta = f.metadata() or {}
-            sd = {k: f.get_tensor(k).float() for k in f.keys() if k not in ("meanpose", "stdpose")}
-            mean3, std3 = f.get_tensor("meanpose").double().numpy(), f.get_tensor("stdpose").double().numpy()
+        sd, mean2, std2, meta = load_model(a.resume)
         net.load_state_dict({k: v.to(dev) for k, v in sd.items()})
-        mean2, std2 = mean3[:, [0, 2]], std3[:, [0, 2]]
-        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+        st = stat_tensors(mean2, std2)
         step = int(meta.get("steps", "0"))
         prior_s = 60.0 * float(meta.get("minutes", "0"))
         print(f"resumed weights of {a.resume} (step {step}; fresh optimisers)", flush=True)
@@ -688,7 +700,7 @@ def main():
             opt.load_state_dict(ck["opt"])
             opt_d.load_state_dict(ck["opt_d"])
         mean2, std2 = ck["mean2"], ck["std2"]
-        st = [torch.from_numpy(v).float() for v in (exp3(mean2), exp3(std2), mean2, std2)]
+        st = stat_tensors(mean2, std2)
         step, prior_s = ck["step"], ck.get("seconds", 0.0)
         print(f"resumed {a.resume} at step {step}", flush=True)
     st_dev = [t.to(dev) for t in st]
