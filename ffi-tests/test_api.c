@@ -1047,6 +1047,10 @@ static void test_stream(void) {
   tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
            "stream: ensemble refused (no future frames)");
   opt.ensemble = 0;
+  opt.hold_edges = 1;
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
+           "stream: hold_edges refused (no last frame)");
+  opt.hold_edges = 0;
   tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_OK, "stream: init");
   out = (float *)malloc(sizeof(float) * ns);
   buf = (float *)malloc(sizeof(float) * 30 * (lat + 16));
@@ -1457,14 +1461,16 @@ static void test_static_model(void) {
   free(raw);
 }
 
-/* options.ensemble: 4 runs averaged. Its workspace is larger and exact, it runs without
- * allocating, differs from the single run, and an encoded target gives the same numbers. */
+/* options.ensemble: 4 runs averaged, and options.hold_edges, alone and with it. Each
+ * workspace is larger and exact, runs without allocating, differs from the single run, and
+ * an encoded target gives the same numbers. */
 static void test_ensemble(void) {
   tm_model *m = load("official_f16");
   tt_cases c;
   tm_target *t = NULL;
   tm_options one, ens;
   size_t ns, nt, w1, we, wt, i;
+  unsigned k;
   float *src, *tgt, *a, *b, *single;
   double apart = 0;
   void *ws;
@@ -1472,40 +1478,47 @@ static void test_ensemble(void) {
   src = get(&c, "p_neq_src", &ns);
   tgt = get(&c, "p_neq_tgt", &nt);
   tm_options_default(&one);
-  tt_check(one.ensemble == 0, "ensemble: off by default");
+  tt_check(one.ensemble == 0 && one.hold_edges == 0, "ensemble: off by default");
   one.source_height = 720;
   one.target_height = 1080;
   one.units = TM_UNITS_SOURCE;
-  ens = one;
-  ens.ensemble = 1;
   tm_pipeline_workspace_size(m, ns / 30, nt / 30, &one, &w1);
-  tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_OK && we > w1, "ensemble: workspace");
   a = (float *)malloc(sizeof(float) * ns);
   b = (float *)malloc(sizeof(float) * ns);
   single = (float *)malloc(sizeof(float) * ns);
-  ws = ws_alloc(we);
-  tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &ens, a, ns, ws, we, NULL)) == TM_OK, "ensemble: run");
+  ws = ws_alloc(w1);
   tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &one, single, ns, ws, w1, NULL)) == TM_OK,
            "ensemble: single run");
-  for (i = 0; i < ns; i++) {
-    double d = fabs((double)a[i] - single[i]);
-    tt_check(isfinite(a[i]), "ensemble: finite");
-    if (d > apart) apart = d;
-  }
-  tt_check(apart > 0.05, "ensemble: differs from one run");
   free(ws);
   tm_target_workspace_size(m, nt / 30, &wt);
   ws = ws_alloc(wt);
   tt_check(tm_target_new(m, tgt, nt / 30, 1080.0, ws, wt, &t) == TM_OK, "ensemble: target");
   free(ws);
-  tt_check(tm_source_workspace_size(m, ns / 30, &ens, &we) == TM_OK, "ensemble: source workspace");
-  ws = ws_alloc(we);
-  tt_check(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we - 4, NULL) == TM_WORKSPACE_TOO_SMALL,
-           "ensemble: one float short");
-  tt_check(RUN(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we, NULL)) == TM_OK &&
-               memcmp(a, b, sizeof(float) * ns) == 0,
-           "ensemble: encoded target bit-identical");
-  free(ws);
+  for (k = 1; k < 4; k++) {
+    ens = one;
+    ens.ensemble = k & 1;
+    ens.hold_edges = k >> 1;
+    apart = 0;
+    tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_OK && we > w1, "ensemble: workspace");
+    ws = ws_alloc(we);
+    tt_check(RUN(tm_retarget_pixels(m, src, ns / 30, tgt, nt / 30, &ens, a, ns, ws, we, NULL)) == TM_OK,
+             "ensemble: run");
+    for (i = 0; i < ns; i++) {
+      double d = fabs((double)a[i] - single[i]);
+      tt_check(isfinite(a[i]), "ensemble: finite");
+      if (d > apart) apart = d;
+    }
+    tt_check(apart > 0.05, "ensemble: differs from one run");
+    free(ws);
+    tt_check(tm_source_workspace_size(m, ns / 30, &ens, &we) == TM_OK, "ensemble: source workspace");
+    ws = ws_alloc(we);
+    tt_check(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we - 4, NULL) == TM_WORKSPACE_TOO_SMALL,
+             "ensemble: one float short");
+    tt_check(RUN(tm_target_retarget(m, t, src, ns / 30, &ens, b, ns, ws, we, NULL)) == TM_OK &&
+                 memcmp(a, b, sizeof(float) * ns) == 0,
+             "ensemble: encoded target bit-identical");
+    free(ws);
+  }
   tm_target_free(t);
   free(a);
   free(b);

@@ -214,6 +214,12 @@ typedef struct tm_options {
   // Default 0 (one run, the official numbers). Refused by streams. The workspace sizes
   // grow with it: query them with the same options.
   uint32_t ensemble;
+  // Non-zero: hold the source's first and last poses still for one motion-code step (8
+  // frames for the official model) before and after it while the network runs, then crop
+  // back: the clip's edges get a steady context, for lower error at `16/T` more work
+  // (README). Default 0 (the official numbers). Refused by streams. The workspace sizes
+  // grow with it: query them with the same options.
+  uint32_t hold_edges;
 } tm_options;
 
 // Sizes of a model's codes and its length limits (`tm_model_get_info()`).
@@ -274,8 +280,8 @@ const char *tm_version_string(void);
 uint32_t tm_abi_version(void);
 
 // tm_options_default() :
-// Writes the defaults (512-px frames, official units, no view, no cut, one run) into
-// `*options`.
+// Writes the defaults (512-px frames, official units, no view, no cut, one run, no held
+// edges) into `*options`.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
 // Pointers: `options` must be NULL or writable.
@@ -1126,7 +1132,7 @@ tm_status tm_source_view_code(const struct tm_model *model,
 // `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 // comes out once it is final, equal to tm_target_retarget() of the whole clip with that
 // view. `options`: the source frame height and units (2D only: `use_angles`,
-// `official_length` and `ensemble` are refused). The stream needs no freeing: it lives in `memory`,
+// `official_length`, `ensemble` and `hold_edges` are refused). The stream needs no freeing: it lives in `memory`,
 // which must stay untouched, like `model`, while the stream is used.
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 //         TM_NON_FINITE or TM_INVALID_ARGUMENT.

@@ -19,7 +19,8 @@ use crate::geometry::rotate_and_project;
 use crate::model::plan::{Code, Input};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
-    flip, postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
+    flip, hold_edges, postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D,
+    LEARN_3D,
 };
 
 /// Units of the retargeted output.
@@ -56,6 +57,13 @@ pub struct Options {
     /// It cuts the bundled model's errors (README) at 4x the work; off by default, as the
     /// official numbers are one run's. Not for streams, which have no future frames.
     pub ensemble: bool,
+    /// Hold the source's first and last poses still for one motion-code step (the motion
+    /// encoder's total stride: 8 frames for the official model) before and after it while
+    /// the network runs, then crop back: the clip's first and last frames, which otherwise
+    /// see only the network's reflection padding, get a steady context. It cuts the bundled
+    /// model's errors (README) for `16 / T` more work; off by default, as the official numbers
+    /// are the plain run's. Not for streams.
+    pub hold_edges: bool,
 }
 
 impl Default for Options {
@@ -67,6 +75,7 @@ impl Default for Options {
             angles: None,
             official_length: false,
             ensemble: false,
+            hold_edges: false,
         }
     }
 }
@@ -78,7 +87,8 @@ pub struct Plan {
     pub source: usize,
     /// Target frames used.
     pub target: usize,
-    /// Length the motion encoder and decoder run on (source mirrored up to it).
+    /// Length the motion encoder and decoder run on (the source, with its held edges under
+    /// [`Options::hold_edges`], mirrored up to it).
     pub motion: usize,
     /// Length the view encoder runs on.
     pub view: usize,
@@ -169,13 +179,35 @@ impl<S: AsRef<[f32]>> Model<S> {
         } else {
             (ts, tt)
         };
+        let (_, run) = self.held(source, opts)?;
         Ok(Plan {
             source,
             target,
-            motion: self.motion_frames_at_least(source)?,
-            view: source.max(self.arch().view.min_frames()),
+            motion: self.motion_frames_at_least(run)?,
+            view: run.max(self.arch().view.min_frames()),
             body: target.max(self.arch().body.min_frames()),
         })
+    }
+
+    /// Frames held at each edge of a source of `n` frames, and the length the network then
+    /// reads (`n` plus both holds).
+    fn held(&self, n: usize, opts: &Options) -> Result<(usize, usize)> {
+        let h = if opts.hold_edges {
+            self.arch()
+                .motion
+                .layers()
+                .iter()
+                .map(|l| l.stride)
+                .product()
+        } else {
+            0
+        };
+        let run = h
+            .checked_mul(2)
+            .and_then(|d| d.checked_add(n))
+            .ok_or(Error::InvalidArgument("sequence too long"))?;
+        check_frames(run)?;
+        Ok((h, run))
     }
 
     /// Workspace (`f32`s) of [`Model::encode_target`] for a target of `tt` frames.
@@ -250,14 +282,15 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         check_frames(ts)?;
+        let (_, run) = self.held(ts, opts)?;
         let (tm, tv) = (
-            self.motion_frames_at_least(ts)?,
-            ts.max(self.arch().view.min_frames()),
+            self.motion_frames_at_least(run)?,
+            run.max(self.arch().view.min_frames()),
         );
         let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1)?;
         Ok(LEARN_2D * (tm + tv)
             + Self::post_len(ts, opts, kind)
-            + Self::ensemble_len(ts, opts)
+            + Self::ensemble_len(run, opts)
             + net.workspace_len())
     }
 
@@ -527,17 +560,18 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         // The lengths and the network's plan, once (`source_len` sizes the same layout, with
-        // the view encoded).
+        // the view encoded). The network reads `run` frames: the source and its held edges.
+        let (h, run) = self.held(n, opts)?;
         let (tm, tv) = (
-            self.motion_frames_at_least(n)?,
-            n.max(self.arch().view.min_frames()),
+            self.motion_frames_at_least(run)?,
+            run.max(self.arch().view.min_frames()),
         );
         let view_code = match view {
             Some(_) => Code::Given,
             None => Code::Encode(tv),
         };
         let net = self.retarget_plan(tm, view_code, Code::Given, 1)?;
-        let (post, ens) = (Self::post_len(n, opts, kind), Self::ensemble_len(n, opts));
+        let (post, ens) = (Self::post_len(n, opts, kind), Self::ensemble_len(run, opts));
         check_ws(ws, LEARN_2D * (tm + tv) + post + ens + net.workspace_len())?;
         check_len(
             source.len(),
@@ -563,17 +597,29 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (ens_ws, rest) = rest.split_at_mut(ens);
         let mut r = net.split(rest);
 
-        let crop = |dst: &mut [f32], rows: usize, dec: &[f32]| {
-            for (r, row) in dst.chunks_exact_mut(n).enumerate().take(rows) {
-                row.copy_from_slice(&dec[r * tm..][..n]);
+        // Rows of `len` frames from `from` on, out of the decoder's `tm`-frame rows.
+        let crop = |dst: &mut [f32], rows: usize, dec: &[f32], from: usize, len: usize| {
+            for (r, row) in dst.chunks_exact_mut(len).enumerate().take(rows) {
+                row.copy_from_slice(&dec[r * tm + from..][..len]);
             }
         };
-        // Mirror-extends a preprocessed source into the motion and view inputs.
-        let extend = |src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
-            extend_reflect(src, n, src_m, tm);
-            extend_reflect(src, n, src_v, tv);
+        // The preprocessed source with its held edges, `(30, run)` into `dst` (`scratch`
+        // holds the `(30, n)` rows in between).
+        let prep = |dst: &mut [f32], scratch: &mut [f32]| {
+            if h == 0 {
+                return preprocess_prefix(source, raw_frames, n, su, stats, dst);
+            }
+            let tmp = &mut scratch[..LEARN_2D * n];
+            let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
+            hold_edges(tmp, n, h, stats, dst);
+            Ok(start)
         };
-        let run = |r: &mut _, src_m: &[f32], src_v: &[f32]| {
+        // Mirror-extends the network's input into the motion and view inputs.
+        let extend = |src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
+            extend_reflect(src, run, src_m, tm);
+            extend_reflect(src, run, src_v, tv);
+        };
+        let run_net = |r: &mut _, src_m: &[f32], src_v: &[f32]| {
             let view_x = match view {
                 Some(v) => Input::shared(v),
                 None => Input::items(src_v, src_v.len()),
@@ -585,40 +631,39 @@ impl<S: AsRef<[f32]>> Model<S> {
             // Each member flips the preprocessed source, runs, and flips the output back;
             // their mean (in normalised space, which is affine per channel: the mean of the
             // joints) replaces the single run's output.
-            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * n);
-            let (one, sum) = rest.split_at_mut(LEARN_3D * n);
-            let start = preprocess_prefix(source, raw_frames, n, su, stats, base)?;
+            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * run);
+            let (one, sum) = rest.split_at_mut(LEARN_3D * run);
+            let start = prep(base, src_m)?;
             let members: &[(bool, bool)] = match view {
                 None => &[(false, false), (true, false), (false, true), (true, true)],
                 Some(_) => &[(false, false), (false, true)],
             };
             sum.fill(0.0);
             for &(mirror, reverse) in members {
-                let src = &mut r.dec[..LEARN_2D * n];
+                let src = &mut r.dec[..LEARN_2D * run];
                 src.copy_from_slice(base);
-                flip(src, 2, n, stats, mirror, reverse);
+                flip(src, 2, run, stats, mirror, reverse);
                 extend(src, src_m, src_v);
-                run(&mut r, src_m, src_v);
-                crop(one, LEARN_3D, &r.dec[..LEARN_3D * tm]);
-                flip(one, 3, n, stats, mirror, reverse);
+                run_net(&mut r, src_m, src_v);
+                crop(one, LEARN_3D, &r.dec[..LEARN_3D * tm], 0, run);
+                flip(one, 3, run, stats, mirror, reverse);
                 sum.iter_mut().zip(one.iter()).for_each(|(s, v)| *s += v);
             }
             let k = 1.0 / members.len() as f32;
-            for (row, s) in r.dec.chunks_exact_mut(tm).zip(sum.chunks_exact(n)) {
-                row[..n].iter_mut().zip(s).for_each(|(d, v)| *d = v * k);
+            for (row, s) in r.dec.chunks_exact_mut(tm).zip(sum.chunks_exact(run)) {
+                row[..run].iter_mut().zip(s).for_each(|(d, v)| *d = v * k);
             }
             start
         } else {
-            let tmp = &mut r.dec[..LEARN_2D * n];
-            let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
-            extend(tmp, src_m, src_v);
-            run(&mut r, src_m, src_v);
+            let start = prep(&mut r.dec[..LEARN_2D * run], src_m)?;
+            extend(&r.dec[..LEARN_2D * run], src_m, src_v);
+            run_net(&mut r, src_m, src_v);
             start
         };
         let dec = &r.dec[..LEARN_3D * tm];
         if kind == Output::Joints3d {
             let learn = &mut view_ws[..LEARN_3D * n];
-            crop(learn, LEARN_3D, dec);
+            crop(learn, LEARN_3D, dec, h, n);
             // Columns x, depth, vertical; the hip's x and vertical tracks are the 2D ones.
             postprocess(learn, 3, n, [start[0], 0.0, start[1]], 1.0, stats, out)?;
             match opts.units {
@@ -648,12 +693,12 @@ impl<S: AsRef<[f32]>> Model<S> {
                 let full = &mut src_m[..LEARN_2D * tm];
                 drop_depth(dec, tm, full);
                 let learn = &mut src_v[..LEARN_2D * n];
-                crop(learn, LEARN_2D, full);
+                crop(learn, LEARN_2D, full, h, n);
                 postprocess(learn, 2, n, [start[0], start[1], 0.0], 1.0, stats, out)?;
             }
             Some(angles) => {
                 let (learn, world) = view_ws.split_at_mut(LEARN_3D * n);
-                crop(learn, LEARN_3D, dec);
+                crop(learn, LEARN_3D, dec, h, n);
                 postprocess(learn, 3, n, [0.0; 3], 1.0, stats, world)?;
                 rotate_and_project(world, n, angles, true, out)?;
                 // Start the hip track where the plain 2D result starts: start + v[0].

@@ -349,15 +349,16 @@ fn eval_scores_the_model_and_the_baselines() {
             .map(|c| c.trim().parse().unwrap())
             .collect()
     };
-    let (model, ens, ln, robust, edn, id) = (
-        row("TransMoMo, one run"),
+    let (model, held, ens, ln, robust, edn, id) = (
+        row("TransMoMo, one run (--single)"),
+        row("TransMoMo, one run, held edges"),
         row("TransMoMo, 4-run ensemble"),
         row("limb normalisation"),
         row("robust limb normalisation"),
         row("global normalisation"),
         row("identity"),
     );
-    for r in [&model, &ens, &ln, &robust, &edn, &id] {
+    for r in [&model, &held, &ens, &ln, &robust, &edn, &id] {
         assert_eq!(r.len(), 6);
         assert!(r.iter().all(|v| v.is_finite() && *v >= 0.0));
     }
@@ -371,11 +372,13 @@ fn eval_scores_the_model_and_the_baselines() {
     // on the noisy variant it beats limb normalisation's MAE (README table).
     assert!((model[4] - model[1]).abs() < 0.1 * model[1], "{model:?}");
     assert!(model[4] < ln[4], "{model:?} vs {ln:?}");
-    // The ensemble (retarget's default) lowers the bundled model's error, clean and noisy.
+    // Held edges lower the bundled model's error, clean and noisy, and the ensemble with
+    // held edges (retarget's default) lowers it again.
     assert!(
-        ens[1] < model[1] && ens[4] < model[4],
-        "{ens:?} vs {model:?}"
+        held[1] < model[1] && held[4] < model[4],
+        "{held:?} vs {model:?}"
     );
+    assert!(ens[1] < held[1] && ens[4] < held[4], "{ens:?} vs {held:?}");
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
     let b = std::fs::read(format!(

@@ -165,6 +165,7 @@ fn options(o: &[f32]) -> Options {
         official_length: o[3] != 0.0,
         angles: (o[4] != 0.0).then(|| [f64::from(o[5]), f64::from(o[6]), f64::from(o[7])]),
         ensemble: false,
+        hold_edges: false,
     }
 }
 

@@ -50,6 +50,7 @@ namespace Transmomo
         public double AngleX, AngleY, AngleZ;
         public uint OfficialLength;
         public uint Ensemble;
+        public uint HoldEdges;
 
         /// <summary>tm_options_default(), then the frame heights.</summary>
         public static Options Default(double sourceHeight = 512, double targetHeight = 512)

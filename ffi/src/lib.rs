@@ -106,11 +106,17 @@ pub struct tm_options {
     /// Default 0 (one run, the official numbers). Refused by streams. The workspace sizes
     /// grow with it: query them with the same options.
     pub ensemble: u32,
+    /// Non-zero: hold the source's first and last poses still for one motion-code step (8
+    /// frames for the official model) before and after it while the network runs, then crop
+    /// back: the clip's edges get a steady context, for lower error at `16/T` more work
+    /// (README). Default 0 (the official numbers). Refused by streams. The workspace sizes
+    /// grow with it: query them with the same options.
+    pub hold_edges: u32,
 }
 
 /// tm_options_default() :
-/// Writes the defaults (512-px frames, official units, no view, no cut, one run) into
-/// `*options`.
+/// Writes the defaults (512-px frames, official units, no view, no cut, one run, no held
+/// edges) into `*options`.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
 /// Pointers: `options` must be NULL or writable.
@@ -125,6 +131,7 @@ pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_stat
             angles: [0.0; 3],
             official_length: 0,
             ensemble: 0,
+            hold_edges: 0,
         };
         // SAFETY: forwarded contract.
         unsafe { put(options, d) }
@@ -152,5 +159,6 @@ pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status>
         angles: (o.use_angles != 0).then_some(o.angles),
         official_length: o.official_length != 0,
         ensemble: o.ensemble != 0,
+        hold_edges: o.hold_edges != 0,
     })
 }

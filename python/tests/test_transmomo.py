@@ -39,11 +39,19 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          angles=(0.0, 0.0, 1.0))
     np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1", "--single"))
-    # The CLI's default is the 4-run ensemble: the same through the C ABI's options field.
+    # The CLI's default is the 4-run ensemble with held edges: the same through the C ABI's
+    # options fields; each of the two changes the result.
     ens = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                         ensemble=True)
+                         ensemble=True, hold_edges=True)
     np.testing.assert_array_equal(ens, cli_retarget("--units", "source"))
-    assert np.abs(ens - cli_retarget("--units", "source", "--single")).max() > 0.05
+    single = cli_retarget("--units", "source", "--single")
+    assert np.abs(ens - single).max() > 0.05
+    held = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                          hold_edges=True)
+    assert np.abs(held - single).max() > 0.05 and np.abs(held - ens).max() > 0.05
+    tg = model.target(t, target_size=(1440, 1080))
+    np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source", ensemble=True,
+                                              hold_edges=True), ens)
 
 
 def test_layouts_and_dtypes_are_converted(model):

@@ -230,3 +230,35 @@ pub(crate) fn flip(
         }
     });
 }
+
+/// Normalised learning rows `(30, frames)` → `(30, frames + 2·hold)` in `dst`: the first
+/// pose held still for `hold` frames before the clip and the last for `hold` after it
+/// (joints repeated, the hip's velocity zero), as a performer standing before and after.
+pub(crate) fn hold_edges(
+    src: &[f32],
+    frames: usize,
+    hold: usize,
+    stats: Stats<'_>,
+    dst: &mut [f32],
+) {
+    let len = frames + 2 * hold;
+    let vel = JOINTS - 1;
+    for (ch, (s, d)) in src
+        .chunks_exact(frames)
+        .zip(dst.chunks_exact_mut(len))
+        .enumerate()
+        .take(2 * JOINTS)
+    {
+        let (r, c) = (ch / 2, ch % 2);
+        let (first, last) = if r == vel {
+            let (m, sd) = stats.get(r, stat_col(2, c));
+            let still = (-m / sd) as f32;
+            (still, still)
+        } else {
+            (s[0], s[frames - 1])
+        };
+        d[..hold].fill(first);
+        d[hold..hold + frames].copy_from_slice(s);
+        d[hold + frames..].fill(last);
+    }
+}

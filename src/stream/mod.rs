@@ -85,7 +85,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
     /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
-    /// source frame height and the output units (`angles`, `official_length` and `ensemble`
+    /// source frame height and the output units (`angles`, `official_length`, `ensemble` and `hold_edges`
     /// are refused).
     pub fn stream<'a>(
         &'a self,
@@ -131,6 +131,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         if opts.ensemble {
             return Err(Error::InvalidArgument(
                 "a stream has no future frames to play backwards: ensemble is refused",
+            ));
+        }
+        if opts.hold_edges {
+            return Err(Error::InvalidArgument(
+                "a stream has no last frame to hold: hold_edges is refused",
             ));
         }
         let lay = *self.stream_layout()?;

@@ -46,23 +46,29 @@ impl Set {
 /// A retargeting method under test: (source, target) -> source-frame pixels.
 pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
 
-/// The methods of the table: the model (when given: one run, then the ensemble) and the
-/// rule-based baselines.
+/// The methods of the table: the model (when given: one run as the official code, one run
+/// with held edges, the ensemble with held edges) and the rule-based baselines.
 pub fn methods<'a>(
     model: Option<&'a Model<Vec<f32>>>,
     height: f64,
 ) -> Vec<(&'static str, Method<'a>)> {
     let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
     if let Some(model) = model {
-        for (name, ensemble) in [
-            ("TransMoMo, one run (--single)", false),
-            ("TransMoMo, 4-run ensemble (retarget's default)", true),
+        for (name, ensemble, hold_edges) in [
+            ("TransMoMo, one run (--single)", false, false),
+            ("TransMoMo, one run, held edges (hold_edges)", false, true),
+            (
+                "TransMoMo, 4-run ensemble, held edges (retarget's default)",
+                true,
+                true,
+            ),
         ] {
             let opts = Options {
                 source_height: height,
                 target_height: height,
                 units: Units::Source,
                 ensemble,
+                hold_edges,
                 ..Options::default()
             };
             m.push((

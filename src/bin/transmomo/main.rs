@@ -53,7 +53,8 @@ retarget reads it.
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
   --single           one network run, as infer_pair.py; the default averages four (the source
-                     as given, mirrored, played backwards, both): lower error, 4x the work
+                     as given, mirrored, played backwards, both), each with the first and
+                     last poses held for 8 frames around the clip: lower error, 4x the work
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
@@ -442,6 +443,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
         angles: a.angles,
         official_length: a.official_length,
         ensemble: !a.single,
+        hold_edges: !a.single,
     };
     let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
@@ -635,6 +637,7 @@ fn grid(a: Args) -> Result<(), Fail> {
         target_height: th,
         units: Units::Source,
         ensemble: !a.single,
+        hold_edges: !a.single,
         ..Options::default()
     };
     let mut ws = vec![
@@ -963,7 +966,7 @@ fn evaluate(a: Args) -> Result<(), Fail> {
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
     let (c, n) = eval::score_self(&set, &methods[0].1).map_err(fail)?;
-    let (ce, ne) = eval::score_self(&set, &methods[1].1).map_err(fail)?;
+    let (ce, ne) = eval::score_self(&set, &methods[2].1).map_err(fail)?;
     rows.insert(
         1,
         (
@@ -972,7 +975,7 @@ fn evaluate(a: Args) -> Result<(), Fail> {
             n,
         ),
     );
-    rows.insert(3, ("TransMoMo, ensemble, target = source", ce, ne));
+    rows.insert(4, ("TransMoMo, ensemble, target = source", ce, ne));
     out!(
         "{} cases ({} clips x {} skeletons, A != B, P != Q), {} frames, {frame} frame; model: {}\n",
         set.cases().len(),
