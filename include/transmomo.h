@@ -92,7 +92,7 @@
 #define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-#define TM_ABI_VERSION 2
+#define TM_ABI_VERSION 3
 
 // Output in the source's 512-px-high units, as the official `infer_pair.py`.
 #define TM_UNITS_OFFICIAL 0

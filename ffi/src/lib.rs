@@ -43,7 +43,7 @@ const _: () = assert!(
     TM_VERSION_NUMBER == TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH
 );
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-pub const TM_ABI_VERSION: u32 = 2;
+pub const TM_ABI_VERSION: u32 = 3;
 
 /// ======================================================================================
 /// Version and options

@@ -58,7 +58,7 @@ static class Test
     {
         string dir = args.Length > 0 ? args[0] : "fixtures";
         var cases = ReadTensors(Path.Combine(dir, "official_f16_cases.safetensors"));
-        Check(Library.AbiVersion == 2 && Library.Version.Split('.').Length == 3, "version queries");
+        Check(Library.AbiVersion == 3 && Library.Version.Split('.').Length == 3, "version queries");
         using (var model = new Model(File.ReadAllBytes(Path.Combine(dir, "official_f16.safetensors"))))
         {
             Check(model.Isa == "avx512" || model.Isa == "avx2" || model.Isa == "generic", "isa " + model.Isa);
