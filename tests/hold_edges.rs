@@ -1,18 +1,69 @@
-//! Held edges (`Options::hold_edges`) against their definition, built independently in pixel
-//! space: the source with its first pose repeated 8 times before it and its last pose 8
-//! times after it, run as usual (the official path, checked against PyTorch in
-//! `reference.rs`), and the 8 extra frames cropped from each end. Joints relative to the
-//! hip must agree in every frame, and so must the hip's frame-to-frame motion (the
-//! cropped run anchors its hip track at the source's first frame, the padded one 8 frames
-//! earlier, so the tracks differ by a constant).
+//! Held edges (`Options::hold_edges`) against PyTorch (`tools/gen_fixtures.py --only hold`:
+//! the reference pipeline on the held source, cropped) on both fixture architectures, and
+//! against their definition built independently in pixel space on the bundled model: the
+//! source with its first pose repeated 8 times before it and its last pose 8 times after
+//! it, run as usual (the official path, checked against PyTorch in `reference.rs`), and
+//! the 8 extra frames cropped from each end. Joints relative to the hip must agree in every
+//! frame, and so must the hip's frame-to-frame motion (the cropped run anchors its hip track
+//! at the source's first frame, the padded one 8 frames earlier, so the tracks differ by a
+//! constant).
 
 #![cfg(feature = "std")]
 
 mod common;
 
-use common::{demo_model as demo, example_npy as npy};
+use common::{assert_close, demo_model as demo, example_npy as npy, models_per_isa, Cases};
 use transmomo::pipeline::{Options, Units};
 use transmomo::Part;
+
+/// Every case of the PyTorch fixture, 2D and 3D, one-shot and onto an encoded target, on
+/// every instruction set. The small architecture's motion encoder strides by 4 in all, so
+/// it holds 4 frames: the hold follows the model.
+#[test]
+fn held_edges_match_pytorch() {
+    let c = Cases::file("hold_edges_cases");
+    let mut checked = 0;
+    for name in ["official_f16", "small_f32"] {
+        for (label, m) in models_per_isa(name) {
+            for key in ["neq", "short", "view"] {
+                let k = format!("{name}/{key}");
+                let (src, tgt) = (c.get(&format!("{k}_src")), c.get(&format!("{k}_tgt")));
+                let opts = Options {
+                    hold_edges: true,
+                    ..common::pipeline_options(&c.get(&format!("{k}_opts")))
+                };
+                let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+                let want = c.get(&format!("{k}_out"));
+                let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
+                let mut out = vec![0f32; want.len()];
+                m.retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
+                    .unwrap();
+                assert_close(&out, &want, 1e-2, &format!("{label} {key}: held edges"));
+                // Onto an encoded target: the same numbers.
+                let mut body = vec![0f32; m.code_channels(Part::Body)];
+                let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+                let info = m
+                    .encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
+                    .unwrap();
+                let mut sws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+                let mut out2 = vec![0f32; want.len()];
+                m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out2, &mut sws)
+                    .unwrap();
+                assert_eq!(out, out2, "{label} {key}: encoded target");
+                if c.has(&format!("{k}_out3d")) {
+                    let want3 = c.get(&format!("{k}_out3d"));
+                    let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &opts).unwrap()];
+                    let mut out3 = vec![0f32; want3.len()];
+                    m.retarget_joints3d(&src, ts, &tgt, tt, &opts, &mut out3, &mut ws)
+                        .unwrap();
+                    assert_close(&out3, &want3, 1e-2, &format!("{label} {key}: held, 3D"));
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 6 * transmomo::kernels::Isa::available().count());
+}
 
 const HOLD: usize = 8;
 

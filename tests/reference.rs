@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{assert_close, model, models_per_isa, Cases, MODELS};
+use common::{assert_close, model, models_per_isa, pipeline_options as options, Cases, MODELS};
 use transmomo::pipeline::{Options, Units};
 use transmomo::{geometry, skeleton, Part};
 
@@ -154,18 +154,6 @@ fn world_space_and_novel_views_match_pytorch() {
                 );
             }
         }
-    }
-}
-
-fn options(o: &[f32]) -> Options {
-    Options {
-        source_height: f64::from(o[0]),
-        target_height: f64::from(o[1]),
-        units: [Units::Official, Units::Source, Units::Target][o[2] as usize],
-        official_length: o[3] != 0.0,
-        angles: (o[4] != 0.0).then(|| [f64::from(o[5]), f64::from(o[6]), f64::from(o[7])]),
-        ensemble: false,
-        hold_edges: false,
     }
 }
 

@@ -12,7 +12,9 @@ operation, computed by the references in tools/transmomo_ref/:
 
 - `<model>.safetensors`: the weights, as the library reads them;
 - `<model>_cases.safetensors`: float32 inputs and expected outputs (see `cases` below);
-- `baselines_cases.safetensors`: the rule-based baselines (`transmomo_ref.baselines`).
+- `baselines_cases.safetensors`: the rule-based baselines (`transmomo_ref.baselines`);
+- `hold_edges_cases.safetensors`: the pipeline with held edges (`--only hold` writes just
+  this file, from the committed `official_f16` and `small_f32` weights).
 
 Models: `official_f16` (official widths, default architecture, f16, (15, 2) statistics),
 `small_f32` (other widths, kernels, pools and layer counts set through `__metadata__`),
@@ -226,13 +228,47 @@ def cases(net, cfg, mean, std, rng, full):
     return c
 
 
+def hold_cases(out_dir):
+    """Pipeline cases with held edges on the committed fixture models (their weights as the
+    library reads them): `<model>/<key>_{src,tgt,opts,out[,out3d]}`, opts as the `p_*` cases'."""
+    c = {}
+    rng = np.random.default_rng(17)
+    for name, cfg in [("official_f16", OFFICIAL), ("small_f32", SMALL)]:
+        loaded = load_file(os.path.join(out_dir, f"{name}.safetensors"))
+        net = Net(cfg)
+        net.load_state_dict({k: v.float() for k, v in loaded.items() if k not in ("meanpose", "stdpose")})
+        net.eval()
+        mean, std = loaded["meanpose"].double().numpy(), loaded["stdpose"].double().numpy()
+        for key, (ts, tt, hs, ht, kw) in {
+            "neq": (61, 40, 720, 1080, {"units": "source"}),
+            "short": (9, 30, 600, 900, {}),
+            "view": (64, 64, 720, 1080, {"angles": (0.3, 0.0, 2.0), "units": "target"}),
+        }.items():
+            src = synth_sequence(rng, ts, hs, hs * 16 / 9)
+            tgt = synth_sequence(rng, tt, ht, ht * 4 / 3)
+            k = f"{name}/{key}"
+            c[f"{k}_src"], c[f"{k}_tgt"] = torch.from_numpy(src).float(), torch.from_numpy(tgt).float()
+            opts = [hs, ht, {"official": 0, "source": 1, "target": 2}[kw.get("units", "official")], 0,
+                    int("angles" in kw)] + list(kw.get("angles", (0, 0, 0)))
+            c[f"{k}_opts"] = torch.tensor(opts, dtype=torch.float32)
+            c[f"{k}_out"] = torch.from_numpy(pipeline(net, cfg, mean, std, src, tgt, hs, ht, hold_edges=True, **kw))
+            if "angles" not in kw:
+                c[f"{k}_out3d"] = torch.from_numpy(
+                    pipeline(net, cfg, mean, std, src, tgt, hs, ht, joints3d=True, hold_edges=True, **kw))
+    save_file({k: v.contiguous() for k, v in c.items()}, os.path.join(out_dir, "hold_edges_cases.safetensors"),
+              metadata={"generator": "tools/gen_fixtures.py --only hold", "torch": torch.__version__})
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fixtures"))
-    p.add_argument("--only", choices=["all", "baselines"], default="all")
+    p.add_argument("--only", choices=["all", "baselines", "hold"], default="all")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     torch.set_num_threads(1)
+    if a.only == "hold":
+        hold_cases(a.out)
+        return
     save_file({k: v.contiguous() for k, v in baseline_cases(np.random.default_rng(11)).items()},
               os.path.join(a.out, "baselines_cases.safetensors"), metadata={"generator": "tools/gen_fixtures.py"})
     if a.only == "baselines":
@@ -247,6 +283,7 @@ def main():
         save_file({k: v.float().contiguous() for k, v in c.items()}, os.path.join(a.out, f"{name}_cases.safetensors"),
                   metadata={"generator": "tools/gen_fixtures.py", "torch": torch.__version__})
         print(f"{name}: {len(c)} tensors", file=sys.stderr)
+    hold_cases(a.out)
     # The README's example performers are real motion: tools/motion/make_data.py.
 
 

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use transmomo::loader::SafeTensors;
+use transmomo::pipeline::{Options, Units};
 use transmomo::Model;
 
 pub const MODELS: [&str; 3] = ["official_f16", "small_f32", "small_bf16"];
@@ -65,8 +66,13 @@ pub struct Cases {
 
 impl Cases {
     pub fn new(model: &str) -> Cases {
+        Cases::file(&format!("{model}_cases"))
+    }
+
+    /// Any fixture file `fixtures/<name>.safetensors`.
+    pub fn file(name: &str) -> Cases {
         Cases {
-            bytes: fixture(&format!("{model}_cases")),
+            bytes: fixture(name),
         }
     }
 
@@ -119,4 +125,17 @@ pub fn assert_close(got: &[f32], want: &[f32], tol: f32, what: &str) -> f32 {
         want[at]
     );
     worst
+}
+
+/// Pipeline options from a fixture's `opts` row: source height, target height, units
+/// (0 official, 1 source, 2 target), official length, use angles, the three angles.
+pub fn pipeline_options(o: &[f32]) -> Options {
+    Options {
+        source_height: f64::from(o[0]),
+        target_height: f64::from(o[1]),
+        units: [Units::Official, Units::Source, Units::Target][o[2] as usize],
+        official_length: o[3] != 0.0,
+        angles: (o[4] != 0.0).then(|| [f64::from(o[5]), f64::from(o[6]), f64::from(o[7])]),
+        ..Options::default()
+    }
 }

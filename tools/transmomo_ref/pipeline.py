@@ -19,24 +19,35 @@ def mirror(x, n):
     return x[:, idx]
 
 
+def hold_frames(cfg):
+    """Frames `hold_edges` holds at each end: the motion encoder's total stride."""
+    return cfg["motion"]["s"] ** (len(cfg["motion"]["ch"]) - 1)
+
+
 def pipeline(net, cfg, mean, std, src, tgt, hs, ht, units="official", angles=None, official_length=False,
-             joints3d=False):
+             joints3d=False, hold_edges=False):
     """Source (15, 2, Ts) in a frame hs high retargeted onto the body of target (15, 2, Tt)
     (frame ht high) -> (15, 2, Ts) float32 pixels; with `joints3d`, the decoder's 3D joints
     (15, 3, Ts) instead: the hip track of the 2D result, right-handed with y up
-    (x, -image y, -depth), in the same units (depth from the first hip in target units)."""
+    (x, -image y, -depth), in the same units (depth from the first hip in target units).
+    `hold_edges`: the network reads the source with its first pixel frame repeated
+    `hold_frames(cfg)` times before it and its last after it, and its output is cropped to
+    the source's frames before the return to pixels (the hip track starting there)."""
     ts, tt = src.shape[-1], tgt.shape[-1]
     if official_length:
         ts = tt = 8 * (min(ts, tt, 120) // 8)
         src, tgt = src[..., :ts], tgt[..., :tt]
     su, tu = 512.0 / hs, 512.0 / ht
-    ls, start = to_learning(src, hs, mean, std)
+    h = hold_frames(cfg) if hold_edges else 0
+    run = np.concatenate([np.repeat(src[..., :1], h, -1), src, np.repeat(src[..., -1:], h, -1)], -1)
+    ls, start = to_learning(run, hs, mean, std)
     lt, tstart = to_learning(tgt, ht, mean, std)
-    tm = next(t for t in range(ts, ts + 4096) if motion_ok(cfg, t))
-    tv, tb = max(ts, min_len(cfg, "view")), max(tt, min_len(cfg, "body"))
+    n = ts + 2 * h
+    tm = next(t for t in range(n, n + 4096) if motion_ok(cfg, t))
+    tv, tb = max(n, min_len(cfg, "view")), max(tt, min_len(cfg, "body"))
     f = lambda a: torch.from_numpy(a[None]).float()  # noqa: E731
     with torch.no_grad():
-        dec = net.cross3d(f(mirror(ls, tm)), f(mirror(lt, tb)), f(mirror(ls, tv)))[0].numpy()[:, :ts]
+        dec = net.cross3d(f(mirror(ls, tm)), f(mirror(lt, tb)), f(mirror(ls, tv)))[0].numpy()[:, h:h + ts]
     if joints3d:
         assert angles is None
         w = from_learning(dec, 3, np.array([start[0], 0.0, start[1]]), mean, std)  # x, depth, vertical
