@@ -99,6 +99,23 @@ static class Test
                 ran++;
             }
             Check(ran >= 4, "pipeline cases run: " + ran);
+            // Held edges (tm_options.hold_edges) against PyTorch.
+            var hold = ReadTensors(Path.Combine(dir, "hold_edges_cases.safetensors"));
+            int held = 0;
+            foreach (var key in hold.Keys)
+            {
+                if (!key.StartsWith("official_f16/") || !key.EndsWith("_opts")) continue;
+                string name = key.Substring(0, key.Length - "_opts".Length);
+                float[] o = hold[key];
+                var opt = Options.Default(o[0], o[1]);
+                opt.Units = (Units)(uint)o[2];
+                if (o[4] != 0) opt = opt.WithAngles(o[5], o[6], o[7]);
+                opt.HoldEdges = 1;
+                double d = MaxDiff(model.RetargetPixels(hold[name + "_src"], hold[name + "_tgt"], opt), hold[name + "_out"]);
+                Check(d < 1e-2, name + ": held edges max |diff| " + d + " vs PyTorch");
+                held++;
+            }
+            Check(held == 3, "held-edge cases run: " + held);
             // Errors are exceptions with the library's status.
             var s64 = cases["p_eq64_src"];
             var bad = (float[])s64.Clone();
