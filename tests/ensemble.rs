@@ -85,18 +85,11 @@ fn compare(got: &[f32], members: &[Vec<f32>], n: usize, what: &str) {
 #[test]
 fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     let m = demo();
-    let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
     // An odd length: the motion encoder's padding is applied to every member.
-    let (ts, tt) = (61, tgt.len() / 30);
-    let src: Vec<f32> = (0..30)
-        .flat_map(|r| src[r * (src.len() / 30)..][..ts].to_vec())
-        .collect();
-    let single = Options {
-        source_height: 720.0,
-        target_height: 1080.0,
-        units: Units::Official,
-        ..Options::default()
-    };
+    let ts = 61;
+    let (src, tgt) = common::example_pair(ts);
+    let tt = tgt.len() / 30;
+    let single = common::example_options();
     let ens = Options {
         ensemble: true,
         ..single

@@ -12,8 +12,8 @@
 
 mod common;
 
-use common::{assert_close, demo_model as demo, example_npy as npy, models_per_isa, Cases};
-use transmomo::pipeline::{Options, Units};
+use common::{assert_close, demo_model as demo, models_per_isa, Cases};
+use transmomo::pipeline::Options;
 use transmomo::Part;
 
 /// Every case of the PyTorch fixture, 2D and 3D, one-shot and onto an encoded target, on
@@ -110,28 +110,15 @@ fn compare(got: &[f32], want: &[f32], dims: usize, n: usize, what: &str) {
     common::assert_close(&v, &wv, 2e-3, &format!("{what}: hip track"));
 }
 
-fn source(ts: usize) -> Vec<f32> {
-    let src = npy("source_1280x720.npy");
-    (0..30)
-        .flat_map(|r| src[r * (src.len() / 30)..][..ts].to_vec())
-        .collect()
-}
-
 #[test]
 fn held_edges_are_the_run_of_the_source_held_in_pixels() {
     let m = demo();
-    let tgt = npy("target_1440x1080.npy");
-    let tt = tgt.len() / 30;
-    let plain = Options {
-        source_height: 720.0,
-        target_height: 1080.0,
-        units: Units::Official,
-        ..Options::default()
-    };
+    let plain = common::example_options();
     // 61: the held source (77 frames) is mirrored up to 80 for the motion encoder; 64 and 9
     // (shorter than the view encoder takes even when held: mirrored up to 22).
     for ts in [61, 64, 9] {
-        let src = source(ts);
+        let (src, tgt) = common::example_pair(ts);
+        let tt = tgt.len() / 30;
         let padded = held(&src, 30, ts);
         for ensemble in [false, true] {
             let base = Options { ensemble, ..plain };
@@ -197,16 +184,10 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
 #[test]
 fn held_edges_onto_given_codes_have_exact_workspaces_and_streams_refuse_them() {
     let m = demo();
-    let tgt = npy("target_1440x1080.npy");
-    let tt = tgt.len() / 30;
     let ts = 50;
-    let src = source(ts);
-    let base = Options {
-        source_height: 720.0,
-        target_height: 1080.0,
-        units: Units::Official,
-        ..Options::default()
-    };
+    let (src, tgt) = common::example_pair(ts);
+    let tt = tgt.len() / 30;
+    let base = common::example_options();
     let hold = Options {
         hold_edges: true,
         ..base

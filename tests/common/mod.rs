@@ -35,6 +35,26 @@ pub fn example_npy(name: &str) -> Vec<f32> {
         .collect()
 }
 
+/// The bundled example pair: the source (1280x720) cut to its first `ts` frames, and the
+/// whole target (1440x1080).
+pub fn example_pair(ts: usize) -> (Vec<f32>, Vec<f32>) {
+    let src = example_npy("source_1280x720.npy");
+    let cut = (0..30)
+        .flat_map(|r| src[r * (src.len() / 30)..][..ts].to_vec())
+        .collect();
+    (cut, example_npy("target_1440x1080.npy"))
+}
+
+/// Pipeline options for the example pair's frames, in official units.
+pub fn example_options() -> Options {
+    Options {
+        source_height: 720.0,
+        target_height: 1080.0,
+        units: Units::Official,
+        ..Options::default()
+    }
+}
+
 pub fn model(name: &str) -> Model<Vec<f32>> {
     load(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
