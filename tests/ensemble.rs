@@ -94,13 +94,7 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
         ensemble: true,
         ..single
     };
-    let run = |s: &[f32], o: &Options| {
-        let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, o).unwrap()];
-        let mut out = vec![0f32; 30 * ts];
-        m.retarget_pixels(s, ts, &tgt, tt, o, &mut out, &mut ws)
-            .unwrap();
-        out
-    };
+    let run = |s: &[f32], o: &Options| common::run_pixels(&m, s, ts, &tgt, o);
     let mut got = run(&src, &ens);
     assert!(
         m.pipeline_workspace_len(ts, tt, &ens).unwrap()
@@ -118,11 +112,7 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     compare(&got, &members, ts, "retarget_pixels");
 
     // With a given view code: time reversal only (a mirror would contradict the view).
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 1080.0, &mut body, &mut tws)
-        .unwrap();
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
     let view = vec![0.5f32; m.code_channels(Part::View)];
     let codes = |s: &[f32], o: &Options| {
         let mut ws = vec![0f32; m.source_workspace_len(ts, o).unwrap()];

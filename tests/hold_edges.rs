@@ -34,17 +34,10 @@ fn held_edges_match_pytorch() {
                 };
                 let (ts, tt) = (src.len() / 30, tgt.len() / 30);
                 let want = c.get(&format!("{k}_out"));
-                let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
-                let mut out = vec![0f32; want.len()];
-                m.retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
-                    .unwrap();
+                let out = common::run_pixels(&m, &src, ts, &tgt, &opts);
                 assert_close(&out, &want, 1e-2, &format!("{label} {key}: held edges"));
                 // Onto an encoded target: the same numbers.
-                let mut body = vec![0f32; m.code_channels(Part::Body)];
-                let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-                let info = m
-                    .encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
-                    .unwrap();
+                let (body, info) = common::encoded(&m, &tgt, opts.target_height);
                 let mut sws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
                 let mut out2 = vec![0f32; want.len()];
                 m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out2, &mut sws)
@@ -126,13 +119,7 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
                 hold_edges: true,
                 ..base
             };
-            let run = |s: &[f32], n: usize, o: &Options| {
-                let mut ws = vec![0f32; m.pipeline_workspace_len(n, tt, o).unwrap()];
-                let mut out = vec![0f32; 30 * n];
-                m.retarget_pixels(s, n, &tgt, tt, o, &mut out, &mut ws)
-                    .unwrap();
-                out
-            };
+            let run = |s: &[f32], n: usize, o: &Options| common::run_pixels(&m, s, n, &tgt, o);
             let what = format!("ts {ts}, ensemble {ensemble}");
             let got = run(&src, ts, &hold);
             let want = cropped(&run(&padded, ts + 2 * HOLD, &base), 30, ts);
@@ -157,7 +144,7 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
             let plan = m.plan(ts, tt, &hold).unwrap();
             assert_eq!(plan.source, ts);
             assert!(
-                plan.motion >= ts + 2 * HOLD && plan.motion % 8 == 0,
+                plan.motion >= ts + 2 * HOLD && plan.motion.is_multiple_of(8),
                 "{plan:?}"
             );
 
@@ -186,17 +173,12 @@ fn held_edges_onto_given_codes_have_exact_workspaces_and_streams_refuse_them() {
     let m = demo();
     let ts = 50;
     let (src, tgt) = common::example_pair(ts);
-    let tt = tgt.len() / 30;
     let base = common::example_options();
     let hold = Options {
         hold_edges: true,
         ..base
     };
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 1080.0, &mut body, &mut tws)
-        .unwrap();
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
     let view = vec![0.5f32; m.code_channels(Part::View)];
     let codes = |s: &[f32], n: usize, o: &Options| {
         let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];

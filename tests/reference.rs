@@ -7,7 +7,6 @@
 mod common;
 
 use common::{assert_close, model, models_per_isa, pipeline_options as options, Cases, MODELS};
-use transmomo::pipeline::{Options, Units};
 use transmomo::{geometry, skeleton, Part};
 
 const NET_TOL: f32 = 1e-4;

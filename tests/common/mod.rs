@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use transmomo::loader::SafeTensors;
-use transmomo::pipeline::{Options, Units};
+use transmomo::pipeline::{Options, TargetInfo, Units};
 use transmomo::Model;
 
 pub const MODELS: [&str; 3] = ["official_f16", "small_f32", "small_bf16"];
@@ -53,6 +53,33 @@ pub fn example_options() -> Options {
         units: Units::Official,
         ..Options::default()
     }
+}
+
+/// `retarget_pixels` of `src` (`n` frames) onto `tgt`, in an exactly sized workspace.
+pub fn run_pixels(
+    m: &Model<Vec<f32>>,
+    src: &[f32],
+    n: usize,
+    tgt: &[f32],
+    o: &Options,
+) -> Vec<f32> {
+    let tt = tgt.len() / 30;
+    let mut ws = vec![0f32; m.pipeline_workspace_len(n, tt, o).unwrap()];
+    let mut out = vec![0f32; 30 * n];
+    m.retarget_pixels(src, n, tgt, tt, o, &mut out, &mut ws)
+        .unwrap();
+    out
+}
+
+/// A target encoded once (`encode_target`): its body code and info.
+pub fn encoded(m: &Model<Vec<f32>>, tgt: &[f32], height: f64) -> (Vec<f32>, TargetInfo) {
+    let tt = tgt.len() / 30;
+    let mut body = vec![0f32; m.code_channels(transmomo::Part::Body)];
+    let mut ws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let info = m
+        .encode_target(tgt, tt, height, &mut body, &mut ws)
+        .unwrap();
+    (body, info)
 }
 
 pub fn model(name: &str) -> Model<Vec<f32>> {
