@@ -54,7 +54,7 @@ retarget reads it.
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
   --single           one network run, as infer_pair.py; the default averages four (the source
                      as given, mirrored, played backwards, both), each with the first and
-                     last poses held for 8 frames around the clip: lower error, 4x the work
+                     last poses held for 8 frames around the clip: lower error, 4-5x the work
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
