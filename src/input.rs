@@ -1,7 +1,9 @@
 //! Pose-detector input as detectors give it: per-joint confidences, joints missing for a
 //! few frames, jitter. [`fill_missing`] treats joints below a confidence as missing and
 //! fills them in time; [`smooth`] is the temporal Gaussian the paper applies to its
-//! detector tracks (supplementary material: nearest-neighbour filling, then σ = 2 frames).
+//! detector tracks (supplementary material: nearest-neighbour filling, then σ = 2 frames);
+//! [`despike`] finds joints that jump away for a few frames (detector outliers) and fills
+//! them the same way.
 //! Plain slices, in place or into the caller's buffer; nothing allocates.
 //!
 //! ```
@@ -157,6 +159,118 @@ fn fill_joint(
         t = end;
     }
     Ok(filled)
+}
+
+/// Half-width (frames) of [`despike`]'s median window: 9 frames see through an outlier
+/// that lasts up to 4 of them.
+pub const DESPIKE_RADIUS: usize = 4;
+
+/// [`despike`]'s usual threshold, in person sizes: chosen on the training-distribution
+/// check (`make_data.py --train-check`, among 0.05 to 0.15: lower ones flag fast limbs).
+pub const DESPIKE_THRESHOLD: f32 = 0.12;
+
+/// Finds detector outliers, joints that jump away from their own track for a few frames,
+/// and fills them in time like [`fill_missing`] (linear) fills missing ones, in place.
+///
+/// A joint is an outlier in a frame where it lies more than `threshold` person sizes from
+/// its running median over [`DESPIKE_RADIUS`] frames either side (each coordinate's
+/// median; the clip's ends repeat the edge frame, so motion through them is not flagged).
+/// Motion that keeps its direction over the window is its own median, so real fast limbs
+/// pass; a jump that goes and comes back within 4 frames does not. The person size is the
+/// 90th percentile over frames of the larger side of the median pose's bounding box.
+///
+/// `mask` `(15, frames)` receives the confidences used: 0 where an outlier was found, 1
+/// elsewhere. `x` must be finite (fill missing joints first). Nothing allocates.
+///
+/// ```
+/// use transmomo::input::{despike, DESPIKE_THRESHOLD};
+/// let frames = 20;
+/// // A person 300 px tall walking right; the right wrist (joint 4) jumps 60 px up in
+/// // frames 7 and 8, as a detector's wrong match does.
+/// let mut x = vec![0f32; 30 * frames];
+/// for j in 0..15 {
+///     for t in 0..frames {
+///         x[2 * j * frames + t] = 100.0 + 20.0 * j as f32 + 5.0 * t as f32;
+///         x[(2 * j + 1) * frames + t] = 20.0 * j as f32;
+///     }
+/// }
+/// let clean = x.clone();
+/// x[9 * frames + 7] -= 60.0;
+/// x[9 * frames + 8] -= 60.0;
+/// let mut mask = vec![0f32; 15 * frames];
+/// let report = despike(&mut x, frames, DESPIKE_THRESHOLD, &mut mask)?;
+/// assert_eq!(report.filled[4], 2);
+/// assert_eq!((mask[4 * frames + 7], mask[4 * frames + 8]), (0.0, 0.0));
+/// assert!(x.iter().zip(&clean).all(|(a, b)| (a - b).abs() < 1e-3));
+/// # Ok::<(), transmomo::Error>(())
+/// ```
+pub fn despike(
+    x: &mut [f32],
+    frames: usize,
+    threshold: f32,
+    mask: &mut [f32],
+) -> Result<FillReport> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_len(
+        x.len(),
+        elems(&[JOINTS, 2, frames])?,
+        "joints must be (15, 2, frames)",
+    )?;
+    check_len(mask.len(), JOINTS * frames, "mask must be (15, frames)")?;
+    if !(threshold.is_finite() && threshold > 0.0) {
+        return Err(Error::InvalidArgument(
+            "despike threshold must be a positive number",
+        ));
+    }
+    crate::error::check_finite(x, "joints")?;
+    // The running median of row `r` at frame `t`, ends repeated.
+    let median = |x: &[f32], r: usize, t: usize| -> f64 {
+        let mut w = [0f64; 2 * DESPIKE_RADIUS + 1];
+        for (k, v) in w.iter_mut().enumerate() {
+            let u = (t + k).saturating_sub(DESPIKE_RADIUS).min(frames - 1);
+            *v = f64::from(x[r * frames + u]);
+        }
+        w.sort_unstable_by(f64::total_cmp);
+        w[DESPIKE_RADIUS]
+    };
+    // Person size: per-frame extents of the median pose into the mask (scratch), then
+    // their 90th percentile (linear between order statistics, as numpy's default).
+    for t in 0..frames {
+        let mut side = 0f64;
+        for c in 0..2 {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for j in 0..JOINTS {
+                let m = median(x, 2 * j + c, t);
+                lo = lo.min(m);
+                hi = hi.max(m);
+            }
+            side = side.max(hi - lo);
+        }
+        mask[t] = side as f32;
+    }
+    let ext = &mut mask[..frames];
+    ext.sort_unstable_by(f32::total_cmp);
+    let pos = 0.9 * (frames - 1) as f64;
+    let (lo, hi) = (libm::floor(pos) as usize, libm::ceil(pos) as usize);
+    let size = f64::from(ext[lo]) + (f64::from(ext[hi]) - f64::from(ext[lo])) * (pos - lo as f64);
+    let limit = f64::from(threshold) * size;
+    for j in 0..JOINTS {
+        let mut kept = 0;
+        for t in 0..frames {
+            let dx = f64::from(x[2 * j * frames + t]) - median(x, 2 * j, t);
+            let dy = f64::from(x[(2 * j + 1) * frames + t]) - median(x, 2 * j + 1, t);
+            let out = size > 0.0 && libm::sqrt(dx * dx + dy * dy) > limit;
+            mask[j * frames + t] = if out { 0.0 } else { 1.0 };
+            kept += usize::from(!out);
+        }
+        if kept == 0 {
+            // Flagged everywhere means no track to fill from: keep it as it is.
+            mask[j * frames..(j + 1) * frames].fill(1.0);
+        }
+    }
+    fill_missing(x, mask, frames, 0.5, Fill::Linear)
 }
 
 /// Largest σ (frames) [`smooth`] takes: a window of ±3σ = 48 frames (1.6 s at 30 fps).

@@ -379,6 +379,10 @@ fn eval_scores_the_model_and_the_baselines() {
         "{held:?} vs {model:?}"
     );
     assert!(ens[1] < held[1] && ens[4] < held[4], "{ens:?} vs {held:?}");
+    // Despiked inputs (retarget's default): lower noisy error, clean within 2 %.
+    let default = row("TransMoMo, 4 runs, held edges, despiked");
+    assert!(default[4] < ens[4], "{default:?} vs {ens:?}");
+    assert!(default[1] < 1.02 * ens[1], "{default:?} vs {ens:?}");
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
     let b = std::fs::read(format!(
@@ -422,6 +426,87 @@ fn eval_scores_the_model_and_the_baselines() {
     );
     assert!((id[1] - abs / n).abs() < 0.0051, "{id:?} vs {}", abs / n);
     assert!((id[2] - 100.0 * abs / n / 1080.0).abs() < 0.0051);
+}
+
+/// `--despike`: a detector-like jump of the source's right wrist is found and filled (the
+/// default), so the result stays near the one from the clean source; `--despike 0` and
+/// `--single` keep the jump; bad thresholds are usage errors.
+#[test]
+fn despike_fills_a_jumping_joint() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let clean = common::example_npy("source_1280x720.npy");
+    let t = clean.len() / 30;
+    let mut jump = clean.clone();
+    for f in 40..43 {
+        jump[2 * 4 * t + f] += 150.0; // right wrist x, 3 frames
+        jump[(2 * 4 + 1) * t + f] -= 100.0;
+    }
+    let (cp, jp) = (tmp("despike_clean.npy"), tmp("despike_jump.npy"));
+    std::fs::write(&cp, npy(&[15, 2, t], &clean)).unwrap();
+    std::fs::write(&jp, npy(&[15, 2, t], &jump)).unwrap();
+    let tgt = format!("{root}/examples/data/target_1440x1080.npy");
+    let go = |src: &Path, name: &str, extra: &[&str]| -> (i32, String, Vec<f32>) {
+        let out = tmp(name);
+        let mut args = vec![
+            "retarget",
+            "--source",
+            src.to_str().unwrap(),
+            "--target",
+            &tgt,
+            "--source-size",
+            "1280x720",
+            "--target-size",
+            "1440x1080",
+            "--units",
+            "source",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let (code, err) = run(&args);
+        let o = if code == 0 { read_npy(&out) } else { vec![] };
+        (code, err, o)
+    };
+    let dist = |a: &[f32], b: &[f32]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0f32, f32::max)
+    };
+    let (code, err, base) = go(&cp, "despike_base.npy", &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        !err.contains("outlier"),
+        "nothing to find in the clean source: {err}"
+    );
+    let (code, err, fixed) = go(&jp, "despike_fixed.npy", &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("3 outlier joint-frames filled"), "{err}");
+    let (code, _, kept) = go(&jp, "despike_off.npy", &["--despike", "0"]);
+    assert_eq!(code, 0);
+    assert!(
+        dist(&fixed, &base) < 0.25 * dist(&kept, &base),
+        "despiked {} px from the clean result, kept {} px",
+        dist(&fixed, &base),
+        dist(&kept, &base)
+    );
+    let (code, err, single) = go(&jp, "despike_single.npy", &["--single"]);
+    assert_eq!(code, 0);
+    assert!(
+        !err.contains("outlier"),
+        "--single runs the inputs as given: {err}"
+    );
+    let (_, _, single_on) = go(
+        &jp,
+        "despike_single_on.npy",
+        &["--single", "--despike", "0.12"],
+    );
+    assert_ne!(single, single_on);
+    for bad in ["-0.1", "1.5", "nan", "x"] {
+        let (code, err, _) = go(&jp, "despike_bad.npy", &["--despike", bad]);
+        assert_eq!(code, 2, "--despike {bad}");
+        assert!(err.contains("--despike expects"), "{err}");
+    }
 }
 
 #[test]

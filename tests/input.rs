@@ -1,10 +1,11 @@
-//! Detector input: missing-joint filling and temporal smoothing against the numpy reference
+//! Detector input: missing-joint filling, temporal smoothing and outlier removal against the
+//! numpy reference
 //! (tools/gen_input_fixtures.py), and their errors.
 
 mod common;
 
 use common::{assert_close, Cases};
-use transmomo::input::{fill_missing, smooth, Fill};
+use transmomo::input::{despike, fill_missing, smooth, Fill, DESPIKE_THRESHOLD};
 use transmomo::Error;
 
 #[test]
@@ -68,6 +69,84 @@ fn smoothing_matches_the_numpy_reference_and_keeps_linear_motion() {
 }
 
 #[test]
+fn despiking_matches_the_numpy_reference() {
+    let c = Cases::new("input");
+    let mut found = 0;
+    for k in 0..7 {
+        let x = c.get(&format!("despike_{k}_x"));
+        let threshold = c.get(&format!("despike_{k}_threshold"))[0];
+        let frames = x.len() / 30;
+        let (mut got, mut mask) = (x.clone(), vec![f32::NAN; 15 * frames]);
+        let report = despike(&mut got, frames, threshold, &mut mask).unwrap();
+        let want = c.get(&format!("despike_{k}_mask"));
+        assert_eq!(mask, want, "despike {k}: outliers found");
+        assert_close(
+            &got,
+            &c.get(&format!("despike_{k}_out")),
+            1e-3,
+            &format!("despike {k}"),
+        );
+        for j in 0..15 {
+            let zeros = want[j * frames..(j + 1) * frames]
+                .iter()
+                .filter(|&&v| v == 0.0)
+                .count();
+            assert_eq!(
+                report.filled[j], zeros,
+                "despike {k}: joint {j} frames filled"
+            );
+        }
+        found += report.filled.iter().sum::<usize>();
+        // A second pass over its own output finds nothing new where nothing is left to find.
+        if k >= 4 {
+            assert_eq!(got, x, "despike {k}: nothing to find, nothing changed");
+        }
+    }
+    assert!(found > 20, "the noisy renders hold outliers: {found} found");
+}
+
+#[test]
+fn despiking_removes_most_outliers_of_the_held_out_renders() {
+    // fixtures/eval: the same renders clean and corrupted (jitter of about 7 px, outlier
+    // joints 60 px or more away). Despiking must take away most of the error beyond 30 px
+    // (numpy: 53 % left on these fast DeepMimic clips, 17 % on the CMU ones), and move the
+    // clean renders little (0.4 px on average: fast limbs near turning points).
+    let set = |name: &str| common::npy_f32(&format!("fixtures/eval/{name}.npy"));
+    let (clean, noisy) = (set("clean"), set("noisy"));
+    let frames = 64;
+    // Per joint and frame, the distance to the clean render beyond `free` pixels.
+    let excess = |x: &[f32], c: &[f32], free: f32| -> f64 {
+        (0..15 * frames)
+            .map(|i| {
+                let (j, t) = (i / frames, i % frames);
+                let d = |k: usize| x[(2 * j + k) * frames + t] - c[(2 * j + k) * frames + t];
+                f64::from((d(0).hypot(d(1)) - free).max(0.0))
+            })
+            .sum()
+    };
+    let (mut before, mut after, mut moved) = (0f64, 0f64, 0f64);
+    let mut mask = vec![0f32; 15 * frames];
+    for (c, n) in clean
+        .chunks_exact(30 * frames)
+        .zip(noisy.chunks_exact(30 * frames))
+    {
+        let mut x = n.to_vec();
+        despike(&mut x, frames, DESPIKE_THRESHOLD, &mut mask).unwrap();
+        let mut y = c.to_vec();
+        despike(&mut y, frames, DESPIKE_THRESHOLD, &mut mask).unwrap();
+        before += excess(n, c, 30.0);
+        after += excess(&x, c, 30.0);
+        moved += excess(&y, c, 0.0);
+    }
+    let moved = moved / (clean.len() / 2) as f64;
+    assert!(
+        after < 0.6 * before,
+        "error beyond 30 px: {before:.0} -> {after:.0}"
+    );
+    assert!(moved < 1.0, "clean joints moved {moved:.2} px on average");
+}
+
+#[test]
 fn bad_detector_input_gets_clear_errors() {
     let frames = 5;
     let mut x = vec![1f32; 30 * frames];
@@ -112,4 +191,22 @@ fn bad_detector_input_gets_clear_errors() {
     ));
     assert!(smooth(&x, 4, frames, 2.0, &mut out).is_err());
     assert!(smooth(&[], 2, 0, 2.0, &mut []).is_err());
+    // Despiking: a bad threshold, NaN input, short buffers, zero frames.
+    let mut mask = vec![0f32; 15 * frames];
+    for th in [0.0, -0.1, f32::NAN, f32::INFINITY] {
+        assert!(
+            despike(&mut x, frames, th, &mut mask).is_err(),
+            "threshold {th}"
+        );
+    }
+    assert!(matches!(
+        despike(&mut bad, frames, 0.12, &mut mask),
+        Err(Error::NonFinite(_))
+    ));
+    assert!(matches!(
+        despike(&mut x, frames, 0.12, &mut mask[1..]),
+        Err(Error::InvalidShape(_))
+    ));
+    assert!(despike(&mut x[1..], frames, 0.12, &mut mask).is_err());
+    assert!(despike(&mut [], 0, 0.12, &mut []).is_err());
 }

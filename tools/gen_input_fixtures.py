@@ -8,7 +8,9 @@ convolution), so the two implementations check each other.
 
 Cases `fill_{k}_x`, `fill_{k}_conf`, `fill_{k}_min`, `fill_{k}_linear`, `fill_{k}_nearest`,
 `fill_{k}_filled` (frames filled per joint, linear), and `smooth_{k}_x`, `smooth_{k}_sigma`,
-`smooth_{k}_out` (dims from the shape).
+`smooth_{k}_out` (dims from the shape), and `despike_{k}_x`, `despike_{k}_threshold`,
+`despike_{k}_mask`, `despike_{k}_out` (detector outliers found and filled; cases 0 and 1 are
+noisy held-out renders from fixtures/eval).
 """
 import argparse
 import math
@@ -79,6 +81,22 @@ def smooth(x, sigma):
     return out.astype(np.float32)
 
 
+def despike(x, threshold, radius=4):
+    """(15, 2, T): joints farther than threshold person sizes from their running median
+    (2 * radius + 1 frames, ends repeated) are outliers, filled as missing (linear)."""
+    x = x.astype(np.float64)
+    T = x.shape[-1]
+    idx = np.clip(np.arange(T)[:, None] + np.arange(-radius, radius + 1)[None], 0, T - 1)
+    med = np.median(x[..., idx], axis=-1)                                  # (15, 2, T)
+    side = (med.max(axis=0) - med.min(axis=0)).max(axis=0)                 # (T,)
+    size = np.quantile(side, 0.9)
+    dev = np.sqrt(((x - med) ** 2).sum(axis=1))                            # (15, T)
+    mask = np.where((size > 0) & (dev > threshold * size), 0.0, 1.0)
+    mask[mask.sum(axis=1) == 0] = 1.0
+    out, _ = fill(x, mask, 0.5, "linear")
+    return mask.astype(np.float32), out
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -119,6 +137,24 @@ def main():
         c[f"smooth_{k}_x"] = x.astype(np.float32)
         c[f"smooth_{k}_sigma"] = np.array([sigma], np.float32)
         c[f"smooth_{k}_out"] = smooth(x.astype(np.float32), sigma)
+    noisy = np.load(os.path.join(here, "..", "fixtures", "eval", "noisy.npy"))
+    walk = np.arange(40)
+    synth = 300 + 40 * np.arange(J)[:, None, None] * np.array([0.3, 1.0])[None, :, None] \
+        + np.stack([6.0 * walk, 20 * np.sin(0.3 * walk)])[None] + rng.normal(0, 2, (J, 2, 40))
+    synth[4, :, 10:13] += [[90.0], [-60.0]]   # a wrist jump of three frames
+    synth[11, :, 25] += [-110.0, 0.0]         # an ankle jump of one frame
+    synth[0, :, 0:2] += [[50.0], [50.0]]      # at the start: the repeated end hides it
+    synth[13, :, 36:40] += [[0.0], [80.0]]    # to the end
+    still = np.broadcast_to(rng.uniform(200, 800, (J, 2, 1)), (J, 2, 12))
+    for k, (x, th) in enumerate([(noisy[3, 0], 0.12), (noisy[0, 1], 0.12), (synth, 0.12),
+                                 (synth, 0.3), (synth[..., :3], 0.12), (synth[..., :1], 0.12),
+                                 (still, 0.12)]):
+        x = np.ascontiguousarray(x, np.float32)
+        mask, out = despike(x, th)
+        c[f"despike_{k}_x"] = x
+        c[f"despike_{k}_threshold"] = np.array([th], np.float32)
+        c[f"despike_{k}_mask"] = mask
+        c[f"despike_{k}_out"] = out
     save_file({k: np.ascontiguousarray(v) for k, v in c.items()}, a.out)
     print(f"wrote {a.out}: {len(c)} tensors")
 

@@ -26,7 +26,12 @@ pub fn demo_model() -> Model<Vec<f32>> {
 
 /// The data of a little-endian float32 `.npy` under `examples/data/`.
 pub fn example_npy(name: &str) -> Vec<f32> {
-    let path = format!("{}/examples/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    npy_f32(&format!("examples/data/{name}"))
+}
+
+/// The data of a little-endian float32 `.npy` (version 1 header) at a path in the repository.
+pub fn npy_f32(rel: &str) -> Vec<f32> {
+    let path = format!("{}/{rel}", env!("CARGO_MANIFEST_DIR"));
     let b = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let h = u16::from_le_bytes([b[8], b[9]]) as usize;
     b[10 + h..]

@@ -1,10 +1,10 @@
 //! Pose-detector files to a `(15, 2, T)` track: the formats of `--source-format` /
 //! `--target-format`, the choice of one person per frame, then the core's missing-joint
-//! filling and smoothing (`transmomo::input`).
+//! filling, outlier removal and smoothing (`transmomo::input`).
 
 use std::path::Path;
 
-use transmomo::input::{fill_missing, map_keypoints, smooth, Fill, Layout};
+use transmomo::input::{despike, fill_missing, map_keypoints, smooth, Fill, Layout};
 use transmomo::skeleton::{JOINTS, JOINT_NAMES};
 
 use crate::json::{self, Value};
@@ -17,6 +17,8 @@ pub struct Reading {
     pub format: String,
     pub min_confidence: f32,
     pub fill: Fill,
+    /// Outlier threshold of [`despike`] in person sizes (0: none).
+    pub despike: f32,
     /// Temporal Gaussian σ in frames (0: none).
     pub smooth: f64,
     /// Index of the person to follow at the first frame with people (default: largest).
@@ -413,6 +415,7 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
     }
     let report =
         fill_missing(&mut x, &conf, frames, r.min_confidence, r.fill).map_err(|e| bad(path, e))?;
+    let outliers = despiked(&mut x, frames, r.despike).map_err(|e| bad(path, e))?;
     let mut out = x.clone();
     if r.smooth > 0.0 {
         smooth(&x, 2, frames, r.smooth, &mut out).map_err(|e| bad(path, e))?;
@@ -426,7 +429,7 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
         .collect();
     let summary = format!(
         "{path}: {frames} frames ({}), {} without a person, {crowded} with several (followed one, lost it in {lost}); \
-         filled below confidence {}: {}; smoothing sigma {}",
+         filled below confidence {}: {}; {outliers} outlier joint-frames filled; smoothing sigma {}",
         f.layout.name(),
         frames - with_people,
         r.min_confidence,
@@ -438,6 +441,19 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
         frames,
         summary,
     })
+}
+
+/// Runs [`despike`] at `threshold` (0: off) on a filled `(15, 2, frames)` track in place;
+/// returns the joint-frames it filled.
+pub fn despiked(x: &mut [f32], frames: usize, threshold: f32) -> transmomo::Result<usize> {
+    if threshold == 0.0 {
+        return Ok(0);
+    }
+    let mut mask = vec![0f32; 15 * frames];
+    Ok(despike(x, frames, threshold, &mut mask)?
+        .filled
+        .iter()
+        .sum())
 }
 
 /// Area of the bounding box of a person's confident joints (0 when fewer than two).

@@ -7,6 +7,7 @@
 //! variant reads its inputs from `noisy.npy` and its ground truth from `clean.npy`.
 #![forbid(unsafe_code)]
 
+use transmomo::input::DESPIKE_THRESHOLD;
 use transmomo::pipeline::{Options, Units};
 use transmomo::skeleton::{self, HIP, JOINTS};
 use transmomo::Model;
@@ -47,20 +48,29 @@ impl Set {
 pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
 
 /// The methods of the table: the model (when given: one run as the official code, one run
-/// with held edges, the ensemble with held edges) and the rule-based baselines.
+/// with held edges, the ensemble with held edges, and that on despiked inputs, as
+/// `retarget` runs it) and the rule-based baselines (limb normalisation also on despiked
+/// inputs, so the rules get the same outlier removal).
 pub fn methods<'a>(
     model: Option<&'a Model<Vec<f32>>>,
     height: f64,
 ) -> Vec<(&'static str, Method<'a>)> {
     let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
     if let Some(model) = model {
-        for (name, ensemble, hold_edges) in [
-            ("TransMoMo, one run (--single)", false, false),
-            ("TransMoMo, one run, held edges (hold_edges)", false, true),
+        for (name, ensemble, hold_edges, despike) in [
+            ("TransMoMo, one run (--single)", false, false, 0.0),
             (
-                "TransMoMo, 4-run ensemble, held edges (retarget's default)",
+                "TransMoMo, one run, held edges (hold_edges)",
+                false,
+                true,
+                0.0,
+            ),
+            ("TransMoMo, 4-run ensemble, held edges", true, true, 0.0),
+            (
+                "TransMoMo, 4 runs, held edges, despiked (retarget's default)",
                 true,
                 true,
+                DESPIKE_THRESHOLD,
             ),
         ] {
             let opts = Options {
@@ -75,10 +85,11 @@ pub fn methods<'a>(
                 name,
                 Box::new(move |s, t, n| {
                     let e = |e: transmomo::Error| e.to_string();
+                    let (s, t) = (despiked(s, n, despike)?, despiked(t, n, despike)?);
                     let len = model.pipeline_workspace_len(n, n, &opts).map_err(e)?;
                     let (mut ws, mut out) = (vec![0f32; len], vec![0f32; 30 * n]);
                     model
-                        .retarget_pixels(s, n, t, n, &opts, &mut out, &mut ws)
+                        .retarget_pixels(&s, n, &t, n, &opts, &mut out, &mut ws)
                         .map_err(e)?;
                     Ok(out)
                 }),
@@ -90,6 +101,18 @@ pub fn methods<'a>(
         Box::new(|s, t, n| {
             let mut out = vec![0f32; 30 * n];
             skeleton::limb_norm(s, n, t, n, &mut out).map_err(|e| e.to_string())?;
+            Ok(out)
+        }),
+    ));
+    m.push((
+        "limb normalisation, despiked",
+        Box::new(|s, t, n| {
+            let (s, t) = (
+                despiked(s, n, DESPIKE_THRESHOLD)?,
+                despiked(t, n, DESPIKE_THRESHOLD)?,
+            );
+            let mut out = vec![0f32; 30 * n];
+            skeleton::limb_norm(&s, n, &t, n, &mut out).map_err(|e| e.to_string())?;
             Ok(out)
         }),
     ));
@@ -124,6 +147,13 @@ pub fn methods<'a>(
         Box::new(|s, _, _| Ok(s.to_vec())),
     ));
     m
+}
+
+/// A despiked copy of a `(15, 2, n)` sequence (`threshold` 0: a plain copy).
+fn despiked(x: &[f32], n: usize, threshold: f32) -> Result<Vec<f32>, String> {
+    let mut x = x.to_vec();
+    crate::detect::despiked(&mut x, n, threshold).map_err(|e| e.to_string())?;
+    Ok(x)
 }
 
 /// Median window radius and length quantile of the robust baseline: outliers of up to 2

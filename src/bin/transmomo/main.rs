@@ -31,7 +31,7 @@ const USAGE: &str = "usage:
   transmomo retarget [--model M.safetensors] --source S --target T
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
                      [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
-                     [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
+                     [--despike T] [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
                      [--single] [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
   transmomo bvh --source JOINTS3D.npy --out OUT.bvh [--fps 30]
@@ -52,9 +52,10 @@ retarget reads it.
   --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
-  --single           one network run, as infer_pair.py; the default averages four (the source
-                     as given, mirrored, played backwards, both), each with the first and
-                     last poses held for 8 frames around the clip: lower error, 4-5x the work
+  --single           one network run on the inputs as given, as infer_pair.py; the default
+                     despikes the inputs (--despike) and averages four runs (the source as
+                     given, mirrored, played backwards, both), each with the first and last
+                     poses held for 8 frames around the clip: lower error, 4-5x the work
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
@@ -71,6 +72,9 @@ Detector output (see the README's joint mapping table):
   --min-confidence C joints below C are missing and filled in time (default 0.3)
   --fill linear|nearest  between the nearest confident frames (default linear)
   --smooth SIGMA     temporal Gaussian in frames after filling (default 0: off; paper 2)
+  --despike T        every input, .npy too: joints more than T person sizes from their 9-frame
+                     running median (detector outliers) are filled in time (default 0.12,
+                     with --single 0: off)
   --person N         follow person N of the first frame with people (default: largest)
   --range A:B        read frames A..B (end exclusive) of a detector file
   --quiet            no summary of the reading on stderr
@@ -115,6 +119,7 @@ struct Args {
     min_confidence: Option<f32>,
     fill_nearest: bool,
     smooth: f64,
+    despike: Option<f32>,
     person: Option<usize>,
     range: Option<(usize, usize)>,
     steps: usize,
@@ -221,6 +226,19 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                             "--smooth expects a sigma in frames from 0 to 16, got {value:?}"
                         ))
                     })?
+            }
+            "--despike" => {
+                a.despike = Some(
+                    value
+                        .parse::<f32>()
+                        .ok()
+                        .filter(|s| s.is_finite() && (0.0..=1.0).contains(s))
+                        .ok_or_else(|| {
+                            usage(format!(
+                                "--despike expects a threshold in person sizes from 0 (off) to 1, got {value:?}"
+                            ))
+                        })?,
+                )
             }
             "--steps" => {
                 a.steps = value
@@ -341,8 +359,22 @@ fn load_input(
     format: &Option<String>,
     size: Option<(f64, f64)>,
 ) -> Result<(Vec<f32>, usize), Fail> {
+    // --single is the official plain run: no despiking unless asked for.
+    let despike = a.despike.unwrap_or(if a.single {
+        0.0
+    } else {
+        transmomo::input::DESPIKE_THRESHOLD
+    });
     match format.as_deref() {
-        None | Some("npy") => load_sequence(path),
+        None | Some("npy") => {
+            let (mut x, t) = load_sequence(path)?;
+            let n =
+                detect::despiked(&mut x, t, despike).map_err(|e| fail(format!("{path}: {e}")))?;
+            if n > 0 && !a.quiet {
+                eprintln!("{path}: {n} outlier joint-frames filled (--despike {despike})");
+            }
+            Ok((x, t))
+        }
         Some(f) => {
             let r = detect::Reading {
                 format: f.to_string(),
@@ -352,6 +384,7 @@ fn load_input(
                 } else {
                     transmomo::input::Fill::Linear
                 },
+                despike,
                 smooth: a.smooth,
                 person: a.person,
                 size,
@@ -966,7 +999,7 @@ fn evaluate(a: Args) -> Result<(), Fail> {
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
     let (c, n) = eval::score_self(&set, &methods[0].1).map_err(fail)?;
-    let (ce, ne) = eval::score_self(&set, &methods[2].1).map_err(fail)?;
+    let (ce, ne) = eval::score_self(&set, &methods[3].1).map_err(fail)?;
     rows.insert(
         1,
         (
@@ -975,7 +1008,10 @@ fn evaluate(a: Args) -> Result<(), Fail> {
             n,
         ),
     );
-    rows.insert(4, ("TransMoMo, ensemble, target = source", ce, ne));
+    rows.insert(
+        5,
+        ("TransMoMo, retarget's default, target = source", ce, ne),
+    );
     out!(
         "{} cases ({} clips x {} skeletons, A != B, P != Q), {} frames, {frame} frame; model: {}\n",
         set.cases().len(),
