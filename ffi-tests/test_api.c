@@ -360,7 +360,7 @@ static void test_numbers(const char *name) {
 
 /* Every error path returns its status; nothing crashes. */
 /* The robust limb-normalisation baseline against numpy, and its error paths. */
-/* Detector input: tm_fill_missing and tm_smooth against the numpy reference. */
+/* Detector input: tm_fill_missing, tm_smooth and tm_despike against the numpy reference. */
 static void test_input(void) {
   tt_cases c;
   size_t n, nc, frames, i, filled[15];
@@ -411,6 +411,33 @@ static void test_input(void) {
     free(want);
     free(out);
   }
+  for (k = 0; k < 7; k++) {
+    float *th, *mask_want, *mask;
+    snprintf(key, sizeof key, "despike_%d_x", k);
+    x = get(&c, key, &n);
+    frames = n / 30;
+    snprintf(key, sizeof key, "despike_%d_threshold", k);
+    th = get(&c, key, NULL);
+    snprintf(key, sizeof key, "despike_%d_mask", k);
+    mask_want = get(&c, key, NULL);
+    snprintf(key, sizeof key, "despike_%d_out", k);
+    want = get(&c, key, NULL);
+    mask = (float *)malloc(15 * frames * sizeof(float));
+    tt_check(tm_despike(x, frames, th[0], mask, 15 * frames - 1, NULL) == TM_BUFFER_TOO_SMALL, "despike: short mask");
+    tt_check(RUN(tm_despike(x, frames, th[0], mask, 15 * frames, filled)) == TM_OK, "despike");
+    tt_check(memcmp(mask, mask_want, 15 * frames * sizeof(float)) == 0, "despike: outliers found");
+    tt_close(key, x, want, n, 1e-3);
+    for (i = 0; i < 15; i++) {
+      size_t t, zeros = 0;
+      for (t = 0; t < frames; t++) zeros += mask_want[i * frames + t] == 0.0f;
+      tt_check(filled[i] == zeros, "despike: frames filled per joint");
+    }
+    free(x);
+    free(th);
+    free(mask_want);
+    free(want);
+    free(mask);
+  }
   {
     float xs[30], cs[15];
     for (i = 0; i < 30; i++) xs[i] = 1.0f;
@@ -422,6 +449,18 @@ static void test_input(void) {
     tt_check(tm_fill_missing(xs, cs, 0, 0.5f, TM_FILL_LINEAR, NULL) == TM_SEQUENCE_TOO_SHORT, "zero frames");
     tt_check(tm_smooth(xs, 2, 1, 99.0, xs, 30) == TM_INVALID_ARGUMENT, "sigma out of range");
     tt_check(tm_smooth(xs, 2, 0, 2.0, xs, 30) == TM_SEQUENCE_TOO_SHORT, "smooth zero frames");
+    tt_check(tm_fill_missing(xs, cs, 1, 0.5f, TM_FILL_LINEAR | TM_FILL_DESPIKE, NULL) == TM_INVALID_ARGUMENT,
+             "despike is tm_retarget_tracks' flag");
+    for (i = 0; i < 15; i++) cs[i] = 1.0f;
+    tt_check(tm_despike(xs, 1, TM_DESPIKE_THRESHOLD, cs, 15, NULL) == TM_OK, "despike one frame");
+    tt_check(tm_despike(xs, 1, 0.0f, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold 0");
+    tt_check(tm_despike(xs, 1, -1.0f, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold < 0");
+    tt_check(tm_despike(xs, 1, (float)NAN, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold NaN");
+    tt_check(tm_despike(xs, 0, 0.12f, cs, 15, NULL) == TM_SEQUENCE_TOO_SHORT, "despike zero frames");
+    tt_check(tm_despike(NULL, 1, 0.12f, cs, 15, NULL) == TM_NULL_PARAMETER, "despike null joints");
+    tt_check(tm_despike(xs, 1, 0.12f, NULL, 15, NULL) == TM_NULL_PARAMETER, "despike null mask");
+    xs[5] = (float)INFINITY;
+    tt_check(tm_despike(xs, 1, 0.12f, cs, 15, NULL) == TM_NON_FINITE, "despike infinite joint");
   }
   tt_cases_close(&c);
 }
@@ -469,6 +508,33 @@ static void test_tracks(void) {
     free(tsm);
   }
   tt_check(memcmp(a, b, sizeof(float) * ns) == 0, "tracks: equal to fill + smooth + retarget");
+  {
+    /* | TM_FILL_DESPIKE: a 3-frame jump of the left elbow is found and filled after the
+       missing wrist is, before smoothing. */
+    size_t mlen = 15 * (ts > tt ? ts : tt);
+    float *mask = (float *)malloc(sizeof(float) * mlen), *tsm = (float *)malloc(sizeof(float) * nt);
+    float *tc = (float *)malloc(sizeof(float) * nt);
+    size_t filled[15];
+    for (i = 30; i < 33; i++) src[(2 * 6) * ts + i] += 400.0f;
+    tt_check(RUN(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0,
+                                    &opt, a, ns, ws, wsz, NULL)) == TM_OK,
+             "tracks despiked: run");
+    memcpy(clean, src, sizeof(float) * ns);
+    memcpy(tc, tgt, sizeof(float) * nt);
+    tt_check(tm_fill_missing(clean, conf, ts, 0.3f, TM_FILL_LINEAR, NULL) == TM_OK, "tracks despiked: fill");
+    tt_check(tm_despike(clean, ts, TM_DESPIKE_THRESHOLD, mask, mlen, filled) == TM_OK && filled[6] == 3,
+             "tracks despiked: the jump found");
+    tt_check(tm_despike(tc, tt, TM_DESPIKE_THRESHOLD, mask, mlen, NULL) == TM_OK,
+             "tracks despiked: target");
+    tt_check(tm_smooth(clean, 2, ts, 2.0, sm, ns) == TM_OK && tm_smooth(tc, 2, tt, 2.0, tsm, nt) == TM_OK,
+             "tracks despiked: smooth");
+    tt_check(tm_retarget_pixels(m, sm, ts, tsm, tt, &opt, b, ns, ws, psz, NULL) == TM_OK, "tracks despiked: by hand");
+    tt_check(memcmp(a, b, sizeof(float) * ns) == 0, "tracks: equal to fill + despike + smooth + retarget");
+    for (i = 30; i < 33; i++) src[(2 * 6) * ts + i] -= 400.0f;
+    free(mask);
+    free(tsm);
+    free(tc);
+  }
   tt_check(tm_retarget_tracks(m, src, conf, ts, tgt, NULL, tt, 0.3f, 9, 0.0, &opt, a, ns, ws, wsz, NULL) ==
                TM_INVALID_ARGUMENT,
            "tracks: bad fill mode");

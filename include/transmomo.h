@@ -124,6 +124,13 @@
 // The nearest confident frame's position (the paper's rule).
 #define TM_FILL_NEAREST 1
 
+// OR into tm_retarget_tracks()'s `fill`: after filling, remove detector outliers
+// (tm_despike() at TM_DESPIKE_THRESHOLD), as the `transmomo` tool does by default.
+#define TM_FILL_DESPIKE 16
+
+// tm_despike()'s usual threshold, in person sizes (the `transmomo` tool's default).
+#define TM_DESPIKE_THRESHOLD 0.12
+
 // Alignment (bytes) tm_stream_init() needs of its memory.
 #define TM_STREAM_ALIGN 16
 
@@ -758,7 +765,8 @@ tm_status tm_track_workspace_size(const struct tm_model *model,
 // tm_retarget_pixels() for pose-detector tracks with per-joint confidences: `src_conf`
 // `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
 // confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
-// TM_FILL_LINEAR or TM_FILL_NEAREST) and, if `sigma > 0`, both tracks are smoothed
+// TM_FILL_LINEAR or TM_FILL_NEAREST), with `| TM_FILL_DESPIKE` outliers are then removed
+// (tm_despike() at TM_DESPIKE_THRESHOLD), and, if `sigma > 0`, both tracks are smoothed
 // (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
 // @param workspace tm_track_workspace_size() bytes.
 // @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
@@ -1067,6 +1075,29 @@ tm_status tm_smooth(const float *x,
                     double sigma,
                     float *out,
                     size_t out_len);
+
+// tm_despike() :
+// Pose-detector outliers: a joint of `x` `(15, 2, frames)` more than `threshold` person
+// sizes (TM_DESPIKE_THRESHOLD: 0.12) from its running median over 9 frames (4 either side,
+// the ends repeated) jumped away, as a detector's wrong match does; such joints are filled
+// in place as tm_fill_missing() fills missing ones (TM_FILL_LINEAR). Motion that keeps its
+// direction over the window is its own median and passes. The person size is the 90th
+// percentile over frames of the larger side of the median pose's bounding box. `x` must be
+// finite: fill missing joints first. Needs no model.
+// @param mask_out receives `(15, frames)` confidences: 0 where an outlier was found, 1
+//        elsewhere (also the function's scratch, so it is required).
+// @param filled_out NULL, or 15 counts: frames filled per joint.
+// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL (`mask_len`),
+//         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` not a positive number).
+//
+// Pointers: `x` readable and writable for `30*frames` floats, `mask_out` writable for
+// `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`.
+tm_status tm_despike(float *x,
+                     size_t frames,
+                     float threshold,
+                     float *mask_out,
+                     size_t mask_len,
+                     size_t *filled_out);
 
 // ======================================================================================
 // Status and errors (every fallible call returns a tm_status)

@@ -507,7 +507,8 @@ pub unsafe extern "C" fn tm_track_workspace_size(
 /// tm_retarget_pixels() for pose-detector tracks with per-joint confidences: `src_conf`
 /// `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
 /// confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
-/// TM_FILL_LINEAR or TM_FILL_NEAREST) and, if `sigma > 0`, both tracks are smoothed
+/// TM_FILL_LINEAR or TM_FILL_NEAREST), with `| TM_FILL_DESPIKE` outliers are then removed
+/// (tm_despike() at TM_DESPIKE_THRESHOLD), and, if `sigma > 0`, both tracks are smoothed
 /// (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
 /// @param workspace tm_track_workspace_size() bytes.
 /// @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
@@ -537,7 +538,8 @@ pub unsafe extern "C" fn tm_retarget_tracks(
         // SAFETY: forwarded contracts.
         let m: &M = &unsafe { handle(model) }?.inner;
         let opts = unsafe { crate::options(options) }?;
-        let mode = crate::skeleton::fill_mode(fill)?;
+        let despike = fill & crate::skeleton::TM_FILL_DESPIKE != 0;
+        let mode = crate::skeleton::fill_mode(fill & !crate::skeleton::TM_FILL_DESPIKE)?;
         if frames_src == 0 || frames_tgt == 0 {
             return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
         }
@@ -573,6 +575,10 @@ pub unsafe extern "C" fn tm_retarget_tracks(
                     tm::input::fill_missing(clean, c, frames, min_confidence, mode)?;
                 }
                 None => clean.copy_from_slice(raw),
+            }
+            if despike {
+                let (mask, _) = rest.split_at_mut(15 * frames);
+                tm::input::despike(clean, frames, tm::input::DESPIKE_THRESHOLD, mask)?;
             }
             if sigma > 0.0 {
                 let (tmp, _) = rest.split_at_mut(clean.len());

@@ -345,6 +345,13 @@ pub const TM_FILL_LINEAR: u32 = 0;
 /// The nearest confident frame's position (the paper's rule).
 pub const TM_FILL_NEAREST: u32 = 1;
 
+/// OR into tm_retarget_tracks()'s `fill`: after filling, remove detector outliers
+/// (tm_despike() at TM_DESPIKE_THRESHOLD), as the `transmomo` tool does by default.
+pub const TM_FILL_DESPIKE: u32 = 16;
+/// tm_despike()'s usual threshold, in person sizes (the `transmomo` tool's default).
+pub const TM_DESPIKE_THRESHOLD: f32 = 0.12;
+const _: () = assert!(TM_DESPIKE_THRESHOLD == tm::input::DESPIKE_THRESHOLD);
+
 pub(crate) fn fill_mode(mode: u32) -> Result<tm::input::Fill, tm_status> {
     match mode {
         TM_FILL_LINEAR => Ok(tm::input::Fill::Linear),
@@ -423,5 +430,51 @@ pub unsafe extern "C" fn tm_smooth(
         // SAFETY: forwarded contracts.
         let (x, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
         Ok(tm::input::smooth(x, dims as usize, frames, sigma, o)?)
+    })
+}
+
+/// tm_despike() :
+/// Pose-detector outliers: a joint of `x` `(15, 2, frames)` more than `threshold` person
+/// sizes (TM_DESPIKE_THRESHOLD: 0.12) from its running median over 9 frames (4 either side,
+/// the ends repeated) jumped away, as a detector's wrong match does; such joints are filled
+/// in place as tm_fill_missing() fills missing ones (TM_FILL_LINEAR). Motion that keeps its
+/// direction over the window is its own median and passes. The person size is the 90th
+/// percentile over frames of the larger side of the median pose's bounding box. `x` must be
+/// finite: fill missing joints first. Needs no model.
+/// @param mask_out receives `(15, frames)` confidences: 0 where an outlier was found, 1
+///        elsewhere (also the function's scratch, so it is required).
+/// @param filled_out NULL, or 15 counts: frames filled per joint.
+/// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL (`mask_len`),
+///         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` not a positive number).
+///
+/// Pointers: `x` readable and writable for `30*frames` floats, `mask_out` writable for
+/// `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`.
+#[no_mangle]
+pub unsafe extern "C" fn tm_despike(
+    x: *mut f32,
+    frames: usize,
+    threshold: f32,
+    mask_out: *mut f32,
+    mask_len: usize,
+    filled_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        if frames == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
+        // SAFETY: forwarded contracts.
+        let (x, m) = unsafe {
+            (
+                crate::boundary::slice_mut(x, count(&[30, frames])?)?,
+                output(mask_out, mask_len, count(&[15, frames])?)?,
+            )
+        };
+        let r = tm::input::despike(x, frames, threshold, m)?;
+        if !filled_out.is_null() {
+            // SAFETY: forwarded contract: 15 writable counts.
+            let f = unsafe { crate::boundary::slice_mut(filled_out, 15) }?;
+            f.copy_from_slice(&r.filled);
+        }
+        Ok(())
     })
 }

@@ -411,18 +411,39 @@ def project(x, ru, centre, ppm, size):
     return np.ascontiguousarray(px.transpose(1, 2, 0)).astype(np.float32)
 
 
-def corrupt_batch(x, rng, person, share=0.8):
+def corrupt_batch(x, rng, person, share=0.8, despike=0.0):
     """Augmentation: a `share` of the items get jitter of 0-1.5% of the body height and 0-6
-    outlier events."""
+    outlier events; with `despike` > 0 every item then goes through the CLI's outlier
+    removal (`transmomo::input::despike` at that threshold), as `retarget` feeds the network."""
     out = np.empty_like(x)
     for i in range(x.shape[0]):
         if rng.random() >= share:
             out[i] = x[i]
-            continue
-        out[i] = dm.corrupt(x[i], rng, person[i], sigma=rng.uniform(0, 0.015),
-                            outlier_rate=rng.uniform(0, 0.1), outlier_mag=(0.05, 0.35))
-        if rng.random() < MISSING_SHARE:
-            out[i] = drop_and_fill(out[i], rng)
+        else:
+            out[i] = dm.corrupt(x[i], rng, person[i], sigma=rng.uniform(0, 0.015),
+                                outlier_rate=rng.uniform(0, 0.1), outlier_mag=(0.05, 0.35))
+            if rng.random() < MISSING_SHARE:
+                out[i] = drop_and_fill(out[i], rng)
+    return despike_batch(out, despike) if despike > 0 else out
+
+
+def despike_batch(x, threshold, radius=4):
+    """`transmomo::input::despike` over a (B, 15, 2, T) batch (the numpy reference of
+    tools/gen_input_fixtures.py, batched; neck and mid-hip filled like the other joints,
+    which the learning space ignores for them)."""
+    T = x.shape[-1]
+    idx = np.clip(np.arange(T)[:, None] + np.arange(-radius, radius + 1)[None], 0, T - 1)
+    xd = x.astype(np.float64)
+    med = np.median(xd[..., idx], axis=-1)
+    size = np.quantile((med.max(axis=1) - med.min(axis=1)).max(axis=1), 0.9, axis=-1)
+    bad = (size[:, None, None] > 0) & (np.linalg.norm(xd - med, axis=2) > threshold * size[:, None, None])
+    bad[bad.all(axis=-1)] = False
+    out = x.copy()
+    t = np.arange(T)
+    for b, j in zip(*np.nonzero(bad.any(axis=-1))):
+        m = bad[b, j]
+        for c in range(2):
+            out[b, j, c, m] = np.interp(t[m], t[~m], xd[b, j, c, ~m])
     return out
 
 
@@ -631,6 +652,8 @@ def main():
     p.add_argument("--scale", default="0.5,2.0", help="range of the global and local limb-scale "
                    "factors of the unsupervised pairs (the paper: 0.5,2.0)")
     p.add_argument("--noise", type=float, default=0.8, help="share of encoder inputs corrupted")
+    p.add_argument("--despike", type=float, default=0.0,
+                   help="outlier removal of every encoder input at this threshold (0: off; the CLI's 0.12)")
     p.add_argument("--no-mocap", action="store_true", help="DeepMimic clips only (no BVH takes)")
     p.add_argument("--no-aug", action="store_true", help="no motion augmentation (mirrored clips, "
                    "reversed windows, arms and legs from another window, limb bends)")
@@ -737,8 +760,9 @@ def main():
         s = rng.uniform(lo, hi, (a.batch, 8))
         xt = torch.from_numpy(x).double()
         xp = scale_limbs_batch(xt, torch.from_numpy(g), torch.from_numpy(s))
-        xn = torch.from_numpy(corrupt_batch(x, rng, person, a.noise)).double()
-        xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g, a.noise)).double()
+        xn = torch.from_numpy(corrupt_batch(x, rng, person, a.noise, a.despike)).double()
+        xpn = torch.from_numpy(corrupt_batch(xp.numpy().astype(np.float32), rng, person * g, a.noise,
+                                             a.despike)).double()
         hs_t = torch.from_numpy(hs)
         z = lambda v: to_learning_batch(v, hs_t, *[t.double() for t in st[2:]]).float()  # noqa: E731
         x_cl, xp_cl, x_in, xp_in = (z(v).to(dev) for v in (xt, xp, xn, xpn))
@@ -747,8 +771,9 @@ def main():
             ps_, pt_, pg_, phs, pht, pps, ppt = pool.pairs(rng, a.batch)
             zh = lambda v, h: to_learning_batch(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
                                                 *[t.double() for t in st[2:]]).float()
-            pair = tuple(v.to(dev) for v in (zh(corrupt_batch(ps_, rng, pps, a.noise), phs),
-                                             zh(corrupt_batch(pt_, rng, ppt, a.noise), pht), zh(pg_, phs)))
+            pair = tuple(v.to(dev) for v in (zh(corrupt_batch(ps_, rng, pps, a.noise, a.despike), phs),
+                                             zh(corrupt_batch(pt_, rng, ppt, a.noise, a.despike), pht),
+                                             zh(pg_, phs)))
         net.train()
         total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st_dev, pair)
         opt.zero_grad(set_to_none=True)
@@ -794,7 +819,7 @@ def main():
         "lr": f"{a.lr} peak (discriminator {d_lr}), {a.warmup}-step warm-up, cosine decay over the time budget",
         "threads": str(a.threads), "losses": json.dumps(W), "K": str(K),
     }
-    meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "device": str(dev),
+    meta.update({"scale_range": a.scale, "noise_share": str(a.noise), "despike": str(a.despike), "device": str(dev),
                  "motion_aug": f"mirror, reverse {REVERSE}, arms {ARMS_SHARE}, legs {LEGS_SHARE}, "
                                f"bend {BEND_SHARE} (up to {BEND_DEG} deg{', spine too' if BEND_SPINE else ''}), "
                                f"fresh bodies {FRESH_SHARE}, turn {TURN_SHARE} (up to {TURN_DEG_S} deg/s)"
