@@ -427,6 +427,15 @@ static void test_input(void) {
     tt_check(RUN(tm_despike(x, frames, th[0], mask, 15 * frames, filled)) == TM_OK, "despike");
     tt_check(memcmp(mask, mask_want, 15 * frames * sizeof(float)) == 0, "despike: outliers found");
     tt_close(key, x, want, n, 1e-3);
+    if (th[0] == 0.12f) {
+      float *again;
+      snprintf(key, sizeof key, "despike_%d_x", k);
+      again = get(&c, key, NULL);
+      tt_check(tm_despike(again, frames, 0.0f, mask, 15 * frames, NULL) == TM_OK &&
+                   memcmp(again, x, n * sizeof(float)) == 0,
+               "despike: threshold 0 is the default, 0.12");
+      free(again);
+    }
     for (i = 0; i < 15; i++) {
       size_t t, zeros = 0;
       for (t = 0; t < frames; t++) zeros += mask_want[i * frames + t] == 0.0f;
@@ -452,8 +461,7 @@ static void test_input(void) {
     tt_check(tm_fill_missing(xs, cs, 1, 0.5f, TM_FILL_LINEAR | TM_FILL_DESPIKE, NULL) == TM_INVALID_ARGUMENT,
              "despike is tm_retarget_tracks' flag");
     for (i = 0; i < 15; i++) cs[i] = 1.0f;
-    tt_check(tm_despike(xs, 1, TM_DESPIKE_THRESHOLD, cs, 15, NULL) == TM_OK, "despike one frame");
-    tt_check(tm_despike(xs, 1, 0.0f, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold 0");
+    tt_check(tm_despike(xs, 1, 0.0f, cs, 15, NULL) == TM_OK, "despike one frame, default threshold");
     tt_check(tm_despike(xs, 1, -1.0f, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold < 0");
     tt_check(tm_despike(xs, 1, (float)NAN, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold NaN");
     tt_check(tm_despike(xs, 0, 0.12f, cs, 15, NULL) == TM_SEQUENCE_TOO_SHORT, "despike zero frames");
@@ -522,9 +530,9 @@ static void test_tracks(void) {
     memcpy(clean, src, sizeof(float) * ns);
     memcpy(tc, tgt, sizeof(float) * nt);
     tt_check(tm_fill_missing(clean, conf, ts, 0.3f, TM_FILL_LINEAR, NULL) == TM_OK, "tracks despiked: fill");
-    tt_check(tm_despike(clean, ts, TM_DESPIKE_THRESHOLD, mask, mlen, filled) == TM_OK && filled[6] == 3,
+    tt_check(tm_despike(clean, ts, 0.12f, mask, mlen, filled) == TM_OK && filled[6] == 3,
              "tracks despiked: the jump found");
-    tt_check(tm_despike(tc, tt, TM_DESPIKE_THRESHOLD, mask, mlen, NULL) == TM_OK,
+    tt_check(tm_despike(tc, tt, 0.0f, mask, mlen, NULL) == TM_OK,
              "tracks despiked: target");
     tt_check(tm_smooth(clean, 2, ts, 2.0, sm, ns) == TM_OK && tm_smooth(tc, 2, tt, 2.0, tsm, nt) == TM_OK,
              "tracks despiked: smooth");

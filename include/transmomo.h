@@ -125,11 +125,8 @@
 #define TM_FILL_NEAREST 1
 
 // OR into tm_retarget_tracks()'s `fill`: after filling, remove detector outliers
-// (tm_despike() at TM_DESPIKE_THRESHOLD), as the `transmomo` tool does by default.
+// (tm_despike() at its default threshold), as the `transmomo` tool does by default.
 #define TM_FILL_DESPIKE 16
-
-// tm_despike()'s usual threshold, in person sizes (the `transmomo` tool's default).
-#define TM_DESPIKE_THRESHOLD 0.12
 
 // Alignment (bytes) tm_stream_init() needs of its memory.
 #define TM_STREAM_ALIGN 16
@@ -766,7 +763,7 @@ tm_status tm_track_workspace_size(const struct tm_model *model,
 // `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
 // confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
 // TM_FILL_LINEAR or TM_FILL_NEAREST), with `| TM_FILL_DESPIKE` outliers are then removed
-// (tm_despike() at TM_DESPIKE_THRESHOLD), and, if `sigma > 0`, both tracks are smoothed
+// (tm_despike() at its default threshold), and, if `sigma > 0`, both tracks are smoothed
 // (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
 // @param workspace tm_track_workspace_size() bytes.
 // @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
@@ -1078,8 +1075,9 @@ tm_status tm_smooth(const float *x,
 
 // tm_despike() :
 // Pose-detector outliers: a joint of `x` `(15, 2, frames)` more than `threshold` person
-// sizes (TM_DESPIKE_THRESHOLD: 0.12) from its running median over 9 frames (4 either side,
-// the ends repeated) jumped away, as a detector's wrong match does; such joints are filled
+// sizes (0: the default, 0.12, the `transmomo` tool's) from its running median over 9
+// frames (4 either side, the ends repeated) jumped away, as a detector's wrong match does;
+// such joints are filled
 // in place as tm_fill_missing() fills missing ones (TM_FILL_LINEAR). Motion that keeps its
 // direction over the window is its own median and passes. The person size is the 90th
 // percentile over frames of the larger side of the median pose's bounding box. `x` must be
@@ -1088,7 +1086,7 @@ tm_status tm_smooth(const float *x,
 //        elsewhere (also the function's scratch, so it is required).
 // @param filled_out NULL, or 15 counts: frames filled per joint.
 // @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL (`mask_len`),
-//         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` not a positive number).
+//         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` negative, NaN or infinite).
 //
 // Pointers: `x` readable and writable for `30*frames` floats, `mask_out` writable for
 // `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`.

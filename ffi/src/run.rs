@@ -508,7 +508,7 @@ pub unsafe extern "C" fn tm_track_workspace_size(
 /// `(15, frames_src)` and `tgt_conf` `(15, frames_tgt)` (either may be NULL: all
 /// confident). Joints below `min_confidence` are filled in time (tm_fill_missing(), `fill`
 /// TM_FILL_LINEAR or TM_FILL_NEAREST), with `| TM_FILL_DESPIKE` outliers are then removed
-/// (tm_despike() at TM_DESPIKE_THRESHOLD), and, if `sigma > 0`, both tracks are smoothed
+/// (tm_despike() at its default threshold), and, if `sigma > 0`, both tracks are smoothed
 /// (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
 /// @param workspace tm_track_workspace_size() bytes.
 /// @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().

@@ -346,11 +346,8 @@ pub const TM_FILL_LINEAR: u32 = 0;
 pub const TM_FILL_NEAREST: u32 = 1;
 
 /// OR into tm_retarget_tracks()'s `fill`: after filling, remove detector outliers
-/// (tm_despike() at TM_DESPIKE_THRESHOLD), as the `transmomo` tool does by default.
+/// (tm_despike() at its default threshold), as the `transmomo` tool does by default.
 pub const TM_FILL_DESPIKE: u32 = 16;
-/// tm_despike()'s usual threshold, in person sizes (the `transmomo` tool's default).
-pub const TM_DESPIKE_THRESHOLD: f32 = 0.12;
-const _: () = assert!(TM_DESPIKE_THRESHOLD == tm::input::DESPIKE_THRESHOLD);
 
 pub(crate) fn fill_mode(mode: u32) -> Result<tm::input::Fill, tm_status> {
     match mode {
@@ -435,8 +432,9 @@ pub unsafe extern "C" fn tm_smooth(
 
 /// tm_despike() :
 /// Pose-detector outliers: a joint of `x` `(15, 2, frames)` more than `threshold` person
-/// sizes (TM_DESPIKE_THRESHOLD: 0.12) from its running median over 9 frames (4 either side,
-/// the ends repeated) jumped away, as a detector's wrong match does; such joints are filled
+/// sizes (0: the default, 0.12, the `transmomo` tool's) from its running median over 9
+/// frames (4 either side, the ends repeated) jumped away, as a detector's wrong match does;
+/// such joints are filled
 /// in place as tm_fill_missing() fills missing ones (TM_FILL_LINEAR). Motion that keeps its
 /// direction over the window is its own median and passes. The person size is the 90th
 /// percentile over frames of the larger side of the median pose's bounding box. `x` must be
@@ -445,7 +443,7 @@ pub unsafe extern "C" fn tm_smooth(
 ///        elsewhere (also the function's scratch, so it is required).
 /// @param filled_out NULL, or 15 counts: frames filled per joint.
 /// @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL (`mask_len`),
-///         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` not a positive number).
+///         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` negative, NaN or infinite).
 ///
 /// Pointers: `x` readable and writable for `30*frames` floats, `mask_out` writable for
 /// `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`.
@@ -468,6 +466,11 @@ pub unsafe extern "C" fn tm_despike(
                 crate::boundary::slice_mut(x, count(&[30, frames])?)?,
                 output(mask_out, mask_len, count(&[15, frames])?)?,
             )
+        };
+        let threshold = if threshold == 0.0 {
+            tm::input::DESPIKE_THRESHOLD
+        } else {
+            threshold
         };
         let r = tm::input::despike(x, frames, threshold, m)?;
         if !filled_out.is_null() {

@@ -16,10 +16,10 @@ SRC = os.path.join(ROOT, "examples", "data", "source_1280x720.npy")
 TGT = os.path.join(ROOT, "examples", "data", "target_1440x1080.npy")
 
 
-def cli_retarget(*extra):
+def cli_retarget(*extra, source=SRC):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "out.npy")
-        subprocess.run([CLI, "retarget", "--source", SRC, "--target", TGT, "--source-size", "1280x720",
+        subprocess.run([CLI, "retarget", "--source", source, "--target", TGT, "--source-size", "1280x720",
                         "--target-size", "1440x1080", "--out", out, *extra], check=True, capture_output=True)
         return np.load(out)
 
@@ -39,7 +39,8 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          angles=(0.0, 0.0, 1.0))
     np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1", "--single"))
-    # The CLI's default is the 4-run ensemble with held edges: the same through the C ABI's
+    # The CLI's default is the 4-run ensemble with held edges on despiked inputs (nothing to
+    # find in this pair: see test_despike_is_the_cli_default): the same through the C ABI's
     # options fields; each of the two changes the result.
     ens = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          ensemble=True, hold_edges=True)
@@ -52,6 +53,30 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     tg = model.target(t, target_size=(1440, 1080))
     np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source", ensemble=True,
                                               hold_edges=True), ens)
+
+
+def test_despike_is_the_cli_default(model, tmp_path):
+    s, t = np.load(SRC), np.load(TGT)
+    same, mask = transmomo.despike(s)
+    assert mask.shape == (15, s.shape[2]) and mask.min() == 1.0
+    np.testing.assert_array_equal(same, s)
+    # A detector's wrong match: the left knee 120 px off for two frames.
+    jump = s.copy()
+    jump[13, :, 50:52] += 120.0
+    fixed, mask = transmomo.despike(jump)
+    assert list(zip(*np.nonzero(mask == 0))) == [(13, 50), (13, 51)]
+    assert np.abs(fixed - s).max() < 40.0
+    _, strict = transmomo.despike(jump, threshold=0.5)
+    assert strict.min() == 1.0
+    p = tmp_path / "jump.npy"
+    np.save(p, jump)
+    want = model.retarget(fixed, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                          ensemble=True, hold_edges=True)
+    np.testing.assert_array_equal(cli_retarget("--units", "source", source=str(p)), want)
+    with pytest.raises(transmomo.Error):
+        transmomo.despike(jump, threshold=-1.0)
+    with pytest.raises(ValueError):
+        transmomo.despike(jump[:, :1])
 
 
 def test_layouts_and_dtypes_are_converted(model):

@@ -19,7 +19,7 @@ import numpy as np
 from ._native import ffi, lib
 
 __all__ = ["Model", "Target", "Error", "limb_norm", "limb_norm_robust", "global_norm", "fill_missing",
-           "smooth", "version"]
+           "smooth", "despike", "version"]
 
 UNITS = {"official": lib.TM_UNITS_OFFICIAL, "source": lib.TM_UNITS_SOURCE, "target": lib.TM_UNITS_TARGET}
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -234,6 +234,19 @@ def fill_missing(joints, confidence, min_confidence=0.3, mode="linear"):
     filled = ffi.new("size_t[15]")
     _check(lib.tm_fill_missing(_fp(x), _fp(c), x.shape[2], float(min_confidence), modes[mode], filled))
     return x, np.array(list(filled))
+
+
+def despike(joints, threshold=0.12):
+    """Detector outliers of a finite `(15, 2, T)` track: joints more than `threshold` person
+    sizes from their 9-frame running median, filled in time as missing joints are (what the
+    `transmomo` tool does to every input by default). Returns (joints, mask) with mask
+    `(15, T)` 0 where an outlier was found, 1 elsewhere."""
+    x = np.array(joints, dtype=np.float32, order="C", copy=True)
+    if x.ndim != 3 or x.shape[:2] != (15, 2):
+        raise ValueError(f"joints must be (15, 2, T), got {x.shape}")
+    mask = np.empty((15, x.shape[2]), np.float32)
+    _check(lib.tm_despike(_fp(x), x.shape[2], float(threshold), _fp(mask), mask.size, ffi.NULL))
+    return x, mask
 
 
 def smooth(joints, sigma=2.0):

@@ -1,5 +1,6 @@
 // Test of Transmomo.cs with Mono: every pixel-pipeline case of the PyTorch fixtures
-// (official_f16), the cached target, errors as exceptions, threads. Prints "N passed, M failed".
+// (official_f16), held edges, despiking, the cached target, errors as exceptions, threads.
+// Prints "N passed, M failed".
 //   mcs -out:test.exe bindings/csharp/Transmomo.cs bindings/csharp/test/Test.cs
 //   LD_LIBRARY_PATH=target/release mono test.exe fixtures
 using System;
@@ -116,6 +117,18 @@ static class Test
                 held++;
             }
             Check(held == 3, "held-edge cases run: " + held);
+            // Detector outliers (tm_despike) against the numpy reference.
+            var input = ReadTensors(Path.Combine(dir, "input_cases.safetensors"));
+            for (int k = 0; k < 7; k++)
+            {
+                string p = "despike_" + k + "_";
+                float[] mask;
+                var fixedUp = Input.Despike(input[p + "x"], out mask, input[p + "threshold"][0]);
+                Check(MaxDiff(mask, input[p + "mask"]) == 0, p + "outliers found");
+                Check(MaxDiff(fixedUp, input[p + "out"]) < 1e-3, p + "filled");
+            }
+            try { float[] m; Input.Despike(cases["p_eq64_src"], out m, -1f); Check(false, "negative threshold accepted"); }
+            catch (TransmomoException e) { Check(e.Status == Status.InvalidArgument, "despike threshold: " + e.Message); }
             // Errors are exceptions with the library's status.
             var s64 = cases["p_eq64_src"];
             var bad = (float[])s64.Clone();
