@@ -11,7 +11,7 @@ mod json;
 mod npy;
 
 use std::sync::OnceLock;
-use transmomo::input::{fill_missing, map_keypoints, smooth, Fill, Layout};
+use transmomo::input::{despike, fill_missing, map_keypoints, smooth, Fill, Layout};
 use transmomo::pipeline::{interpolate_codes, Options, Units};
 use transmomo::{geometry, skeleton, Model, Part};
 
@@ -301,6 +301,9 @@ pub fn ops(data: &[u8]) {
             let _ = fill_missing(&mut x, &conf, ts, b.f32(), mode);
             let mut out = vec![0f32; b.len_near(x.len())];
             let _ = smooth(&x, 2, ts, b.f64() / 16.0, &mut out);
+            // Last, so the committed corpus decodes as before.
+            let mut mask = vec![0f32; b.len_near(15 * ts)];
+            let _ = despike(&mut x, ts, b.f32() / 64.0, &mut mask);
         }
         7 => {
             let (layout, _) = Layout::ALL[b.below(Layout::ALL.len())];
