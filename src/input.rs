@@ -237,7 +237,7 @@ pub fn despike(
     };
     // Person size: per-frame extents of the median pose into the mask (scratch), then
     // their 90th percentile (linear between order statistics, as numpy's default).
-    for t in 0..frames {
+    for (t, e) in mask[..frames].iter_mut().enumerate() {
         let mut side = 0f64;
         for c in 0..2 {
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -248,7 +248,7 @@ pub fn despike(
             }
             side = side.max(hi - lo);
         }
-        mask[t] = side as f32;
+        *e = side as f32;
     }
     let ext = &mut mask[..frames];
     ext.sort_unstable_by(f32::total_cmp);
