@@ -62,14 +62,7 @@ pub fn fill_missing(
     min_conf: f32,
     mode: Fill,
 ) -> Result<FillReport> {
-    if frames == 0 {
-        return Err(Error::SequenceTooShort { frames, min: 1 });
-    }
-    check_len(
-        x.len(),
-        elems(&[JOINTS, 2, frames])?,
-        "joints must be (15, 2, frames)",
-    )?;
+    check_track(x, frames)?;
     check_len(
         conf.len(),
         JOINTS * frames,
@@ -112,6 +105,18 @@ pub fn fill_missing(
         report.filled[j] = n;
     }
     Ok(report)
+}
+
+/// A `(15, 2, frames)` track of at least one frame.
+fn check_track(x: &[f32], frames: usize) -> Result<()> {
+    if frames == 0 {
+        return Err(Error::SequenceTooShort { frames, min: 1 });
+    }
+    check_len(
+        x.len(),
+        elems(&[JOINTS, 2, frames])?,
+        "joints must be (15, 2, frames)",
+    )
 }
 
 /// Fills joint `j` where `valid(t)` is false; returns the frames filled.
@@ -210,14 +215,7 @@ pub fn despike(
     threshold: f32,
     mask: &mut [f32],
 ) -> Result<FillReport> {
-    if frames == 0 {
-        return Err(Error::SequenceTooShort { frames, min: 1 });
-    }
-    check_len(
-        x.len(),
-        elems(&[JOINTS, 2, frames])?,
-        "joints must be (15, 2, frames)",
-    )?;
+    check_track(x, frames)?;
     check_len(mask.len(), JOINTS * frames, "mask must be (15, frames)")?;
     if !(threshold.is_finite() && threshold > 0.0) {
         return Err(Error::InvalidArgument(

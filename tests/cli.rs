@@ -258,6 +258,24 @@ fn run_stdout(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// `retarget` of a source in the bundled source's frame onto one in the bundled target's,
+/// in source pixels.
+fn example_retarget<'a>(src: &'a str, tgt: &'a str) -> [&'a str; 11] {
+    [
+        "retarget",
+        "--source",
+        src,
+        "--target",
+        tgt,
+        "--source-size",
+        "1280x720",
+        "--target-size",
+        "1440x1080",
+        "--units",
+        "source",
+    ]
+}
+
 #[test]
 fn bundled_model_is_the_default_and_a_preview_is_written() {
     let root = env!("CARGO_MANIFEST_DIR");
@@ -265,19 +283,7 @@ fn bundled_model_is_the_default_and_a_preview_is_written() {
     let tgt = format!("{root}/examples/data/target_1440x1080.npy");
     let (a, b, svg) = (tmp("default.npy"), tmp("explicit.npy"), tmp("preview.svg"));
     let turn = tmp("turn.svg");
-    let common = [
-        "retarget",
-        "--source",
-        &src,
-        "--target",
-        &tgt,
-        "--source-size",
-        "1280x720",
-        "--target-size",
-        "1440x1080",
-        "--units",
-        "source",
-    ];
+    let common = example_retarget(&src, &tgt);
     let mut args = common.to_vec();
     args.extend([
         "--out",
@@ -447,21 +453,8 @@ fn despike_fills_a_jumping_joint() {
     let tgt = format!("{root}/examples/data/target_1440x1080.npy");
     let go = |src: &Path, name: &str, extra: &[&str]| -> (i32, String, Vec<f32>) {
         let out = tmp(name);
-        let mut args = vec![
-            "retarget",
-            "--source",
-            src.to_str().unwrap(),
-            "--target",
-            &tgt,
-            "--source-size",
-            "1280x720",
-            "--target-size",
-            "1440x1080",
-            "--units",
-            "source",
-            "--out",
-            out.to_str().unwrap(),
-        ];
+        let mut args = example_retarget(src.to_str().unwrap(), &tgt).to_vec();
+        args.extend(["--out", out.to_str().unwrap()]);
         args.extend(extra);
         let (code, err) = run(&args);
         let o = if code == 0 { read_npy(&out) } else { vec![] };
