@@ -411,8 +411,9 @@ static void test_input(void) {
     free(want);
     free(out);
   }
-  for (k = 0; k < 7; k++) {
-    float *th, *mask_want, *mask;
+  for (k = 0; k < 9; k++) {
+    float *th, *mask_want, *mask, *sw;
+    size_t swapped[2];
     snprintf(key, sizeof key, "despike_%d_x", k);
     x = get(&c, key, &n);
     frames = n / 30;
@@ -423,15 +424,19 @@ static void test_input(void) {
     snprintf(key, sizeof key, "despike_%d_out", k);
     want = get(&c, key, NULL);
     mask = (float *)malloc(15 * frames * sizeof(float));
-    tt_check(tm_despike(x, frames, th[0], mask, 15 * frames - 1, NULL) == TM_BUFFER_TOO_SMALL, "despike: short mask");
-    tt_check(RUN(tm_despike(x, frames, th[0], mask, 15 * frames, filled)) == TM_OK, "despike");
+    tt_check(tm_despike(x, frames, th[0], mask, 15 * frames - 1, NULL, NULL) == TM_BUFFER_TOO_SMALL, "despike: short mask");
+    tt_check(RUN(tm_despike(x, frames, th[0], mask, 15 * frames, filled, swapped)) == TM_OK, "despike");
+    snprintf(key, sizeof key, "despike_%d_swapped", k);
+    sw = get(&c, key, NULL);
+    tt_check(swapped[0] == (size_t)sw[0] && swapped[1] == (size_t)sw[1], "despike: frames swapped back");
+    free(sw);
     tt_check(memcmp(mask, mask_want, 15 * frames * sizeof(float)) == 0, "despike: outliers found");
     tt_close(key, x, want, n, 1e-3);
     if (th[0] == 0.12f) {
       float *again;
       snprintf(key, sizeof key, "despike_%d_x", k);
       again = get(&c, key, NULL);
-      tt_check(tm_despike(again, frames, 0.0f, mask, 15 * frames, NULL) == TM_OK &&
+      tt_check(tm_despike(again, frames, 0.0f, mask, 15 * frames, NULL, NULL) == TM_OK &&
                    memcmp(again, x, n * sizeof(float)) == 0,
                "despike: threshold 0 is the default, 0.12");
       free(again);
@@ -461,14 +466,14 @@ static void test_input(void) {
     tt_check(tm_fill_missing(xs, cs, 1, 0.5f, TM_FILL_LINEAR | TM_FILL_DESPIKE, NULL) == TM_INVALID_ARGUMENT,
              "despike is tm_retarget_tracks' flag");
     for (i = 0; i < 15; i++) cs[i] = 1.0f;
-    tt_check(tm_despike(xs, 1, 0.0f, cs, 15, NULL) == TM_OK, "despike one frame, default threshold");
-    tt_check(tm_despike(xs, 1, -1.0f, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold < 0");
-    tt_check(tm_despike(xs, 1, (float)NAN, cs, 15, NULL) == TM_INVALID_ARGUMENT, "despike threshold NaN");
-    tt_check(tm_despike(xs, 0, 0.12f, cs, 15, NULL) == TM_SEQUENCE_TOO_SHORT, "despike zero frames");
-    tt_check(tm_despike(NULL, 1, 0.12f, cs, 15, NULL) == TM_NULL_PARAMETER, "despike null joints");
-    tt_check(tm_despike(xs, 1, 0.12f, NULL, 15, NULL) == TM_NULL_PARAMETER, "despike null mask");
+    tt_check(tm_despike(xs, 1, 0.0f, cs, 15, NULL, NULL) == TM_OK, "despike one frame, default threshold");
+    tt_check(tm_despike(xs, 1, -1.0f, cs, 15, NULL, NULL) == TM_INVALID_ARGUMENT, "despike threshold < 0");
+    tt_check(tm_despike(xs, 1, (float)NAN, cs, 15, NULL, NULL) == TM_INVALID_ARGUMENT, "despike threshold NaN");
+    tt_check(tm_despike(xs, 0, 0.12f, cs, 15, NULL, NULL) == TM_SEQUENCE_TOO_SHORT, "despike zero frames");
+    tt_check(tm_despike(NULL, 1, 0.12f, cs, 15, NULL, NULL) == TM_NULL_PARAMETER, "despike null joints");
+    tt_check(tm_despike(xs, 1, 0.12f, NULL, 15, NULL, NULL) == TM_NULL_PARAMETER, "despike null mask");
     xs[5] = (float)INFINITY;
-    tt_check(tm_despike(xs, 1, 0.12f, cs, 15, NULL) == TM_NON_FINITE, "despike infinite joint");
+    tt_check(tm_despike(xs, 1, 0.12f, cs, 15, NULL, NULL) == TM_NON_FINITE, "despike infinite joint");
   }
   tt_cases_close(&c);
 }
@@ -530,9 +535,9 @@ static void test_tracks(void) {
     memcpy(clean, src, sizeof(float) * ns);
     memcpy(tc, tgt, sizeof(float) * nt);
     tt_check(tm_fill_missing(clean, conf, ts, 0.3f, TM_FILL_LINEAR, NULL) == TM_OK, "tracks despiked: fill");
-    tt_check(tm_despike(clean, ts, 0.12f, mask, mlen, filled) == TM_OK && filled[6] == 3,
+    tt_check(tm_despike(clean, ts, 0.12f, mask, mlen, filled, NULL) == TM_OK && filled[6] == 3,
              "tracks despiked: the jump found");
-    tt_check(tm_despike(tc, tt, 0.0f, mask, mlen, NULL) == TM_OK,
+    tt_check(tm_despike(tc, tt, 0.0f, mask, mlen, NULL, NULL) == TM_OK,
              "tracks despiked: target");
     tt_check(tm_smooth(clean, 2, ts, 2.0, sm, ns) == TM_OK && tm_smooth(tc, 2, tt, 2.0, tsm, nt) == TM_OK,
              "tracks despiked: smooth");

@@ -1074,28 +1074,36 @@ tm_status tm_smooth(const float *x,
                     size_t out_len);
 
 // tm_despike() :
-// Pose-detector outliers: a joint of `x` `(15, 2, frames)` more than `threshold` person
-// sizes (0: the default, 0.12, the `transmomo` tool's) from its running median over 9
-// frames (4 either side, the ends repeated) jumped away, as a detector's wrong match does;
-// such joints are filled
-// in place as tm_fill_missing() fills missing ones (TM_FILL_LINEAR). Motion that keeps its
-// direction over the window is its own median and passes. The person size is the 90th
-// percentile over frames of the larger side of the median pose's bounding box. `x` must be
-// finite: fill missing joints first. Needs no model.
-// @param mask_out receives `(15, frames)` confidences: 0 where an outlier was found, 1
+// Cleans two kinds of pose-detector error in `x` `(15, 2, frames)`, in place (needs no
+// model; `x` must be finite: fill missing joints first):
+// 1. Left/right swaps: a detector often trades the left and right labels of the upper
+//    body (shoulders, elbows, wrists) or the lower body (hips, knees, ankles) for a few
+//    frames. For each, the labelling of least frame-to-frame motion, each change costing
+//    one person size, is found over the whole clip (exactly: a Viterbi pass) and applied.
+// 2. Outliers: a joint more than `threshold` person sizes (0: the default, 0.12, the
+//    `transmomo` tool's) from its running median over 9 frames (4 either side, the ends
+//    repeated) jumped away, as a detector's wrong match does, and is filled as
+//    tm_fill_missing() fills missing joints (TM_FILL_LINEAR). Motion that keeps its
+//    direction over the window is its own median and passes.
+// The person size is the 90th percentile over frames of the larger side of the input's
+// median pose's bounding box.
+// @param mask_out receives `(15, frames)` confidences: 0 where an outlier was filled, 1
 //        elsewhere (also the function's scratch, so it is required).
 // @param filled_out NULL, or 15 counts: frames filled per joint.
+// @param swapped_out NULL, or 2 counts: frames whose upper and lower body were swapped back.
 // @return TM_OK, TM_NON_FINITE, TM_SEQUENCE_TOO_SHORT, TM_BUFFER_TOO_SMALL (`mask_len`),
 //         TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (`threshold` negative, NaN or infinite).
 //
 // Pointers: `x` readable and writable for `30*frames` floats, `mask_out` writable for
-// `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`.
+// `mask_len` floats; `filled_out` NULL or writable for 15 `size_t`, `swapped_out` NULL or
+// writable for 2.
 tm_status tm_despike(float *x,
                      size_t frames,
                      float threshold,
                      float *mask_out,
                      size_t mask_len,
-                     size_t *filled_out);
+                     size_t *filled_out,
+                     size_t *swapped_out);
 
 // ======================================================================================
 // Status and errors (every fallible call returns a tm_status)

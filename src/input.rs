@@ -174,18 +174,49 @@ pub const DESPIKE_RADIUS: usize = 4;
 /// check (`make_data.py --train-check`, among 0.05 to 0.15: lower ones flag fast limbs).
 pub const DESPIKE_THRESHOLD: f32 = 0.12;
 
-/// Finds detector outliers, joints that jump away from their own track for a few frames,
-/// and fills them in time like [`fill_missing`] (linear) fills missing ones, in place.
+/// What a swap of left and right labels must save in motion, in person sizes, for
+/// [`despike`] to undo it (paid once where it starts and once where it ends, the clip's
+/// ends included). On the
+/// synthetic sets, which have no swaps, 0.2 or more finds none; on the real MediaPipe track
+/// (fixtures/detector/real) a 5-frame flip of the upper body saves about 6 and is undone at
+/// any value tried (0.1 to 1.5), while below 1 a long run of the legs, whose labels change
+/// where they cross and are ambiguous there, is swapped too: 1 leaves it.
+pub const SWAP_PENALTY: f64 = 1.0;
+
+/// The joint chains [`despike`] may find with left and right labels swapped, as (right,
+/// left) pairs: shoulders, elbows, wrists; hips, knees, ankles. Detectors flip the upper
+/// and the lower body independently (a front/back confusion for a few frames).
+const SWAP_PAIRS: [[(usize, usize); 3]; 2] =
+    [[(2, 5), (3, 6), (4, 7)], [(9, 12), (10, 13), (11, 14)]];
+
+/// What [`despike`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DespikeReport {
+    /// Frames whose left and right labels were swapped back: arms, legs.
+    pub swapped: [usize; 2],
+    /// Outlier frames filled, per joint (SPEC.md order).
+    pub filled: [usize; JOINTS],
+}
+
+/// Cleans two kinds of pose-detector error in a finite `(15, 2, frames)` track, in place:
 ///
-/// A joint is an outlier in a frame where it lies more than `threshold` person sizes from
-/// its running median over [`DESPIKE_RADIUS`] frames either side (each coordinate's
-/// median; the clip's ends repeat the edge frame, so motion through them is not flagged).
-/// Motion that keeps its direction over the window is its own median, so real fast limbs
-/// pass; a jump that goes and comes back within 4 frames does not. The person size is the
-/// 90th percentile over frames of the larger side of the median pose's bounding box.
+/// 1. **Left/right swaps.** A detector often trades the left and right labels of the upper
+///    or the lower body for a few frames (shoulders, elbows and wrists together, or hips,
+///    knees and ankles). For each of the two chains the labelling over the whole clip that
+///    moves the joints least from frame to frame, where each change of labelling costs
+///    [`SWAP_PENALTY`] person sizes, is found exactly (a two-state Viterbi pass) and
+///    applied.
+/// 2. **Outliers.** A joint is an outlier in a frame where it lies more than `threshold`
+///    person sizes from its running median over [`DESPIKE_RADIUS`] frames either side (each
+///    coordinate's median; the clip's ends repeat the edge frame, so motion through them
+///    is not flagged); outliers are filled in time as [`fill_missing`] (linear) fills
+///    missing joints. Motion that keeps its direction over the window is its own median,
+///    so real fast limbs pass; a jump that goes and comes back within 4 frames does not.
 ///
-/// `mask` `(15, frames)` receives the confidences used: 0 where an outlier was found, 1
-/// elsewhere. `x` must be finite (fill missing joints first). Nothing allocates.
+/// The person size is the 90th percentile over frames of the larger side of the input's
+/// median pose's bounding box. `mask` `(15, frames)` receives the confidences used for the
+/// filling: 0 where an outlier was found, 1 elsewhere (it is the scratch of both steps).
+/// `x` must be finite (fill missing joints first). Nothing allocates.
 ///
 /// ```
 /// use transmomo::input::{despike, DESPIKE_THRESHOLD};
@@ -204,7 +235,7 @@ pub const DESPIKE_THRESHOLD: f32 = 0.12;
 /// x[9 * frames + 8] -= 60.0;
 /// let mut mask = vec![0f32; 15 * frames];
 /// let report = despike(&mut x, frames, DESPIKE_THRESHOLD, &mut mask)?;
-/// assert_eq!(report.filled[4], 2);
+/// assert_eq!((report.filled[4], report.swapped), (2, [0, 0]));
 /// assert_eq!((mask[4 * frames + 7], mask[4 * frames + 8]), (0.0, 0.0));
 /// assert!(x.iter().zip(&clean).all(|(a, b)| (a - b).abs() < 1e-3));
 /// # Ok::<(), transmomo::Error>(())
@@ -214,7 +245,7 @@ pub fn despike(
     frames: usize,
     threshold: f32,
     mask: &mut [f32],
-) -> Result<FillReport> {
+) -> Result<DespikeReport> {
     check_track(x, frames)?;
     check_len(mask.len(), JOINTS * frames, "mask must be (15, frames)")?;
     if !(threshold.is_finite() && threshold > 0.0) {
@@ -223,42 +254,20 @@ pub fn despike(
         ));
     }
     crate::error::check_finite(x, "joints")?;
-    // The running median of row `r` at frame `t`, ends repeated.
-    let median = |x: &[f32], r: usize, t: usize| -> f64 {
-        let mut w = [0f64; 2 * DESPIKE_RADIUS + 1];
-        for (k, v) in w.iter_mut().enumerate() {
-            let u = (t + k).saturating_sub(DESPIKE_RADIUS).min(frames - 1);
-            *v = f64::from(x[r * frames + u]);
+    let size = person_size(x, frames, mask);
+    let mut report = DespikeReport::default();
+    if size > 0.0 {
+        for (pairs, n) in SWAP_PAIRS.iter().zip(&mut report.swapped) {
+            *n = unswap(x, frames, pairs, SWAP_PENALTY * size, mask);
         }
-        w.sort_unstable_by(f64::total_cmp);
-        w[DESPIKE_RADIUS]
-    };
-    // Person size: per-frame extents of the median pose into the mask (scratch), then
-    // their 90th percentile (linear between order statistics, as numpy's default).
-    for (t, e) in mask[..frames].iter_mut().enumerate() {
-        let mut side = 0f64;
-        for c in 0..2 {
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for j in 0..JOINTS {
-                let m = median(x, 2 * j + c, t);
-                lo = lo.min(m);
-                hi = hi.max(m);
-            }
-            side = side.max(hi - lo);
-        }
-        *e = side as f32;
     }
-    let ext = &mut mask[..frames];
-    ext.sort_unstable_by(f32::total_cmp);
-    let pos = 0.9 * (frames - 1) as f64;
-    let (lo, hi) = (libm::floor(pos) as usize, libm::ceil(pos) as usize);
-    let size = f64::from(ext[lo]) + (f64::from(ext[hi]) - f64::from(ext[lo])) * (pos - lo as f64);
     let limit = f64::from(threshold) * size;
     for j in 0..JOINTS {
         let mut kept = 0;
         for t in 0..frames {
-            let dx = f64::from(x[2 * j * frames + t]) - median(x, 2 * j, t);
-            let dy = f64::from(x[(2 * j + 1) * frames + t]) - median(x, 2 * j + 1, t);
+            let dx = f64::from(x[2 * j * frames + t]) - running_median(x, frames, 2 * j, t);
+            let dy =
+                f64::from(x[(2 * j + 1) * frames + t]) - running_median(x, frames, 2 * j + 1, t);
             let out = size > 0.0 && libm::sqrt(dx * dx + dy * dy) > limit;
             mask[j * frames + t] = if out { 0.0 } else { 1.0 };
             kept += usize::from(!out);
@@ -268,7 +277,111 @@ pub fn despike(
             mask[j * frames..(j + 1) * frames].fill(1.0);
         }
     }
-    fill_missing(x, mask, frames, 0.5, Fill::Linear)
+    report.filled = fill_missing(x, mask, frames, 0.5, Fill::Linear)?.filled;
+    Ok(report)
+}
+
+/// The running median of row `r` of a `(rows, frames)` array at frame `t`, over
+/// [`DESPIKE_RADIUS`] frames either side, the ends repeated.
+fn running_median(x: &[f32], frames: usize, r: usize, t: usize) -> f64 {
+    let mut w = [0f64; 2 * DESPIKE_RADIUS + 1];
+    for (k, v) in w.iter_mut().enumerate() {
+        let u = (t + k).saturating_sub(DESPIKE_RADIUS).min(frames - 1);
+        *v = f64::from(x[r * frames + u]);
+    }
+    w.sort_unstable_by(f64::total_cmp);
+    w[DESPIKE_RADIUS]
+}
+
+/// [`despike`]'s person size; `scratch` holds at least `frames` values.
+fn person_size(x: &[f32], frames: usize, scratch: &mut [f32]) -> f64 {
+    // Per-frame extents of the median pose, then their 90th percentile (linear between
+    // order statistics, as numpy's default).
+    let ext = &mut scratch[..frames];
+    for (t, e) in ext.iter_mut().enumerate() {
+        let mut side = 0f64;
+        for c in 0..2 {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for j in 0..JOINTS {
+                let m = running_median(x, frames, 2 * j + c, t);
+                lo = lo.min(m);
+                hi = hi.max(m);
+            }
+            side = side.max(hi - lo);
+        }
+        *e = side as f32;
+    }
+    ext.sort_unstable_by(f32::total_cmp);
+    let pos = 0.9 * (frames - 1) as f64;
+    let (lo, hi) = (libm::floor(pos) as usize, libm::ceil(pos) as usize);
+    f64::from(ext[lo]) + (f64::from(ext[hi]) - f64::from(ext[lo])) * (pos - lo as f64)
+}
+
+/// Undoes left/right swaps of one limb pair (see [`despike`]): the two-state labelling
+/// (as given, or swapped) of least total motion plus `penalty` per change, found by a
+/// Viterbi pass whose back pointers go in `back` (at least `2 * frames` values); the
+/// clip may start and end either way (swapped costs one change at each). Returns the
+/// frames swapped.
+fn unswap(
+    x: &mut [f32],
+    frames: usize,
+    pairs: &[(usize, usize); 3],
+    penalty: f64,
+    back: &mut [f32],
+) -> usize {
+    let at = |x: &[f32], j: usize, t: usize| {
+        (
+            f64::from(x[2 * j * frames + t]),
+            f64::from(x[(2 * j + 1) * frames + t]),
+        )
+    };
+    // Motion from frame t-1 labelled `p` to frame t labelled `s`.
+    let step = |x: &[f32], t: usize, p: usize, s: usize| -> f64 {
+        let mut d = 0.0;
+        for &(r, l) in pairs {
+            let pick = |lab: usize, side: usize| if (lab ^ side) == 0 { r } else { l };
+            for side in 0..2 {
+                let (a, b) = (at(x, pick(s, side), t), at(x, pick(p, side), t - 1));
+                d += libm::sqrt((a.0 - b.0) * (a.0 - b.0) + (a.1 - b.1) * (a.1 - b.1));
+            }
+        }
+        d
+    };
+    let mut cost = [0.0, penalty];
+    for t in 1..frames {
+        let mut next = [0.0; 2];
+        for s in 0..2 {
+            let mut best = (f64::INFINITY, 0);
+            for p in 0..2 {
+                let change = if p == s { 0.0 } else { penalty };
+                let c = cost[p] + step(x, t, p, s) + change;
+                if c < best.0 {
+                    best = (c, p);
+                }
+            }
+            next[s] = best.0;
+            back[2 * t + s] = best.1 as f32;
+        }
+        cost = next;
+    }
+    // Ending swapped costs a change too, so a run at either end of the clip pays twice,
+    // as one inside it does: a flip near an end is not "fixed" by swapping all the rest.
+    let mut s = usize::from(cost[1] + penalty < cost[0]);
+    let mut swapped = 0;
+    for t in (0..frames).rev() {
+        if s == 1 {
+            swapped += 1;
+            for &(r, l) in pairs {
+                for c in 0..2 {
+                    x.swap((2 * r + c) * frames + t, (2 * l + c) * frames + t);
+                }
+            }
+        }
+        if t > 0 {
+            s = back[2 * t + s] as usize;
+        }
+    }
+    swapped
 }
 
 /// Largest σ (frames) [`smooth`] takes: a window of ±3σ = 48 frames (1.6 s at 30 fps).

@@ -495,6 +495,35 @@ fn despike_fills_a_jumping_joint() {
         &["--single", "--despike", "0.12"],
     );
     assert_ne!(single, single_on);
+    // The real MediaPipe track: the detector flips the walker's upper body for 5 frames.
+    let real = format!("{root}/fixtures/detector/real/mediapipe33.npy");
+    let conv = tmp("despike_real.npy");
+    let convert = |extra: &[&str]| {
+        let mut args = vec![
+            "convert",
+            "--source",
+            &real,
+            "--source-format",
+            "mediapipe33",
+            "--range",
+            "8:170",
+            "--source-size",
+            "1768x994",
+            "--out",
+            conv.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        run(&args)
+    };
+    let (code, err) = convert(&[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("upper body's left and right swapped back in 5 frames"),
+        "{err}"
+    );
+    let (code, err) = convert(&["--despike", "0"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("despiked: off"), "{err}");
     for bad in ["-0.1", "1.5", "nan", "x"] {
         let (code, err, _) = go(&jp, "despike_bad.npy", &["--despike", bad]);
         assert_eq!(code, 2, "--despike {bad}");

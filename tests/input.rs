@@ -72,7 +72,7 @@ fn smoothing_matches_the_numpy_reference_and_keeps_linear_motion() {
 fn despiking_matches_the_numpy_reference() {
     let c = Cases::new("input");
     let mut found = 0;
-    for k in 0..7 {
+    for k in 0..9 {
         let x = c.get(&format!("despike_{k}_x"));
         let threshold = c.get(&format!("despike_{k}_threshold"))[0];
         let frames = x.len() / 30;
@@ -80,6 +80,12 @@ fn despiking_matches_the_numpy_reference() {
         let report = despike(&mut got, frames, threshold, &mut mask).unwrap();
         let want = c.get(&format!("despike_{k}_mask"));
         assert_eq!(mask, want, "despike {k}: outliers found");
+        let swapped = c.get(&format!("despike_{k}_swapped"));
+        assert_eq!(
+            report.swapped.map(|n| n as f32).to_vec(),
+            swapped,
+            "despike {k}: frames swapped back"
+        );
         assert_close(
             &got,
             &c.get(&format!("despike_{k}_out")),
@@ -97,12 +103,38 @@ fn despiking_matches_the_numpy_reference() {
             );
         }
         found += report.filled.iter().sum::<usize>();
-        // A second pass over its own output finds nothing new where nothing is left to find.
-        if k >= 4 {
+        // Where nothing is to be found, nothing changes.
+        if (4..7).contains(&k) {
             assert_eq!(got, x, "despike {k}: nothing to find, nothing changed");
         }
     }
     assert!(found > 20, "the noisy renders hold outliers: {found} found");
+    // The swapped walk (case 7: its left side is 150 px right of its right side) comes
+    // back with every left joint to the right again, and a second pass finds nothing.
+    let (x, out) = (c.get("despike_7_x"), c.get("despike_7_out"));
+    let frames = x.len() / 30;
+    let right_of =
+        |v: &[f32], l: usize, r: usize, t: usize| v[2 * l * frames + t] > v[2 * r * frames + t];
+    let pairs = [(5, 2), (6, 3), (7, 4), (12, 9), (13, 10), (14, 11)];
+    let flipped = (0..frames)
+        .filter(|&t| pairs.iter().any(|&(l, r)| !right_of(&x, l, r, t)))
+        .count();
+    assert_eq!(
+        flipped, 18,
+        "the fixture's swapped frames: 5..17 and 20..26"
+    );
+    for t in 0..frames {
+        for &(l, r) in &pairs {
+            assert!(
+                right_of(&out, l, r, t),
+                "frame {t}: joint {l} still left of {r}"
+            );
+        }
+    }
+    let mut again = out.clone();
+    let mut mask = vec![0f32; 15 * frames];
+    let r = despike(&mut again, frames, DESPIKE_THRESHOLD, &mut mask).unwrap();
+    assert_eq!(r.swapped, [0, 0], "nothing left to swap back");
 }
 
 #[test]

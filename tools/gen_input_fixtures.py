@@ -9,8 +9,8 @@ convolution), so the two implementations check each other.
 Cases `fill_{k}_x`, `fill_{k}_conf`, `fill_{k}_min`, `fill_{k}_linear`, `fill_{k}_nearest`,
 `fill_{k}_filled` (frames filled per joint, linear), and `smooth_{k}_x`, `smooth_{k}_sigma`,
 `smooth_{k}_out` (dims from the shape), and `despike_{k}_x`, `despike_{k}_threshold`,
-`despike_{k}_mask`, `despike_{k}_out` (detector outliers found and filled; cases 0 and 1 are
-noisy held-out renders from fixtures/eval).
+`despike_{k}_mask`, `despike_{k}_out`, `despike_{k}_swapped` (left/right swaps undone, detector
+outliers found and filled; cases 0 and 1 are noisy held-out renders from fixtures/eval).
 """
 import argparse
 import math
@@ -81,20 +81,66 @@ def smooth(x, sigma):
     return out.astype(np.float32)
 
 
-def despike(x, threshold, radius=4):
-    """(15, 2, T): joints farther than threshold person sizes from their running median
-    (2 * radius + 1 frames, ends repeated) are outliers, filled as missing (linear)."""
+SWAP_PAIRS = ([(2, 5), (3, 6), (4, 7)], [(9, 12), (10, 13), (11, 14)])  # (right, left): upper, lower
+
+
+def unswap(x, pairs, penalty):
+    """Left/right labels of one limb chain over the clip, as given (0) or swapped (1): the
+    sequence of least frame-to-frame motion plus `penalty` per change, starting or ending
+    swapped counting as a change (Viterbi, written as a table of all costs); returns the
+    relabelled copy and the frames swapped."""
+    T = x.shape[-1]
+
+    def pos(t, lab):
+        return [(x[r if lab == 0 else l, :, t], x[l if lab == 0 else r, :, t]) for r, l in pairs]
+
+    total = np.zeros((T, 2))
+    total[0] = [0.0, penalty]
+    came = np.zeros((T, 2), np.int64)
+    for t in range(1, T):
+        for s in (0, 1):
+            options = []
+            for p in (0, 1):
+                motion = sum(np.hypot(*(a - pa)) + np.hypot(*(b - pb))
+                             for (a, b), (pa, pb) in zip(pos(t, s), pos(t - 1, p)))
+                options.append(total[t - 1, p] + motion + (penalty if s != p else 0.0))
+            came[t, s] = 0 if options[0] <= options[1] else 1
+            total[t, s] = options[came[t, s]]
+    lab = np.zeros(T, np.int64)
+    lab[-1] = 0 if total[-1, 0] <= total[-1, 1] + penalty else 1  # ending swapped: a change too
+    for t in range(T - 1, 0, -1):
+        lab[t - 1] = came[t, lab[t]]
+    out = x.copy()
+    for t in np.flatnonzero(lab):
+        for r, l in pairs:
+            out[[r, l], :, t] = x[[l, r], :, t]
+    return out, int(lab.sum())
+
+
+def despike(x, threshold, radius=4, swap_penalty=1.0):
+    """(15, 2, T): left/right limb swaps undone (`unswap`, penalty in person sizes), then
+    joints farther than threshold person sizes from their running median (2 * radius + 1
+    frames, ends repeated) are outliers, filled as missing (linear). The person size is the
+    input's. Returns (mask, cleaned, frames swapped: arms, legs)."""
     x = x.astype(np.float64)
     T = x.shape[-1]
     idx = np.clip(np.arange(T)[:, None] + np.arange(-radius, radius + 1)[None], 0, T - 1)
-    med = np.median(x[..., idx], axis=-1)                                  # (15, 2, T)
+
+    def running_median(v):
+        return np.median(v[..., idx], axis=-1)                              # (15, 2, T)
+
+    med = running_median(x)
     side = (med.max(axis=0) - med.min(axis=0)).max(axis=0)                 # (T,)
     size = np.quantile(side, 0.9)
-    dev = np.sqrt(((x - med) ** 2).sum(axis=1))                            # (15, T)
+    swapped = [0, 0]
+    if size > 0:
+        for k, pairs in enumerate(SWAP_PAIRS):
+            x, swapped[k] = unswap(x, pairs, swap_penalty * size)
+    dev = np.sqrt(((x - running_median(x)) ** 2).sum(axis=1))              # (15, T)
     mask = np.where((size > 0) & (dev > threshold * size), 0.0, 1.0)
     mask[mask.sum(axis=1) == 0] = 1.0
     out, _ = fill(x, mask, 0.5, "linear")
-    return mask.astype(np.float32), out
+    return mask.astype(np.float32), out, swapped
 
 
 def main():
@@ -146,15 +192,24 @@ def main():
     synth[0, :, 0:2] += [[50.0], [50.0]]      # at the start: the repeated end hides it
     synth[13, :, 36:40] += [[0.0], [80.0]]    # to the end
     still = np.broadcast_to(rng.uniform(200, 800, (J, 2, 1)), (J, 2, 12))
-    for k, (x, th) in enumerate([(noisy[3, 0], 0.12), (noisy[0, 1], 0.12), (synth, 0.12),
-                                 (synth, 0.3), (synth[..., :3], 0.12), (synth[..., :1], 0.12),
-                                 (still, 0.12)]):
+    # Swaps, as detectors make them: the upper body's left and right labels trade places for
+    # 6 frames, the lower body's for 12, on a walk whose left side is 150 px to the right.
+    body = synth.copy()
+    body[[5, 6, 7, 12, 13, 14], 0] += 150.0
+    swaps = body.copy()
+    swaps[[2, 3, 4, 5, 6, 7], :, 20:26] = body[[5, 6, 7, 2, 3, 4], :, 20:26]
+    swaps[[9, 10, 11, 12, 13, 14], :, 5:17] = body[[12, 13, 14, 9, 10, 11], :, 5:17]
+    cases = [(noisy[3, 0], 0.12), (noisy[0, 1], 0.12), (synth, 0.12), (synth, 0.3),
+             (synth[..., :3], 0.12), (synth[..., :1], 0.12), (still, 0.12), (swaps, 0.12),
+             (swaps[..., :24], 0.12)]
+    for k, (x, th) in enumerate(cases):
         x = np.ascontiguousarray(x, np.float32)
-        mask, out = despike(x, th)
+        mask, out, swapped = despike(x, th)
         c[f"despike_{k}_x"] = x
         c[f"despike_{k}_threshold"] = np.array([th], np.float32)
         c[f"despike_{k}_mask"] = mask
         c[f"despike_{k}_out"] = out
+        c[f"despike_{k}_swapped"] = np.array(swapped, np.float32)
     save_file({k: np.ascontiguousarray(v) for k, v in c.items()}, a.out)
     print(f"wrote {a.out}: {len(c)} tensors")
 

@@ -109,7 +109,7 @@ namespace Transmomo
         [DllImport(Lib)] public static extern Status tm_retarget_joints3d(ModelHandle model, float[] src, UIntPtr ts, float[] tgt, UIntPtr tt, ref Options o, float[] output, UIntPtr outLen, byte[] ws, UIntPtr wsLen, out UIntPtr framesOut);
         [DllImport(Lib)] public static extern Status tm_source_joints3d_workspace_size(ModelHandle model, UIntPtr frames, ref Options o, out UIntPtr bytes);
         [DllImport(Lib)] public static extern Status tm_target_retarget_joints3d(ModelHandle model, TargetHandle target, float[] src, UIntPtr ts, ref Options o, float[] output, UIntPtr outLen, byte[] ws, UIntPtr wsLen, out UIntPtr framesOut);
-        [DllImport(Lib)] public static extern Status tm_despike(float[] x, UIntPtr frames, float threshold, float[] mask, UIntPtr maskLen, UIntPtr[] filled);
+        [DllImport(Lib)] public static extern Status tm_despike(float[] x, UIntPtr frames, float threshold, float[] mask, UIntPtr maskLen, UIntPtr[] filled, UIntPtr[] swapped);
         [DllImport(Lib)] public static extern Status tm_joints3d_to_metres(float[] x, UIntPtr frames, double statureM, float[] output, UIntPtr outLen, out double scale);
         [DllImport(Lib)] public static extern Status tm_target_workspace_size(ModelHandle model, UIntPtr frames, out UIntPtr bytes);
         [DllImport(Lib)] public static extern Status tm_target_new(ModelHandle model, float[] target, UIntPtr frames, double height, byte[] ws, UIntPtr wsLen, out TargetHandle target_out);
@@ -271,16 +271,20 @@ namespace Transmomo
     /// <summary>Pose-detector input helpers that need no model.</summary>
     public static class Input
     {
-        /// <summary>Detector outliers (tm_despike): joints more than `threshold` person sizes
-        /// (0: the default, 0.12) from their 9-frame running median, filled in time, in a
-        /// copy of the (15, 2, T) `joints`. `mask` (15, T) is 0 where an outlier was found,
-        /// 1 elsewhere. What the transmomo tool does to every input by default.</summary>
-        public static float[] Despike(float[] joints, out float[] mask, float threshold = 0f)
+        /// <summary>Detector errors (tm_despike): left/right swaps of the upper or lower body
+        /// undone, and joints more than `threshold` person sizes (0: the default, 0.12) from
+        /// their 9-frame running median filled in time, in a copy of the (15, 2, T) `joints`.
+        /// `mask` (15, T) is 0 where an outlier was filled, 1 elsewhere; `swapped` holds the
+        /// frames whose upper and lower body were swapped back. What the transmomo tool does
+        /// to every input by default.</summary>
+        public static float[] Despike(float[] joints, out float[] mask, out int[] swapped, float threshold = 0f)
         {
             var frames = Native.Frames(joints, "joints");
             var x = (float[])joints.Clone();
             mask = new float[15 * (int)frames.ToUInt64()];
-            Native.Check(Native.tm_despike(x, frames, threshold, mask, (UIntPtr)(ulong)mask.Length, null));
+            var sw = new UIntPtr[2];
+            Native.Check(Native.tm_despike(x, frames, threshold, mask, (UIntPtr)(ulong)mask.Length, null, sw));
+            swapped = new int[] { (int)sw[0].ToUInt64(), (int)sw[1].ToUInt64() };
             return x;
         }
     }

@@ -57,17 +57,24 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
 
 def test_despike_is_the_cli_default(model, tmp_path):
     s, t = np.load(SRC), np.load(TGT)
-    same, mask = transmomo.despike(s)
-    assert mask.shape == (15, s.shape[2]) and mask.min() == 1.0
+    same, mask, swapped = transmomo.despike(s)
+    assert mask.shape == (15, s.shape[2]) and mask.min() == 1.0 and swapped == (0, 0)
     np.testing.assert_array_equal(same, s)
     # A detector's wrong match: the left knee 120 px off for two frames.
     jump = s.copy()
     jump[13, :, 50:52] += 120.0
-    fixed, mask = transmomo.despike(jump)
+    fixed, mask, _ = transmomo.despike(jump)
     assert list(zip(*np.nonzero(mask == 0))) == [(13, 50), (13, 51)]
     assert np.abs(fixed - s).max() < 40.0
-    _, strict = transmomo.despike(jump, threshold=0.5)
+    _, strict, _ = transmomo.despike(jump, threshold=0.5)
     assert strict.min() == 1.0
+    # The upper body's labels traded for 6 frames (right shoulder, elbow, wrist for the
+    # left ones) come back.
+    flip = s.copy()
+    flip[[2, 3, 4, 5, 6, 7], :, 30:36] = s[[5, 6, 7, 2, 3, 4], :, 30:36]
+    back, _, swapped = transmomo.despike(flip)
+    assert swapped == (6, 0)
+    np.testing.assert_array_equal(back, s)
     p = tmp_path / "jump.npy"
     np.save(p, jump)
     want = model.retarget(fixed, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",

@@ -237,16 +237,18 @@ def fill_missing(joints, confidence, min_confidence=0.3, mode="linear"):
 
 
 def despike(joints, threshold=0.12):
-    """Detector outliers of a finite `(15, 2, T)` track: joints more than `threshold` person
-    sizes from their 9-frame running median, filled in time as missing joints are (what the
-    `transmomo` tool does to every input by default). Returns (joints, mask) with mask
-    `(15, T)` 0 where an outlier was found, 1 elsewhere."""
+    """Detector errors in a finite `(15, 2, T)` track, what the `transmomo` tool cleans in
+    every input by default: left/right swaps of the upper or lower body undone, and joints
+    more than `threshold` person sizes from their 9-frame running median filled in time as
+    missing joints are. Returns (joints, mask, swapped): mask `(15, T)` is 0 where an outlier
+    was filled, 1 elsewhere; swapped the frames whose upper and lower body were swapped back."""
     x = np.array(joints, dtype=np.float32, order="C", copy=True)
     if x.ndim != 3 or x.shape[:2] != (15, 2):
         raise ValueError(f"joints must be (15, 2, T), got {x.shape}")
     mask = np.empty((15, x.shape[2]), np.float32)
-    _check(lib.tm_despike(_fp(x), x.shape[2], float(threshold), _fp(mask), mask.size, ffi.NULL))
-    return x, mask
+    swapped = ffi.new("size_t[2]")
+    _check(lib.tm_despike(_fp(x), x.shape[2], float(threshold), _fp(mask), mask.size, ffi.NULL, swapped))
+    return x, mask, (swapped[0], swapped[1])
 
 
 def smooth(joints, sigma=2.0):

@@ -119,15 +119,18 @@ static class Test
             Check(held == 3, "held-edge cases run: " + held);
             // Detector outliers (tm_despike) against the numpy reference.
             var input = ReadTensors(Path.Combine(dir, "input_cases.safetensors"));
-            for (int k = 0; k < 7; k++)
+            for (int k = 0; k < 9; k++)
             {
                 string p = "despike_" + k + "_";
                 float[] mask;
-                var fixedUp = Input.Despike(input[p + "x"], out mask, input[p + "threshold"][0]);
+                int[] swapped;
+                var fixedUp = Input.Despike(input[p + "x"], out mask, out swapped, input[p + "threshold"][0]);
                 Check(MaxDiff(mask, input[p + "mask"]) == 0, p + "outliers found");
                 Check(MaxDiff(fixedUp, input[p + "out"]) < 1e-3, p + "filled");
+                Check(swapped[0] == (int)input[p + "swapped"][0] && swapped[1] == (int)input[p + "swapped"][1],
+                      p + "swapped back");
             }
-            try { float[] m; Input.Despike(cases["p_eq64_src"], out m, -1f); Check(false, "negative threshold accepted"); }
+            try { float[] m; int[] w; Input.Despike(cases["p_eq64_src"], out m, out w, -1f); Check(false, "negative threshold accepted"); }
             catch (TransmomoException e) { Check(e.Status == Status.InvalidArgument, "despike threshold: " + e.Message); }
             // Errors are exceptions with the library's status.
             var s64 = cases["p_eq64_src"];

@@ -415,7 +415,7 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
     }
     let report =
         fill_missing(&mut x, &conf, frames, r.min_confidence, r.fill).map_err(|e| bad(path, e))?;
-    let outliers = despiked(&mut x, frames, r.despike).map_err(|e| bad(path, e))?;
+    let despiked = despiked(&mut x, frames, r.despike).map_err(|e| bad(path, e))?;
     let mut out = x.clone();
     if r.smooth > 0.0 {
         smooth(&x, 2, frames, r.smooth, &mut out).map_err(|e| bad(path, e))?;
@@ -429,11 +429,16 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
         .collect();
     let summary = format!(
         "{path}: {frames} frames ({}), {} without a person, {crowded} with several (followed one, lost it in {lost}); \
-         filled below confidence {}: {}; {outliers} outlier joint-frames filled; smoothing sigma {}",
+         filled below confidence {}: {}; despiked: {}; smoothing sigma {}",
         f.layout.name(),
         frames - with_people,
         r.min_confidence,
         if filled.is_empty() { "nothing".to_string() } else { filled.join(", ") },
+        match (r.despike == 0.0, despiked.is_empty()) {
+            (true, _) => "off",
+            (false, true) => "nothing found",
+            (false, false) => &despiked,
+        },
         r.smooth
     );
     Ok(Track {
@@ -444,16 +449,26 @@ fn track(path: &str, f: &Frames, scale: [f32; 2], r: &Reading) -> Result<Track, 
 }
 
 /// Runs [`despike`] at `threshold` (0: off) on a filled `(15, 2, frames)` track in place;
-/// returns the joint-frames it filled.
-pub fn despiked(x: &mut [f32], frames: usize, threshold: f32) -> transmomo::Result<usize> {
+/// returns what it did, in words (empty when it found nothing).
+pub fn despiked(x: &mut [f32], frames: usize, threshold: f32) -> transmomo::Result<String> {
     if threshold == 0.0 {
-        return Ok(0);
+        return Ok(String::new());
     }
     let mut mask = vec![0f32; 15 * frames];
-    Ok(despike(x, frames, threshold, &mut mask)?
-        .filled
-        .iter()
-        .sum())
+    let r = despike(x, frames, threshold, &mut mask)?;
+    let mut done = Vec::new();
+    for (n, what) in r.swapped.iter().zip(["upper", "lower"]) {
+        if *n > 0 {
+            done.push(format!(
+                "{what} body's left and right swapped back in {n} frames"
+            ));
+        }
+    }
+    let filled: usize = r.filled.iter().sum();
+    if filled > 0 {
+        done.push(format!("{filled} outlier joint-frames filled"));
+    }
+    Ok(done.join(", "))
 }
 
 /// Area of the bounding box of a person's confident joints (0 when fewer than two).

@@ -72,9 +72,10 @@ Detector output (see the README's joint mapping table):
   --min-confidence C joints below C are missing and filled in time (default 0.3)
   --fill linear|nearest  between the nearest confident frames (default linear)
   --smooth SIGMA     temporal Gaussian in frames after filling (default 0: off; paper 2)
-  --despike T        every input, .npy too: joints more than T person sizes from their 9-frame
-                     running median (detector outliers) are filled in time (default 0.12,
-                     with --single 0: off)
+  --despike T        every input, .npy too: left/right swaps of the upper or lower body are
+                     undone, and joints more than T person sizes from their 9-frame running
+                     median (detector outliers) are filled in time (default 0.12, with
+                     --single 0: off)
   --person N         follow person N of the first frame with people (default: largest)
   --range A:B        read frames A..B (end exclusive) of a detector file
   --quiet            no summary of the reading on stderr
@@ -368,10 +369,10 @@ fn load_input(
     match format.as_deref() {
         None | Some("npy") => {
             let (mut x, t) = load_sequence(path)?;
-            let n =
+            let done =
                 detect::despiked(&mut x, t, despike).map_err(|e| fail(format!("{path}: {e}")))?;
-            if n > 0 && !a.quiet {
-                eprintln!("{path}: {n} outlier joint-frames filled (--despike {despike})");
+            if !done.is_empty() && !a.quiet {
+                eprintln!("{path}: {done} (--despike {despike})");
             }
             Ok((x, t))
         }
