@@ -428,9 +428,10 @@ def corrupt_batch(x, rng, person, share=0.8, despike=0.0):
 
 
 def despike_batch(x, threshold, radius=4):
-    """`transmomo::input::despike` over a (B, 15, 2, T) batch (the numpy reference of
-    tools/gen_input_fixtures.py, batched; neck and mid-hip filled like the other joints,
-    which the learning space ignores for them)."""
+    """`transmomo::input::despike`'s outlier step over a (B, 15, 2, T) batch (the numpy
+    reference of tools/gen_input_fixtures.py, batched; neck and mid-hip filled like the other
+    joints, which the learning space ignores for them). Its left/right swap step is left out:
+    the corruption here makes no swaps, and on such data it finds none."""
     T = x.shape[-1]
     idx = np.clip(np.arange(T)[:, None] + np.arange(-radius, radius + 1)[None], 0, T - 1)
     xd = x.astype(np.float64)
