@@ -18,6 +18,7 @@ import concurrent.futures
 import csv
 import os
 import sys
+import threading
 import time
 
 import numpy as np
@@ -50,10 +51,22 @@ def plan(sources, targets, out, pairs_csv=None):
     return todo, done
 
 
+# np.load parses each header with ast.literal_eval, which CPython (3.11, and other versions
+# before the fix of python/cpython#106905) can fail spuriously in threads with "AST
+# constructor recursion depth mismatch": the readers take turns. The retargeting itself
+# (the GIL released) still runs in parallel.
+_LOAD = threading.Lock()
+
+
+def _load(path):
+    with _LOAD:
+        return np.load(path)
+
+
 def run_pair(model, job, opts):
     """Retargets one pair and writes its result atomically (a crash leaves no half file)."""
     src, tgt, out = job
-    r = model.retarget(np.load(src), np.load(tgt), **opts)
+    r = model.retarget(_load(src), _load(tgt), **opts)
     tmp = out + ".part.npy"
     np.save(tmp, r)
     os.replace(tmp, out)
