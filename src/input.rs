@@ -176,11 +176,11 @@ pub const DESPIKE_THRESHOLD: f32 = 0.12;
 
 /// What a swap of left and right labels must save in motion, in person sizes, for
 /// [`despike`] to undo it (paid once where it starts and once where it ends, the clip's
-/// ends included). On the
-/// synthetic sets, which have no swaps, 0.2 or more finds none; on the real MediaPipe track
-/// (fixtures/detector/real) a 5-frame flip of the upper body saves about 6 and is undone at
-/// any value tried (0.1 to 1.5), while below 1 a long run of the legs, whose labels change
-/// where they cross and are ambiguous there, is swapped too: 1 leaves it.
+/// ends included). On the synthetic sets, which have no swaps, none is found at any value
+/// tried (0.1 and up); on the real MediaPipe track (fixtures/detector/real) a 5-frame flip
+/// of the upper body is undone at every value from 0.1 to 2, while at 0.5 or below a long
+/// run of the legs, whose labels change where they cross and are ambiguous there, is
+/// swapped too: 1 leaves it, with a margin.
 pub const SWAP_PENALTY: f64 = 1.0;
 
 /// The joint chains [`despike`] may find with left and right labels swapped, as (right,
