@@ -101,6 +101,13 @@ static float *get(const tt_cases *c, const char *key, size_t *n) {
   return v;
 }
 
+/* Case k's tensor `name` of a numbered family: "<family>_<k>_<name>". */
+static float *get_k(const tt_cases *c, const char *family, int k, const char *name, size_t *n) {
+  char key[64];
+  snprintf(key, sizeof key, "%s_%d_%s", family, k, name);
+  return get(c, key, n);
+}
+
 static void *ws_alloc(size_t bytes) { return malloc(bytes ? bytes : 1); }
 
 static void options_from(const float *o, tm_options *opt) {
@@ -371,16 +378,12 @@ static void test_input(void) {
   unsigned mode;
   open_cases(&c, "input");
   for (k = 0; k < 3; k++) {
-    snprintf(key, sizeof key, "fill_%d_conf", k);
-    conf = get(&c, key, &nc);
+    conf = get_k(&c, "fill", k, "conf", &nc);
     frames = nc / 15;
-    snprintf(key, sizeof key, "fill_%d_min", k);
-    min = get(&c, key, NULL);
-    snprintf(key, sizeof key, "fill_%d_filled", k);
-    fl = get(&c, key, NULL);
+    min = get_k(&c, "fill", k, "min", NULL);
+    fl = get_k(&c, "fill", k, "filled", NULL);
     for (mode = TM_FILL_LINEAR; mode <= TM_FILL_NEAREST; mode++) {
-      snprintf(key, sizeof key, "fill_%d_x", k);
-      x = get(&c, key, &n);
+      x = get_k(&c, "fill", k, "x", &n);
       tt_check(RUN(tm_fill_missing(x, conf, frames, min[0], mode, filled)) == TM_OK, "fill_missing");
       snprintf(key, sizeof key, "fill_%d_%s", k, modes[mode]);
       want = get(&c, key, NULL);
@@ -395,10 +398,8 @@ static void test_input(void) {
   }
   for (k = 0; k < 5; k++) {
     float *sig;
-    snprintf(key, sizeof key, "smooth_%d_x", k);
-    x = get(&c, key, &n);
-    snprintf(key, sizeof key, "smooth_%d_sigma", k);
-    sig = get(&c, key, NULL);
+    x = get_k(&c, "smooth", k, "x", &n);
+    sig = get_k(&c, "smooth", k, "sigma", NULL);
     snprintf(key, sizeof key, "smooth_%d_out", k);
     want = get(&c, key, NULL);
     out = (float *)malloc(n * sizeof(float));
@@ -414,28 +415,23 @@ static void test_input(void) {
   for (k = 0; k < 9; k++) {
     float *th, *mask_want, *mask, *sw;
     size_t swapped[2];
-    snprintf(key, sizeof key, "despike_%d_x", k);
-    x = get(&c, key, &n);
+    x = get_k(&c, "despike", k, "x", &n);
     frames = n / 30;
-    snprintf(key, sizeof key, "despike_%d_threshold", k);
-    th = get(&c, key, NULL);
-    snprintf(key, sizeof key, "despike_%d_mask", k);
-    mask_want = get(&c, key, NULL);
+    th = get_k(&c, "despike", k, "threshold", NULL);
+    mask_want = get_k(&c, "despike", k, "mask", NULL);
     snprintf(key, sizeof key, "despike_%d_out", k);
     want = get(&c, key, NULL);
     mask = (float *)malloc(15 * frames * sizeof(float));
     tt_check(tm_despike(x, frames, th[0], mask, 15 * frames - 1, NULL, NULL) == TM_BUFFER_TOO_SMALL, "despike: short mask");
     tt_check(RUN(tm_despike(x, frames, th[0], mask, 15 * frames, filled, swapped)) == TM_OK, "despike");
-    snprintf(key, sizeof key, "despike_%d_swapped", k);
-    sw = get(&c, key, NULL);
+    sw = get_k(&c, "despike", k, "swapped", NULL);
     tt_check(swapped[0] == (size_t)sw[0] && swapped[1] == (size_t)sw[1], "despike: frames swapped back");
     free(sw);
     tt_check(memcmp(mask, mask_want, 15 * frames * sizeof(float)) == 0, "despike: outliers found");
     tt_close(key, x, want, n, 1e-3);
     if (th[0] == 0.12f) {
       float *again;
-      snprintf(key, sizeof key, "despike_%d_x", k);
-      again = get(&c, key, NULL);
+      again = get_k(&c, "despike", k, "x", NULL);
       tt_check(tm_despike(again, frames, 0.0f, mask, 15 * frames, NULL, NULL) == TM_OK &&
                    memcmp(again, x, n * sizeof(float)) == 0,
                "despike: threshold 0 is the default, 0.12");
