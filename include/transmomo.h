@@ -766,7 +766,7 @@ tm_status tm_track_workspace_size(const struct tm_model *model,
 // (tm_despike() at its default threshold), and, if `sigma > 0`, both tracks are smoothed
 // (tm_smooth(), frames), in the workspace; the caller's arrays are not changed.
 // @param workspace tm_track_workspace_size() bytes.
-// @return those of tm_retarget_pixels(), tm_fill_missing() and tm_smooth().
+// @return those of tm_retarget_pixels(), tm_fill_missing(), tm_despike() and tm_smooth().
 //
 // Pointers: as tm_retarget_pixels(); `src_conf`/`tgt_conf` NULL or readable for
 // `15*frames_*` floats.
