@@ -1085,6 +1085,7 @@ tm_status tm_smooth(const float *x,
 //    repeated) jumped away, as a detector's wrong match does, and is filled as
 //    tm_fill_missing() fills missing joints (TM_FILL_LINEAR). Motion that keeps its
 //    direction over the window is its own median and passes.
+//
 // The person size is the 90th percentile over frames of the larger side of the input's
 // median pose's bounding box.
 // @param mask_out receives `(15, frames)` confidences: 0 where an outlier was filled, 1

@@ -350,16 +350,16 @@ fn unswap(
     let mut cost = [0.0, penalty];
     for t in 1..frames {
         let mut next = [0.0; 2];
-        for s in 0..2 {
+        for (s, n) in next.iter_mut().enumerate() {
             let mut best = (f64::INFINITY, 0);
-            for p in 0..2 {
+            for (p, &before) in cost.iter().enumerate() {
                 let change = if p == s { 0.0 } else { penalty };
-                let c = cost[p] + step(x, t, p, s) + change;
+                let c = before + step(x, t, p, s) + change;
                 if c < best.0 {
                     best = (c, p);
                 }
             }
-            next[s] = best.0;
+            *n = best.0;
             back[2 * t + s] = best.1 as f32;
         }
         cost = next;
