@@ -16,11 +16,11 @@
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
-use crate::model::plan::{Code, Input};
+use crate::model::plan::{Code, Input, Regions, RetargetPlan};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
-    flip, hold_edges, postprocess, preprocess_prefix, unit_for_height, HIP, JOINTS, LEARN_2D,
-    LEARN_3D,
+    add_reading, flip, hold_edges, postprocess, preprocess_prefix, slow_down, unit_for_height, HIP,
+    JOINTS, LEARN_2D, LEARN_3D,
 };
 
 /// Units of the retargeted output.
@@ -64,6 +64,13 @@ pub struct Options {
     /// model's errors (README) for `16 / T` more work; off by default, as the official numbers
     /// are the plain run's. Not for streams.
     pub hold_edges: bool,
+    /// Also read the source played at half speed (a frame interpolated halfway between each
+    /// pair: `2·T − 1` frames) and average every other frame of that reading with the plain
+    /// one (each ensemble member is read both ways): the network reads fast motion better
+    /// slowed down, and the two readings' errors differ. It cuts the bundled model's errors
+    /// on fast motion (README) for 3x the frames through the network; off by default, as
+    /// the official numbers are one run's. Not for streams.
+    pub half_speed: bool,
 }
 
 impl Default for Options {
@@ -76,6 +83,7 @@ impl Default for Options {
             official_length: false,
             ensemble: false,
             hold_edges: false,
+            half_speed: false,
         }
     }
 }
@@ -88,9 +96,10 @@ pub struct Plan {
     /// Target frames used.
     pub target: usize,
     /// Length the motion encoder and decoder run on (the source, with its held edges under
-    /// [`Options::hold_edges`], mirrored up to it).
+    /// [`Options::hold_edges`], mirrored up to it; the half-speed reading's, the longer,
+    /// under [`Options::half_speed`]).
     pub motion: usize,
-    /// Length the view encoder runs on.
+    /// Length the view encoder runs on (the longer reading's, as `motion`).
     pub view: usize,
     /// Length the body encoder runs on.
     pub body: usize,
@@ -179,14 +188,70 @@ impl<S: AsRef<[f32]>> Model<S> {
         } else {
             (ts, tt)
         };
-        let (_, run) = self.held(source, opts)?;
+        let big = self.longest_reading(source, opts, false)?;
         Ok(Plan {
             source,
             target,
-            motion: self.motion_frames_at_least(run)?,
-            view: run.max(self.arch().view.min_frames()),
+            motion: big.tm,
+            view: big.tv,
             body: target.max(self.arch().body.min_frames()),
         })
+    }
+
+    /// The network's reading of an `n`-frame source at speed `1 / slow` (`slow` 1 or 2):
+    /// its frames, the held edges around them, and the lengths the network runs on.
+    fn reading(&self, n: usize, slow: usize, opts: &Options, view_given: bool) -> Result<Reading> {
+        let len = (n - 1)
+            .checked_mul(slow)
+            .and_then(|f| f.checked_add(1))
+            .ok_or(Error::InvalidArgument("sequence too long"))?;
+        let (h, run) = self.held(len, opts)?;
+        let (tm, tv) = (
+            self.motion_frames_at_least(run)?,
+            run.max(self.arch().view.min_frames()),
+        );
+        let view = if view_given {
+            Code::Given
+        } else {
+            Code::Encode(tv)
+        };
+        let net = self.retarget_plan(tm, view, Code::Given, 1)?;
+        Ok(Reading {
+            slow,
+            len,
+            h,
+            run,
+            tm,
+            tv,
+            net,
+        })
+    }
+
+    /// The longest of the readings `opts` asks for (the half-speed one, if any).
+    fn longest_reading(&self, n: usize, opts: &Options, view_given: bool) -> Result<Reading> {
+        let slow = *speeds(opts).last().unwrap_or(&1);
+        self.reading(n, slow, opts, view_given)
+    }
+
+    /// Workspace of the source side of a run of `n` frames: the network's inputs at the
+    /// longest reading, the postprocessing and ensemble scratch, and the largest plan.
+    fn source_ws_len(
+        &self,
+        n: usize,
+        opts: &Options,
+        kind: Output,
+        view_given: bool,
+    ) -> Result<usize> {
+        let big = self.longest_reading(n, opts, view_given)?;
+        let mut net = 0;
+        for &slow in speeds(opts) {
+            net = net.max(self.reading(n, slow, opts, view_given)?.net.workspace_len());
+        }
+        let members = flips(opts, view_given).len() * speeds(opts).len();
+        Ok(LEARN_2D * (big.tm + big.tv)
+            + Self::post_len(n, opts, kind)
+            + Self::ensemble_len(n, big.run, members)
+            + net)
     }
 
     /// Frames held at each edge of a source of `n` frames, and the length the network then
@@ -282,22 +347,14 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         check_frames(ts)?;
-        let (_, run) = self.held(ts, opts)?;
-        let (tm, tv) = (
-            self.motion_frames_at_least(run)?,
-            run.max(self.arch().view.min_frames()),
-        );
-        let net = self.retarget_plan(tm, Code::Encode(tv), Code::Given, 1)?;
-        Ok(LEARN_2D * (tm + tv)
-            + Self::post_len(ts, opts, kind)
-            + Self::ensemble_len(run, opts)
-            + net.workspace_len())
+        self.source_ws_len(ts, opts, kind, false)
     }
 
-    /// The ensemble's scratch: the preprocessed source, one run's output and their sum.
-    fn ensemble_len(n: usize, opts: &Options) -> usize {
-        if opts.ensemble {
-            (LEARN_2D + 2 * LEARN_3D) * n
+    /// The scratch of several readings (`members`): the preprocessed source and one
+    /// reading's output at the longest reading's `run` frames, and their sum at `n`.
+    fn ensemble_len(n: usize, run: usize, members: usize) -> usize {
+        if members > 1 {
+            (LEARN_2D + LEARN_3D) * run + LEARN_3D * n
         } else {
             0
         }
@@ -559,20 +616,17 @@ impl<S: AsRef<[f32]>> Model<S> {
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
-        // The lengths and the network's plan, once (`source_len` sizes the same layout, with
-        // the view encoded). The network reads `run` frames: the source and its held edges.
-        let (h, run) = self.held(n, opts)?;
-        let (tm, tv) = (
-            self.motion_frames_at_least(run)?,
-            run.max(self.arch().view.min_frames()),
+        // The lengths, once (`source_ws_len` sizes the same layout). Each reading of the
+        // network reads its `run` frames: the source (at its speed) and its held edges.
+        let view_given = view.is_some();
+        let big = self.longest_reading(n, opts, view_given)?;
+        let (flips, speeds) = (flips(opts, view_given), speeds(opts));
+        let members = flips.len() * speeds.len();
+        let (post, ens) = (
+            Self::post_len(n, opts, kind),
+            Self::ensemble_len(n, big.run, members),
         );
-        let view_code = match view {
-            Some(_) => Code::Given,
-            None => Code::Encode(tv),
-        };
-        let net = self.retarget_plan(tm, view_code, Code::Given, 1)?;
-        let (post, ens) = (Self::post_len(n, opts, kind), Self::ensemble_len(run, opts));
-        check_ws(ws, LEARN_2D * (tm + tv) + post + ens + net.workspace_len())?;
+        check_ws(ws, self.source_ws_len(n, opts, kind, view_given)?)?;
         check_len(
             source.len(),
             JOINTS * 2 * raw_frames,
@@ -591,79 +645,93 @@ impl<S: AsRef<[f32]>> Model<S> {
             }
         }
         let stats = self.stats();
-        let (src_m, rest) = ws.split_at_mut(LEARN_2D * tm);
-        let (src_v, rest) = rest.split_at_mut(LEARN_2D * tv);
+        let (src_m, rest) = ws.split_at_mut(LEARN_2D * big.tm);
+        let (src_v, rest) = rest.split_at_mut(LEARN_2D * big.tv);
         let (view_ws, rest) = rest.split_at_mut(post);
-        let (ens_ws, rest) = rest.split_at_mut(ens);
-        let mut r = net.split(rest);
+        let (ens_ws, net_ws) = rest.split_at_mut(ens);
 
-        // Rows of `len` frames from `from` on, out of the decoder's `tm`-frame rows.
-        let crop = |dst: &mut [f32], rows: usize, dec: &[f32], from: usize, len: usize| {
+        // Rows of `len` frames from `from` on, out of rows of `stride` frames.
+        let crop = |dst: &mut [f32], rows: usize, src: &[f32], stride, from, len: usize| {
             for (r, row) in dst.chunks_exact_mut(len).enumerate().take(rows) {
-                row.copy_from_slice(&dec[r * tm + from..][..len]);
+                row.copy_from_slice(&src[r * stride + from..][..len]);
             }
         };
-        // The preprocessed source with its held edges, `(30, run)` into `dst` (`scratch`
-        // holds the `(30, n)` rows in between).
-        let prep = |dst: &mut [f32], scratch: &mut [f32]| {
-            if h == 0 {
+        // A reading's preprocessed source with its held edges, `(30, run)` into `dst`
+        // (`s1` and `s2` hold the rows in between).
+        let prep = |rd: &Reading, dst: &mut [f32], s1: &mut [f32], s2: &mut [f32]| {
+            if rd.h == 0 && rd.slow == 1 {
                 return preprocess_prefix(source, raw_frames, n, su, stats, dst);
             }
-            let tmp = &mut scratch[..LEARN_2D * n];
-            let start = preprocess_prefix(source, raw_frames, n, su, stats, tmp)?;
-            hold_edges(tmp, n, h, stats, dst);
+            let plain = &mut s1[..LEARN_2D * n];
+            let start = preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
+            match (rd.slow, rd.h) {
+                (1, h) => hold_edges(plain, n, h, stats, dst),
+                (_, 0) => slow_down(plain, n, stats, dst),
+                (_, h) => {
+                    let slowed = &mut s2[..LEARN_2D * rd.len];
+                    slow_down(plain, n, stats, slowed);
+                    hold_edges(slowed, rd.len, h, stats, dst);
+                }
+            }
             Ok(start)
         };
-        // Mirror-extends the network's input into the motion and view inputs.
-        let extend = |src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
-            extend_reflect(src, run, src_m, tm);
-            extend_reflect(src, run, src_v, tv);
+        // Mirror-extends a reading's input into the motion and view inputs.
+        let extend = |rd: &Reading, src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
+            extend_reflect(src, rd.run, &mut src_m[..LEARN_2D * rd.tm], rd.tm);
+            extend_reflect(src, rd.run, &mut src_v[..LEARN_2D * rd.tv], rd.tv);
         };
-        let run_net = |r: &mut _, src_m: &[f32], src_v: &[f32]| {
+        let run_net = |rd: &Reading, r: &mut Regions<'_>, src_m: &[f32], src_v: &[f32]| {
+            let (src_m, src_v) = (&src_m[..LEARN_2D * rd.tm], &src_v[..LEARN_2D * rd.tv]);
             let view_x = match view {
                 Some(v) => Input::shared(v),
                 None => Input::items(src_v, src_v.len()),
             };
             let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
-            self.run_plan(&net, m, view_x, b, 1, r);
+            self.run_plan(&rd.net, m, view_x, b, 1, r);
         };
-        let start = if opts.ensemble {
-            // Each member flips the preprocessed source, runs, and flips the output back;
-            // their mean (in normalised space, which is affine per channel: the mean of the
-            // joints) replaces the single run's output.
-            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * run);
-            let (one, sum) = rest.split_at_mut(LEARN_3D * run);
-            let start = prep(base, src_m)?;
-            let members: &[(bool, bool)] = match view {
-                None => &[(false, false), (true, false), (false, true), (true, true)],
-                Some(_) => &[(false, false), (false, true)],
-            };
+        // The decoder's rows `(45, stride)`, the clip from frame `from` on.
+        let (start, dec, stride, from): (_, &[f32], _, _) = if members > 1 {
+            // Each member reads the source at its speed, flips the preprocessed rows, runs,
+            // flips the output back and adds it, at full speed, to the sum; their mean (in
+            // normalised space, which is affine per channel: the mean of the joints)
+            // replaces the single run's output.
+            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * big.run);
+            let (one, sum) = rest.split_at_mut(LEARN_3D * big.run);
             sum.fill(0.0);
-            for &(mirror, reverse) in members {
-                let src = &mut r.dec[..LEARN_2D * run];
-                src.copy_from_slice(base);
-                flip(src, 2, run, stats, mirror, reverse);
-                extend(src, src_m, src_v);
-                run_net(&mut r, src_m, src_v);
-                crop(one, LEARN_3D, &r.dec[..LEARN_3D * tm], 0, run);
-                flip(one, 3, run, stats, mirror, reverse);
-                sum.iter_mut().zip(one.iter()).for_each(|(s, v)| *s += v);
+            let mut start = [0.0; 2];
+            for &slow in speeds {
+                let rd = self.reading(n, slow, opts, view_given)?;
+                let base = &mut base[..LEARN_2D * rd.run];
+                let one = &mut one[..LEARN_3D * rd.run];
+                start = prep(&rd, base, src_v, src_m)?;
+                for &(mirror, reverse) in flips {
+                    let mut r = rd.net.split(net_ws);
+                    let src = &mut r.dec[..LEARN_2D * rd.run];
+                    src.copy_from_slice(base);
+                    flip(src, 2, rd.run, stats, mirror, reverse);
+                    extend(&rd, src, src_m, src_v);
+                    run_net(&rd, &mut r, src_m, src_v);
+                    crop(one, LEARN_3D, &r.dec[..LEARN_3D * rd.tm], rd.tm, 0, rd.run);
+                    flip(one, 3, rd.run, stats, mirror, reverse);
+                    add_reading(one, rd.run, rd.h, slow, stats, sum);
+                }
             }
-            let k = 1.0 / members.len() as f32;
-            for (row, s) in r.dec.chunks_exact_mut(tm).zip(sum.chunks_exact(run)) {
-                row[..run].iter_mut().zip(s).for_each(|(d, v)| *d = v * k);
-            }
-            start
+            let k = 1.0 / members as f32;
+            sum.iter_mut().for_each(|v| *v *= k);
+            (start, &*sum, n, 0)
         } else {
-            let start = prep(&mut r.dec[..LEARN_2D * run], src_m)?;
-            extend(&r.dec[..LEARN_2D * run], src_m, src_v);
-            run_net(&mut r, src_m, src_v);
-            start
+            let mut r = big.net.split(net_ws);
+            let input = &mut r.dec[..LEARN_2D * big.run];
+            let start = prep(&big, input, src_m, src_v)?;
+            extend(&big, input, src_m, src_v);
+            run_net(&big, &mut r, src_m, src_v);
+            let Regions { dec, .. } = r;
+            (start, &dec[..LEARN_3D * big.tm], big.tm, big.h)
         };
-        let dec = &r.dec[..LEARN_3D * tm];
+
         if kind == Output::Joints3d {
             let learn = &mut view_ws[..LEARN_3D * n];
-            crop(learn, LEARN_3D, dec, h, n);
+            crop(learn, LEARN_3D, dec, stride, from, n);
             // Columns x, depth, vertical; the hip's x and vertical tracks are the 2D ones.
             postprocess(learn, 3, n, [start[0], 0.0, start[1]], 1.0, stats, out)?;
             match opts.units {
@@ -690,15 +758,15 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         match opts.angles {
             None => {
-                let full = &mut src_m[..LEARN_2D * tm];
-                drop_depth(dec, tm, full);
+                let full = &mut src_m[..LEARN_2D * stride];
+                drop_depth(dec, stride, full);
                 let learn = &mut src_v[..LEARN_2D * n];
-                crop(learn, LEARN_2D, full, h, n);
+                crop(learn, LEARN_2D, full, stride, from, n);
                 postprocess(learn, 2, n, [start[0], start[1], 0.0], 1.0, stats, out)?;
             }
             Some(angles) => {
                 let (learn, world) = view_ws.split_at_mut(LEARN_3D * n);
-                crop(learn, LEARN_3D, dec, h, n);
+                crop(learn, LEARN_3D, dec, stride, from, n);
                 postprocess(learn, 3, n, [0.0; 3], 1.0, stats, world)?;
                 rotate_and_project(world, n, angles, true, out)?;
                 // Start the hip track where the plain 2D result starts: start + v[0].
@@ -740,5 +808,41 @@ fn map_coord(x: &mut [f32], dims: usize, n: usize, c: usize, f: impl Fn(f64) -> 
         for v in &mut x[(j * dims + c) * n..][..n] {
             *v = f(f64::from(*v)) as f32;
         }
+    }
+}
+
+/// One reading of the source by the network (see [`Options::half_speed`]).
+#[derive(Clone, Copy)]
+struct Reading {
+    /// 1: the source as given; 2: played at half speed.
+    slow: usize,
+    /// Frames of the source at that speed, `slow·(n − 1) + 1`.
+    len: usize,
+    /// Frames held at each edge ([`Options::hold_edges`]).
+    h: usize,
+    /// Frames the network reads: `len` and both holds.
+    run: usize,
+    /// Lengths the motion and view encoders run on.
+    tm: usize,
+    tv: usize,
+    net: RetargetPlan,
+}
+
+/// The speeds the network reads the source at, as [`Reading::slow`].
+fn speeds(opts: &Options) -> &'static [usize] {
+    if opts.half_speed {
+        &[1, 2]
+    } else {
+        &[1]
+    }
+}
+
+/// The ensemble's flips (mirror, reverse) of each reading: 4, 2 (reversed only) with a given
+/// view code, which a mirror would contradict, or the plain run alone.
+fn flips(opts: &Options, view_given: bool) -> &'static [(bool, bool)] {
+    match (opts.ensemble, view_given) {
+        (false, _) => &[(false, false)],
+        (true, false) => &[(false, false), (true, false), (false, true), (true, true)],
+        (true, true) => &[(false, false), (false, true)],
     }
 }

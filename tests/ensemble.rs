@@ -193,3 +193,155 @@ fn the_ensemble_runs_on_every_output_and_a_stream_refuses_it() {
         .unwrap();
     assert!(err.to_string().contains("ensemble"), "{err}");
 }
+
+/// `(15, 2, n)` → the same motion at half speed, `(15, 2, 2n − 1)`: a midpoint between each
+/// pair of frames.
+fn slowed(x: &[f32], n: usize) -> Vec<f32> {
+    x.chunks_exact(n)
+        .flat_map(|row| {
+            (0..2 * n - 1).map(move |t| {
+                if t % 2 == 0 {
+                    row[t / 2]
+                } else {
+                    (row[t / 2] + row[t / 2 + 1]) / 2.0
+                }
+            })
+        })
+        .collect()
+}
+
+/// Every other frame of `(15, 2, 2n − 1)`: back to full speed.
+fn every_other(x: &[f32], n: usize) -> Vec<f32> {
+    x.chunks_exact(2 * n - 1)
+        .flat_map(|row| row.iter().step_by(2).copied())
+        .collect()
+}
+
+#[test]
+fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
+    let m = demo();
+    let ts = 45;
+    let (src, tgt) = common::example_pair(ts);
+    let tt = tgt.len() / 30;
+    let axis = 640.0;
+    for (ensemble, hold_edges) in [(false, false), (false, true), (true, true)] {
+        let single = Options {
+            hold_edges,
+            ..common::example_options()
+        };
+        let half = Options {
+            ensemble,
+            half_speed: true,
+            ..single
+        };
+        let got = common::run_pixels(&m, &src, ts, &tgt, &half);
+        let flips: &[(bool, bool)] = if ensemble {
+            &[(false, false), (true, false), (false, true), (true, true)]
+        } else {
+            &[(false, false)]
+        };
+        let mut members = Vec::new();
+        for &(mi, re) in flips {
+            let s = flip(&src, ts, axis, mi, re);
+            let back = |out: &[f32], n| flip(out, n, axis * 512.0 / 720.0, mi, re);
+            members.push(back(&common::run_pixels(&m, &s, ts, &tgt, &single), ts));
+            let slow = common::run_pixels(&m, &slowed(&s, ts), 2 * ts - 1, &tgt, &single);
+            members.push(back(&every_other(&slow, ts), ts));
+        }
+        let what = format!("half speed, ensemble {ensemble}, held edges {hold_edges}");
+        compare(&got, &members, ts, &what);
+        // The workspace query is exact and grows with the slowed reading.
+        let need = m.pipeline_workspace_len(ts, tt, &half).unwrap();
+        let plain = m
+            .pipeline_workspace_len(
+                ts,
+                tt,
+                &Options {
+                    half_speed: false,
+                    ..half
+                },
+            )
+            .unwrap();
+        assert!(need > plain, "{what}: {need} <= {plain}");
+        let mut ws = vec![0f32; need - 1];
+        let mut out = vec![0f32; 30 * ts];
+        let r = m.retarget_pixels(&src, ts, &tgt, tt, &half, &mut out, &mut ws);
+        assert!(r.is_err(), "{what}: a workspace one float short ran");
+        let plan = m.plan(ts, tt, &half).unwrap();
+        assert!(plan.motion >= 2 * ts - 1, "{what}: {plan:?}");
+    }
+
+    // With a given view code: as given and reversed, each at both speeds.
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
+    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let codes = |s: &[f32], n: usize, o: &Options| {
+        let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];
+        let mut out = vec![0f32; 30 * n];
+        m.retarget_pixels_codes(s, n, &body, &view, &info, o, &mut out, &mut ws)
+            .unwrap();
+        out
+    };
+    let single = common::example_options();
+    let half = Options {
+        ensemble: true,
+        half_speed: true,
+        ..single
+    };
+    let got = codes(&src, ts, &half);
+    let mut members = Vec::new();
+    for re in [false, true] {
+        let s = flip(&src, ts, 0.0, false, re);
+        members.push(flip(&codes(&s, ts, &single), ts, 0.0, false, re));
+        let slow = codes(&slowed(&s, ts), 2 * ts - 1, &single);
+        members.push(flip(&every_other(&slow, ts), ts, 0.0, false, re));
+    }
+    compare(&got, &members, ts, "retarget_pixels_codes, half speed");
+}
+
+#[test]
+fn half_speed_runs_on_every_output_and_a_stream_refuses_it() {
+    let m = demo();
+    let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let o = Options {
+        source_height: 720.0,
+        target_height: 1080.0,
+        units: Units::Target,
+        ensemble: true,
+        hold_edges: true,
+        half_speed: true,
+        ..Options::default()
+    };
+    // The 3D joints' x and −y are the 2D result's joints, as for one run.
+    let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
+    let mut out3 = vec![0f32; 45 * ts];
+    m.retarget_joints3d(&src, ts, &tgt, tt, &o, &mut out3, &mut ws)
+        .unwrap();
+    let out2 = common::run_pixels(&m, &src, ts, &tgt, &o);
+    for j in 0..15 {
+        for t in 0..ts {
+            assert!((out3[(j * 3) * ts + t] - out2[(j * 2) * ts + t]).abs() < 1e-3);
+            assert!((out3[(j * 3 + 1) * ts + t] + out2[(j * 2 + 1) * ts + t]).abs() < 1e-3);
+        }
+    }
+    // A novel view runs too, and differs from the plain view.
+    let ov = Options {
+        angles: Some([0.2, 0.0, 1.0]),
+        ..o
+    };
+    let outv = common::run_pixels(&m, &src, ts, &tgt, &ov);
+    assert!(outv.iter().all(|v| v.is_finite()));
+    assert!(outv.iter().zip(&out2).any(|(a, b)| (a - b).abs() > 1.0));
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
+    let view = vec![0f32; m.code_channels(Part::View)];
+    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let only = Options {
+        half_speed: true,
+        ..Options::default()
+    };
+    let err = m
+        .stream(&body, &view, &info, &only, &mut state)
+        .err()
+        .unwrap();
+    assert!(err.to_string().contains("half_speed"), "{err}");
+}

@@ -85,8 +85,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
     /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
-    /// source frame height and the output units (`angles`, `official_length`, `ensemble` and `hold_edges`
-    /// are refused).
+    /// source frame height and the output units (`angles`, `official_length`, `ensemble`,
+    /// `hold_edges` and `half_speed` are refused).
     pub fn stream<'a>(
         &'a self,
         body: &[f32],
@@ -136,6 +136,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         if opts.hold_edges {
             return Err(Error::InvalidArgument(
                 "a stream has no last frame to hold: hold_edges is refused",
+            ));
+        }
+        if opts.half_speed {
+            return Err(Error::InvalidArgument(
+                "a stream has no next frame to slow down between: half_speed is refused",
             ));
         }
         let lay = *self.stream_layout()?;

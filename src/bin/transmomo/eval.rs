@@ -48,8 +48,8 @@ impl Set {
 pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
 
 /// The methods of the table: the model (when given: one run as the official code, one run
-/// with held edges, the ensemble with held edges, and that on despiked inputs, as
-/// `retarget` runs it) and the rule-based baselines (limb normalisation also on despiked
+/// with held edges, the ensemble with held edges, that on despiked inputs, and that at
+/// two speeds too, as `retarget` runs it) and the rule-based baselines (limb normalisation also on despiked
 /// inputs, so the rules get the same outlier removal).
 pub fn methods<'a>(
     model: Option<&'a Model<Vec<f32>>>,
@@ -57,17 +57,32 @@ pub fn methods<'a>(
 ) -> Vec<(&'static str, Method<'a>)> {
     let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
     if let Some(model) = model {
-        for (name, ensemble, hold_edges, despike) in [
-            ("TransMoMo, one run (--single)", false, false, 0.0),
+        for (name, ensemble, hold_edges, half_speed, despike) in [
+            ("TransMoMo, one run (--single)", false, false, false, 0.0),
             (
                 "TransMoMo, one run, held edges (hold_edges)",
                 false,
                 true,
+                false,
                 0.0,
             ),
-            ("TransMoMo, 4-run ensemble, held edges", true, true, 0.0),
             (
-                "TransMoMo, 4 runs, held edges, despiked (retarget's default)",
+                "TransMoMo, 4-run ensemble, held edges",
+                true,
+                true,
+                false,
+                0.0,
+            ),
+            (
+                "TransMoMo, 4 runs, held edges, despiked",
+                true,
+                true,
+                false,
+                DESPIKE_THRESHOLD,
+            ),
+            (
+                "TransMoMo, 4 runs at two speeds, held edges, despiked (retarget's default)",
+                true,
                 true,
                 true,
                 DESPIKE_THRESHOLD,
@@ -79,6 +94,7 @@ pub fn methods<'a>(
                 units: Units::Source,
                 ensemble,
                 hold_edges,
+                half_speed,
                 ..Options::default()
             };
             m.push((

@@ -478,6 +478,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
         official_length: a.official_length,
         ensemble: !a.single,
         hold_edges: !a.single,
+        half_speed: !a.single,
     };
     let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
@@ -672,6 +673,7 @@ fn grid(a: Args) -> Result<(), Fail> {
         units: Units::Source,
         ensemble: !a.single,
         hold_edges: !a.single,
+        half_speed: !a.single,
         ..Options::default()
     };
     let mut ws = vec![
@@ -1000,7 +1002,11 @@ fn evaluate(a: Args) -> Result<(), Fail> {
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
     let (c, n) = eval::score_self(&set, &methods[0].1).map_err(fail)?;
-    let (ce, ne) = eval::score_self(&set, &methods[3].1).map_err(fail)?;
+    let default = methods
+        .iter()
+        .position(|(name, _)| name.ends_with("(retarget's default)"))
+        .expect("eval has a row for retarget's default");
+    let (ce, ne) = eval::score_self(&set, &methods[default].1).map_err(fail)?;
     rows.insert(
         1,
         (
@@ -1010,7 +1016,7 @@ fn evaluate(a: Args) -> Result<(), Fail> {
         ),
     );
     rows.insert(
-        5,
+        default + 2,
         ("TransMoMo, retarget's default, target = source", ce, ne),
     );
     out!(
