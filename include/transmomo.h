@@ -92,7 +92,7 @@
 #define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-#define TM_ABI_VERSION 3
+#define TM_ABI_VERSION 4
 
 // Output in the source's 512-px-high units, as the official `infer_pair.py`.
 #define TM_UNITS_OFFICIAL 0
@@ -224,6 +224,13 @@ typedef struct tm_options {
   // (README). Default 0 (the official numbers). Refused by streams. The workspace sizes
   // grow with it: query them with the same options.
   uint32_t hold_edges;
+  // Non-zero: also read the source played at half speed (a frame interpolated halfway
+  // between each pair: `2*T - 1` frames) and average every other frame of that reading
+  // with the plain one (each `ensemble` run is read both ways): lower error on fast motion
+  // for 3x the frames through the network (README). Default 0 (the official numbers).
+  // Refused by streams. The workspace sizes grow with it: query them with the same
+  // options. (New in ABI version 4.)
+  uint32_t half_speed;
 } tm_options;
 
 // Sizes of a model's codes and its length limits (`tm_model_get_info()`).
@@ -285,7 +292,7 @@ uint32_t tm_abi_version(void);
 
 // tm_options_default() :
 // Writes the defaults (512-px frames, official units, no view, no cut, one run, no held
-// edges) into `*options`.
+// edges, one speed) into `*options`.
 // @return TM_OK or TM_NULL_PARAMETER.
 //
 // Pointers: `options` must be NULL or writable.
@@ -1170,8 +1177,9 @@ tm_status tm_source_view_code(const struct tm_model *model,
 // `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 // comes out once it is final, equal to tm_target_retarget() of the whole clip with that
 // view. `options`: the source frame height and units (2D only: `use_angles`,
-// `official_length`, `ensemble` and `hold_edges` are refused). The stream needs no freeing: it lives in `memory`,
-// which must stay untouched, like `model`, while the stream is used.
+// `official_length`, `ensemble`, `hold_edges` and `half_speed` are refused). The stream
+// needs no freeing: it lives in `memory`, which must stay untouched, like `model`, while the
+// stream is used.
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 //         TM_NON_FINITE or TM_INVALID_ARGUMENT.
 //

@@ -385,10 +385,17 @@ fn eval_scores_the_model_and_the_baselines() {
         "{held:?} vs {model:?}"
     );
     assert!(ens[1] < held[1] && ens[4] < held[4], "{ens:?} vs {held:?}");
-    // Despiked inputs (retarget's default): lower noisy error, clean within 2 %.
-    let default = row("TransMoMo, 4 runs, held edges, despiked");
-    assert!(default[4] < ens[4], "{default:?} vs {ens:?}");
-    assert!(default[1] < 1.02 * ens[1], "{default:?} vs {ens:?}");
+    // Despiked inputs: lower noisy error, clean within 2 %.
+    let despiked = row("TransMoMo, 4 runs, held edges, despiked");
+    assert!(despiked[4] < ens[4], "{despiked:?} vs {ens:?}");
+    assert!(despiked[1] < 1.02 * ens[1], "{despiked:?} vs {ens:?}");
+    // The half-speed reading too (retarget's default): lower again, clean and noisy (these
+    // clips' fast motion: 0.93 / 0.98 -> 0.84 / 0.90 % H).
+    let default = row("TransMoMo, 4 runs at two speeds, held edges, despiked (retarget's default)");
+    assert!(
+        default[1] < 0.95 * despiked[1] && default[4] < 0.95 * despiked[4],
+        "{default:?} vs {despiked:?}"
+    );
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
     let b = std::fs::read(format!(

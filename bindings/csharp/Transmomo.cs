@@ -51,6 +51,7 @@ namespace Transmomo
         public uint OfficialLength;
         public uint Ensemble;
         public uint HoldEdges;
+        public uint HalfSpeed;
 
         /// <summary>tm_options_default(), then the frame heights.</summary>
         public static Options Default(double sourceHeight = 512, double targetHeight = 512)

@@ -43,7 +43,7 @@ const _: () = assert!(
     TM_VERSION_NUMBER == TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH
 );
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-pub const TM_ABI_VERSION: u32 = 3;
+pub const TM_ABI_VERSION: u32 = 4;
 
 /// ======================================================================================
 /// Version and options
@@ -112,11 +112,18 @@ pub struct tm_options {
     /// (README). Default 0 (the official numbers). Refused by streams. The workspace sizes
     /// grow with it: query them with the same options.
     pub hold_edges: u32,
+    /// Non-zero: also read the source played at half speed (a frame interpolated halfway
+    /// between each pair: `2*T - 1` frames) and average every other frame of that reading
+    /// with the plain one (each `ensemble` run is read both ways): lower error on fast motion
+    /// for 3x the frames through the network (README). Default 0 (the official numbers).
+    /// Refused by streams. The workspace sizes grow with it: query them with the same
+    /// options. (New in ABI version 4.)
+    pub half_speed: u32,
 }
 
 /// tm_options_default() :
 /// Writes the defaults (512-px frames, official units, no view, no cut, one run, no held
-/// edges) into `*options`.
+/// edges, one speed) into `*options`.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
 /// Pointers: `options` must be NULL or writable.
@@ -132,6 +139,7 @@ pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_stat
             official_length: 0,
             ensemble: 0,
             hold_edges: 0,
+            half_speed: 0,
         };
         // SAFETY: forwarded contract.
         unsafe { put(options, d) }
@@ -160,5 +168,6 @@ pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status>
         official_length: o.official_length != 0,
         ensemble: o.ensemble != 0,
         hold_edges: o.hold_edges != 0,
+        half_speed: o.half_speed != 0,
     })
 }

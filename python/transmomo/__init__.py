@@ -67,7 +67,8 @@ class _Workspaces(threading.local):
         return ffi.cast("void *", ffi.from_buffer(buf)), buf.nbytes
 
 
-def _options(source_size, target_size, units, angles, official_length, ensemble=False, hold_edges=False):
+def _options(source_size, target_size, units, angles, official_length, ensemble=False, hold_edges=False,
+             half_speed=False):
     o = ffi.new("tm_options *")
     _check(lib.tm_options_default(o))
     if source_size is not None:
@@ -85,6 +86,7 @@ def _options(source_size, target_size, units, angles, official_length, ensemble=
     o.official_length = 1 if official_length else 0
     o.ensemble = 1 if ensemble else 0
     o.hold_edges = 1 if hold_edges else 0
+    o.half_speed = 1 if half_speed else 0
     return o
 
 
@@ -110,16 +112,18 @@ class Model:
         return ffi.string(p[0]).decode()
 
     def retarget(self, source, target, source_size=None, target_size=None, units="official", angles=None,
-                 official_length=False, ensemble=False, hold_edges=False):
+                 official_length=False, ensemble=False, hold_edges=False, half_speed=False):
         """The source's motion on the target's body: (15, 2, T_source) (or the official cut
         with `official_length`). Sizes are (width, height) of each video frame (only the
         heights matter; default 512). `units`: "official", "source" or "target" pixels;
         `angles` (radians, relative to the body basis) for a novel view; `ensemble`
         averages 4 runs (mirrored and reversed) for a lower error at 4x the work;
         `hold_edges` holds the first and last poses for 8 frames around the clip while the
-        network runs (lower error at the clip's ends). The CLI's default is both."""
+        network runs (lower error at the clip's ends); `half_speed` also reads the source
+        played at half speed and averages that reading in (lower error on fast motion, 3x
+        the work). The CLI's default is all three (on despiked inputs: `despike`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges)
+        o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges, half_speed)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -130,12 +134,13 @@ class Model:
         return out
 
     def retarget_joints3d(self, source, target, source_size=None, target_size=None, units="official",
-                          official_length=False, stature=None, ensemble=False, hold_edges=False):
+                          official_length=False, stature=None, ensemble=False, hold_edges=False,
+                          half_speed=False):
         """The decoder's 3D joints (15, 3, T_source): right-handed, y up (x the image's x,
         y the image's y negated, z towards the camera), in `units`; with `stature` (metres)
         in metres, floor at y = 0 (`tm_joints3d_to_metres`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, None, official_length, ensemble, hold_edges)
+        o = _options(source_size, target_size, units, None, official_length, ensemble, hold_edges, half_speed)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -165,11 +170,11 @@ class Target:
         self.model = model
 
     def retarget(self, source, source_size=None, units="official", angles=None, ensemble=False,
-                 hold_edges=False):
+                 hold_edges=False, half_speed=False):
         """As `Model.retarget` with this target: (15, 2, T_source)."""
         m = self.model
         s = _seq(source, "source")
-        o = _options(source_size, None, units, angles, False, ensemble, hold_edges)
+        o = _options(source_size, None, units, angles, False, ensemble, hold_edges, half_speed)
         wsz = ffi.new("size_t *")
         _check(lib.tm_source_workspace_size(m._m, s.shape[2], o, wsz))
         out = np.empty((15, 2, s.shape[2]), np.float32)

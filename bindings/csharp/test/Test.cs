@@ -59,7 +59,7 @@ static class Test
     {
         string dir = args.Length > 0 ? args[0] : "fixtures";
         var cases = ReadTensors(Path.Combine(dir, "official_f16_cases.safetensors"));
-        Check(Library.AbiVersion == 3 && Library.Version.Split('.').Length == 3, "version queries");
+        Check(Library.AbiVersion == 4 && Library.Version.Split('.').Length == 3, "version queries");
         using (var model = new Model(File.ReadAllBytes(Path.Combine(dir, "official_f16.safetensors"))))
         {
             Check(model.Isa == "avx512" || model.Isa == "avx2" || model.Isa == "generic", "isa " + model.Isa);
@@ -117,6 +117,23 @@ static class Test
                 held++;
             }
             Check(held == 3, "held-edge cases run: " + held);
+            // The CLI's default from C#: four runs at two speeds with held edges (the half-speed
+            // reading is checked against its definition in the Rust tests): a different,
+            // finite result, through the struct's last field.
+            {
+                var opt = Options.Default(720, 1080);
+                opt.Units = Units.Source;
+                opt.Ensemble = 1;
+                opt.HoldEdges = 1;
+                var src = hold["official_f16/neq_src"];
+                var tgt = hold["official_f16/neq_tgt"];
+                var oneSpeed = model.RetargetPixels(src, tgt, opt);
+                opt.HalfSpeed = 1;
+                var twoSpeeds = model.RetargetPixels(src, tgt, opt);
+                double d = MaxDiff(oneSpeed, twoSpeeds);
+                Check(d > 0.05 && Array.TrueForAll(twoSpeeds, v => !float.IsNaN(v) && !float.IsInfinity(v)),
+                      "half speed changes the result: " + d);
+            }
             // Detector outliers (tm_despike) against the numpy reference.
             var input = ReadTensors(Path.Combine(dir, "input_cases.safetensors"));
             for (int k = 0; k < 9; k++)
