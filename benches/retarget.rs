@@ -5,8 +5,9 @@
 //! Groups: `layer/*` (each conv layer alone at T = 64, on the packed kernels),
 //! `stage/*` (each encoder and the decoder) and `retarget/*` for T in
 //! {24, 64, 128, 512, 2048}, f32 and f16 weight files, the retarget at batch 1 and at
-//! batch 64 (T = 64; item by item and grouped), and `retarget_reuse/*`, the engine case
-//! where the target's body code is computed once.
+//! batch 64 (T = 64; item by item and grouped), `retarget_reuse/*`, the engine case
+//! where the target's body code is computed once, and `pipeline/*`, the pixel pipeline
+//! under each option set of `retarget` (one run to its default).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use safetensors::tensor::{Dtype, TensorView};
@@ -313,6 +314,40 @@ fn retarget_reuse(c: &mut Criterion) {
     g.finish();
 }
 
+/// The pixel pipeline at T = 64 (the example's frames) under the options the README
+/// compares: one run (`--single`, the official numbers), held edges, the 4-run ensemble with
+/// held edges, and that at two speeds too (`retarget`'s default, inputs already despiked).
+fn pipeline(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let mut g = c.benchmark_group("pipeline");
+    let t = 64;
+    let raw: Vec<f32> = (0..30 * t)
+        .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
+        .collect();
+    for (name, ensemble, hold_edges, half_speed) in [
+        ("single", false, false, false),
+        ("held_edges", false, true, false),
+        ("ensemble_held", true, true, false),
+        ("default", true, true, true),
+    ] {
+        let opts = Options {
+            ensemble,
+            hold_edges,
+            half_speed,
+            ..Options::default()
+        };
+        let mut ws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).unwrap()];
+        let mut out = vec![0f32; 30 * t];
+        g.bench_function(BenchmarkId::new(name, t), |b| {
+            b.iter(|| {
+                m.retarget_pixels(black_box(&raw), t, &raw, t, &opts, &mut out, &mut ws)
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
 /// Live retargeting: the amortised cost of one pushed frame in exact mode (256 frames
 /// pushed, then flushed, per iteration; throughput in frames), one push in the steady state
 /// of a long session, beside what a naive plug-in would do per frame (re-run the last 64
@@ -472,6 +507,7 @@ criterion_group!(
     layers,
     retarget,
     retarget_reuse,
+    pipeline,
     stream,
     threads
 );
