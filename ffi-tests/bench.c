@@ -1,7 +1,8 @@
 /* Latency of libtransmomo as a C user links it: tm_retarget_pixels and the learning-space
  * tm_retarget at T frames, one thread, on the kernels tm_model_isa() reports. Prints one
  * JSON line per case, in the format of `transmomo bench` (the Rust figure, run beside it by
- * `make bench`), and fails when the library is not on the best instruction set this CPU has
+ * `make bench`; "retarget_pixels_default" under `retarget`'s options: the ensemble at two
+ * speeds with held edges), and fails when the library is not on the best instruction set this CPU has
  * (as the compiler's own CPU detection, __builtin_cpu_supports, sees it).
  *
  * With THREADS > 1 it also times the learning-space retarget as the task API's chunks
@@ -81,11 +82,12 @@ typedef struct {
   float *out;
   void *ws;
   size_t ws_len;
+  const tm_options *opts;
 } ctx_t;
 
 static tm_status run_pixels(void *p) {
   ctx_t *c = p;
-  return tm_retarget_pixels(c->m, c->src, c->t, c->src, c->t, NULL, c->out, 30 * c->t, c->ws,
+  return tm_retarget_pixels(c->m, c->src, c->t, c->src, c->t, c->opts, c->out, 30 * c->t, c->ws,
                             c->ws_len, NULL);
 }
 
@@ -174,11 +176,17 @@ int main(int argc, char **argv) {
   const char *isa = NULL;
   if (tm_model_isa(m, &isa) != TM_OK || !isa) return 1;
 
-  size_t ws_pix = 0, ws_lrn = 0;
+  /* `retarget`'s options: the ensemble at two speeds with held edges. */
+  tm_options dflt;
+  tm_options_default(&dflt);
+  dflt.ensemble = dflt.hold_edges = dflt.half_speed = 1;
+  size_t ws_pix = 0, ws_dflt = 0, ws_lrn = 0;
   if (tm_pipeline_workspace_size(m, t, t, NULL, &ws_pix) != TM_OK ||
+      tm_pipeline_workspace_size(m, t, t, &dflt, &ws_dflt) != TM_OK ||
       tm_retarget_workspace_size(m, t, t, &ws_lrn) != TM_OK)
     return 1;
   size_t ws_len = ws_pix > ws_lrn ? ws_pix : ws_lrn;
+  if (ws_dflt > ws_len) ws_len = ws_dflt;
   float *src = malloc(30 * t * sizeof *src), *learn = malloc(30 * t * sizeof *learn);
   float *out = malloc(30 * t * sizeof *out);
   void *ws = malloc(ws_len);
@@ -188,15 +196,19 @@ int main(int argc, char **argv) {
 
   int failed = 0;
   double med, min;
-  ctx_t c = {m, src, t, out, ws, ws_len};
-  if (time_runs(run_pixels, &c, iters, &med, &min) != 0) {
-    fprintf(stderr, "tm_retarget_pixels failed\n");
-    failed = 1;
-  } else {
-    printf("{\"impl\":\"%s\",\"case\":\"retarget_pixels\",\"frames\":%zu,\"batch\":1,"
-           "\"isa\":\"%s\",\"median_ms\":%.4f,\"min_ms\":%.4f}\n",
-           label, t, isa, med, min);
+  ctx_t c = {m, src, t, out, ws, ws_len, NULL};
+  for (int d = 0; d < 2; d++) {
+    c.opts = d ? &dflt : NULL;
+    if (time_runs(run_pixels, &c, iters, &med, &min) != 0) {
+      fprintf(stderr, "tm_retarget_pixels failed\n");
+      failed = 1;
+    } else {
+      printf("{\"impl\":\"%s\",\"case\":\"retarget_pixels%s\",\"frames\":%zu,\"batch\":1,"
+             "\"isa\":\"%s\",\"median_ms\":%.4f,\"min_ms\":%.4f}\n",
+             label, d ? "_default" : "", t, isa, med, min);
+    }
   }
+  c.opts = NULL;
   c.src = learn;
   if (time_runs(run_learning, &c, iters, &med, &min) != 0) {
     fprintf(stderr, "tm_retarget failed\n");

@@ -913,20 +913,33 @@ fn bench(a: Args) -> Result<(), Fail> {
         }
         // Pixels to pixels (what `tm_retarget_pixels` does; ffi-tests/bench.c times the same
         // input through the C library).
+        // Also under `retarget`'s options (the ensemble at two speeds with held edges; its
+        // despiking of the inputs is not timed): "retarget_pixels_default".
         if batch == 1 {
             let px = bench_pixels(t);
-            let opts = transmomo::pipeline::Options::default();
-            let mut pws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).map_err(e)?];
-            let mut pout = vec![0f32; 30 * t];
-            m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws)
-                .map_err(e)?;
-            let (med, min) = time_ms(iters, || {
-                let _ = m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws);
-            });
-            out!(
-                r#"{{"impl":"transmomo","case":"retarget_pixels","frames":{t},"batch":1,"isa":"{}","median_ms":{med:.4},"min_ms":{min:.4}}}"#,
-                m.isa()
-            );
+            let plain = transmomo::pipeline::Options::default();
+            let default = transmomo::pipeline::Options {
+                ensemble: true,
+                hold_edges: true,
+                half_speed: true,
+                ..plain
+            };
+            for (case, opts) in [
+                ("retarget_pixels", plain),
+                ("retarget_pixels_default", default),
+            ] {
+                let mut pws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).map_err(e)?];
+                let mut pout = vec![0f32; 30 * t];
+                m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws)
+                    .map_err(e)?;
+                let (med, min) = time_ms(iters, || {
+                    let _ = m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws);
+                });
+                out!(
+                    r#"{{"impl":"transmomo","case":"{case}","frames":{t},"batch":1,"isa":"{}","median_ms":{med:.4},"min_ms":{min:.4}}}"#,
+                    m.isa()
+                );
+            }
         }
         // The engine case: the target's body code computed once, motion + view + decoder.
         let mut body = vec![0f32; batch * m.code_channels(Part::Body)];
