@@ -201,7 +201,9 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// The network's reading of an `n`-frame source at speed `1 / slow` (`slow` 1 or 2):
     /// its frames, the held edges around them, and the lengths the network runs on.
     fn reading(&self, n: usize, slow: usize, opts: &Options, view_given: bool) -> Result<Reading> {
-        let len = (n - 1)
+        let len = n
+            .checked_sub(1)
+            .ok_or(Error::SequenceTooShort { frames: 0, min: 1 })?
             .checked_mul(slow)
             .and_then(|f| f.checked_add(1))
             .ok_or(Error::InvalidArgument("sequence too long"))?;
