@@ -474,14 +474,21 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             }
         }
         let src = c.get("p_eq64_src");
-        let runs = [None, Some([0.1, 0.0, 0.2])]
-            .into_iter()
-            .flat_map(|a| [(a, false), (a, true)]);
-        for (angles, ensemble) in runs {
+        let runs = [None, Some([0.1, 0.0, 0.2])].into_iter().flat_map(|a| {
+            [
+                (a, false, false),
+                (a, true, false),
+                (a, false, true),
+                (a, true, true),
+            ]
+        });
+        for (angles, ensemble, half_speed) in runs {
             for (ts, tt) in [(64, 64), (1, 64), (23, 40), (37, 64), (64, 7), (130, 24)] {
                 let opts = Options {
                     angles,
                     ensemble,
+                    half_speed,
+                    hold_edges: half_speed,
                     ..Options::default()
                 };
                 let s = cyc(&src, 64, ts);
@@ -492,7 +499,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("pixels {ts}<-{tt} angles {angles:?} ensemble {ensemble}"),
+                    &format!("pixels {ts}<-{tt} angles {angles:?} ensemble {ensemble} half speed {half_speed}"),
                     n,
                     high_water(&ws),
                 );
@@ -504,7 +511,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("reused target {ts} angles {angles:?} ensemble {ensemble}"),
+                    &format!("reused target {ts} angles {angles:?} ensemble {ensemble} half speed {half_speed}"),
                     n,
                     high_water(&ws),
                 );

@@ -157,15 +157,17 @@ pub fn ops(data: &[u8]) {
         official_length: b.u8() % 5 == 0,
         ensemble: false,
         hold_edges: false,
+        half_speed: false,
     };
     let src = b.vec(30 * ts);
     let tgt = b.vec(30 * tt);
     // Read after the sequences, so that the committed corpus decodes as before (the held
-    // edges from the same byte: no byte more is read).
+    // edges and the half-speed reading from the same byte: no byte more is read).
     let e = b.u8();
     let opts = Options {
         ensemble: e % 4 == 1,
         hold_edges: (e / 4) % 2 == 1,
+        half_speed: (e / 8) % 2 == 1,
         ..opts
     };
     let cb = m.code_channels(Part::Body);
