@@ -751,6 +751,117 @@ static void test_errors(void) {
   tm_model_free(m);
 }
 
+/* The header's general promises: a buffer a call writes may not overlap another of its
+ * buffers; finite inputs too large for float are TM_NON_FINITE, never infinities; a size
+ * query refuses what its run refuses; a task plan of another model (or edited) is refused;
+ * the size query of a static model checks the file as tm_model_new() does. */
+static void test_promises(void) {
+  tm_model *m = load("small_f32"), *off = load("official_f16"), *none = NULL;
+  tt_cases c;
+  size_t n, wsz, sz, len, i, code_len, frames;
+  float *src, *tgt, *buf, *out;
+  double start[2], ones[8];
+  tm_options opt;
+  tm_task_plan plan, edited;
+  unsigned char *bytes;
+  char path[640], msg[128];
+  tm_status s, s2;
+  void *ws;
+  open_cases(&c, "small_f32");
+  src = get(&c, "p_eq64_src", &n);
+  tgt = get(&c, "p_eq64_tgt", NULL);
+  buf = (float *)malloc(sizeof(float) * 2 * n);
+  out = (float *)malloc(sizeof(float) * n);
+  for (i = 0; i < 8; i++) ones[i] = 1.0;
+  memcpy(buf, src, sizeof(float) * n);
+  /* Overlaps: in place, partly, the output inside the workspace; adjacent is fine. */
+  tt_check(tm_smooth(buf, 2, 64, 2.0, buf, n) == TM_INVALID_ARGUMENT, "overlap: smooth in place refused");
+  tt_check(tm_smooth(buf, 2, 64, 2.0, buf + 30, n) == TM_INVALID_ARGUMENT, "overlap: partial overlap refused");
+  tt_check(tm_smooth(buf, 2, 64, 2.0, buf + n, n) == TM_OK, "overlap: adjacent buffers run");
+  tt_check(tm_scale_limbs(buf, 2, 64, 1.0, ones, buf, n) == TM_INVALID_ARGUMENT, "overlap: scale_limbs in place");
+  tt_check(memcmp(buf, src, sizeof(float) * n) == 0, "overlap: nothing written when refused");
+  tm_options_default(&opt);
+  tm_pipeline_workspace_size(m, 64, 64, &opt, &wsz);
+  ws = ws_alloc(wsz);
+  tt_check(tm_retarget_pixels(m, src, 64, tgt, 64, &opt, (float *)ws, n, ws, wsz, NULL) == TM_INVALID_ARGUMENT,
+           "overlap: output inside the workspace refused");
+  tt_check(tm_retarget_pixels(m, src, 64, src, 64, &opt, out, n, ws, wsz, NULL) == TM_OK,
+           "overlap: one buffer read twice runs");
+  /* Finite but too large for float at this scale. */
+  memcpy(buf, src, sizeof(float) * n);
+  buf[3] = 3e38f;
+  s = tm_preprocess(m, buf, 64, 1.0, out, n, start);
+  tt_check(s == TM_NON_FINITE, "too large: preprocess refused");
+  tt_check(tm_scale_limbs(src, 2, 64, 1e300, ones, out, n) == TM_NON_FINITE, "too large: scale_limbs refused");
+  for (i = 0; i < n; i++) buf[i] = 3e38f;
+  tm_encode_workspace_size(m, TM_PART_MOTION, 64, &sz);
+  tm_code_len(m, TM_PART_MOTION, 64, &code_len);
+  {
+    tm_model_info info;
+    float *codes;
+    void *ews = ws_alloc(sz);
+    tm_model_get_info(m, &info);
+    codes = (float *)malloc(sizeof(float) * info.motion_channels * code_len);
+    tt_check(tm_encode_motion(m, buf, 1, 64, codes, info.motion_channels * code_len, ews, sz) == TM_NON_FINITE,
+             "too large: encode_motion refused");
+    free(codes);
+    free(ews);
+  }
+  /* Size queries refuse what their runs refuse. */
+  opt.use_angles = 1;
+  tt_check(tm_joints3d_workspace_size(m, 64, 64, &opt, &sz) == TM_INVALID_ARGUMENT, "query: 3D with a view");
+  tm_options_default(&opt);
+  opt.official_length = 1;
+  tt_check(tm_source_workspace_size(m, 64, &opt, &sz) == TM_INVALID_ARGUMENT, "query: onto a target, cut");
+  tt_check(tm_source_joints3d_workspace_size(m, 64, &opt, &sz) == TM_INVALID_ARGUMENT, "query: 3D onto a target, cut");
+  tt_check(tm_limb_norm_robust_workspace_size(0, 64, &sz) == TM_SEQUENCE_TOO_SHORT, "query: robust, 0 frames");
+  /* Decoded lengths: 4 frames a code step for the small model, 8 for the official one. */
+  tt_check(tm_decoded_frames(m, code_len, &frames) == TM_OK && frames == 64, "decoded frames (small)");
+  tt_check(tm_decoded_frames(off, 8, &frames) == TM_OK && frames == 64, "decoded frames (official)");
+  tt_check(tm_decoded_frames(NULL, 8, &frames) == TM_NULL_PARAMETER, "decoded frames: null model");
+  /* Task plans: another model's, or edited. */
+  tt_check(tm_retarget_task_plan(off, 64, 40, 1, &plan) == TM_OK, "plan (official)");
+  {
+    size_t tws;
+    void *w;
+    tm_retarget_workspace_size(m, 64, 40, &tws);
+    if (plan.workspace_size > tws) tws = plan.workspace_size;
+    w = ws_alloc(tws);
+    tt_check(tm_retarget_task_run(m, &plan, 0, 0, src, tgt, out, n, w, tws) == TM_INVALID_ARGUMENT,
+             "plan of another model refused");
+    edited = plan;
+    edited.stages = 99;
+    tt_check(tm_retarget_task_run(off, &edited, 0, 0, src, tgt, out, n, w, tws) == TM_INVALID_ARGUMENT,
+             "edited plan refused");
+    edited = plan;
+    edited.workspace_size += 64;
+    tt_check(tm_retarget_task_run(off, &edited, 0, 0, src, tgt, out, n, w, tws) == TM_INVALID_ARGUMENT,
+             "plan with another workspace size refused");
+    free(w);
+  }
+  /* The loader's rules, the static size query's too: NULL bytes; a NaN weight. */
+  tt_check(tm_model_new(NULL, 0, NULL, 0, &none) == TM_NULL_PARAMETER && none == NULL, "null bytes, length 0");
+  tt_check(tm_model_storage_size(NULL, 0, &sz) == TM_NULL_PARAMETER, "storage size: null bytes");
+  snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  {
+    float nan = (float)NAN;
+    memcpy(bytes + len - 4, &nan, 4); /* the last value of the data: a weight */
+  }
+  s = tm_model_new(bytes, len, msg, sizeof msg, &none);
+  s2 = tm_model_storage_size(bytes, len, &sz);
+  tt_check(s == TM_BAD_TENSOR && s2 == s && none == NULL, "a NaN weight: refused by new and by the size query");
+  free(bytes);
+  free(ws);
+  free(buf);
+  free(out);
+  free(src);
+  free(tgt);
+  tt_cases_close(&c);
+  tm_model_free(off);
+  tm_model_free(m);
+}
+
 /* One target encoded once, many sources: the same numbers as the all-in-one call. */
 static void test_target_reuse(void) {
   tm_model *m = load("official_f16");
@@ -1627,6 +1738,7 @@ int main(int argc, char **argv) {
   test_input();
   test_tracks();
   test_errors();
+  test_promises();
   test_threads();
   test_stress();
   test_batch_threads();

@@ -5,7 +5,8 @@
  *   libtransmomo retargets 2D skeleton motion: given a source performer's joints and a
  *   target performer's joints it returns the source's motion on the target's body, in 2D
  *   or seen from any view (TransMoMo, CVPR 2020). Link libtransmomo.a (plus
- *   -lpthread -ldl -lm) or libtransmomo.so; nothing else is needed.
+ *   -lpthread -ldl -lm) or libtransmomo.so; nothing else is needed. The header is C99
+ *   (and C++11 or later); its comments are `//`.
  *
  * Tiers
  *   1. Pixels to pixels:  tm_model_new(), tm_pipeline_workspace_size(),
@@ -50,19 +51,30 @@
  *     outside the buffers given is touched.
  *   - Size first, then run: each run has an exact *_workspace_size() query. A run uses only
  *     the caller's workspace and output buffers: it never allocates. Workspaces must be
- *     4-byte aligned (any malloc'd or float-array buffer is); 64 is recommended.
+ *     4-byte aligned (any malloc'd or float-array buffer is); 64 is recommended. A size
+ *     depends on the lengths and on every option of the run (the view included): query it
+ *     with the run's own options. A size query refuses what its run would refuse of them.
+ *   - Output buffers are at least as long as the shapes imply (longer is accepted, the
+ *     rest untouched); other lengths given with a buffer must be exact.
+ *   - No buffer a call writes may overlap another buffer of the same call (the functions
+ *     that update a buffer in place say so): an overlap is TM_INVALID_ARGUMENT, found
+ *     before anything is read or written.
  *   - Only tm_model_new() and tm_target_new() allocate (twice each: the handle and its
  *     storage; a failure is TM_ALLOCATION_FAILED, never an abort); free with the matching
  *     _free() (NULL accepted). tm_model_init_static() allocates nothing.
  *   - NULL pointers, short buffers, misaligned pointers, bad lengths, NaN/Inf inputs and
  *     malformed weight files return a status; a Rust panic is caught at the boundary and
- *     returned as TM_PANIC. The library never aborts the host.
+ *     returned as TM_PANIC. The library never aborts the host. Finite inputs so large
+ *     that a result would leave float's range are TM_NON_FINITE too, never a result with
+ *     infinities. When several arguments are wrong, which of their statuses is returned
+ *     is not specified.
  *
  * Thread safety
  *   A tm_model and a tm_target are immutable after creation and may be shared by any
  *   number of threads. A workspace belongs to one running call at a time. There is no
- *   global mutable state: the library may be loaded, used and unloaded repeatedly (editor
- *   hot reload).
+ *   global mutable state (a call's record of its buffers, for the overlap check, lives on
+ *   its own thread for that call only, with nothing to destroy): the library may be
+ *   loaded, used and unloaded repeatedly (editor hot reload).
  *
  * Stability
  *   Status values and struct layouts are stable within an ABI version (TM_ABI_VERSION,
@@ -308,7 +320,12 @@ tm_status tm_options_default(struct tm_options *options);
 // (F16/BF16 weights stay 16-bit, exactly, and are widened in registers, except on CPUs
 // that widen them slowly, AMD's AVX-512, where they are widened once here: the same
 // values, so the same results; F64 becomes f32), so `bytes` may be freed as soon as this
-// returns.
+// returns. The file's rules: the safetensors layout exactly (no holes, overlaps or
+// trailing bytes: TM_INVALID_FILE); every weight and bias of the architecture its
+// metadata describes (TM_MISSING_TENSOR), of its shape and finite (TM_BAD_TENSOR);
+// `meanpose` and `stdpose` `(15, 3)`, or `(15, 2)` (columns x, y; x is repeated for the
+// depth), finite, every deviation positive (TM_BAD_TENSOR). Metadata keys it does not
+// know are ignored.
 // @param message     NULL, or a buffer of `message_len` bytes that receives a
 //                    NUL-terminated explanation on failure (names the tensor at fault).
 // @param model_out   receives the new model on success; untouched on failure.
@@ -327,8 +344,11 @@ tm_status tm_model_new(const uint8_t *bytes,
 
 // tm_model_storage_size() :
 // Bytes of caller memory tm_model_init_static() needs for this weight file on this CPU
-// (the handle and the weights, repacked as tm_model_new() says), aligned to TM_MODEL_ALIGN.
-// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
+// (the handle and the weights, repacked as tm_model_new() says). The memory must start at
+// a multiple of TM_MODEL_ALIGN; the size itself need not be one.
+// @return TM_OK, TM_NULL_PARAMETER, or the status tm_model_new() gives a file it refuses
+//         (its layout and its values are checked: finite weights and statistics, positive
+//         deviations).
 //
 // Pointers: `bytes` must point to `len` readable bytes; `size_out` writable.
 tm_status tm_model_storage_size(const uint8_t *bytes, size_t len, size_t *size_out);
@@ -395,6 +415,15 @@ tm_status tm_code_len(const struct tm_model *model, uint32_t part, size_t frames
 //
 // Pointers: `model` must be a live model; `frames_out` writable.
 tm_status tm_motion_frames(const struct tm_model *model, size_t frames, size_t *frames_out);
+
+// tm_decoded_frames() :
+// Frames tm_decode() writes for a motion code of `code_len` steps: `code_len` times the
+// decoder's upsampling (8 for the official model, 4 for the small test fixtures).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (a code too short for the
+//         decoder) or TM_INVALID_LENGTH.
+//
+// Pointers: `model` must be a live model; `frames_out` writable.
+tm_status tm_decoded_frames(const struct tm_model *model, size_t code_len, size_t *frames_out);
 
 // tm_encode_workspace_size() :
 // Bytes of workspace tm_encode_motion() / tm_encode_pooled() need for
@@ -602,8 +631,8 @@ tm_status tm_encode_pooled(const struct tm_model *model,
 
 // tm_decode() :
 // Decodes `motion` `(batch, Cm, code_len)`, `body` `(batch, Cb)` and `view` `(batch, Cv)`
-// into `(batch, 45, frames)` (frames = code_len * 8 for the official model); body and view
-// are repeated along time.
+// into `(batch, 45, frames)` (frames: tm_decoded_frames(), `code_len * 8` for the
+// official model); body and view are repeated along time.
 // @param workspace tm_decode_workspace_size(code_len) bytes.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 //         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
@@ -663,7 +692,9 @@ tm_status tm_reconstruct3d(const struct tm_model *model,
 // tm_retarget() :
 // The official retarget `cross2d(src, tgt, src)` in the learning space: motion and view
 // from `src` `(batch, 30, frames_src)`, body from `tgt` `(batch, 30, frames_tgt)`, depth
-// dropped: `(batch, 30, frames_src)`.
+// dropped: `(batch, 30, frames_src)`. `frames_src` must be a motion length
+// (tm_motion_frames()) the view encoder can read too (at least `view_min_frames`: 24 is
+// the official model's shortest), `frames_tgt` at least `body_min_frames`.
 // @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 //         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
@@ -860,7 +891,7 @@ tm_status tm_target_retarget_joints3d(const struct tm_model *model,
 // tm_joints3d_to_metres() :
 // Rescales 3D joints `(15, 3, frames)` (tm_retarget_joints3d()) to metres for a person
 // `stature_m` tall: the clip's mean length of the chain nose-neck-mid-hip-knee-ankle
-// becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
+// (the two legs' hip-knee-ankle lengths averaged) becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
 // the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
 // @param scale_out  NULL, or receives the factor applied (metres per input unit).
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,
@@ -1012,8 +1043,8 @@ tm_status tm_median_filter(const float *x,
 
 // tm_limb_norm_robust_workspace_size() :
 // Bytes of workspace tm_limb_norm_robust() needs.
-// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (0 frames, which the run refuses
+//         too) or TM_INVALID_ARGUMENT (a size that overflows).
 //
 // Pointers: `bytes_out` writable.
 tm_status tm_limb_norm_robust_workspace_size(size_t frames_src,
@@ -1093,8 +1124,8 @@ tm_status tm_smooth(const float *x,
 //    tm_fill_missing() fills missing joints (TM_FILL_LINEAR). Motion that keeps its
 //    direction over the window is its own median and passes.
 //
-// The person size is the 90th percentile over frames of the larger side of the input's
-// median pose's bounding box.
+// The person size is the 90th percentile over frames of the larger side of each frame's
+// bounding box in the running median (each joint's 9-frame median, as above).
 // @param mask_out receives `(15, frames)` confidences: 0 where an outlier was filled, 1
 //        elsewhere (also the function's scratch, so it is required).
 // @param filled_out NULL, or 15 counts: frames filled per joint.
@@ -1303,7 +1334,8 @@ tm_status tm_retarget_task_plan(const struct tm_model *model,
 // ignore them (they may be NULL there). Never allocates.
 // @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
-//         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
+//         that differs from the one tm_retarget_task_plan() makes for this model with its
+//         `frames_src`, `frames_tgt` and `parts`), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
 //         TM_MISALIGNED or TM_NON_FINITE.
 //
 // Pointers: `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for

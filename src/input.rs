@@ -213,8 +213,8 @@ pub struct DespikeReport {
 ///    missing joints. Motion that keeps its direction over the window is its own median,
 ///    so real fast limbs pass; a jump that goes and comes back within 4 frames does not.
 ///
-/// The person size is the 90th percentile over frames of the larger side of the input's
-/// median pose's bounding box. `mask` `(15, frames)` receives the confidences used for the
+/// The person size is the 90th percentile over frames of the larger side of each frame's
+/// bounding box in the running median (each joint's 9-frame median). `mask` `(15, frames)` receives the confidences used for the
 /// filling: 0 where an outlier was found, 1 elsewhere (it is the scratch of both steps).
 /// `x` must be finite (fill missing joints first). Nothing allocates.
 ///

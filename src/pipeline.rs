@@ -334,17 +334,22 @@ impl<S: AsRef<[f32]>> Model<S> {
         })
     }
 
-    /// Workspace of [`Model::retarget_pixels_with`] for a source of `ts` frames.
+    /// Workspace of [`Model::retarget_pixels_with`] for a source of `ts` frames (options
+    /// that run refuses are refused here too).
     pub fn source_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
+        check_onto_target(opts)?;
         self.source_len(ts, opts, Output::Pixels)
     }
 
-    /// Workspace of [`Model::retarget_joints3d_with`] for a source of `ts` frames.
+    /// Workspace of [`Model::retarget_joints3d_with`] for a source of `ts` frames (options
+    /// that run refuses are refused here too).
     pub fn source_joints3d_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
+        check_onto_target(opts)?;
         self.source_len(ts, opts, Output::Joints3d)
     }
 
     fn source_len(&self, ts: usize, opts: &Options, kind: Output) -> Result<usize> {
+        check_output(opts, kind)?;
         if ts == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
@@ -587,11 +592,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        if opts.official_length {
-            return Err(Error::InvalidArgument(
-                "official_length needs the target clip: use retarget_pixels",
-            ));
-        }
+        check_onto_target(opts)?;
         self.check_codes(body, view, target)?;
         self.retarget_prefix(source, ts, ts, body, view, target, opts, kind, out, ws)
     }
@@ -610,11 +611,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<usize> {
-        if kind == Output::Joints3d && opts.angles.is_some() {
-            return Err(Error::InvalidArgument(
-                "3D joints have no view: leave angles unset and turn the joints",
-            ));
-        }
+        check_output(opts, kind)?;
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
@@ -847,4 +844,24 @@ fn flips(opts: &Options, view_given: bool) -> &'static [(bool, bool)] {
         (true, false) => &[(false, false), (true, false), (false, true), (true, true)],
         (true, true) => &[(false, false), (false, true)],
     }
+}
+
+/// Options a run onto an encoded target refuses (the sizes refuse them too).
+fn check_onto_target(opts: &Options) -> Result<()> {
+    if opts.official_length {
+        return Err(Error::InvalidArgument(
+            "official_length needs the target clip: use retarget_pixels",
+        ));
+    }
+    Ok(())
+}
+
+/// Options an output refuses (the sizes refuse them too).
+fn check_output(opts: &Options, kind: Output) -> Result<()> {
+    if kind == Output::Joints3d && opts.angles.is_some() {
+        return Err(Error::InvalidArgument(
+            "3D joints have no view: leave angles unset and turn the joints",
+        ));
+    }
+    Ok(())
 }

@@ -85,7 +85,12 @@ fn f32_bytes(v: &[f32]) -> Vec<u8> {
 
 #[test]
 fn wrong_tensors_and_metadata_are_named_in_the_error() {
-    let err = |b: Vec<u8>| load(&b).unwrap_err();
+    // Every refusal of the loader is the size query's too (tm_model_storage_size).
+    let err = |b: Vec<u8>| {
+        let e = load(&b).unwrap_err();
+        assert_eq!(storage_len(&b).unwrap_err().to_string(), e.to_string());
+        e
+    };
     // Missing tensor.
     let e = err(rebuild("small_f32", |t, _| {
         t.retain(|x| x.0 != "decoder.model.7.bias")
@@ -164,6 +169,22 @@ fn wrong_tensors_and_metadata_are_named_in_the_error() {
         t.iter_mut().find(|x| x.0 == "stdpose").unwrap().3 = f32_bytes(&[0.0; 45]);
     }));
     assert!(matches!(e, Error::BadTensor { .. }), "{e}");
+    // A negative deviation, infinite statistics, a NaN bias, missing statistics.
+    for (name, v) in [
+        ("stdpose", -1.0),
+        ("meanpose", f32::INFINITY),
+        ("decoder.model.7.bias", f32::NAN),
+    ] {
+        let e = err(rebuild("small_f32", |t, _| {
+            t.iter_mut().find(|x| x.0 == name).unwrap().3[..4].copy_from_slice(&v.to_le_bytes());
+        }));
+        assert!(
+            matches!(&e, Error::BadTensor { name: n, .. } if n.as_str() == name),
+            "{e}"
+        );
+    }
+    let e = err(rebuild("small_f32", |t, _| t.retain(|x| x.0 != "meanpose")));
+    assert!(matches!(e, Error::MissingTensor(_)), "{e}");
     // (15, 2) statistics are expanded to x, x, y.
     let m = load(&rebuild("small_f32", |t, _| {
         let mp = t.iter_mut().find(|x| x.0 == "meanpose").unwrap();
@@ -807,4 +828,55 @@ fn safetensors_layout_holes_overlaps_duplicates_and_escapes_are_refused() {
     assert!(e(dup, 12).contains("twice"), "a duplicate name");
     let esc = r#"{"\u0061":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}}"#;
     assert!(e(esc, 8).contains("escaped"), "an escaped name");
+}
+
+/// Finite inputs whose results leave `f32` (a joint near `f32::MAX`, limb scales of 1e300)
+/// are refused, not returned as infinities: preprocess, the encoders, the learning-space
+/// retarget, limb scaling.
+#[test]
+fn finite_inputs_too_large_for_f32_are_refused() {
+    let m = model("small_f32");
+    let c = Cases::new("small_f32");
+    let src = c.get("p_eq64_src");
+    let mut huge = src.clone();
+    huge[3] = 3e38;
+    let mut out = vec![0f32; src.len()];
+    let unit = transmomo::skeleton::unit_for_height(1.0).unwrap();
+    let e = transmomo::skeleton::preprocess(&huge, 64, unit, m.stats(), &mut out).unwrap_err();
+    assert!(matches!(e, Error::NonFinite(_)), "{e}");
+    let e = transmomo::skeleton::scale_limbs(&src, 2, 64, 1e300, &[1.0; 8], &mut out).unwrap_err();
+    assert!(matches!(e, Error::NonFinite(_)), "{e}");
+    let all = vec![3e38f32; src.len()];
+    let len = m.code_len(Part::Motion, 64).unwrap();
+    let mut code = vec![0f32; m.code_channels(Part::Motion) * len];
+    let mut ws = vec![0f32; m.encode_workspace_len(Part::Motion, 64).unwrap()];
+    let e = m
+        .encode_motion(&all, 1, 64, &mut code, &mut ws)
+        .unwrap_err();
+    assert!(matches!(e, Error::NonFinite(_)), "{e}");
+    let mut ws = vec![0f32; m.retarget_workspace_len(64, 64).unwrap()];
+    let e = m
+        .retarget(&all, &all, 1, 64, 64, &mut out, &mut ws)
+        .unwrap_err();
+    assert!(matches!(e, Error::NonFinite(_)), "{e}");
+}
+
+/// A size query refuses the options its run refuses, so a caller learns it before sizing.
+#[test]
+fn size_queries_refuse_what_their_runs_refuse() {
+    let m = model("small_f32");
+    let view = Options {
+        angles: Some([0.1, 0.0, 0.2]),
+        ..Options::default()
+    };
+    assert!(m.joints3d_workspace_len(64, 64, &view).is_err());
+    assert!(m.source_joints3d_workspace_len(64, &view).is_err());
+    assert!(m.pipeline_workspace_len(64, 64, &view).is_ok());
+    let cut = Options {
+        official_length: true,
+        ..Options::default()
+    };
+    assert!(m.source_workspace_len(64, &cut).is_err());
+    assert!(m.source_joints3d_workspace_len(64, &cut).is_err());
+    assert!(m.pipeline_workspace_len(64, 64, &cut).is_ok());
 }

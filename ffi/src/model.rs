@@ -138,7 +138,12 @@ pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Di
 /// (F16/BF16 weights stay 16-bit, exactly, and are widened in registers, except on CPUs
 /// that widen them slowly, AMD's AVX-512, where they are widened once here: the same
 /// values, so the same results; F64 becomes f32), so `bytes` may be freed as soon as this
-/// returns.
+/// returns. The file's rules: the safetensors layout exactly (no holes, overlaps or
+/// trailing bytes: TM_INVALID_FILE); every weight and bias of the architecture its
+/// metadata describes (TM_MISSING_TENSOR), of its shape and finite (TM_BAD_TENSOR);
+/// `meanpose` and `stdpose` `(15, 3)`, or `(15, 2)` (columns x, y; x is repeated for the
+/// depth), finite, every deviation positive (TM_BAD_TENSOR). Metadata keys it does not
+/// know are ignored.
 /// @param message     NULL, or a buffer of `message_len` bytes that receives a
 ///                    NUL-terminated explanation on failure (names the tensor at fault).
 /// @param model_out   receives the new model on success; untouched on failure.
@@ -158,7 +163,8 @@ pub unsafe extern "C" fn tm_model_new(
     model_out: *mut *mut tm_model,
 ) -> tm_status {
     guard(|| {
-        if model_out.is_null() {
+        // NULL bytes are refused even with `len` 0 (no file is empty).
+        if model_out.is_null() || bytes.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
         // SAFETY: forwarded contract.
@@ -196,8 +202,11 @@ fn static_layout(data: &[u8]) -> Result<(usize, usize), tm_status> {
 
 /// tm_model_storage_size() :
 /// Bytes of caller memory tm_model_init_static() needs for this weight file on this CPU
-/// (the handle and the weights, repacked as tm_model_new() says), aligned to TM_MODEL_ALIGN.
-/// @return TM_OK, TM_NULL_PARAMETER or the status of a file tm_model_new() would refuse.
+/// (the handle and the weights, repacked as tm_model_new() says). The memory must start at
+/// a multiple of TM_MODEL_ALIGN; the size itself need not be one.
+/// @return TM_OK, TM_NULL_PARAMETER, or the status tm_model_new() gives a file it refuses
+///         (its layout and its values are checked: finite weights and statistics, positive
+///         deviations).
 ///
 /// Pointers: `bytes` must point to `len` readable bytes; `size_out` writable.
 #[no_mangle]
@@ -207,6 +216,9 @@ pub unsafe extern "C" fn tm_model_storage_size(
     size_out: *mut usize,
 ) -> tm_status {
     guard(|| {
+        if bytes.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
         // SAFETY: forwarded contract.
         let data = unsafe { slice(bytes, len) }?;
         let (_, total) = static_layout(data)?;
@@ -241,7 +253,7 @@ pub unsafe extern "C" fn tm_model_init_static(
     model_out: *mut *mut tm_model,
 ) -> tm_status {
     guard(|| {
-        if model_out.is_null() || memory.is_null() {
+        if model_out.is_null() || memory.is_null() || bytes.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
         if !(memory as usize).is_multiple_of(TM_MODEL_ALIGN.max(std::mem::align_of::<tm_model>())) {
@@ -261,6 +273,7 @@ pub unsafe extern "C" fn tm_model_init_static(
         if memory_size < total {
             return Err(tm_status::TM_BUFFER_TOO_SMALL);
         }
+        crate::boundary::claim(memory as usize, total, true)?;
         // SAFETY: `memory` holds `total` writable bytes (checked) that the caller lends for
         // the model's life; the weights start `head` bytes in, f32-aligned (`head` is a
         // multiple of 4 and `memory` is 16-aligned), and do not overlap the handle.
@@ -424,6 +437,22 @@ pub unsafe extern "C" fn tm_motion_frames(
     frames_out: *mut usize,
 ) -> tm_status {
     query(model, frames_out, |m| m.motion_frames_at_least(frames))
+}
+
+/// tm_decoded_frames() :
+/// Frames tm_decode() writes for a motion code of `code_len` steps: `code_len` times the
+/// decoder's upsampling (8 for the official model, 4 for the small test fixtures).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (a code too short for the
+///         decoder) or TM_INVALID_LENGTH.
+///
+/// Pointers: `model` must be a live model; `frames_out` writable.
+#[no_mangle]
+pub unsafe extern "C" fn tm_decoded_frames(
+    model: *const tm_model,
+    code_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    query(model, frames_out, |m| m.decoded_len(code_len))
 }
 
 /// tm_encode_workspace_size() :

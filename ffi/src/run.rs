@@ -128,8 +128,8 @@ pub unsafe extern "C" fn tm_encode_pooled(
 
 /// tm_decode() :
 /// Decodes `motion` `(batch, Cm, code_len)`, `body` `(batch, Cb)` and `view` `(batch, Cv)`
-/// into `(batch, 45, frames)` (frames = code_len * 8 for the official model); body and view
-/// are repeated along time.
+/// into `(batch, 45, frames)` (frames: tm_decoded_frames(), `code_len * 8` for the
+/// official model); body and view are repeated along time.
 /// @param workspace tm_decode_workspace_size(code_len) bytes.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 ///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
@@ -255,7 +255,9 @@ pub unsafe extern "C" fn tm_reconstruct3d(
 /// tm_retarget() :
 /// The official retarget `cross2d(src, tgt, src)` in the learning space: motion and view
 /// from `src` `(batch, 30, frames_src)`, body from `tgt` `(batch, 30, frames_tgt)`, depth
-/// dropped: `(batch, 30, frames_src)`.
+/// dropped: `(batch, 30, frames_src)`. `frames_src` must be a motion length
+/// (tm_motion_frames()) the view encoder can read too (at least `view_min_frames`: 24 is
+/// the official model's shortest), `frames_tgt` at least `body_min_frames`.
 /// @param workspace tm_retarget_workspace_size(frames_src, frames_tgt) bytes.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 ///         TM_WORKSPACE_TOO_SMALL, TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input),
@@ -731,7 +733,7 @@ pub unsafe extern "C" fn tm_target_retarget_joints3d(
 /// tm_joints3d_to_metres() :
 /// Rescales 3D joints `(15, 3, frames)` (tm_retarget_joints3d()) to metres for a person
 /// `stature_m` tall: the clip's mean length of the chain nose-neck-mid-hip-knee-ankle
-/// becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
+/// (the two legs' hip-knee-ankle lengths averaged) becomes 0.9 * stature_m. The origin moves to the first frame's mid-hip in x and z and to
 /// the lowest ankle of the clip in y (the floor). `out` may not alias `x`.
 /// @param scale_out  NULL, or receives the factor applied (metres per input unit).
 /// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_BUFFER_TOO_SMALL, TM_NON_FINITE,

@@ -270,8 +270,8 @@ pub unsafe extern "C" fn tm_median_filter(
 
 /// tm_limb_norm_robust_workspace_size() :
 /// Bytes of workspace tm_limb_norm_robust() needs.
-/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT (0 frames, which the run refuses
+///         too) or TM_INVALID_ARGUMENT (a size that overflows).
 ///
 /// Pointers: `bytes_out` writable.
 #[no_mangle]
@@ -281,6 +281,9 @@ pub unsafe extern "C" fn tm_limb_norm_robust_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     guard(|| {
+        if frames_src == 0 || frames_tgt == 0 {
+            return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
+        }
         let n = count(&[30, frames_src.max(frames_tgt), 4])?;
         // SAFETY: forwarded contract.
         unsafe { put(bytes_out, n) }
@@ -443,8 +446,8 @@ pub unsafe extern "C" fn tm_smooth(
 ///    tm_fill_missing() fills missing joints (TM_FILL_LINEAR). Motion that keeps its
 ///    direction over the window is its own median and passes.
 ///
-/// The person size is the 90th percentile over frames of the larger side of the input's
-/// median pose's bounding box.
+/// The person size is the 90th percentile over frames of the larger side of each frame's
+/// bounding box in the running median (each joint's 9-frame median, as above).
 /// @param mask_out receives `(15, frames)` confidences: 0 where an outlier was filled, 1
 ///        elsewhere (also the function's scratch, so it is required).
 /// @param filled_out NULL, or 15 counts: frames filled per joint.

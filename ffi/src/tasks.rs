@@ -14,7 +14,7 @@ pub const TM_MAX_STAGES: usize = 16;
 /// on any threads, sharing one workspace (they touch disjoint parts of it). The result is
 /// bit-identical to tm_retarget() with batch 1.
 #[repr(C)]
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct tm_task_plan {
     /// Number of stages.
     pub stages: usize,
@@ -79,7 +79,8 @@ pub unsafe extern "C" fn tm_retarget_task_plan(
 /// ignore them (they may be NULL there). Never allocates.
 /// @param workspace `plan->workspace_size` bytes, 4-byte aligned, shared by all tasks.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_ARGUMENT (no such stage or task, or a plan
-///         that does not match its model), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
+///         that differs from the one tm_retarget_task_plan() makes for this model with its
+///         `frames_src`, `frames_tgt` and `parts`), TM_WORKSPACE_TOO_SMALL, TM_BUFFER_TOO_SMALL,
 ///         TM_MISALIGNED or TM_NON_FINITE.
 ///
 /// Pointers: `model` live; `plan` from tm_retarget_task_plan() for this model; the buffers valid for
@@ -103,8 +104,12 @@ pub unsafe extern "C" fn tm_retarget_task_run(
         // SAFETY: forwarded contracts.
         let m = &unsafe { handle(model) }?.inner;
         let c = unsafe { handle(plan) }?;
-        // Recompute the plan: never trust offsets from caller memory.
+        // Recompute the plan: never trust offsets from caller memory. A plan this model
+        // would not have made (another model's, or edited) is refused.
         let p = m.task_plan(c.frames_src, c.frames_tgt, c.parts)?;
+        if to_c(&p) != *c {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
         if workspace_size < p.workspace_len * 4 {
             return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
         }

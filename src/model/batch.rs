@@ -79,7 +79,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_ws(ws, p.workspace_len())?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
         self.run_learning(&p, src, tgt, frames_tgt, out, ws);
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 
     /// Runs a checked learning-space retarget of `out.len() / (30 · frames)` items on plan
@@ -179,7 +179,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         {
             self.run_chunks(&p, s, t, o, ws, threads);
         }
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 
     /// Workspace of [`Model::retarget_batch_threads`]: one grouped workspace per thread.
@@ -242,6 +242,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         super::workers::share(items, workers, |w, ((s, t), o)| {
             self.run_learning(p, s, t, frames_tgt, o, w)
         });
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 }

@@ -42,15 +42,69 @@ pub struct Model<S> {
 
 /// `f32`s of model storage that [`Model::load`] needs for this weight file on this CPU
 /// (16-bit weights are kept or widened as [`Isa::keeps_16bit_weights`] says for
-/// [`Isa::best`]).
+/// [`Isa::best`]). A file [`Model::load`] would refuse is refused here, with the same
+/// error: its layout and its values (finite weights, finite statistics, positive
+/// deviations) are checked.
 pub fn storage_len(bytes: &[u8]) -> Result<usize> {
     layout_len(bytes, Isa::best().keeps_16bit_weights())
 }
 
 /// [`storage_len`] for a chosen weight layout (`keep16`: see [`Arch::from_file`]).
 fn layout_len(bytes: &[u8], keep16: bool) -> Result<usize> {
-    Ok(Arch::from_file(&SafeTensors::parse(bytes)?, keep16)?.storage_len)
+    let st = SafeTensors::parse(bytes)?;
+    let arch = Arch::from_file(&st, keep16)?;
+    check_values(&st, &arch)?;
+    Ok(arch.storage_len)
 }
+
+/// The value rules of a weight file: every weight and bias finite, `meanpose` and `stdpose`
+/// `(15, 3)` or `(15, 2)`, finite, and every deviation positive.
+fn check_values(st: &SafeTensors<'_>, arch: &Arch) -> Result<()> {
+    let finite = |t: &crate::loader::safetensors::TensorView<'_>| {
+        (0..t.numel()).all(|i| t.get_f32(i).is_some_and(f32::is_finite))
+    };
+    for (part, net) in [
+        (Part::Motion, &arch.motion),
+        (Part::Body, &arch.body),
+        (Part::View, &arch.view),
+        (Part::Decoder, &arch.decoder),
+    ] {
+        for i in 0..net.layers().len() {
+            let idx = arch::conv_index(part, i, net.pool.is_some(), net.layers().len());
+            let mut buf = [0u8; 64];
+            for suffix in ["weight", "bias"] {
+                let name = arch::tensor_name(&mut buf, part, idx, suffix);
+                if !finite(&st.require(name)?) {
+                    return Err(Error::BadTensor {
+                        name: Name::new(name),
+                        reason: "contains NaN or infinity",
+                    });
+                }
+            }
+        }
+    }
+    for name in ["meanpose", "stdpose"] {
+        let t = arch::float_tensor(st.require(name)?, name)?;
+        let bad = |reason| Error::BadTensor {
+            name: Name::new(name),
+            reason,
+        };
+        if !matches!(*t.shape(), [JOINTS, 3] | [JOINTS, 2]) {
+            return Err(bad("must be (15, 3) or (15, 2)"));
+        }
+        if !finite(&t) {
+            return Err(bad("contains NaN or infinity"));
+        }
+        if name == "stdpose" && (0..t.numel()).any(|i| t.get_f32(i).is_some_and(|v| v <= 0.0)) {
+            return Err(bad("contains a deviation that is not positive"));
+        }
+    }
+    Ok(())
+}
+
+/// What a non-finite output of finite inputs is called: values beyond `f32` on the way
+/// (joints or learning-space values far outside any real range), refused, not returned.
+pub(crate) const OVERFLOW: &str = "output (inputs too large for f32)";
 
 /// Longest sequence any operation takes (2^24 frames, 77 hours at 60 fps): keeps every
 /// size computation far from overflow, even for hostile arguments.
@@ -113,6 +167,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     {
         let st = SafeTensors::parse(bytes)?;
         let arch = Arch::from_file(&st, keep16)?;
+        check_values(&st, &arch)?;
         let store = storage.as_mut();
         if store.len() < arch.storage_len {
             return Err(Error::BufferTooSmall {
@@ -133,15 +188,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                     [("weight", l.w, l.cout * l.cin * l.k), ("bias", l.b, l.cout)]
                 {
                     let name = arch::tensor_name(&mut buf, part, idx, suffix);
-                    let t = st.require(name)?;
-                    let dst = &mut store[off..off + n];
-                    t.read_f32(dst)?;
-                    if dst.iter().any(|v| !v.is_finite()) {
-                        return Err(Error::BadTensor {
-                            name: Name::new(name),
-                            reason: "contains NaN or infinity",
-                        });
-                    }
+                    st.require(name)?.read_f32(&mut store[off..off + n])?;
                 }
                 if let Some((taps, moff)) = l.up {
                     let width = 2 * taps.width();
@@ -185,10 +232,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         for (name, off) in [("meanpose", arch.mean), ("stdpose", arch.std)] {
             let t = arch::float_tensor(st.require(name)?, name)?;
-            let bad = |reason| Error::BadTensor {
-                name: Name::new(name),
-                reason,
-            };
             let dst = &mut store[off..off + 3 * JOINTS];
             match *t.shape() {
                 [JOINTS, 3] => t.read_f32(dst)?,
@@ -202,13 +245,12 @@ impl<S: AsRef<[f32]>> Model<S> {
                         dst[3 * r + 2] = two[2 * r + 1];
                     }
                 }
-                _ => return Err(bad("must be (15, 3) or (15, 2)")),
-            }
-            if dst.iter().any(|v| !v.is_finite()) {
-                return Err(bad("contains NaN or infinity"));
-            }
-            if name == "stdpose" && dst.contains(&0.0) {
-                return Err(bad("contains a zero deviation"));
+                _ => {
+                    return Err(Error::BadTensor {
+                        name: Name::new(name),
+                        reason: "must be (15, 3) or (15, 2)",
+                    })
+                }
             }
         }
         let mut m = Model {
@@ -357,7 +399,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         {
             self.run_net(net, xb, frames, ob, ws);
         }
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 
     /// Motion codes `(B, Cm, code_len)` of `x` `(B, 30, frames)`.
@@ -405,7 +447,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         for (sb, cb) in seq.chunks_exact(c * len).zip(code.chunks_exact_mut(c)) {
             global_pool(sb, c, len, kind, cb);
         }
-        Ok(())
+        check_finite(code, OVERFLOW)
     }
 
     /// Body codes: see [`Model::encode_pooled`].
@@ -523,7 +565,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 ws,
             );
         }
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 
     /// Checks that `frames` suits the motion encoder and decoder (output as long as input).
@@ -624,7 +666,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             self.run_plan(&p, inputs[0], inputs[1], inputs[2], 1, &mut r);
             o.copy_from_slice(&r.dec[..n3]);
         }
-        Ok(())
+        check_finite(out, OVERFLOW)
     }
 
     /// `cross3d(x, x, x)`: the network's 3D reading of its own input, `(B, 45, frames)`.

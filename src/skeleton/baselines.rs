@@ -156,5 +156,5 @@ pub fn global_norm(
             }
         }
     }
-    Ok(())
+    check_finite(out, "output (inputs too large for f32)")
 }

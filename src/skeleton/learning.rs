@@ -116,6 +116,11 @@ pub fn preprocess_prefix(
             }
         }
     }
+    // Finite pixels at a finite scale can still leave f32 (a joint near f32::MAX).
+    check_finite(
+        out,
+        "learning-space output (inputs too large for f32 at this scale)",
+    )?;
     Ok([hip(0, 0), hip(1, 0)])
 }
 
@@ -172,7 +177,7 @@ pub fn postprocess(
             }
         }
     }
-    Ok(())
+    check_finite(out, "joint output (inputs too large for f32)")
 }
 
 /// Learning-space rows of a left/right pair of joints (shoulders to wrists, hips to ankles).

@@ -37,7 +37,8 @@ pub fn scale_limbs(
             }
         }
     }
-    Ok(())
+    // Finite scales can still carry a joint beyond f32.
+    check_finite(out, "output (scales too large for f32)")
 }
 
 /// The 8 limb lengths of a 2D sequence as the official `get_limb_lengths` takes them: each
