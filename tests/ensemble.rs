@@ -114,13 +114,7 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     // With a given view code: time reversal only (a mirror would contradict the view).
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
     let view = vec![0.5f32; m.code_channels(Part::View)];
-    let codes = |s: &[f32], o: &Options| {
-        let mut ws = vec![0f32; m.source_workspace_len(ts, o).unwrap()];
-        let mut out = vec![0f32; 30 * ts];
-        m.retarget_pixels_codes(s, ts, &body, &view, &info, o, &mut out, &mut ws)
-            .unwrap();
-        out
-    };
+    let codes = |s: &[f32], o: &Options| common::run_codes(&m, s, ts, (&body, &view, &info), o);
     got = codes(&src, &ens);
     // The source-side query is exact (the run itself checks it, with the view encoded): one
     // float less is refused.
@@ -146,52 +140,55 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     compare(&got, &members, ts, "retarget_pixels_codes");
 }
 
+/// The ensemble, and the half-speed reading with it, on every output: a novel view, 3D
+/// joints whose x and −y are the 2D result's, as for one run; a stream refuses each.
 #[test]
-fn the_ensemble_runs_on_every_output_and_a_stream_refuses_it() {
+fn the_ensemble_and_half_speed_run_on_every_output_and_a_stream_refuses_them() {
     let m = demo();
     let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-    let o = Options {
-        source_height: 720.0,
-        target_height: 1080.0,
-        units: Units::Target,
-        angles: Some([0.2, 0.0, 1.0]),
-        ensemble: true,
-        ..Options::default()
-    };
-    let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &o).unwrap()];
-    let mut out = vec![0f32; 30 * ts];
-    m.retarget_pixels(&src, ts, &tgt, tt, &o, &mut out, &mut ws)
-        .unwrap();
-    assert!(out.iter().all(|v| v.is_finite()));
-    let o3 = Options { angles: None, ..o };
-    let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o3).unwrap()];
-    let mut out3 = vec![0f32; 45 * ts];
-    m.retarget_joints3d(&src, ts, &tgt, tt, &o3, &mut out3, &mut ws)
-        .unwrap();
-    // The 3D joints' x and −y are the 2D ensemble's joints, as for one run.
-    let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &o3).unwrap()];
-    let mut out2 = vec![0f32; 30 * ts];
-    m.retarget_pixels(&src, ts, &tgt, tt, &o3, &mut out2, &mut ws)
-        .unwrap();
-    for j in 0..15 {
-        for t in 0..ts {
-            assert!((out3[(j * 3) * ts + t] - out2[(j * 2) * ts + t]).abs() < 1e-3);
-            assert!((out3[(j * 3 + 1) * ts + t] + out2[(j * 2 + 1) * ts + t]).abs() < 1e-3);
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
+    for (half_speed, refused) in [(false, "ensemble"), (true, "half_speed")] {
+        let o = Options {
+            source_height: 720.0,
+            target_height: 1080.0,
+            units: Units::Target,
+            ensemble: true,
+            hold_edges: half_speed,
+            half_speed,
+            ..Options::default()
+        };
+        let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
+        let mut out3 = vec![0f32; 45 * ts];
+        m.retarget_joints3d(&src, ts, &tgt, tt, &o, &mut out3, &mut ws)
+            .unwrap();
+        let out2 = common::run_pixels(&m, &src, ts, &tgt, &o);
+        for j in 0..15 {
+            for t in 0..ts {
+                assert!((out3[(j * 3) * ts + t] - out2[(j * 2) * ts + t]).abs() < 1e-3);
+                assert!((out3[(j * 3 + 1) * ts + t] + out2[(j * 2 + 1) * ts + t]).abs() < 1e-3);
+            }
         }
+        let ov = Options {
+            angles: Some([0.2, 0.0, 1.0]),
+            ..o
+        };
+        let outv = common::run_pixels(&m, &src, ts, &tgt, &ov);
+        assert!(outv.iter().all(|v| v.is_finite()));
+        assert!(outv.iter().zip(&out2).any(|(a, b)| (a - b).abs() > 1.0));
+        let view = vec![0f32; m.code_channels(Part::View)];
+        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let only = Options {
+            ensemble: !half_speed,
+            half_speed,
+            ..Options::default()
+        };
+        let err = m
+            .stream(&body, &view, &info, &only, &mut state)
+            .err()
+            .unwrap();
+        assert!(err.to_string().contains(refused), "{err}");
     }
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let view = vec![0f32; m.code_channels(Part::View)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m
-        .encode_target(&tgt, tt, 1080.0, &mut body, &mut tws)
-        .unwrap();
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
-    let err = m
-        .stream(&body, &view, &info, &o3, &mut state)
-        .err()
-        .unwrap();
-    assert!(err.to_string().contains("ensemble"), "{err}");
 }
 
 /// `(15, 2, n)` → the same motion at half speed, `(15, 2, 2n − 1)`: a midpoint between each
@@ -274,13 +271,8 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
     // With a given view code: as given and reversed, each at both speeds.
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
     let view = vec![0.5f32; m.code_channels(Part::View)];
-    let codes = |s: &[f32], n: usize, o: &Options| {
-        let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];
-        let mut out = vec![0f32; 30 * n];
-        m.retarget_pixels_codes(s, n, &body, &view, &info, o, &mut out, &mut ws)
-            .unwrap();
-        out
-    };
+    let codes =
+        |s: &[f32], n: usize, o: &Options| common::run_codes(&m, s, n, (&body, &view, &info), o);
     let single = common::example_options();
     let half = Options {
         ensemble: true,
@@ -296,52 +288,4 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
         members.push(flip(&every_other(&slow, ts), ts, 0.0, false, re));
     }
     compare(&got, &members, ts, "retarget_pixels_codes, half speed");
-}
-
-#[test]
-fn half_speed_runs_on_every_output_and_a_stream_refuses_it() {
-    let m = demo();
-    let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
-    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-    let o = Options {
-        source_height: 720.0,
-        target_height: 1080.0,
-        units: Units::Target,
-        ensemble: true,
-        hold_edges: true,
-        half_speed: true,
-        ..Options::default()
-    };
-    // The 3D joints' x and −y are the 2D result's joints, as for one run.
-    let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
-    let mut out3 = vec![0f32; 45 * ts];
-    m.retarget_joints3d(&src, ts, &tgt, tt, &o, &mut out3, &mut ws)
-        .unwrap();
-    let out2 = common::run_pixels(&m, &src, ts, &tgt, &o);
-    for j in 0..15 {
-        for t in 0..ts {
-            assert!((out3[(j * 3) * ts + t] - out2[(j * 2) * ts + t]).abs() < 1e-3);
-            assert!((out3[(j * 3 + 1) * ts + t] + out2[(j * 2 + 1) * ts + t]).abs() < 1e-3);
-        }
-    }
-    // A novel view runs too, and differs from the plain view.
-    let ov = Options {
-        angles: Some([0.2, 0.0, 1.0]),
-        ..o
-    };
-    let outv = common::run_pixels(&m, &src, ts, &tgt, &ov);
-    assert!(outv.iter().all(|v| v.is_finite()));
-    assert!(outv.iter().zip(&out2).any(|(a, b)| (a - b).abs() > 1.0));
-    let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    let view = vec![0f32; m.code_channels(Part::View)];
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
-    let only = Options {
-        half_speed: true,
-        ..Options::default()
-    };
-    let err = m
-        .stream(&body, &view, &info, &only, &mut state)
-        .err()
-        .unwrap();
-    assert!(err.to_string().contains("half_speed"), "{err}");
 }

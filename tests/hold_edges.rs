@@ -180,13 +180,8 @@ fn held_edges_onto_given_codes_have_exact_workspaces_and_streams_refuse_them() {
     };
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
     let view = vec![0.5f32; m.code_channels(Part::View)];
-    let codes = |s: &[f32], n: usize, o: &Options| {
-        let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];
-        let mut out = vec![0f32; 30 * n];
-        m.retarget_pixels_codes(s, n, &body, &view, &info, o, &mut out, &mut ws)
-            .unwrap();
-        out
-    };
+    let codes =
+        |s: &[f32], n: usize, o: &Options| common::run_codes(&m, s, n, (&body, &view, &info), o);
     let want = cropped(&codes(&held(&src, 30, ts), ts + 2 * HOLD, &base), 30, ts);
     compare(
         &codes(&src, ts, &hold),

@@ -236,18 +236,26 @@ pub(crate) fn flip(
     });
 }
 
+/// The 30 channels of 2D learning rows `(30, frames)` beside those of `dst` `(30, len)`.
+fn rows_2d<'a>(
+    src: &'a [f32],
+    frames: usize,
+    dst: &'a mut [f32],
+    len: usize,
+) -> impl Iterator<Item = (usize, (&'a [f32], &'a mut [f32]))> {
+    src.chunks_exact(frames)
+        .zip(dst.chunks_exact_mut(len))
+        .enumerate()
+        .take(2 * JOINTS)
+}
+
 /// Normalised 2D learning rows `(30, frames)` → the same motion at half speed, `(30, 2·frames
 /// − 1)` in `dst`: a frame halfway between each pair, as the pixels' linear interpolation
 /// gives (joints about the hip averaged, each step of the hip split into two halves).
 pub(crate) fn slow_down(src: &[f32], frames: usize, stats: Stats<'_>, dst: &mut [f32]) {
     let len = 2 * frames - 1;
     let vel = JOINTS - 1;
-    for (ch, (s, d)) in src
-        .chunks_exact(frames)
-        .zip(dst.chunks_exact_mut(len))
-        .enumerate()
-        .take(2 * JOINTS)
-    {
+    for (ch, (s, d)) in rows_2d(src, frames, dst, len) {
         let r = ch / 2;
         d[0] = s[0];
         if r == vel {
@@ -310,12 +318,7 @@ pub(crate) fn hold_edges(
 ) {
     let len = frames + 2 * hold;
     let vel = JOINTS - 1;
-    for (ch, (s, d)) in src
-        .chunks_exact(frames)
-        .zip(dst.chunks_exact_mut(len))
-        .enumerate()
-        .take(2 * JOINTS)
-    {
+    for (ch, (s, d)) in rows_2d(src, frames, dst, len) {
         let (r, c) = (ch / 2, ch % 2);
         let (first, last) = if r == vel {
             let (m, sd) = stats.get(r, stat_col(2, c));

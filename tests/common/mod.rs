@@ -60,6 +60,22 @@ pub fn example_options() -> Options {
     }
 }
 
+/// `retarget_pixels_codes` of `src` (`n` frames) onto an encoded target with a given view
+/// code, in an exactly sized workspace.
+pub fn run_codes(
+    m: &Model<Vec<f32>>,
+    src: &[f32],
+    n: usize,
+    (body, view, info): (&[f32], &[f32], &TargetInfo),
+    o: &Options,
+) -> Vec<f32> {
+    let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];
+    let mut out = vec![0f32; 30 * n];
+    m.retarget_pixels_codes(src, n, body, view, info, o, &mut out, &mut ws)
+        .unwrap();
+    out
+}
+
 /// `retarget_pixels` of `src` (`n` frames) onto `tgt`, in an exactly sized workspace.
 pub fn run_pixels(
     m: &Model<Vec<f32>>,
