@@ -274,7 +274,10 @@ fn joints3d_match_pytorch_for_every_length_and_unit() {
                 ..Default::default()
             };
             let src = c.get("p_eq64_src");
-            let mut ws = vec![0.0; m.joints3d_workspace_len(64, 64, &opts).unwrap()];
+            // Refused by the size query and by the run (in a workspace sized without them).
+            assert!(m.joints3d_workspace_len(64, 64, &opts).is_err());
+            let plain = transmomo::pipeline::Options::default();
+            let mut ws = vec![0.0; m.joints3d_workspace_len(64, 64, &plain).unwrap()];
             let r =
                 m.retarget_joints3d(&src, 64, &src, 64, &opts, &mut vec![0.0; 45 * 64], &mut ws);
             assert!(r.is_err(), "angles with 3D joints are refused");
