@@ -92,9 +92,13 @@ if [ -x /usr/bin/rustc ] && [ -d /usr/lib/rustlib/aarch64-unknown-linux-gnu ] &&
     arm=(--release --target aarch64-unknown-linux-gnu --target-dir target/aarch64)
     start=$(date +%s)
     # The CLI tests spawn the tool through qemu (TRANSMOMO_TEST_RUNNER: no binfmt_misc here).
+    # The eval table's test is left to the native run: under qemu it took 33 minutes once
+    # the CLI's default read each clip eight times (its arithmetic is the same on every
+    # ISA; the NEON kernels' numbers are checked here by reference, stream and the other
+    # CLI tests against PyTorch).
     TRANSMOMO_REQUIRE_ISA=neon TRANSMOMO_TEST_RUNNER=qemu-aarch64 /usr/bin/cargo test "${arm[@]}" --lib \
       --test reference --test robustness --test stream --test input --test properties --test cli \
-      --test learning_space --test fuzz_corpus --bins
+      --test learning_space --test fuzz_corpus --bins -- --skip eval_scores_the_model_and_the_baselines
     /usr/bin/cargo build "${arm[@]}" --no-default-features
     echo "aarch64 tests under qemu took $(( $(date +%s) - start )) s"
   )
