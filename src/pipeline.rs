@@ -19,8 +19,8 @@ use crate::geometry::rotate_and_project;
 use crate::model::plan::{Code, Input, Regions, RetargetPlan};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
-    add_reading, flip, hold_edges, postprocess, preprocess_prefix, slow_down, unit_for_height, HIP,
-    JOINTS, LEARN_2D, LEARN_3D,
+    add_reading, choice_scratch_len, choose_speeds, flip, hold_edges, postprocess, preprocess_prefix,
+    slow_down, unit_for_height, ADAPTIVE_SPEEDS, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
 
 /// Units of the retargeted output.
@@ -71,6 +71,15 @@ pub struct Options {
     /// on fast motion (README) for 3x the frames through the network; off by default, as
     /// the official numbers are one run's. Not for streams.
     pub half_speed: bool,
+    /// Read the source at full, half and a third of its speed, and frame by frame average
+    /// the first one, two or three of those readings: as many as reconstruct the source
+    /// best around that frame (each reading decoded once more with the source's own body
+    /// code, compared with the source lightly smoothed over the 33 frames about it, the
+    /// choice blended over 9). Fast motion gets the slowed readings, slow motion the plain
+    /// one, with no ground truth. Supersedes `half_speed`. It cuts the bundled model's
+    /// errors further (README) for about 4x `half_speed`'s work; off by default, as the
+    /// official numbers are one run's. Not for streams.
+    pub adaptive_speed: bool,
 }
 
 impl Default for Options {
@@ -84,6 +93,7 @@ impl Default for Options {
             ensemble: false,
             hold_edges: false,
             half_speed: false,
+            adaptive_speed: false,
         }
     }
 }
@@ -198,7 +208,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         })
     }
 
-    /// The network's reading of an `n`-frame source at speed `1 / slow` (`slow` 1 or 2):
+    /// The network's reading of an `n`-frame source at speed `1 / slow` (`slow` 1 to 3):
     /// its frames, the held edges around them, and the lengths the network runs on.
     fn reading(&self, n: usize, slow: usize, opts: &Options, view_given: bool) -> Result<Reading> {
         let len = n
@@ -229,7 +239,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         })
     }
 
-    /// The longest of the readings `opts` asks for (the half-speed one, if any).
+    /// The longest of the readings `opts` asks for (the slowest).
     fn longest_reading(&self, n: usize, opts: &Options, view_given: bool) -> Result<Reading> {
         let slow = *speeds(opts).last().unwrap_or(&1);
         self.reading(n, slow, opts, view_given)
@@ -249,10 +259,15 @@ impl<S: AsRef<[f32]>> Model<S> {
         for &slow in speeds(opts) {
             net = net.max(self.reading(n, slow, opts, view_given)?.net.workspace_len());
         }
+        let k = chosen(opts);
+        if k > 0 {
+            // The source's own body code is encoded in the network's region first.
+            net = net.max(self.target_workspace_len(n)?);
+        }
         let members = flips(opts, view_given).len() * speeds(opts).len();
         Ok(LEARN_2D * (big.tm + big.tv)
             + Self::post_len(n, opts, kind)
-            + Self::ensemble_len(n, big.run, members)
+            + self.ensemble_len(n, big.run, members, k)
             + net)
     }
 
@@ -358,13 +373,21 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// The scratch of several readings (`members`): the preprocessed source and one
-    /// reading's output at the longest reading's `run` frames, and their sum at `n`.
-    fn ensemble_len(n: usize, run: usize, members: usize) -> usize {
-        if members > 1 {
-            (LEARN_2D + LEARN_3D) * run + LEARN_3D * n
-        } else {
-            0
+    /// reading's output at the longest reading's `run` frames, and their sum at `n` (one sum
+    /// per speed when `k` speeds are chosen among, with the sums of the source's
+    /// reconstructions, its body code, its rows and the choice's scratch).
+    fn ensemble_len(&self, n: usize, run: usize, members: usize, k: usize) -> usize {
+        if members == 1 {
+            return 0;
         }
+        let mut len = (LEARN_2D + LEARN_3D) * run + LEARN_3D * n * k.max(1);
+        if k > 0 {
+            len += LEARN_3D * n * k
+                + self.code_channels(Part::Body)
+                + LEARN_2D * n
+                + choice_scratch_len(n, k);
+        }
+        len
     }
 
     /// Postprocessing scratch: the novel view's 3D learning rows and world joints, or the
@@ -621,9 +644,10 @@ impl<S: AsRef<[f32]>> Model<S> {
         let big = self.longest_reading(n, opts, view_given)?;
         let (flips, speeds) = (flips(opts, view_given), speeds(opts));
         let members = flips.len() * speeds.len();
+        let k = chosen(opts);
         let (post, ens) = (
             Self::post_len(n, opts, kind),
-            Self::ensemble_len(n, big.run, members),
+            self.ensemble_len(n, big.run, members, k),
         );
         check_ws(ws, self.source_ws_len(n, opts, kind, view_given)?)?;
         check_len(
@@ -665,10 +689,10 @@ impl<S: AsRef<[f32]>> Model<S> {
             let start = preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
             match (rd.slow, rd.h) {
                 (1, h) => hold_edges(plain, n, h, stats, dst),
-                (_, 0) => slow_down(plain, n, stats, dst),
+                (_, 0) => slow_down(plain, n, rd.slow, stats, dst),
                 (_, h) => {
                     let slowed = &mut s2[..LEARN_2D * rd.len];
-                    slow_down(plain, n, stats, slowed);
+                    slow_down(plain, n, rd.slow, stats, slowed);
                     hold_edges(slowed, rd.len, h, stats, dst);
                 }
             }
@@ -694,14 +718,32 @@ impl<S: AsRef<[f32]>> Model<S> {
             // flips the output back and adds it, at full speed, to the sum; their mean (in
             // normalised space, which is affine per channel: the mean of the joints)
             // replaces the single run's output.
+            // Under `adaptive_speed` each speed has its own sum, and each member is decoded
+            // a second time with the source's own body code into the sums of `recon`.
+            let one_n = LEARN_3D * n;
             let (base, rest) = ens_ws.split_at_mut(LEARN_2D * big.run);
-            let (one, sum) = rest.split_at_mut(LEARN_3D * big.run);
+            let (one, rest) = rest.split_at_mut(LEARN_3D * big.run);
+            let (sum, rest) = rest.split_at_mut(one_n * k.max(1));
+            let (recon, rest) = rest.split_at_mut(one_n * k);
+            let (own, rest) = rest.split_at_mut(if k > 0 {
+                self.code_channels(Part::Body)
+            } else {
+                0
+            });
+            let (plain, choice) = rest.split_at_mut(LEARN_2D * n * k.min(1));
+            if k > 0 {
+                let h = opts.source_height;
+                self.encode_target_prefix(source, raw_frames, n, h, own, net_ws)?;
+                preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
+            }
             sum.fill(0.0);
+            recon.fill(0.0);
             let mut start = [0.0; 2];
-            for &slow in speeds {
+            for (i, &slow) in speeds.iter().enumerate() {
                 let rd = self.reading(n, slow, opts, view_given)?;
                 let base = &mut base[..LEARN_2D * rd.run];
                 let one = &mut one[..LEARN_3D * rd.run];
+                let at = if k > 0 { i * one_n } else { 0 };
                 start = prep(&rd, base, src_v, src_m)?;
                 for &(mirror, reverse) in flips {
                     let mut r = rd.net.split(net_ws);
@@ -710,14 +752,29 @@ impl<S: AsRef<[f32]>> Model<S> {
                     flip(src, 2, rd.run, stats, mirror, reverse);
                     extend(&rd, src, src_m, src_v);
                     run_net(&rd, &mut r, src_m, src_v);
-                    crop(one, LEARN_3D, &r.dec[..LEARN_3D * rd.tm], rd.tm, 0, rd.run);
-                    flip(one, 3, rd.run, stats, mirror, reverse);
-                    add_reading(one, rd.run, rd.h, slow, stats, sum);
+                    let mut add = |dec: &[f32], to: &mut [f32]| {
+                        crop(one, LEARN_3D, &dec[..LEARN_3D * rd.tm], rd.tm, 0, rd.run);
+                        flip(one, 3, rd.run, stats, mirror, reverse);
+                        add_reading(one, rd.run, rd.h, slow, stats, &mut to[at..][..one_n]);
+                    };
+                    add(r.dec, sum);
+                    if k > 0 {
+                        // The same motion and view codes, the source's body.
+                        r.body.copy_from_slice(own);
+                        self.decode_stage(&rd.net, 1, &mut r);
+                        add(r.dec, recon);
+                    }
                 }
             }
-            let k = 1.0 / members as f32;
-            sum.iter_mut().for_each(|v| *v *= k);
-            (start, &*sum, n, 0)
+            if k > 0 {
+                let out = &mut one[..one_n];
+                choose_speeds(sum, recon, plain, n, k, flips.len(), stats, out, choice)?;
+                (start, &*out, n, 0)
+            } else {
+                let k = 1.0 / members as f32;
+                sum.iter_mut().for_each(|v| *v *= k);
+                (start, &*sum, n, 0)
+            }
         } else {
             let mut r = big.net.split(net_ws);
             let input = &mut r.dec[..LEARN_2D * big.run];
@@ -813,7 +870,7 @@ fn map_coord(x: &mut [f32], dims: usize, n: usize, c: usize, f: impl Fn(f64) -> 
 /// One reading of the source by the network (see [`Options::half_speed`]).
 #[derive(Clone, Copy)]
 struct Reading {
-    /// 1: the source as given; 2: played at half speed.
+    /// 1: the source as given; 2, 3: played at half, a third of its speed.
     slow: usize,
     /// Frames of the source at that speed, `slow·(n − 1) + 1`.
     len: usize,
@@ -829,10 +886,21 @@ struct Reading {
 
 /// The speeds the network reads the source at, as [`Reading::slow`].
 fn speeds(opts: &Options) -> &'static [usize] {
-    if opts.half_speed {
+    if opts.adaptive_speed {
+        &ADAPTIVE_SPEEDS
+    } else if opts.half_speed {
         &[1, 2]
     } else {
         &[1]
+    }
+}
+
+/// How many speeds are chosen among frame by frame (0: none, the readings are averaged).
+fn chosen(opts: &Options) -> usize {
+    if opts.adaptive_speed {
+        ADAPTIVE_SPEEDS.len()
+    } else {
+        0
     }
 }
 

@@ -12,7 +12,7 @@ pub struct Stats<'a> {
 
 impl Stats<'_> {
     #[inline]
-    fn get(&self, row: usize, col: usize) -> (f64, f64) {
+    pub(super) fn get(&self, row: usize, col: usize) -> (f64, f64) {
         (
             f64::from(self.mean[row * 3 + col]),
             f64::from(self.std[row * 3 + col]),
@@ -22,7 +22,7 @@ impl Stats<'_> {
 
 /// Statistics column of coordinate `c` of a `dims`-D sequence (2D uses columns 0 and 2).
 #[inline]
-fn stat_col(dims: usize, c: usize) -> usize {
+pub(super) fn stat_col(dims: usize, c: usize) -> usize {
     if dims == 2 {
         2 * c
     } else {
@@ -237,7 +237,7 @@ pub(crate) fn flip(
 }
 
 /// The 30 channels of 2D learning rows `(30, frames)` beside those of `dst` `(30, len)`.
-fn rows_2d<'a>(
+pub(super) fn rows_2d<'a>(
     src: &'a [f32],
     frames: usize,
     dst: &'a mut [f32],
@@ -247,63 +247,6 @@ fn rows_2d<'a>(
         .zip(dst.chunks_exact_mut(len))
         .enumerate()
         .take(2 * JOINTS)
-}
-
-/// Normalised 2D learning rows `(30, frames)` → the same motion at half speed, `(30, 2·frames
-/// − 1)` in `dst`: a frame halfway between each pair, as the pixels' linear interpolation
-/// gives (joints about the hip averaged, each step of the hip split into two halves).
-pub(crate) fn slow_down(src: &[f32], frames: usize, stats: Stats<'_>, dst: &mut [f32]) {
-    let len = 2 * frames - 1;
-    let vel = JOINTS - 1;
-    for (ch, (s, d)) in rows_2d(src, frames, dst, len) {
-        let r = ch / 2;
-        d[0] = s[0];
-        if r == vel {
-            let (m, sd) = stats.get(r, stat_col(2, ch % 2));
-            for (t, &v) in s.iter().enumerate().skip(1) {
-                let half = (((f64::from(v) * sd + m) / 2.0 - m) / sd) as f32;
-                d[2 * t - 1] = half;
-                d[2 * t] = half;
-            }
-        } else {
-            for (t, w) in s.windows(2).enumerate() {
-                d[2 * t + 1] = ((f64::from(w[0]) + f64::from(w[1])) / 2.0) as f32;
-                d[2 * t + 2] = w[1];
-            }
-        }
-    }
-}
-
-/// Adds a reading of normalised output rows `(45, ·)` (row `r` at `x[r·stride + from..]`) at
-/// full speed into `sum` `(45, frames)`: the frames themselves (`slow` = 1), or every other
-/// frame of a half-speed reading (`slow` = 2: `2·frames − 1` frames), each step of the hip
-/// the sum of its two halves, so the hip track is the slow track's every other point.
-pub(crate) fn add_reading(
-    x: &[f32],
-    stride: usize,
-    from: usize,
-    slow: usize,
-    stats: Stats<'_>,
-    sum: &mut [f32],
-) {
-    let frames = sum.len() / LEARN_3D;
-    let vel = JOINTS - 1;
-    for (ch, s) in sum.chunks_exact_mut(frames).enumerate() {
-        let row = &x[ch * stride + from..];
-        if slow == 1 {
-            s.iter_mut().zip(row).for_each(|(s, v)| *s += v);
-        } else if ch / 3 == vel {
-            let (m, sd) = stats.get(vel, ch % 3);
-            s[0] += row[0];
-            for (t, s) in s.iter_mut().enumerate().skip(1) {
-                *s += (f64::from(row[2 * t - 1]) + f64::from(row[2 * t]) + m / sd) as f32;
-            }
-        } else {
-            s.iter_mut()
-                .zip(row.iter().step_by(2))
-                .for_each(|(s, v)| *s += v);
-        }
-    }
 }
 
 /// Normalised learning rows `(30, frames)` → `(30, frames + 2·hold)` in `dst`: the first

@@ -11,10 +11,12 @@ use crate::error::{check_finite, check_len, elems, Error, Result};
 mod baselines;
 mod learning;
 mod limbs;
+mod speeds;
 
 pub use baselines::*;
 pub use learning::*;
 pub use limbs::*;
+pub(crate) use speeds::*;
 
 /// Joints per skeleton (the first 15 of OpenPose BODY_25).
 pub const JOINTS: usize = 15;

@@ -86,7 +86,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
     /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
     /// source frame height and the output units (`angles`, `official_length`, `ensemble`,
-    /// `hold_edges` and `half_speed` are refused).
+    /// `hold_edges`, `half_speed` and `adaptive_speed` are refused).
     pub fn stream<'a>(
         &'a self,
         body: &[f32],
@@ -138,9 +138,9 @@ impl<S: AsRef<[f32]>> Model<S> {
                 "a stream has no last frame to hold: hold_edges is refused",
             ));
         }
-        if opts.half_speed {
+        if opts.half_speed || opts.adaptive_speed {
             return Err(Error::InvalidArgument(
-                "a stream has no next frame to slow down between: half_speed is refused",
+                "a stream has no next frame to slow down between: half_speed and adaptive_speed are refused",
             ));
         }
         let lay = *self.stream_layout()?;

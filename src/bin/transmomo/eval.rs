@@ -48,8 +48,8 @@ impl Set {
 pub type Method<'a> = Box<dyn Fn(&[f32], &[f32], usize) -> Result<Vec<f32>, String> + 'a>;
 
 /// The methods of the table: the model (when given: one run as the official code, one run
-/// with held edges, the ensemble with held edges, that on despiked inputs, and that at
-/// two speeds too, as `retarget` runs it) and the rule-based baselines (limb normalisation also on despiked
+/// with held edges, the ensemble with held edges, that on despiked inputs, that at two
+/// speeds too, and that at speeds chosen among three, as `retarget` runs it) and the rule-based baselines (limb normalisation also on despiked
 /// inputs, so the rules get the same outlier removal).
 pub fn methods<'a>(
     model: Option<&'a Model<Vec<f32>>>,
@@ -57,34 +57,36 @@ pub fn methods<'a>(
 ) -> Vec<(&'static str, Method<'a>)> {
     let mut m: Vec<(&'static str, Method<'a>)> = Vec::new();
     if let Some(model) = model {
-        for (name, ensemble, hold_edges, half_speed, despike) in [
-            ("TransMoMo, one run (--single)", false, false, false, 0.0),
+        // (name, ensemble, hold_edges, speeds: 1 plain, 2 two, 3 chosen among three, despike)
+        for (name, ensemble, hold_edges, speeds, despike) in [
+            ("TransMoMo, one run (--single)", false, false, 1, 0.0),
             (
                 "TransMoMo, one run, held edges (hold_edges)",
                 false,
                 true,
-                false,
+                1,
                 0.0,
             ),
-            (
-                "TransMoMo, 4-run ensemble, held edges",
-                true,
-                true,
-                false,
-                0.0,
-            ),
+            ("TransMoMo, 4-run ensemble, held edges", true, true, 1, 0.0),
             (
                 "TransMoMo, 4 runs, held edges, despiked",
                 true,
                 true,
-                false,
+                1,
                 DESPIKE_THRESHOLD,
             ),
             (
-                "TransMoMo, 4 runs at two speeds, held edges, despiked (retarget's default)",
+                "TransMoMo, 4 runs at two speeds, held edges, despiked",
                 true,
                 true,
+                2,
+                DESPIKE_THRESHOLD,
+            ),
+            (
+                "TransMoMo, 4 runs at speeds chosen among three, held edges, despiked (retarget's default)",
                 true,
+                true,
+                3,
                 DESPIKE_THRESHOLD,
             ),
         ] {
@@ -94,7 +96,8 @@ pub fn methods<'a>(
                 units: Units::Source,
                 ensemble,
                 hold_edges,
-                half_speed,
+                half_speed: speeds == 2,
+                adaptive_speed: speeds == 3,
                 ..Options::default()
             };
             m.push((

@@ -478,7 +478,8 @@ fn retarget(a: Args) -> Result<(), Fail> {
         official_length: a.official_length,
         ensemble: !a.single,
         hold_edges: !a.single,
-        half_speed: !a.single,
+        adaptive_speed: !a.single,
+        ..Options::default()
     };
     let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
@@ -673,7 +674,7 @@ fn grid(a: Args) -> Result<(), Fail> {
         units: Units::Source,
         ensemble: !a.single,
         hold_edges: !a.single,
-        half_speed: !a.single,
+        adaptive_speed: !a.single,
         ..Options::default()
     };
     let mut ws = vec![
@@ -913,7 +914,8 @@ fn bench(a: Args) -> Result<(), Fail> {
         }
         // Pixels to pixels (what `tm_retarget_pixels` does; ffi-tests/bench.c times the same
         // input through the C library).
-        // Also under `retarget`'s options (the ensemble at two speeds with held edges; its
+        // Also under `retarget`'s options (the ensemble at speeds chosen among three with held
+        // edges; its
         // despiking of the inputs is not timed): "retarget_pixels_default".
         if batch == 1 {
             let px = bench_pixels(t);
@@ -921,7 +923,7 @@ fn bench(a: Args) -> Result<(), Fail> {
             let default = transmomo::pipeline::Options {
                 ensemble: true,
                 hold_edges: true,
-                half_speed: true,
+                adaptive_speed: true,
                 ..plain
             };
             for (case, opts) in [
