@@ -176,10 +176,10 @@ int main(int argc, char **argv) {
   const char *isa = NULL;
   if (tm_model_isa(m, &isa) != TM_OK || !isa) return 1;
 
-  /* `retarget`'s options: the ensemble at two speeds with held edges. */
+  /* `retarget`'s options: the ensemble at speeds chosen among three, with held edges. */
   tm_options dflt;
   tm_options_default(&dflt);
-  dflt.ensemble = dflt.hold_edges = dflt.half_speed = 1;
+  dflt.ensemble = dflt.hold_edges = dflt.adaptive_speed = 1;
   size_t ws_pix = 0, ws_dflt = 0, ws_lrn = 0;
   if (tm_pipeline_workspace_size(m, t, t, NULL, &ws_pix) != TM_OK ||
       tm_pipeline_workspace_size(m, t, t, &dflt, &ws_dflt) != TM_OK ||

@@ -1241,6 +1241,10 @@ static void test_stream(void) {
   tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
            "stream: half_speed refused (no next frame)");
   opt.half_speed = 0;
+  opt.adaptive_speed = 1;
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
+           "stream: adaptive_speed refused (no next frame)");
+  opt.adaptive_speed = 0;
   tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_OK, "stream: init");
   out = (float *)malloc(sizeof(float) * ns);
   buf = (float *)malloc(sizeof(float) * 30 * (lat + 16));
@@ -1651,8 +1655,8 @@ static void test_static_model(void) {
   free(raw);
 }
 
-/* options.ensemble: 4 runs averaged, options.hold_edges and options.half_speed, alone and
- * together. Each workspace is larger and exact, runs without allocating, differs from the
+/* options.ensemble: 4 runs averaged, options.hold_edges, options.half_speed and
+ * options.adaptive_speed, alone and together. Each workspace is larger and exact, runs without allocating, differs from the
  * single run, and an encoded target gives the same numbers. */
 static void test_ensemble(void) {
   tm_model *m = load("official_f16");
@@ -1668,7 +1672,8 @@ static void test_ensemble(void) {
   src = get(&c, "p_neq_src", &ns);
   tgt = get(&c, "p_neq_tgt", &nt);
   tm_options_default(&one);
-  tt_check(one.ensemble == 0 && one.hold_edges == 0 && one.half_speed == 0, "ensemble: off by default");
+  tt_check(one.ensemble == 0 && one.hold_edges == 0 && one.half_speed == 0 && one.adaptive_speed == 0,
+           "ensemble: off by default");
   one.source_height = 720;
   one.target_height = 1080;
   one.units = TM_UNITS_SOURCE;
@@ -1684,11 +1689,12 @@ static void test_ensemble(void) {
   ws = ws_alloc(wt);
   tt_check(tm_target_new(m, tgt, nt / 30, 1080.0, ws, wt, &t) == TM_OK, "ensemble: target");
   free(ws);
-  for (k = 1; k < 8; k++) {
+  for (k = 1; k < 16; k++) {
     ens = one;
     ens.ensemble = k & 1;
     ens.hold_edges = (k >> 1) & 1;
-    ens.half_speed = k >> 2;
+    ens.half_speed = (k >> 2) & 1;
+    ens.adaptive_speed = k >> 3;
     apart = 0;
     tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_OK && we > w1, "ensemble: workspace");
     ws = ws_alloc(we);

@@ -104,7 +104,7 @@
 #define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-#define TM_ABI_VERSION 4
+#define TM_ABI_VERSION 5
 
 // Output in the source's 512-px-high units, as the official `infer_pair.py`.
 #define TM_UNITS_OFFICIAL 0
@@ -243,6 +243,15 @@ typedef struct tm_options {
   // Refused by streams. The workspace sizes grow with it: query them with the same
   // options. (New in ABI version 4.)
   uint32_t half_speed;
+  // Non-zero: read the source at full, half and a third of its speed and, frame by frame,
+  // average the first one, two or three readings: as many as reconstruct the source best
+  // around that frame (each reading decoded once more with the source's own body code,
+  // compared with the source lightly smoothed over the 33 frames about it, the choice
+  // blended over 9). Supersedes `half_speed`; lower error than it (README) for about 4x
+  // its work. Default 0 (the official numbers). Refused by streams. The workspace sizes
+  // grow with it: query them with the same options. (New in ABI version 5, which made
+  // the struct 72 bytes on 64-bit targets.)
+  uint32_t adaptive_speed;
 } tm_options;
 
 // Sizes of a model's codes and its length limits (`tm_model_get_info()`).
@@ -1208,9 +1217,9 @@ tm_status tm_source_view_code(const struct tm_model *model,
 // `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 // comes out once it is final, equal to tm_target_retarget() of the whole clip with that
 // view. `options`: the source frame height and units (2D only: `use_angles`,
-// `official_length`, `ensemble`, `hold_edges` and `half_speed` are refused). The stream
-// needs no freeing: it lives in `memory`, which must stay untouched, like `model`, while the
-// stream is used.
+// `official_length`, `ensemble`, `hold_edges`, `half_speed` and `adaptive_speed` are
+// refused). The stream needs no freeing: it lives in `memory`, which must stay untouched,
+// like `model`, while the stream is used.
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 //         TM_NON_FINITE or TM_INVALID_ARGUMENT.
 //

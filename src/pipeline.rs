@@ -19,8 +19,9 @@ use crate::geometry::rotate_and_project;
 use crate::model::plan::{Code, Input, Regions, RetargetPlan};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
 use crate::skeleton::{
-    add_reading, choice_scratch_len, choose_speeds, flip, hold_edges, postprocess, preprocess_prefix,
-    slow_down, unit_for_height, ADAPTIVE_SPEEDS, HIP, JOINTS, LEARN_2D, LEARN_3D,
+    add_reading, choice_scratch_len, choose_speeds, flip, hold_edges, postprocess,
+    preprocess_prefix, slow_down, unit_for_height, ADAPTIVE_SPEEDS, HIP, JOINTS, LEARN_2D,
+    LEARN_3D,
 };
 
 /// Units of the retargeted output.

@@ -140,22 +140,25 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     compare(&got, &members, ts, "retarget_pixels_codes");
 }
 
-/// The ensemble, and the half-speed reading with it, on every output: a novel view, 3D
-/// joints whose x and −y are the 2D result's, as for one run; a stream refuses each.
+/// The ensemble, and the readings at several speeds with it, on every output: a novel
+/// view, 3D joints whose x and −y are the 2D result's, as for one run; a stream refuses
+/// each.
 #[test]
-fn the_ensemble_and_half_speed_run_on_every_output_and_a_stream_refuses_them() {
+fn the_ensemble_and_the_speeds_run_on_every_output_and_a_stream_refuses_them() {
     let m = demo();
     let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    for (half_speed, refused) in [(false, "ensemble"), (true, "half_speed")] {
+    for (speeds, refused) in [(1, "ensemble"), (2, "half_speed"), (3, "adaptive_speed")] {
+        let (half_speed, adaptive_speed) = (speeds == 2, speeds == 3);
         let o = Options {
             source_height: 720.0,
             target_height: 1080.0,
             units: Units::Target,
             ensemble: true,
-            hold_edges: half_speed,
+            hold_edges: speeds > 1,
             half_speed,
+            adaptive_speed,
             ..Options::default()
         };
         let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
@@ -179,8 +182,9 @@ fn the_ensemble_and_half_speed_run_on_every_output_and_a_stream_refuses_them() {
         let view = vec![0f32; m.code_channels(Part::View)];
         let mut state = vec![0f32; m.stream_state_len().unwrap()];
         let only = Options {
-            ensemble: !half_speed,
+            ensemble: speeds == 1,
             half_speed,
+            adaptive_speed,
             ..Options::default()
         };
         let err = m
@@ -191,26 +195,27 @@ fn the_ensemble_and_half_speed_run_on_every_output_and_a_stream_refuses_them() {
     }
 }
 
-/// `(15, 2, n)` → the same motion at half speed, `(15, 2, 2n − 1)`: a midpoint between each
-/// pair of frames.
-fn slowed(x: &[f32], n: usize) -> Vec<f32> {
+/// `(15, 2, n)` → the same motion `k` times slower, `(15, 2, k(n − 1) + 1)`: `k − 1` frames
+/// linearly interpolated between each pair.
+fn slowed(x: &[f32], n: usize, k: usize) -> Vec<f32> {
     x.chunks_exact(n)
         .flat_map(|row| {
-            (0..2 * n - 1).map(move |t| {
-                if t % 2 == 0 {
-                    row[t / 2]
+            (0..k * (n - 1) + 1).map(move |t| {
+                let (i, f) = (t / k, (t % k) as f32 / k as f32);
+                if f == 0.0 {
+                    row[i]
                 } else {
-                    (row[t / 2] + row[t / 2 + 1]) / 2.0
+                    row[i] + (row[i + 1] - row[i]) * f
                 }
             })
         })
         .collect()
 }
 
-/// Every other frame of `(15, 2, 2n − 1)`: back to full speed.
-fn every_other(x: &[f32], n: usize) -> Vec<f32> {
-    x.chunks_exact(2 * n - 1)
-        .flat_map(|row| row.iter().step_by(2).copied())
+/// Every `k`-th frame of `(15, 2, k(n − 1) + 1)`: back to full speed.
+fn every_kth(x: &[f32], n: usize, k: usize) -> Vec<f32> {
+    x.chunks_exact(k * (n - 1) + 1)
+        .flat_map(|row| row.iter().step_by(k).copied())
         .collect()
 }
 
@@ -242,8 +247,8 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
             let s = flip(&src, ts, axis, mi, re);
             let back = |out: &[f32], n| flip(out, n, axis * 512.0 / 720.0, mi, re);
             members.push(back(&common::run_pixels(&m, &s, ts, &tgt, &single), ts));
-            let slow = common::run_pixels(&m, &slowed(&s, ts), 2 * ts - 1, &tgt, &single);
-            members.push(back(&every_other(&slow, ts), ts));
+            let slow = common::run_pixels(&m, &slowed(&s, ts, 2), 2 * ts - 1, &tgt, &single);
+            members.push(back(&every_kth(&slow, ts, 2), ts));
         }
         let what = format!("half speed, ensemble {ensemble}, held edges {hold_edges}");
         compare(&got, &members, ts, &what);
@@ -284,8 +289,173 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
     for re in [false, true] {
         let s = flip(&src, ts, 0.0, false, re);
         members.push(flip(&codes(&s, ts, &single), ts, 0.0, false, re));
-        let slow = codes(&slowed(&s, ts), 2 * ts - 1, &single);
-        members.push(flip(&every_other(&slow, ts), ts, 0.0, false, re));
+        let slow = codes(&slowed(&s, ts, 2), 2 * ts - 1, &single);
+        members.push(flip(&every_kth(&slow, ts, 2), ts, 0.0, false, re));
     }
     compare(&got, &members, ts, "retarget_pixels_codes, half speed");
+}
+
+/// Mean of `x` over `[t − w, t + w]`, cut at the ends.
+fn box_mean(x: &[f64], w: usize) -> Vec<f64> {
+    let n = x.len();
+    (0..n)
+        .map(|t| {
+            let (lo, hi) = (t.saturating_sub(w), (t + w + 1).min(n));
+            x[lo..hi].iter().sum::<f64>() / (hi - lo) as f64
+        })
+        .collect()
+}
+
+/// `adaptive_speed` against its definition from plain runs in pixel space: readings at
+/// speeds 1, 1/2 and 1/3 onto the target (`ret`) and onto the source itself (`own`: the
+/// source's body code), each flip's output flipped back; at each frame the mean of the
+/// first K readings whose reconstruction is nearest the source (smoothed, σ = 1) over ±16
+/// frames, one-hot, blended over ±4 frames.
+#[test]
+fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
+    let m = demo();
+    let ts = 90;
+    let (src, tgt) = common::example_pair(ts);
+    let axis = 640.0;
+    for (ensemble, hold_edges) in [(false, false), (true, true)] {
+        let single = Options {
+            hold_edges,
+            ..common::example_options()
+        };
+        let adaptive = Options {
+            ensemble,
+            adaptive_speed: true,
+            // Superseded.
+            half_speed: true,
+            ..single
+        };
+        let got = common::run_pixels(&m, &src, ts, &tgt, &adaptive);
+        let own_opts = Options {
+            target_height: 720.0,
+            ..single
+        };
+        let flips: &[(bool, bool)] = if ensemble {
+            &[(false, false), (true, false), (false, true), (true, true)]
+        } else {
+            &[(false, false)]
+        };
+        // Per speed: the mean over flips of the retarget and of the reconstruction.
+        let mut ret = Vec::new();
+        let mut own = Vec::new();
+        for k in 1..=3 {
+            let (mut r, mut o) = (vec![0f32; 30 * ts], vec![0f32; 30 * ts]);
+            for &(mi, re) in flips {
+                let s = slowed(&flip(&src, ts, axis, mi, re), ts, k);
+                let n = k * (ts - 1) + 1;
+                let back =
+                    |out: &[f32]| flip(&every_kth(out, ts, k), ts, axis * 512.0 / 720.0, mi, re);
+                let a = back(&common::run_pixels(&m, &s, n, &tgt, &single));
+                let b = back(&common::run_pixels(&m, &s, n, &src, &own_opts));
+                let w = 1.0 / flips.len() as f32;
+                r.iter_mut().zip(&a).for_each(|(r, v)| *r += v * w);
+                o.iter_mut().zip(&b).for_each(|(o, v)| *o += v * w);
+            }
+            ret.push(shape_and_motion(&r, ts));
+            own.push(shape_and_motion(&o, ts).0);
+        }
+        // The source about its hip in official units, smoothed.
+        let (rel, _) = shape_and_motion(&src, ts);
+        let rel: Vec<f32> = rel.iter().map(|v| v * 512.0 / 720.0).collect();
+        let mut want_src = vec![0f32; rel.len()];
+        transmomo::input::smooth(&rel, 2, ts, 1.0, &mut want_src).unwrap();
+        // Distances of the means of the first 1, 2, 3 reconstructions, per frame.
+        let mean_of = |sets: &[Vec<f32>], upto: usize, i: usize| {
+            sets[..upto].iter().map(|s| f64::from(s[i])).sum::<f64>() / upto as f64
+        };
+        let local: Vec<Vec<f64>> = (1..=3)
+            .map(|upto| {
+                let e: Vec<f64> = (0..ts)
+                    .map(|t| {
+                        (0..15)
+                            .filter(|&j| j != 8)
+                            .flat_map(|j| (0..2).map(move |c| (j * 2 + c) * ts + t))
+                            .map(|i| (mean_of(&own, upto, i) - f64::from(want_src[i])).abs())
+                            .sum()
+                    })
+                    .collect();
+                box_mean(&e, 16)
+            })
+            .collect();
+        let mut picks = [0usize; 3];
+        // Frames whose blend a near tie reaches (f32 rounding may turn the choice there):
+        // not compared.
+        let mut tied = vec![false; ts];
+        let onehot: Vec<Vec<f64>> = {
+            let best: Vec<usize> = (0..ts)
+                .map(|t| (0..3).fold(0, |b, c| if local[c][t] < local[b][t] { c } else { b }))
+                .collect();
+            for t in 0..ts {
+                let mut l: Vec<f64> = (0..3).map(|c| local[c][t]).collect();
+                l.sort_by(f64::total_cmp);
+                if l[1] - l[0] < 1e-4 * l[0] {
+                    tied[t.saturating_sub(4)..(t + 5).min(ts)].fill(true);
+                }
+                picks[best[t]] += 1;
+            }
+            (0..3)
+                .map(|c| {
+                    box_mean(
+                        &best.iter().map(|&b| f64::from(b == c)).collect::<Vec<_>>(),
+                        4,
+                    )
+                })
+                .collect()
+        };
+        let (ret_rel, ret_motion): (Vec<_>, Vec<_>) = ret.into_iter().unzip();
+        let blend = |sets: &[Vec<f32>], i: usize, t: usize| {
+            (0..3)
+                .map(|c| onehot[c][t] * mean_of(sets, c + 1, i))
+                .sum::<f64>() as f32
+        };
+        let (got_rel, got_motion) = shape_and_motion(&got, ts);
+        let kept = |v: &[f32], frame: &dyn Fn(usize) -> usize| -> Vec<f32> {
+            (0..v.len())
+                .filter(|&i| !tied[frame(i)])
+                .map(|i| v[i])
+                .collect()
+        };
+        let (rel_t, motion_t) = (|i: usize| i % ts, |i: usize| i % (ts - 1) + 1);
+        let want_rel: Vec<f32> = (0..got_rel.len())
+            .map(|i| blend(&ret_rel, i, rel_t(i)))
+            .collect();
+        let want_motion: Vec<f32> = (0..got_motion.len())
+            .map(|i| blend(&ret_motion, i, motion_t(i)))
+            .collect();
+        assert!(
+            tied.iter().filter(|&&t| t).count() < ts / 3,
+            "too many near ties"
+        );
+        let (got_rel, want_rel) = (kept(&got_rel, &rel_t), kept(&want_rel, &rel_t));
+        let (got_motion, want_motion) =
+            (kept(&got_motion, &motion_t), kept(&want_motion, &motion_t));
+        let what = format!(
+            "adaptive speed, ensemble {ensemble}, held edges {hold_edges}, picks {picks:?}"
+        );
+        common::assert_close(
+            &got_rel,
+            &want_rel,
+            2e-3,
+            &format!("{what}: joints about the hip"),
+        );
+        common::assert_close(
+            &got_motion,
+            &want_motion,
+            2e-3,
+            &format!("{what}: hip motion"),
+        );
+        // Not one fixed mean: the choice moves with the motion.
+        assert!(picks.iter().filter(|&&p| p > 0).count() >= 2, "{what}");
+        // The workspace query is exact.
+        let tt = tgt.len() / 30;
+        let need = m.pipeline_workspace_len(ts, tt, &adaptive).unwrap();
+        let mut ws = vec![0f32; need - 1];
+        let mut out = vec![0f32; 30 * ts];
+        let r = m.retarget_pixels(&src, ts, &tgt, tt, &adaptive, &mut out, &mut ws);
+        assert!(r.is_err(), "{what}: a workspace one float short ran");
+    }
 }

@@ -495,21 +495,25 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             }
         }
         let src = c.get("p_eq64_src");
+        // speeds: 1 one, 2 two (half_speed), 3 chosen among three (adaptive_speed).
         let runs = [None, Some([0.1, 0.0, 0.2])].into_iter().flat_map(|a| {
             [
-                (a, false, false),
-                (a, true, false),
-                (a, false, true),
-                (a, true, true),
+                (a, false, 1),
+                (a, true, 1),
+                (a, false, 2),
+                (a, true, 2),
+                (a, false, 3),
+                (a, true, 3),
             ]
         });
-        for (angles, ensemble, half_speed) in runs {
+        for (angles, ensemble, speeds) in runs {
             for (ts, tt) in [(64, 64), (1, 64), (23, 40), (37, 64), (64, 7), (130, 24)] {
                 let opts = Options {
                     angles,
                     ensemble,
-                    half_speed,
-                    hold_edges: half_speed,
+                    half_speed: speeds == 2,
+                    adaptive_speed: speeds == 3,
+                    hold_edges: speeds == 2,
                     ..Options::default()
                 };
                 let s = cyc(&src, 64, ts);
@@ -520,7 +524,9 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("pixels {ts}<-{tt} angles {angles:?} ensemble {ensemble} half speed {half_speed}"),
+                    &format!(
+                        "pixels {ts}<-{tt} angles {angles:?} ensemble {ensemble} speeds {speeds}"
+                    ),
                     n,
                     high_water(&ws),
                 );
@@ -532,7 +538,9 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
-                    &format!("reused target {ts} angles {angles:?} ensemble {ensemble} half speed {half_speed}"),
+                    &format!(
+                        "reused target {ts} angles {angles:?} ensemble {ensemble} speeds {speeds}"
+                    ),
                     n,
                     high_water(&ws),
                 );

@@ -52,6 +52,7 @@ namespace Transmomo
         public uint Ensemble;
         public uint HoldEdges;
         public uint HalfSpeed;
+        public uint AdaptiveSpeed;
 
         /// <summary>tm_options_default(), then the frame heights.</summary>
         public static Options Default(double sourceHeight = 512, double targetHeight = 512)

@@ -43,7 +43,7 @@ const _: () = assert!(
     TM_VERSION_NUMBER == TM_VERSION_MAJOR * 10000 + TM_VERSION_MINOR * 100 + TM_VERSION_PATCH
 );
 /// ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-pub const TM_ABI_VERSION: u32 = 4;
+pub const TM_ABI_VERSION: u32 = 5;
 
 /// ======================================================================================
 /// Version and options
@@ -119,6 +119,15 @@ pub struct tm_options {
     /// Refused by streams. The workspace sizes grow with it: query them with the same
     /// options. (New in ABI version 4.)
     pub half_speed: u32,
+    /// Non-zero: read the source at full, half and a third of its speed and, frame by frame,
+    /// average the first one, two or three readings: as many as reconstruct the source best
+    /// around that frame (each reading decoded once more with the source's own body code,
+    /// compared with the source lightly smoothed over the 33 frames about it, the choice
+    /// blended over 9). Supersedes `half_speed`; lower error than it (README) for about 4x
+    /// its work. Default 0 (the official numbers). Refused by streams. The workspace sizes
+    /// grow with it: query them with the same options. (New in ABI version 5, which made
+    /// the struct 72 bytes on 64-bit targets.)
+    pub adaptive_speed: u32,
 }
 
 /// tm_options_default() :
@@ -140,6 +149,7 @@ pub unsafe extern "C" fn tm_options_default(options: *mut tm_options) -> tm_stat
             ensemble: 0,
             hold_edges: 0,
             half_speed: 0,
+            adaptive_speed: 0,
         };
         // SAFETY: forwarded contract.
         unsafe { put(options, d) }
@@ -169,5 +179,6 @@ pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status>
         ensemble: o.ensemble != 0,
         hold_edges: o.hold_edges != 0,
         half_speed: o.half_speed != 0,
+        adaptive_speed: o.adaptive_speed != 0,
     })
 }

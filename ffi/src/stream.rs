@@ -129,9 +129,9 @@ pub unsafe extern "C" fn tm_source_view_code(
 /// `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 /// comes out once it is final, equal to tm_target_retarget() of the whole clip with that
 /// view. `options`: the source frame height and units (2D only: `use_angles`,
-/// `official_length`, `ensemble`, `hold_edges` and `half_speed` are refused). The stream
-/// needs no freeing: it lives in `memory`, which must stay untouched, like `model`, while the
-/// stream is used.
+/// `official_length`, `ensemble`, `hold_edges`, `half_speed` and `adaptive_speed` are
+/// refused). The stream needs no freeing: it lives in `memory`, which must stay untouched,
+/// like `model`, while the stream is used.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 ///         TM_NON_FINITE or TM_INVALID_ARGUMENT.
 ///

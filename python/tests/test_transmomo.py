@@ -39,11 +39,11 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          angles=(0.0, 0.0, 1.0))
     np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1", "--single"))
-    # The CLI's default is the 4-run ensemble at two speeds with held edges on despiked
-    # inputs (nothing to find in this pair: see test_despike_is_the_cli_default): the same
-    # through the C ABI's options fields; each of the three changes the result.
+    # The CLI's default is the 4-run ensemble at speeds chosen among three with held edges
+    # on despiked inputs (nothing to find in this pair: see test_despike_is_the_cli_default):
+    # the same through the C ABI's options fields; each of them changes the result.
     ens = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                         ensemble=True, hold_edges=True, half_speed=True)
+                         ensemble=True, hold_edges=True, adaptive_speed=True)
     np.testing.assert_array_equal(ens, cli_retarget("--units", "source"))
     single = cli_retarget("--units", "source", "--single")
     assert np.abs(ens - single).max() > 0.05
@@ -53,9 +53,12 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     one_speed = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                                ensemble=True, hold_edges=True)
     assert np.abs(one_speed - ens).max() > 0.05 and np.abs(one_speed - held).max() > 0.05
+    two_speeds = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                                ensemble=True, hold_edges=True, half_speed=True)
+    assert np.abs(two_speeds - ens).max() > 0.05 and np.abs(two_speeds - one_speed).max() > 0.05
     tg = model.target(t, target_size=(1440, 1080))
     np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source", ensemble=True,
-                                              hold_edges=True, half_speed=True), ens)
+                                              hold_edges=True, adaptive_speed=True), ens)
 
 
 def test_despike_is_the_cli_default(model, tmp_path):
@@ -81,7 +84,7 @@ def test_despike_is_the_cli_default(model, tmp_path):
     p = tmp_path / "jump.npy"
     np.save(p, jump)
     want = model.retarget(fixed, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                          ensemble=True, hold_edges=True, half_speed=True)
+                          ensemble=True, hold_edges=True, adaptive_speed=True)
     np.testing.assert_array_equal(cli_retarget("--units", "source", source=str(p)), want)
     with pytest.raises(transmomo.Error):
         transmomo.despike(jump, threshold=-1.0)

@@ -68,7 +68,7 @@ class _Workspaces(threading.local):
 
 
 def _options(source_size, target_size, units, angles, official_length, ensemble=False, hold_edges=False,
-             half_speed=False):
+             half_speed=False, adaptive_speed=False):
     o = ffi.new("tm_options *")
     _check(lib.tm_options_default(o))
     if source_size is not None:
@@ -87,6 +87,7 @@ def _options(source_size, target_size, units, angles, official_length, ensemble=
     o.ensemble = 1 if ensemble else 0
     o.hold_edges = 1 if hold_edges else 0
     o.half_speed = 1 if half_speed else 0
+    o.adaptive_speed = 1 if adaptive_speed else 0
     return o
 
 
@@ -112,7 +113,8 @@ class Model:
         return ffi.string(p[0]).decode()
 
     def retarget(self, source, target, source_size=None, target_size=None, units="official", angles=None,
-                 official_length=False, ensemble=False, hold_edges=False, half_speed=False):
+                 official_length=False, ensemble=False, hold_edges=False, half_speed=False,
+                 adaptive_speed=False):
         """The source's motion on the target's body: (15, 2, T_source) (or the official cut
         with `official_length`). Sizes are (width, height) of each video frame (only the
         heights matter; default 512). `units`: "official", "source" or "target" pixels;
@@ -121,9 +123,13 @@ class Model:
         `hold_edges` holds the first and last poses for 8 frames around the clip while the
         network runs (lower error at the clip's ends); `half_speed` also reads the source
         played at half speed and averages that reading in (lower error on fast motion, 3x
-        the work). The CLI's default is all three (on despiked inputs: `despike`)."""
+        the work); `adaptive_speed` reads it at full, half and a third of its speed and,
+        frame by frame, averages as many of those readings as reconstruct the source best
+        (lower error again, about 4x `half_speed`'s work). The CLI's default is `ensemble`,
+        `hold_edges` and `adaptive_speed` (on despiked inputs: `despike`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges, half_speed)
+        o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges, half_speed,
+                     adaptive_speed)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -135,12 +141,13 @@ class Model:
 
     def retarget_joints3d(self, source, target, source_size=None, target_size=None, units="official",
                           official_length=False, stature=None, ensemble=False, hold_edges=False,
-                          half_speed=False):
+                          half_speed=False, adaptive_speed=False):
         """The decoder's 3D joints (15, 3, T_source): right-handed, y up (x the image's x,
         y the image's y negated, z towards the camera), in `units`; with `stature` (metres)
         in metres, floor at y = 0 (`tm_joints3d_to_metres`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, None, official_length, ensemble, hold_edges, half_speed)
+        o = _options(source_size, target_size, units, None, official_length, ensemble, hold_edges, half_speed,
+                     adaptive_speed)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -170,11 +177,11 @@ class Target:
         self.model = model
 
     def retarget(self, source, source_size=None, units="official", angles=None, ensemble=False,
-                 hold_edges=False, half_speed=False):
+                 hold_edges=False, half_speed=False, adaptive_speed=False):
         """As `Model.retarget` with this target: (15, 2, T_source)."""
         m = self.model
         s = _seq(source, "source")
-        o = _options(source_size, None, units, angles, False, ensemble, hold_edges, half_speed)
+        o = _options(source_size, None, units, angles, False, ensemble, hold_edges, half_speed, adaptive_speed)
         wsz = ffi.new("size_t *")
         _check(lib.tm_source_workspace_size(m._m, s.shape[2], o, wsz))
         out = np.empty((15, 2, s.shape[2]), np.float32)

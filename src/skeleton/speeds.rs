@@ -145,7 +145,13 @@ pub(crate) fn choose_speeds(
     }
     // One-hot of the nearest (the fewest readings on a tie), then blended in time.
     for t in 0..n {
-        let best = (0..k).fold(0, |b, c| if local[c * n + t] < local[b * n + t] { c } else { b });
+        let best = (0..k).fold(0, |b, c| {
+            if local[c * n + t] < local[b * n + t] {
+                c
+            } else {
+                b
+            }
+        });
         for c in 0..k {
             err[c * n + t] = if c == best { 1.0 } else { 0.0 };
         }

@@ -158,16 +158,18 @@ pub fn ops(data: &[u8]) {
         ensemble: false,
         hold_edges: false,
         half_speed: false,
+        adaptive_speed: false,
     };
     let src = b.vec(30 * ts);
     let tgt = b.vec(30 * tt);
     // Read after the sequences, so that the committed corpus decodes as before (the held
-    // edges and the half-speed reading from the same byte: no byte more is read).
+    // edges and the readings at several speeds from the same byte: no byte more is read).
     let e = b.u8();
     let opts = Options {
         ensemble: e % 4 == 1,
         hold_edges: (e / 4) % 2 == 1,
         half_speed: (e / 8) % 2 == 1,
+        adaptive_speed: (e / 16) % 2 == 1,
         ..opts
     };
     let cb = m.code_channels(Part::Body);

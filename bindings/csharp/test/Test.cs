@@ -59,7 +59,7 @@ static class Test
     {
         string dir = args.Length > 0 ? args[0] : "fixtures";
         var cases = ReadTensors(Path.Combine(dir, "official_f16_cases.safetensors"));
-        Check(Library.AbiVersion == 4 && Library.Version.Split('.').Length == 3, "version queries");
+        Check(Library.AbiVersion == 5 && Library.Version.Split('.').Length == 3, "version queries");
         using (var model = new Model(File.ReadAllBytes(Path.Combine(dir, "official_f16.safetensors"))))
         {
             Check(model.Isa == "avx512" || model.Isa == "avx2" || model.Isa == "generic", "isa " + model.Isa);
@@ -117,9 +117,9 @@ static class Test
                 held++;
             }
             Check(held == 3, "held-edge cases run: " + held);
-            // The CLI's default from C#: four runs at two speeds with held edges (the half-speed
-            // reading is checked against its definition in the Rust tests): a different,
-            // finite result, through the struct's last field.
+            // Four runs at two speeds with held edges, and the CLI's default (speeds chosen
+            // among three; both are checked against their definitions in the Rust tests):
+            // different, finite results, through the struct's last two fields.
             {
                 var opt = Options.Default(720, 1080);
                 opt.Units = Units.Source;
@@ -133,6 +133,12 @@ static class Test
                 double d = MaxDiff(oneSpeed, twoSpeeds);
                 Check(d > 0.05 && Array.TrueForAll(twoSpeeds, v => !float.IsNaN(v) && !float.IsInfinity(v)),
                       "half speed changes the result: " + d);
+                opt.HalfSpeed = 0;
+                opt.AdaptiveSpeed = 1;
+                var chosen = model.RetargetPixels(src, tgt, opt);
+                double dc = Math.Min(MaxDiff(oneSpeed, chosen), MaxDiff(twoSpeeds, chosen));
+                Check(dc > 0.05 && Array.TrueForAll(chosen, v => !float.IsNaN(v) && !float.IsInfinity(v)),
+                      "adaptive speed changes the result: " + dc);
             }
             // Detector outliers (tm_despike) against the numpy reference.
             var input = ReadTensors(Path.Combine(dir, "input_cases.safetensors"));
