@@ -389,12 +389,21 @@ fn eval_scores_the_model_and_the_baselines() {
     let despiked = row("TransMoMo, 4 runs, held edges, despiked");
     assert!(despiked[4] < ens[4], "{despiked:?} vs {ens:?}");
     assert!(despiked[1] < 1.02 * ens[1], "{despiked:?} vs {ens:?}");
-    // The half-speed reading too (retarget's default): lower again, clean and noisy (these
-    // clips' fast motion: 0.93 / 0.98 -> 0.84 / 0.90 % H).
-    let default = row("TransMoMo, 4 runs at two speeds, held edges, despiked (retarget's default)");
+    // The half-speed reading too: lower again, clean and noisy (these clips' fast motion:
+    // 0.93 / 0.98 -> 0.84 / 0.90 % H).
+    let two = row("TransMoMo, 4 runs at two speeds, held edges, despiked");
     assert!(
-        default[1] < 0.95 * despiked[1] && default[4] < 0.95 * despiked[4],
-        "{default:?} vs {despiked:?}"
+        two[1] < 0.95 * despiked[1] && two[4] < 0.95 * despiked[4],
+        "{two:?} vs {despiked:?}"
+    );
+    // Speeds chosen among three (retarget's default): lower again (0.84 / 0.90 -> 0.81 /
+    // 0.87 % H).
+    let default = row(
+        "TransMoMo, 4 runs at speeds chosen among three, held edges, despiked (retarget's default)",
+    );
+    assert!(
+        default[1] < 0.98 * two[1] && default[4] < 0.98 * two[4],
+        "{default:?} vs {two:?}"
     );
 
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
