@@ -316,7 +316,8 @@ fn retarget_reuse(c: &mut Criterion) {
 
 /// The pixel pipeline at T = 64 (the example's frames) under the options the README
 /// compares: one run (`--single`, the official numbers), held edges, the 4-run ensemble with
-/// held edges, and that at two speeds too (`retarget`'s default, inputs already despiked).
+/// held edges, that at two speeds too, and that at speeds chosen among three (`retarget`'s
+/// default, inputs already despiked).
 fn pipeline(c: &mut Criterion) {
     let m = load(&fixture("official_f16"));
     let mut g = c.benchmark_group("pipeline");
@@ -324,16 +325,19 @@ fn pipeline(c: &mut Criterion) {
     let raw: Vec<f32> = (0..30 * t)
         .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
         .collect();
-    for (name, ensemble, hold_edges, half_speed) in [
-        ("single", false, false, false),
-        ("held_edges", false, true, false),
-        ("ensemble_held", true, true, false),
-        ("default", true, true, true),
+    // speeds: 1 one, 2 two (half_speed), 3 chosen among three (adaptive_speed).
+    for (name, ensemble, hold_edges, speeds) in [
+        ("single", false, false, 1),
+        ("held_edges", false, true, 1),
+        ("ensemble_held", true, true, 1),
+        ("two_speeds", true, true, 2),
+        ("default", true, true, 3),
     ] {
         let opts = Options {
             ensemble,
             hold_edges,
-            half_speed,
+            half_speed: speeds == 2,
+            adaptive_speed: speeds == 3,
             ..Options::default()
         };
         let mut ws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).unwrap()];

@@ -917,8 +917,7 @@ fn bench(a: Args) -> Result<(), Fail> {
         // Pixels to pixels (what `tm_retarget_pixels` does; ffi-tests/bench.c times the same
         // input through the C library).
         // Also under `retarget`'s options (the ensemble at speeds chosen among three with held
-        // edges; its
-        // despiking of the inputs is not timed): "retarget_pixels_default".
+        // edges; its despiking of the inputs is not timed): "retarget_pixels_default".
         if batch == 1 {
             let px = bench_pixels(t);
             let plain = transmomo::pipeline::Options::default();
