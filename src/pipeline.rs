@@ -262,8 +262,12 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         let k = chosen(opts);
         if k > 0 {
-            // The source's own body code is encoded in the network's region first.
-            net = net.max(self.target_workspace_len(n)?);
+            // The source's own body (and, with a given view, view) code is encoded in the
+            // network's region first (room for both either way, so that the query without a
+            // view code covers a run with one).
+            net = net
+                .max(self.target_workspace_len(n)?)
+                .max(self.source_view_workspace_len(n)?);
         }
         let members = flips(opts, view_given).len() * speeds(opts).len();
         Ok(LEARN_2D * (big.tm + big.tv)
@@ -376,7 +380,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// The scratch of several readings (`members`): the preprocessed source and one
     /// reading's output at the longest reading's `run` frames, and their sum at `n` (one sum
     /// per speed when `k` speeds are chosen among, with the sums of the source's
-    /// reconstructions, its body code, its rows and the choice's scratch).
+    /// reconstructions, its body and view codes, its rows and the choice's scratch).
     fn ensemble_len(&self, n: usize, run: usize, members: usize, k: usize) -> usize {
         if members == 1 {
             return 0;
@@ -385,6 +389,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         if k > 0 {
             len += LEARN_3D * n * k
                 + self.code_channels(Part::Body)
+                + self.code_channels(Part::View)
                 + LEARN_2D * n
                 + choice_scratch_len(n, k);
         }
@@ -720,21 +725,31 @@ impl<S: AsRef<[f32]>> Model<S> {
             // normalised space, which is affine per channel: the mean of the joints)
             // replaces the single run's output.
             // Under `adaptive_speed` each speed has its own sum, and each member is decoded
-            // a second time with the source's own body code into the sums of `recon`.
+            // a second time with the source's own body code into the sums of `recon` (and
+            // its own view code where the run's is given: a reconstruction from another
+            // view would measure the view, not the reading).
             let one_n = LEARN_3D * n;
             let (base, rest) = ens_ws.split_at_mut(LEARN_2D * big.run);
             let (one, rest) = rest.split_at_mut(LEARN_3D * big.run);
             let (sum, rest) = rest.split_at_mut(one_n * k.max(1));
             let (recon, rest) = rest.split_at_mut(one_n * k);
-            let (own, rest) = rest.split_at_mut(if k > 0 {
-                self.code_channels(Part::Body)
+            let (cb, cv) = if k > 0 {
+                (
+                    self.code_channels(Part::Body),
+                    self.code_channels(Part::View),
+                )
             } else {
-                0
-            });
+                (0, 0)
+            };
+            let (own, rest) = rest.split_at_mut(cb);
+            let (own_view, rest) = rest.split_at_mut(cv);
             let (plain, choice) = rest.split_at_mut(LEARN_2D * n * k.min(1));
             if k > 0 {
                 let h = opts.source_height;
                 self.encode_target_prefix(source, raw_frames, n, h, own, net_ws)?;
+                if view_given {
+                    self.view_code_prefix(source, raw_frames, n, su, own_view, net_ws)?;
+                }
                 preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
             }
             sum.fill(0.0);
@@ -760,8 +775,11 @@ impl<S: AsRef<[f32]>> Model<S> {
                     };
                     add(r.dec, sum);
                     if k > 0 {
-                        // The same motion and view codes, the source's body.
+                        // The same motion (and view) code, the source's body.
                         r.body.copy_from_slice(own);
+                        if view_given {
+                            r.view.copy_from_slice(own_view);
+                        }
                         self.decode_stage(&rd.net, 1, &mut r);
                         add(r.dec, recon);
                     }

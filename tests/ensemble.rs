@@ -339,117 +339,10 @@ fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
         } else {
             &[(false, false)]
         };
-        // Per speed: the mean over flips of the retarget and of the reconstruction.
-        let mut ret = Vec::new();
-        let mut own = Vec::new();
-        for k in 1..=3 {
-            let (mut r, mut o) = (vec![0f32; 30 * ts], vec![0f32; 30 * ts]);
-            for &(mi, re) in flips {
-                let s = slowed(&flip(&src, ts, axis, mi, re), ts, k);
-                let n = k * (ts - 1) + 1;
-                let back =
-                    |out: &[f32]| flip(&every_kth(out, ts, k), ts, axis * 512.0 / 720.0, mi, re);
-                let a = back(&common::run_pixels(&m, &s, n, &tgt, &single));
-                let b = back(&common::run_pixels(&m, &s, n, &src, &own_opts));
-                let w = 1.0 / flips.len() as f32;
-                r.iter_mut().zip(&a).for_each(|(r, v)| *r += v * w);
-                o.iter_mut().zip(&b).for_each(|(o, v)| *o += v * w);
-            }
-            ret.push(shape_and_motion(&r, ts));
-            own.push(shape_and_motion(&o, ts).0);
-        }
-        // The source about its hip in official units, smoothed.
-        let (rel, _) = shape_and_motion(&src, ts);
-        let rel: Vec<f32> = rel.iter().map(|v| v * 512.0 / 720.0).collect();
-        let mut want_src = vec![0f32; rel.len()];
-        transmomo::input::smooth(&rel, 2, ts, 1.0, &mut want_src).unwrap();
-        // Distances of the means of the first 1, 2, 3 reconstructions, per frame.
-        let mean_of = |sets: &[Vec<f32>], upto: usize, i: usize| {
-            sets[..upto].iter().map(|s| f64::from(s[i])).sum::<f64>() / upto as f64
-        };
-        let local: Vec<Vec<f64>> = (1..=3)
-            .map(|upto| {
-                let e: Vec<f64> = (0..ts)
-                    .map(|t| {
-                        (0..15)
-                            .filter(|&j| j != 8)
-                            .flat_map(|j| (0..2).map(move |c| (j * 2 + c) * ts + t))
-                            .map(|i| (mean_of(&own, upto, i) - f64::from(want_src[i])).abs())
-                            .sum()
-                    })
-                    .collect();
-                box_mean(&e, 16)
-            })
-            .collect();
-        let mut picks = [0usize; 3];
-        // Frames whose blend a near tie reaches (f32 rounding may turn the choice there):
-        // not compared.
-        let mut tied = vec![false; ts];
-        let onehot: Vec<Vec<f64>> = {
-            let best: Vec<usize> = (0..ts)
-                .map(|t| (0..3).fold(0, |b, c| if local[c][t] < local[b][t] { c } else { b }))
-                .collect();
-            for t in 0..ts {
-                let mut l: Vec<f64> = (0..3).map(|c| local[c][t]).collect();
-                l.sort_by(f64::total_cmp);
-                if l[1] - l[0] < 1e-4 * l[0] {
-                    tied[t.saturating_sub(4)..(t + 5).min(ts)].fill(true);
-                }
-                picks[best[t]] += 1;
-            }
-            (0..3)
-                .map(|c| {
-                    box_mean(
-                        &best.iter().map(|&b| f64::from(b == c)).collect::<Vec<_>>(),
-                        4,
-                    )
-                })
-                .collect()
-        };
-        let (ret_rel, ret_motion): (Vec<_>, Vec<_>) = ret.into_iter().unzip();
-        let blend = |sets: &[Vec<f32>], i: usize, t: usize| {
-            (0..3)
-                .map(|c| onehot[c][t] * mean_of(sets, c + 1, i))
-                .sum::<f64>() as f32
-        };
-        let (got_rel, got_motion) = shape_and_motion(&got, ts);
-        let kept = |v: &[f32], frame: &dyn Fn(usize) -> usize| -> Vec<f32> {
-            (0..v.len())
-                .filter(|&i| !tied[frame(i)])
-                .map(|i| v[i])
-                .collect()
-        };
-        let (rel_t, motion_t) = (|i: usize| i % ts, |i: usize| i % (ts - 1) + 1);
-        let want_rel: Vec<f32> = (0..got_rel.len())
-            .map(|i| blend(&ret_rel, i, rel_t(i)))
-            .collect();
-        let want_motion: Vec<f32> = (0..got_motion.len())
-            .map(|i| blend(&ret_motion, i, motion_t(i)))
-            .collect();
-        assert!(
-            tied.iter().filter(|&&t| t).count() < ts / 3,
-            "too many near ties"
-        );
-        let (got_rel, want_rel) = (kept(&got_rel, &rel_t), kept(&want_rel, &rel_t));
-        let (got_motion, want_motion) =
-            (kept(&got_motion, &motion_t), kept(&want_motion, &motion_t));
-        let what = format!(
-            "adaptive speed, ensemble {ensemble}, held edges {hold_edges}, picks {picks:?}"
-        );
-        common::assert_close(
-            &got_rel,
-            &want_rel,
-            2e-3,
-            &format!("{what}: joints about the hip"),
-        );
-        common::assert_close(
-            &got_motion,
-            &want_motion,
-            2e-3,
-            &format!("{what}: hip motion"),
-        );
-        // Not one fixed mean: the choice moves with the motion.
-        assert!(picks.iter().filter(|&&p| p > 0).count() >= 2, "{what}");
+        let ret_run = |s: &[f32], n| common::run_pixels(&m, s, n, &tgt, &single);
+        let own_run = |s: &[f32], n| common::run_pixels(&m, s, n, &src, &own_opts);
+        let what = format!("adaptive speed, ensemble {ensemble}, held edges {hold_edges}");
+        check_adaptive(&got, &src, ts, flips, axis, &ret_run, &own_run, &what);
         // The workspace query is exact.
         let tt = tgt.len() / 30;
         let need = m.pipeline_workspace_len(ts, tt, &adaptive).unwrap();
@@ -458,4 +351,149 @@ fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
         let r = m.retarget_pixels(&src, ts, &tgt, tt, &adaptive, &mut out, &mut ws);
         assert!(r.is_err(), "{what}: a workspace one float short ran");
     }
+
+    // With a given view code: as given and reversed; the reconstructions from the source's
+    // own view code (not the given one, which would measure the view).
+    let (body, info) = common::encoded(&m, &tgt, 1080.0);
+    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let (own_body, own_info) = common::encoded(&m, &src, 720.0);
+    let mut own_view = vec![0f32; m.code_channels(Part::View)];
+    let mut ws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
+    m.source_view_code(&src, ts, 720.0, &mut own_view, &mut ws)
+        .unwrap();
+    let single = common::example_options();
+    let adaptive = Options {
+        ensemble: true,
+        adaptive_speed: true,
+        ..single
+    };
+    let got = common::run_codes(&m, &src, ts, (&body, &view, &info), &adaptive);
+    let ret_run = |s: &[f32], n| common::run_codes(&m, s, n, (&body, &view, &info), &single);
+    let own = (&own_body[..], &own_view[..], &own_info);
+    let own_run = |s: &[f32], n| common::run_codes(&m, s, n, own, &single);
+    let flips = [(false, false), (false, true)];
+    let what = "adaptive speed, retarget_pixels_codes";
+    check_adaptive(&got, &src, ts, &flips, 0.0, &ret_run, &own_run, what);
+}
+
+/// Checks `got` against `adaptive_speed`'s definition: `ret_run` and `own_run` run a plain
+/// reading (`(15, 2, n)` frames) onto the target and onto the source's own codes.
+#[allow(clippy::too_many_arguments)]
+fn check_adaptive(
+    got: &[f32],
+    src: &[f32],
+    ts: usize,
+    flips: &[(bool, bool)],
+    axis: f32,
+    ret_run: &dyn Fn(&[f32], usize) -> Vec<f32>,
+    own_run: &dyn Fn(&[f32], usize) -> Vec<f32>,
+    what: &str,
+) {
+    // Per speed: the mean over flips of the retarget and of the reconstruction.
+    let mut ret = Vec::new();
+    let mut own = Vec::new();
+    for k in 1..=3 {
+        let (mut r, mut o) = (vec![0f32; 30 * ts], vec![0f32; 30 * ts]);
+        for &(mi, re) in flips {
+            let s = slowed(&flip(&src, ts, axis, mi, re), ts, k);
+            let n = k * (ts - 1) + 1;
+            let back = |out: &[f32]| flip(&every_kth(out, ts, k), ts, axis * 512.0 / 720.0, mi, re);
+            let a = back(&ret_run(&s, n));
+            let b = back(&own_run(&s, n));
+            let w = 1.0 / flips.len() as f32;
+            r.iter_mut().zip(&a).for_each(|(r, v)| *r += v * w);
+            o.iter_mut().zip(&b).for_each(|(o, v)| *o += v * w);
+        }
+        ret.push(shape_and_motion(&r, ts));
+        own.push(shape_and_motion(&o, ts).0);
+    }
+    // The source about its hip in official units, smoothed.
+    let (rel, _) = shape_and_motion(&src, ts);
+    let rel: Vec<f32> = rel.iter().map(|v| v * 512.0 / 720.0).collect();
+    let mut want_src = vec![0f32; rel.len()];
+    transmomo::input::smooth(&rel, 2, ts, 1.0, &mut want_src).unwrap();
+    // Distances of the means of the first 1, 2, 3 reconstructions, per frame.
+    let mean_of = |sets: &[Vec<f32>], upto: usize, i: usize| {
+        sets[..upto].iter().map(|s| f64::from(s[i])).sum::<f64>() / upto as f64
+    };
+    let local: Vec<Vec<f64>> = (1..=3)
+        .map(|upto| {
+            let e: Vec<f64> = (0..ts)
+                .map(|t| {
+                    (0..15)
+                        .filter(|&j| j != 8)
+                        .flat_map(|j| (0..2).map(move |c| (j * 2 + c) * ts + t))
+                        .map(|i| (mean_of(&own, upto, i) - f64::from(want_src[i])).abs())
+                        .sum()
+                })
+                .collect();
+            box_mean(&e, 16)
+        })
+        .collect();
+    let mut picks = [0usize; 3];
+    // Frames whose blend a near tie reaches (f32 rounding may turn the choice there):
+    // not compared.
+    let mut tied = vec![false; ts];
+    let onehot: Vec<Vec<f64>> = {
+        let best: Vec<usize> = (0..ts)
+            .map(|t| (0..3).fold(0, |b, c| if local[c][t] < local[b][t] { c } else { b }))
+            .collect();
+        for t in 0..ts {
+            let mut l: Vec<f64> = (0..3).map(|c| local[c][t]).collect();
+            l.sort_by(f64::total_cmp);
+            if l[1] - l[0] < 1e-4 * l[0] {
+                tied[t.saturating_sub(4)..(t + 5).min(ts)].fill(true);
+            }
+            picks[best[t]] += 1;
+        }
+        (0..3)
+            .map(|c| {
+                box_mean(
+                    &best.iter().map(|&b| f64::from(b == c)).collect::<Vec<_>>(),
+                    4,
+                )
+            })
+            .collect()
+    };
+    let (ret_rel, ret_motion): (Vec<_>, Vec<_>) = ret.into_iter().unzip();
+    let blend = |sets: &[Vec<f32>], i: usize, t: usize| {
+        (0..3)
+            .map(|c| onehot[c][t] * mean_of(sets, c + 1, i))
+            .sum::<f64>() as f32
+    };
+    let (got_rel, got_motion) = shape_and_motion(&got, ts);
+    let kept = |v: &[f32], frame: &dyn Fn(usize) -> usize| -> Vec<f32> {
+        (0..v.len())
+            .filter(|&i| !tied[frame(i)])
+            .map(|i| v[i])
+            .collect()
+    };
+    let (rel_t, motion_t) = (|i: usize| i % ts, |i: usize| i % (ts - 1) + 1);
+    let want_rel: Vec<f32> = (0..got_rel.len())
+        .map(|i| blend(&ret_rel, i, rel_t(i)))
+        .collect();
+    let want_motion: Vec<f32> = (0..got_motion.len())
+        .map(|i| blend(&ret_motion, i, motion_t(i)))
+        .collect();
+    assert!(
+        tied.iter().filter(|&&t| t).count() < ts / 3,
+        "too many near ties"
+    );
+    let (got_rel, want_rel) = (kept(&got_rel, &rel_t), kept(&want_rel, &rel_t));
+    let (got_motion, want_motion) = (kept(&got_motion, &motion_t), kept(&want_motion, &motion_t));
+    let what = format!("{what}, picks {picks:?}");
+    common::assert_close(
+        &got_rel,
+        &want_rel,
+        2e-3,
+        &format!("{what}: joints about the hip"),
+    );
+    common::assert_close(
+        &got_motion,
+        &want_motion,
+        2e-3,
+        &format!("{what}: hip motion"),
+    );
+    // Not one fixed mean: the choice moves with the motion.
+    assert!(picks.iter().filter(|&&p| p > 0).count() >= 2, "{what}");
 }

@@ -25,7 +25,9 @@ mod layers;
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::model::{Model, Part};
 use crate::pipeline::{extend_reflect, Options, TargetInfo, Units};
-use crate::skeleton::{preprocess, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D};
+use crate::skeleton::{
+    preprocess, preprocess_prefix, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D,
+};
 
 /// The neck (rebuilt from the shoulders, as the mid-hip from the hips).
 const NECK: usize = 1;
@@ -55,6 +57,20 @@ impl<S: AsRef<[f32]>> Model<S> {
         view: &mut [f32],
         ws: &mut [f32],
     ) -> Result<()> {
+        self.view_code_prefix(source, ts, ts, unit_for_height(height)?, view, ws)
+    }
+
+    /// [`Model::source_view_code`] of the first `ts` frames of `(15, 2, raw_frames)` at
+    /// frame scale `unit`.
+    pub(crate) fn view_code_prefix(
+        &self,
+        source: &[f32],
+        raw_frames: usize,
+        ts: usize,
+        unit: f64,
+        view: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<()> {
         crate::model::check_ws(ws, self.source_view_workspace_len(ts)?)?;
         check_len(
             view.len(),
@@ -66,7 +82,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         let (tmp, rest) = ws.split_at_mut(LEARN_2D * ts);
         let (padded, rest) = rest.split_at_mut(LEARN_2D * tv);
         let (seq, rest) = rest.split_at_mut(self.code_channels(Part::View) * lv);
-        preprocess(source, ts, unit_for_height(height)?, self.stats(), tmp)?;
+        preprocess_prefix(source, raw_frames, ts, unit, self.stats(), tmp)?;
         extend_reflect(tmp, ts, padded, tv);
         self.encode_view(padded, 1, tv, view, seq, rest)
     }
