@@ -395,7 +395,7 @@ fn check_adaptive(
     for k in 1..=3 {
         let (mut r, mut o) = (vec![0f32; 30 * ts], vec![0f32; 30 * ts]);
         for &(mi, re) in flips {
-            let s = slowed(&flip(&src, ts, axis, mi, re), ts, k);
+            let s = slowed(&flip(src, ts, axis, mi, re), ts, k);
             let n = k * (ts - 1) + 1;
             let back = |out: &[f32]| flip(&every_kth(out, ts, k), ts, axis * 512.0 / 720.0, mi, re);
             let a = back(&ret_run(&s, n));
@@ -408,7 +408,7 @@ fn check_adaptive(
         own.push(shape_and_motion(&o, ts).0);
     }
     // The source about its hip in official units, smoothed.
-    let (rel, _) = shape_and_motion(&src, ts);
+    let (rel, _) = shape_and_motion(src, ts);
     let rel: Vec<f32> = rel.iter().map(|v| v * 512.0 / 720.0).collect();
     let mut want_src = vec![0f32; rel.len()];
     transmomo::input::smooth(&rel, 2, ts, 1.0, &mut want_src).unwrap();
@@ -461,7 +461,7 @@ fn check_adaptive(
             .map(|c| onehot[c][t] * mean_of(sets, c + 1, i))
             .sum::<f64>() as f32
     };
-    let (got_rel, got_motion) = shape_and_motion(&got, ts);
+    let (got_rel, got_motion) = shape_and_motion(got, ts);
     let kept = |v: &[f32], frame: &dyn Fn(usize) -> usize| -> Vec<f32> {
         (0..v.len())
             .filter(|&i| !tied[frame(i)])
