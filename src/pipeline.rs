@@ -107,8 +107,8 @@ pub struct Plan {
     /// Target frames used.
     pub target: usize,
     /// Length the motion encoder and decoder run on (the source, with its held edges under
-    /// [`Options::hold_edges`], mirrored up to it; the half-speed reading's, the longer,
-    /// under [`Options::half_speed`]).
+    /// [`Options::hold_edges`], mirrored up to it; the slowest reading's, the longest,
+    /// under [`Options::half_speed`] or [`Options::adaptive_speed`]).
     pub motion: usize,
     /// Length the view encoder runs on (the longer reading's, as `motion`).
     pub view: usize,
@@ -886,7 +886,8 @@ fn map_coord(x: &mut [f32], dims: usize, n: usize, c: usize, f: impl Fn(f64) -> 
     }
 }
 
-/// One reading of the source by the network (see [`Options::half_speed`]).
+/// One reading of the source by the network (see [`Options::half_speed`],
+/// [`Options::adaptive_speed`]).
 #[derive(Clone, Copy)]
 struct Reading {
     /// 1: the source as given; 2, 3: played at half, a third of its speed.
