@@ -310,7 +310,7 @@ fn box_mean(x: &[f64], w: usize) -> Vec<f64> {
 /// speeds 1, 1/2 and 1/3 onto the target (`ret`) and onto the source itself (`own`: the
 /// source's body code), each flip's output flipped back; at each frame the mean of the
 /// first K readings whose reconstruction is nearest the source (smoothed, σ = 1) over ±16
-/// frames, one-hot, blended over ±4 frames.
+/// frames (near ties shared), blended over ±4 frames.
 #[test]
 fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
     let m = demo();
@@ -407,8 +407,15 @@ fn check_adaptive(
         ret.push(shape_and_motion(&r, ts));
         own.push(shape_and_motion(&o, ts).0);
     }
-    // The source about its hip in official units, smoothed.
-    let (rel, _) = shape_and_motion(src, ts);
+    // The source about its hip in official units, smoothed, as the network reads it: neck
+    // and hip rebuilt as the midpoints of the shoulders and of the hips.
+    let mut rebuilt = src.to_vec();
+    for (j, a, b) in [(1, 2, 5), (8, 9, 12)] {
+        for i in 0..2 * ts {
+            rebuilt[j * 2 * ts + i] = (src[a * 2 * ts + i] + src[b * 2 * ts + i]) / 2.0;
+        }
+    }
+    let (rel, _) = shape_and_motion(&rebuilt, ts);
     let rel: Vec<f32> = rel.iter().map(|v| v * 512.0 / 720.0).collect();
     let mut want_src = vec![0f32; rel.len()];
     transmomo::input::smooth(&rel, 2, ts, 1.0, &mut want_src).unwrap();
@@ -430,44 +437,39 @@ fn check_adaptive(
             box_mean(&e, 16)
         })
         .collect();
+    // Each mean weighted by exp(−(distance − least) / (1 % of the least)), blended over
+    // ±4 frames.
     let mut picks = [0usize; 3];
-    // Frames whose blend a near tie reaches (f32 rounding may turn the choice there):
-    // not compared.
-    let mut tied = vec![false; ts];
-    let onehot: Vec<Vec<f64>> = {
-        let best: Vec<usize> = (0..ts)
-            .map(|t| (0..3).fold(0, |b, c| if local[c][t] < local[b][t] { c } else { b }))
+    let weight: Vec<Vec<f64>> = {
+        let soft: Vec<Vec<f64>> = (0..3)
+            .map(|c| {
+                (0..ts)
+                    .map(|t| {
+                        let least = (0..3).map(|d| local[d][t]).fold(f64::INFINITY, f64::min);
+                        (-(local[c][t] - least) / (0.01 * least)).exp()
+                    })
+                    .collect()
+            })
             .collect();
         for t in 0..ts {
-            let mut l: Vec<f64> = (0..3).map(|c| local[c][t]).collect();
-            l.sort_by(f64::total_cmp);
-            if l[1] - l[0] < 1e-4 * l[0] {
-                tied[t.saturating_sub(4)..(t + 5).min(ts)].fill(true);
-            }
-            picks[best[t]] += 1;
+            picks[(0..3).fold(0, |b, c| if soft[c][t] > soft[b][t] { c } else { b })] += 1;
         }
+        let blended: Vec<Vec<f64>> = soft.iter().map(|w| box_mean(w, 4)).collect();
         (0..3)
             .map(|c| {
-                box_mean(
-                    &best.iter().map(|&b| f64::from(b == c)).collect::<Vec<_>>(),
-                    4,
-                )
+                (0..ts)
+                    .map(|t| blended[c][t] / (0..3).map(|d| blended[d][t]).sum::<f64>())
+                    .collect()
             })
             .collect()
     };
     let (ret_rel, ret_motion): (Vec<_>, Vec<_>) = ret.into_iter().unzip();
     let blend = |sets: &[Vec<f32>], i: usize, t: usize| {
         (0..3)
-            .map(|c| onehot[c][t] * mean_of(sets, c + 1, i))
+            .map(|c| weight[c][t] * mean_of(sets, c + 1, i))
             .sum::<f64>() as f32
     };
     let (got_rel, got_motion) = shape_and_motion(got, ts);
-    let kept = |v: &[f32], frame: &dyn Fn(usize) -> usize| -> Vec<f32> {
-        (0..v.len())
-            .filter(|&i| !tied[frame(i)])
-            .map(|i| v[i])
-            .collect()
-    };
     let (rel_t, motion_t) = (|i: usize| i % ts, |i: usize| i % (ts - 1) + 1);
     let want_rel: Vec<f32> = (0..got_rel.len())
         .map(|i| blend(&ret_rel, i, rel_t(i)))
@@ -475,12 +477,6 @@ fn check_adaptive(
     let want_motion: Vec<f32> = (0..got_motion.len())
         .map(|i| blend(&ret_motion, i, motion_t(i)))
         .collect();
-    assert!(
-        tied.iter().filter(|&&t| t).count() < ts / 3,
-        "too many near ties"
-    );
-    let (got_rel, want_rel) = (kept(&got_rel, &rel_t), kept(&want_rel, &rel_t));
-    let (got_motion, want_motion) = (kept(&got_motion, &motion_t), kept(&want_motion, &motion_t));
     let what = format!("{what}, picks {picks:?}");
     common::assert_close(
         &got_rel,

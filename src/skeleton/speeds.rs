@@ -14,6 +14,11 @@ pub(crate) const ADAPTIVE_SPEEDS: [usize; 3] = [1, 2, 3];
 const CHOICE_WINDOW: usize = 16;
 /// Half-width in frames over which a choice is blended into the next.
 const CHOICE_BLEND: usize = 4;
+/// Distances this share of the least apart count as a tie: the weight of each mean is
+/// `exp(−(d − d_min) / (CHOICE_TIE · d_min))`, so a clear winner takes the frame and near-equal
+/// means share it (a real detector's track, whose readings all reconstruct it alike, gets
+/// no switching on noise).
+const CHOICE_TIE: f64 = 0.01;
 /// σ (frames) of the smoothing of the source the reconstructions are compared with: it
 /// takes a detector's frame-to-frame jitter out of the comparison.
 const CHOICE_SIGMA: f64 = 1.0;
@@ -98,10 +103,10 @@ pub(crate) fn choice_scratch_len(n: usize, k: usize) -> usize {
 /// written into `out` `(45, n)`: at each frame, the mean whose reconstruction of the source
 /// (`recon`: `k` sums of `members` decoded readings `(45, n)` with the source's own body
 /// code) is nearest the source (`source`: its normalised rows `(30, n)`, lightly smoothed
-/// here) over the surrounding [`CHOICE_WINDOW`] frames, blended into the next choice over
-/// [`CHOICE_BLEND`] frames, applied to the retargeted readings (`readings`, `k` sums of
-/// `members` like `recon`). Distances are in the learning space's units (pixels at its frame
-/// scale), over the 14 joints about the hip.
+/// here) over the surrounding [`CHOICE_WINDOW`] frames (near ties shared:
+/// [`CHOICE_TIE`]), blended into the next choice over [`CHOICE_BLEND`] frames, applied to
+/// the retargeted readings (`readings`, `k` sums of `members` like `recon`). Distances are in
+/// the learning space's units (pixels at its frame scale), over the 14 joints about the hip.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn choose_speeds(
     readings: &[f32],
@@ -143,21 +148,30 @@ pub(crate) fn choose_speeds(
     for c in 0..k {
         box_mean(&err[c * n..][..n], CHOICE_WINDOW, &mut local[c * n..][..n]);
     }
-    // One-hot of the nearest (the fewest readings on a tie), then blended in time.
+    // Each mean's weight by its distance above the least (all of it to the least where
+    // that is 0), then blended in time.
     for t in 0..n {
-        let best = (0..k).fold(0, |b, c| {
-            if local[c * n + t] < local[b * n + t] {
-                c
-            } else {
-                b
-            }
-        });
+        let least = (0..k)
+            .map(|c| f64::from(local[c * n + t]))
+            .fold(f64::INFINITY, f64::min);
+        let scale = CHOICE_TIE * least;
         for c in 0..k {
-            err[c * n + t] = if c == best { 1.0 } else { 0.0 };
+            let above = f64::from(local[c * n + t]) - least;
+            err[c * n + t] = if scale > 0.0 {
+                libm::exp(-above / scale) as f32
+            } else {
+                f32::from(u8::from(above == 0.0))
+            };
         }
     }
     for c in 0..k {
         box_mean(&err[c * n..][..n], CHOICE_BLEND, &mut weight[c * n..][..n]);
+    }
+    for t in 0..n {
+        let total: f64 = (0..k).map(|c| f64::from(weight[c * n + t])).sum();
+        for c in 0..k {
+            weight[c * n + t] = (f64::from(weight[c * n + t]) / total) as f32;
+        }
     }
     for (ch, o) in out.chunks_exact_mut(n).enumerate() {
         for (t, o) in o.iter_mut().enumerate() {
