@@ -125,7 +125,7 @@ class Model:
         played at half speed and averages that reading in (lower error on fast motion, 3x
         the work); `adaptive_speed` reads it at full, half and a third of its speed and,
         frame by frame, averages as many of those readings as reconstruct the source best
-        (lower error again, about 4x `half_speed`'s work). The CLI's default is `ensemble`,
+        (lower error again, about 3.5x `half_speed`'s time). The CLI's default is `ensemble`,
         `hold_edges` and `adaptive_speed` (on despiked inputs: `despike`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
         o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges, half_speed,

@@ -57,7 +57,7 @@ retarget reads it.
                      given, mirrored, played backwards, both), each with the first and last
                      poses held for 8 frames around the clip and read at full, half and a
                      third of the speed, as many of the three averaged at each frame as
-                     reconstruct the source best there: lower error, about 40x the work
+                     reconstruct the source best there: lower error, about 30x the work
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
