@@ -76,10 +76,10 @@ pub struct Options {
     /// the first one, two or three of those readings: as many as reconstruct the source
     /// best around that frame (each reading decoded once more with the source's own body
     /// code, compared with the source lightly smoothed over the 33 frames about it, near
-    /// ties shared, the choice blended over 9). Fast motion gets the slowed readings, slow motion the plain
-    /// one, with no ground truth. Supersedes `half_speed`. It cuts the bundled model's
-    /// errors further (README) for about 3.5x `half_speed`'s time; off by default, as the
-    /// official numbers are one run's. Not for streams.
+    /// ties shared, the choice blended over 9). Fast motion gets the slowed readings, slow
+    /// motion the plain one, with no ground truth. Supersedes `half_speed`. It cuts the
+    /// bundled model's errors further (README) for about 3.5x `half_speed`'s time; off by
+    /// default, as the official numbers are one run's. Not for streams.
     pub adaptive_speed: bool,
 }
 
