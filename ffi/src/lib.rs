@@ -124,9 +124,9 @@ pub struct tm_options {
     /// around that frame (each reading decoded once more with the source's own body code,
     /// compared with the source lightly smoothed over the 33 frames about it, near ties
     /// shared, the choice blended over 9). Supersedes `half_speed`; lower error than it
-    /// (README) for about 3.5x its time. Default 0 (the official numbers). Refused by streams. The workspace sizes
-    /// grow with it: query them with the same options. (New in ABI version 5, which made
-    /// the struct 72 bytes on 64-bit targets.)
+    /// (README) for about 3.5x its time. Default 0 (the official numbers). Refused by
+    /// streams. The workspace sizes grow with it: query them with the same options. (New in
+    /// ABI version 5, which made the struct 72 bytes on 64-bit targets.)
     pub adaptive_speed: u32,
 }
 

@@ -15,9 +15,9 @@ const CHOICE_WINDOW: usize = 16;
 /// Half-width in frames over which a choice is blended into the next.
 const CHOICE_BLEND: usize = 4;
 /// Distances this share of the least apart count as a tie: the weight of each mean is
-/// `exp(−(d − d_min) / (CHOICE_TIE · d_min))`, so a clear winner takes the frame and near-equal
-/// means share it (a real detector's track, whose readings all reconstruct it alike, gets
-/// no switching on noise).
+/// `exp(−(d − d_min) / (CHOICE_TIE · d_min))`, so a clear winner takes the frame and
+/// near-equal means share it (a real detector's track, whose readings all reconstruct it
+/// alike, gets no switching on noise).
 const CHOICE_TIE: f64 = 0.01;
 /// σ (frames) of the smoothing of the source the reconstructions are compared with: it
 /// takes a detector's frame-to-frame jitter out of the comparison.
