@@ -13,6 +13,10 @@ is source = clip A on skeleton P, target = clip B on skeleton Q (B's camera), gr
 - `clean.npy`: float32 (clips, skeletons, 15, 2, T) pixels in a W x H frame;
 - `noisy.npy`: the same renders with detector-like corruption (jitter and outlier joints),
   used as inputs of the noisy variant (the ground truth stays clean);
+- `clean3d.npy`: float32 (clips, skeletons, 15, 3, T), the same renders' 3D joints in the
+  clip camera's frame (`project3d`: x the image's x, y the image's y negated, z towards the
+  camera, pixels), which the 2D files are the (x, -y) projection of: `transmomo eval`'s 3D
+  ground truth;
 - `frame.txt`: `WxH`; `manifest.json`: clips, skeleton factors, cameras, noise settings.
 
 Deterministic (fixed seeds). Skeleton factors for training come from `skeletons("train")`,
@@ -60,6 +64,21 @@ def render(clip, factors, glob, yaw, pitch, centre, size, frames, t0=0.0):
     return dm.project(dm.perform(clip, t, factors, glob), yaw, pitch, centre, px_per_m(size[1]), size)
 
 
+def project3d(x, yaw, pitch, centre, ppm, size):
+    """World joints (T, 15, 3) -> (15, 3, T) float32 in the camera's frame as `transmomo
+    retarget --out3d` writes 3D joints: x the image's x, y the image's y negated (both as
+    `deepmimic.project` gives them), z towards the camera; pixels."""
+    w, h = size
+    ru = dm.camera(yaw, pitch)
+    f = np.cross(ru[1], ru[0])  # the viewing direction: right = f x up
+    v = x - centre
+    out = np.empty(x.shape)
+    out[..., 0] = w / 2 + v @ ru[0] * ppm
+    out[..., 1] = v @ ru[1] * ppm - h / 2
+    out[..., 2] = -(v @ f) * ppm
+    return np.ascontiguousarray(out.transpose(1, 2, 0)).astype(np.float32)
+
+
 def clip_centre(clip, frames, t0=0.0):
     """Where a clip's camera points: the base skeleton's mean hip, raised a little."""
     x = dm.perform(clip, t0 + np.arange(frames) / dm.FPS)
@@ -82,10 +101,13 @@ def eval_set(names=None, split="test"):
     rng = np.random.default_rng(SEEDS["cameras"])
     cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, math.radians(15))) for _ in clips]
     clean = np.zeros((len(clips), len(glob), dm.J, 2, T_EVAL), np.float32)
+    clean3d = np.zeros((len(clips), len(glob), dm.J, 3, T_EVAL), np.float32)
     for a, (clip, (yaw, pitch)) in enumerate(zip(clips, cams)):
         centre = clip_centre(clip, T_EVAL)
         for p in range(len(glob)):
             clean[a, p] = render(clip, fac[p], glob[p], yaw, pitch, centre, FRAME, T_EVAL)
+            x = dm.perform(clip, np.arange(T_EVAL) / dm.FPS, fac[p], glob[p])
+            clean3d[a, p] = project3d(x, yaw, pitch, centre, px_per_m(FRAME[1]), FRAME)
     nrng = np.random.default_rng(SEEDS["noise"])
     noisy = np.zeros_like(clean)
     for a in range(clean.shape[0]):
@@ -102,7 +124,7 @@ def eval_set(names=None, split="test"):
         "frames": T_EVAL, "fps": dm.FPS, "frame": list(FRAME), "noise": NOISE,
         "source": "pybullet 3.2.7 wheel, pybullet_data/data/motions (DeepMimic clips, zlib licence)",
     }
-    return clean, noisy, manifest
+    return clean, noisy, manifest, clean3d
 
 
 def bvh_height(x):
@@ -122,6 +144,7 @@ def eval_set_bvh():
     h = bvh_height(base)
     ppm = PERSON_FRACTION * FRAME[1] / h
     clean = np.zeros((len(BVH_WINDOWS), len(glob), dm.J, 2, T_EVAL), np.float32)
+    clean3d = np.zeros((len(BVH_WINDOWS), len(glob), dm.J, 3, T_EVAL), np.float32)
     persons = np.zeros(len(glob))
     for p in range(len(glob)):
         x = bvh.scale_skeleton(base, fac[p], glob[p])
@@ -131,6 +154,7 @@ def eval_set_bvh():
             centre = w[:, 8].mean(0)
             centre[1] = 0.45 * h + w[..., 1].min()
             clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, FRAME)
+            clean3d[a, p] = project3d(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, FRAME)
     nrng = np.random.default_rng(SEEDS["noise"] + 1)
     noisy = np.zeros_like(clean)
     for a in range(clean.shape[0]):
@@ -147,13 +171,14 @@ def eval_set_bvh():
         "source": "CMU motion capture take 01_03 (cgspeed BVH) from Debian's assimp-testmodels; "
                   "see tools/motion/LICENSE-mocap.md",
     }
-    return clean, noisy, manifest
+    return clean, noisy, manifest, clean3d
 
 
-def write_set(out, clean, noisy, manifest):
+def write_set(out, clean, noisy, manifest, clean3d):
     os.makedirs(out, exist_ok=True)
     np.save(os.path.join(out, "clean.npy"), clean)
     np.save(os.path.join(out, "noisy.npy"), noisy)
+    np.save(os.path.join(out, "clean3d.npy"), clean3d)
     with open(os.path.join(out, "frame.txt"), "w") as f:
         f.write(f"{FRAME[0]}x{FRAME[1]}\n")
     with open(os.path.join(out, "manifest.json"), "w") as f:

@@ -55,6 +55,11 @@ K = 3
 W = {"rec": 10.0, "crs": 4.0, "adv": 2.0, "trip": 10.0, "inv": 2.0}
 # Supervised cross pairs rendered from the mocap (the evaluation's protocol on training data).
 PAIR_W = 10.0
+# The same pairs' decoded 3D, turned by each of VIEWS3D about the camera's vertical and
+# projected (`rotate_project`), against the ground truth seen from the camera turned alike:
+# the depth the frontal projection cannot see (`--w pair3d=0`: legs 1-18 ran without).
+PAIR3D_W = 10.0
+VIEWS3D = (math.pi / 4, math.pi / 2, 3 * math.pi / 4)
 # Playback speeds of training windows (frame-rate augmentation).
 SPEED = (0.7, 1.5)
 # Share of corrupted items that also lose joints (confidence 0 for 1-10 frames, then filled
@@ -81,6 +86,11 @@ BEND_SPINE = False
 # mid-hip at a constant rate (`--turn`, `turn`), up to TURN_DEG_S degrees a second.
 TURN_SHARE = 0.0
 TURN_DEG_S = 540.0
+# Fresh bodies' factor ranges, as multiples of make_data's (`--fresh-widen`: 1 keeps the
+# training skeletons' ranges; legs 1-18 ran at 1), and the share of frames that are portrait
+# (`--portrait`: height 16/9 of the width, the body a smaller share of it; legs 1-18 had none).
+FRESH_WIDEN = 1.0
+PORTRAIT_SHARE = 0.0
 
 
 # ------------------------------------------------------------------------------ data
@@ -182,7 +192,8 @@ class Pool:
         s = int(rng.integers(self.S)) if s is None else int(s)
         if not (self.aug and FRESH_SHARE > 0 and rng.random() < FRESH_SHARE):
             return s, None
-        f, g = rng.uniform(*make_data.LIMB_RANGE, 8), rng.uniform(*make_data.GLOBAL_RANGE)
+        widen = lambda r: (1 - (1 - r[0]) * FRESH_WIDEN, 1 + (r[1] - 1) * FRESH_WIDEN)  # noqa: E731
+        f, g = rng.uniform(*widen(make_data.LIMB_RANGE), 8), rng.uniform(*widen(make_data.GLOBAL_RANGE))
         ratio = dm.standing_height(f, g) / dm.standing_height(self.fac[s], self.glob[s])
         return s, (f / self.fac[s], g / self.glob[s], ratio)
 
@@ -218,10 +229,22 @@ class Pool:
         x = self.x[c][s]
         return (x[i] * (1 - f) + x[i + 1] * f).astype(np.float64)
 
+    @staticmethod
+    def frame_sizes(rng, B):
+        """Frame heights (B,), the frames' sizes and the body's share range of the height:
+        landscape 16:9 at 480-1440 px high, or with PORTRAIT_SHARE portrait 9:16 at 854-1920
+        (the body then 25-60 % of the height)."""
+        hs = rng.uniform(480, 1440, B)
+        portrait = rng.random(B) < PORTRAIT_SHARE
+        hs[portrait] = rng.uniform(854, 1920, int(portrait.sum()))
+        sizes = [(h * 9 / 16, h) if p else (h * 16 / 9, h) for h, p in zip(hs, portrait)]
+        fracs = [(0.25, 0.6) if p else (0.4, 0.85) for p in portrait]
+        return hs, sizes, fracs
+
     def batch(self, rng, B):
         """Clean pixels (B, 15, 2, T), frame heights (B,), person heights in pixels (B,)."""
         out = np.zeros((B, dm.J, 2, T), np.float32)
-        hs = rng.uniform(480, 1440, B)
+        hs, sizes, fracs = self.frame_sizes(rng, B)
         person = np.zeros(B)
         for i in range(B):
             w = self.window(rng)
@@ -229,13 +252,13 @@ class Pool:
             b = self.body(rng)
             x = self.read(c, b, w)
             height = self.height(c, b)
-            frac = rng.uniform(0.4, 0.85)
+            frac = rng.uniform(*fracs[i])
             ppm = frac * hs[i] / height
             centre = x[:, 8].mean(0)
             centre[1] = 0.45 * height + x[..., 1].min()
             centre[[0, 2]] += rng.normal(0, 0.2, 2)
             yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
-            out[i] = project(x, camera(yaw, pitch), centre, ppm, (hs[i] * 16 / 9, hs[i]))
+            out[i] = project(x, camera(yaw, pitch), centre, ppm, sizes[i])
             person[i] = frac * hs[i]
         return out, hs, person
 
@@ -245,30 +268,37 @@ class Pool:
         source = clip A on skeleton P (camera 1), target = clip B on skeleton Q (camera 2),
         ground truth = clip A on skeleton Q seen by camera 1. Both cameras share one metric
         scale per frame height, as TransMoMo's learning space assumes. Returns pixels
-        (B, 15, 2, T) src, tgt, gt, frame heights hs, ht (B,), person heights in pixels."""
+        (B, 15, 2, T) src, tgt, gt, frame heights hs, ht (B,), person heights in pixels, and
+        gt3 (len(VIEWS3D), B, 15, 2, T): the ground truth seen by camera 1 turned by each of
+        VIEWS3D about its own vertical (right' = cos a right + sin a forward), which is what
+        `rotate_project` makes of a decoder output whose depth points away from the camera."""
         src, tgt, gt = (np.zeros((B, dm.J, 2, T), np.float32) for _ in range(3))
-        hs, ht = rng.uniform(480, 1440, B), rng.uniform(480, 1440, B)
+        gt3 = np.zeros((len(VIEWS3D), B, dm.J, 2, T), np.float32)
+        (hs, ss, fs), (ht, st_, ft) = self.frame_sizes(rng, B), self.frame_sizes(rng, B)
         ps, pt = np.zeros(B), np.zeros(B)
         base = dm.standing_height()
         for i in range(B):
             wa, wb = self.window(rng), self.window(rng)
             a, b = wa[0], wb[0]
             p, q = (self.body(rng, s) for s in rng.choice(self.S, 2, replace=False))
-            k = rng.uniform(0.4, 0.85) / base  # base skeleton's share of the frame height
+            k = rng.uniform(*fs[i]) / base  # base skeleton's share of the frame height
             xa_p, xa_q, xb_q = self.read(a, p, wa), self.read(a, q, wa), self.read(b, q, wb)
-            for x, h, out, other, height in ((xa_p, hs[i], src, gt, self.height(a, p)),
-                                             (xb_q, ht[i], tgt, None, self.height(b, q))):
+            for x, h, size, out, other, height in ((xa_p, hs[i], ss[i], src, gt, self.height(a, p)),
+                                                   (xb_q, ht[i], st_[i], tgt, None, self.height(b, q))):
                 centre = x[:, 8].mean(0)
                 centre[1] = 0.45 * height + x[..., 1].min()
                 centre[[0, 2]] += rng.normal(0, 0.2, 2)
                 yaw, pitch = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(-5, 20))
-                size = (h * 16 / 9, h)
                 ru = camera(yaw, pitch)
                 out[i] = project(x, ru, centre, k * h, size)
                 if other is not None:
                     other[i] = project(xa_q, ru, centre, k * h, size)
+                    fwd = np.cross(ru[1], ru[0])  # the viewing direction (right = forward x up)
+                    for v, ang in enumerate(VIEWS3D):
+                        turned = np.stack([math.cos(ang) * ru[0] + math.sin(ang) * fwd, ru[1]])
+                        gt3[v, i] = project(xa_q, turned, centre, k * h, size)
             ps[i], pt[i] = k * hs[i] * self.height(a, p), k * ht[i] * self.height(b, q)
-        return src, tgt, gt, hs, ht, ps, pt
+        return src, tgt, gt, hs, ht, ps, pt, gt3
 
 
 # Left-right swap of the 15 joints (SPEC.md order).
@@ -515,8 +545,8 @@ def encode(net, x):
 
 def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair=None):
     """Every loss term of one step; the terms whose weight is 0 are not computed. With
-    `pair` (noisy source, noisy target, clean ground truth), the pair's encoders and decoder
-    run in the same batched calls as the unsupervised terms'."""
+    `pair` (noisy source, noisy target, clean ground truth, ground truths at VIEWS3D), the
+    pair's encoders and decoder run in the same batched calls as the unsupervised terms'."""
     B = x_in.shape[0]
     on = lambda k: W.get(k, 0.0) > 0  # noqa: E731
     ins = [x_in, xp_in] + (list(pair[:2]) if pair is not None else [])
@@ -536,6 +566,9 @@ def losses(net, disc, x_in, xp_in, x_cl, xp_cl, st, pair=None):
     L["crs"] = 0.5 * F.l1_loss(proj0(Xc1), x_cl) + 0.5 * F.l1_loss(proj0(Xc2), xp_cl)
     if pair is not None:
         L["pair"] = F.l1_loss(proj0(Xall[3 * B:]), pair[2])
+        if on("pair3d"):
+            L["pair3d"] = sum(F.l1_loss(rotate_project(Xall[3 * B:], ang, *st), g)
+                              for ang, g in zip(VIEWS3D, pair[3])) / len(VIEWS3D)
     xr = None
     if on("inv") or on("trip") or on("adv"):
         xr = torch.cat([rotate_project(X, k * math.pi / (K + 1), *st) for k in range(1, K + 1)])
@@ -566,6 +599,33 @@ class HeldOut:
         self.cases = [(a, p, b, q) for a in range(A) for b in range(A) if b != a
                       for p in range(S) for q in range(S) if q != p]
         self.selfs = [(a, p, a, p) for a in range(A) for p in range(S)]
+        p3 = os.path.join(ev, "clean3d.npy")
+        self.clean3d = np.load(p3).astype(np.float64) if os.path.exists(p3) else None
+
+    def depth(self, net, st, st_dev, inputs, cases):
+        """3D of one run against clean3d.npy (no fit: the depth must point away from the
+        camera, as the README documents): the mean absolute depth error and the MPJPE of the
+        hip-relative joints, in % of the frame height, and the flat baseline's (depth 0)."""
+        src = torch.from_numpy(np.stack([inputs[a, p] for a, p, _, _ in cases]))
+        tgt = torch.from_numpy(np.stack([inputs[b, q] for _, _, b, q in cases]))
+        gt = np.stack([self.clean3d[a, q] for a, _, _, q in cases])  # (B, 15, 3, T): x, -y, z
+        h = torch.full((len(cases),), self.H, dtype=torch.float64)
+        z = lambda v: to_learning_batch(v, h, *[t.double() for t in st[2:]]).float()  # noqa: E731
+        with torch.no_grad():
+            zs, zt = z(src).to(self.dev), z(tgt).to(self.dev)
+            dec = net.decode(net.motion(zs), net.body(zt)[0], net.view(zs)[0]).double().cpu()
+        B, Tn = dec.shape[0], dec.shape[-1]
+        v = (dec.reshape(B, 15, 3, Tn) * st[1].double()[None, :, :, None]
+             + st[0].double()[None, :, :, None]).numpy()[:, :14] * self.H / 512.0
+        out = np.stack([v[:, :, 0], -v[:, :, 2], -v[:, :, 1]], 2)  # to x, -y, z (towards the camera)
+        want = (gt - gt[:, 8:9])[:, [j for j in range(15) if j != 8]]
+        mpjpe = lambda o: 100.0 * np.linalg.norm(o - want, axis=2).mean() / self.H  # noqa: E731
+        flat = out.copy()
+        flat[:, :, 2] = 0.0
+        return {"depth": 100.0 * np.abs(out[:, :, 2] - want[:, :, 2]).mean() / self.H,
+                "depth_flat": 100.0 * np.abs(want[:, :, 2]).mean() / self.H,
+                "mpjpe": mpjpe(out), "mpjpe_flat": mpjpe(flat),
+                "depth_corr": float(np.corrcoef(out[:, :, 2].ravel(), want[:, :, 2].ravel())[0, 1])}
 
     def mae(self, net, st, st_dev, inputs, cases):
         src = torch.from_numpy(np.stack([inputs[a, p] for a, p, _, _ in cases]))
@@ -593,6 +653,8 @@ class HeldOut:
              "heldout_noisy": self.mae(net, st, st_dev, self.noisy, self.cases),
              "self_clean": self.mae(net, st, st_dev, self.clean, self.selfs),
              "self_noisy": self.mae(net, st, st_dev, self.noisy, self.selfs)}
+        if self.clean3d is not None:
+            r.update({"heldout3d_" + k: v for k, v in self.depth(net, st, st_dev, self.clean, self.cases).items()})
         net.train(was)
         return {k: round(float(v), 4) for k, v in r.items()}
 
@@ -623,6 +685,7 @@ def export(net, mean2, std2, out, meta, dtype="f16"):
 
 def main():
     global LEGS_SHARE, BEND_SHARE, BEND_DEG, FRESH_SHARE, BEND_SPINE, TURN_SHARE, TURN_DEG_S
+    global FRESH_WIDEN, PORTRAIT_SHARE
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--minutes", type=float, default=55.0)
     p.add_argument("--max-steps", type=int, default=200000)
@@ -669,6 +732,9 @@ def main():
     p.add_argument("--turn", type=float, default=TURN_SHARE, help="share of windows turning about the vertical "
                    "at a constant rate (up to --turn-deg-s)")
     p.add_argument("--turn-deg-s", type=float, default=TURN_DEG_S)
+    p.add_argument("--fresh-widen", type=float, default=FRESH_WIDEN, help="fresh bodies' factor ranges as "
+                   "multiples of the training skeletons' (2: twice as far from 1 on each side)")
+    p.add_argument("--portrait", type=float, default=PORTRAIT_SHARE, help="share of portrait (9:16) frames")
     p.add_argument("--ema", type=float, default=0.0, help="also keep an exponential moving average of "
                    "the weights with this decay (e.g. 0.999), scored beside them and exported to "
                    "WORK/model_ema_f16.safetensors; 0: none")
@@ -676,7 +742,8 @@ def main():
     a = p.parse_args()
     LEGS_SHARE, BEND_SHARE, BEND_DEG = a.legs, a.bend, a.bend_deg
     FRESH_SHARE, BEND_SPINE, TURN_SHARE, TURN_DEG_S = a.fresh_bodies, a.bend_spine, a.turn, a.turn_deg_s
-    W["pair"] = PAIR_W
+    FRESH_WIDEN, PORTRAIT_SHARE = a.fresh_widen, a.portrait
+    W["pair"], W["pair3d"] = PAIR_W, PAIR3D_W
     for kv in filter(None, a.w.split(",")):
         k, v = kv.split("=")
         if k not in W:
@@ -769,12 +836,12 @@ def main():
         x_cl, xp_cl, x_in, xp_in = (z(v).to(dev) for v in (xt, xp, xn, xpn))
         pair = None
         if W["pair"] > 0:
-            ps_, pt_, pg_, phs, pht, pps, ppt = pool.pairs(rng, a.batch)
+            ps_, pt_, pg_, phs, pht, pps, ppt, pg3 = pool.pairs(rng, a.batch)
             zh = lambda v, h: to_learning_batch(torch.from_numpy(v).double(), torch.from_numpy(h),  # noqa: E731
-                                                *[t.double() for t in st[2:]]).float()
-            pair = tuple(v.to(dev) for v in (zh(corrupt_batch(ps_, rng, pps, a.noise, a.despike), phs),
-                                             zh(corrupt_batch(pt_, rng, ppt, a.noise, a.despike), pht),
-                                             zh(pg_, phs)))
+                                                *[t.double() for t in st[2:]]).float().to(dev)
+            pair = (zh(corrupt_batch(ps_, rng, pps, a.noise, a.despike), phs),
+                    zh(corrupt_batch(pt_, rng, ppt, a.noise, a.despike), pht),
+                    zh(pg_, phs), [zh(g, phs) for g in pg3])
         net.train()
         total, L, xr = losses(net, disc, x_in, xp_in, x_cl, xp_cl, st_dev, pair)
         opt.zero_grad(set_to_none=True)
