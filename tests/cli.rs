@@ -406,6 +406,35 @@ fn eval_scores_the_model_and_the_baselines() {
         "{default:?} vs {two:?}"
     );
 
+    // 3D against clean3d.npy: the bundled model's depth carries information. As output (no
+    // fit: right-handed, z towards the camera, as documented) its one run beats the flat
+    // baselines that know no depth, in depth error and MPJPE, and the depth correlates.
+    let (_, tail) = out.split_once("\n3D: ").expect("a 3D table");
+    let row3d = |name: &str| -> Vec<f64> {
+        let line = tail
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name}")))
+            .unwrap_or_else(|| panic!("no 3D row {name} in\n{tail}"));
+        line.split('|')
+            .skip(2)
+            .filter(|c| !c.trim().is_empty() && !c.contains('/'))
+            .map(|c| c.trim().parse().unwrap())
+            .collect()
+    };
+    let (one3, flat_own, flat_true) = (
+        row3d("TransMoMo, one run (--single)"),
+        row3d("flat: the one run's 2D"),
+        row3d("flat: the true 2D"),
+    );
+    assert_eq!(one3.len(), 6, "{one3:?}");
+    assert!(
+        one3[1] < flat_true[1] && one3[0] < flat_own[0],
+        "{one3:?} vs {flat_own:?}, {flat_true:?}"
+    );
+    assert!(one3[2] > 0.3, "{one3:?}");
+    // Turned to a side view, its projection beats the flat skeleton's.
+    assert!(one3[5] < flat_own[5], "{one3:?} vs {flat_own:?}");
+
     // The identity's clean MAE / MSE by hand: source = clip A on P, truth = clip A on Q.
     let b = std::fs::read(format!(
         "{}/fixtures/eval/clean.npy",

@@ -978,16 +978,21 @@ fn bench(a: Args) -> Result<(), Fail> {
 
 /// A 5-D `(clips, skeletons, 15, 2, T)` render array of a set.
 fn load_renders(path: &str) -> Result<(Vec<f32>, [usize; 3]), Fail> {
+    load_renders_dims(path, 2)
+}
+
+/// A render set `(clips >= 2, skeletons >= 2, 15, dims, T)`, every value finite.
+fn load_renders_dims(path: &str, dims: usize) -> Result<(Vec<f32>, [usize; 3]), Fail> {
     let a = npy::parse(&read(path)?).map_err(|e| fail(format!("{path}: {e}")))?;
     match a.shape[..] {
-        [c, s, 15, 2, t] if c >= 2 && s >= 2 && t >= 1 => {
+        [c, s, 15, d, t] if c >= 2 && s >= 2 && t >= 1 && d == dims => {
             if let Some(i) = a.data.iter().position(|v| !v.is_finite()) {
                 return Err(fail(format!("{path}: value {i} is NaN or infinite")));
             }
             Ok((a.data, [c, s, t]))
         }
         _ => Err(fail(format!(
-            "{path}: expected shape (clips >= 2, skeletons >= 2, 15, 2, T), got {:?}",
+            "{path}: expected shape (clips >= 2, skeletons >= 2, 15, {dims}, T), got {:?}",
             a.shape
         ))),
     }
@@ -1007,6 +1012,18 @@ fn evaluate(a: Args) -> Result<(), Fail> {
             "{dir}: clean.npy is {dims:?} but noisy.npy is {ndims:?} (clips, skeletons, frames)"
         )));
     }
+    let path3d = format!("{dir}/clean3d.npy");
+    let clean3d = if std::path::Path::new(&path3d).exists() {
+        let (x, d3) = load_renders_dims(&path3d, 3)?;
+        if d3 != dims {
+            return Err(fail(format!(
+                "{dir}: clean3d.npy is {d3:?} but clean.npy is {dims:?} (clips, skeletons, frames)"
+            )));
+        }
+        Some(x)
+    } else {
+        None
+    };
     let set = eval::Set {
         clips: dims[0],
         skeletons: dims[1],
@@ -1014,6 +1031,7 @@ fn evaluate(a: Args) -> Result<(), Fail> {
         height,
         clean,
         noisy,
+        clean3d,
     };
     let methods = eval::methods(Some(&model), set.height);
     let mut rows = eval::score(&set, &methods).map_err(fail)?;
@@ -1044,6 +1062,14 @@ fn evaluate(a: Args) -> Result<(), Fail> {
         model_name(&a.model)
     );
     out!("{}", eval::table(&rows, set.height));
+    if let Some(truth) = &set.clean3d {
+        let rows =
+            eval::score3d(&set, truth, &eval::methods3d(&model, set.height)).map_err(fail)?;
+        out!(
+            "\n3D: the same cases against clean3d.npy, both sides centred on the mid-hip in each frame\n"
+        );
+        out!("{}", eval::table3d(&rows, set.height));
+    }
     Ok(())
 }
 
