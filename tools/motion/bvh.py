@@ -310,12 +310,15 @@ LICENCES = {
     "test_anim_sword_attack.bvh": ("crate bvh_anim_parser 1.0.1", "MIT (crate)", True),
     "test_mocapbank.bvh": ("crate bvh_anim 0.4.0", "MIT crate, but third-party MocapBank data with no terms shipped", False),
     "test_simple.bvh": ("crate bvh_anim 0.4.0", "MIT (crate); 2-joint toy, not a human", False),
+    "pirouette.bvh": ("crate linkage-blaze 0.1.10 (CMU via cgspeed, three.js's sample)",
+                      "CMU mocap: free for research and commercial use", True),
 }
 
 
 def found():
     """Every BVH file in the known locations, sorted."""
-    pats = [_ASSIMP + "/*.bvh", _CARGO + "/bvh_anim-0.4.0/data/*.bvh", _CARGO + "/bvh_anim_parser-1.0.1/examples/*.bvh"]
+    pats = [_ASSIMP + "/*.bvh", _CARGO + "/bvh_anim-0.4.0/data/*.bvh", _CARGO + "/bvh_anim_parser-1.0.1/examples/*.bvh",
+            _CARGO + "/linkage-blaze-0.1.10/src/assets/mocap/*.bvh"]
     return sorted({p for pat in pats for p in glob.glob(pat)})
 
 

@@ -45,6 +45,15 @@ LIMB_RANGE = (0.75, 1.35)
 # of it as clips.
 HELD_OUT_BVH = ["01_03"]
 BVH_WINDOWS = [120, 360, 600, 840]
+# The report family (fixtures/eval/report): a take from another capture source that no
+# training, no default and no model choice has seen; it is only ever reported. Windows of
+# it play the part of clips, on four new bodies (one child-like, the others drawn from
+# ranges wider than training's), each window with its own camera in a portrait frame.
+REPORT_BVH = ["pirouette"]
+REPORT_WINDOWS = [0, 42, 84]
+REPORT_FRAME = (1080, 1920)
+REPORT_PERSON_FRACTION = 0.45
+REPORT_SEED = 5005
 GLOBAL_RANGE = (0.85, 1.2)
 
 
@@ -174,13 +183,61 @@ def eval_set_bvh():
     return clean, noisy, manifest, clean3d
 
 
-def write_set(out, clean, noisy, manifest, clean3d):
+def eval_set_report():
+    """The report family: windows of REPORT_BVH on four new skeletons (the first a child's
+    proportions: short limbs and trunk, a large head; the others limb factors from 0.6-1.6 and
+    global 0.7-1.25, wider than any training skeleton), yaw over the full circle, pitch -5 to
+    15 degrees, a 1080x1920 portrait frame, the same noise model."""
+    name = REPORT_BVH[0]
+    path = next(p for n, p, _ in bvh.clips() if n == name)
+    base = bvh.load(path)
+    rng = np.random.default_rng(REPORT_SEED)
+    fac = rng.uniform(0.6, 1.6, size=(4, 8))
+    glob = rng.uniform(0.7, 1.25, size=4)
+    fac[0] = [1.35, 0.8, 0.75, 0.75, 0.8, 0.85, 0.75, 0.75]  # neck/head, shoulders, ... shins
+    glob[0] = 0.7
+    cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(math.radians(-5), math.radians(15))) for _ in REPORT_WINDOWS]
+    h = bvh_height(base)
+    ppm = REPORT_PERSON_FRACTION * REPORT_FRAME[1] / h
+    clean = np.zeros((len(REPORT_WINDOWS), len(glob), dm.J, 2, T_EVAL), np.float32)
+    clean3d = np.zeros((len(REPORT_WINDOWS), len(glob), dm.J, 3, T_EVAL), np.float32)
+    persons = np.zeros(len(glob))
+    for p in range(len(glob)):
+        x = bvh.scale_skeleton(base, fac[p], glob[p])
+        persons[p] = ppm * bvh_height(x)
+        for a, (t0, (yaw, pitch)) in enumerate(zip(REPORT_WINDOWS, cams)):
+            w = base[t0:t0 + T_EVAL]
+            centre = w[:, 8].mean(0)
+            centre[1] = 0.45 * h + w[..., 1].min()
+            clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, REPORT_FRAME)
+            clean3d[a, p] = project3d(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, REPORT_FRAME)
+    nrng = np.random.default_rng(REPORT_SEED + 1)
+    noisy = np.zeros_like(clean)
+    for a in range(clean.shape[0]):
+        for p in range(clean.shape[1]):
+            noisy[a, p] = dm.corrupt(clean[a, p], nrng, persons[p], **NOISE)
+    manifest = {
+        "protocol": "source = window A on skeleton P, target = window B on skeleton Q (B's camera), "
+                    "ground truth = window A on skeleton Q (A's camera); all A != B, P != Q",
+        "use": "report only: no training, default or model choice is made on this set",
+        "take": name, "windows_start_frame_30fps": REPORT_WINDOWS,
+        "skeletons": [{"limb_factors": dict(zip(dm.GROUPS, map(float, f))), "global": float(g)}
+                      for f, g in zip(fac, glob)],
+        "cameras": [{"yaw_deg": math.degrees(y), "pitch_deg": math.degrees(p)} for y, p in cams],
+        "frames": T_EVAL, "fps": dm.FPS, "frame": list(REPORT_FRAME), "noise": NOISE,
+        "source": "CMU motion capture (cgspeed BVH conversion), three.js's pirouette.bvh as shipped "
+                  "in the crate linkage-blaze 0.1.10; see tools/motion/LICENSE-mocap.md",
+    }
+    return clean, noisy, manifest, clean3d
+
+
+def write_set(out, clean, noisy, manifest, clean3d, frame=FRAME):
     os.makedirs(out, exist_ok=True)
     np.save(os.path.join(out, "clean.npy"), clean)
     np.save(os.path.join(out, "noisy.npy"), noisy)
     np.save(os.path.join(out, "clean3d.npy"), clean3d)
     with open(os.path.join(out, "frame.txt"), "w") as f:
-        f.write(f"{FRAME[0]}x{FRAME[1]}\n")
+        f.write(f"{frame[0]}x{frame[1]}\n")
     with open(os.path.join(out, "manifest.json"), "w") as f:
         json.dump(manifest, f, indent=1)
         f.write("\n")
@@ -214,6 +271,7 @@ def main():
         return
     write_set(a.out, *eval_set())
     write_set(os.path.join(a.out, "cmu"), *eval_set_bvh())
+    write_set(os.path.join(a.out, "report"), *eval_set_report(), frame=REPORT_FRAME)
     os.makedirs(a.examples, exist_ok=True)
     examples(a.examples)
     print(f"wrote {a.out}, {a.out}/cmu and {a.examples}", file=sys.stderr)

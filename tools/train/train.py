@@ -137,7 +137,7 @@ class Pool:
             self.clip_heights.append(heights)
         if mocap:
             for name, path, _ in bvh.clips():
-                if name in make_data.HELD_OUT_BVH:
+                if name in make_data.HELD_OUT_BVH or name in make_data.REPORT_BVH:
                     continue
                 x = bvh.load(path)
                 self.names.append("bvh/" + name)
