@@ -13,6 +13,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use safetensors::tensor::{Dtype, TensorView};
 use std::hint::black_box;
 use transmomo::pipeline::Options;
+use transmomo::reading::{Edges, Flips, Reading, Speeds};
 use transmomo::{Model, Part};
 
 fn fixture(name: &str) -> Vec<u8> {
@@ -334,10 +335,19 @@ fn pipeline(c: &mut Criterion) {
         ("default", true, true, 3),
     ] {
         let opts = Options {
-            ensemble,
-            hold_edges,
-            half_speed: speeds == 2,
-            adaptive_speed: speeds == 3,
+            reading: Reading {
+                flips: if ensemble {
+                    Flips::MirrorReverse
+                } else {
+                    Flips::None
+                },
+                edges: if hold_edges {
+                    Edges::Hold
+                } else {
+                    Edges::Reflect
+                },
+                speeds: [Speeds::One, Speeds::Two, Speeds::Chosen][speeds - 1],
+            },
             ..Options::default()
         };
         let mut ws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).unwrap()];
@@ -384,7 +394,15 @@ fn stream(c: &mut Criterion) {
     g.throughput(Throughput::Elements(t as u64));
     g.bench_function("exact/256 frames", |b| {
         b.iter(|| {
-            let mut s = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+            let mut s = m
+                .stream(
+                    &body,
+                    &view,
+                    &info,
+                    &transmomo::stream::StreamOptions::default(),
+                    &mut state,
+                )
+                .unwrap();
             for f in &frames {
                 black_box(s.push(black_box(f), &mut out).unwrap());
             }
@@ -398,7 +416,13 @@ fn stream(c: &mut Criterion) {
     for (dtype, m) in &models() {
         let mut live_state = vec![0f32; m.stream_state_len().unwrap()];
         let mut s = m
-            .stream(&body, &view, &info, &opts, &mut live_state)
+            .stream(
+                &body,
+                &view,
+                &info,
+                &transmomo::stream::StreamOptions::default(),
+                &mut live_state,
+            )
             .unwrap();
         let mut k = 0usize;
         g.bench_function(format!("exact/one push, steady state, {dtype}"), |b| {
@@ -416,7 +440,15 @@ fn stream(c: &mut Criterion) {
         "low-latency/256 frames, a lag-8 preview after each push",
         |b| {
             b.iter(|| {
-                let mut s = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+                let mut s = m
+                    .stream(
+                        &body,
+                        &view,
+                        &info,
+                        &transmomo::stream::StreamOptions::default(),
+                        &mut state,
+                    )
+                    .unwrap();
                 for f in &frames {
                     black_box(s.push(black_box(f), &mut out).unwrap());
                     black_box(s.provisional(8, &mut prov).unwrap());

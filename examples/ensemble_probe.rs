@@ -103,7 +103,11 @@ fn main() {
             source_height: 1080.0,
             target_height: 1080.0,
             units: Units::Source,
-            ensemble: ens,
+            reading: if ens {
+                "flips".parse().unwrap()
+            } else {
+                Default::default()
+            },
             ..Options::default()
         };
         let mut ws = vec![0f32; m.pipeline_workspace_len(ts, n, &o).unwrap()];

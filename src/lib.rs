@@ -55,6 +55,7 @@ pub mod kernels;
 pub mod loader;
 pub mod model;
 pub mod pipeline;
+pub mod reading;
 pub mod skeleton;
 pub mod stream;
 

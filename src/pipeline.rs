@@ -18,10 +18,11 @@ use crate::error::{check_finite, check_len, Error, Result};
 use crate::geometry::rotate_and_project;
 use crate::model::plan::{Code, Input, Regions, RetargetPlan};
 use crate::model::{check_frames, check_ws, drop_depth, Model, Part};
+use crate::reading::Edges;
+pub use crate::reading::Reading;
 use crate::skeleton::{
     add_reading, choice_scratch_len, choose_speeds, flip, hold_edges, postprocess,
-    preprocess_prefix, slow_down, unit_for_height, ADAPTIVE_SPEEDS, HIP, JOINTS, LEARN_2D,
-    LEARN_3D,
+    preprocess_prefix, slow_down, unit_for_height, HIP, JOINTS, LEARN_2D, LEARN_3D,
 };
 
 /// Units of the retargeted output.
@@ -52,35 +53,10 @@ pub struct Options {
     pub angles: Option<[f64; 3]>,
     /// Cut both sequences to `8·⌊min(Ts, Tt, 120) / 8⌋` leading frames, as `infer_pair` does.
     pub official_length: bool,
-    /// Average the network's reading of the source as given, mirrored left/right, played
-    /// backwards, and both (test-time augmentation: 4 runs; 2, reversed only, with a given
-    /// view code, which a mirror would contradict). The same body code serves all four.
-    /// It cuts the bundled model's errors (README) at 4x the work; off by default, as the
-    /// official numbers are one run's. Not for streams, which have no future frames.
-    pub ensemble: bool,
-    /// Hold the source's first and last poses still for one motion-code step (the motion
-    /// encoder's total stride: 8 frames for the official model) before and after it while
-    /// the network runs, then crop back: the clip's first and last frames, which otherwise
-    /// see only the network's reflection padding, get a steady context. It cuts the bundled
-    /// model's errors (README) for `16 / T` more work; off by default, as the official numbers
-    /// are the plain run's. Not for streams.
-    pub hold_edges: bool,
-    /// Also read the source played at half speed (a frame interpolated halfway between each
-    /// pair: `2·T − 1` frames) and average every other frame of that reading with the plain
-    /// one (each ensemble member is read both ways): the network reads fast motion better
-    /// slowed down, and the two readings' errors differ. It cuts the bundled model's errors
-    /// on fast motion (README) for 3x the frames through the network; off by default, as
-    /// the official numbers are one run's. Not for streams.
-    pub half_speed: bool,
-    /// Read the source at full, half and a third of its speed, and frame by frame average
-    /// the first one, two or three of those readings: as many as reconstruct the source
-    /// best around that frame (each reading decoded once more with the source's own body
-    /// code, compared with the source lightly smoothed over the 33 frames about it, near
-    /// ties shared, the choice blended over 9). Fast motion gets the slowed readings, slow
-    /// motion the plain one, with no ground truth. Supersedes `half_speed`. It cuts the
-    /// bundled model's errors further (README) for about 3.5x `half_speed`'s time; off by
-    /// default, as the official numbers are one run's. Not for streams.
-    pub adaptive_speed: bool,
+    /// How the network reads the source ([`Reading`]): [`Reading::plain`] (the default) is
+    /// the official computation, one run; the other readings cost more runs for lower error
+    /// (README, "Readings"). Streams have their own options, without one.
+    pub reading: Reading,
 }
 
 impl Default for Options {
@@ -91,10 +67,7 @@ impl Default for Options {
             units: Units::Official,
             angles: None,
             official_length: false,
-            ensemble: false,
-            hold_edges: false,
-            half_speed: false,
-            adaptive_speed: false,
+            reading: Reading::plain(),
         }
     }
 }
@@ -107,8 +80,8 @@ pub struct Plan {
     /// Target frames used.
     pub target: usize,
     /// Length the motion encoder and decoder run on (the source, with its held edges under
-    /// [`Options::hold_edges`], mirrored up to it; the slowest reading's, the longest,
-    /// under [`Options::half_speed`] or [`Options::adaptive_speed`]).
+    /// [`Edges::Hold`], mirrored up to it; the slowest reading's, the longest, when
+    /// [`Reading::speeds`] reads it slowed down).
     pub motion: usize,
     /// Length the view encoder runs on (the longer reading's, as `motion`).
     pub view: usize,
@@ -211,7 +184,13 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// The network's reading of an `n`-frame source at speed `1 / slow` (`slow` 1 to 3):
     /// its frames, the held edges around them, and the lengths the network runs on.
-    fn reading(&self, n: usize, slow: usize, opts: &Options, view_given: bool) -> Result<Reading> {
+    fn reading(
+        &self,
+        n: usize,
+        slow: usize,
+        opts: &Options,
+        view_given: bool,
+    ) -> Result<NetReading> {
         let len = n
             .checked_sub(1)
             .ok_or(Error::SequenceTooShort { frames: 0, min: 1 })?
@@ -229,7 +208,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             Code::Encode(tv)
         };
         let net = self.retarget_plan(tm, view, Code::Given, 1)?;
-        Ok(Reading {
+        Ok(NetReading {
             slow,
             len,
             h,
@@ -241,7 +220,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// The longest of the readings `opts` asks for (the slowest).
-    fn longest_reading(&self, n: usize, opts: &Options, view_given: bool) -> Result<Reading> {
+    fn longest_reading(&self, n: usize, opts: &Options, view_given: bool) -> Result<NetReading> {
         let slow = *speeds(opts).last().unwrap_or(&1);
         self.reading(n, slow, opts, view_given)
     }
@@ -279,7 +258,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// Frames held at each edge of a source of `n` frames, and the length the network then
     /// reads (`n` plus both holds).
     fn held(&self, n: usize, opts: &Options) -> Result<(usize, usize)> {
-        let h = if opts.hold_edges {
+        let h = if opts.reading.edges == Edges::Hold {
             self.arch()
                 .motion
                 .layers()
@@ -687,7 +666,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         };
         // A reading's preprocessed source with its held edges, `(30, run)` into `dst`
         // (`s1` and `s2` hold the rows in between).
-        let prep = |rd: &Reading, dst: &mut [f32], s1: &mut [f32], s2: &mut [f32]| {
+        let prep = |rd: &NetReading, dst: &mut [f32], s1: &mut [f32], s2: &mut [f32]| {
             if rd.h == 0 && rd.slow == 1 {
                 return preprocess_prefix(source, raw_frames, n, su, stats, dst);
             }
@@ -705,11 +684,11 @@ impl<S: AsRef<[f32]>> Model<S> {
             Ok(start)
         };
         // Mirror-extends a reading's input into the motion and view inputs.
-        let extend = |rd: &Reading, src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
+        let extend = |rd: &NetReading, src: &[f32], src_m: &mut [f32], src_v: &mut [f32]| {
             extend_reflect(src, rd.run, &mut src_m[..LEARN_2D * rd.tm], rd.tm);
             extend_reflect(src, rd.run, &mut src_v[..LEARN_2D * rd.tv], rd.tv);
         };
-        let run_net = |rd: &Reading, r: &mut Regions<'_>, src_m: &[f32], src_v: &[f32]| {
+        let run_net = |rd: &NetReading, r: &mut Regions<'_>, src_m: &[f32], src_v: &[f32]| {
             let (src_m, src_v) = (&src_m[..LEARN_2D * rd.tm], &src_v[..LEARN_2D * rd.tv]);
             let view_x = match view {
                 Some(v) => Input::shared(v),
@@ -886,15 +865,14 @@ fn map_coord(x: &mut [f32], dims: usize, n: usize, c: usize, f: impl Fn(f64) -> 
     }
 }
 
-/// One reading of the source by the network (see [`Options::half_speed`],
-/// [`Options::adaptive_speed`]).
+/// One reading of the source by the network at one speed (see [`Reading`]).
 #[derive(Clone, Copy)]
-struct Reading {
+struct NetReading {
     /// 1: the source as given; 2, 3: played at half, a third of its speed.
     slow: usize,
     /// Frames of the source at that speed, `slow·(n − 1) + 1`.
     len: usize,
-    /// Frames held at each edge ([`Options::hold_edges`]).
+    /// Frames held at each edge ([`Edges::Hold`]).
     h: usize,
     /// Frames the network reads: `len` and both holds.
     run: usize,
@@ -904,34 +882,19 @@ struct Reading {
     net: RetargetPlan,
 }
 
-/// The speeds the network reads the source at, as [`Reading::slow`].
+/// The speeds the network reads the source at, as [`NetReading::slow`].
 fn speeds(opts: &Options) -> &'static [usize] {
-    if opts.adaptive_speed {
-        &ADAPTIVE_SPEEDS
-    } else if opts.half_speed {
-        &[1, 2]
-    } else {
-        &[1]
-    }
+    opts.reading.slowdowns()
 }
 
 /// How many speeds are chosen among frame by frame (0: none, the readings are averaged).
 fn chosen(opts: &Options) -> usize {
-    if opts.adaptive_speed {
-        ADAPTIVE_SPEEDS.len()
-    } else {
-        0
-    }
+    opts.reading.chosen()
 }
 
-/// The ensemble's flips (mirror, reverse) of each reading: 4, 2 (reversed only) with a given
-/// view code, which a mirror would contradict, or the plain run alone.
+/// The flips (mirror, reverse) of each reading.
 fn flips(opts: &Options, view_given: bool) -> &'static [(bool, bool)] {
-    match (opts.ensemble, view_given) {
-        (false, _) => &[(false, false)],
-        (true, false) => &[(false, false), (true, false), (false, true), (true, true)],
-        (true, true) => &[(false, false), (false, true)],
-    }
+    opts.reading.flip_set(view_given)
 }
 
 /// Options a run onto an encoded target refuses (the sizes refuse them too).

@@ -398,9 +398,7 @@ fn eval_scores_the_model_and_the_baselines() {
     );
     // Speeds chosen among three (retarget's default): lower again (the leg-16 model: 0.84 /
     // 0.90 -> 0.81 / 0.87 % H).
-    let default = row(
-        "TransMoMo, 4 runs at speeds chosen among three, held edges, despiked (retarget's default)",
-    );
+    let default = row("TransMoMo, recommended reading, despiked (retarget's default)");
     assert!(
         default[1] < 0.99 * two[1] && default[4] < 0.99 * two[4],
         "{default:?} vs {two:?}"

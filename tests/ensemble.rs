@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::{demo_model as demo, example_npy as npy};
+use common::{demo_model as demo, example_npy as npy, reading};
 use transmomo::pipeline::{Options, Units};
 use transmomo::Part;
 
@@ -91,7 +91,7 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     let tt = tgt.len() / 30;
     let single = common::example_options();
     let ens = Options {
-        ensemble: true,
+        reading: reading(true, false, 1),
         ..single
     };
     let run = |s: &[f32], o: &Options| common::run_pixels(&m, s, ts, &tgt, o);
@@ -141,24 +141,18 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
 }
 
 /// The ensemble, and the readings at several speeds with it, on every output: a novel
-/// view, 3D joints whose x and −y are the 2D result's, as for one run; a stream refuses
-/// each.
+/// view, 3D joints whose x and −y are the 2D result's, as for one run.
 #[test]
-fn the_ensemble_and_the_speeds_run_on_every_output_and_a_stream_refuses_them() {
+fn the_ensemble_and_the_speeds_run_on_every_output() {
     let m = demo();
     let (src, tgt) = (npy("source_1280x720.npy"), npy("target_1440x1080.npy"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-    let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    for (speeds, refused) in [(1, "ensemble"), (2, "half_speed"), (3, "adaptive_speed")] {
-        let (half_speed, adaptive_speed) = (speeds == 2, speeds == 3);
+    for speeds in 1..=3 {
         let o = Options {
             source_height: 720.0,
             target_height: 1080.0,
             units: Units::Target,
-            ensemble: true,
-            hold_edges: speeds > 1,
-            half_speed,
-            adaptive_speed,
+            reading: reading(true, speeds > 1, speeds),
             ..Options::default()
         };
         let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
@@ -179,19 +173,6 @@ fn the_ensemble_and_the_speeds_run_on_every_output_and_a_stream_refuses_them() {
         let outv = common::run_pixels(&m, &src, ts, &tgt, &ov);
         assert!(outv.iter().all(|v| v.is_finite()));
         assert!(outv.iter().zip(&out2).any(|(a, b)| (a - b).abs() > 1.0));
-        let view = vec![0f32; m.code_channels(Part::View)];
-        let mut state = vec![0f32; m.stream_state_len().unwrap()];
-        let only = Options {
-            ensemble: speeds == 1,
-            half_speed,
-            adaptive_speed,
-            ..Options::default()
-        };
-        let err = m
-            .stream(&body, &view, &info, &only, &mut state)
-            .err()
-            .unwrap();
-        assert!(err.to_string().contains(refused), "{err}");
     }
 }
 
@@ -228,12 +209,11 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
     let axis = 640.0;
     for (ensemble, hold_edges) in [(false, false), (false, true), (true, true)] {
         let single = Options {
-            hold_edges,
+            reading: reading(false, hold_edges, 1),
             ..common::example_options()
         };
         let half = Options {
-            ensemble,
-            half_speed: true,
+            reading: reading(ensemble, hold_edges, 2),
             ..single
         };
         let got = common::run_pixels(&m, &src, ts, &tgt, &half);
@@ -259,7 +239,7 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
                 ts,
                 tt,
                 &Options {
-                    half_speed: false,
+                    reading: reading(ensemble, hold_edges, 1),
                     ..half
                 },
             )
@@ -280,8 +260,7 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
         |s: &[f32], n: usize, o: &Options| common::run_codes(&m, s, n, (&body, &view, &info), o);
     let single = common::example_options();
     let half = Options {
-        ensemble: true,
-        half_speed: true,
+        reading: reading(true, false, 2),
         ..single
     };
     let got = codes(&src, ts, &half);
@@ -319,14 +298,11 @@ fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
     let axis = 640.0;
     for (ensemble, hold_edges) in [(false, false), (true, true)] {
         let single = Options {
-            hold_edges,
+            reading: reading(false, hold_edges, 1),
             ..common::example_options()
         };
         let adaptive = Options {
-            ensemble,
-            adaptive_speed: true,
-            // Superseded.
-            half_speed: true,
+            reading: reading(ensemble, hold_edges, 3),
             ..single
         };
         let got = common::run_pixels(&m, &src, ts, &tgt, &adaptive);
@@ -363,8 +339,7 @@ fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
         .unwrap();
     let single = common::example_options();
     let adaptive = Options {
-        ensemble: true,
-        adaptive_speed: true,
+        reading: reading(true, false, 3),
         ..single
     };
     let got = common::run_codes(&m, &src, ts, (&body, &view, &info), &adaptive);

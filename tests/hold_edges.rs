@@ -29,7 +29,7 @@ fn held_edges_match_pytorch() {
                 let k = format!("{name}/{key}");
                 let (src, tgt) = (c.get(&format!("{k}_src")), c.get(&format!("{k}_tgt")));
                 let opts = Options {
-                    hold_edges: true,
+                    reading: common::reading(false, true, 1),
                     ..common::pipeline_options(&c.get(&format!("{k}_opts")))
                 };
                 let (ts, tt) = (src.len() / 30, tgt.len() / 30);
@@ -114,9 +114,12 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
         let tt = tgt.len() / 30;
         let padded = held(&src, 30, ts);
         for ensemble in [false, true] {
-            let base = Options { ensemble, ..plain };
+            let base = Options {
+                reading: common::reading(ensemble, false, 1),
+                ..plain
+            };
             let hold = Options {
-                hold_edges: true,
+                reading: common::reading(ensemble, true, 1),
                 ..base
             };
             let run = |s: &[f32], n: usize, o: &Options| common::run_pixels(&m, s, n, &tgt, o);
@@ -169,13 +172,13 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
 }
 
 #[test]
-fn held_edges_onto_given_codes_have_exact_workspaces_and_streams_refuse_them() {
+fn held_edges_onto_given_codes_have_exact_workspaces() {
     let m = demo();
     let ts = 50;
     let (src, tgt) = common::example_pair(ts);
     let base = common::example_options();
     let hold = Options {
-        hold_edges: true,
+        reading: common::reading(false, true, 1),
         ..base
     };
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
@@ -201,11 +204,4 @@ fn held_edges_onto_given_codes_have_exact_workspaces_and_streams_refuse_them() {
         .unwrap();
     let r = m.retarget_pixels_with(&src, ts, &body, &info, &hold, &mut out, &mut ws[1..]);
     assert!(r.is_err());
-
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
-    let err = m
-        .stream(&body, &view, &info, &hold, &mut state)
-        .err()
-        .unwrap();
-    assert!(err.to_string().contains("hold_edges"), "{err}");
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{fixture, load, model, Cases};
+use common::{fixture, load, model, reading, Cases};
 use safetensors::tensor::{Dtype as StDtype, TensorView as StView};
 use std::collections::HashMap;
 use transmomo::loader::{Dtype, SafeTensors};
@@ -510,10 +510,7 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             for (ts, tt) in [(64, 64), (1, 64), (23, 40), (37, 64), (64, 7), (130, 24)] {
                 let opts = Options {
                     angles,
-                    ensemble,
-                    half_speed: speeds == 2,
-                    adaptive_speed: speeds == 3,
-                    hold_edges: speeds == 2,
+                    reading: reading(ensemble, speeds == 2, speeds),
                     ..Options::default()
                 };
                 let s = cyc(&src, 64, ts);

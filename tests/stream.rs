@@ -83,7 +83,15 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
                 let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
                 m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
                     .unwrap();
-                let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+                let mut st = m
+                    .stream(
+                        &body,
+                        &view,
+                        &info,
+                        &common::stream_options(&opts),
+                        &mut state,
+                    )
+                    .unwrap();
                 let mut got = Vec::new();
                 let mut buf = vec![0f32; 30 * (latency + 1)];
                 for t in 0..ts {
@@ -175,7 +183,15 @@ fn every_length_and_a_long_clip() {
         let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
         m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
             .unwrap();
-        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let mut st = m
+            .stream(
+                &body,
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state,
+            )
+            .unwrap();
         let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 1)]);
         for t in 0..ts {
             let n = st.push(&frame(&s, ts, t), &mut buf).unwrap();
@@ -217,28 +233,48 @@ fn a_stream_refuses_bad_input() {
     let opts = Options::default();
     let (body, view) = (vec![0.1f32; cb], vec![0.1f32; cv]);
     assert!(
-        m.stream(&body, &view, &info, &opts, &mut state[1..])
-            .is_err(),
+        m.stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state[1..]
+        )
+        .is_err(),
         "short state"
     );
     assert!(
-        m.stream(&body[1..], &view, &info, &opts, &mut state)
-            .is_err(),
+        m.stream(
+            &body[1..],
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state
+        )
+        .is_err(),
         "short body"
     );
-    let angles = Options {
-        angles: Some([0.0; 3]),
-        ..opts
-    };
-    assert!(
-        m.stream(&body, &view, &info, &angles, &mut state).is_err(),
-        "angles"
-    );
-    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut st = m
+        .stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state,
+        )
+        .unwrap();
     let mut out = vec![0f32; 30 * 64];
     assert!(st.push(&[f32::NAN; 30], &mut out).is_err(), "NaN frame");
     assert!(st.push(&[1.0; 29], &mut out).is_err(), "short frame");
-    let mut empty = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut empty = m
+        .stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state,
+        )
+        .unwrap();
     assert!(empty.flush(&mut out).is_err(), "flush of nothing");
 }
 
@@ -325,7 +361,13 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
                 m.retarget_joints3d_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
                     .unwrap();
                 let mut st = m
-                    .stream_joints3d(&body, &view, &info, &opts, &mut state)
+                    .stream_joints3d(
+                        &body,
+                        &view,
+                        &info,
+                        &common::stream_options(&opts),
+                        &mut state,
+                    )
                     .unwrap();
                 let mut got = Vec::new();
                 let mut buf = vec![0f32; 45 * (latency + 1)];
@@ -376,7 +418,15 @@ fn provisional_frames_preview_the_final_ones() {
     // The final frames, without provisional calls.
     let mut want = Vec::new();
     {
-        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let mut st = m
+            .stream(
+                &body,
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state,
+            )
+            .unwrap();
         for t in 0..ts {
             let n = st.push(&frame(&src, ts, t), &mut buf).unwrap();
             want.extend_from_slice(&buf[..30 * n]);
@@ -386,7 +436,15 @@ fn provisional_frames_preview_the_final_ones() {
     }
     let mut table = Vec::new();
     for lag in [0usize, 4, 8, 16, 24, 32, 40, 48] {
-        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let mut st = m
+            .stream(
+                &body,
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state,
+            )
+            .unwrap();
         let (mut got, mut err, mut count) = (Vec::new(), 0f64, 0usize);
         let mut prov = vec![0f32; 30 * (latency + 16)];
         for t in 0..ts {
@@ -449,7 +507,15 @@ fn the_delay_by_phase_is_as_documented() {
     let view = vec![0f32; m.code_channels(Part::View)];
     let mut state = vec![0f32; m.stream_state_len().unwrap()];
     let opts = Options::default();
-    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut st = m
+        .stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state,
+        )
+        .unwrap();
     let mut buf = vec![0f32; 30 * 64];
     let mut delay = [None::<usize>; 8];
     let mut out = 0;
@@ -494,7 +560,15 @@ fn every_isa_and_a_short_output_buffer() {
             .unwrap();
         let latency = m.stream_latency().unwrap();
         let mut state = vec![0f32; m.stream_state_len().unwrap()];
-        let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+        let mut st = m
+            .stream(
+                &body,
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state,
+            )
+            .unwrap();
         let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 16)]);
         let mut refused = 0;
         for t in 0..ts {
@@ -582,7 +656,15 @@ fn missing_joints_are_filled_causally() {
         .unwrap();
     let latency = m.stream_latency().unwrap();
     let mut state = vec![0f32; m.stream_state_len().unwrap()];
-    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut st = m
+        .stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state,
+        )
+        .unwrap();
     let (mut got, mut buf) = (Vec::new(), vec![0f32; 30 * (latency + 16)]);
     for t in 0..ts {
         let mut f = frame(&src, ts, t);
@@ -603,7 +685,15 @@ fn missing_joints_are_filled_causally() {
         "filled stream differs from offline by {worst} px"
     );
     // A limb joint never seen yet: refused, nothing taken; a missing neck is rebuilt.
-    let mut st = m.stream(&body, &view, &info, &opts, &mut state).unwrap();
+    let mut st = m
+        .stream(
+            &body,
+            &view,
+            &info,
+            &common::stream_options(&opts),
+            &mut state,
+        )
+        .unwrap();
     let mut conf = [0.9f32; 15];
     conf[4] = 0.0;
     let f = frame(&src, ts, 0);

@@ -24,7 +24,7 @@ mod layers;
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::model::{Model, Part};
-use crate::pipeline::{extend_reflect, Options, TargetInfo, Units};
+use crate::pipeline::{extend_reflect, TargetInfo, Units};
 use crate::skeleton::{
     preprocess, preprocess_prefix, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D,
 };
@@ -100,15 +100,13 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
-    /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s). `opts`: the
-    /// source frame height and the output units (`angles`, `official_length`, `ensemble`,
-    /// `hold_edges`, `half_speed` and `adaptive_speed` are refused).
+    /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s).
     pub fn stream<'a>(
         &'a self,
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
-        opts: &Options,
+        opts: &StreamOptions,
         state: &'a mut [f32],
     ) -> Result<Stream<'a, S>> {
         self.stream_dims(body, view, target, opts, state, 2)
@@ -124,7 +122,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
-        opts: &Options,
+        opts: &StreamOptions,
         state: &'a mut [f32],
     ) -> Result<Stream<'a, S>> {
         self.stream_dims(body, view, target, opts, state, 3)
@@ -135,30 +133,10 @@ impl<S: AsRef<[f32]>> Model<S> {
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
-        opts: &Options,
+        opts: &StreamOptions,
         state: &'a mut [f32],
         dims: usize,
     ) -> Result<Stream<'a, S>> {
-        if opts.angles.is_some() || opts.official_length {
-            return Err(Error::InvalidArgument(
-                "a stream outputs the 2D view; angles and official_length are refused",
-            ));
-        }
-        if opts.ensemble {
-            return Err(Error::InvalidArgument(
-                "a stream has no future frames to play backwards: ensemble is refused",
-            ));
-        }
-        if opts.hold_edges {
-            return Err(Error::InvalidArgument(
-                "a stream has no last frame to hold: hold_edges is refused",
-            ));
-        }
-        if opts.half_speed || opts.adaptive_speed {
-            return Err(Error::InvalidArgument(
-                "a stream has no next frame to slow down between: half_speed and adaptive_speed are refused",
-            ));
-        }
         let lay = *self.stream_layout()?;
         crate::model::check_ws(state, lay.len)?;
         self.check_codes(body, Some(view), target)?;
@@ -183,6 +161,26 @@ impl<S: AsRef<[f32]>> Model<S> {
             flushed: false,
             held: [None; JOINTS],
         })
+    }
+}
+
+/// Options of a stream: only what a live retarget can use (it reads each frame once, as it
+/// comes, and outputs the 2D view or the 3D joints: no reading, view angles or length cut).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StreamOptions {
+    /// Height in pixels of the source's frame (its scale is `512 / height`).
+    pub source_height: f64,
+    /// Units of the output.
+    pub units: Units,
+}
+
+impl Default for StreamOptions {
+    fn default() -> Self {
+        let o = crate::pipeline::Options::default();
+        StreamOptions {
+            source_height: o.source_height,
+            units: o.units,
+        }
     }
 }
 

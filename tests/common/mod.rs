@@ -207,3 +207,32 @@ pub fn pipeline_options(o: &[f32]) -> Options {
         ..Options::default()
     }
 }
+
+/// A reading from the old switches: flips, held edges, and speeds (1 one, 2 two, 3 chosen
+/// among three).
+#[allow(dead_code)]
+pub fn reading(flips: bool, hold_edges: bool, speeds: usize) -> transmomo::reading::Reading {
+    use transmomo::reading::{Edges, Flips, Reading, Speeds};
+    Reading {
+        flips: if flips {
+            Flips::MirrorReverse
+        } else {
+            Flips::None
+        },
+        edges: if hold_edges {
+            Edges::Hold
+        } else {
+            Edges::Reflect
+        },
+        speeds: [Speeds::One, Speeds::Two, Speeds::Chosen][speeds - 1],
+    }
+}
+
+/// The stream options of a pipeline run's options: its source frame and units.
+#[allow(dead_code)]
+pub fn stream_options(o: &Options) -> transmomo::stream::StreamOptions {
+    transmomo::stream::StreamOptions {
+        source_height: o.source_height,
+        units: o.units,
+    }
+}

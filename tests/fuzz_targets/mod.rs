@@ -13,6 +13,7 @@ mod npy;
 use std::sync::OnceLock;
 use transmomo::input::{despike, fill_missing, map_keypoints, smooth, Fill, Layout};
 use transmomo::pipeline::{interpolate_codes, Options, Units};
+use transmomo::reading::{Edges, Flips, Reading, Speeds};
 use transmomo::{geometry, skeleton, Model, Part};
 
 /// The model the op target runs (the small f32 fixture: other widths and pools than the
@@ -155,10 +156,7 @@ pub fn ops(data: &[u8]) {
         units,
         angles,
         official_length: b.u8() % 5 == 0,
-        ensemble: false,
-        hold_edges: false,
-        half_speed: false,
-        adaptive_speed: false,
+        reading: Reading::plain(),
     };
     let src = b.vec(30 * ts);
     let tgt = b.vec(30 * tt);
@@ -166,10 +164,24 @@ pub fn ops(data: &[u8]) {
     // edges and the readings at several speeds from the same byte: no byte more is read).
     let e = b.u8();
     let opts = Options {
-        ensemble: e % 4 == 1,
-        hold_edges: (e / 4) % 2 == 1,
-        half_speed: (e / 8) % 2 == 1,
-        adaptive_speed: (e / 16) % 2 == 1,
+        reading: Reading {
+            flips: if e % 4 == 1 {
+                Flips::MirrorReverse
+            } else {
+                Flips::None
+            },
+            edges: if (e / 4) % 2 == 1 {
+                Edges::Hold
+            } else {
+                Edges::Reflect
+            },
+            // Both speed bits: chosen speeds (as the two booleans were resolved).
+            speeds: match ((e / 8) % 2 == 1, (e / 16) % 2 == 1) {
+                (_, true) => Speeds::Chosen,
+                (true, false) => Speeds::Two,
+                (false, false) => Speeds::One,
+            },
+        },
         ..opts
     };
     let cb = m.code_channels(Part::Body);
@@ -207,7 +219,16 @@ pub fn ops(data: &[u8]) {
             let _ =
                 m.retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws);
             let mut state = vec![0f32; b.len_near(m.stream_state_len().unwrap_or(64))];
-            if let Ok(mut st) = m.stream(&body, &view, &info, &opts, &mut state) {
+            if let Ok(mut st) = m.stream(
+                &body,
+                &view,
+                &info,
+                &transmomo::stream::StreamOptions {
+                    source_height: opts.source_height,
+                    units: opts.units,
+                },
+                &mut state,
+            ) {
                 let mut o = vec![0f32; b.len_near(30 * 80)];
                 for t in 0..ts.min(100) {
                     let f: Vec<f32> = (0..30).map(|i| src[i * ts + t]).collect();

@@ -12,7 +12,7 @@
 #![forbid(unsafe_code)]
 
 use transmomo::input::DESPIKE_THRESHOLD;
-use transmomo::pipeline::{Options, Units};
+use transmomo::pipeline::{Options, Reading, Units};
 use transmomo::skeleton::{self, HIP, JOINTS};
 use transmomo::Model;
 
@@ -77,54 +77,47 @@ pub fn methods<'a>(
 
 /// The model's readings of the table: (name, options, despike threshold).
 fn readings(height: f64) -> Vec<(&'static str, Options, f32)> {
-    // (name, ensemble, hold_edges, speeds: 1 plain, 2 two, 3 chosen among three, despike)
+    let r = |s: &str| s.parse::<Reading>().expect("a reading name");
     [
-            ("TransMoMo, one run (--single)", false, false, 1, 0.0),
-            (
-                "TransMoMo, one run, held edges (hold_edges)",
-                false,
-                true,
-                1,
-                0.0,
-            ),
-            ("TransMoMo, 4-run ensemble, held edges", true, true, 1, 0.0),
-            (
-                "TransMoMo, 4 runs, held edges, despiked",
-                true,
-                true,
-                1,
-                DESPIKE_THRESHOLD,
-            ),
-            (
-                "TransMoMo, 4 runs at two speeds, held edges, despiked",
-                true,
-                true,
-                2,
-                DESPIKE_THRESHOLD,
-            ),
-            (
-                "TransMoMo, 4 runs at speeds chosen among three, held edges, despiked (retarget's default)",
-                true,
-                true,
-                3,
-                DESPIKE_THRESHOLD,
-            ),
-        ]
-        .into_iter()
-        .map(|(name, ensemble, hold_edges, speeds, despike)| {
-            let opts = Options {
-                source_height: height,
-                target_height: height,
-                units: Units::Source,
-                ensemble,
-                hold_edges,
-                half_speed: speeds == 2,
-                adaptive_speed: speeds == 3,
-                ..Options::default()
-            };
-            (name, opts, despike)
-        })
-        .collect()
+        ("TransMoMo, one run (--single)", Reading::plain(), 0.0),
+        (
+            "TransMoMo, one run, held edges (held-edges)",
+            r("held-edges"),
+            0.0,
+        ),
+        (
+            "TransMoMo, 4-run ensemble, held edges (flips+held-edges)",
+            r("flips+held-edges"),
+            0.0,
+        ),
+        (
+            "TransMoMo, 4 runs, held edges, despiked",
+            r("flips+held-edges"),
+            DESPIKE_THRESHOLD,
+        ),
+        (
+            "TransMoMo, 4 runs at two speeds, held edges, despiked (flips+held-edges+two-speeds)",
+            r("flips+held-edges+two-speeds"),
+            DESPIKE_THRESHOLD,
+        ),
+        (
+            "TransMoMo, recommended reading, despiked (retarget's default)",
+            Reading::recommended(),
+            DESPIKE_THRESHOLD,
+        ),
+    ]
+    .into_iter()
+    .map(|(name, reading, despike)| {
+        let opts = Options {
+            source_height: height,
+            target_height: height,
+            units: Units::Source,
+            reading,
+            ..Options::default()
+        };
+        (name, opts, despike)
+    })
+    .collect()
 }
 
 /// One reading of the model as a method: source-frame pixels `(15, 2, n)`, or with

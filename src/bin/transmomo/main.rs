@@ -21,7 +21,7 @@ mod preview;
 
 use std::process::ExitCode;
 
-use transmomo::pipeline::{Options, Units};
+use transmomo::pipeline::{Options, Reading, Units};
 use transmomo::{Model, Part};
 
 /// The demo model trained by `tools/train/train.py`: the default when `--model` is absent.
@@ -32,10 +32,10 @@ const USAGE: &str = "usage:
                      --source-size WxH --target-size WxH --out OUT.npy [--preview OUT.svg]
                      [--source-format F] [--target-format F] [--min-confidence C] [--smooth SIGMA]
                      [--despike T] [--turntable OUT.svg] [--units official|source|target] [--angles AX,AY,AZ] [--official-length]
-                     [--single] [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
+                     [--reading R] [--single] [--out3d OUT3D.npy] [--bvh OUT.bvh] [--fps 30] [--metres STATURE]
   transmomo convert --source S --source-format F [--source-size WxH] --out OUT.npy|DIR
   transmomo bvh --source JOINTS3D.npy --out OUT.bvh [--fps 30]
-  transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5] [--single]
+  transmomo grid --source S --target T --source-size WxH --target-size WxH --preview GRID.svg [--steps 5] [--reading R] [--single]
   transmomo eval [--model M.safetensors] [--set DIR]
   transmomo info [--model M.safetensors]
   transmomo bench [--model M.safetensors] [--frames 24,64,128] [--batch 1] [--iters 200] [--threads N] [--group G]
@@ -52,12 +52,14 @@ retarget reads it.
   --angles AX,AY,AZ  radians, relative to the body basis: AZ turns about the vertical,
                      AY is ignored (as in the official code)
   --official-length  cut both inputs to 8*(min(Ts, Tt, 120)//8) frames, as infer_pair.py
-  --single           one network run on the inputs as given, as infer_pair.py; the default
-                     despikes the inputs (--despike) and averages four runs (the source as
-                     given, mirrored, played backwards, both), each with the first and last
-                     poses held for 8 frames around the clip and read at full, half and a
-                     third of the speed, as many of the three averaged at each frame as
-                     reconstruct the source best there: lower error, about 30x the work
+  --reading R        how the network reads the source: plain (one run, as infer_pair.py),
+                     recommended (the default: four runs, the source as given, mirrored,
+                     played backwards and both, each with the first and last poses held
+                     for 8 frames around the clip and read at full, half and a third of
+                     the speed, as many of the three averaged at each frame as reconstruct
+                     the source best there: about 30x the work), or parts joined by +:
+                     flips, held-edges, two-speeds, chosen-speeds
+  --single           the official computation: --reading plain --despike 0
   --preview OUT.svg  also write an animated SVG: source, target and result side by side
   --turntable OUT.svg  and one of the result whose view turns once about the body's vertical
   --out3d OUT.npy    the decoder's 3D joints (15, 3, T) float32: right-handed, y up (x the
@@ -76,8 +78,7 @@ Detector output (see the README's joint mapping table):
   --smooth SIGMA     temporal Gaussian in frames after filling (default 0: off; paper 2)
   --despike T        every input, .npy too: left/right swaps of the upper or lower body are
                      undone, and joints more than T person sizes from their 9-frame running
-                     median (detector outliers) are filled in time (default 0.12, with
-                     --single 0: off)
+                     median (detector outliers) are filled in time (default 0.12; 0: off)
   --person N         follow person N of the first frame with people (default: largest)
   --range A:B        read frames A..B (end exclusive) of a detector file
   --quiet            no summary of the reading on stderr
@@ -113,6 +114,7 @@ struct Args {
     angles: Option<[f64; 3]>,
     official_length: bool,
     single: bool,
+    reading: Option<Reading>,
     frames: Vec<usize>,
     batch: usize,
     iters: usize,
@@ -149,7 +151,29 @@ fn parse_size(flag: &str, v: &str) -> Result<(f64, f64), Fail> {
     Ok((w, h))
 }
 
-fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
+/// The reading `retarget`, `grid` and `convert` use unless told otherwise.
+const CLI_READING: Reading = Reading::recommended();
+
+impl Args {
+    /// The reading asked for: `--reading`, plain under `--single`, else [`CLI_READING`].
+    fn reading(&self) -> Reading {
+        match (self.reading, self.single) {
+            (Some(r), _) => r,
+            (None, true) => Reading::plain(),
+            (None, false) => CLI_READING,
+        }
+    }
+}
+
+fn parse_args(it: impl Iterator<Item = String>) -> Result<Args, Fail> {
+    let a = parse_flags(it)?;
+    if a.single && a.reading.is_some_and(|r| !r.is_plain()) {
+        return Err(usage("--single is --reading plain: give one of them"));
+    }
+    Ok(a)
+}
+
+fn parse_flags(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
     let mut a = Args::default();
     while let Some(flag) = it.next() {
         if flag == "--official-length" {
@@ -189,6 +213,11 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, Fail> {
                         .filter(|&g| g > 0)
                         .ok_or_else(|| usage("--group expects a positive integer"))?,
                 )
+            }
+            "--reading" => {
+                a.reading = Some(value.parse().map_err(|e: transmomo::Error| {
+                    usage(format!("--reading {value:?}: {e}"))
+                })?)
             }
             "--preview" => a.preview = Some(value),
             "--turntable" => a.turntable = Some(value),
@@ -362,7 +391,7 @@ fn load_input(
     format: &Option<String>,
     size: Option<(f64, f64)>,
 ) -> Result<(Vec<f32>, usize), Fail> {
-    // --single is the official plain run: no despiking unless asked for.
+    // --single is the official computation: no despiking unless asked for.
     let despike = a.despike.unwrap_or(if a.single {
         0.0
     } else {
@@ -478,10 +507,7 @@ fn retarget(a: Args) -> Result<(), Fail> {
         units: a.units,
         angles: a.angles,
         official_length: a.official_length,
-        ensemble: !a.single,
-        hold_edges: !a.single,
-        adaptive_speed: !a.single,
-        ..Options::default()
+        reading: a.reading(),
     };
     let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
@@ -674,9 +700,7 @@ fn grid(a: Args) -> Result<(), Fail> {
         source_height: sh,
         target_height: th,
         units: Units::Source,
-        ensemble: !a.single,
-        hold_edges: !a.single,
-        adaptive_speed: !a.single,
+        reading: a.reading(),
         ..Options::default()
     };
     let mut ws = vec![
@@ -922,9 +946,7 @@ fn bench(a: Args) -> Result<(), Fail> {
             let px = bench_pixels(t);
             let plain = transmomo::pipeline::Options::default();
             let default = transmomo::pipeline::Options {
-                ensemble: true,
-                hold_edges: true,
-                adaptive_speed: true,
+                reading: CLI_READING,
                 ..plain
             };
             for (case, opts) in [
