@@ -16,7 +16,8 @@ SAN       = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible -q
 
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
-        $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example
+        $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
+        $(BUILD)/options_compat
 
 .PHONY: all check bench lib clean
 all: $(PROGS)
@@ -44,6 +45,10 @@ $(BUILD)/c_asan: test_api.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD
 $(BUILD)/cpp_asan: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) -c common.c -o $(BUILD)/common_asan.o
 	$(CXX) -std=c++17 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) -pthread test_api.cpp $(BUILD)/common_asan.o $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+# A program with its own declarations of the shortest tm_options layout (no header), run
+# against today's library: the options contract grows without breaking it.
+$(BUILD)/options_compat: test_options_compat.c $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) test_options_compat.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) -lm -o $@
 # The README's C example, compiled exactly as the README shows it.
 $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
@@ -71,6 +76,7 @@ $(BUILD)/stream_example: stream_example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 
 check: lib all
 	$(BUILD)/c_static $(FIXTURES)
+	$(BUILD)/options_compat $(FIXTURES)
 	$(BUILD)/c_shared $(FIXTURES)
 	$(BUILD)/cpp_static $(FIXTURES)
 	$(BUILD)/cpp_shared $(FIXTURES)

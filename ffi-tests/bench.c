@@ -1,8 +1,8 @@
 /* Latency of libtransmomo as a C user links it: tm_retarget_pixels and the learning-space
  * tm_retarget at T frames, one thread, on the kernels tm_model_isa() reports. Prints one
  * JSON line per case, in the format of `transmomo bench` (the Rust figure, run beside it by
- * `make bench`; "retarget_pixels_default" under `retarget`'s options: the ensemble at two
- * speeds with held edges), and fails when the library is not on the best instruction set this CPU has
+ * `make bench`; "retarget_pixels_default" under `retarget`'s reading, TM_READING_RECOMMENDED),
+ * and fails when the library is not on the best instruction set this CPU has
  * (as the compiler's own CPU detection, __builtin_cpu_supports, sees it).
  *
  * With THREADS > 1 it also times the learning-space retarget as the task API's chunks
@@ -176,10 +176,10 @@ int main(int argc, char **argv) {
   const char *isa = NULL;
   if (tm_model_isa(m, &isa) != TM_OK || !isa) return 1;
 
-  /* `retarget`'s options: the ensemble at speeds chosen among three, with held edges. */
+  /* `retarget`'s reading: the recommended preset. */
   tm_options dflt;
   tm_options_default(&dflt);
-  dflt.ensemble = dflt.hold_edges = dflt.adaptive_speed = 1;
+  dflt.reading = TM_READING_RECOMMENDED;
   size_t ws_pix = 0, ws_dflt = 0, ws_lrn = 0;
   if (tm_pipeline_workspace_size(m, t, t, NULL, &ws_pix) != TM_OK ||
       tm_pipeline_workspace_size(m, t, t, &dflt, &ws_dflt) != TM_OK ||

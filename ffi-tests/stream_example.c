@@ -42,7 +42,7 @@ int main(void) {
   tm_target *target = NULL;
   tm_stream *stream = NULL;
   tm_model_info info;
-  tm_options opt;
+  tm_stream_options opt;
   float frame[30], calib[30 * 64], tgt[30 * 64], *view, *out;
   void *ws, *mem;
   int t;
@@ -63,7 +63,7 @@ int main(void) {
   if (tm_target_new(model, tgt, 64, 720, ws, info_tsz, &target) != TM_OK ||
       tm_source_view_code(model, calib, 64, 720, view, info.view_channels, ws, vsz) != TM_OK)
     return 1;
-  tm_options_default(&opt);
+  tm_stream_options_default(&opt);
   opt.source_height = 720;
   opt.units = TM_UNITS_SOURCE;
   tm_stream_state_size(model, &ssz);

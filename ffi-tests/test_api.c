@@ -1198,6 +1198,7 @@ static void test_stream(void) {
   tm_target *t = NULL;
   tm_stream *st = NULL;
   tm_options opt;
+  tm_stream_options sopt;
   size_t ns, nt, ts, tsz, vsz, ssz, psz, lat = 0, n, got = 0, i, j;
   float *src, *tgt, *want, *out, *buf, *view, frame[30];
   unsigned char *raw, *mem;
@@ -1212,6 +1213,10 @@ static void test_stream(void) {
   opt.source_height = 1080;
   opt.target_height = 720;
   opt.units = TM_UNITS_SOURCE;
+  tt_check(tm_stream_options_default(&sopt) == TM_OK && sopt.size == sizeof sopt && sopt.source_height == 512,
+           "stream options: defaults");
+  sopt.source_height = 1080;
+  sopt.units = TM_UNITS_SOURCE;
   tt_check(tm_target_workspace_size(m, nt / 30, &tsz) == TM_OK && tm_source_view_workspace_size(m, ts, &vsz) == TM_OK &&
                tm_source_workspace_size(m, ts, &opt, &psz) == TM_OK,
            "stream: sizes");
@@ -1225,35 +1230,48 @@ static void test_stream(void) {
   tt_check(tm_stream_state_size(m, &ssz) == TM_OK, "stream: state size");
   raw = (unsigned char *)malloc(ssz + TM_STREAM_ALIGN);
   mem = raw + ((TM_STREAM_ALIGN - (uintptr_t)raw % TM_STREAM_ALIGN) % TM_STREAM_ALIGN);
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz - 1, &st) == TM_WORKSPACE_TOO_SMALL,
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem, ssz - 1, &st) == TM_WORKSPACE_TOO_SMALL,
            "stream: short memory");
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem + 4, ssz, &st) == TM_MISALIGNED,
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem + 4, ssz, &st) == TM_MISALIGNED,
            "stream: misaligned memory");
-  opt.ensemble = 1;
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
-           "stream: ensemble refused (no future frames)");
-  opt.ensemble = 0;
-  opt.hold_edges = 1;
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
-           "stream: hold_edges refused (no last frame)");
-  opt.hold_edges = 0;
-  opt.half_speed = 1;
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
-           "stream: half_speed refused (no next frame)");
-  opt.half_speed = 0;
-  opt.adaptive_speed = 1;
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
-           "stream: adaptive_speed refused (no next frame)");
-  opt.adaptive_speed = 0;
-  tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &st) == TM_OK, "stream: init");
+  sopt.units = 7;
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
+           "stream: unknown units");
+  sopt.units = TM_UNITS_SOURCE;
+  sopt.size = 8;
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem, ssz, &st) == TM_INVALID_ARGUMENT,
+           "stream: options size below the first version");
+  sopt.size = sizeof sopt;
+  tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem, ssz, &st) == TM_OK, "stream: init");
   out = (float *)malloc(sizeof(float) * ns);
   buf = (float *)malloc(sizeof(float) * 30 * (lat + 16));
-  for (i = 0; i < ts; i++) {
-    for (j = 0; j < 30; j++) frame[j] = src[j * ts + i];
-    tt_check(RUN(tm_stream_push(st, frame, buf, 30 * (lat + 1), &n)) == TM_OK, "stream: push");
-    memcpy(out + 30 * got, buf, sizeof(float) * 30 * n);
-    got += n;
-    tt_check(i + 1 - got <= lat, "stream: a frame within the latency");
+  {
+    /* The frame read from the buffer the call writes: refused before anything is read, the
+     * frame not taken (also with confidences; and the next push is not refused by a span
+     * the refused one left behind). */
+    for (j = 0; j < 30; j++) buf[j] = src[j * ts];
+    tt_check(tm_stream_push(st, buf, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "stream: frame == out refused");
+    tt_check(tm_stream_push(st, buf + 30, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT,
+             "stream: frame inside out refused");
+    tt_check(tm_stream_push_confidence(st, frame, buf, 0.5f, buf, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT,
+             "stream: conf == out refused");
+  }
+  {
+    /* Each frame read from the previous push's output buffer (a buffer that call wrote, and
+     * this call only reads): accepted. */
+    float *bufs[2];
+    bufs[0] = buf;
+    bufs[1] = (float *)malloc(sizeof(float) * 30 * (lat + 16));
+    for (i = 0; i < ts; i++) {
+      float *o = bufs[i % 2], *in = bufs[(i + 1) % 2];
+      for (j = 0; j < 30; j++) in[j] = src[j * ts + i];
+      tt_check(RUN(tm_stream_push(st, in, o, 30 * (lat + 1), &n)) == TM_OK, "stream: push");
+      memcpy(out + 30 * got, o, sizeof(float) * 30 * n);
+      got += n;
+      tt_check(i + 1 - got <= lat, "stream: a frame within the latency");
+    }
+    for (j = 0; j < 30; j++) frame[j] = src[j * ts + ts - 1];
+    free(bufs[1]);
   }
   { /* at the clip's end, provisional frames with lag 0 are what flush gives */
     float *prov = (float *)malloc(sizeof(float) * 30 * (lat + 16));
@@ -1286,8 +1304,8 @@ static void test_stream(void) {
     float conf[15], held[30], fa[30], *oa = (float *)malloc(sizeof(float) * 30 * (lat + 16));
     float *ob = (float *)malloc(sizeof(float) * 30 * (lat + 16));
     size_t na = 0, nb = 0, same = 1;
-    tt_check(tm_stream_init(m, t, view, info.view_channels, &opt, mem, ssz, &a) == TM_OK &&
-                 tm_stream_init(m, t, view, info.view_channels, &opt, mem2, ssz, &b) == TM_OK,
+    tt_check(tm_stream_init(m, t, view, info.view_channels, &sopt, mem, ssz, &a) == TM_OK &&
+                 tm_stream_init(m, t, view, info.view_channels, &sopt, mem2, ssz, &b) == TM_OK,
              "stream: two streams");
     for (j = 0; j < 15; j++) conf[j] = 0.9f;
     conf[4] = 0.0f;
@@ -1344,7 +1362,7 @@ static void test_stream(void) {
     tt_check(tm_source_joints3d_workspace_size(m, ts, &opt, &p3) == TM_OK, "stream 3D: size");
     ws3 = ws_alloc(p3);
     tt_check(tm_target_retarget_joints3d(m, t, src, ts, &opt, w3, n3, ws3, p3, NULL) == TM_OK, "stream 3D: offline");
-    tt_check(RUN(tm_stream_init_joints3d(m, t, view, info.view_channels, &opt, mem, ssz, &s3)) == TM_OK,
+    tt_check(RUN(tm_stream_init_joints3d(m, t, view, info.view_channels, &sopt, mem, ssz, &s3)) == TM_OK,
              "stream 3D: init");
     got = 0;
     for (i = 0; i < ts; i++) {
@@ -1655,9 +1673,10 @@ static void test_static_model(void) {
   free(raw);
 }
 
-/* options.ensemble: 4 runs averaged, options.hold_edges, options.half_speed and
- * options.adaptive_speed, alone and together. Each workspace is larger and exact, runs without allocating, differs from the
- * single run, and an encoded target gives the same numbers. */
+/* Every reading (options.reading: the TM_READING_* flags alone and together, the presets by
+ * name). Each workspace is larger and exact, runs without allocating, differs from the
+ * single run, and an encoded target gives the same numbers; reserved bits and both speed
+ * flags are refused. */
 static void test_ensemble(void) {
   tm_model *m = load("official_f16");
   tt_cases c;
@@ -1672,8 +1691,7 @@ static void test_ensemble(void) {
   src = get(&c, "p_neq_src", &ns);
   tgt = get(&c, "p_neq_tgt", &nt);
   tm_options_default(&one);
-  tt_check(one.ensemble == 0 && one.hold_edges == 0 && one.half_speed == 0 && one.adaptive_speed == 0,
-           "ensemble: off by default");
+  tt_check(one.reading == TM_READING_PLAIN && one.size == sizeof one, "reading: plain by default");
   one.source_height = 720;
   one.target_height = 1080;
   one.units = TM_UNITS_SOURCE;
@@ -1689,12 +1707,24 @@ static void test_ensemble(void) {
   ws = ws_alloc(wt);
   tt_check(tm_target_new(m, tgt, nt / 30, 1080.0, ws, wt, &t) == TM_OK, "ensemble: target");
   free(ws);
-  for (k = 1; k < 16; k++) {
+  {
+    uint32_t flags = 99;
+    tt_check(tm_reading_parse("recommended", &flags) == TM_OK && flags == TM_READING_RECOMMENDED, "reading: preset name");
+    tt_check(tm_reading_parse("flips+held-edges", &flags) == TM_OK &&
+                 flags == (TM_READING_FLIPS | TM_READING_HELD_EDGES),
+             "reading: parts by name");
+    tt_check(tm_reading_parse("fast", &flags) == TM_INVALID_ARGUMENT && tm_reading_parse(NULL, &flags) == TM_NULL_PARAMETER,
+             "reading: unknown name");
     ens = one;
-    ens.ensemble = k & 1;
-    ens.hold_edges = (k >> 1) & 1;
-    ens.half_speed = (k >> 2) & 1;
-    ens.adaptive_speed = k >> 3;
+    ens.reading = 16;
+    tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_INVALID_ARGUMENT, "reading: reserved bit");
+    ens.reading = TM_READING_TWO_SPEEDS | TM_READING_CHOSEN_SPEEDS;
+    tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_INVALID_ARGUMENT, "reading: two speed flags");
+  }
+  for (k = 1; k < 16; k++) {
+    if ((k & 12) == 12) continue;
+    ens = one;
+    ens.reading = k;
     apart = 0;
     tt_check(tm_pipeline_workspace_size(m, ns / 30, nt / 30, &ens, &we) == TM_OK && we > w1, "ensemble: workspace");
     ws = ws_alloc(we);
@@ -1726,6 +1756,35 @@ static void test_ensemble(void) {
   tm_model_free(m);
 }
 
+/* The size-prefixed options: a misaligned pointer, a size below the first version's, a
+ * longer struct whose tail is zero (accepted) or not (an option this library lacks:
+ * refused). (ffi-tests/test_options_compat.c runs a program built against the shortest
+ * layout.) */
+static void test_options_contract(void) {
+  tm_model *m = load("official_f16");
+  union {
+    tm_options o;
+    unsigned char bytes[sizeof(tm_options) + 64];
+    double align;
+  } big;
+  unsigned char raw[sizeof(tm_options) + 16];
+  tm_options *mis;
+  size_t w = 0, w2 = 0;
+  tm_options_default(&big.o);
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &big.o, &w) == TM_OK && w > 0, "options: defaults");
+  big.o.size = 8;
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &big.o, &w2) == TM_INVALID_ARGUMENT, "options: size too small");
+  memset(big.bytes + sizeof(tm_options), 0, 64);
+  big.o.size = sizeof(tm_options) + 64;
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &big.o, &w2) == TM_OK && w2 == w, "options: longer, zero tail");
+  big.bytes[sizeof(tm_options) + 3] = 1;
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, &big.o, &w2) == TM_INVALID_ARGUMENT, "options: unknown option set");
+  mis = (tm_options *)(void *)(raw + ((8 - (uintptr_t)raw % 8) % 8) + 4);
+  tt_check(tm_pipeline_workspace_size(m, 64, 64, mis, &w2) == TM_MISALIGNED, "options: misaligned pointer");
+  tt_check(tm_options_default(mis) == TM_MISALIGNED, "options: misaligned default");
+  tm_model_free(m);
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -1753,6 +1812,7 @@ int main(int argc, char **argv) {
   test_static_model();
   test_stream();
   test_ensemble();
+  test_options_contract();
 #ifdef TT_COUNT_ALLOC
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);

@@ -104,7 +104,7 @@
 #define TM_VERSION_NUMBER 100
 
 // ABI version: bumped whenever a signature, struct layout or status value changes meaning.
-#define TM_ABI_VERSION 5
+#define TM_ABI_VERSION 6
 
 // Output in the source's 512-px-high units, as the official `infer_pair.py`.
 #define TM_UNITS_OFFICIAL 0
@@ -117,6 +117,29 @@
 // sits where the target clip's hip is in its first frame; later frames keep their motion
 // relative to that.
 #define TM_UNITS_TARGET 2
+
+// A reading flag (OR them into `tm_options.reading`; see `transmomo::reading`): average
+// the source as given, mirrored left/right, played backwards and both (4 runs; 2, reversed
+// only, with a given view code).
+#define TM_READING_FLIPS 1
+
+// A reading flag: hold the source's first and last poses still for one motion-code step
+// (8 frames for the official model) around it while the network runs (`16/T` more work).
+#define TM_READING_HELD_EDGES 2
+
+// A reading flag: also read the source at half speed and average (3x the frames).
+#define TM_READING_TWO_SPEEDS 4
+
+// A reading flag: read at full, half and a third of the speed and, frame by frame, average
+// as many as reconstruct the source best there (not with TM_READING_TWO_SPEEDS).
+#define TM_READING_CHOSEN_SPEEDS 8
+
+// The preset "plain": one run, the official computation (the default).
+#define TM_READING_PLAIN 0
+
+// The preset "recommended", the `transmomo` tool's default: flips, held edges and chosen
+// speeds (about 30x one run's work; the README says what it buys).
+#define TM_READING_RECOMMENDED 11
 
 // Which encoder a query or call is about.
 #define TM_PART_MOTION 0
@@ -207,52 +230,50 @@ typedef struct tm_stream tm_stream;
 // Immutable: share between threads; use only with the model that made it.
 typedef struct tm_target tm_target;
 
-// Options of the pixel pipeline (tm_retarget_pixels(), tm_target_retarget()). Fill with
-// tm_options_default() first, then set what you need.
+// Options of the pixel pipeline (tm_retarget_pixels(), tm_target_retarget() and their size
+// queries). Fill with tm_options_default() first (it sets `size`), then set what you need.
+// The struct grows at its end without an ABI bump: the library reads the first `size`
+// bytes, takes the defaults for fields past them (a program built against an older,
+// shorter struct), and refuses non-zero bytes past the fields it knows (a newer program
+// asking for an option this library lacks) with TM_INVALID_ARGUMENT. The pointer must be
+// aligned for the struct (8 bytes on 64-bit targets): TM_MISALIGNED otherwise.
 typedef struct tm_options {
+  // `sizeof(tm_options)` as the caller was compiled; at least the bytes up to and
+  // including `reading` (32 on 64-bit targets), else TM_INVALID_ARGUMENT.
+  size_t size;
   // Height in pixels of the source's frame (scale `512 / height`). Default 512.
   double source_height;
   // Height in pixels of the target's frame. Default 512. Unused by tm_target_retarget().
   double target_height;
   // TM_UNITS_OFFICIAL (default), TM_UNITS_SOURCE or TM_UNITS_TARGET.
   uint32_t units;
+  // How the network reads the source: TM_READING_PLAIN (default, one run),
+  // TM_READING_RECOMMENDED, or TM_READING_* flags ORed; reserved bits, or both speed
+  // flags, are TM_INVALID_ARGUMENT. The workspace sizes grow with it: query them with the
+  // same options. tm_reading_parse() maps the names the CLI and bindings use.
+  uint32_t reading;
   // Non-zero: output the view given by `angles`. Default 0.
   uint32_t use_angles;
+  // Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
+  // (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
+  uint32_t official_length;
   // Radians relative to the body basis (official `rotate_and_maybe_project_world`):
   // `angles[2]` turns about the vertical, `angles[0]` about the basis' first row,
   // `angles[1]` is ignored (any value, NaN included).
   double angles[3];
-  // Non-zero: cut both sequences to `8*(min(Ts, Tt, 120)/8)` frames as `infer_pair.py`
-  // (so both need at least 8 frames: TM_SEQUENCE_TOO_SHORT below).
-  uint32_t official_length;
-  // Non-zero: average 4 runs (the source as given, mirrored left/right, played backwards,
-  // both; 2, reversed only, with a given view code): lower error for 4x the work (README).
-  // Default 0 (one run, the official numbers). Refused by streams. The workspace sizes
-  // grow with it: query them with the same options.
-  uint32_t ensemble;
-  // Non-zero: hold the source's first and last poses still for one motion-code step (8
-  // frames for the official model) before and after it while the network runs, then crop
-  // back: the clip's edges get a steady context, for lower error at `16/T` more work
-  // (README). Default 0 (the official numbers). Refused by streams. The workspace sizes
-  // grow with it: query them with the same options.
-  uint32_t hold_edges;
-  // Non-zero: also read the source played at half speed (a frame interpolated halfway
-  // between each pair: `2*T - 1` frames) and average every other frame of that reading
-  // with the plain one (each `ensemble` run is read both ways): lower error on fast motion
-  // for 3x the frames through the network (README). Default 0 (the official numbers).
-  // Refused by streams. The workspace sizes grow with it: query them with the same
-  // options. (New in ABI version 4.)
-  uint32_t half_speed;
-  // Non-zero: read the source at full, half and a third of its speed and, frame by frame,
-  // average the first one, two or three readings: as many as reconstruct the source best
-  // around that frame (each reading decoded once more with the source's own body code,
-  // compared with the source lightly smoothed over the 33 frames about it, near ties
-  // shared, the choice blended over 9). Supersedes `half_speed`; lower error than it
-  // (README) for about 3.5x its time. Default 0 (the official numbers). Refused by
-  // streams. The workspace sizes grow with it: query them with the same options. (New in
-  // ABI version 5, which made the struct 72 bytes on 64-bit targets.)
-  uint32_t adaptive_speed;
 } tm_options;
+
+// Options of a stream (tm_stream_init(), tm_stream_init_joints3d()): only what a live
+// retarget can use. Fill with tm_stream_options_default() first; grows as tm_options
+// does (the same `size` rules; at least the bytes up to and including `units`).
+typedef struct tm_stream_options {
+  // `sizeof(tm_stream_options)` as the caller was compiled.
+  size_t size;
+  // Height in pixels of the source's frame. Default 512.
+  double source_height;
+  // TM_UNITS_OFFICIAL (default), TM_UNITS_SOURCE or TM_UNITS_TARGET.
+  uint32_t units;
+} tm_stream_options;
 
 // Sizes of a model's codes and its length limits (`tm_model_get_info()`).
 typedef struct tm_model_info {
@@ -312,12 +333,28 @@ const char *tm_version_string(void);
 uint32_t tm_abi_version(void);
 
 // tm_options_default() :
-// Writes the defaults (512-px frames, official units, no view, no cut, one run, no held
-// edges, one speed) into `*options`.
-// @return TM_OK or TM_NULL_PARAMETER.
+// Writes the defaults (512-px frames, official units, the plain reading, no view, no cut)
+// and `size = sizeof(tm_options)` into `*options`.
+// @return TM_OK, TM_NULL_PARAMETER or TM_MISALIGNED.
 //
 // Pointers: `options` must be NULL or writable.
 tm_status tm_options_default(struct tm_options *options);
+
+// tm_stream_options_default() :
+// Writes the defaults (512-px frames, official units) and `size` into `*options`.
+// @return TM_OK, TM_NULL_PARAMETER or TM_MISALIGNED.
+//
+// Pointers: `options` must be NULL or writable.
+tm_status tm_stream_options_default(struct tm_stream_options *options);
+
+// tm_reading_parse() :
+// The flags of a reading named as the `transmomo` tool's `--reading` takes it: a preset
+// (`plain`, `recommended`) or parts joined by `+` (`flips`, `held-edges`, `two-speeds`,
+// `chosen-speeds`), NUL-terminated, into `*flags_out`.
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (an unknown name).
+//
+// Pointers: `name` NULL or a NUL-terminated string; `flags_out` writable.
+tm_status tm_reading_parse(const char *name, uint32_t *flags_out);
 
 // ======================================================================================
 // Model (heap or caller memory), encoded targets, and the exact size of every workspace
@@ -1216,10 +1253,9 @@ tm_status tm_source_view_code(const struct tm_model *model,
 // (`view_len` = tm_model_info.view_channels floats, e.g. from tm_source_view_code()), in
 // `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 // comes out once it is final, equal to tm_target_retarget() of the whole clip with that
-// view. `options`: the source frame height and units (2D only: `use_angles`,
-// `official_length`, `ensemble`, `hold_edges`, `half_speed` and `adaptive_speed` are
-// refused). The stream needs no freeing: it lives in `memory`, which must stay untouched,
-// like `model`, while the stream is used.
+// view. `options` (NULL: defaults): the source frame height and units. The stream needs
+// no freeing: it lives in `memory`, which must stay untouched, like `model`, while the
+// stream is used.
 // @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 //         TM_NON_FINITE or TM_INVALID_ARGUMENT.
 //
@@ -1229,7 +1265,7 @@ tm_status tm_stream_init(const struct tm_model *model,
                          const struct tm_target *target,
                          const float *view,
                          size_t view_len,
-                         const struct tm_options *options,
+                         const struct tm_stream_options *options,
                          void *memory,
                          size_t memory_size,
                          struct tm_stream **stream_out);
@@ -1246,7 +1282,7 @@ tm_status tm_stream_init_joints3d(const struct tm_model *model,
                                   const struct tm_target *target,
                                   const float *view,
                                   size_t view_len,
-                                  const struct tm_options *options,
+                                  const struct tm_stream_options *options,
                                   void *memory,
                                   size_t memory_size,
                                   struct tm_stream **stream_out);

@@ -396,11 +396,15 @@ unsafe fn query_with(
     out: *mut usize,
     f: impl FnOnce(&Model<Storage>, &tm::pipeline::Options) -> tm::Result<usize>,
 ) -> tm_status {
-    // SAFETY: forwarded contract.
-    match unsafe { crate::options(options) } {
-        Ok(o) => query(model, out, |m| f(m, &o)),
-        Err(s) => s,
-    }
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let o = unsafe { crate::options(options) }?;
+        // SAFETY: as [`query`].
+        let m = &unsafe { handle(model) }?.inner;
+        let v = f(m, &o)?;
+        // SAFETY: as [`query`].
+        unsafe { put(out, v) }
+    })
 }
 
 /// tm_code_len() :

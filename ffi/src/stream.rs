@@ -4,7 +4,7 @@ use crate::boundary::{guard, handle, put, slice};
 use crate::model::{bytes, tm_model, tm_target, Storage};
 use crate::run::output;
 use crate::status::tm_status;
-use crate::tm_options;
+use crate::tm_stream_options;
 use std::ffi::c_void;
 use tm::stream::Stream;
 
@@ -128,10 +128,9 @@ pub unsafe extern "C" fn tm_source_view_code(
 /// (`view_len` = tm_model_info.view_channels floats, e.g. from tm_source_view_code()), in
 /// `memory` (tm_stream_state_size() bytes, aligned to TM_STREAM_ALIGN). Each frame pushed
 /// comes out once it is final, equal to tm_target_retarget() of the whole clip with that
-/// view. `options`: the source frame height and units (2D only: `use_angles`,
-/// `official_length`, `ensemble`, `hold_edges`, `half_speed` and `adaptive_speed` are
-/// refused). The stream needs no freeing: it lives in `memory`, which must stay untouched,
-/// like `model`, while the stream is used.
+/// view. `options` (NULL: defaults): the source frame height and units. The stream needs
+/// no freeing: it lives in `memory`, which must stay untouched, like `model`, while the
+/// stream is used.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_INVALID_SHAPE,
 ///         TM_NON_FINITE or TM_INVALID_ARGUMENT.
 ///
@@ -143,7 +142,7 @@ pub unsafe extern "C" fn tm_stream_init(
     target: *const tm_target,
     view: *const f32,
     view_len: usize,
-    options: *const tm_options,
+    options: *const tm_stream_options,
     memory: *mut c_void,
     memory_size: usize,
     stream_out: *mut *mut tm_stream,
@@ -178,7 +177,7 @@ pub unsafe extern "C" fn tm_stream_init_joints3d(
     target: *const tm_target,
     view: *const f32,
     view_len: usize,
-    options: *const tm_options,
+    options: *const tm_stream_options,
     memory: *mut c_void,
     memory_size: usize,
     stream_out: *mut *mut tm_stream,
@@ -209,7 +208,7 @@ unsafe fn stream_init(
     target: *const tm_target,
     view: *const f32,
     view_len: usize,
-    options: *const tm_options,
+    options: *const tm_stream_options,
     memory: *mut c_void,
     memory_size: usize,
     stream_out: *mut *mut tm_stream,
@@ -233,7 +232,7 @@ unsafe fn stream_init(
         // SAFETY: forwarded contract.
         let v = unsafe { slice(view, view_len) }?;
         // SAFETY: forwarded contract.
-        let opts = unsafe { crate::options(options) }?;
+        let opts = unsafe { crate::stream_options(options) }?;
         let need = head() + bytes(m.inner.stream_state_len()?);
         if memory_size < need {
             return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
@@ -280,13 +279,14 @@ pub unsafe extern "C" fn tm_stream_push(
     out_len: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    // SAFETY: forwarded contract.
-    let f = match unsafe { slice(frame, 30) } {
-        Ok(f) => f,
-        Err(e) => return e,
-    };
-    // SAFETY: forwarded contract.
-    unsafe { emit(stream, out, out_len, frames_out, |s, o| s.push(f, o)) }
+    // SAFETY: forwarded contract; the frame is converted inside the boundary, after `out`,
+    // so that an overlap of the two is refused.
+    unsafe {
+        emit(stream, out, out_len, frames_out, |s, o| {
+            let f = slice(frame, 30)?;
+            Ok(s.push(f, o)?)
+        })
+    }
 }
 
 /// tm_stream_push_confidence() :
@@ -310,15 +310,11 @@ pub unsafe extern "C" fn tm_stream_push_confidence(
     out_len: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    // SAFETY: forwarded contracts.
-    let (f, c) = match unsafe { (slice(frame, 30), slice(conf, 15)) } {
-        (Ok(f), Ok(c)) => (f, c),
-        (Err(e), _) | (_, Err(e)) => return e,
-    };
-    // SAFETY: forwarded contract.
+    // SAFETY: forwarded contracts (converted inside the boundary, as in tm_stream_push()).
     unsafe {
         emit(stream, out, out_len, frames_out, |s, o| {
-            s.push_with_confidence(f, c, min_conf, o)
+            let (f, c) = (slice(frame, 30)?, slice(conf, 15)?);
+            Ok(s.push_with_confidence(f, c, min_conf, o)?)
         })
     }
 }
@@ -338,7 +334,7 @@ pub unsafe extern "C" fn tm_stream_flush(
     frames_out: *mut usize,
 ) -> tm_status {
     // SAFETY: forwarded contract.
-    unsafe { emit(stream, out, out_len, frames_out, |s, o| s.flush(o)) }
+    unsafe { emit(stream, out, out_len, frames_out, |s, o| Ok(s.flush(o)?)) }
 }
 
 /// tm_stream_provisional() :
@@ -363,22 +359,23 @@ pub unsafe extern "C" fn tm_stream_provisional(
     // SAFETY: forwarded contract.
     unsafe {
         emit(stream, out, out_len, frames_out, |s, o| {
-            s.provisional(lag, o)
+            Ok(s.provisional(lag, o)?)
         })
     }
 }
 
 /// Runs `f` (push or flush) on the stream with the caller's output buffer and writes the
-/// frames it returned into `*frames_out`.
+/// frames it returned into `*frames_out`, all inside one boundary: `f` converts its own
+/// input pointers there, after `out` is recorded.
 ///
 /// # Safety
-/// As tm_stream_push().
+/// As tm_stream_push(); `f` may convert pointers of the same call.
 unsafe fn emit(
     stream: *mut tm_stream,
     out: *mut f32,
     out_len: usize,
     frames_out: *mut usize,
-    f: impl FnOnce(&mut Stream<'static, Storage>, &mut [f32]) -> tm::Result<usize>,
+    f: impl FnOnce(&mut Stream<'static, Storage>, &mut [f32]) -> Result<usize, tm_status>,
 ) -> tm_status {
     guard(|| {
         // SAFETY: forwarded contract.

@@ -75,3 +75,24 @@ def test_ray_shards_give_the_serial_results(tmp_path):
     assert s.keys() == r.keys() and len(r) == 6
     for k in s:
         np.testing.assert_array_equal(s[k], r[k])
+
+
+def test_the_readmes_ray_command_runs_as_a_module(tmp_path):
+    """`python -m transmomo.batch ... --ray local`, as the README gives it: run as __main__
+    (which Ray pickles by value), not through batch.main."""
+    pytest.importorskip("ray")
+    import subprocess
+    import sys
+
+    src, tgt = library(tmp_path)
+    out, serial = str(tmp_path / "ray"), str(tmp_path / "serial")
+    assert batch.main(["--sources", src, "--targets", tgt, "--out", serial, "--size", "1920x1080", "--threads", "1"]) == 0
+    env = dict(os.environ, RAY_DEDUP_LOGS="0")
+    r = subprocess.run([sys.executable, "-m", "transmomo.batch", "--sources", src, "--targets", tgt, "--out", out,
+                        "--size", "1920x1080", "--ray", "local", "--shard", "3"], capture_output=True, text=True,
+                       timeout=600, env=env)
+    assert r.returncode == 0, r.stderr[-3000:]
+    s, o = outputs(serial), outputs(out)
+    assert s.keys() == o.keys() and len(o) == 6
+    for k in s:
+        np.testing.assert_array_equal(s[k], o[k])

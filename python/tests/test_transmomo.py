@@ -39,26 +39,32 @@ def test_numpy_equals_cli_on_the_bundled_pair(model):
     got = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
                          angles=(0.0, 0.0, 1.0))
     np.testing.assert_array_equal(got, cli_retarget("--units", "source", "--angles", "0,0,1", "--single"))
-    # The CLI's default is the 4-run ensemble at speeds chosen among three with held edges
-    # on despiked inputs (nothing to find in this pair: see test_despike_is_the_cli_default):
-    # the same through the C ABI's options fields; each of them changes the result.
+    # The CLI's default reading is "recommended" on despiked inputs (nothing to find in this
+    # pair: see test_despike_is_the_cli_default): the same name gives the same numbers
+    # through the C ABI, and every part of a reading changes the result.
     ens = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                         ensemble=True, hold_edges=True, adaptive_speed=True)
+                         reading="recommended")
     np.testing.assert_array_equal(ens, cli_retarget("--units", "source"))
+    np.testing.assert_array_equal(ens, cli_retarget("--units", "source", "--reading", "recommended"))
     single = cli_retarget("--units", "source", "--single")
     assert np.abs(ens - single).max() > 0.05
-    held = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                          hold_edges=True)
-    assert np.abs(held - single).max() > 0.05 and np.abs(held - ens).max() > 0.05
-    one_speed = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                               ensemble=True, hold_edges=True)
-    assert np.abs(one_speed - ens).max() > 0.05 and np.abs(one_speed - held).max() > 0.05
-    two_speeds = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                                ensemble=True, hold_edges=True, half_speed=True)
-    assert np.abs(two_speeds - ens).max() > 0.05 and np.abs(two_speeds - one_speed).max() > 0.05
+    outs = {"recommended": ens, "plain": single}
+    for name in ["held-edges", "flips+held-edges", "flips+held-edges+two-speeds"]:
+        outs[name] = model.retarget(s, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
+                                    reading=name)
+        np.testing.assert_array_equal(outs[name], cli_retarget("--units", "source", "--reading", name,
+                                                               "--despike", "0"))
+    names = list(outs)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            assert np.abs(outs[a] - outs[b]).max() > 0.05, (a, b)
     tg = model.target(t, target_size=(1440, 1080))
-    np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source", ensemble=True,
-                                              hold_edges=True, adaptive_speed=True), ens)
+    np.testing.assert_array_equal(tg.retarget(s, source_size=(1280, 720), units="source", reading="recommended"),
+                                  ens)
+    assert transmomo.reading_flags("recommended") == transmomo.lib.TM_READING_RECOMMENDED
+    with pytest.raises(transmomo.Error) as e:
+        model.retarget(s, t, reading="fast")
+    assert e.value.status == transmomo.lib.TM_INVALID_ARGUMENT and "fast" in str(e.value)
 
 
 def test_despike_is_the_cli_default(model, tmp_path):
@@ -84,7 +90,7 @@ def test_despike_is_the_cli_default(model, tmp_path):
     p = tmp_path / "jump.npy"
     np.save(p, jump)
     want = model.retarget(fixed, t, source_size=(1280, 720), target_size=(1440, 1080), units="source",
-                          ensemble=True, hold_edges=True, adaptive_speed=True)
+                          reading="recommended")
     np.testing.assert_array_equal(cli_retarget("--units", "source", source=str(p)), want)
     with pytest.raises(transmomo.Error):
         transmomo.despike(jump, threshold=-1.0)
@@ -99,6 +105,15 @@ def test_layouts_and_dtypes_are_converted(model):
     fortran = model.retarget(np.asfortranarray(s), t, source_size=(1280, 720), target_size=(1440, 1080))
     np.testing.assert_array_equal(base, f64)
     np.testing.assert_array_equal(base, fortran)
+    # Only floats: integer and string arrays are refused, naming the array, as the CLI
+    # refuses integer dtypes.
+    for bad in [s.astype(np.int64), s.astype(str), s.astype(object)]:
+        with pytest.raises(TypeError, match="source must hold floats"):
+            model.retarget(bad, t)
+    with pytest.raises(TypeError, match="target must hold floats"):
+        model.retarget(s, t.astype(np.int32))
+    with pytest.raises(TypeError, match="joints must hold floats"):
+        transmomo.smooth(s.astype(np.int16))
 
 
 def test_cached_target_equals_one_shot(model):
@@ -115,12 +130,17 @@ def test_errors_carry_the_library_status(model):
     with pytest.raises(transmomo.Error) as e:
         model.retarget(bad, t)
     assert e.value.status == transmomo.lib.TM_NON_FINITE
+    assert "source" in str(e.value) and "(3, 1, 7)" in str(e.value), str(e.value)
+    with pytest.raises(transmomo.Error, match="target"):
+        model.retarget(s, bad)
     with pytest.raises(ValueError):
         model.retarget(s[:14], t)
     with pytest.raises(transmomo.Error) as e:
         transmomo.Model(data=b"not a model at all")
     assert e.value.status == transmomo.lib.TM_INVALID_FILE
     assert "safetensors" in str(e.value)
+    # The status text once, then the loader's message (not the prefix twice).
+    assert str(e.value).lower().count("invalid safetensors file") == 1, str(e.value)
     with pytest.raises(transmomo.Error):
         model.retarget(s, t, source_size=(1280, 1e-300))
 

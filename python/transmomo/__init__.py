@@ -7,8 +7,12 @@
                          units="source")           # (15, 2, T) arrays in and out
 
 Arrays are `(15, 2, T)` pixels (OpenPose BODY_25's first 15 joints, y down). float32
-C-contiguous input is passed without a copy; other dtypes and layouts are converted. Errors
-raise `transmomo.Error` with the library's status and message. The GIL is released during
+C-contiguous input is passed without a copy; other float dtypes (float16, float64) and
+layouts are converted, and any other dtype (integers, strings, objects) is a TypeError, as
+the CLI refuses them. Errors raise `transmomo.Error` with the library's status and message
+(a NaN or infinite input names its array). `reading=` takes the names the CLI's `--reading`
+takes: "plain" (the default, one run), "recommended" (the CLI's default), or parts joined
+by "+" (see README, "Readings"). The GIL is released during
 every call into the library (cffi does so), so threads sharing one model run in parallel.
 """
 import os
@@ -19,7 +23,7 @@ import numpy as np
 from ._native import ffi, lib
 
 __all__ = ["Model", "Target", "Error", "limb_norm", "limb_norm_robust", "global_norm", "fill_missing",
-           "smooth", "despike", "version"]
+           "smooth", "despike", "reading_flags", "version"]
 
 UNITS = {"official": lib.TM_UNITS_OFFICIAL, "source": lib.TM_UNITS_SOURCE, "target": lib.TM_UNITS_TARGET}
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -45,12 +49,36 @@ def version():
     return ffi.string(lib.tm_version_string()).decode()
 
 
+def _floats(x, name, finite=True):
+    """`x` as a float32 C-contiguous array (no copy when it already is one): float dtypes
+    only, every value finite unless `finite` is False (the error names the array)."""
+    a = np.asarray(x)
+    if a.dtype.kind != "f":
+        raise TypeError(f"{name} must hold floats (float16, float32 or float64), got dtype {a.dtype}")
+    a = np.ascontiguousarray(a, dtype=np.float32)
+    if finite and not np.isfinite(a).all():
+        i = int(np.flatnonzero(~np.isfinite(a))[0])
+        raise Error(lib.TM_NON_FINITE, f"{name}: value {i} (index {np.unravel_index(i, a.shape)}) is NaN or infinite")
+    return a
+
+
 def _seq(x, name):
-    """A (15, 2, T) float32 C-contiguous array (no copy when it already is one)."""
-    a = np.ascontiguousarray(x, dtype=np.float32)
+    """A (15, 2, T) float32 C-contiguous array of finite values (no copy when it already is
+    one)."""
+    a = _floats(x, name)
     if a.ndim != 3 or a.shape[:2] != (15, 2) or a.shape[2] < 1:
         raise ValueError(f"{name} must be (15, 2, T) with T >= 1, got shape {a.shape}")
     return a
+
+
+def reading_flags(reading):
+    """The TM_READING_* flags of a reading name ("plain", "recommended", or parts such as
+    "flips+held-edges"), parsed by the library itself, as the CLI parses `--reading`."""
+    flags = ffi.new("uint32_t *")
+    if not isinstance(reading, str):
+        raise TypeError(f"reading must be a name such as 'plain' or 'recommended', got {reading!r}")
+    _check(lib.tm_reading_parse(reading.encode(), flags), f"reading {reading!r}")
+    return int(flags[0])
 
 
 def _fp(a):
@@ -67,8 +95,7 @@ class _Workspaces(threading.local):
         return ffi.cast("void *", ffi.from_buffer(buf)), buf.nbytes
 
 
-def _options(source_size, target_size, units, angles, official_length, ensemble=False, hold_edges=False,
-             half_speed=False, adaptive_speed=False):
+def _options(source_size, target_size, units, angles, official_length, reading="plain"):
     o = ffi.new("tm_options *")
     _check(lib.tm_options_default(o))
     if source_size is not None:
@@ -84,10 +111,7 @@ def _options(source_size, target_size, units, angles, official_length, ensemble=
         o.use_angles = 1
         o.angles = [float(v) for v in angles]
     o.official_length = 1 if official_length else 0
-    o.ensemble = 1 if ensemble else 0
-    o.hold_edges = 1 if hold_edges else 0
-    o.half_speed = 1 if half_speed else 0
-    o.adaptive_speed = 1 if adaptive_speed else 0
+    o.reading = reading_flags(reading)
     return o
 
 
@@ -113,23 +137,15 @@ class Model:
         return ffi.string(p[0]).decode()
 
     def retarget(self, source, target, source_size=None, target_size=None, units="official", angles=None,
-                 official_length=False, ensemble=False, hold_edges=False, half_speed=False,
-                 adaptive_speed=False):
+                 official_length=False, reading="plain"):
         """The source's motion on the target's body: (15, 2, T_source) (or the official cut
         with `official_length`). Sizes are (width, height) of each video frame (only the
         heights matter; default 512). `units`: "official", "source" or "target" pixels;
-        `angles` (radians, relative to the body basis) for a novel view; `ensemble`
-        averages 4 runs (mirrored and reversed) for a lower error at 4x the work;
-        `hold_edges` holds the first and last poses for 8 frames around the clip while the
-        network runs (lower error at the clip's ends); `half_speed` also reads the source
-        played at half speed and averages that reading in (lower error on fast motion, 3x
-        the work); `adaptive_speed` reads it at full, half and a third of its speed and,
-        frame by frame, averages as many of those readings as reconstruct the source best
-        (lower error again, about 3.5x `half_speed`'s time). The CLI's default is `ensemble`,
-        `hold_edges` and `adaptive_speed` (on despiked inputs: `despike`)."""
+        `angles` (radians, relative to the body basis) for a novel view; `reading`: how the
+        network reads the source, "plain" (one run, the official computation) or another
+        reading by name (the CLI's default is "recommended" on despiked inputs: `despike`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, angles, official_length, ensemble, hold_edges, half_speed,
-                     adaptive_speed)
+        o = _options(source_size, target_size, units, angles, official_length, reading)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -140,14 +156,12 @@ class Model:
         return out
 
     def retarget_joints3d(self, source, target, source_size=None, target_size=None, units="official",
-                          official_length=False, stature=None, ensemble=False, hold_edges=False,
-                          half_speed=False, adaptive_speed=False):
+                          official_length=False, stature=None, reading="plain"):
         """The decoder's 3D joints (15, 3, T_source): right-handed, y up (x the image's x,
         y the image's y negated, z towards the camera), in `units`; with `stature` (metres)
         in metres, floor at y = 0 (`tm_joints3d_to_metres`)."""
         s, t = _seq(source, "source"), _seq(target, "target")
-        o = _options(source_size, target_size, units, None, official_length, ensemble, hold_edges, half_speed,
-                     adaptive_speed)
+        o = _options(source_size, target_size, units, None, official_length, reading)
         ts, tt = s.shape[2], t.shape[2]
         n, wsz = ffi.new("size_t *"), ffi.new("size_t *")
         _check(lib.tm_pipeline_output_frames(self._m, ts, tt, o, n))
@@ -176,12 +190,11 @@ class Target:
         self._t = ffi.gc(out[0], lib.tm_target_free)
         self.model = model
 
-    def retarget(self, source, source_size=None, units="official", angles=None, ensemble=False,
-                 hold_edges=False, half_speed=False, adaptive_speed=False):
+    def retarget(self, source, source_size=None, units="official", angles=None, reading="plain"):
         """As `Model.retarget` with this target: (15, 2, T_source)."""
         m = self.model
         s = _seq(source, "source")
-        o = _options(source_size, None, units, angles, False, ensemble, hold_edges, half_speed, adaptive_speed)
+        o = _options(source_size, None, units, angles, False, reading)
         wsz = ffi.new("size_t *")
         _check(lib.tm_source_workspace_size(m._m, s.shape[2], o, wsz))
         out = np.empty((15, 2, s.shape[2]), np.float32)
@@ -194,7 +207,7 @@ class Target:
 def joints3d_to_metres(joints, stature):
     """3D joints (15, 3, T) in metres for a person `stature` metres tall (see
     `tm_joints3d_to_metres`): floor at y = 0, the first mid-hip at x = z = 0."""
-    j = np.ascontiguousarray(joints, dtype=np.float32)
+    j = _floats(joints, "joints")
     if j.ndim != 3 or j.shape[:2] != (15, 3):
         raise ValueError(f"joints must be (15, 3, T), got {j.shape}")
     out = np.empty_like(j)
@@ -234,10 +247,10 @@ def fill_missing(joints, confidence, min_confidence=0.3, mode="linear"):
     """A detector track `(15, 2, T)` with confidences `(15, T)`: joints below
     `min_confidence` filled in time ("linear" or "nearest"). Returns (joints, filled per
     joint)."""
-    x = np.array(joints, dtype=np.float32, order="C", copy=True)
+    x = np.array(_floats(joints, "joints", finite=False), order="C", copy=True)
     if x.ndim != 3 or x.shape[:2] != (15, 2):
         raise ValueError(f"joints must be (15, 2, T), got {x.shape}")
-    c = np.ascontiguousarray(confidence, dtype=np.float32)
+    c = _floats(confidence, "confidence", finite=False)
     if c.shape != (15, x.shape[2]):
         raise ValueError(f"confidence must be (15, {x.shape[2]}), got {c.shape}")
     modes = {"linear": lib.TM_FILL_LINEAR, "nearest": lib.TM_FILL_NEAREST}
@@ -254,7 +267,7 @@ def despike(joints, threshold=0.12):
     more than `threshold` person sizes from their 9-frame running median filled in time as
     missing joints are. Returns (joints, mask, swapped): mask `(15, T)` is 0 where an outlier
     was filled, 1 elsewhere; swapped the frames whose upper and lower body were swapped back."""
-    x = np.array(joints, dtype=np.float32, order="C", copy=True)
+    x = np.array(_floats(joints, "joints"), order="C", copy=True)
     if x.ndim != 3 or x.shape[:2] != (15, 2):
         raise ValueError(f"joints must be (15, 2, T), got {x.shape}")
     mask = np.empty((15, x.shape[2]), np.float32)
@@ -265,7 +278,7 @@ def despike(joints, threshold=0.12):
 
 def smooth(joints, sigma=2.0):
     """Temporal Gaussian (sigma in frames) of a (15, 2|3, T) sequence."""
-    x = np.ascontiguousarray(joints, dtype=np.float32)
+    x = _floats(joints, "joints")
     if x.ndim != 3 or x.shape[0] != 15 or x.shape[1] not in (2, 3):
         raise ValueError(f"joints must be (15, 2|3, T), got {x.shape}")
     out = np.empty_like(x)

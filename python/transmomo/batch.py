@@ -3,7 +3,8 @@ thread pool sharing one model, or over a Ray cluster with one actor per worker.
 
     python -m transmomo.batch --sources DIR --targets DIR --out DIR \\
         [--pairs pairs.csv] [--size WxH | --source-size WxH --target-size WxH] \\
-        [--units official|source|target] [--model M.safetensors] [--threads N] \\
+        [--units official|source|target] [--reading plain|recommended|...] \\
+        [--model M.safetensors] [--threads N] \\
         [--ray ADDRESS|local] [--shard 16]
 
 Inputs are `(15, 2, T)` .npy files; each result is `OUT/<source>__<target>.npy`. A result
@@ -113,10 +114,15 @@ def run_ray(model_path, jobs, opts, address, shard, workers=None):
             self.model = transmomo.Model(path)
 
         def run(self, shard_jobs):
+            # The installed module's run_pair, imported here: run as `python -m
+            # transmomo.batch` this module is __main__, which Ray would pickle by value,
+            # its reader lock (_LOAD) with it, and a lock does not pickle.
+            from transmomo.batch import run_pair as run_one
+
             out = []
             for j in shard_jobs:
                 try:
-                    run_pair(self.model, j, opts)
+                    run_one(self.model, j, opts)
                     out.append((j, None))
                 except Exception as e:
                     out.append((j, repr(e)))
@@ -149,13 +155,16 @@ def main(argv=None):
     p.add_argument("--source-size", type=_size)
     p.add_argument("--target-size", type=_size)
     p.add_argument("--units", default="official", choices=["official", "source", "target"])
+    p.add_argument("--reading", default="plain", help="how the network reads each source, as the CLI's "
+                   "--reading: plain (one run, the default), recommended, or parts joined by +")
     p.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     p.add_argument("--ray", metavar="ADDRESS", help="run on Ray: a cluster address, or 'local'")
     p.add_argument("--shard", type=int, default=16, help="pairs per Ray task")
     a = p.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
     jobs, done = plan(a.sources, a.targets, a.out, a.pairs)
-    opts = {"source_size": a.source_size or a.size, "target_size": a.target_size or a.size, "units": a.units}
+    opts = {"source_size": a.source_size or a.size, "target_size": a.target_size or a.size, "units": a.units,
+            "reading": a.reading}
     sys.stderr.write(f"{len(jobs)} pairs to do, {done} already done\n")
     if not jobs:
         return 0
