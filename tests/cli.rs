@@ -963,3 +963,28 @@ fn three_d_outputs() {
     ]);
     assert_eq!(code, 1, "a (15, 2, T) file is not 3D joints");
 }
+
+/// The README's two commands write `out.npy`, `preview.svg`, `real.npy` and `real.svg` at the
+/// repository's root (and `--turntable turn.svg`): git ignores them, so a newcomer's first
+/// run leaves the checkout clean.
+#[test]
+fn the_readmes_outputs_are_git_ignored() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    if !std::path::Path::new(&format!("{root}/.git")).exists() {
+        eprintln!("not a git checkout: skipped");
+        return;
+    }
+    let files = ["out.npy", "preview.svg", "real.npy", "real.svg", "turn.svg"];
+    let out = Command::new("git")
+        .args(["-C", root, "check-ignore"])
+        .args(files)
+        .output();
+    let Ok(out) = out else {
+        eprintln!("no git: skipped");
+        return;
+    };
+    let ignored = String::from_utf8_lossy(&out.stdout);
+    for f in files {
+        assert!(ignored.lines().any(|l| l == f), "{f} is not git-ignored: {ignored}");
+    }
+}

@@ -33,26 +33,53 @@ namespace Transmomo
     {
         public readonly Status Status;
         public TransmomoException(Status status, string detail)
-            : base(Native.StatusText(status) + (string.IsNullOrEmpty(detail) ? "" : ": " + detail))
+            : base(Text(status, detail))
         {
             Status = status;
         }
+
+        // The loader's messages already start with the status text: say it once.
+        static string Text(Status status, string detail)
+        {
+            string text = Native.StatusText(status);
+            if (string.IsNullOrEmpty(detail)) return text;
+            return detail.StartsWith(text, StringComparison.OrdinalIgnoreCase) ? detail : text + ": " + detail;
+        }
     }
 
-    /// <summary>tm_options, laid out as the C struct.</summary>
+    /// <summary>How the network reads the source (TM_READING_*): Plain (one run, the
+    /// official computation, the default), Recommended (the transmomo tool's default), or
+    /// flags ORed. Reading.Parse takes the names the tool's --reading takes.</summary>
+    [Flags]
+    public enum Reading : uint
+    {
+        Plain = 0, Flips = 1, HeldEdges = 2, TwoSpeeds = 4, ChosenSpeeds = 8, Recommended = 11,
+    }
+
+    /// <summary>Reading names: "plain", "recommended", or parts joined by "+".</summary>
+    public static class Readings
+    {
+        /// <summary>The reading a name stands for (tm_reading_parse).</summary>
+        public static Reading Parse(string name)
+        {
+            uint flags;
+            Native.Check(Native.tm_reading_parse(name, out flags), "reading \"" + name + "\"");
+            return (Reading)flags;
+        }
+    }
+
+    /// <summary>tm_options, laid out as the C struct (size-prefixed: Default() sets Size).</summary>
     [StructLayout(LayoutKind.Sequential)]
     public struct Options
     {
+        public UIntPtr Size;
         public double SourceHeight;
         public double TargetHeight;
         public Units Units;
+        public Reading Reading;
         public uint UseAngles;
-        public double AngleX, AngleY, AngleZ;
         public uint OfficialLength;
-        public uint Ensemble;
-        public uint HoldEdges;
-        public uint HalfSpeed;
-        public uint AdaptiveSpeed;
+        public double AngleX, AngleY, AngleZ;
 
         /// <summary>tm_options_default(), then the frame heights.</summary>
         public static Options Default(double sourceHeight = 512, double targetHeight = 512)
@@ -101,6 +128,7 @@ namespace Transmomo
         [DllImport(Lib)] public static extern IntPtr tm_version_string();
         [DllImport(Lib)] public static extern uint tm_abi_version();
         [DllImport(Lib)] public static extern Status tm_options_default(ref Options o);
+        [DllImport(Lib)] public static extern Status tm_reading_parse([MarshalAs(UnmanagedType.LPStr)] string name, out uint flags);
         [DllImport(Lib)] public static extern Status tm_model_new(byte[] bytes, UIntPtr len, byte[] message, UIntPtr messageLen, out ModelHandle model);
         [DllImport(Lib)] public static extern void tm_model_free(IntPtr model);
         [DllImport(Lib)] public static extern Status tm_model_isa(ModelHandle model, out IntPtr name);
@@ -140,7 +168,16 @@ namespace Transmomo
         {
             if (x == null) throw new ArgumentNullException(what);
             if (x.Length == 0 || x.Length % 30 != 0) throw new ArgumentException(what + " must be (15, 2, T) floats, T >= 1");
+            Finite(x, what);
             return (UIntPtr)(ulong)(x.Length / 30);
+        }
+
+        /// <summary>Throws NonFinite naming the array and the first bad value.</summary>
+        public static void Finite(float[] x, string what)
+        {
+            for (int i = 0; i < x.Length; i++)
+                if (float.IsNaN(x[i]) || float.IsInfinity(x[i]))
+                    throw new TransmomoException(Status.NonFinite, what + ": value " + i + " is NaN or infinite");
         }
     }
 
@@ -210,6 +247,7 @@ namespace Transmomo
         {
             if (joints.Length == 0 || joints.Length % 45 != 0)
                 throw new TransmomoException(Status.InvalidShape, "joints must be (15, 3, T)");
+            Native.Finite(joints, "joints");
             var output = new float[joints.Length];
             double k;
             Native.Check(Native.tm_joints3d_to_metres(joints, (UIntPtr)(ulong)(joints.Length / 45), statureM, output,

@@ -36,7 +36,11 @@ class Error(Exception):
     def __init__(self, status, message=None):
         self.status = int(status)
         text = ffi.string(lib.tm_status_str(status)).decode()
-        super().__init__(f"{text}: {message}" if message else text)
+        # The loader's messages already start with the status text: say it once.
+        if message and message.lower().startswith(text.lower()):
+            super().__init__(message)
+        else:
+            super().__init__(f"{text}: {message}" if message else text)
 
 
 def _check(status, message=None):

@@ -6,6 +6,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Runtime.InteropServices;
 using System.Text;
 using System.Threading;
 using Transmomo;
@@ -59,7 +60,7 @@ static class Test
     {
         string dir = args.Length > 0 ? args[0] : "fixtures";
         var cases = ReadTensors(Path.Combine(dir, "official_f16_cases.safetensors"));
-        Check(Library.AbiVersion == 5 && Library.Version.Split('.').Length == 3, "version queries");
+        Check(Library.AbiVersion == 6 && Library.Version.Split('.').Length == 3, "version queries");
         using (var model = new Model(File.ReadAllBytes(Path.Combine(dir, "official_f16.safetensors"))))
         {
             Check(model.Isa == "avx512" || model.Isa == "avx2" || model.Isa == "generic", "isa " + model.Isa);
@@ -111,30 +112,33 @@ static class Test
                 var opt = Options.Default(o[0], o[1]);
                 opt.Units = (Units)(uint)o[2];
                 if (o[4] != 0) opt = opt.WithAngles(o[5], o[6], o[7]);
-                opt.HoldEdges = 1;
+                opt.Reading = Reading.HeldEdges;
                 double d = MaxDiff(model.RetargetPixels(hold[name + "_src"], hold[name + "_tgt"], opt), hold[name + "_out"]);
                 Check(d < 1e-2, name + ": held edges max |diff| " + d + " vs PyTorch");
                 held++;
             }
             Check(held == 3, "held-edge cases run: " + held);
-            // Four runs at two speeds with held edges, and the CLI's default (speeds chosen
-            // among three; both are checked against their definitions in the Rust tests):
-            // different, finite results, through the struct's last two fields.
+            // Four runs at two speeds with held edges, and the CLI's default (the recommended
+            // reading; both are checked against their definitions in the Rust tests):
+            // different, finite results, through the reading flags and their names.
             {
                 var opt = Options.Default(720, 1080);
+                Check(opt.Reading == Reading.Plain && opt.Size.ToUInt64() == (ulong)Marshal.SizeOf(typeof(Options)),
+                      "options: size set, plain reading by default");
                 opt.Units = Units.Source;
-                opt.Ensemble = 1;
-                opt.HoldEdges = 1;
+                opt.Reading = Reading.Flips | Reading.HeldEdges;
                 var src = hold["official_f16/neq_src"];
                 var tgt = hold["official_f16/neq_tgt"];
                 var oneSpeed = model.RetargetPixels(src, tgt, opt);
-                opt.HalfSpeed = 1;
+                opt.Reading = Readings.Parse("flips+held-edges+two-speeds");
                 var twoSpeeds = model.RetargetPixels(src, tgt, opt);
                 double d = MaxDiff(oneSpeed, twoSpeeds);
                 Check(d > 0.05 && Array.TrueForAll(twoSpeeds, v => !float.IsNaN(v) && !float.IsInfinity(v)),
                       "half speed changes the result: " + d);
-                opt.HalfSpeed = 0;
-                opt.AdaptiveSpeed = 1;
+                opt.Reading = Readings.Parse("recommended");
+                Check(opt.Reading == Reading.Recommended, "reading names: recommended");
+                try { Readings.Parse("fast"); Check(false, "unknown reading accepted"); }
+                catch (TransmomoException e) { Check(e.Status == Status.InvalidArgument && e.Message.Contains("fast"), "unknown reading: " + e.Message); }
                 var chosen = model.RetargetPixels(src, tgt, opt);
                 double dc = Math.Min(MaxDiff(oneSpeed, chosen), MaxDiff(twoSpeeds, chosen));
                 Check(dc > 0.05 && Array.TrueForAll(chosen, v => !float.IsNaN(v) && !float.IsInfinity(v)),
@@ -160,9 +164,17 @@ static class Test
             var bad = (float[])s64.Clone();
             bad[7] = float.NaN;
             try { model.RetargetPixels(bad, s64, Options.Default()); Check(false, "NaN accepted"); }
-            catch (TransmomoException e) { Check(e.Status == Status.NonFinite, "NaN: " + e.Message); }
+            catch (TransmomoException e) { Check(e.Status == Status.NonFinite && e.Message.Contains("source: value 7"), "NaN: " + e.Message); }
+            try { model.RetargetPixels(s64, bad, Options.Default()); Check(false, "NaN target accepted"); }
+            catch (TransmomoException e) { Check(e.Status == Status.NonFinite && e.Message.Contains("target"), "NaN target: " + e.Message); }
             try { new Model(new byte[] { 1, 2, 3 }); Check(false, "garbage model accepted"); }
-            catch (TransmomoException e) { Check(e.Status == Status.InvalidFile && e.Message.Length > 10, "bad file: " + e.Message); }
+            catch (TransmomoException e)
+            {
+                Check(e.Status == Status.InvalidFile && e.Message.Length > 10, "bad file: " + e.Message);
+                Check(e.Message.IndexOf("invalid safetensors file", StringComparison.OrdinalIgnoreCase) ==
+                          e.Message.LastIndexOf("invalid safetensors file", StringComparison.OrdinalIgnoreCase),
+                      "bad file: the prefix once: " + e.Message);
+            }
             try { model.RetargetPixels(new float[31], s64, Options.Default()); Check(false, "bad shape accepted"); }
             catch (ArgumentException) { passed++; }
             // Threads sharing the model, each with its own (thread-static) workspace.
