@@ -19,7 +19,7 @@ PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_sha
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
         $(BUILD)/options_compat
 
-.PHONY: all check bench lib clean
+.PHONY: all check check-valgrind-full bench lib clean
 all: $(PROGS)
 
 lib:
@@ -88,6 +88,10 @@ check: lib all
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example
 	cd $(ROOT) && $(VALGRIND) $(abspath $(BUILD))/stream_example > /dev/null
 	@echo "ffi-tests: all programs passed"
+
+# The whole C suite (not the quick subset) under valgrind: tools/test.sh --full.
+check-valgrind-full: lib $(BUILD)/c_shared
+	$(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 
 clean:
 	rm -rf $(BUILD)
