@@ -985,6 +985,60 @@ fn the_readmes_outputs_are_git_ignored() {
     };
     let ignored = String::from_utf8_lossy(&out.stdout);
     for f in files {
-        assert!(ignored.lines().any(|l| l == f), "{f} is not git-ignored: {ignored}");
+        assert!(
+            ignored.lines().any(|l| l == f),
+            "{f} is not git-ignored: {ignored}"
+        );
     }
+}
+
+/// The bundled pair as a BVH an engine can use: a T-pose rest (hips, neck and shoulders
+/// straight across and up), and the joints on average within 5 % of the stature of the
+/// network's 3D joints (the printed figure; its maximum is the network's bone-length change).
+#[test]
+fn bundled_pair_bvh_is_a_t_pose_that_fits() {
+    let (o, bvh) = (tmp("bvh-pair.npy"), tmp("bvh-pair.bvh"));
+    let mut args = example_retarget(
+        "examples/data/source_1280x720.npy",
+        "examples/data/target_1440x1080.npy",
+    )
+    .to_vec();
+    args.extend(["--out", o.to_str().unwrap(), "--bvh", bvh.to_str().unwrap()]);
+    args.extend(["--metres", "1.75", "--single"]);
+    let (code, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let line = err
+        .lines()
+        .find(|l| l.contains("on average"))
+        .expect("a fit line");
+    let pct: Vec<f64> = line
+        .split('(')
+        .nth(1)
+        .unwrap()
+        .split('%')
+        .take(2)
+        .map(|s| s.trim_start_matches(" /").trim().parse().unwrap())
+        .collect();
+    assert!(pct[1] <= 5.0 && pct[1] <= pct[0], "{line}");
+    let text = std::fs::read_to_string(&bvh).unwrap();
+    let offset = |joint: &str| -> Vec<f64> {
+        let at = text.find(&format!("JOINT {joint}\n")).unwrap();
+        let l = text[at..].lines().nth(2).unwrap().trim();
+        l.split_whitespace()
+            .skip(1)
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    for j in ["RHip", "LHip", "RShoulder", "LShoulder"] {
+        let o = offset(j);
+        assert!(
+            o[0].abs() > 0.05 && o[1] == 0.0 && o[2] == 0.0,
+            "{j}: {o:?}"
+        );
+    }
+    let neck = offset("Neck");
+    assert!(
+        neck[0] == 0.0 && neck[1] > 0.2 && neck[2] == 0.0,
+        "Neck: {neck:?}"
+    );
 }

@@ -2,14 +2,17 @@
 //!
 //! A fixed hierarchy rooted at the mid-hip: legs from the hips, the neck from the mid-hip,
 //! the nose and shoulders from the neck, arms from the shoulders; wrists, ankles and the nose
-//! end in an End Site. The rest pose is the clip's body: single-child bones keep their mean
-//! length along T-pose directions (legs down, arms out), and the children of the mid-hip
-//! and the neck sit at their mean offsets in those joints' frames. Rotations are solved from
-//! the positions: the mid-hip and the neck from two directions each (hip line and spine;
-//! shoulder line and nose), every other joint as the smallest rotation that turns its bone
-//! from the parent's frame onto the target direction (no twist about the bone), which is
-//! stable from frame to frame. Bone lengths are fixed in BVH, so a joint lands on its
-//! position up to the clip's length variation and the offsets' spread (`max_error`).
+//! end in an End Site. The rest pose is a T-pose of the clip's body: every bone keeps its
+//! mean length, legs and spine straight down and up, hips and shoulders straight across,
+//! arms out, the nose above the neck (at its mean height and reach forward, not sideways).
+//! Rotations are solved from the positions. The pelvis and the chest take their frames from
+//! the torso as a whole, not from one short line: across the body, the hip line plus the
+//! shoulder line (a network's 3D hips may be a few centimetres apart and askew), up the spine
+//! for the pelvis; the shoulder line and the spine for the chest. Every other joint is the
+//! smallest rotation that turns its bone from the parent's frame onto the target direction
+//! (no twist about the bone), which is stable from frame to frame. Bone lengths are fixed
+//! in BVH, so a joint lands on its position up to the clip's length variation
+//! ([`Written::max_error`], also as a share of the stature).
 
 use std::fmt::Write;
 
@@ -102,9 +105,12 @@ fn transpose(m: &M) -> M {
 const I3: M = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// The rotation whose columns are `a`, `u` (made orthogonal to `a`) and `a × u`.
-fn frame(a: V, u: V) -> M {
-    let a = unit(a, [1.0, 0.0, 0.0]);
-    let u = unit(sub(u, scale(a, dot(u, a))), [0.0, 1.0, 0.0]);
+
+/// The rotation whose columns are `a` (made orthogonal to `u`), `u` and `a × u`: the up
+/// axis exact (a torso's spine), the across axis as near `a` as that allows.
+fn frame_up(a: V, u: V) -> M {
+    let u = unit(u, [0.0, 1.0, 0.0]);
+    let a = unit(sub(a, scale(u, dot(a, u))), [1.0, 0.0, 0.0]);
     let f = cross(a, u);
     [[a[0], u[0], f[0]], [a[1], u[1], f[1]], [a[2], u[2], f[2]]]
 }
@@ -175,18 +181,65 @@ fn euler_zxy(r: &M) -> V {
     [a.to_degrees(), b.to_degrees(), c.to_degrees()]
 }
 
-/// Two directions that fix the frame of a multi-child joint at time t: the root's hip line
-/// and spine, the neck's shoulder line and nose.
+/// Two directions that fix the frame of a multi-child joint at time t, across the body and
+/// up: the pelvis's from the hip line plus the shoulder line (their sum: the longer, the
+/// surer, leads) and the spine; the chest's from the shoulder line and the spine.
 fn two_directions(p: &[V; 15], j: usize) -> (V, V) {
+    let spine = sub(p[1], p[8]);
     match j {
-        ROOT => (sub(p[12], p[9]), sub(p[1], p[8])),
-        _ => (sub(p[5], p[2]), sub(p[0], p[1])),
+        ROOT => (add(sub(p[12], p[9]), sub(p[5], p[2])), spine),
+        _ => (sub(p[5], p[2]), spine),
     }
 }
 
-/// The BVH file of `x` `(15, 3, frames)` at `fps`, and the largest distance between a joint
-/// of the file's skeleton and its position in `x` (in `x`'s units).
-pub fn write(x: &[f32], frames: usize, fps: f64) -> (String, f64) {
+/// What [`write`] made of a clip.
+pub struct Written {
+    /// The BVH file.
+    pub text: String,
+    /// The largest distance between a joint of the file's skeleton and its position in the
+    /// input, in the input's units.
+    pub max_error: f64,
+    /// The mean of that distance over every joint and frame.
+    pub mean_error: f64,
+    /// The body's stature in the same units: the mean length of the chain nose, neck,
+    /// mid-hip, knee, ankle (both legs averaged) over 0.9, as `joints3d_to_metres` takes it.
+    pub stature: f64,
+}
+
+impl Written {
+    /// [`Written::max_error`] and [`Written::mean_error`] in % of the stature.
+    pub fn error_percent(&self) -> (f64, f64) {
+        let k = if self.stature > 0.0 {
+            100.0 / self.stature
+        } else {
+            0.0
+        };
+        (k * self.max_error, k * self.mean_error)
+    }
+
+    /// The line the CLI prints about the fit.
+    pub fn summary(&self) -> String {
+        let (max, mean) = self.error_percent();
+        format!(
+            "joints within {:.3} of the 3D positions, {:.3} on average ({max:.1} % / {mean:.1} % of the stature; the network's bones change length, a file's cannot)",
+            self.max_error, self.mean_error
+        )
+    }
+}
+
+/// Mean length of a bone `a → b` over the clip.
+fn mean_len(pos: &dyn Fn(usize) -> [V; 15], frames: usize, a: usize, b: usize) -> f64 {
+    (0..frames)
+        .map(|t| {
+            let p = pos(t);
+            norm(sub(p[b], p[a]))
+        })
+        .sum::<f64>()
+        / frames.max(1) as f64
+}
+
+/// The BVH file of `x` `(15, 3, frames)` at `fps`, with its fit error.
+pub fn write(x: &[f32], frames: usize, fps: f64) -> Written {
     let pos = |t: usize| -> [V; 15] {
         let mut p = [[0.0; 3]; 15];
         for (j, pj) in p.iter_mut().enumerate() {
@@ -196,28 +249,39 @@ pub fn write(x: &[f32], frames: usize, fps: f64) -> (String, f64) {
         }
         p
     };
-    // Rest offsets: mean lengths along T-pose directions; the multi-child joints' children
-    // at their mean offsets in the joint's frame.
+    // Rest offsets, a T-pose: single-child bones at their mean lengths along T-pose
+    // directions; hips and shoulders straight across at their mean half widths, the spine
+    // straight up; the nose at its mean height and reach in the chest's frame.
     let mut offset = [[0.0; 3]; 15];
-    for t in 0..frames {
-        let p = pos(t);
-        for j in 0..15 {
-            let kids = CHILDREN[j];
-            if kids.len() == 1 {
-                let c = kids[0];
-                offset[c] = add(offset[c], scale(tpose(c), norm(sub(p[c], p[j]))));
-            } else if kids.len() > 1 {
-                let (a, u) = two_directions(&p, j);
-                let g = frame(a, u);
-                for &c in kids {
-                    offset[c] = add(offset[c], apply(&transpose(&g), sub(p[c], p[j])));
-                }
-            }
+    for (j, kids) in CHILDREN.iter().enumerate() {
+        if let [c] = kids[..] {
+            offset[c] = scale(tpose(c), mean_len(&pos, frames, j, c));
         }
     }
-    for o in &mut offset {
-        *o = scale(*o, 1.0 / frames as f64);
+    let half = |a: usize, b: usize| 0.5 * mean_len(&pos, frames, a, b);
+    let (hips, shoulders) = (half(9, 12), half(2, 5));
+    offset[9] = [-hips, 0.0, 0.0];
+    offset[12] = [hips, 0.0, 0.0];
+    offset[2] = [-shoulders, 0.0, 0.0];
+    offset[5] = [shoulders, 0.0, 0.0];
+    offset[1] = [0.0, mean_len(&pos, frames, 8, 1), 0.0];
+    let mut nose = [0.0; 3];
+    for t in 0..frames {
+        let p = pos(t);
+        let (a, u) = two_directions(&p, 1);
+        nose = add(nose, apply(&transpose(&frame_up(a, u)), sub(p[0], p[1])));
     }
+    let nose = scale(nose, 1.0 / frames.max(1) as f64);
+    offset[0] = [0.0, nose[1], nose[2]];
+    let stature = {
+        let leg = |h: usize, k: usize, a: usize| {
+            mean_len(&pos, frames, h, k) + mean_len(&pos, frames, k, a)
+        };
+        (mean_len(&pos, frames, 0, 1)
+            + mean_len(&pos, frames, 1, 8)
+            + 0.5 * (leg(8, 10, 11) + leg(8, 13, 14)))
+            / 0.9
+    };
     let mut text = String::from("HIERARCHY\n");
     hierarchy(&mut text, ROOT, 0, &offset);
     let _ = write!(
@@ -225,7 +289,7 @@ pub fn write(x: &[f32], frames: usize, fps: f64) -> (String, f64) {
         "MOTION\nFrames: {frames}\nFrame Time: {:.8}\n",
         1.0 / fps
     );
-    let mut max_error = 0f64;
+    let (mut max_error, mut sum_error) = (0f64, 0f64);
     for t in 0..frames {
         let p = pos(t);
         let mut g = [I3; 15]; // global rotations
@@ -249,11 +313,13 @@ pub fn write(x: &[f32], frames: usize, fps: f64) -> (String, f64) {
                 }
                 _ => {
                     let (a, u) = two_directions(&p, j);
-                    frame(a, u)
+                    frame_up(a, u)
                 }
             };
             local[j] = mul(&transpose(&gp), &g[j]);
-            max_error = max_error.max(norm(sub(q[j], p[j])));
+            let e = norm(sub(q[j], p[j]));
+            max_error = max_error.max(e);
+            sum_error += e;
         }
         let mut line = String::new();
         let _ = write!(
@@ -272,7 +338,12 @@ pub fn write(x: &[f32], frames: usize, fps: f64) -> (String, f64) {
         text.push_str(&line);
         text.push('\n');
     }
-    (text, max_error)
+    Written {
+        text,
+        max_error,
+        mean_error: sum_error / (15 * frames.max(1)) as f64,
+        stature,
+    }
 }
 
 /// Joints in file (depth-first) order.
@@ -367,9 +438,9 @@ pub fn rigid_motion(frames: usize) -> Vec<f32> {
     let mut offset = [[0.0; 3]; 15];
     for (j, o) in offset.iter_mut().enumerate() {
         *o = match j {
-            9 => [-0.1, -0.02, 0.01],
-            12 => [0.1, -0.02, 0.01],
-            1 => [0.0, 0.5, 0.03],
+            9 => [-0.1, 0.0, 0.0],
+            12 => [0.1, 0.0, 0.0],
+            1 => [0.0, 0.5, 0.0],
             0 => [0.0, 0.15, 0.08],
             2 => [-0.18, 0.0, 0.0],
             5 => [0.18, 0.0, 0.0],
@@ -402,7 +473,8 @@ pub fn rigid_motion(frames: usize) -> Vec<f32> {
             } else {
                 let q = PARENT[j];
                 p[j] = add(p[q], apply(&g[q], offset[j]));
-                g[j] = mul(&g[q], &rot(j));
+                // The chest turns with the pelvis (a torso is one frame, fitted as one).
+                g[j] = if j == 1 { g[q] } else { mul(&g[q], &rot(j)) };
             }
         }
         for j in 0..15 {
@@ -424,7 +496,8 @@ mod tests {
     fn rigid_motion_round_trips_and_errors_are_reported() {
         let frames = 50;
         let x = rigid_motion(frames);
-        let (text, err) = write(&x, frames, 30.0);
+        let w = write(&x, frames, 30.0);
+        let (text, err) = (w.text, w.max_error);
         assert!(err < 1e-5, "solver error {err}");
         let (back, n) = read_positions(&text);
         assert_eq!(n, frames);
@@ -439,7 +512,11 @@ mod tests {
         for (i, v) in y.iter_mut().enumerate() {
             *v += 0.02 * ((i * 7919 % 101) as f32 / 101.0 - 0.5);
         }
-        let (text, err) = write(&y, frames, 30.0);
+        let w = write(&y, frames, 30.0);
+        let (max, mean) = w.error_percent();
+        assert!((max - 100.0 * w.max_error / w.stature).abs() < 1e-9 && w.stature > 1.0);
+        assert!(mean > 0.0 && mean <= max, "{mean} {max}");
+        let (text, err) = (w.text, w.max_error);
         let (back, _) = read_positions(&text);
         for j in 0..15 {
             for t in 0..frames {
@@ -507,7 +584,8 @@ mod tests {
                 .is_ok()
         };
         for (name, x) in [("rigid", &rigid), ("bent", &bent)] {
-            let (text, err) = write(x, frames, 24.0);
+            let w = write(x, frames, 24.0);
+            let (text, err) = (w.text, w.max_error);
             let bvh = dir.join(format!("{name}.bvh"));
             std::fs::write(&bvh, &text).unwrap();
             let (file, _) = read_positions(&text);

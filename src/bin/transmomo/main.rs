@@ -593,9 +593,12 @@ fn bvh_command(a: Args) -> Result<(), Fail> {
         return Err(fail(format!("{path}: NaN or infinite values")));
     }
     let fps = a.fps.unwrap_or(30.0);
-    let (text, err) = bvh::write(&j.data, n, fps);
-    std::fs::write(&out, text).map_err(|e| fail(format!("{out}: {e}")))?;
-    eprintln!("wrote {out}: BVH, 15 joints, {n} frames at {fps} fps; joints within {err:.6} of the positions");
+    let w = bvh::write(&j.data, n, fps);
+    std::fs::write(&out, &w.text).map_err(|e| fail(format!("{out}: {e}")))?;
+    eprintln!(
+        "wrote {out}: BVH, 15 joints, {n} frames at {fps} fps; {}",
+        w.summary()
+    );
     Ok(())
 }
 
@@ -636,10 +639,11 @@ fn write_3d(
     }
     if let Some(path) = &a.bvh {
         let fps = a.fps.unwrap_or(30.0);
-        let (text, err) = bvh::write(&x, n, fps);
-        std::fs::write(path, text).map_err(|e| fail(format!("{path}: {e}")))?;
+        let w = bvh::write(&x, n, fps);
+        std::fs::write(path, &w.text).map_err(|e| fail(format!("{path}: {e}")))?;
         eprintln!(
-            "wrote {path}: BVH, 15 joints, {n} frames at {fps} fps, {unit}; joints within {err:.3} of the 3D positions"
+            "wrote {path}: BVH, 15 joints, {n} frames at {fps} fps, {unit}; {}",
+            w.summary()
         );
     }
     Ok(())
