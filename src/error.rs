@@ -73,7 +73,7 @@ pub enum Error {
     /// Any other argument out of its range.
     InvalidArgument(&'static str),
     /// A joint is below the confidence threshold in every frame of a detector track
-    /// (`joint` in SPEC.md order): it cannot be filled from the clip.
+    /// (`joint` in [`crate::joints`] order): it cannot be filled from the clip.
     MissingJoint { joint: usize },
 }
 
@@ -111,7 +111,7 @@ impl fmt::Display for Error {
             Error::MissingJoint { joint } => write!(
                 f,
                 "joint {joint} ({}) is below the confidence threshold in every frame",
-                crate::skeleton::JOINT_NAMES
+                crate::joints::JOINT_NAMES
                     .get(*joint)
                     .copied()
                     .unwrap_or("?")

@@ -38,7 +38,7 @@ pub enum Fill {
 /// What [`fill_missing`] did.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FillReport {
-    /// Frames filled, per joint (SPEC.md order).
+    /// Frames filled, per joint ([`crate::joints`] order).
     pub filled: [usize; JOINTS],
     /// Frames where no joint was confident (no person): every joint of them was filled.
     pub empty_frames: usize,
@@ -194,7 +194,7 @@ const SWAP_PAIRS: [[(usize, usize); 3]; 2] =
 pub struct DespikeReport {
     /// Frames whose left and right labels were swapped back: arms, legs.
     pub swapped: [usize; 2],
-    /// Outlier frames filled, per joint (SPEC.md order).
+    /// Outlier frames filled, per joint ([`crate::joints`] order).
     pub filled: [usize; JOINTS],
 }
 
@@ -450,7 +450,7 @@ pub fn smooth(x: &[f32], dims: usize, frames: usize, sigma: f64, out: &mut [f32]
     Ok(())
 }
 
-/// Keypoint layouts of pose detectors, and how each gives the 15 joints of SPEC.md.
+/// Keypoint layouts of pose detectors, and how each gives the 15 joints of [`crate::joints`].
 ///
 /// | joint | BODY_25 | BODY_25B, COCO-17, Halpe-26 | COCO-18 | MediaPipe 33 |
 /// |---|---|---|---|---|

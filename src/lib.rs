@@ -51,6 +51,7 @@ extern crate alloc;
 mod error;
 pub mod geometry;
 pub mod input;
+pub mod joints;
 pub mod kernels;
 pub mod loader;
 pub mod model;

@@ -322,7 +322,7 @@ impl Arch {
             name: Name::new(part.prefix()),
             reason,
         };
-        // What an architecture may read (SPEC.md): the motion encoder all 30 learning-space
+        // What an architecture may read (the learning space, `skeleton::learning`): the motion encoder all 30 learning-space
         // channels; body and view the 28 joint channels (the official model) or all 30.
         // Anything else (a transposed `[out, k, in]` weight reads as another network) is
         // refused rather than run.

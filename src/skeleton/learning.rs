@@ -1,4 +1,5 @@
-//! The learning space the network reads (SPEC.md): pixels to normalised rows, and back.
+//! The learning space the network reads, on the [`crate::joints`] layout: pixels to
+//! normalised rows, and back.
 
 use super::*;
 

@@ -1,5 +1,5 @@
-//! Limb scaling and limb lengths (SPEC.md), and limb normalisation, the rule the network
-//! is measured against.
+//! Limb scaling and limb lengths (on the [`crate::joints`] layout), and limb normalisation,
+//! the rule the network is measured against.
 
 use super::*;
 

@@ -1,6 +1,6 @@
 //! The 15-joint skeleton (this file), the learning space the network reads and its inverse
 //! (`learning`), limb scaling and limb normalisation (`limbs`) and the robust baselines
-//! (`baselines`), SPEC.md. Raw sequences are `(15, D, T)` channel-major `f32`: value
+//! (`baselines`), on the joint layout of [`crate::joints`]. Raw sequences are `(15, D, T)` channel-major `f32`: value
 //! `raw[(joint * D + coord) * T + t]`, pixels, y down. Arithmetic is `f64` throughout, as
 //! the official numpy code's is, and the hip track is accumulated in `f64`.
 
@@ -18,32 +18,7 @@ pub use learning::*;
 pub use limbs::*;
 pub(crate) use speeds::*;
 
-/// Joints per skeleton (the first 15 of OpenPose BODY_25).
-pub const JOINTS: usize = 15;
-/// The root joint (MidHip).
-pub const HIP: usize = 8;
-/// The joints' names, OpenPose BODY_25's first 15.
-pub const JOINT_NAMES: [&str; JOINTS] = [
-    "Nose",
-    "Neck",
-    "RShoulder",
-    "RElbow",
-    "RWrist",
-    "LShoulder",
-    "LElbow",
-    "LWrist",
-    "MidHip",
-    "RHip",
-    "RKnee",
-    "RAnkle",
-    "LHip",
-    "LKnee",
-    "LAnkle",
-];
-/// Channels of the 2D learning space: 14 local joints and the hip velocity, x and y each.
-pub const LEARN_2D: usize = 2 * JOINTS;
-/// Channels of the network output: the same 15 rows with horizontal, depth, vertical.
-pub const LEARN_3D: usize = 3 * JOINTS;
+pub use crate::joints::{HIP, JOINTS, JOINT_NAMES, LEARN_2D, LEARN_3D};
 
 /// Limbs as `(child, parent)`: neck, r_shoulder, r_arm, r_forearm, l_shoulder, l_arm,
 /// l_forearm, spine, r_pelvis, r_thigh, r_shin, l_pelvis, l_thigh, l_shin.

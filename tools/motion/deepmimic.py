@@ -7,7 +7,7 @@ l_knee angle, l_ankle quat, l_shoulder quat, l_elbow angle]` (quaternions w, x, 
 knees and elbows turn about their local z axis). World frame: y up, the humanoid faces +x
 with its right side at +z; the URDF is drawn at 4x and loaded at scale 0.25 (metres).
 
-Output joints are the 15 of SPEC.md (OpenPose BODY_25's first 15). The humanoid has no
+Output joints are the 15 of src/joints.rs (OpenPose BODY_25's first 15). The humanoid has no
 nose: it is a point on the head sphere, in front of its centre. Neck (1) and MidHip (8)
 are the shoulder and hip midpoints, which is what the learning space makes of them anyway.
 
@@ -36,7 +36,7 @@ DOFS = [("chest", 4), ("neck", 4), ("right_hip", 4), ("right_knee", 1), ("right_
 # Nose: a point on the head (neck link frame, URDF units): head sphere centre is (0, 0.7, 0)
 # with radius 0.41.
 NOSE_OFFSET = np.array([0.40, 0.62, 0.0])
-# Limb-factor groups, in SPEC.md's coefficient order.
+# Limb-factor groups, in the limb-scaling coefficient order of src/skeleton/limbs.rs.
 GROUPS = ["neck", "shoulders", "arms", "forearms", "spine", "pelvis", "thighs", "shins"]
 
 HELD_OUT_CLIPS = ["humanoid3d_dance_b", "humanoid3d_jump", "humanoid3d_punch", "humanoid3d_spinkick",

@@ -301,7 +301,7 @@ class Pool:
         return src, tgt, gt, hs, ht, ps, pt, gt3
 
 
-# Left-right swap of the 15 joints (SPEC.md order).
+# Left-right swap of the 15 joints (src/joints.rs order).
 MIRROR = [0, 1, 5, 6, 7, 2, 3, 4, 8, 12, 13, 14, 9, 10, 11]
 
 

@@ -5,7 +5,7 @@ Modules, one job each (import the one you need; this file imports nothing):
 
 - `net`: the TransMoMo autoencoder in PyTorch (state-dict names of the official
   checkpoint), its seeded initialisation and the encoder/decoder length rules;
-- `learning`: the SPEC.md learning space, written once (batched torch) for the training,
+- `learning`: the learning space of src/skeleton/learning.rs, written once (batched torch) for the training,
   the fixtures and the learning-space fixture, plus its inverse;
 - `view`: the official body basis, view rotation and projection of decoded 3D joints;
 - `limbs`: limb vectors, limb scaling (the training's augmentation) and limb lengths;

@@ -1,4 +1,4 @@
-"""The SPEC.md learning space, written once: what the network reads and writes.
+"""The learning space of src/skeleton/learning.rs, written once: what the network reads and writes.
 
 Pixels (15, 2, T), y down, are scaled by 512 / frame height; the neck (1) and mid-hip (8)
 are rebuilt as the shoulder and hip midpoints; the other 14 joints become offsets from the

@@ -1,4 +1,4 @@
-"""SPEC.md limbs: the 14 child-parent joint pairs, limb scaling (the training's and the
+"""The limbs of src/skeleton/limbs.rs: the 14 child-parent joint pairs, limb scaling (the training's and the
 library's `scale_limbs`) and per-group limb lengths (what limb normalisation matches).
 
 A limb's 8 scale groups are `COEF`; scaling limb l moves every joint below it (`BELOW[l]`)
