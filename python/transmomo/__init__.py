@@ -62,7 +62,8 @@ def _floats(x, name, finite=True):
     a = np.ascontiguousarray(a, dtype=np.float32)
     if finite and not np.isfinite(a).all():
         i = int(np.flatnonzero(~np.isfinite(a))[0])
-        raise Error(lib.TM_NON_FINITE, f"{name}: value {i} (index {np.unravel_index(i, a.shape)}) is NaN or infinite")
+        at = tuple(int(k) for k in np.unravel_index(i, a.shape))
+        raise Error(lib.TM_NON_FINITE, f"{name}: value {i} (index {at}) is NaN or infinite")
     return a
 
 
