@@ -8,35 +8,50 @@
 
 use core::arch::aarch64::*;
 
-use super::contract::{at, check, group, halves, BF16, F16, F32};
+use super::contract::{at, check, group, halves, Acc, Budget, Tile, WFormat, BF16, F16, F32, NB};
 use super::isa::{Isa, Kind};
-use super::packed::{Acc, Tile, WFormat, NB};
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not NEON.
 pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     if isa.kind() != Kind::Neon {
         return false;
     }
-    check(isa, t);
-    macro_rules! pick {
-        ($($r:literal, $b:literal);*) => {
-            match (t.nr, t.nblk, t.fmt) {
-                $(
-                    ($r, $b, WFormat::F32) => neon::<$r, $b, F32>(t, out),
-                    ($r, $b, WFormat::F16) => neon::<$r, $b, F16>(t, out),
-                    ($r, $b, WFormat::Bf16) => neon::<$r, $b, BF16>(t, out),
-                )*
-                _ => unreachable!("tile shape checked above"),
-            }
-        };
-    }
+    check(&NEON, t);
     // SAFETY: NEON is part of every aarch64 CPU (the `Isa` token exists only there), and
-    // `check` bounds every offset the kernel forms.
-    unsafe {
-        pick!(1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3);
-    }
+    // `check` bounds every offset the kernel forms and admits only the table's shapes.
+    unsafe { run_neon(t, out) }
     true
 }
+
+/// The tile shapes the kernel is instantiated for, as its one table (see
+/// `x86_64::kernels!`): the shape table the drivers budget with, and the dispatch.
+macro_rules! kernels {
+    ($shapes:ident, $run:ident, $f:ident; $($r:literal, $b:literal);*) => {
+        /// Every tile shape `(rows, blocks)` this kernel is compiled for, as a budget.
+        pub const $shapes: Budget = Budget::of(&[$(($r, $b)),*]);
+
+        /// Runs a tile of a shape in the table.
+        ///
+        /// # Safety
+        /// `t` must be checked against the table.
+        unsafe fn $run(t: &Tile<'_>, out: &mut Acc) {
+            // SAFETY: forwarded contract.
+            unsafe {
+                match (t.nr, t.nblk, t.fmt) {
+                    $(
+                        ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
+                        ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
+                        ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
+                    )*
+                    _ => unreachable!("tile shape checked against the table"),
+                }
+            }
+        }
+    };
+}
+
+// 32 q registers, four a block: the AVX2 shapes.
+kernels!(NEON, run_neon, neon; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3);
 
 /// Four weights from element `e` of `w` stored as format `F`.
 ///

@@ -10,135 +10,51 @@
 //! as a table of input indices per output time; the ISA microkernels see clean tiles only.
 #![forbid(unsafe_code)]
 
+use super::contract::Budget;
+pub use super::contract::{Acc, Tile, WFormat, MAX_B, MAX_R, MAX_TAPS, NB, NO_TAP};
 use super::generic::{leaky_relu, reflect, ConvShape, UpTaps};
 pub use super::isa::Isa;
 use super::isa::Kind;
 use core::ops::Range;
 
-/// Output channels per block (one `zmm`, two `ymm`).
-pub const NB: usize = 16;
-/// Most output times per tile.
-pub const MAX_R: usize = 14;
-/// Most taps a tile reads per input channel (kernel size, or merged polyphase taps).
-pub const MAX_TAPS: usize = 32;
-/// Most 16-channel blocks one tile computes (more accumulators for short sequences).
-pub const MAX_B: usize = 8;
 /// Output blocks whose weights a driver keeps hot (in L2) while it walks all times.
 const GROUP: usize = 4;
 
-/// How packed weights are stored: `f32`, or a 16-bit file's own format (exact: the values
-/// came from it), two per `f32` slot, widened in registers. Halves the bytes a batch-1 run
-/// streams for F16/BF16 weight files.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WFormat {
-    F32,
-    F16,
-    Bf16,
-}
-
-impl WFormat {
-    /// `f32` slots holding `elems` weights.
-    pub fn slots(self, elems: usize) -> usize {
-        match self {
-            WFormat::F32 => elems,
-            _ => elems.div_ceil(2),
-        }
-    }
-
-    /// Weight `e` of a packed slice.
-    #[inline]
-    pub fn get(self, w: &[f32], e: usize) -> f32 {
-        let half = || (w[e / 2].to_bits() >> (16 * (e % 2))) as u16;
-        match self {
-            WFormat::F32 => w[e],
-            WFormat::F16 => half::f16::from_bits(half()).to_f32(),
-            WFormat::Bf16 => half::bf16::from_bits(half()).to_f32(),
-        }
-    }
-
-    fn bits(self, v: f32) -> u32 {
-        match self {
-            WFormat::F32 => v.to_bits(),
-            WFormat::F16 => u32::from(half::f16::from_f32(v).to_bits()),
-            WFormat::Bf16 => u32::from(half::bf16::from_f32(v).to_bits()),
-        }
-    }
-}
-
-/// Ends a tap group shorter than 4.
-pub const NO_TAP: u8 = u8::MAX;
-
-/// A tile's results: `[block][row][channel]`.
-pub type Acc = [[[f32; NB]; MAX_R]; MAX_B];
+/// The portable fallback's budget ([`run_tile`] takes any shape; these keep its tiles to
+/// the SIMD kernels' smallest).
+const GENERIC: Budget = Budget::of(&[(1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6, 1)]);
 
 impl Isa {
-    /// Output times per tile the ISA's microkernel keeps in registers.
-    pub fn max_rows(self) -> usize {
+    /// The plug table: the budget of this ISA's microkernel, from the shape list its arch
+    /// module compiles (one table per kernel, read here, never restated).
+    pub fn budget(self) -> &'static Budget {
         match self.kind() {
-            Kind::Avx512 => MAX_R,
-            _ => 6,
+            #[cfg(target_arch = "x86_64")]
+            Kind::Avx2Fma => &super::x86_64::AVX2,
+            #[cfg(target_arch = "x86_64")]
+            Kind::Avx512 => &super::x86_64::AVX512,
+            #[cfg(target_arch = "aarch64")]
+            Kind::Neon => &super::aarch64::NEON,
+            _ => &GENERIC,
         }
     }
 
-    /// Most output blocks per tile of `nr` rows (register budget: 32 `zmm`, 16 `ymm`).
+    /// Output times per tile the ISA's microkernel keeps in registers.
+    pub fn max_rows(self) -> usize {
+        self.budget().rows
+    }
+
+    /// Most output blocks per tile of `nr` rows (the register budget).
     pub fn max_blocks(self, nr: usize) -> usize {
-        match (self.kind(), nr) {
-            (Kind::Avx512, 1..=2) => 8,
-            (Kind::Avx512, 3..=6) => 4,
-            (Kind::Avx512, _) => 2,
-            // 16 ymm (AVX2) or 32 q (NEON, 4 a block) registers: the same shapes.
-            (Kind::Avx2Fma | Kind::Neon, 1) => 3,
-            (Kind::Avx2Fma | Kind::Neon, 2) => 2,
-            _ => 1,
-        }
+        self.budget().max_blocks(nr)
     }
 
     /// Blocks for a tile of `nr` rows with `left` blocks to go: as many as the registers
     /// allow (short tiles need several blocks to hide the FMA latency), among the kernel
-    /// shapes instantiated (AVX-512 has 1, 2, 4 and 8).
+    /// shapes instantiated.
     fn blocks(self, nr: usize, left: usize) -> usize {
-        let b = self.max_blocks(nr).min(left).max(1);
-        if self.kind() == Kind::Avx512 {
-            1 << (usize::BITS - 1 - b.leading_zeros())
-        } else {
-            b
-        }
+        self.budget().blocks(nr, left)
     }
-}
-
-/// One microkernel call: see `kernels::x86_64` for the formula.
-pub struct Tile<'a> {
-    /// Input `(cin, len)`.
-    pub(crate) x: &'a [f32],
-    pub(crate) len: usize,
-    pub(crate) cin: usize,
-    /// The output blocks' packed weights `(nblk, taps_total, cin_total, NB)` (in `fmt`;
-    /// strides count weights, not slots). Only the first `cin` input channels are read.
-    pub(crate) w: &'a [f32],
-    pub(crate) fmt: WFormat,
-    /// Weights per tap in `w` (`cin_total · NB`), and taps stored per block.
-    pub(crate) wstride: usize,
-    pub(crate) taps_total: usize,
-    /// The taps read: tap `j` weighs with the sum of packed kernel taps `taps[j]` (up to 4,
-    /// ended by [`NO_TAP`]). A merged polyphase tap sums two kernel taps; the sums are formed
-    /// in registers, so only the `k` kernel taps are stored and streamed. (Reflected border
-    /// outputs read single taps, several border rows to a tile: cheaper here than forming
-    /// per-row sums.)
-    pub(crate) taps: [[u8; 4]; MAX_TAPS],
-    pub(crate) ntaps: usize,
-    /// Input time of each (output row, tap). Every entry of rows `..nr` must be a valid
-    /// index into `x`, the unused taps too (`contract::check` checks whole rows): drivers
-    /// leave zeros or an earlier tile's indices into the same input there.
-    pub(crate) idx: [[u32; MAX_TAPS]; MAX_R],
-    /// Valid output rows.
-    pub(crate) nr: usize,
-    /// Output blocks computed, and floats between consecutive blocks' weights in `w`.
-    pub(crate) nblk: usize,
-    pub(crate) bstride: usize,
-    /// The block's 16 biases.
-    pub(crate) bias: &'a [f32],
-    /// Leaky ReLU slope applied to the results, if any.
-    pub(crate) slope: Option<f32>,
 }
 
 impl<'a> Tile<'a> {

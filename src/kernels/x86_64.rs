@@ -11,45 +11,66 @@
 
 use core::arch::x86_64::*;
 
-use super::contract::{at, check, group, halves, BF16, F16, F32};
+use super::contract::{at, check, group, halves, Acc, Budget, Tile, WFormat, BF16, F16, F32, NB};
 use super::isa::{Isa, Kind};
-use super::packed::{Acc, Tile, WFormat, NB};
 
 /// Runs one tile on `isa`. Returns `false` (doing nothing) when the ISA is not x86 SIMD.
 /// Every index and length is checked here, so the unchecked loads below stay in bounds.
 pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
-    match isa.kind() {
-        // SAFETY: an `Isa` of these kinds exists only where AVX2 was detected.
-        Kind::Avx2Fma | Kind::Avx512 => unsafe { checked(isa, t) },
-        Kind::Generic | Kind::Neon => return false,
-    }
-    macro_rules! pick {
-        ($f:ident; $($r:literal, $b:literal);*) => {
-            match (t.nr, t.nblk, t.fmt) {
-                $(
-                    ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
-                    ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
-                    ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
-                )*
-                _ => unreachable!("tile shape checked above"),
-            }
-        };
-    }
-    // SAFETY: an `Isa` exists only where detection found its features (`kernels::isa`),
-    // and the asserts above bound every offset the kernels form.
+    // SAFETY: an `Isa` of these kinds exists only where detection found their features
+    // (`kernels::isa`), and `checked` bounds every offset the kernels form and admits only
+    // the shapes of their tables.
     unsafe {
         match isa.kind() {
-            Kind::Avx2Fma => pick!(avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3),
-            Kind::Avx512 => pick!(avx512;
-                1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1; 9,1; 10,1; 11,1; 12,1; 13,1; 14,1;
-                1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2; 9,2; 10,2; 11,2; 12,2; 13,2; 14,2;
-                1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
-                1,8; 2,8),
+            Kind::Avx2Fma => {
+                checked(&AVX2, t);
+                run_avx2(t, out)
+            }
+            Kind::Avx512 => {
+                checked(&AVX512, t);
+                run_avx512(t, out)
+            }
             Kind::Generic | Kind::Neon => return false,
         }
     }
     true
 }
+
+/// The tile shapes a kernel is instantiated for, as its one table: the list becomes both
+/// the budget the drivers and the checks read (`contract::Budget`) and the dispatch.
+macro_rules! kernels {
+    ($shapes:ident, $run:ident, $f:ident; $($r:literal, $b:literal);*) => {
+        /// Every tile shape `(rows, blocks)` this kernel is compiled for, as a budget.
+        pub const $shapes: Budget = Budget::of(&[$(($r, $b)),*]);
+
+        /// Runs a tile of a shape in the table.
+        ///
+        /// # Safety
+        /// The kernel's features must be available and `t` checked against the table.
+        unsafe fn $run(t: &Tile<'_>, out: &mut Acc) {
+            // SAFETY: forwarded contract.
+            unsafe {
+                match (t.nr, t.nblk, t.fmt) {
+                    $(
+                        ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
+                        ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
+                        ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
+                    )*
+                    _ => unreachable!("tile shape checked against the table"),
+                }
+            }
+        }
+    };
+}
+
+// 16 ymm registers: up to 6 rows of one block, 2 of two, 1 of three.
+kernels!(AVX2, run_avx2, avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3);
+// 32 zmm registers: 14 rows of up to two blocks, 6 of four, 2 of eight.
+kernels!(AVX512, run_avx512, avx512;
+    1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 7,1; 8,1; 9,1; 10,1; 11,1; 12,1; 13,1; 14,1;
+    1,2; 2,2; 3,2; 4,2; 5,2; 6,2; 7,2; 8,2; 9,2; 10,2; 11,2; 12,2; 13,2; 14,2;
+    1,4; 2,4; 3,4; 4,4; 5,4; 6,4;
+    1,8; 2,8);
 
 /// [`check`] compiled with AVX2, whose unsigned compares and maxima vectorise its index
 /// checks (the baseline x86-64 target has none).
@@ -57,8 +78,8 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
 /// # Safety
 /// AVX2 must be available.
 #[target_feature(enable = "avx2")]
-unsafe fn checked(isa: Isa, t: &Tile<'_>) {
-    check(isa, t);
+unsafe fn checked(budget: &Budget, t: &Tile<'_>) {
+    check(budget, t);
 }
 
 /// Eight weights from element `e` of `w` stored as format `F`.
