@@ -1031,10 +1031,7 @@ fn bundled_pair_bvh_is_a_t_pose_that_fits() {
     };
     for j in ["RHip", "LHip", "RShoulder", "LShoulder"] {
         let o = offset(j);
-        assert!(
-            o[0].abs() > 0.0 && o[1] == 0.0 && o[2] == 0.0,
-            "{j}: {o:?}"
-        );
+        assert!(o[0].abs() > 0.0 && o[1] == 0.0 && o[2] == 0.0, "{j}: {o:?}");
     }
     let neck = offset("Neck");
     assert!(

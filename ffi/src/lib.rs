@@ -269,7 +269,9 @@ pub(crate) unsafe fn options(o: *const tm_options) -> Result<Options, tm_status>
 /// Core stream options from C ones (NULL: defaults).
 ///
 /// Pointers: `o` must be NULL or readable for its declared `size` bytes.
-pub(crate) unsafe fn stream_options(o: *const tm_stream_options) -> Result<StreamOptions, tm_status> {
+pub(crate) unsafe fn stream_options(
+    o: *const tm_stream_options,
+) -> Result<StreamOptions, tm_status> {
     let d = c_stream_options(&StreamOptions::default());
     // SAFETY: forwarded contract.
     let Some(o) = (unsafe { sized(o, d, STREAM_OPTIONS_SIZE_MIN) })? else {
