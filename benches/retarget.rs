@@ -13,7 +13,6 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use safetensors::tensor::{Dtype, TensorView};
 use std::hint::black_box;
 use transmomo::pipeline::Options;
-use transmomo::reading::{Edges, Flips, Reading, Speeds};
 use transmomo::{Model, Part};
 
 fn fixture(name: &str) -> Vec<u8> {
@@ -326,28 +325,16 @@ fn pipeline(c: &mut Criterion) {
     let raw: Vec<f32> = (0..30 * t)
         .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
         .collect();
-    // speeds: 1 one, 2 two (half_speed), 3 chosen among three (adaptive_speed).
-    for (name, ensemble, hold_edges, speeds) in [
-        ("single", false, false, 1),
-        ("held_edges", false, true, 1),
-        ("ensemble_held", true, true, 1),
-        ("two_speeds", true, true, 2),
-        ("default", true, true, 3),
+    // Criterion's ids (kept from before the readings had names), and the readings.
+    for (name, reading) in [
+        ("single", "plain"),
+        ("held_edges", "held-edges"),
+        ("ensemble_held", "flips+held-edges"),
+        ("two_speeds", "flips+held-edges+two-speeds"),
+        ("default", "recommended"),
     ] {
         let opts = Options {
-            reading: Reading {
-                flips: if ensemble {
-                    Flips::MirrorReverse
-                } else {
-                    Flips::None
-                },
-                edges: if hold_edges {
-                    Edges::Hold
-                } else {
-                    Edges::Reflect
-                },
-                speeds: [Speeds::One, Speeds::Two, Speeds::Chosen][speeds - 1],
-            },
+            reading: reading.parse().unwrap(),
             ..Options::default()
         };
         let mut ws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).unwrap()];

@@ -23,33 +23,6 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     true
 }
 
-/// The tile shapes the kernel is instantiated for, as its one table (see
-/// `x86_64::kernels!`): the shape table the drivers budget with, and the dispatch.
-macro_rules! kernels {
-    ($shapes:ident, $run:ident, $f:ident; $($r:literal, $b:literal);*) => {
-        /// Every tile shape `(rows, blocks)` this kernel is compiled for, as a budget.
-        pub const $shapes: Budget = Budget::of(&[$(($r, $b)),*]);
-
-        /// Runs a tile of a shape in the table.
-        ///
-        /// # Safety
-        /// `t` must be checked against the table.
-        unsafe fn $run(t: &Tile<'_>, out: &mut Acc) {
-            // SAFETY: forwarded contract.
-            unsafe {
-                match (t.nr, t.nblk, t.fmt) {
-                    $(
-                        ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
-                        ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
-                        ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
-                    )*
-                    _ => unreachable!("tile shape checked against the table"),
-                }
-            }
-        }
-    };
-}
-
 // 32 q registers, four a block: the AVX2 shapes.
 kernels!(NEON, run_neon, neon; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3);
 

@@ -221,3 +221,30 @@ pub(super) fn halves(w: &[f32]) -> &[u16] {
     // view covers exactly the slice's bytes.
     unsafe { core::slice::from_raw_parts(w.as_ptr().cast::<u16>(), 2 * w.len()) }
 }
+
+/// The tile shapes a kernel is instantiated for, as its one table: the list becomes both
+/// the budget the drivers and the checks read (`contract::Budget`) and the dispatch.
+macro_rules! kernels {
+    ($shapes:ident, $run:ident, $f:ident; $($r:literal, $b:literal);*) => {
+        /// Every tile shape `(rows, blocks)` this kernel is compiled for, as a budget.
+        pub const $shapes: Budget = Budget::of(&[$(($r, $b)),*]);
+
+        /// Runs a tile of a shape in the table.
+        ///
+        /// # Safety
+        /// The kernel's features must be available and `t` checked against the table.
+        unsafe fn $run(t: &Tile<'_>, out: &mut Acc) {
+            // SAFETY: forwarded contract.
+            unsafe {
+                match (t.nr, t.nblk, t.fmt) {
+                    $(
+                        ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
+                        ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
+                        ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
+                    )*
+                    _ => unreachable!("tile shape checked against the table"),
+                }
+            }
+        }
+    };
+}

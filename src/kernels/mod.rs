@@ -5,9 +5,11 @@
 //! weight layout and safe drivers; `x86_64` its AVX2+FMA and AVX-512 microkernels, chosen
 //! once per model load ([`Isa::best`]), never per call.
 
+// First: its `kernels!` macro serves the arch modules.
+#[macro_use]
+mod contract;
 #[cfg(target_arch = "aarch64")]
 mod aarch64;
-mod contract;
 pub mod generic;
 pub mod isa;
 pub mod packed;

@@ -36,33 +36,6 @@ pub fn tile(isa: Isa, t: &Tile<'_>, out: &mut Acc) -> bool {
     true
 }
 
-/// The tile shapes a kernel is instantiated for, as its one table: the list becomes both
-/// the budget the drivers and the checks read (`contract::Budget`) and the dispatch.
-macro_rules! kernels {
-    ($shapes:ident, $run:ident, $f:ident; $($r:literal, $b:literal);*) => {
-        /// Every tile shape `(rows, blocks)` this kernel is compiled for, as a budget.
-        pub const $shapes: Budget = Budget::of(&[$(($r, $b)),*]);
-
-        /// Runs a tile of a shape in the table.
-        ///
-        /// # Safety
-        /// The kernel's features must be available and `t` checked against the table.
-        unsafe fn $run(t: &Tile<'_>, out: &mut Acc) {
-            // SAFETY: forwarded contract.
-            unsafe {
-                match (t.nr, t.nblk, t.fmt) {
-                    $(
-                        ($r, $b, WFormat::F32) => $f::<$r, $b, F32>(t, out),
-                        ($r, $b, WFormat::F16) => $f::<$r, $b, F16>(t, out),
-                        ($r, $b, WFormat::Bf16) => $f::<$r, $b, BF16>(t, out),
-                    )*
-                    _ => unreachable!("tile shape checked against the table"),
-                }
-            }
-        }
-    };
-}
-
 // 16 ymm registers: up to 6 rows of one block, 2 of two, 1 of three.
 kernels!(AVX2, run_avx2, avx2; 1,1; 2,1; 3,1; 4,1; 5,1; 6,1; 1,2; 2,2; 1,3);
 // 32 zmm registers: 14 rows of up to two blocks, 6 of four, 2 of eight.

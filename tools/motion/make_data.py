@@ -141,6 +141,32 @@ def bvh_height(x):
     return float(np.percentile(x[:, 0, 1] - x[:, [11, 14], 1].min(1), 95))
 
 
+def render_windows(base, fac, glob, windows, cams, fraction, frame, noise_seed):
+    """Windows of a BVH take `base` (T, 15, 3) as clips, each on every skeleton (`fac`,
+    `glob`), seen by its camera (yaw, pitch) in a `frame` whose height the base skeleton
+    fills `fraction` of: clean (clips, skeletons, 15, 2, T_EVAL), noisy (seeded) and 3D."""
+    h = bvh_height(base)
+    ppm = fraction * frame[1] / h
+    clean = np.zeros((len(windows), len(glob), dm.J, 2, T_EVAL), np.float32)
+    clean3d = np.zeros((len(windows), len(glob), dm.J, 3, T_EVAL), np.float32)
+    persons = np.zeros(len(glob))
+    for p in range(len(glob)):
+        x = bvh.scale_skeleton(base, fac[p], glob[p])
+        persons[p] = ppm * bvh_height(x)
+        for a, (t0, (yaw, pitch)) in enumerate(zip(windows, cams)):
+            w = base[t0:t0 + T_EVAL]
+            centre = w[:, 8].mean(0)
+            centre[1] = 0.45 * h + w[..., 1].min()
+            clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, frame)
+            clean3d[a, p] = project3d(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, frame)
+    nrng = np.random.default_rng(noise_seed)
+    noisy = np.zeros_like(clean)
+    for a in range(clean.shape[0]):
+        for p in range(clean.shape[1]):
+            noisy[a, p] = dm.corrupt(clean[a, p], nrng, persons[p], **NOISE)
+    return clean, noisy, clean3d
+
+
 def eval_set_bvh():
     """The second family: windows of the held-out CMU take on the held-out skeletons, the
     same protocol, cameras and noise as `eval_set`."""
@@ -150,25 +176,8 @@ def eval_set_bvh():
     fac, glob = skeletons("test")
     rng = np.random.default_rng(SEEDS["cameras"] + 1)
     cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, math.radians(15))) for _ in BVH_WINDOWS]
-    h = bvh_height(base)
-    ppm = PERSON_FRACTION * FRAME[1] / h
-    clean = np.zeros((len(BVH_WINDOWS), len(glob), dm.J, 2, T_EVAL), np.float32)
-    clean3d = np.zeros((len(BVH_WINDOWS), len(glob), dm.J, 3, T_EVAL), np.float32)
-    persons = np.zeros(len(glob))
-    for p in range(len(glob)):
-        x = bvh.scale_skeleton(base, fac[p], glob[p])
-        persons[p] = ppm * bvh_height(x)
-        for a, (t0, (yaw, pitch)) in enumerate(zip(BVH_WINDOWS, cams)):
-            w = base[t0:t0 + T_EVAL]
-            centre = w[:, 8].mean(0)
-            centre[1] = 0.45 * h + w[..., 1].min()
-            clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, FRAME)
-            clean3d[a, p] = project3d(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, FRAME)
-    nrng = np.random.default_rng(SEEDS["noise"] + 1)
-    noisy = np.zeros_like(clean)
-    for a in range(clean.shape[0]):
-        for p in range(clean.shape[1]):
-            noisy[a, p] = dm.corrupt(clean[a, p], nrng, persons[p], **NOISE)
+    clean, noisy, clean3d = render_windows(base, fac, glob, BVH_WINDOWS, cams, PERSON_FRACTION, FRAME,
+                                           SEEDS["noise"] + 1)
     manifest = {
         "protocol": "source = window A on skeleton P, target = window B on skeleton Q (B's camera), "
                     "ground truth = window A on skeleton Q (A's camera); all A != B, P != Q",
@@ -197,25 +206,8 @@ def eval_set_report():
     fac[0] = [1.35, 0.8, 0.75, 0.75, 0.8, 0.85, 0.75, 0.75]  # neck/head, shoulders, ... shins
     glob[0] = 0.7
     cams = [(rng.uniform(0, 2 * math.pi), rng.uniform(math.radians(-5), math.radians(15))) for _ in REPORT_WINDOWS]
-    h = bvh_height(base)
-    ppm = REPORT_PERSON_FRACTION * REPORT_FRAME[1] / h
-    clean = np.zeros((len(REPORT_WINDOWS), len(glob), dm.J, 2, T_EVAL), np.float32)
-    clean3d = np.zeros((len(REPORT_WINDOWS), len(glob), dm.J, 3, T_EVAL), np.float32)
-    persons = np.zeros(len(glob))
-    for p in range(len(glob)):
-        x = bvh.scale_skeleton(base, fac[p], glob[p])
-        persons[p] = ppm * bvh_height(x)
-        for a, (t0, (yaw, pitch)) in enumerate(zip(REPORT_WINDOWS, cams)):
-            w = base[t0:t0 + T_EVAL]
-            centre = w[:, 8].mean(0)
-            centre[1] = 0.45 * h + w[..., 1].min()
-            clean[a, p] = dm.project(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, REPORT_FRAME)
-            clean3d[a, p] = project3d(x[t0:t0 + T_EVAL], yaw, pitch, centre, ppm, REPORT_FRAME)
-    nrng = np.random.default_rng(REPORT_SEED + 1)
-    noisy = np.zeros_like(clean)
-    for a in range(clean.shape[0]):
-        for p in range(clean.shape[1]):
-            noisy[a, p] = dm.corrupt(clean[a, p], nrng, persons[p], **NOISE)
+    clean, noisy, clean3d = render_windows(base, fac, glob, REPORT_WINDOWS, cams, REPORT_PERSON_FRACTION,
+                                           REPORT_FRAME, REPORT_SEED + 1)
     manifest = {
         "protocol": "source = window A on skeleton P, target = window B on skeleton Q (B's camera), "
                     "ground truth = window A on skeleton Q (A's camera); all A != B, P != Q",
