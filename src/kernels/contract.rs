@@ -147,7 +147,7 @@ impl Budget {
     /// Whether `nr` × `nblk` is one of the shapes.
     #[inline(always)]
     pub fn has(&self, nr: usize, nblk: usize) -> bool {
-        nr <= MAX_R && nblk >= 1 && nblk <= MAX_B && self.fit[nr][nblk] as usize == nblk
+        nr <= MAX_R && (1..=MAX_B).contains(&nblk) && self.fit[nr][nblk] as usize == nblk
     }
 }
 

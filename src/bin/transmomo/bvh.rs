@@ -104,8 +104,6 @@ fn transpose(m: &M) -> M {
 }
 const I3: M = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
-/// The rotation whose columns are `a`, `u` (made orthogonal to `a`) and `a × u`.
-
 /// The rotation whose columns are `a` (made orthogonal to `u`), `u` and `a × u`: the up
 /// axis exact (a torso's spine), the across axis as near `a` as that allows.
 fn frame_up(a: V, u: V) -> M {

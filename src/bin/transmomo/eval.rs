@@ -314,7 +314,7 @@ pub const SIDE_YAW_DEG: f64 = 90.0;
 /// lifted with z = 0.
 pub fn methods3d<'a>(model: &'a Model<Vec<f32>>, height: f64) -> Vec<(&'static str, Method3d<'a>)> {
     let r = readings(height);
-    let (plain, default) = (r[0].clone(), r[r.len() - 1].clone());
+    let (plain, default) = (r[0], r[r.len() - 1]);
     let one = model_method(model, plain.1, plain.2, true);
     let dflt = model_method(model, default.1, default.2, true);
     let two_d = model_method(model, plain.1, plain.2, false);
