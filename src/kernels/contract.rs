@@ -130,13 +130,13 @@ impl Budget {
     }
 
     /// Most blocks of a shape with `nr` rows (1 where none is listed: the portable path).
-    #[inline]
+    #[inline(always)]
     pub fn max_blocks(&self, nr: usize) -> usize {
         self.blocks(nr, MAX_B)
     }
 
     /// The most blocks, at most `left` (at least 1), of a shape with `nr` rows.
-    #[inline]
+    #[inline(always)]
     pub fn blocks(&self, nr: usize, left: usize) -> usize {
         match self.fit.get(nr).map(|f| f[left.clamp(1, MAX_B)]) {
             Some(b) if b > 0 => b as usize,

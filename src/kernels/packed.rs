@@ -27,6 +27,7 @@ const GENERIC: Budget = Budget::of(&[(1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6,
 impl Isa {
     /// The plug table: the budget of this ISA's microkernel, from the shape list its arch
     /// module compiles (one table per kernel, read here, never restated).
+    #[inline(always)]
     pub fn budget(self) -> &'static Budget {
         match self.kind() {
             #[cfg(target_arch = "x86_64")]
@@ -40,11 +41,13 @@ impl Isa {
     }
 
     /// Output times per tile the ISA's microkernel keeps in registers.
+    #[inline(always)]
     pub fn max_rows(self) -> usize {
         self.budget().rows
     }
 
     /// Most output blocks per tile of `nr` rows (the register budget).
+    #[inline(always)]
     pub fn max_blocks(self, nr: usize) -> usize {
         self.budget().max_blocks(nr)
     }
@@ -52,6 +55,7 @@ impl Isa {
     /// Blocks for a tile of `nr` rows with `left` blocks to go: as many as the registers
     /// allow (short tiles need several blocks to hide the FMA latency), among the kernel
     /// shapes instantiated.
+    #[inline(always)]
     fn blocks(self, nr: usize, left: usize) -> usize {
         self.budget().blocks(nr, left)
     }
