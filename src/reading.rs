@@ -272,7 +272,9 @@ impl FromStr for Reading {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::format;
 
     #[test]
     fn every_reading_round_trips_through_its_name_and_bits() {
