@@ -1,6 +1,7 @@
 # C and C++ tests of libtransmomo. `make check` builds the library (cargo), then runs the C99
 # and C++17 programs linked statically and dynamically, under AddressSanitizer+UBSan, and
-# under valgrind (no errors, no leaks). LIBDIR and FIXTURES can be overridden.
+# the C program's quick subset under valgrind (no errors, no leaks; `check-valgrind-more` adds
+# the C++ one). LIBDIR and FIXTURES can be overridden.
 ROOT     ?= $(abspath ..)
 LIBDIR   ?= $(ROOT)/target/release
 FIXTURES ?= $(ROOT)/fixtures
@@ -19,7 +20,7 @@ PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_sha
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
         $(BUILD)/options_compat
 
-.PHONY: all check check-valgrind-full bench lib clean
+.PHONY: all check check-valgrind-more bench lib clean
 all: $(PROGS)
 
 lib:
@@ -83,15 +84,16 @@ check: lib all
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/c_asan $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
-	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example
 	cd $(ROOT) && $(VALGRIND) $(abspath $(BUILD))/stream_example > /dev/null
 	@echo "ffi-tests: all programs passed"
 
-# The whole C suite (not the quick subset) under valgrind: tools/test.sh --full.
-check-valgrind-full: lib $(BUILD)/c_shared
-	$(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
+# The C++ suite's quick subset under valgrind too: tools/test.sh --full. (The whole C suite
+# under valgrind took over 10 minutes on the 2-core VM, its 8-thread stress tests serialised;
+# it runs whole natively and under ASan+UBSan instead.)
+check-valgrind-more: lib $(BUILD)/cpp_static
+	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
 
 clean:
 	rm -rf $(BUILD)

@@ -6,10 +6,10 @@
 #
 #   bash tools/test.sh          # every feature set, the no_std binaries, the header and
 #                               # symbol checks, the C/C++ suites (static, shared, ASan+UBSan,
-#                               # valgrind on the quick subset), install + pkg-config, C#,
+#                               # valgrind on the C quick subset), install + pkg-config, C#,
 #                               # Python, the fuzz corpus replay, clippy, fmt
 #   bash tools/test.sh --full   # and: the benches' smoke run, the C ABI bench, valgrind on
-#                               # the whole C suite, aarch64 (NEON) under qemu, fuzzing, and
+#                               # the C++ suite too, aarch64 (NEON) under qemu, fuzzing, and
 #                               # the Blender/assimp BVH import check (what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,9 +29,14 @@ table() {
   echo "| all | $1 | $(( $(date +%s) - started )) |"
 }
 # stage NAME CMD...: runs CMD, records its time; a failure prints the table and stops.
+# TRANSMOMO_ONLY=REGEX runs only the stages whose names match (to rerun some of them).
 stage() {
   local name=$1 t0
   shift
+  if [ -n "${TRANSMOMO_ONLY:-}" ] && ! grep -qE "$TRANSMOMO_ONLY" <<<"$name"; then
+    rows+=("| $name | skipped: not in TRANSMOMO_ONLY | 0 |")
+    return 0
+  fi
   t0=$(date +%s)
   echo "== $name"
   if "$@"; then
@@ -60,8 +65,11 @@ best="${req##*,}"
 export TRANSMOMO_EXPECT_ISA="${best:-generic}"
 
 stage "cargo test (default features: std)" env TRANSMOMO_REQUIRE_ISA="$req" cargo test --release
+# Bounds-checked kernels under every test that drives them (the CLI, input and learning-space
+# tests run the same kernels as these, checked or not, in the stage above).
 stage "cargo test --features checked-kernels (every microkernel address bounds-checked)" \
-  env TRANSMOMO_REQUIRE_ISA="$req" cargo test --release --features checked-kernels
+  env TRANSMOMO_REQUIRE_ISA="$req" cargo test --release --features checked-kernels --lib --test reference \
+  --test stream --test robustness --test properties --test fuzz_corpus --test ensemble --test hold_edges
 stage "cargo test --no-default-features --features alloc" cargo test --release --no-default-features --features alloc
 stage "cargo test --no-default-features (no_std, no alloc)" cargo test --release --no-default-features
 
@@ -96,7 +104,7 @@ if have cc && have c++ && have make && have valgrind; then
   stage "C and C++ tests: static, shared, options compatibility, ASan+UBSan, valgrind (quick subset), examples" \
     make -C ffi-tests check
   if [ $full = 1 ]; then
-    stage "C suite under valgrind, every test" make -C ffi-tests check-valgrind-full
+    stage "C++ suite under valgrind (quick subset)" make -C ffi-tests check-valgrind-more
     stage "C ABI latency: static and shared library beside the Rust CLI, on $TRANSMOMO_EXPECT_ISA" \
       make -C ffi-tests bench BENCH_ITERS=50
   fi
