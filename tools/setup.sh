@@ -58,5 +58,9 @@ if [ $full = 1 ]; then
     cargo install cargo-afl --locked --version 0.18.2 >/dev/null 2>&1 ||
       say "cargo-afl could not be installed: cargo install cargo-afl --version 0.18.2 (fuzzing is skipped)"
   fi
+  # AFL++'s runtime for this rustc (built once per compiler; already built is not an error).
+  if have cargo-afl; then
+    cargo afl config --build >/dev/null 2>&1 || true
+  fi
 fi
 exit 0

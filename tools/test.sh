@@ -163,7 +163,8 @@ fi
 if [ $full = 1 ]; then
   stage "benches: each criterion benchmark run once" cargo test --release --benches
   if [ -x /usr/bin/rustc ] && [ -d /usr/lib/rustlib/aarch64-unknown-linux-gnu ] && have qemu-aarch64; then
-    aarch64() {
+    # A subshell: Debian's rustc stays out of the stages after it.
+    aarch64() (
       export RUSTC=/usr/bin/rustc
       export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
       export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER=qemu-aarch64
@@ -178,7 +179,7 @@ if [ $full = 1 ]; then
         TRANSMOMO_REQUIRE_ISA=neon TRANSMOMO_TEST_RUNNER=qemu-aarch64 /usr/bin/cargo test "${arm[@]}" --test cli \
           -- retarget_command_matches_pytorch three_d_outputs &&
         /usr/bin/cargo build "${arm[@]}" --no-default-features
-    }
+    )
     stage "aarch64 (NEON) under qemu: kernels, PyTorch fixtures, stream, CLI 2D and 3D, no_std build" aarch64
   else
     skip "aarch64 under qemu" "needs Debian's rustc with an arm64 std and qemu-user (tools/setup.sh --full)"
