@@ -221,7 +221,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// The longest of the readings `opts` asks for (the slowest).
     fn longest_reading(&self, n: usize, opts: &Options, view_given: bool) -> Result<NetReading> {
-        let slow = *speeds(opts).last().unwrap_or(&1);
+        let slow = *opts.reading.slowdowns().last().unwrap_or(&1);
         self.reading(n, slow, opts, view_given)
     }
 
@@ -236,10 +236,10 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) -> Result<usize> {
         let big = self.longest_reading(n, opts, view_given)?;
         let mut net = 0;
-        for &slow in speeds(opts) {
+        for &slow in opts.reading.slowdowns() {
             net = net.max(self.reading(n, slow, opts, view_given)?.net.workspace_len());
         }
-        let k = chosen(opts);
+        let k = opts.reading.chosen();
         if k > 0 {
             // The source's own body (and, with a given view, view) code is encoded in the
             // network's region first (room for both either way, so that the query without a
@@ -248,7 +248,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 .max(self.target_workspace_len(n)?)
                 .max(self.source_view_workspace_len(n)?);
         }
-        let members = flips(opts, view_given).len() * speeds(opts).len();
+        let members = opts.reading.flip_set(view_given).len() * opts.reading.slowdowns().len();
         Ok(LEARN_2D * (big.tm + big.tv)
             + Self::post_len(n, opts, kind)
             + self.ensemble_len(n, big.run, members, k)
@@ -627,9 +627,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         // network reads its `run` frames: the source (at its speed) and its held edges.
         let view_given = view.is_some();
         let big = self.longest_reading(n, opts, view_given)?;
-        let (flips, speeds) = (flips(opts, view_given), speeds(opts));
+        let (flips, speeds) = (opts.reading.flip_set(view_given), opts.reading.slowdowns());
         let members = flips.len() * speeds.len();
-        let k = chosen(opts);
+        let k = opts.reading.chosen();
         let (post, ens) = (
             Self::post_len(n, opts, kind),
             self.ensemble_len(n, big.run, members, k),
@@ -880,21 +880,6 @@ struct NetReading {
     tm: usize,
     tv: usize,
     net: RetargetPlan,
-}
-
-/// The speeds the network reads the source at, as [`NetReading::slow`].
-fn speeds(opts: &Options) -> &'static [usize] {
-    opts.reading.slowdowns()
-}
-
-/// How many speeds are chosen among frame by frame (0: none, the readings are averaged).
-fn chosen(opts: &Options) -> usize {
-    opts.reading.chosen()
-}
-
-/// The flips (mirror, reverse) of each reading.
-fn flips(opts: &Options, view_given: bool) -> &'static [(bool, bool)] {
-    opts.reading.flip_set(view_given)
 }
 
 /// Options a run onto an encoded target refuses (the sizes refuse them too).
