@@ -18,7 +18,7 @@ VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=defi
 
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
-        $(BUILD)/options_compat
+        $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared
 
 .PHONY: all check check-valgrind-more bench lib clean
 all: $(PROGS)
@@ -50,6 +50,11 @@ $(BUILD)/cpp_asan: test_api.cpp common.c common.h $(ROOT)/include/transmomo.hpp 
 # against today's library: the options contract grows without breaking it.
 $(BUILD)/options_compat: test_options_compat.c $(LIBDIR)/libtransmomo.so | $(BUILD)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) test_options_compat.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) -lm -o $@
+# Every pair of every call's buffers overlapped (test_boundary.c), under ASan+UBSan and shared.
+$(BUILD)/boundary_asan: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) test_boundary.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
+$(BUILD)/boundary_shared: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) test_boundary.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
 # The README's C example, compiled exactly as the README shows it.
 $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
@@ -83,6 +88,9 @@ check: lib all
 	$(BUILD)/cpp_shared $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/c_asan $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
+	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/boundary_asan $(FIXTURES)
+	$(BUILD)/boundary_shared $(FIXTURES)
+	$(VALGRIND) $(BUILD)/boundary_shared $(FIXTURES) > /dev/null
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example

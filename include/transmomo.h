@@ -58,7 +58,10 @@
  *     rest untouched); other lengths given with a buffer must be exact.
  *   - No buffer a call writes may overlap another buffer of the same call (the functions
  *     that update a buffer in place say so): an overlap is TM_INVALID_ARGUMENT, found
- *     before anything is read or written.
+ *     before anything is read or written. Single-value outputs, options structs, message
+ *     buffers, and the memory of a model or stream placed in caller memory are buffers of
+ *     the call too; buffers of earlier calls are not (a frame may be read from where the
+ *     previous push wrote).
  *   - Only tm_model_new() and tm_target_new() allocate (twice each: the handle and its
  *     storage; a failure is TM_ALLOCATION_FAILED, never an abort); free with the matching
  *     _free() (NULL accepted). tm_model_init_static() allocates nothing.
@@ -1205,7 +1208,8 @@ const char *tm_status_str(uint32_t status);
 //
 // tm_stream_state_size() :
 // Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-// recent inputs: 52,768 + the handle for the official model), for this model.
+// recent inputs: 64,848 bytes for the official model on 64-bit targets, a 12,080-byte
+// handle then 52,768 of state), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 //         pools cannot stream).
 //
@@ -1311,7 +1315,8 @@ tm_status tm_stream_push(struct tm_stream *stream,
 // joints' coordinates may hold anything, NaN included.
 // @return as tm_stream_push(), and TM_MISSING_JOINT when a limb joint is missing before
 //         it was ever confident (the frame is not taken: a stream starts at the first
-//         frame in which every limb joint has been seen), TM_NON_FINITE for a NaN
+//         frame in which every limb joint has been seen; every joint of a tm_stream_push()
+//         frame counts as seen), TM_NON_FINITE for a NaN
 //         `min_conf` or a confident joint that is not finite.
 //
 // Pointers: as tm_stream_push(); `conf` readable for 15 floats.

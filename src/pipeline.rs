@@ -353,7 +353,11 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         check_frames(ts)?;
-        self.source_ws_len(ts, opts, kind, false)
+        // One size for a run with the source's own view code and one given (the query is
+        // exact for both: each refuses a float less).
+        Ok(self
+            .source_ws_len(ts, opts, kind, false)?
+            .max(self.source_ws_len(ts, opts, kind, true)?))
     }
 
     /// The scratch of several readings (`members`): the preprocessed source and one
@@ -602,6 +606,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) -> Result<usize> {
         check_onto_target(opts)?;
         self.check_codes(body, view, target)?;
+        check_ws(ws, self.source_len(ts, opts, kind)?)?;
         self.retarget_prefix(source, ts, ts, body, view, target, opts, kind, out, ws)
     }
 

@@ -112,6 +112,18 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], tm_st
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
+/// [`slice_mut`] of an optional output (NULL: not wanted), recorded with the call's buffers.
+///
+/// # Safety
+/// As [`slice_mut`].
+pub unsafe fn slice_mut_opt<'a, T>(p: *mut T, n: usize) -> Result<Option<&'a mut [T]>, tm_status> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: forwarded contract.
+    unsafe { slice_mut(p, n) }.map(Some)
+}
+
 /// A caller workspace of `bytes` bytes as `f32`s (4-byte alignment required).
 ///
 /// # Safety
@@ -121,27 +133,73 @@ pub unsafe fn workspace<'a>(p: *mut c_void, bytes: usize) -> Result<&'a mut [f32
     unsafe { slice_mut(p.cast::<f32>(), bytes / 4) }
 }
 
+/// A handle that may live in caller memory (`_init_static`): its bytes there are recorded
+/// as a buffer each call reads, so that no output may lie inside it.
+pub trait Lent {
+    /// Bytes of caller memory the handle occupies from its own address (0: allocated here).
+    fn lent_bytes(&self) -> usize {
+        0
+    }
+}
+
 /// `&T` from a handle pointer, or `TM_NULL_PARAMETER`.
 ///
 /// # Safety
 /// `p` must be NULL or a live handle from the matching `_new`.
-pub unsafe fn handle<'a, T>(p: *const T) -> Result<&'a T, tm_status> {
+pub unsafe fn handle<'a, T: Lent>(p: *const T) -> Result<&'a T, tm_status> {
     // SAFETY: the caller promises a live handle.
-    unsafe { p.as_ref() }.ok_or(tm_status::TM_NULL_PARAMETER)
+    let h = unsafe { p.as_ref() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
+    claim(p as usize, h.lent_bytes(), false)?;
+    Ok(h)
 }
 
-/// Writes `v` through an out-pointer, or `TM_NULL_PARAMETER`.
+/// A single-value out-parameter, checked and recorded with the call's other buffers before
+/// anything is read or written (so it may not overlap them either).
+pub struct Out<T>(*mut T);
+
+impl<T> Out<T> {
+    /// Writes the value.
+    pub fn set(self, v: T) {
+        // SAFETY: checked non-null and aligned by `out`; the caller promised it writable.
+        unsafe { self.0.write(v) }
+    }
+}
+
+/// The out-parameter `p`: `TM_NULL_PARAMETER`, `TM_MISALIGNED`, or an overlap with a buffer
+/// recorded earlier in the call refused.
 ///
 /// # Safety
-/// `p` must be NULL or valid for a write of `T`.
-pub unsafe fn put<T>(p: *mut T, v: T) -> Res {
+/// `p` must be NULL or valid for a write of `T` for the rest of the call.
+pub unsafe fn out<T>(p: *mut T) -> Result<Out<T>, tm_status> {
     if p.is_null() {
         return Err(tm_status::TM_NULL_PARAMETER);
     }
     if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(tm_status::TM_MISALIGNED);
     }
-    // SAFETY: non-null and aligned; the caller promises it is writable.
-    unsafe { p.write(v) };
+    claim(p as usize, std::mem::size_of::<T>(), true)?;
+    Ok(Out(p))
+}
+
+/// [`out`] of an optional out-parameter (NULL: not wanted).
+///
+/// # Safety
+/// As [`out`].
+pub unsafe fn out_opt<T>(p: *mut T) -> Result<Option<Out<T>>, tm_status> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: forwarded contract.
+    unsafe { out(p) }.map(Some)
+}
+
+/// Writes `v` through an out-pointer, or `TM_NULL_PARAMETER`: for a call whose only other
+/// arguments are handles and values (a call with buffers takes its [`out`] first).
+///
+/// # Safety
+/// `p` must be NULL or valid for a write of `T`.
+pub unsafe fn put<T>(p: *mut T, v: T) -> Res {
+    // SAFETY: forwarded contract.
+    unsafe { out(p) }?.set(v);
     Ok(())
 }

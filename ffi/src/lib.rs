@@ -202,6 +202,7 @@ pub unsafe extern "C" fn tm_reading_parse(name: *const c_char, flags_out: *mut u
         }
         // SAFETY: the caller promises a NUL-terminated string.
         let s = unsafe { std::ffi::CStr::from_ptr(name) };
+        boundary::claim(name as usize, s.to_bytes_with_nul().len(), false)?;
         let s = s.to_str().map_err(|_| tm_status::TM_INVALID_ARGUMENT)?;
         let r: tm::reading::Reading = s.parse()?;
         // SAFETY: forwarded contract.

@@ -1,6 +1,6 @@
 //! Handles: the model and an encoded target, their `_new`/`_free` pairs and size queries.
 
-use crate::boundary::{guard, handle, put, slice, workspace};
+use crate::boundary::{guard, handle, out, put, slice, workspace};
 use crate::status::tm_status;
 use crate::tm_options;
 use std::ffi::{c_char, c_void};
@@ -9,9 +9,18 @@ use tm::{Model, Part};
 /// A loaded model (opaque). Immutable after `tm_model_new()`: share one between threads.
 pub struct tm_model {
     pub(crate) inner: Model<Storage>,
-    /// Made by tm_model_init_static(): lives in the caller's memory, never freed here.
-    in_caller_memory: bool,
+    /// Made by tm_model_init_static(): the bytes of the caller's memory it lives in (never
+    /// freed here); 0 for tm_model_new().
+    caller_bytes: usize,
 }
+
+impl crate::boundary::Lent for tm_model {
+    fn lent_bytes(&self) -> usize {
+        self.caller_bytes
+    }
+}
+
+impl crate::boundary::Lent for tm_target {}
 
 /// A model's weight storage: allocated by tm_model_new(), or the caller's memory.
 pub(crate) enum Storage {
@@ -106,6 +115,14 @@ pub(crate) fn bytes(n: usize) -> usize {
 
 /// Writes `msg` (formatted in place: nothing allocates) NUL-terminated into the caller's
 /// buffer, cut to fit.
+/// Records a message buffer with the call's buffers (it is written on failure).
+fn claim_message(buf: *mut c_char, len: usize) -> crate::boundary::Res {
+    if buf.is_null() {
+        return Ok(());
+    }
+    crate::boundary::claim(buf as usize, len, true)
+}
+
 pub(crate) fn write_message(buf: *mut c_char, len: usize, msg: impl std::fmt::Display) {
     if buf.is_null() || len == 0 {
         return;
@@ -163,10 +180,13 @@ pub unsafe extern "C" fn tm_model_new(
     model_out: *mut *mut tm_model,
 ) -> tm_status {
     guard(|| {
+        // SAFETY: forwarded contract.
+        let mo = unsafe { out(model_out) }?;
         // NULL bytes are refused even with `len` 0 (no file is empty).
-        if model_out.is_null() || bytes.is_null() {
+        if bytes.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
+        claim_message(message, message_len)?;
         // SAFETY: forwarded contract.
         let data = unsafe { slice(bytes, len) }?;
         let fail = |e: tm::Error| {
@@ -180,12 +200,11 @@ pub unsafe extern "C" fn tm_model_new(
             .map_err(|_| tm_status::TM_ALLOCATION_FAILED)?;
         storage.resize(n, 0.0f32);
         let inner = Model::load(data, Storage::Owned(storage)).map_err(fail)?;
-        let p = try_box(tm_model {
+        mo.set(try_box(tm_model {
             inner,
-            in_caller_memory: false,
-        })?;
-        // SAFETY: checked non-null above.
-        unsafe { put(model_out, p) }
+            caller_bytes: 0,
+        })?);
+        Ok(())
     })
 }
 
@@ -253,9 +272,12 @@ pub unsafe extern "C" fn tm_model_init_static(
     model_out: *mut *mut tm_model,
 ) -> tm_status {
     guard(|| {
-        if model_out.is_null() || memory.is_null() || bytes.is_null() {
+        // SAFETY: forwarded contract.
+        let mo = unsafe { out(model_out) }?;
+        if memory.is_null() || bytes.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
+        claim_message(message, message_len)?;
         if !(memory as usize).is_multiple_of(TM_MODEL_ALIGN.max(std::mem::align_of::<tm_model>())) {
             return Err(tm_status::TM_MISALIGNED);
         }
@@ -290,10 +312,11 @@ pub unsafe extern "C" fn tm_model_init_static(
         unsafe {
             p.write(tm_model {
                 inner,
-                in_caller_memory: true,
+                caller_bytes: total,
             });
-            put(model_out, p)
         }
+        mo.set(p);
+        Ok(())
     })
 }
 
@@ -310,7 +333,7 @@ pub unsafe extern "C" fn tm_model_free(model: *mut tm_model) {
         // tm_model_init_static() (whose memory is the caller's: nothing to free or drop,
         // as its storage borrows that memory).
         let _ = std::panic::catch_unwind(|| unsafe {
-            if !(*model).in_caller_memory {
+            if (*model).caller_bytes == 0 {
                 drop(Box::from_raw(model))
             }
         });
@@ -710,9 +733,8 @@ pub unsafe extern "C" fn tm_target_new(
     guard(|| {
         // SAFETY: forwarded contract.
         let m = &unsafe { handle(model) }?.inner;
-        if target_out.is_null() {
-            return Err(tm_status::TM_NULL_PARAMETER);
-        }
+        // SAFETY: forwarded contract.
+        let to = unsafe { out(target_out) }?;
         // SAFETY: forwarded contract.
         let x = unsafe { slice(target, crate::boundary::count(&[30, frames])?) }?;
         // SAFETY: forwarded contract.
@@ -724,9 +746,8 @@ pub unsafe extern "C" fn tm_target_new(
         body.resize(cb, 0.0);
         let info = m.encode_target(x, frames, height, &mut body, ws)?;
         // SAFETY: checked non-null above.
-        let p = try_box(tm_target { body, info })?;
-        // SAFETY: checked non-null above.
-        unsafe { put(target_out, p) }
+        to.set(try_box(tm_target { body, info })?);
+        Ok(())
     })
 }
 

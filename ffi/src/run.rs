@@ -2,7 +2,7 @@
 //! Input sizes follow from the shape arguments; outputs are given with their capacity in
 //! floats and must hold at least what the shape implies.
 
-use crate::boundary::{count, guard, handle, put, slice, slice_mut, workspace};
+use crate::boundary::{count, guard, handle, out_opt, put, slice, slice_mut, workspace};
 use crate::model::{part, tm_model, tm_target};
 use crate::status::tm_status;
 use crate::tm_options;
@@ -332,18 +332,6 @@ pub unsafe extern "C" fn tm_retarget_grouped(
     })
 }
 
-/// Writes `n` into `frames_out` unless it is NULL.
-///
-/// # Safety
-/// `frames_out` NULL or writable.
-unsafe fn put_frames(frames_out: *mut usize, n: usize) -> Result<(), tm_status> {
-    if frames_out.is_null() {
-        return Ok(());
-    }
-    // SAFETY: non-null; the caller promises it is writable.
-    unsafe { put(frames_out, n) }
-}
-
 /// tm_retarget_pixels() :
 /// Pixels to pixels, as the official `infer_pair.py` (generalised): `src` `(15, 2, frames_src)`
 /// and `tgt` `(15, 2, frames_tgt)` raw joints -> `(15, 2, frames)` in `options->units`, seen
@@ -460,6 +448,7 @@ unsafe fn pixels_run(
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
         let n = m.plan(frames_src, frames_tgt, &opts)?.source;
         let dims = if joints3d { 45 } else { 30 };
+        let fo = unsafe { out_opt(frames_out) }?;
         let (s, t, o, ws) = unsafe {
             (
                 slice(src, ns)?,
@@ -474,8 +463,10 @@ unsafe fn pixels_run(
         } else {
             m.retarget_pixels(s, fs, t, ft, &opts, o, ws)?
         };
-        // SAFETY: forwarded contract (NULL or writable).
-        unsafe { put_frames(frames_out, n) }
+        if let Some(f) = fo {
+            f.set(n);
+        }
+        Ok(())
     })
 }
 
@@ -548,10 +539,19 @@ pub unsafe extern "C" fn tm_retarget_tracks(
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
         let n = m.plan(frames_src, frames_tgt, &opts)?.source;
         let need = m.pipeline_workspace_len(frames_src, frames_tgt, &opts)? + ns + nt;
-        let (s, t, o, ws) = unsafe {
+        let fo = unsafe { out_opt(frames_out) }?;
+        // SAFETY: forwarded contracts (a NULL confidence array means all confident).
+        let conf = |c: *const f32, frames| -> Result<Option<&[f32]>, tm_status> {
+            (!c.is_null())
+                .then(|| unsafe { slice(c, count(&[15, frames])?) })
+                .transpose()
+        };
+        let (s, t, sc, tc, o, ws) = unsafe {
             (
                 slice(src, ns)?,
                 slice(tgt, nt)?,
+                conf(src_conf, frames_src)?,
+                conf(tgt_conf, frames_tgt)?,
                 output(out, out_len, count(&[30, n])?)?,
                 self::workspace(workspace, workspace_size)?,
             )
@@ -561,16 +561,7 @@ pub unsafe extern "C" fn tm_retarget_tracks(
         }
         let (cs, rest) = ws.split_at_mut(ns);
         let (ct, rest) = rest.split_at_mut(nt);
-        for (clean, raw, conf, frames) in [
-            (&mut *cs, s, src_conf, frames_src),
-            (&mut *ct, t, tgt_conf, frames_tgt),
-        ] {
-            // SAFETY: forwarded contract (NULL means all confident).
-            let c = if conf.is_null() {
-                None
-            } else {
-                Some(unsafe { slice(conf, count(&[15, frames])?) }?)
-            };
+        for (clean, raw, c, frames) in [(&mut *cs, s, sc, frames_src), (&mut *ct, t, tc, frames_tgt)] {
             match c {
                 Some(c) => {
                     clean.copy_from_slice(raw);
@@ -591,8 +582,10 @@ pub unsafe extern "C" fn tm_retarget_tracks(
             }
         }
         let n = m.retarget_pixels(cs, frames_src, ct, frames_tgt, &opts, o, rest)?;
-        // SAFETY: forwarded contract (NULL or writable).
-        unsafe { put_frames(frames_out, n) }
+        if let Some(f) = fo {
+            f.set(n);
+        }
+        Ok(())
     })
 }
 
@@ -663,31 +656,23 @@ pub unsafe extern "C" fn tm_target_retarget_view(
     workspace_size: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    guard(|| {
-        // SAFETY: forwarded contract.
-        let v = unsafe { slice(view, view_len) }?;
-        // SAFETY: forwarded contract.
-        let status = unsafe {
-            target_run(
-                model,
-                target,
-                Some(v),
-                false,
-                src,
-                frames_src,
-                options,
-                out,
-                out_len,
-                workspace,
-                workspace_size,
-                frames_out,
-            )
-        };
-        match status {
-            tm_status::TM_OK => Ok(()),
-            s => Err(s),
-        }
-    })
+    // SAFETY: forwarded contract.
+    unsafe {
+        target_run(
+            model,
+            target,
+            Some((view, view_len)),
+            false,
+            src,
+            frames_src,
+            options,
+            out,
+            out_len,
+            workspace,
+            workspace_size,
+            frames_out,
+        )
+    }
 }
 
 /// tm_target_retarget_joints3d() :
@@ -756,11 +741,10 @@ pub unsafe extern "C" fn tm_joints3d_to_metres(
         }
         let n = count(&[45, frames])?;
         // SAFETY: forwarded contracts.
-        let (xs, o) = unsafe { (slice(x, n)?, output(out, out_len, n)?) };
+        let (so, xs, o) = unsafe { (out_opt(scale_out)?, slice(x, n)?, output(out, out_len, n)?) };
         let k = tm::geometry::joints3d_to_metres(xs, frames, stature_m, o)?;
-        if !scale_out.is_null() {
-            // SAFETY: non-null; the caller promises it is writable.
-            unsafe { put(scale_out, k) }?;
+        if let Some(s) = so {
+            s.set(k);
         }
         Ok(())
     })
@@ -774,7 +758,7 @@ pub unsafe extern "C" fn tm_joints3d_to_metres(
 unsafe fn target_run(
     model: *const tm_model,
     target: *const tm_target,
-    view: Option<&[f32]>,
+    view: Option<(*const f32, usize)>,
     joints3d: bool,
     src: *const f32,
     frames_src: usize,
@@ -791,6 +775,9 @@ unsafe fn target_run(
         let t = unsafe { handle(target) }?;
         let opts = unsafe { crate::options(options) }?;
         let dims = if joints3d { 45 } else { 30 };
+        let fo = unsafe { out_opt(frames_out) }?;
+        // The view code is converted here, with the call's other buffers.
+        let view = view.map(|(p, n)| unsafe { slice(p, n) }).transpose()?;
         let (s, o, ws) = unsafe {
             (
                 slice(src, count(&[30, frames_src])?)?,
@@ -804,8 +791,10 @@ unsafe fn target_run(
             (None, true) => m.retarget_joints3d_with(s, frames_src, b, i, &opts, o, ws)?,
             (Some(v), _) => m.retarget_pixels_codes(s, frames_src, b, v, i, &opts, o, ws)?,
         };
-        // SAFETY: forwarded contract (NULL or writable).
-        unsafe { put_frames(frames_out, n) }
+        if let Some(f) = fo {
+            f.set(n);
+        }
+        Ok(())
     })
 }
 

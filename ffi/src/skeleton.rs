@@ -1,6 +1,6 @@
 //! Pre/post-processing, novel views and limb scaling: the core's `skeleton` and `geometry`.
 
-use crate::boundary::{count, guard, handle, put, slice, workspace};
+use crate::boundary::{count, guard, handle, put, slice, slice_mut_opt, workspace};
 use crate::model::bytes;
 use crate::model::tm_model;
 use crate::run::output;
@@ -35,7 +35,13 @@ pub unsafe extern "C" fn tm_preprocess(
         // SAFETY: forwarded contracts.
         let m = &unsafe { handle(model) }?.inner;
         let n = count(&[30, frames])?;
-        let (x, o) = unsafe { (slice(raw, n)?, output(out, out_len, n)?) };
+        let (x, o, so) = unsafe {
+            (
+                slice(raw, n)?,
+                output(out, out_len, n)?,
+                slice_mut_opt(start_out, 2)?,
+            )
+        };
         let start = tm::skeleton::preprocess(
             x,
             frames,
@@ -43,9 +49,8 @@ pub unsafe extern "C" fn tm_preprocess(
             m.stats(),
             o,
         )?;
-        if !start_out.is_null() {
-            // SAFETY: non-null; the caller promises 2 writable doubles.
-            unsafe { crate::boundary::slice_mut(start_out, 2) }?.copy_from_slice(&start);
+        if let Some(so) = so {
+            so.copy_from_slice(&start);
         }
         Ok(())
     })
@@ -388,16 +393,15 @@ pub unsafe extern "C" fn tm_fill_missing(
             return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
         }
         // SAFETY: forwarded contracts.
-        let (x, c) = unsafe {
+        let (x, c, fo) = unsafe {
             (
                 crate::boundary::slice_mut(x, count(&[30, frames])?)?,
                 slice(conf, count(&[15, frames])?)?,
+                slice_mut_opt(filled_out, 15)?,
             )
         };
         let r = tm::input::fill_missing(x, c, frames, min_confidence, mode)?;
-        if !filled_out.is_null() {
-            // SAFETY: forwarded contract: 15 writable counts.
-            let f = unsafe { crate::boundary::slice_mut(filled_out, 15) }?;
+        if let Some(f) = fo {
             f.copy_from_slice(&r.filled);
         }
         Ok(())
@@ -473,10 +477,12 @@ pub unsafe extern "C" fn tm_despike(
             return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
         }
         // SAFETY: forwarded contracts.
-        let (x, m) = unsafe {
+        let (x, m, fo, so) = unsafe {
             (
                 crate::boundary::slice_mut(x, count(&[30, frames])?)?,
                 output(mask_out, mask_len, count(&[15, frames])?)?,
+                slice_mut_opt(filled_out, 15)?,
+                slice_mut_opt(swapped_out, 2)?,
             )
         };
         let threshold = if threshold == 0.0 {
@@ -485,12 +491,11 @@ pub unsafe extern "C" fn tm_despike(
             threshold
         };
         let r = tm::input::despike(x, frames, threshold, m)?;
-        for (p, v) in [(filled_out, &r.filled[..]), (swapped_out, &r.swapped[..])] {
-            if !p.is_null() {
-                // SAFETY: forwarded contract: that many writable counts.
-                let f = unsafe { crate::boundary::slice_mut(p, v.len()) }?;
-                f.copy_from_slice(v);
-            }
+        if let Some(f) = fo {
+            f.copy_from_slice(&r.filled);
+        }
+        if let Some(s) = so {
+            s.copy_from_slice(&r.swapped);
         }
         Ok(())
     })

@@ -1,6 +1,6 @@
 //! Live retargeting from C: a stream built in caller memory (no allocation, no `_free`).
 
-use crate::boundary::{guard, handle, put, slice};
+use crate::boundary::{claim, guard, handle, put, slice, Lent};
 use crate::model::{bytes, tm_model, tm_target, Storage};
 use crate::run::output;
 use crate::status::tm_status;
@@ -11,6 +11,12 @@ use tm::stream::Stream;
 /// A live retarget (opaque), built by tm_stream_init() inside caller memory.
 pub struct tm_stream {
     inner: Stream<'static, Storage>,
+    /// Bytes of the caller's memory the stream occupies (the handle and its state), recorded
+    /// with each call's buffers so that none of them may lie inside it.
+    bytes: usize,
+    /// Where its model lives in caller memory (tm_model_init_static(); 0 bytes otherwise):
+    /// read by every push, so no output may lie inside it either.
+    model: (usize, usize),
 }
 
 /// Where the handle ends and the float state starts in the caller's memory.
@@ -27,7 +33,8 @@ pub const TM_STREAM_ALIGN: usize = 16;
 ///
 /// tm_stream_state_size() :
 /// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-/// recent inputs: 52,768 + the handle for the official model), for this model.
+/// recent inputs: 64,848 bytes for the official model on 64-bit targets, a 12,080-byte
+/// handle then 52,768 of state), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 ///         pools cannot stream).
 ///
@@ -215,7 +222,9 @@ unsafe fn stream_init(
     joints3d: bool,
 ) -> tm_status {
     guard(|| {
-        if stream_out.is_null() || memory.is_null() {
+        // SAFETY: forwarded contract.
+        let so = unsafe { crate::boundary::out(stream_out) }?;
+        if memory.is_null() {
             return Err(tm_status::TM_NULL_PARAMETER);
         }
         if !(memory as usize).is_multiple_of(TM_STREAM_ALIGN.max(std::mem::align_of::<tm_stream>()))
@@ -237,6 +246,7 @@ unsafe fn stream_init(
         if memory_size < need {
             return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
         }
+        claim(memory as usize, need, true)?;
         // SAFETY: `memory` holds `need` writable bytes that the caller lends for the stream's
         // life (documented); the floats start `head()` bytes in (16-aligned), after the
         // handle, and do not overlap it.
@@ -253,10 +263,10 @@ unsafe fn stream_init(
         };
         let p = memory.cast::<tm_stream>();
         // SAFETY: aligned for tm_stream (checked), `head()` bytes reserved for it.
-        unsafe {
-            p.write(tm_stream { inner });
-            put(stream_out, p)
-        }
+        let model = (m as *const tm_model as usize, m.lent_bytes());
+        unsafe { p.write(tm_stream { inner, bytes: need, model }) };
+        so.set(p);
+        Ok(())
     })
 }
 
@@ -296,7 +306,8 @@ pub unsafe extern "C" fn tm_stream_push(
 /// joints' coordinates may hold anything, NaN included.
 /// @return as tm_stream_push(), and TM_MISSING_JOINT when a limb joint is missing before
 ///         it was ever confident (the frame is not taken: a stream starts at the first
-///         frame in which every limb joint has been seen), TM_NON_FINITE for a NaN
+///         frame in which every limb joint has been seen; every joint of a tm_stream_push()
+///         frame counts as seen), TM_NON_FINITE for a NaN
 ///         `min_conf` or a confident joint that is not finite.
 ///
 /// Pointers: as tm_stream_push(); `conf` readable for 15 floats.
@@ -380,13 +391,16 @@ unsafe fn emit(
     guard(|| {
         // SAFETY: forwarded contract.
         let s = unsafe { stream.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
-        // SAFETY: forwarded contract.
-        let o = unsafe { crate::boundary::slice_mut(out, out_len) }?;
-        if frames_out.is_null() {
-            return Err(tm_status::TM_NULL_PARAMETER);
-        }
-        let n = f(&mut s.inner, o)?;
-        // SAFETY: checked non-null.
-        unsafe { put(frames_out, n) }
+        claim(stream as usize, s.bytes, true)?;
+        claim(s.model.0, s.model.1, false)?;
+        // SAFETY: forwarded contracts.
+        let (fo, o) = unsafe {
+            (
+                crate::boundary::out(frames_out)?,
+                crate::boundary::slice_mut(out, out_len)?,
+            )
+        };
+        fo.set(f(&mut s.inner, o)?);
+        Ok(())
     })
 }

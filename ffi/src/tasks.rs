@@ -1,6 +1,6 @@
 //! The retarget as tasks for an engine's job system (core: `transmomo::model::tasks`).
 
-use crate::boundary::{guard, handle, put, slice};
+use crate::boundary::{claim, guard, handle, put, slice};
 use crate::model::tm_model;
 use crate::status::tm_status;
 use std::ffi::c_void;
@@ -103,7 +103,7 @@ pub unsafe extern "C" fn tm_retarget_task_run(
     guard(|| {
         // SAFETY: forwarded contracts.
         let m = &unsafe { handle(model) }?.inner;
-        let c = unsafe { handle(plan) }?;
+        let c = &unsafe { slice(plan, 1) }?[0];
         // Recompute the plan: never trust offsets from caller memory. A plan this model
         // would not have made (another model's, or edited) is refused.
         let p = m.task_plan(c.frames_src, c.frames_tgt, c.parts)?;
@@ -122,6 +122,9 @@ pub unsafe extern "C" fn tm_retarget_task_run(
         }
         // The tasks of one stage touch disjoint ranges of the workspace (TaskPlan), so the
         // slices below never alias another running task's.
+        // The whole shared workspace is recorded as written (other tasks write it while this
+        // one runs): the task's inputs and output may not lie inside it.
+        claim(base as usize, p.workspace_len * 4, true)?;
         // SAFETY: each range lies within the `workspace_size` bytes checked above.
         let ro = |r: &std::ops::Range<usize>| unsafe {
             std::slice::from_raw_parts(base.add(r.start), r.len())

@@ -273,6 +273,11 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         // A failed run leaves the counters as they were (the rings hold nothing newer).
         if r.is_ok() {
             self.live = live;
+            // Every joint of a taken frame counts as confident: a later detector frame may
+            // hold any of them (plain and confidence pushes mix).
+            for (j, h) in self.held.iter_mut().enumerate() {
+                *h = Some([frame[2 * j], frame[2 * j + 1]]);
+            }
         }
         r
     }
@@ -282,8 +287,8 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     /// confident position (what [`crate::input::fill_missing`] does after a clip's last
     /// confident frame); a missing neck or mid-hip is the midpoint of its shoulders or hips,
     /// as the learning space rebuilds them anyway. Missing joints' coordinates may hold
-    /// anything. A joint missing before it was ever confident is
-    /// [`Error::MissingJoint`] naming it, and the frame is not taken (a stream starts at the
+    /// anything (every joint of a [`Stream::push`] frame counts as confident: the two mix).
+    /// A joint missing before it was ever confident is [`Error::MissingJoint`] naming it, and the frame is not taken (a stream starts at the
     /// first frame in which every limb joint has been seen).
     pub fn push_with_confidence(
         &mut self,
@@ -304,17 +309,15 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         }
         let ok = |j: usize| conf[j] >= min_conf; // false for NaN
         let mut filled = [0f32; LEARN_2D];
-        let mut held = self.held;
         for j in 0..JOINTS {
             let p = [frame[2 * j], frame[2 * j + 1]];
             let v = if ok(j) {
                 check_finite(&p, "a confident joint")?;
-                held[j] = Some(p);
                 p
             } else if j == NECK || j == HIP {
                 continue; // rebuilt below
             } else {
-                held[j].ok_or(Error::MissingJoint { joint: j })?
+                self.held[j].ok_or(Error::MissingJoint { joint: j })?
             };
             filled[2 * j..2 * j + 2].copy_from_slice(&v);
         }
@@ -325,9 +328,8 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
                 }
             }
         }
-        let n = self.push(&filled, out)?;
-        self.held = held;
-        Ok(n)
+        // `push` holds the filled frame's joints (a rebuilt neck or mid-hip is never read).
+        self.push(&filled, out)
     }
 
     /// Fails with [`Error::BufferTooSmall`] unless `out` holds `count` frames.
