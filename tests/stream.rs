@@ -5,6 +5,7 @@ mod common;
 
 use common::{model, Cases};
 use transmomo::pipeline::{Options, Units};
+use transmomo::reading::Reading;
 use transmomo::Part;
 
 /// `(15, 2, T)` → frame `t` as 30 joint-major values.
@@ -331,6 +332,27 @@ fn given_codes_and_their_interpolation() {
     assert!(m
         .retarget_pixels_codes(&src, 64, &body, &view[1..], &info, &opts, &mut b, &mut ws)
         .is_err());
+    // The workspace query is exact for a run with a given view code too, in every reading.
+    for reading in [Reading::plain(), Reading::recommended()] {
+        let opts = Options { reading, ..opts };
+        let n = m.source_workspace_len(64, &opts).unwrap();
+        let r = m.retarget_pixels_codes(
+            &src,
+            64,
+            &body,
+            &view,
+            &info,
+            &opts,
+            &mut b,
+            &mut ws[..n - 1],
+        );
+        assert!(
+            matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })),
+            "{r:?}"
+        );
+        m.retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws[..n])
+            .unwrap();
+    }
 }
 
 /// A 3D-joints stream (`stream_joints3d`) equals the offline `retarget_joints3d_with` of the
@@ -725,4 +747,56 @@ fn missing_joints_are_filled_causally() {
         "NaN threshold"
     );
     assert_eq!(st.frames_in(), 1);
+}
+
+/// Plain and confidence pushes mix: every joint of a plain push counts as seen, so a later
+/// detector frame may miss any limb joint, filled with its position in the last plain push;
+/// the outputs equal plain pushes of the held clip, bit for bit.
+#[test]
+fn plain_and_confidence_pushes_mix() {
+    let m = model("official_f16");
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_eq64_src"), c.get("p_eq64_tgt"));
+    let opts = Options::default();
+    let (body, info) = target_code(&m, &tgt, 64, 512.0);
+    let view = view_code(&m, &src, 64, 512.0);
+    let so = common::stream_options(&opts);
+    let (mut sa, mut sb) = (
+        vec![0f32; m.stream_state_len().unwrap()],
+        vec![0f32; m.stream_state_len().unwrap()],
+    );
+    let mut a = m.stream(&body, &view, &info, &so, &mut sa).unwrap();
+    let mut b = m.stream(&body, &view, &info, &so, &mut sb).unwrap();
+    let mut buf = vec![0f32; 30 * 64];
+    let (mut got, mut want) = (Vec::new(), Vec::new());
+    let mut held = [0f32; 2];
+    for t in 0..64 {
+        let mut f = frame(&src, 64, t);
+        let wrist_missing = t >= 5 && t % 2 == 1;
+        let n = if t < 5 {
+            a.push(&f, &mut buf).unwrap()
+        } else {
+            let mut conf = [1f32; 15];
+            if wrist_missing {
+                conf[4] = 0.0;
+                f[8] = f32::NAN;
+                f[9] = f32::NAN;
+            }
+            a.push_with_confidence(&f, &conf, 0.5, &mut buf).unwrap()
+        };
+        got.extend_from_slice(&buf[..30 * n]);
+        if wrist_missing {
+            f[8..10].copy_from_slice(&held);
+        } else {
+            held.copy_from_slice(&f[8..10]);
+        }
+        let n = b.push(&f, &mut buf).unwrap();
+        want.extend_from_slice(&buf[..30 * n]);
+    }
+    let n = a.flush(&mut buf).unwrap();
+    got.extend_from_slice(&buf[..30 * n]);
+    let n = b.flush(&mut buf).unwrap();
+    want.extend_from_slice(&buf[..30 * n]);
+    assert_eq!(got.len(), 30 * 64);
+    assert!(got == want, "mixed pushes differ from the held clip");
 }
