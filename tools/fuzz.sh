@@ -19,7 +19,7 @@ export AFL_NO_UI=1 AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AF
 (cd fuzz && cargo afl build --release)
 out=target/afl
 failed=0
-for t in safetensors ops npy json; do
+for t in ${TRANSMOMO_FUZZ_TARGETS:-safetensors ops cabi npy json}; do
   rm -rf "$out/$t"
   mkdir -p "$out"
   # -t: per-input time limit in ms (a 160-frame op input takes a few ms).

@@ -561,7 +561,9 @@ pub unsafe extern "C" fn tm_retarget_tracks(
         }
         let (cs, rest) = ws.split_at_mut(ns);
         let (ct, rest) = rest.split_at_mut(nt);
-        for (clean, raw, c, frames) in [(&mut *cs, s, sc, frames_src), (&mut *ct, t, tc, frames_tgt)] {
+        for (clean, raw, c, frames) in
+            [(&mut *cs, s, sc, frames_src), (&mut *ct, t, tc, frames_tgt)]
+        {
             match c {
                 Some(c) => {
                     clean.copy_from_slice(raw);

@@ -264,7 +264,13 @@ unsafe fn stream_init(
         let p = memory.cast::<tm_stream>();
         // SAFETY: aligned for tm_stream (checked), `head()` bytes reserved for it.
         let model = (m as *const tm_model as usize, m.lent_bytes());
-        unsafe { p.write(tm_stream { inner, bytes: need, model }) };
+        unsafe {
+            p.write(tm_stream {
+                inner,
+                bytes: need,
+                model,
+            })
+        };
         so.set(p);
         Ok(())
     })

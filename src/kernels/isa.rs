@@ -133,11 +133,28 @@ pub struct Features {
 }
 
 impl Features {
-    /// Queries the CPU (a few CPUID instructions: done once per model load, never per call).
+    /// Queries the CPU: a few CPUID instructions the first time (each one traps to the
+    /// hypervisor in a VM, microseconds), remembered after that.
     pub fn detect() -> Features {
         #[cfg(target_arch = "x86_64")]
         {
-            x86::detect()
+            use core::sync::atomic::{AtomicU8, Ordering};
+            // Bit 7: known; bits 0-2: avx2_fma, avx512f, amd.
+            static KNOWN: AtomicU8 = AtomicU8::new(0);
+            let k = KNOWN.load(Ordering::Relaxed);
+            if k & 0x80 != 0 {
+                return Features {
+                    avx2_fma: k & 1 != 0,
+                    avx512f: k & 2 != 0,
+                    neon: false,
+                    amd: k & 4 != 0,
+                };
+            }
+            let f = x86::detect();
+            let bits =
+                0x80 | u8::from(f.avx2_fma) | u8::from(f.avx512f) << 1 | u8::from(f.amd) << 2;
+            KNOWN.store(bits, Ordering::Relaxed);
+            f
         }
         #[cfg(target_arch = "aarch64")]
         {

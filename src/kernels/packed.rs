@@ -114,27 +114,31 @@ pub fn pack(
 ) {
     let n = packed_len(cout, cin, taps);
     debug_assert_eq!(out.len(), fmt.slots(n));
-    let value = |e: usize| {
-        let (ob, rest) = (e / (cin * taps * NB), e % (cin * taps * NB));
-        let (j, i, c) = (rest / (cin * NB), rest / NB % cin, rest % NB);
-        let o = ob * NB + c;
-        if o < cout {
-            get(o, i, j)
-        } else {
-            0.0
+    // Element `e` of the packed order is ((block * taps + tap) * cin + channel) * NB + lane:
+    // walked in that order (no divisions), two 16-bit values to a slot.
+    let mut e = 0usize;
+    let mut lo = 0u32;
+    let mut put = |v: f32| {
+        match fmt {
+            WFormat::F32 => out[e] = v,
+            _ if e % 2 == 0 => lo = fmt.bits(v),
+            _ => out[e / 2] = f32::from_bits(lo | fmt.bits(v) << 16),
         }
+        e += 1;
     };
-    match fmt {
-        WFormat::F32 => out.iter_mut().enumerate().for_each(|(e, v)| *v = value(e)),
-        _ => out.iter_mut().enumerate().for_each(|(slot, v)| {
-            let lo = fmt.bits(value(2 * slot));
-            let hi = if 2 * slot + 1 < n {
-                fmt.bits(value(2 * slot + 1))
-            } else {
-                0
-            };
-            *v = f32::from_bits(lo | hi << 16);
-        }),
+    for ob in 0..cout.div_ceil(NB) {
+        for j in 0..taps {
+            for i in 0..cin {
+                for c in 0..NB {
+                    let o = ob * NB + c;
+                    put(if o < cout { get(o, i, j) } else { 0.0 });
+                }
+            }
+        }
+    }
+    debug_assert_eq!(e, n);
+    if fmt != WFormat::F32 && n % 2 == 1 {
+        out[n / 2] = f32::from_bits(lo);
     }
 }
 

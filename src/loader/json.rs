@@ -104,6 +104,28 @@ impl<'a> Cursor<'a> {
     }
 
     /// Skips any one value.
+    /// Skips an object whose values hold no object (`{...}` with strings, numbers and
+    /// arrays), to just past its closing brace, without checking it (it was checked once).
+    pub(crate) fn skip_flat_object(&mut self) -> Result<()> {
+        self.skip_ws();
+        let b = self.s;
+        let mut i = self.pos;
+        let mut in_string = false;
+        while i < b.len() {
+            match (in_string, b[i]) {
+                (true, b'\\') => i += 1,
+                (_, b'"') => in_string = !in_string,
+                (false, b'}') => {
+                    self.pos = i + 1;
+                    return Ok(());
+                }
+                _ => {}
+            }
+            i += 1;
+        }
+        Err(bad("unterminated object"))
+    }
+
     pub(crate) fn skip_value(&mut self) -> Result<()> {
         self.skip_value_at(0)
     }

@@ -85,22 +85,56 @@ impl<'a> TensorView<'a> {
         })
     }
 
-    /// Widens every element into `out` (which must hold exactly `numel` values).
+    /// Widens every element into `out` (which must hold exactly `numel` values): one loop
+    /// per dtype (what a model load spends most of its time on).
     pub fn read_f32(&self, out: &mut [f32]) -> Result<()> {
         if out.len() != self.numel() {
             return Err(Error::InvalidShape(
                 "tensor read into a buffer of another size",
             ));
         }
-        if let Dtype::Other(_) = self.dtype {
-            return Err(Error::InvalidArgument("tensor is not floating point"));
-        }
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = self
-                .get_f32(i)
-                .ok_or(Error::InvalidFile("tensor data out of range"))?;
+        let n = self.dtype.size();
+        let data = self
+            .data
+            .get(..out.len() * n)
+            .ok_or(Error::InvalidFile("tensor data out of range"))?;
+        let pairs = out.iter_mut().zip(data.chunks_exact(n.max(1)));
+        match self.dtype {
+            Dtype::F32 => {
+                pairs.for_each(|(o, b)| *o = f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            }
+            Dtype::F64 => pairs.for_each(|(o, b)| {
+                *o = f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32;
+            }),
+            Dtype::F16 => {
+                pairs.for_each(|(o, b)| *o = half::f16::from_le_bytes([b[0], b[1]]).to_f32())
+            }
+            Dtype::BF16 => {
+                pairs.for_each(|(o, b)| *o = half::bf16::from_le_bytes([b[0], b[1]]).to_f32())
+            }
+            Dtype::Other(_) => return Err(Error::InvalidArgument("tensor is not floating point")),
         }
         Ok(())
+    }
+
+    /// Whether every element is a finite float once widened to `f32` (false for non-float
+    /// dtypes and data out of range): read from the exponent bits, without widening.
+    pub fn all_finite(&self) -> bool {
+        let n = self.dtype.size();
+        let Some(data) = self.data.get(..self.numel() * n) else {
+            return false;
+        };
+        let mut c = data.chunks_exact(n.max(1));
+        match self.dtype {
+            Dtype::F32 => {
+                c.all(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) & 0x7f80_0000 != 0x7f80_0000)
+            }
+            // An f64 may be finite and still overflow f32.
+            Dtype::F64 => (0..self.numel()).all(|i| self.get_f32(i).is_some_and(f32::is_finite)),
+            Dtype::F16 => c.all(|b| u16::from_le_bytes([b[0], b[1]]) & 0x7c00 != 0x7c00),
+            Dtype::BF16 => c.all(|b| u16::from_le_bytes([b[0], b[1]]) & 0x7f80 != 0x7f80),
+            Dtype::Other(_) => false,
+        }
     }
 }
 
@@ -219,9 +253,45 @@ impl<'a> SafeTensors<'a> {
             header,
             data: &bytes[8 + n as usize..],
         };
-        file.walk(|_, _| Ok(false))?;
+        // Every entry is parsed and checked once here (later walks only skip them).
         file.check_layout()?;
         Ok(file)
+    }
+
+    /// [`SafeTensors::check_layout`] in O(n log n) for files of up to 256 tensors (all of
+    /// this library's): the spans and names sorted on the stack. `Ok(false)` when it finds
+    /// something wrong (or the file has more tensors): the quadratic check then names it.
+    fn layout_looks_right(&self) -> Result<bool> {
+        const MAX: usize = 256;
+        let base = self.data.as_ptr() as usize;
+        let mut spans = [(0usize, 0usize); MAX];
+        let mut names = [""; MAX];
+        let (mut n, mut total, mut escaped) = (0usize, 0usize, false);
+        self.for_each(|name, t| {
+            escaped |= name.contains('\\');
+            if n < MAX {
+                let b = t.data.as_ptr() as usize - base;
+                spans[n] = (b, b + t.data.len());
+                names[n] = name;
+            }
+            total += t.data.len();
+            n += 1;
+            Ok(())
+        })?;
+        if n > MAX || escaped || total != self.data.len() {
+            return Ok(false);
+        }
+        let (spans, names) = (&mut spans[..n], &mut names[..n]);
+        spans.sort_unstable();
+        names.sort_unstable();
+        let mut end = 0usize;
+        for &(b, e) in spans.iter().filter(|s| s.1 > s.0) {
+            if b < end {
+                return Ok(false);
+            }
+            end = e;
+        }
+        Ok(names.windows(2).all(|w| w[0] != w[1]))
     }
 
     /// What the reference reader requires of the data section: the tensors tile it exactly
@@ -229,6 +299,9 @@ impl<'a> SafeTensors<'a> {
     /// escapes are refused (this reader does not decode them). Quadratic in the tensor
     /// count (tens for a model), allocation-free.
     fn check_layout(&self) -> Result<()> {
+        if self.layout_looks_right()? {
+            return Ok(());
+        }
         let base = self.data.as_ptr() as usize;
         let span = |t: &TensorView<'_>| {
             let b = t.data.as_ptr() as usize - base;
@@ -278,7 +351,7 @@ impl<'a> SafeTensors<'a> {
 
     /// Visits every entry in order; `f(key, cursor at its value)` must consume the value and
     /// returns `true` to stop early. Returns whether it stopped early.
-    fn walk(&self, mut f: impl FnMut(&str, &mut Cursor<'_>) -> Result<bool>) -> Result<bool> {
+    fn walk(&self, mut f: impl FnMut(&'a str, &mut Cursor<'a>) -> Result<bool>) -> Result<bool> {
         let mut c = Cursor::new(self.header);
         c.expect(b'{', "header is not a JSON object")?;
         if !c.eat(b'}') {
@@ -304,7 +377,9 @@ impl<'a> SafeTensors<'a> {
                     if f(key, &mut probe)? {
                         return Ok(true);
                     }
-                    parse_entry(&mut c, self.data, key)?;
+                    // `parse` validated every entry: skip this one to its closing brace
+                    // (an entry holds strings and arrays, never an object).
+                    c.skip_flat_object()?;
                 }
                 if c.eat(b'}') {
                     break;
@@ -319,7 +394,7 @@ impl<'a> SafeTensors<'a> {
     }
 
     /// Calls `f(name, tensor)` for every tensor, in file order.
-    pub fn for_each(&self, mut f: impl FnMut(&str, TensorView<'a>) -> Result<()>) -> Result<()> {
+    pub fn for_each(&self, mut f: impl FnMut(&'a str, TensorView<'a>) -> Result<()>) -> Result<()> {
         let data = self.data;
         self.walk(|key, c| {
             f(key, parse_entry(c, data, key)?)?;

@@ -60,9 +60,7 @@ fn layout_len(bytes: &[u8], keep16: bool) -> Result<usize> {
 /// The value rules of a weight file: every weight and bias finite, `meanpose` and `stdpose`
 /// `(15, 3)` or `(15, 2)`, finite, and every deviation positive.
 fn check_values(st: &SafeTensors<'_>, arch: &Arch) -> Result<()> {
-    let finite = |t: &crate::loader::safetensors::TensorView<'_>| {
-        (0..t.numel()).all(|i| t.get_f32(i).is_some_and(f32::is_finite))
-    };
+    let finite = |t: &crate::loader::safetensors::TensorView<'_>| t.all_finite();
     for (part, net) in [
         (Part::Motion, &arch.motion),
         (Part::Body, &arch.body),

@@ -92,13 +92,15 @@ impl Bytes<'_> {
     }
 }
 
-/// The safetensors loader and model load on arbitrary bytes; a model that loads runs once.
+/// The safetensors loader and model load on arbitrary bytes; one model in 16 that loads
+/// (by the input's last byte) also runs once: running is what the ops targets fuzz, and
+/// every run costs the loader a thousand executions.
 pub fn safetensors(data: &[u8]) {
     let _ = transmomo::model::storage_len(data);
     let Ok(m) = Model::from_safetensors(data) else {
         return;
     };
-    if m.arch().storage_len > 1 << 22 {
+    if m.arch().storage_len > 1 << 22 || data.last().is_some_and(|b| b % 16 != 0) {
         return;
     }
     let opts = Options::default();
