@@ -11,6 +11,7 @@
 #define _POSIX_C_SOURCE 200112L
 #include "transmomo.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,17 +24,24 @@ enum { T = 64, MAXB = 10 };
 #define STATE_OFFICIAL 64848
 
 /* One buffer of a call: its bytes, the alignment its type needs, whether the call writes
- * it, and whether it is fixed (memory that cannot move: a static model, a stream). */
+ * it, whether it is fixed (memory that cannot move: a static model, a stream), and whether
+ * the header lets it be NULL (an optional output, options that default). */
 typedef struct {
   const void *init; /* the contents it is given (NULL: zeros); a fixed buffer's address */
   size_t bytes, align;
-  int written, fixed;
+  int written, fixed, nullable;
 } tt_buf;
 
-#define RD(p, n, a) {(p), (n), (a), 0, 0}
-#define WR(n, a) {NULL, (n), (a), 1, 0}
-#define FIXED_RD(p, n) {(p), (n), 16, 0, 1}
-#define FIXED_WR(p, n) {(p), (n), 16, 1, 1}
+#define RD(p, n, a) {(p), (n), (a), 0, 0, 0}
+#define WR(n, a) {NULL, (n), (a), 1, 0, 0}
+#define OPT_RD(p, n, a) {(p), (n), (a), 0, 0, 1}
+#define OPT_WR(n, a) {NULL, (n), (a), 1, 0, 1}
+#define WS(n) {NULL, (n), 4, 2, 0, 0} /* a workspace: written, its size exact */
+#define FIXED_RD(p, n) {(p), (n), 16, 0, 1, 0}
+#define FIXED_WR(p, n) {(p), (n), 16, 1, 1, 0}
+
+/* Bytes after every buffer the runner allocates, which no call may touch. */
+enum { GUARD = 64 };
 
 typedef tm_status (*tt_fn)(void **p);
 
@@ -55,7 +63,9 @@ static tm_options opts;
 static tm_stream_options sopts;
 static tm_task_plan plan;
 static char name_buf[] = "recommended";
-static int overlaps_run = 0, calls_run = 0;
+static int overlaps_run = 0, calls_run = 0, nulls_run = 0, misaligned_run = 0, exact_run = 0;
+/* Bytes the wrappers take off the workspace size they pass (the exactness check). */
+static size_t less = 0;
 
 static size_t round_down(size_t v, size_t a) { return v / a * a; }
 
@@ -89,11 +99,34 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
       dflt[k] = (void *)b[k].init;
       continue;
     }
-    dflt[k] = alloc16(b[k].bytes);
+    dflt[k] = alloc16(b[k].bytes + GUARD);
     if (b[k].init)
       memcpy(dflt[k], b[k].init, b[k].bytes);
     else
       memset(dflt[k], 0, b[k].bytes);
+    memset((unsigned char *)dflt[k] + b[k].bytes, 0xa5, GUARD);
+  }
+  /* Each required pointer NULL: TM_NULL_PARAMETER; an optional one: the call runs. Each
+   * pointer one byte off its type's alignment: TM_MISALIGNED. */
+  for (h = 0; h < n; h++) {
+    if (b[h].fixed) continue;
+    for (k = 0; k < n; k++) p[k] = dflt[k];
+    p[h] = NULL;
+    s = f(p);
+    nulls_run++;
+    snprintf(msg, sizeof msg, "%s: buffer %d NULL gives %s (got %u)", call, h,
+             b[h].nullable ? "TM_OK" : "TM_NULL_PARAMETER", (unsigned)s);
+    tt_check(s == (b[h].nullable ? TM_OK : TM_NULL_PARAMETER), msg);
+    if (b[h].align > 1) {
+      unsigned char *off = (unsigned char *)alloc16(b[h].bytes + 16);
+      memcpy(off + 1, dflt[h], b[h].bytes);
+      p[h] = off + 1;
+      s = f(p);
+      misaligned_run++;
+      snprintf(msg, sizeof msg, "%s: buffer %d misaligned gives TM_MISALIGNED (got %u)", call, h, (unsigned)s);
+      tt_check(s == TM_MISALIGNED, msg);
+      free(off);
+    }
   }
   for (h = 0; h < n; h++)
     for (g = 0; g < n; g++) {
@@ -162,8 +195,28 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
   calls_run++;
   snprintf(msg, sizeof msg, "%s: separate buffers run (got %u)", call, (unsigned)s);
   tt_check(s == TM_OK, msg);
+  /* The workspace size the query gave, less 1 or 4 bytes: refused. */
   for (k = 0; k < n; k++)
-    if (!b[k].fixed) free(dflt[k]);
+    if (b[k].written == 2) {
+      for (less = 1; less <= 4; less += 3) {
+        s = f(dflt);
+        exact_run++;
+        snprintf(msg, sizeof msg, "%s: the workspace less %zu bytes is TM_WORKSPACE_TOO_SMALL (got %u)", call, less,
+                 (unsigned)s);
+        tt_check(s == TM_WORKSPACE_TOO_SMALL, msg);
+      }
+      less = 0;
+    }
+  /* Nothing past any buffer was touched, by this run or by the refused ones. */
+  for (k = 0; k < n; k++)
+    if (!b[k].fixed) {
+      size_t i;
+      int intact = 1;
+      for (i = 0; i < GUARD; i++) intact &= ((unsigned char *)dflt[k])[b[k].bytes + i] == 0xa5;
+      snprintf(msg, sizeof msg, "%s: nothing written past buffer %d", call, k);
+      tt_check(intact, msg);
+      free(dflt[k]);
+    }
 }
 
 #define CHECK(call, ...)                                                              \
@@ -215,44 +268,44 @@ static tm_status w_tm_stream_latency(void **p) { return tm_stream_latency(MP, Z(
 static tm_status w_tm_source_view_workspace_size(void **p) { return tm_source_view_workspace_size(MP, T, Z(1)); }
 static tm_status w_tm_retarget_task_plan(void **p) { return tm_retarget_task_plan(MP, T, T, 1, (tm_task_plan *)p[1]); }
 static tm_status w_tm_target_new(void **p) {
-  tm_status s = tm_target_new(MP, CF(1), T, 512, p[2], wtgt, (tm_target **)p[3]);
+  tm_status s = tm_target_new(MP, CF(1), T, 512, p[2], wtgt - less, (tm_target **)p[3]);
   if (s == TM_OK) tm_target_free(*(tm_target **)p[3]);
   return s;
 }
 static tm_status w_tm_encode_motion(void **p) {
-  return tm_encode_motion(MP, CF(1), 1, T, F(2), info.motion_channels * lm, p[3], wenc);
+  return tm_encode_motion(MP, CF(1), 1, T, F(2), info.motion_channels * lm, p[3], wenc - less);
 }
 static tm_status w_tm_encode_pooled(void **p) {
   return tm_encode_pooled(MP, TM_PART_BODY, CF(1), 1, T, F(2), info.body_channels, F(3), info.body_channels * lb, p[4],
-                          wpool);
+                          wpool - less);
 }
 static tm_status w_tm_decode(void **p) {
-  return tm_decode(MP, CF(1), CF(2), CF(3), 1, lm, F(4), 45 * T, p[5], wdec);
+  return tm_decode(MP, CF(1), CF(2), CF(3), 1, lm, F(4), 45 * T, p[5], wdec - less);
 }
-static tm_status w_tm_cross3d(void **p) { return tm_cross3d(MP, CF(1), CF(2), CF(3), 1, T, T, T, F(4), 45 * T, p[5], wcross); }
-static tm_status w_tm_reconstruct3d(void **p) { return tm_reconstruct3d(MP, CF(1), 1, T, F(2), 45 * T, p[3], wcross); }
-static tm_status w_tm_retarget(void **p) { return tm_retarget(MP, CF(1), CF(2), 1, T, T, F(3), 30 * T, p[4], wret); }
+static tm_status w_tm_cross3d(void **p) { return tm_cross3d(MP, CF(1), CF(2), CF(3), 1, T, T, T, F(4), 45 * T, p[5], wcross - less); }
+static tm_status w_tm_reconstruct3d(void **p) { return tm_reconstruct3d(MP, CF(1), 1, T, F(2), 45 * T, p[3], wcross - less); }
+static tm_status w_tm_retarget(void **p) { return tm_retarget(MP, CF(1), CF(2), 1, T, T, F(3), 30 * T, p[4], wret - less); }
 static tm_status w_tm_retarget_grouped(void **p) {
-  return tm_retarget_grouped(MP, CF(1), CF(2), 1, T, T, 2, F(3), 30 * T, p[4], wgrp);
+  return tm_retarget_grouped(MP, CF(1), CF(2), 1, T, T, 2, F(3), 30 * T, p[4], wgrp - less);
 }
 static tm_status w_tm_retarget_pixels(void **p) {
-  return tm_retarget_pixels(MP, CF(1), T, CF(2), T, OPT(3), F(4), 30 * T, p[5], wpix, Z(6));
+  return tm_retarget_pixels(MP, CF(1), T, CF(2), T, OPT(3), F(4), 30 * T, p[5], wpix - less, Z(6));
 }
 static tm_status w_tm_retarget_joints3d(void **p) {
-  return tm_retarget_joints3d(MP, CF(1), T, CF(2), T, OPT(3), F(4), 45 * T, p[5], wj3, Z(6));
+  return tm_retarget_joints3d(MP, CF(1), T, CF(2), T, OPT(3), F(4), 45 * T, p[5], wj3 - less, Z(6));
 }
 static tm_status w_tm_retarget_tracks(void **p) {
   return tm_retarget_tracks(MP, CF(1), CF(2), T, CF(3), CF(4), T, 0.5f, TM_FILL_LINEAR, 1.0, OPT(5), F(6), 30 * T, p[7],
-                            wtrk, Z(8));
+                            wtrk - less, Z(8));
 }
 static tm_status w_tm_target_retarget(void **p) {
-  return tm_target_retarget(MP, TG, CF(1), T, OPT(2), F(3), 30 * T, p[4], wsrc, Z(5));
+  return tm_target_retarget(MP, TG, CF(1), T, OPT(2), F(3), 30 * T, p[4], wsrc - less, Z(5));
 }
 static tm_status w_tm_target_retarget_view(void **p) {
-  return tm_target_retarget_view(MP, TG, CF(1), info.view_channels, CF(2), T, OPT(3), F(4), 30 * T, p[5], wsrc, Z(6));
+  return tm_target_retarget_view(MP, TG, CF(1), info.view_channels, CF(2), T, OPT(3), F(4), 30 * T, p[5], wsrc - less, Z(6));
 }
 static tm_status w_tm_target_retarget_joints3d(void **p) {
-  return tm_target_retarget_joints3d(MP, TG, CF(1), T, OPT(2), F(3), 45 * T, p[4], wsrcj, Z(5));
+  return tm_target_retarget_joints3d(MP, TG, CF(1), T, OPT(2), F(3), 45 * T, p[4], wsrcj - less, Z(5));
 }
 static tm_status w_tm_joints3d_to_metres(void **p) { return tm_joints3d_to_metres(CF(0), T, 1.75, F(1), 45 * T, (double *)p[2]); }
 static tm_status w_tm_interpolate_codes(void **p) { return tm_interpolate_codes(CF(0), CF(1), info.body_channels, 0.25f, F(2)); }
@@ -266,13 +319,13 @@ static tm_status w_tm_limb_norm(void **p) { return tm_limb_norm(CF(0), T, CF(1),
 static tm_status w_tm_global_norm(void **p) { return tm_global_norm(CF(0), T, CF(1), T, F(2), 30 * T); }
 static tm_status w_tm_median_filter(void **p) { return tm_median_filter(CF(0), 2, T, 2, F(1), 30 * T); }
 static tm_status w_tm_limb_norm_robust(void **p) {
-  return tm_limb_norm_robust(CF(0), T, CF(1), T, 2, 0.5, F(2), 30 * T, p[3], wrob);
+  return tm_limb_norm_robust(CF(0), T, CF(1), T, 2, 0.5, F(2), 30 * T, p[3], wrob - less);
 }
 static tm_status w_tm_fill_missing(void **p) { return tm_fill_missing(F(0), CF(1), T, 0.5f, TM_FILL_LINEAR, Z(2)); }
 static tm_status w_tm_smooth(void **p) { return tm_smooth(CF(0), 2, T, 1.5, F(1), 30 * T); }
 static tm_status w_tm_despike(void **p) { return tm_despike(F(0), T, 0.12f, F(1), 15 * T, Z(2), Z(3)); }
 static tm_status w_tm_source_view_code(void **p) {
-  return tm_source_view_code(MP, CF(1), T, 512, F(2), info.view_channels, p[3], wview);
+  return tm_source_view_code(MP, CF(1), T, 512, F(2), info.view_channels, p[3], wview - less);
 }
 static tm_status w_tm_stream_init(void **p) {
   return tm_stream_init(MP, TG, CF(1), info.view_channels, (const tm_stream_options *)p[2], p[3], ssz,
@@ -290,11 +343,11 @@ static tm_status w_tm_stream_provisional(void **p) { return tm_stream_provisiona
 static tm_status w_tm_stream_flush(void **p) { return tm_stream_flush((tm_stream *)p[0], F(1), 30 * 64, Z(2)); }
 /* A task's buffers are those of its stage: the inputs at stage 0, the output at the last. */
 static tm_status w_tm_retarget_task_run(void **p) {
-  return tm_retarget_task_run(MP, (const tm_task_plan *)p[1], 0, 0, CF(2), CF(3), NULL, 0, p[4], plan.workspace_size);
+  return tm_retarget_task_run(MP, (const tm_task_plan *)p[1], 0, 0, CF(2), CF(3), NULL, 0, p[4], plan.workspace_size - less);
 }
 static tm_status w_tm_retarget_task_run_last(void **p) {
   return tm_retarget_task_run(MP, (const tm_task_plan *)p[1], plan.stages - 1, 0, NULL, NULL, F(2), 30 * T, p[3],
-                              plan.workspace_size);
+                              plan.workspace_size - less);
 }
 
 static void setup(const char *dir) {
@@ -520,6 +573,59 @@ static void test_view_sizes(void) {
   free(out);
 }
 
+/* Outputs longer than the shapes imply are accepted, the rest untouched and the result the
+ * same; handles' out-pointers are untouched when a call fails. */
+static void test_untouched(void) {
+  enum { EXTRA = 50 };
+  float *a = (float *)malloc(sizeof(float) * (45 * T + EXTRA)), *b = (float *)malloc(sizeof(float) * (45 * T + EXTRA));
+  size_t i, k, nf;
+  int tail_ok;
+  void *ws = alloc16(wpix > wenc ? wpix : wenc);
+  void *sentinel = (void *)&sentinel;
+  tm_model *mo = (tm_model *)sentinel;
+  tm_target *to = (tm_target *)sentinel;
+  tm_stream *so = (tm_stream *)sentinel;
+  unsigned char *mem = (unsigned char *)alloc16(msz > ssz ? msz : ssz);
+  float nan_tgt[30 * T];
+  for (k = 0; k < 3; k++) {
+    size_t n = k == 0 ? 30 * T : k == 1 ? info.motion_channels * lm : 30 * T;
+    tm_status s1, s2;
+    for (i = 0; i < n + EXTRA; i++) a[i] = b[i] = -7.0f;
+    if (k == 0) {
+      s1 = tm_retarget_pixels(M, src, T, tgt, T, &opts, a, n, ws, wpix, &nf);
+      s2 = tm_retarget_pixels(M, src, T, tgt, T, &opts, b, n + EXTRA, ws, wpix, &nf);
+    } else if (k == 1) {
+      s1 = tm_encode_motion(M, learn, 1, T, a, n, ws, wenc);
+      s2 = tm_encode_motion(M, learn, 1, T, b, n + EXTRA, ws, wenc);
+    } else {
+      s1 = tm_smooth(src, 2, T, 1.5, a, n);
+      s2 = tm_smooth(src, 2, T, 1.5, b, n + EXTRA);
+    }
+    tail_ok = 1;
+    for (i = n; i < n + EXTRA; i++) tail_ok &= b[i] == -7.0f;
+    tt_check(s1 == TM_OK && s2 == TM_OK && memcmp(a, b, sizeof(float) * n) == 0 && tail_ok,
+             k == 0   ? "longer output: tm_retarget_pixels the same, the rest untouched"
+             : k == 1 ? "longer output: tm_encode_motion the same, the rest untouched"
+                      : "longer output: tm_smooth the same, the rest untouched");
+  }
+  tt_check(tm_model_new(file_bytes, file_len / 2, NULL, 0, &mo) != TM_OK && mo == (tm_model *)sentinel,
+           "model_out untouched when tm_model_new fails");
+  tt_check(tm_model_init_static(file_bytes, file_len, mem, msz - 1, NULL, 0, &mo) == TM_BUFFER_TOO_SMALL &&
+               mo == (tm_model *)sentinel,
+           "model_out untouched when tm_model_init_static fails");
+  memcpy(nan_tgt, tgt, sizeof nan_tgt);
+  nan_tgt[5] = (float)NAN;
+  tt_check(tm_target_new(M, nan_tgt, T, 512, ws, wtgt, &to) == TM_NON_FINITE && to == (tm_target *)sentinel,
+           "target_out untouched when tm_target_new fails");
+  tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz - 16, &so) == TM_WORKSPACE_TOO_SMALL &&
+               so == (tm_stream *)sentinel,
+           "stream_out untouched when tm_stream_init fails");
+  free(mem);
+  free(ws);
+  free(a);
+  free(b);
+}
+
 int main(int argc, char **argv) {
   size_t szt = sizeof(size_t), dbl = sizeof(double);
   if (argc < 2) {
@@ -528,9 +634,9 @@ int main(int argc, char **argv) {
   }
   setup(argv[1]);
   CHECK(tm_reading_parse, RD(name_buf, sizeof name_buf, 1), WR(4, 4));
-  CHECK(tm_model_new, RD(file_bytes, file_len, 1), WR(64, 1), WR(sizeof(void *), sizeof(void *)));
+  CHECK(tm_model_new, RD(file_bytes, file_len, 1), OPT_WR(64, 1), WR(sizeof(void *), sizeof(void *)));
   CHECK(tm_model_storage_size, RD(file_bytes, file_len, 1), WR(szt, szt));
-  CHECK(tm_model_init_static, RD(file_bytes, file_len, 1), WR(msz, 16), WR(64, 1), WR(sizeof(void *), sizeof(void *)));
+  CHECK(tm_model_init_static, RD(file_bytes, file_len, 1), WR(msz, 16), OPT_WR(64, 1), WR(sizeof(void *), sizeof(void *)));
   CHECK(tm_model_get_info, FIXED_RD(M, msz), WR(sizeof(tm_model_info), szt));
   CHECK(tm_model_isa, FIXED_RD(M, msz), WR(sizeof(void *), sizeof(void *)));
   CHECK(tm_code_len, FIXED_RD(M, msz), WR(szt, szt));
@@ -541,67 +647,68 @@ int main(int argc, char **argv) {
   CHECK(tm_cross_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_retarget_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_retarget_grouped_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
-  CHECK(tm_pipeline_workspace_size, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
-  CHECK(tm_pipeline_output_frames, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
-  CHECK(tm_joints3d_workspace_size, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_pipeline_workspace_size, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_pipeline_output_frames, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_joints3d_workspace_size, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
   CHECK(tm_target_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
-  CHECK(tm_source_workspace_size, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
-  CHECK(tm_source_joints3d_workspace_size, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
-  CHECK(tm_track_workspace_size, FIXED_RD(M, msz), RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_source_workspace_size, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_source_joints3d_workspace_size, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
+  CHECK(tm_track_workspace_size, FIXED_RD(M, msz), OPT_RD(&opts, sizeof opts, 8), WR(szt, szt));
   CHECK(tm_stream_state_size, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_stream_latency, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_source_view_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_retarget_task_plan, FIXED_RD(M, msz), WR(sizeof(tm_task_plan), szt));
-  CHECK(tm_target_new, FIXED_RD(M, msz), RD(tgt, sizeof tgt, 4), WR(wtgt, 4), WR(sizeof(void *), sizeof(void *)));
+  CHECK(tm_target_new, FIXED_RD(M, msz), RD(tgt, sizeof tgt, 4), WS(wtgt), WR(sizeof(void *), sizeof(void *)));
   CHECK(tm_encode_motion, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * info.motion_channels * lm, 4),
-        WR(wenc, 4));
+        WS(wenc));
   CHECK(tm_encode_pooled, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * info.body_channels, 4),
-        WR(4 * info.body_channels * lb, 4), WR(wpool, 4));
+        WR(4 * info.body_channels * lb, 4), WS(wpool));
   CHECK(tm_decode, FIXED_RD(M, msz), RD(motion, 4 * info.motion_channels * lm, 4), RD(body, 4 * info.body_channels, 4),
-        RD(view, 4 * info.view_channels, 4), WR(4 * 45 * T, 4), WR(wdec, 4));
+        RD(view, 4 * info.view_channels, 4), WR(4 * 45 * T, 4), WS(wdec));
   CHECK(tm_cross3d, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4),
-        RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WR(wcross, 4));
-  CHECK(tm_reconstruct3d, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WR(wcross, 4));
+        RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
+  CHECK(tm_reconstruct3d, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
   CHECK(tm_retarget, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4), WR(4 * 30 * T, 4),
-        WR(wret, 4));
+        WS(wret));
   CHECK(tm_retarget_grouped, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4),
-        WR(4 * 30 * T, 4), WR(wgrp, 4));
+        WR(4 * 30 * T, 4), WS(wgrp));
   CHECK(tm_retarget_pixels, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4),
-        RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WR(wpix, 4), WR(szt, szt));
+        OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wpix), OPT_WR(szt, szt));
   CHECK(tm_retarget_joints3d, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4),
-        RD(&opts, sizeof opts, 8), WR(4 * 45 * T, 4), WR(wj3, 4), WR(szt, szt));
-  CHECK(tm_retarget_tracks, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(conf, sizeof conf, 4), RD(tgt, sizeof tgt, 4),
-        RD(conf, sizeof conf, 4), RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WR(wtrk, 4), WR(szt, szt));
-  CHECK(tm_target_retarget, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4),
-        WR(wsrc, 4), WR(szt, szt));
+        OPT_RD(&opts, sizeof opts, 8), WR(4 * 45 * T, 4), WS(wj3), OPT_WR(szt, szt));
+  CHECK(tm_retarget_tracks, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(conf, sizeof conf, 4), RD(tgt, sizeof tgt, 4),
+        OPT_RD(conf, sizeof conf, 4), OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wtrk), OPT_WR(szt, szt));
+  CHECK(tm_target_retarget, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4),
+        WS(wsrc), OPT_WR(szt, szt));
   CHECK(tm_target_retarget_view, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), RD(src, sizeof src, 4),
-        RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WR(wsrc, 4), WR(szt, szt));
-  CHECK(tm_target_retarget_joints3d, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(&opts, sizeof opts, 8),
-        WR(4 * 45 * T, 4), WR(wsrcj, 4), WR(szt, szt));
-  CHECK(tm_joints3d_to_metres, RD(world, sizeof world, 4), WR(sizeof world, 4), WR(dbl, dbl));
+        OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wsrc), OPT_WR(szt, szt));
+  CHECK(tm_target_retarget_joints3d, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8),
+        WR(4 * 45 * T, 4), WS(wsrcj), OPT_WR(szt, szt));
+  CHECK(tm_joints3d_to_metres, RD(world, sizeof world, 4), WR(sizeof world, 4), OPT_WR(dbl, dbl));
   CHECK(tm_interpolate_codes, RD(body, 4 * info.body_channels, 4), RD(body, 4 * info.body_channels, 4),
         WR(4 * info.body_channels, 4));
-  CHECK(tm_preprocess, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(sizeof learn, 4), WR(2 * dbl, dbl));
-  CHECK(tm_postprocess, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(start2, sizeof start2, dbl),
+  CHECK(tm_preprocess, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(sizeof learn, 4), OPT_WR(2 * dbl, dbl));
+  CHECK(tm_postprocess, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), OPT_RD(start2, sizeof start2, dbl),
         WR(sizeof src, 4));
   CHECK(tm_rotate_project, RD(world, sizeof world, 4), RD(angles3, sizeof angles3, dbl), WR(sizeof src, 4));
   CHECK(tm_scale_limbs, RD(src, sizeof src, 4), RD(local8, sizeof local8, dbl), WR(sizeof src, 4));
   CHECK(tm_limb_norm, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4));
   CHECK(tm_global_norm, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4));
   CHECK(tm_median_filter, RD(src, sizeof src, 4), WR(sizeof src, 4));
-  CHECK(tm_limb_norm_robust, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4), WR(wrob, 4));
+  CHECK(tm_limb_norm_robust, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4), WS(wrob));
   {
     /* In-place arrays: written, with the clip as their contents. */
-    const tt_buf fill[] = {{src, sizeof src, 4, 1, 0}, RD(conf, sizeof conf, 4), WR(15 * szt, szt)};
-    const tt_buf spike[] = {{src, sizeof src, 4, 1, 0}, WR(4 * 15 * T, 4), WR(15 * szt, szt), WR(2 * szt, szt)};
+    const tt_buf fill[] = {{src, sizeof src, 4, 1, 0, 0}, RD(conf, sizeof conf, 4), OPT_WR(15 * szt, szt)};
+    const tt_buf spike[] = {{src, sizeof src, 4, 1, 0, 0}, WR(4 * 15 * T, 4), OPT_WR(15 * szt, szt),
+                             OPT_WR(2 * szt, szt)};
     overlaps("tm_fill_missing", w_tm_fill_missing, 3, fill);
     overlaps("tm_despike", w_tm_despike, 4, spike);
   }
   CHECK(tm_smooth, RD(src, sizeof src, 4), WR(sizeof src, 4));
-  CHECK(tm_source_view_code, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(4 * info.view_channels, 4), WR(wview, 4));
-  CHECK(tm_stream_init, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), RD(&sopts, sizeof sopts, 8),
+  CHECK(tm_source_view_code, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(4 * info.view_channels, 4), WS(wview));
+  CHECK(tm_stream_init, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
         WR(ssz, 16), WR(sizeof(void *), sizeof(void *)));
-  CHECK(tm_stream_init_joints3d, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), RD(&sopts, sizeof sopts, 8),
+  CHECK(tm_stream_init_joints3d, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
         WR(ssz, 16), WR(sizeof(void *), sizeof(void *)));
   {
     float fr[30];
@@ -620,12 +727,15 @@ int main(int argc, char **argv) {
     CHECK(tm_stream_flush, FIXED_WR(S, ssz), WR(4 * 30 * 64, 4), WR(szt, szt));
   }
   CHECK(tm_retarget_task_run, FIXED_RD(M, msz), RD(&plan, sizeof plan, szt), RD(learn, sizeof learn, 4),
-        RD(learn, sizeof learn, 4), WR(plan.workspace_size, 4));
+        RD(learn, sizeof learn, 4), WS(plan.workspace_size));
   CHECK(tm_retarget_task_run_last, FIXED_RD(M, msz), RD(&plan, sizeof plan, szt), WR(4 * 30 * T, 4),
-        WR(plan.workspace_size, 4));
+        WS(plan.workspace_size));
   test_stream_rules();
   test_view_sizes();
-  printf("boundary: %d calls, %d overlapping placements refused\n", calls_run, overlaps_run);
+  test_untouched();
+  printf("boundary: %d calls; %d overlapping placements, %d NULL and %d misaligned pointers, %d short workspaces "
+         "tried\n",
+         calls_run, overlaps_run, nulls_run, misaligned_run, exact_run);
   tm_target_free(TG);
   tm_model_free(M);
   free(smem);

@@ -526,7 +526,7 @@ tm_status tm_retarget_workspace_size(const struct tm_model *model,
 // Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 // `group`).
 // @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+//         this model cannot take, or a `group` so large that the size overflows).
 //
 // Pointers: `model` must be a live model; `bytes_out` writable.
 tm_status tm_retarget_grouped_workspace_size(const struct tm_model *model,

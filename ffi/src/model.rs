@@ -565,7 +565,7 @@ pub unsafe extern "C" fn tm_retarget_workspace_size(
 /// Bytes of workspace tm_retarget_grouped() needs with groups of `group` items (grows with
 /// `group`).
 /// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+///         this model cannot take, or a `group` so large that the size overflows).
 ///
 /// Pointers: `model` must be a live model; `bytes_out` writable.
 #[cfg(feature = "experimental")]
