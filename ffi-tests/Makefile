@@ -18,9 +18,9 @@ VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=defi
 
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
-        $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared
+        $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared $(BUILD)/abi
 
-.PHONY: all check check-valgrind-more bench lib clean
+.PHONY: all check check-valgrind-more bench lib clean header-checks
 all: $(PROGS)
 
 lib:
@@ -55,6 +55,16 @@ $(BUILD)/boundary_asan: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo
 	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) test_boundary.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
 $(BUILD)/boundary_shared: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) test_boundary.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+# Frozen layouts and status values, and the shared library loaded and unloaded repeatedly.
+$(BUILD)/abi: test_abi.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) -I$(ROOT)/include -I. test_abi.c common.c -ldl -o $@
+# The header alone compiles as C++11 (the oldest it promises), and hides the experimental
+# calls unless TM_EXPERIMENTAL is defined.
+header-checks:
+	$(CXX) -std=c++11 $(WARN) -fsyntax-only -x c++ $(ROOT)/include/transmomo.h
+	$(CXX) -std=c++11 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -x c++ $(ROOT)/include/transmomo.h
+	$(CC) -std=c99 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -I$(ROOT)/include experimental_hidden.c
+	! $(CC) -std=c99 $(WARN) -fsyntax-only -I$(ROOT)/include experimental_hidden.c 2>/dev/null
 # The README's C example, compiled exactly as the README shows it.
 $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
@@ -80,7 +90,8 @@ bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
 $(BUILD)/stream_example: stream_example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include stream_example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@
 
-check: lib all
+check: lib all header-checks
+	$(BUILD)/abi $(FIXTURES) $(LIBDIR)/libtransmomo.so
 	$(BUILD)/c_static $(FIXTURES)
 	$(BUILD)/options_compat $(FIXTURES)
 	$(BUILD)/c_shared $(FIXTURES)

@@ -14,25 +14,27 @@
 #ifdef TT_COUNT_ALLOC
 /* Linked with -Wl,--wrap=malloc,... so calls from libtransmomo.a come here. */
 static volatile long tt_allocs = 0;
+/* Non-zero: every allocation from here on fails (the library must return a status). */
+static volatile int tt_fail_allocs = 0;
 void *__real_malloc(size_t n);
 void *__real_calloc(size_t a, size_t b);
 void *__real_realloc(void *p, size_t n);
 int __real_posix_memalign(void **p, size_t a, size_t n);
 void *__wrap_malloc(size_t n) {
   __sync_fetch_and_add(&tt_allocs, 1);
-  return __real_malloc(n);
+  return tt_fail_allocs ? NULL : __real_malloc(n);
 }
 void *__wrap_calloc(size_t a, size_t b) {
   __sync_fetch_and_add(&tt_allocs, 1);
-  return __real_calloc(a, b);
+  return tt_fail_allocs ? NULL : __real_calloc(a, b);
 }
 void *__wrap_realloc(void *p, size_t n) {
   __sync_fetch_and_add(&tt_allocs, 1);
-  return __real_realloc(p, n);
+  return tt_fail_allocs ? NULL : __real_realloc(p, n);
 }
 int __wrap_posix_memalign(void **p, size_t a, size_t n) {
   __sync_fetch_and_add(&tt_allocs, 1);
-  return __real_posix_memalign(p, a, n);
+  return tt_fail_allocs ? 12 /* ENOMEM */ : __real_posix_memalign(p, a, n);
 }
 #define ALLOCS() (tt_allocs)
 #else
@@ -1785,6 +1787,49 @@ static void test_options_contract(void) {
   tm_model_free(m);
 }
 
+#ifdef TT_COUNT_ALLOC
+/* The header: a failed allocation is TM_ALLOCATION_FAILED, never an abort, and the
+ * handle's out-pointer stays untouched; twice (a failure leaves nothing behind), then
+ * loading works again. */
+static void test_allocation_failure(void) {
+  char path[640];
+  size_t len, tsz, nt, k;
+  unsigned char *bytes;
+  tm_model *m = load("small_f32"), *mo = NULL;
+  tm_target *t = NULL;
+  tt_cases c;
+  float *tgt;
+  void *ws;
+  snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  open_cases(&c, "small_f32");
+  tgt = get(&c, "p_eq64_tgt", &nt);
+  tm_target_workspace_size(m, nt / 30, &tsz);
+  ws = ws_alloc(tsz);
+  for (k = 0; k < 2; k++) {
+    tm_status s1, s2;
+    long before = tt_allocs;
+    tt_fail_allocs = 1;
+    s1 = tm_model_new(bytes, len, NULL, 0, &mo);
+    s2 = tm_target_new(m, tgt, nt / 30, 512, ws, tsz, &t);
+    tt_fail_allocs = 0;
+    tt_check(s1 == TM_ALLOCATION_FAILED && mo == NULL, "allocation failure: tm_model_new returns TM_ALLOCATION_FAILED");
+    tt_check(s2 == TM_ALLOCATION_FAILED && t == NULL, "allocation failure: tm_target_new returns TM_ALLOCATION_FAILED");
+    tt_check(tt_allocs > before, "allocation failure: the allocations were tried");
+  }
+  /* And after it, both work again. */
+  tt_check(tm_model_new(bytes, len, NULL, 0, &mo) == TM_OK && tm_target_new(m, tgt, nt / 30, 512, ws, tsz, &t) == TM_OK,
+           "allocation failure: loading works afterwards");
+  tm_target_free(t);
+  tm_model_free(mo);
+  free(ws);
+  free(tgt);
+  free(bytes);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+#endif
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -1814,6 +1859,7 @@ int main(int argc, char **argv) {
   test_ensemble();
   test_options_contract();
 #ifdef TT_COUNT_ALLOC
+  test_allocation_failure();
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);
 #endif

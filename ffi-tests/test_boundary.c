@@ -555,6 +555,12 @@ static void test_view_sizes(void) {
   tt_check(tm_source_view_code(M, src, T, 512, v, info.view_channels, ws, q - 1) == TM_WORKSPACE_TOO_SMALL &&
                tm_source_view_code(M, src, T, 512, v, info.view_channels, ws, q) == TM_OK,
            "view sizes: tm_source_view_code exact");
+  /* A view code of another length: TM_INVALID_SHAPE (lengths given with a buffer are exact). */
+  tt_check(tm_target_retarget_view(M, TG, view, info.view_channels + 1, src, T, &o, out, 30 * T, ws, q, NULL) ==
+                   TM_INVALID_SHAPE &&
+               tm_target_retarget_view(M, TG, view, info.view_channels - 1, src, T, &o, out, 30 * T, ws, q, NULL) ==
+                   TM_INVALID_SHAPE,
+           "view sizes: a view code of another length is TM_INVALID_SHAPE");
   {
     /* A misaligned options struct is refused, as the header says (aligned for the struct). */
     unsigned char *raw = (unsigned char *)alloc16(sizeof(tm_options) + 16);
@@ -565,6 +571,8 @@ static void test_view_sizes(void) {
     free(raw);
   }
   mem = (unsigned char *)alloc16(ssz);
+  tt_check(tm_stream_init(M, TG, view, info.view_channels + 1, NULL, mem, ssz, &st) == TM_INVALID_SHAPE,
+           "view sizes: tm_stream_init with a view code of another length is TM_INVALID_SHAPE");
   tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz - 1, &st) == TM_WORKSPACE_TOO_SMALL &&
                tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &st) == TM_OK,
            "view sizes: tm_stream_init exact");

@@ -203,3 +203,36 @@ pub unsafe fn put<T>(p: *mut T, v: T) -> Res {
     unsafe { out(p) }?.set(v);
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A panic inside a call is caught and becomes `TM_PANIC`, and the call's buffer record is
+    /// left as before (the next call starts clean).
+    #[test]
+    fn a_panic_is_tm_panic_and_leaves_no_record() {
+        let buf = [0f32; 8];
+        let s = guard(|| {
+            // SAFETY: a live local array.
+            let _ = unsafe { slice(buf.as_ptr(), 8) }?;
+            panic!("inside the boundary");
+        });
+        assert_eq!(s, tm_status::TM_PANIC);
+        let mut out = [0f32; 8];
+        // SAFETY: live local arrays.
+        let s = guard(|| unsafe {
+            slice_mut(out.as_mut_ptr(), 8)?;
+            slice(buf.as_ptr(), 8)?;
+            Ok(())
+        });
+        assert_eq!(s, tm_status::TM_OK, "no span left from the panicked call");
+        // SAFETY: the same live array twice, once written.
+        let s = guard(|| unsafe {
+            slice_mut(out.as_mut_ptr(), 8)?;
+            slice(out.as_ptr(), 4)?;
+            Ok(())
+        });
+        assert_eq!(s, tm_status::TM_INVALID_ARGUMENT);
+    }
+}
