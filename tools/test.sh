@@ -65,6 +65,8 @@ best="${req##*,}"
 export TRANSMOMO_EXPECT_ISA="${best:-generic}"
 
 stage "cargo test (default features: std)" env TRANSMOMO_REQUIRE_ISA="$req" cargo test --release
+stage "cargo test -p transmomo-ffi (the boundary's panic guard, the C-ABI fuzz corpus replayed)" \
+  cargo test --release -p transmomo-ffi
 # Bounds-checked kernels under every test that drives them (the CLI, input and learning-space
 # tests run the same kernels as these, checked or not, in the stage above).
 stage "cargo test --features checked-kernels (every microkernel address bounds-checked)" \
