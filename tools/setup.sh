@@ -7,8 +7,9 @@
 #
 # Default stages: a C compiler and make, valgrind, pkg-config, Mono (mcs, mono) and Python's
 # venv. --full adds the aarch64 toolchain under qemu (Debian's rustc with an arm64 standard
-# library, a cross linker, qemu-user), Blender and assimp (the BVH import check) and
-# cargo-afl (fuzzing).
+# library, a cross linker, qemu-user), Blender and assimp (the BVH import check), Godot 3's
+# headless server and assimp's headers (the engine plug-in and the C++ tool) and cargo-afl
+# (fuzzing).
 set -uo pipefail
 full=0
 [ "${1:-}" = "--full" ] && full=1
@@ -54,6 +55,8 @@ if [ $full = 1 ]; then
       libc6-dev-arm64-cross qemu-user
   fi
   { have blender && have assimp; } || apt_install "Blender and assimp (BVH import check)" blender assimp-utils
+  have godot3-server || apt_install "Godot 3 headless (the plug-in's scene)" godot3-server
+  [ -f /usr/include/assimp/Importer.hpp ] || apt_install "assimp's C++ headers (tools/cpp)" libassimp-dev
   if ! have cargo-afl; then
     cargo install cargo-afl --locked --version 0.18.2 >/dev/null 2>&1 ||
       say "cargo-afl could not be installed: cargo install cargo-afl --version 0.18.2 (fuzzing is skipped)"

@@ -197,6 +197,12 @@ if [ $full = 1 ]; then
   else
     skip "BVH import check" "needs blender and assimp (apt-get install blender assimp-utils)"
   fi
+  if have godot3-server; then
+    stage "Godot 3 plug-in: the demo scene headless (bones against the stream, latency, errors)" \
+      make -C plugins/godot test
+  else
+    skip "Godot plug-in" "needs godot3-server (apt-get install godot3-server)"
+  fi
 fi
 
 lint() {
