@@ -56,7 +56,8 @@ if [ $full = 1 ]; then
   fi
   { have blender && have assimp; } || apt_install "Blender and assimp (BVH import check)" blender assimp-utils
   have godot3-server || apt_install "Godot 3 headless (the plug-in's scene)" godot3-server
-  [ -f /usr/include/assimp/Importer.hpp ] || apt_install "assimp's C++ headers (tools/cpp)" libassimp-dev
+  { [ -f /usr/include/assimp/Importer.hpp ] && [ -f /usr/share/assimp/models/BVH/01_01.bvh ]; } ||
+    apt_install "assimp's C++ headers and test models (tools/cpp)" libassimp-dev assimp-testmodels
   if ! have cargo-afl; then
     cargo install cargo-afl --locked --version 0.18.2 >/dev/null 2>&1 ||
       say "cargo-afl could not be installed: cargo install cargo-afl --version 0.18.2 (fuzzing is skipped)"

@@ -197,6 +197,12 @@ if [ $full = 1 ]; then
   else
     skip "BVH import check" "needs blender and assimp (apt-get install blender assimp-utils)"
   fi
+  if have assimp && [ -f /usr/include/assimp/Importer.hpp ] && [ -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
+    stage "C++ motion tool (assimp): BVH and glTF onto another rig, the BVH read back and checked" \
+      make -C tools/cpp check
+  else
+    skip "C++ motion tool" "needs assimp's headers and test models (apt-get install libassimp-dev assimp-utils assimp-testmodels)"
+  fi
   if have godot3-server; then
     stage "Godot 3 plug-in: the demo scene headless (bones against the stream, latency, errors)" \
       make -C plugins/godot test
