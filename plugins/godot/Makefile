@@ -7,7 +7,7 @@ CC     ?= cc
 CFLAGS ?= -O2 -g
 WARN    = -Wall -Wextra -Werror -std=c99 -pedantic -Wno-overlength-strings
 
-.PHONY: all lib clean test
+.PHONY: all lib clean test valgrind
 all: bin/libtransmomo_gd.so bin/demo_f16.safetensors
 
 lib:
@@ -30,5 +30,14 @@ test: all
 	LANG=C.UTF-8 timeout 300 godot3-server --no-window --path . 2>&1 | tee .godot-test.log | grep -E "passed|per frame|FAILED|SCRIPT ERROR" ; \
 	  grep -q "^[0-9]* passed, 0 failed$$" .godot-test.log
 
+# The scene under valgrind: no invalid access, nothing definitely lost (Godot keeps some of
+# its own allocations to exit; those are reachable or "possibly lost" inside Godot).
+valgrind: all
+	LANG=C.UTF-8 timeout 1200 valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,possible \
+	  --errors-for-leak-kinds=definite --num-callers=40 --log-file=.godot-valgrind.log \
+	  godot3-server --no-window --path . > .godot-test.log 2>&1; s=$$?; \
+	  grep -E "ERROR SUMMARY|definitely lost|possibly lost" .godot-valgrind.log; \
+	  grep -q "^[0-9]* passed, 0 failed$$" .godot-test.log && exit $$s
+
 clean:
-	rm -f bin/libtransmomo_gd.so bin/demo_f16.safetensors .godot-test.log
+	rm -f bin/libtransmomo_gd.so bin/demo_f16.safetensors .godot-test.log .godot-valgrind.log
