@@ -4,25 +4,11 @@
 #![cfg(feature = "std")]
 
 mod fuzz_targets;
+#[path = "fuzz_targets/replay.rs"]
+mod replay;
 
 fn replay(target: &str, f: fn(&[u8])) {
-    let mut n = 0;
-    for dir in ["corpus", "regressions"] {
-        let d = format!("{}/fuzz/{dir}/{target}", env!("CARGO_MANIFEST_DIR"));
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        let mut files: Vec<_> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
-        files.sort();
-        for p in files.into_iter().filter(|p| p.is_file()) {
-            let data = std::fs::read(&p).unwrap();
-            let r = std::panic::catch_unwind(|| f(&data));
-            assert!(r.is_ok(), "{target}: {} panics", p.display());
-            n += 1;
-        }
-    }
-    assert!(n > 0, "{target}: no corpus");
-    eprintln!("{target}: {n} inputs replayed");
+    replay::replay(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz"), target, f);
 }
 
 #[test]

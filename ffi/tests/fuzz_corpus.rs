@@ -4,26 +4,12 @@
 extern crate transmomo as transmomo_ffi;
 
 mod fuzz_cabi;
+#[path = "../../tests/fuzz_targets/replay.rs"]
+mod replay;
 
 #[test]
 fn cabi_corpus() {
-    let mut n = 0;
-    for dir in ["corpus", "regressions"] {
-        let d = format!("{}/../fuzz/{dir}/cabi", env!("CARGO_MANIFEST_DIR"));
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        let mut files: Vec<_> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
-        files.sort();
-        for p in files.into_iter().filter(|p| p.is_file()) {
-            let data = std::fs::read(&p).unwrap();
-            let r = std::panic::catch_unwind(|| fuzz_cabi::cabi(&data));
-            assert!(r.is_ok(), "cabi: {} fails", p.display());
-            n += 1;
-        }
-    }
-    assert!(n > 0, "cabi: no corpus");
-    eprintln!("cabi: {n} inputs replayed");
+    replay::replay(concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz"), "cabi", fuzz_cabi::cabi);
 }
 
 /// Random inputs beyond the corpus (a fixed seed: the same ones every run).

@@ -121,7 +121,7 @@ pub fn pack(
     let mut put = |v: f32| {
         match fmt {
             WFormat::F32 => out[e] = v,
-            _ if e % 2 == 0 => lo = fmt.bits(v),
+            _ if e.is_multiple_of(2) => lo = fmt.bits(v),
             _ => out[e / 2] = f32::from_bits(lo | fmt.bits(v) << 16),
         }
         e += 1;

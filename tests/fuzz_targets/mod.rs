@@ -10,6 +10,9 @@ mod json;
 #[path = "../../src/bin/transmomo/npy.rs"]
 mod npy;
 
+#[path = "bytes.rs"]
+mod bytes;
+use bytes::Bytes;
 use std::sync::OnceLock;
 use transmomo::input::{despike, fill_missing, map_keypoints, smooth, Fill, Layout};
 use transmomo::pipeline::{interpolate_codes, Options, Units};
@@ -26,24 +29,7 @@ fn model() -> &'static Model<Vec<f32>> {
     })
 }
 
-/// Reads the fuzz input as a stream of small numbers and floats.
-struct Bytes<'a> {
-    d: &'a [u8],
-}
-
 impl Bytes<'_> {
-    fn u8(&mut self) -> u8 {
-        match self.d.split_first() {
-            Some((&b, rest)) => {
-                self.d = rest;
-                b
-            }
-            None => 0,
-        }
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (usize::from(self.u8()) << 8 | usize::from(self.u8())) % n.max(1)
-    }
     /// A float: mostly plausible pixels, sometimes raw bits (NaN, Inf, huge, tiny).
     fn f32(&mut self) -> f32 {
         let kind = self.u8();

@@ -9,6 +9,9 @@
 //! `fuzz/` runs it under AFL++ (`tools/fuzz.sh`), `ffi/tests/fuzz_corpus.rs` replays its corpus.
 #![allow(dead_code, clippy::too_many_lines)]
 
+#[path = "../../../tests/fuzz_targets/bytes.rs"]
+mod bytes;
+use bytes::Bytes;
 use std::ffi::c_void;
 use std::sync::OnceLock;
 use transmomo_ffi::*;
@@ -43,24 +46,7 @@ fn models() -> (*mut tm_model, *mut tm_model) {
     (a.0, b.0)
 }
 
-/// The input, read as small numbers and floats (zeros once it runs out).
-struct Bytes<'a> {
-    d: &'a [u8],
-}
-
 impl Bytes<'_> {
-    fn u8(&mut self) -> u8 {
-        match self.d.split_first() {
-            Some((&b, rest)) => {
-                self.d = rest;
-                b
-            }
-            None => 0,
-        }
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (usize::from(self.u8()) << 8 | usize::from(self.u8())) % n.max(1)
-    }
     fn f32(&mut self) -> f32 {
         let kind = self.u8();
         if kind < 220 {
@@ -320,21 +306,14 @@ pub fn cabi(data: &[u8]) {
                 let before = a.bytes().to_vec();
                 let (src, tgt, opt) = (a.ptr(0), a.ptr(1), a.ptr::<tm_options>(2));
                 let (out, wsp, fo) = (a.ptr(3), a.ptr(4), a.ptr(5));
+                // The two runs take the same arguments.
+                let run = if op == 0 {
+                    tm_retarget_pixels
+                } else {
+                    tm_retarget_joints3d
+                };
                 let s = match op {
-                    0 => tm_retarget_pixels(
-                        m,
-                        src,
-                        ts,
-                        tgt,
-                        tt,
-                        opt,
-                        out,
-                        a.len(3),
-                        wsp,
-                        a.len(4) * 4,
-                        fo,
-                    ),
-                    1 => tm_retarget_joints3d(
+                    0 | 1 => run(
                         m,
                         src,
                         ts,
