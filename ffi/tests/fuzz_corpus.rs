@@ -9,7 +9,11 @@ mod replay;
 
 #[test]
 fn cabi_corpus() {
-    replay::replay(concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz"), "cabi", fuzz_cabi::cabi);
+    replay::replay(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz"),
+        "cabi",
+        fuzz_cabi::cabi,
+    );
 }
 
 /// Random inputs beyond the corpus (a fixed seed: the same ones every run).
