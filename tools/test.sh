@@ -204,8 +204,8 @@ if [ $full = 1 ]; then
     skip "C++ motion tool" "needs assimp's headers and test models (apt-get install libassimp-dev assimp-utils assimp-testmodels)"
   fi
   if have godot3-server; then
-    stage "Godot 3 plug-in: the demo scene headless (bones against the stream, latency, errors)" \
-      make -C plugins/godot test
+    stage "Godot 3 plug-in: the demo scene headless (bones against the stream, latency, errors), then under valgrind" \
+      make -C plugins/godot test valgrind
   else
     skip "Godot plug-in" "needs godot3-server (apt-get install godot3-server)"
   fi
