@@ -142,6 +142,11 @@ pub fn pack(
     }
 }
 
+/// `cout` padded to whole blocks of `NB` channels: a packed bias's length.
+pub const fn padded(cout: usize) -> usize {
+    cout.div_ceil(NB) * NB
+}
+
 /// Pads `bias` to whole blocks.
 pub fn pack_bias(bias: &[f32], out: &mut [f32]) {
     for (i, o) in out.iter_mut().enumerate() {
@@ -783,7 +788,7 @@ mod tests {
                             |o, i, j| w[(o * cin + i) * k + j],
                             &mut p,
                         );
-                        let mut pb = std::vec![0f32; cout.div_ceil(NB) * NB];
+                        let mut pb = std::vec![0f32; padded(cout)];
                         pack_bias(&b, &mut pb);
                         let mut got = std::vec![f32::NAN; cout * len_out];
                         conv1d(

@@ -224,7 +224,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                     packed::packed_tap(&groups, l.k, j, |q| w[q])
                 };
                 packed::pack(l.cout, pc, l.packed_taps(), l.wfmt, get, &mut dst[..n]);
-                let nb = l.cout.div_ceil(packed::NB) * packed::NB;
+                let nb = packed::padded(l.cout);
                 packed::pack_bias(&src[l.b..][..l.cout], &mut dst[l.bias_p - l.packed..][..nb]);
             }
         }

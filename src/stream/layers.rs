@@ -11,7 +11,7 @@
 #![forbid(unsafe_code)]
 
 use crate::error::{Error, Result};
-use crate::kernels::packed::{self, Row, WFormat, MAX_TAPS, NB, NO_TAP};
+use crate::kernels::packed::{self, Row, WFormat, MAX_TAPS, NO_TAP};
 use crate::kernels::{conv_out_len, Isa, UpTaps};
 use crate::model::arch::MAX_LAYERS;
 use crate::model::Model;
@@ -321,7 +321,7 @@ impl Layout {
         for g in &geo[..nl] {
             if g.folded {
                 lay.bias = off;
-                off += g.cout.div_ceil(NB) * NB;
+                off += packed::padded(g.cout);
             }
         }
         for (l, g) in geo[..nl].iter().enumerate() {
@@ -354,7 +354,7 @@ impl Layout {
         let mut consts = [0f32; MAX_CONSTS];
         consts[..body.len()].copy_from_slice(body);
         consts[body.len()..nc].copy_from_slice(view);
-        let nbias = l.cout.div_ceil(NB) * NB;
+        let nbias = packed::padded(l.cout);
         packed::fold_constants(
             isa,
             &consts[..nc],
@@ -635,7 +635,7 @@ impl Layout {
             count[kind] += 1;
         }
         let fmt = g.wfmt;
-        let nbias = g.cout.div_ceil(NB) * NB;
+        let nbias = packed::padded(g.cout);
         let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.taps_total));
         let (head, tail) = r.state.split_at_mut(yoff);
         let x = &head[off..][..g.cin * cap];
