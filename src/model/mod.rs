@@ -36,8 +36,6 @@ pub struct Model<S> {
     arch: Arch,
     store: S,
     isa: Isa,
-    /// The live stream's per-layer layout (computed once), or why this model cannot stream.
-    stream: core::result::Result<crate::stream::Layout, &'static str>,
 }
 
 /// `f32`s of model storage that [`Model::load`] needs for this weight file on this CPU
@@ -251,14 +249,11 @@ impl<S: AsRef<[f32]>> Model<S> {
                 }
             }
         }
-        let mut m = Model {
+        Ok(Model {
             arch,
             store: storage,
             isa: Isa::best(),
-            stream: Err("not computed"),
-        };
-        m.stream = crate::stream::Layout::new(&m);
-        Ok(m)
+        })
     }
 
     /// The kernels this model runs ([`Isa::best`] at load).
@@ -304,11 +299,6 @@ impl<S: AsRef<[f32]>> Model<S> {
             Part::View => &self.arch.view,
             Part::Decoder => &self.arch.decoder,
         }
-    }
-
-    /// The live stream's layout, or why this model cannot stream.
-    pub(crate) fn stream_layout(&self) -> Result<&crate::stream::Layout> {
-        self.stream.as_ref().map_err(|&e| Error::InvalidArgument(e))
     }
 
     /// What the stream's layers run on: the kernels, the storage, the leaky-ReLU slope.

@@ -35,6 +35,13 @@ pub use layers::Layout;
 use layers::{Sched, CHUNK};
 
 impl<S: AsRef<[f32]>> Model<S> {
+    /// The live stream's layout (a dry run of the schedule over this model's layers, about a
+    /// millisecond for the official widths: query once), or why this model cannot stream.
+    /// The stream owns it: the model knows nothing of streams.
+    fn stream_layout(&self) -> Result<Layout> {
+        Layout::new(self).map_err(Error::InvalidArgument)
+    }
+
     /// Most frames a pushed frame waits before it is final (before flush): the largest
     /// difference between the push that returns a frame and the push that brought it.
     pub fn stream_latency(&self) -> Result<usize> {
@@ -137,7 +144,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         state: &'a mut [f32],
         dims: usize,
     ) -> Result<Stream<'a, S>> {
-        let lay = *self.stream_layout()?;
+        let lay = self.stream_layout()?;
         crate::model::check_ws(state, lay.len)?;
         self.check_codes(body, Some(view), target)?;
         let su = unit_for_height(opts.source_height)?;

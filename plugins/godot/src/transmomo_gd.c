@@ -364,7 +364,9 @@ METHOD(m_latency) {
   UNUSED;
   (void)argc;
   (void)argv;
-  if (!in->model || tm_stream_latency(in->model, &lat) != TM_OK) lat = 0;
+  /* Known once a stream started (the query costs a dry run of the schedule). */
+  lat = in->stream ? in->latency : 0;
+  if (!lat && (!in->model || tm_stream_latency(in->model, &lat) != TM_OK)) lat = 0;
   api->godot_variant_new_int(&v, (int64_t)lat);
   return v;
 }
