@@ -101,18 +101,18 @@ check: lib all header-checks
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/boundary_asan $(FIXTURES)
 	$(BUILD)/boundary_shared $(FIXTURES)
-	$(VALGRIND) $(BUILD)/boundary_shared $(FIXTURES) > /dev/null
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example
 	cd $(ROOT) && $(VALGRIND) $(abspath $(BUILD))/stream_example > /dev/null
 	@echo "ffi-tests: all programs passed"
 
-# The C++ suite's quick subset under valgrind too: tools/test.sh --full. (The whole C suite
+# The C++ suite's quick subset and the boundary suite under valgrind too: tools/test.sh --full. (The whole C suite
 # under valgrind took over 10 minutes on the 2-core VM, its 8-thread stress tests serialised;
 # it runs whole natively and under ASan+UBSan instead.)
-check-valgrind-more: lib $(BUILD)/cpp_static
+check-valgrind-more: lib $(BUILD)/cpp_static $(BUILD)/boundary_shared
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
+	$(VALGRIND) $(BUILD)/boundary_shared $(FIXTURES) > /dev/null
 
 clean:
 	rm -rf $(BUILD)

@@ -106,7 +106,7 @@ if have cc && have c++ && have make && have valgrind; then
   stage "C and C++ tests: static, shared, options compatibility, ASan+UBSan, valgrind (quick subset), examples" \
     make -C ffi-tests check
   if [ $full = 1 ]; then
-    stage "C++ suite under valgrind (quick subset)" make -C ffi-tests check-valgrind-more
+    stage "C++ suite (quick subset) and the boundary suite under valgrind" make -C ffi-tests check-valgrind-more
     stage "C ABI latency: static and shared library beside the Rust CLI, on $TRANSMOMO_EXPECT_ISA" \
       make -C ffi-tests bench BENCH_ITERS=50
   fi
