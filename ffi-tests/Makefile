@@ -63,8 +63,10 @@ $(BUILD)/abi: test_abi.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 header-checks:
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -x c++ $(ROOT)/include/transmomo.h
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -x c++ $(ROOT)/include/transmomo.h
-	$(CC) -std=c99 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -I$(ROOT)/include experimental_hidden.c
-	! $(CC) -std=c99 $(WARN) -fsyntax-only -I$(ROOT)/include experimental_hidden.c 2>/dev/null
+	for w in 1 2 3; do \
+	  $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -DTM_EXPERIMENTAL -I$(ROOT)/include experimental_hidden.c && \
+	  ! $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -I$(ROOT)/include experimental_hidden.c 2>/dev/null || exit 1; \
+	done
 # The README's C example, compiled exactly as the README shows it.
 $(BUILD)/example_static: example.c $(LIBDIR)/libtransmomo.a | $(BUILD)
 	$(CC) -std=c99 $(WARN) -I$(ROOT)/include example.c $(LIBDIR)/libtransmomo.a -lpthread -ldl -lm -o $@

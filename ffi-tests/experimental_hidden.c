@@ -1,8 +1,12 @@
 /* Must NOT compile: without `#define TM_EXPERIMENTAL` the header declares no experimental
- * call (ffi-tests/Makefile checks that this file is refused, and accepted with the define). */
+ * call (ffi-tests/Makefile compiles it once per call, WHICH = 1, 2, 3: each refused without the
+ * define, accepted with it). */
 #include "transmomo.h"
 
-typedef tm_status (*run_fn)(const struct tm_model *, const struct tm_task_plan *, size_t, size_t, const float *,
-                            const float *, float *, size_t, void *, size_t);
-
-run_fn task_run(void) { return tm_retarget_task_run; }
+#if WHICH == 1
+void *f(void) { return (void *)&tm_retarget_task_run; }
+#elif WHICH == 2
+void *f(void) { return (void *)&tm_retarget_task_plan; }
+#else
+void *f(void) { return (void *)&tm_retarget_grouped; }
+#endif

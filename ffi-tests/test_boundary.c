@@ -109,15 +109,14 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
   /* Each required pointer NULL: TM_NULL_PARAMETER; an optional one: the call runs. Each
    * pointer one byte off its type's alignment: TM_MISALIGNED. */
   for (h = 0; h < n; h++) {
-    if (b[h].fixed) continue;
     for (k = 0; k < n; k++) p[k] = dflt[k];
-    p[h] = NULL;
+    p[h] = NULL; /* a fixed buffer is a handle: NULL is TM_NULL_PARAMETER too */
     s = f(p);
     nulls_run++;
     snprintf(msg, sizeof msg, "%s: buffer %d NULL gives %s (got %u)", call, h,
              b[h].nullable ? "TM_OK" : "TM_NULL_PARAMETER", (unsigned)s);
     tt_check(s == (b[h].nullable ? TM_OK : TM_NULL_PARAMETER), msg);
-    if (b[h].align > 1) {
+    if (b[h].align > 1 && !b[h].fixed) {
       unsigned char *off = (unsigned char *)alloc16(b[h].bytes + 16);
       memcpy(off + 1, dflt[h], b[h].bytes);
       p[h] = off + 1;
@@ -341,6 +340,11 @@ static tm_status w_tm_stream_push_confidence(void **p) {
 }
 static tm_status w_tm_stream_provisional(void **p) { return tm_stream_provisional((tm_stream *)p[0], 0, F(1), 30 * 64, Z(2)); }
 static tm_status w_tm_stream_flush(void **p) { return tm_stream_flush((tm_stream *)p[0], F(1), 30 * 64, Z(2)); }
+static tm_status w_tm_options_default(void **p) { return tm_options_default((tm_options *)p[0]); }
+static tm_status w_tm_stream_options_default(void **p) { return tm_stream_options_default((tm_stream_options *)p[0]); }
+static tm_status w_tm_target_body_code(void **p) { return tm_target_body_code(TG, F(0), info.body_channels); }
+static tm_status w_tm_limb_norm_robust_workspace_size(void **p) { return tm_limb_norm_robust_workspace_size(T, T, Z(0)); }
+
 /* A task's buffers are those of its stage: the inputs at stage 0, the output at the last. */
 static tm_status w_tm_retarget_task_run(void **p) {
   return tm_retarget_task_run(MP, (const tm_task_plan *)p[1], 0, 0, CF(2), CF(3), NULL, 0, p[4], plan.workspace_size - less);
@@ -634,6 +638,82 @@ static void test_untouched(void) {
   free(b);
 }
 
+/* Smaller promises of the header, one check each. */
+static void test_small_promises(void) {
+  size_t g1 = 0, g2 = 0, g4 = 0, n = 0, i, lat = 0, got = 0;
+  float *a = (float *)malloc(sizeof(float) * 45 * T), *b = (float *)malloc(sizeof(float) * 45 * T), code[512];
+  double k = 0;
+  tm_task_plan pl;
+  tm_stream *st = NULL;
+  unsigned char *mem = (unsigned char *)alloc16(ssz);
+  float fr[30], *out;
+  int ok;
+  /* The grouped workspace grows with the group. */
+  tt_check(tm_retarget_grouped_workspace_size(M, T, T, 1, &g1) == TM_OK &&
+               tm_retarget_grouped_workspace_size(M, T, T, 2, &g2) == TM_OK &&
+               tm_retarget_grouped_workspace_size(M, T, T, 4, &g4) == TM_OK && g1 <= g2 && g2 <= g4 && g1 < g4,
+           "grouped workspace grows with the group");
+  /* Task plans: stages 1 and 3 are one task each; no frames is too short. */
+  tt_check(tm_retarget_task_plan(M, 1024, T, 4, &pl) == TM_OK && pl.stages == 4 && pl.tasks[1] == 1 &&
+               pl.tasks[3] == 1 && pl.tasks[0] == pl.tasks[2] && pl.tasks[0] >= 2,
+           "task plan: stages 1 and 3 one task, 0 and 2 a task a chunk");
+  tt_check(tm_retarget_task_plan(M, 0, T, 1, &pl) == TM_SEQUENCE_TOO_SHORT, "task plan: 0 frames too short");
+  /* Motion and decoded lengths. */
+  tt_check(tm_motion_frames(M, 60, &n) == TM_OK && n >= 60 && n % 8 == 0 && tm_motion_frames(M, n, &g1) == TM_OK &&
+               g1 == n,
+           "motion frames: the smallest length >= frames the network maps onto itself");
+  tt_check(tm_motion_frames(M, 0, &n) == TM_OK && n == info.motion_min_frames,
+           "motion frames: for 0 frames, the shortest motion length");
+  tt_check(tm_motion_frames(M, (size_t)-1, &n) == TM_INVALID_LENGTH, "motion frames: an impossible length");
+  tt_check(tm_decoded_frames(M, 0, &n) == TM_SEQUENCE_TOO_SHORT, "decoded frames: an empty code is too short");
+  /* Helpers: the radius and sigma ranges, NaN and degenerate bodies. */
+  tt_check(tm_median_filter(src, 2, T, 8, a, 30 * T) == TM_OK && tm_median_filter(src, 2, T, 9, a, 30 * T) != TM_OK,
+           "median filter: radius 8 runs, 9 is refused");
+  tt_check(tm_smooth(src, 2, T, 0.0, a, 30 * T) == TM_OK && memcmp(a, src, sizeof(float) * 30 * T) == 0 &&
+               tm_smooth(src, 2, T, 16.0, a, 30 * T) == TM_OK && tm_smooth(src, 2, T, 16.5, a, 30 * T) != TM_OK,
+           "smooth: sigma 0 copies, 16 runs, beyond 16 is refused");
+  for (i = 0; i < 45 * T; i++) b[i] = world[i];
+  b[7] = (float)NAN;
+  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &k) == TM_NON_FINITE, "metres: a NaN joint is TM_NON_FINITE");
+  memset(b, 0, sizeof(float) * 45 * T);
+  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &k) == TM_INVALID_ARGUMENT,
+           "metres: a body of no extent is TM_INVALID_ARGUMENT");
+  tt_check(tm_joints3d_to_metres(world, T, 1.75, a, 45 * T, NULL) == TM_OK, "metres: scale_out may be NULL");
+  {
+    float other[512], mid[512];
+    int close = 1;
+    for (i = 0; i < info.body_channels; i++) other[i] = body[i] + 1.0f;
+    tt_check(tm_interpolate_codes(body, other, info.body_channels, 0.25f, mid) == TM_OK, "interpolate: runs");
+    for (i = 0; i < info.body_channels; i++) close &= fabsf(mid[i] - (0.75f * body[i] + 0.25f * other[i])) <= 1e-5f;
+    tt_check(close, "interpolate: (1 - alpha) a + alpha b");
+  }
+  (void)code;
+  /* A stream: the flush returns at most latency + 8 frames, then the stream takes nothing. */
+  tm_stream_latency(M, &lat);
+  out = (float *)malloc(sizeof(float) * 30 * (lat + 9));
+  tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &st) == TM_OK, "stream rules: init");
+  tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_SEQUENCE_TOO_SHORT, "flush with nothing pushed");
+  ok = 1;
+  for (i = 0; i < 20; i++) {
+    frame_of(src, i, fr);
+    ok &= tm_stream_push(st, fr, out, 30 * (lat + 1), &n) == TM_OK;
+    got += n;
+  }
+  tt_check(ok, "stream rules: 20 pushes");
+  tt_check(tm_stream_flush(st, out, 30, &n) == TM_BUFFER_TOO_SMALL, "flush into too little room");
+  tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_OK && n <= lat + 8 && got + n == 20,
+           "flush: the rest, at most latency + 8 frames");
+  tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_INVALID_ARGUMENT, "flush: flushed already");
+  tt_check(tm_stream_push(st, fr, out, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "push after flush");
+  tt_check(tm_stream_provisional(st, 0, out, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "provisional after flush");
+  tt_check(tm_stream_init_joints3d(M, TG, view, info.view_channels - 1, NULL, mem, ssz, &st) == TM_INVALID_SHAPE,
+           "3D stream init: a view code of another length is TM_INVALID_SHAPE");
+  free(out);
+  free(mem);
+  free(a);
+  free(b);
+}
+
 int main(int argc, char **argv) {
   size_t szt = sizeof(size_t), dbl = sizeof(double);
   if (argc < 2) {
@@ -641,6 +721,10 @@ int main(int argc, char **argv) {
     return 2;
   }
   setup(argv[1]);
+  CHECK(tm_options_default, WR(sizeof(tm_options), 8));
+  CHECK(tm_stream_options_default, WR(sizeof(tm_stream_options), 8));
+  CHECK(tm_target_body_code, WR(4 * info.body_channels, 4));
+  CHECK(tm_limb_norm_robust_workspace_size, WR(szt, szt));
   CHECK(tm_reading_parse, RD(name_buf, sizeof name_buf, 1), WR(4, 4));
   CHECK(tm_model_new, RD(file_bytes, file_len, 1), OPT_WR(64, 1), WR(sizeof(void *), sizeof(void *)));
   CHECK(tm_model_storage_size, RD(file_bytes, file_len, 1), WR(szt, szt));
@@ -741,6 +825,7 @@ int main(int argc, char **argv) {
   test_stream_rules();
   test_view_sizes();
   test_untouched();
+  test_small_promises();
   printf("boundary: %d calls; %d overlapping placements, %d NULL and %d misaligned pointers, %d short workspaces "
          "tried\n",
          calls_run, overlaps_run, nulls_run, misaligned_run, exact_run);

@@ -458,9 +458,8 @@ tm_status tm_code_len(const struct tm_model *model, uint32_t part, size_t frames
 // tm_motion_frames() :
 // The smallest length >= `frames` that the motion encoder and decoder map onto itself
 // (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
-// themselves).
-// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-//         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+// themselves); for 0 frames, the shortest (`tm_model_info.motion_min_frames`).
+// @return TM_OK, TM_NULL_PARAMETER, or TM_INVALID_LENGTH (`frames` above 2^24).
 //
 // Pointers: `model` must be a live model; `frames_out` writable.
 tm_status tm_motion_frames(const struct tm_model *model, size_t frames, size_t *frames_out);

@@ -452,9 +452,8 @@ pub unsafe extern "C" fn tm_code_len(
 /// tm_motion_frames() :
 /// The smallest length >= `frames` that the motion encoder and decoder map onto itself
 /// (learning-space tm_retarget()/tm_cross3d() need such a length; the pixel calls pad to it
-/// themselves).
-/// @return TM_OK, TM_NULL_PARAMETER, TM_SEQUENCE_TOO_SHORT or TM_INVALID_LENGTH (a length
-///         this model cannot take), TM_INVALID_ARGUMENT (an unknown enum value, overflow).
+/// themselves); for 0 frames, the shortest (`tm_model_info.motion_min_frames`).
+/// @return TM_OK, TM_NULL_PARAMETER, or TM_INVALID_LENGTH (`frames` above 2^24).
 ///
 /// Pointers: `model` must be a live model; `frames_out` writable.
 #[no_mangle]
