@@ -694,14 +694,14 @@ static void test_small_promises(void) {
   tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &st) == TM_OK, "stream rules: init");
   tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_SEQUENCE_TOO_SHORT, "flush with nothing pushed");
   ok = 1;
-  for (i = 0; i < 20; i++) {
+  for (i = 0; i < T; i++) {
     frame_of(src, i, fr);
     ok &= tm_stream_push(st, fr, out, 30 * (lat + 1), &n) == TM_OK;
     got += n;
   }
-  tt_check(ok, "stream rules: 20 pushes");
+  tt_check(ok && got > 0, "stream rules: a clip longer than the latency pushed");
   tt_check(tm_stream_flush(st, out, 30, &n) == TM_BUFFER_TOO_SMALL, "flush into too little room");
-  tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_OK && n <= lat + 8 && got + n == 20,
+  tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_OK && n <= lat + 8 && n >= lat - 7 && got + n == T,
            "flush: the rest, at most latency + 8 frames");
   tt_check(tm_stream_flush(st, out, 30 * (lat + 9), &n) == TM_INVALID_ARGUMENT, "flush: flushed already");
   tt_check(tm_stream_push(st, fr, out, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "push after flush");
