@@ -642,7 +642,8 @@ static void test_untouched(void) {
 static void test_small_promises(void) {
   size_t g1 = 0, g2 = 0, g4 = 0, n = 0, i, lat = 0, got = 0;
   float *a = (float *)malloc(sizeof(float) * 45 * T), *b = (float *)malloc(sizeof(float) * 45 * T), code[512];
-  double k = 0;
+  double kscale = 0;
+  size_t k;
   tm_task_plan pl;
   tm_stream *st = NULL;
   unsigned char *mem = (unsigned char *)alloc16(ssz);
@@ -674,9 +675,9 @@ static void test_small_promises(void) {
            "smooth: sigma 0 copies, 16 runs, beyond 16 is refused");
   for (i = 0; i < 45 * T; i++) b[i] = world[i];
   b[7] = (float)NAN;
-  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &k) == TM_NON_FINITE, "metres: a NaN joint is TM_NON_FINITE");
+  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &kscale) == TM_NON_FINITE, "metres: a NaN joint is TM_NON_FINITE");
   memset(b, 0, sizeof(float) * 45 * T);
-  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &k) == TM_INVALID_ARGUMENT,
+  tt_check(tm_joints3d_to_metres(b, T, 1.75, a, 45 * T, &kscale) == TM_INVALID_ARGUMENT,
            "metres: a body of no extent is TM_INVALID_ARGUMENT");
   tt_check(tm_joints3d_to_metres(world, T, 1.75, a, 45 * T, NULL) == TM_OK, "metres: scale_out may be NULL");
   {
@@ -688,6 +689,44 @@ static void test_small_promises(void) {
     tt_check(close, "interpolate: (1 - alpha) a + alpha b");
   }
   (void)code;
+  /* Detector tracks of any lengths in the query's workspace, cleaned and smoothed: the
+   * cleaning's scratch fits (a short source onto a long target with the official cut, whose
+   * pipeline needs less than one smoothed track, once overran it: TM_PANIC). */
+  {
+    size_t fs[] = {1, 2, 8, 24, 64}, ft[] = {1, 24, 64, 200}, i2, j2, w = 0;
+    int all = 1;
+    tm_options cut;
+    tm_options_default(&cut);
+    cut.official_length = 1;
+    for (i2 = 0; i2 < 5; i2++)
+      for (j2 = 0; j2 < 4; j2++) {
+        float *sx = (float *)malloc(sizeof(float) * 30 * fs[i2]), *tx = (float *)malloc(sizeof(float) * 30 * ft[j2]);
+        float *o = (float *)malloc(sizeof(float) * 30 * fs[i2]);
+        void *wsp;
+        tm_status st2;
+        for (k = 0; k < 30 * fs[i2]; k++) sx[k] = src[(k / fs[i2]) * T + (k % fs[i2]) % T];
+        for (k = 0; k < 30 * ft[j2]; k++) tx[k] = tgt[(k / ft[j2]) * T + (k % ft[j2]) % T];
+        tm_track_workspace_size(M, fs[i2], ft[j2], &opts, &w);
+        wsp = alloc16(w);
+        st2 = tm_retarget_tracks(M, sx, NULL, fs[i2], tx, NULL, ft[j2], 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0, &opts,
+                                 o, 30 * fs[i2], wsp, w, NULL);
+        all &= st2 == TM_OK;
+        free(wsp);
+        if (fs[i2] >= 8 && tm_track_workspace_size(M, fs[i2], ft[j2], &cut, &w) == TM_OK) {
+          wsp = alloc16(w);
+          st2 = tm_retarget_tracks(M, sx, NULL, fs[i2], tx, NULL, ft[j2], 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0,
+                                   &cut, o, 30 * fs[i2], wsp, w, NULL);
+          all &= st2 == TM_OK;
+        } else {
+          wsp = NULL;
+        }
+        free(wsp);
+        free(sx);
+        free(tx);
+        free(o);
+      }
+    tt_check(all, "tracks: every pair of lengths runs in the query's workspace (despiked, smoothed)");
+  }
   /* A stream: the flush returns at most latency + 8 frames, then the stream takes nothing. */
   tm_stream_latency(M, &lat);
   out = (float *)malloc(sizeof(float) * 30 * (lat + 9));

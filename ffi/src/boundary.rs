@@ -112,6 +112,26 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], tm_st
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
+/// The first `needed` of the `len` writable `T`s at `p`: all `len` are recorded (the caller
+/// lent them: none may overlap another buffer of the call), only `needed` are touched.
+///
+/// # Safety
+/// `p` must be NULL or point to `len` writable `T`s not aliased elsewhere during `'a`.
+pub unsafe fn slice_mut_of<'a, T>(
+    p: *mut T,
+    len: usize,
+    needed: usize,
+) -> Result<&'a mut [T], tm_status> {
+    debug_assert!(needed <= len);
+    check_ptr(p, len)?;
+    if len == 0 {
+        return Ok(&mut []);
+    }
+    claim(p as usize, len * std::mem::size_of::<T>(), true)?;
+    // SAFETY: non-null, aligned, and the caller promises `len >= needed` writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, needed) })
+}
+
 /// [`slice_mut`] of an optional output (NULL: not wanted), recorded with the call's buffers.
 ///
 /// # Safety

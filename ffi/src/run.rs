@@ -23,7 +23,7 @@ pub(crate) unsafe fn output<'a>(
         return Err(tm_status::TM_BUFFER_TOO_SMALL);
     }
     // SAFETY: forwarded contract (needed <= len).
-    unsafe { slice_mut(p, needed) }
+    unsafe { crate::boundary::slice_mut_of(p, len, needed) }
 }
 
 /// Learning-space input `(batch, 30, frames)`.
@@ -488,12 +488,27 @@ pub unsafe extern "C" fn tm_track_workspace_size(
         // SAFETY: forwarded contracts.
         let m: &M = &unsafe { handle(model) }?.inner;
         let opts = unsafe { crate::options(options) }?;
-        let n = m.pipeline_workspace_len(frames_src, frames_tgt, &opts)?
-            + count(&[30, frames_src])?
-            + count(&[30, frames_tgt])?;
+        let n = track_len(m, frames_src, frames_tgt, &opts)?;
         // SAFETY: forwarded contract.
         unsafe { put(bytes_out, crate::model::bytes(n)) }
     })
+}
+
+/// Floats of tm_retarget_tracks()' workspace: both cleaned tracks, then the pipeline's
+/// workspace, which first serves as the cleaning's scratch (a despike mask of `15 * frames`, a
+/// smoothed copy of `30 * frames`): at least that long.
+fn track_len(
+    m: &M,
+    frames_src: usize,
+    frames_tgt: usize,
+    opts: &tm::pipeline::Options,
+) -> Result<usize, tm_status> {
+    let scratch = count(&[30, frames_src.max(frames_tgt)])?;
+    let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
+    m.pipeline_workspace_len(frames_src, frames_tgt, opts)?
+        .max(scratch)
+        .checked_add(ns + nt)
+        .ok_or(tm_status::TM_INVALID_ARGUMENT)
 }
 
 /// tm_retarget_tracks() :
@@ -538,7 +553,7 @@ pub unsafe extern "C" fn tm_retarget_tracks(
         }
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
         let n = m.plan(frames_src, frames_tgt, &opts)?.source;
-        let need = m.pipeline_workspace_len(frames_src, frames_tgt, &opts)? + ns + nt;
+        let need = track_len(m, frames_src, frames_tgt, &opts)?;
         let fo = unsafe { out_opt(frames_out) }?;
         // SAFETY: forwarded contracts (a NULL confidence array means all confident).
         let conf = |c: *const f32, frames| -> Result<Option<&[f32]>, tm_status> {

@@ -596,6 +596,8 @@ pub fn cabi(data: &[u8]) {
                         &[0, 1, 2],
                     ),
                     12 if nx == n && n6 >= n => {
+                        // The call reads the target's (15, 2, ts) only: that is its buffer.
+                        a.bufs[6].elems = n;
                         (tm_limb_norm(x, ts, a.ptr(6), ts, out, a.len(1)), &[0, 1, 6])
                     }
                     13 if nx == n => (
@@ -614,10 +616,20 @@ pub fn cabi(data: &[u8]) {
                         ),
                         &[1, 3, 4, 5],
                     ),
-                    15 if n6 == 45 * ts => (
-                        tm_rotate_project(a.ptr(6), ts, d, u32::from(b.u8() % 2), out, a.len(1)),
-                        &[6, 2, 1],
-                    ),
+                    15 if n6 == 45 * ts => {
+                        a.bufs[2].elems = 3; // it reads three angles
+                        (
+                            tm_rotate_project(
+                                a.ptr(6),
+                                ts,
+                                d,
+                                u32::from(b.u8() % 2),
+                                out,
+                                a.len(1),
+                            ),
+                            &[6, 2, 1],
+                        )
+                    }
                     _ => return,
                 };
                 check("helpers", s, &a, &before, used);
