@@ -265,8 +265,10 @@ pub fn cabi(data: &[u8]) {
         248..=250 => (19, small),
         _ => (QUICK[usize::from(sel) % 9], official),
     };
-    let ts = 1 + b.below(64);
-    let tt = 1 + b.below(64);
+    // Up to 40 frames: every length class the calls treat apart (below the encoders'
+    // windows, odd, past one motion length) at a few thousand executions a second.
+    let ts = 1 + b.below(40);
+    let tt = 1 + b.below(40);
     let o = options(&mut b);
     let os = std::mem::size_of::<tm_options>();
     let f = 4usize; // bytes of a float
