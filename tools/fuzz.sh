@@ -49,6 +49,8 @@ for t in ${TRANSMOMO_FUZZ_TARGETS:-safetensors ops cabi npy json}; do
     # git; the large seeds stay as they are).
     n=0
     for f in "$out/$t/default/queue"/id*; do
+      # The seeds come back as ",orig:" entries (hard links to the corpus itself): skip them.
+      case "$f" in *,orig:*) continue ;; esac
       [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 4096 ] || continue
       cp "$f" "fuzz/corpus/$t/q$(sha1sum "$f" | cut -c1-15)"
       n=$((n + 1))
