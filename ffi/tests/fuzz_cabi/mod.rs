@@ -527,12 +527,10 @@ pub fn cabi(data: &[u8]) {
                                 continue;
                             }
                             if let Some(at) = a.bufs[k].at {
-                                let n = a.bufs[k].elems;
-                                let fl: &mut [f32] = std::slice::from_raw_parts_mut(
-                                    a.base().add(at).cast(),
-                                    n.min(30),
-                                );
-                                fl.iter_mut().for_each(|v| *v = b.f32());
+                                // Possibly misaligned: written float by float, unaligned.
+                                for i in 0..a.bufs[k].elems.min(30) {
+                                    a.base().add(at + 4 * i).cast::<f32>().write_unaligned(b.f32());
+                                }
                             }
                         }
                         let before = a.bytes().to_vec();
