@@ -529,7 +529,10 @@ pub fn cabi(data: &[u8]) {
                             if let Some(at) = a.bufs[k].at {
                                 // Possibly misaligned: written float by float, unaligned.
                                 for i in 0..a.bufs[k].elems.min(30) {
-                                    a.base().add(at + 4 * i).cast::<f32>().write_unaligned(b.f32());
+                                    a.base()
+                                        .add(at + 4 * i)
+                                        .cast::<f32>()
+                                        .write_unaligned(b.f32());
                                 }
                             }
                         }
