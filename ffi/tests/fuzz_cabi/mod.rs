@@ -398,10 +398,14 @@ pub fn cabi(data: &[u8]) {
                 put_struct(&mut a, 1, o, &mut b);
                 let before = a.bytes().to_vec();
                 let (src, opt, out, wsp, fo) = (a.ptr(0), a.ptr(1), a.ptr(2), a.ptr(3), a.ptr(4));
+                // The own-view and 3D runs take the same arguments.
+                let own = if op == 3 {
+                    tm_target_retarget
+                } else {
+                    tm_target_retarget_joints3d
+                };
+                let (nout, nws) = (a.len(2), a.len(3) * 4);
                 let s = match op {
-                    3 => {
-                        tm_target_retarget(m, t, src, ts, opt, out, a.len(2), wsp, a.len(3) * 4, fo)
-                    }
                     4 => tm_target_retarget_view(
                         m,
                         t,
@@ -411,23 +415,12 @@ pub fn cabi(data: &[u8]) {
                         ts,
                         opt,
                         out,
-                        a.len(2),
+                        nout,
                         wsp,
-                        a.len(3) * 4,
+                        nws,
                         fo,
                     ),
-                    _ => tm_target_retarget_joints3d(
-                        m,
-                        t,
-                        src,
-                        ts,
-                        opt,
-                        out,
-                        a.len(2),
-                        wsp,
-                        a.len(3) * 4,
-                        fo,
-                    ),
+                    _ => own(m, t, src, ts, opt, out, nout, wsp, nws, fo),
                 };
                 let used: &[usize] = if op == 4 {
                     &[0, 1, 2, 3, 4, 5]
