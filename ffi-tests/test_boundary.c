@@ -30,15 +30,32 @@ typedef struct {
   const void *init; /* the contents it is given (NULL: zeros); a fixed buffer's address */
   size_t bytes, align;
   int written, fixed, nullable;
+  int finite; /* floats (4) or doubles (8) the call must refuse NaN in: TM_NON_FINITE */
 } tt_buf;
 
-#define RD(p, n, a) {(p), (n), (a), 0, 0, 0}
-#define WR(n, a) {NULL, (n), (a), 1, 0, 0}
-#define OPT_RD(p, n, a) {(p), (n), (a), 0, 0, 1}
-#define OPT_WR(n, a) {NULL, (n), (a), 1, 0, 1}
-#define WS(n) {NULL, (n), 4, 2, 0, 0} /* a workspace: written, its size exact */
-#define FIXED_RD(p, n) {(p), (n), 16, 0, 1, 0}
-#define FIXED_WR(p, n) {(p), (n), 16, 1, 1, 0}
+/* Calls whose output length the wrapper passes less `outless`: one float short must be
+ * TM_BUFFER_TOO_SMALL, with nothing past the buffer touched. */
+static int shortable(const char *call) {
+  static const char *const names[] = {"tm_encode_motion", "tm_decode", "tm_cross3d", "tm_reconstruct3d", "tm_retarget",
+                                      "tm_retarget_grouped", "tm_retarget_pixels", "tm_retarget_joints3d",
+                                      "tm_retarget_tracks", "tm_target_retarget", "tm_target_retarget_view",
+                                      "tm_target_retarget_joints3d", "tm_joints3d_to_metres", "tm_preprocess",
+                                      "tm_postprocess", "tm_rotate_project", "tm_scale_limbs", "tm_limb_norm",
+                                      "tm_global_norm", "tm_median_filter", "tm_limb_norm_robust", "tm_smooth"};
+  size_t i;
+  for (i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(call, names[i]) == 0) return 1;
+  return 0;
+}
+
+#define RD(p, n, a) {(p), (n), (a), 0, 0, 0, 0}
+#define FIN(p, n, a) {(p), (n), (a), 0, 0, 0, (int)(a)} /* read numbers, NaN refused */
+#define WR(n, a) {NULL, (n), (a), 1, 0, 0, 0}
+#define OPT_RD(p, n, a) {(p), (n), (a), 0, 0, 1, 0}
+#define OPT_WR(n, a) {NULL, (n), (a), 1, 0, 1, 0}
+#define WS(n) {NULL, (n), 4, 2, 0, 0, 0} /* a workspace: written, its size exact */
+#define FIXED_RD(p, n) {(p), (n), 16, 0, 1, 0, 0}
+#define FIXED_WR(p, n) {(p), (n), 16, 1, 1, 0, 0}
 
 /* Bytes after every buffer the runner allocates, which no call may touch. */
 enum { GUARD = 64 };
@@ -63,9 +80,11 @@ static tm_options opts;
 static tm_stream_options sopts;
 static tm_task_plan plan;
 static char name_buf[] = "recommended";
-static int overlaps_run = 0, calls_run = 0, nulls_run = 0, misaligned_run = 0, exact_run = 0;
+static int overlaps_run = 0, calls_run = 0, nulls_run = 0, misaligned_run = 0, exact_run = 0, nan_run = 0, short_run = 0;
 /* Bytes the wrappers take off the workspace size they pass (the exactness check). */
 static size_t less = 0;
+/* Floats the wrappers take off the output length they pass (the short-output check). */
+static size_t outless = 0;
 
 static size_t round_down(size_t v, size_t a) { return v / a * a; }
 
@@ -194,6 +213,35 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
   calls_run++;
   snprintf(msg, sizeof msg, "%s: separate buffers run (got %u)", call, (unsigned)s);
   tt_check(s == TM_OK, msg);
+  /* The output one float short of what the shapes imply: TM_BUFFER_TOO_SMALL. */
+  if (shortable(call)) {
+    outless = 1;
+    for (k = 0; k < n; k++) p[k] = dflt[k];
+    s = f(p);
+    outless = 0;
+    short_run++;
+    snprintf(msg, sizeof msg, "%s: an output one float short is TM_BUFFER_TOO_SMALL (got %u)", call, (unsigned)s);
+    tt_check(s == TM_BUFFER_TOO_SMALL, msg);
+  }
+  /* A NaN in each numeric input: TM_NON_FINITE. */
+  for (h = 0; h < n; h++)
+    if (b[h].finite) {
+      unsigned char *nan_buf = (unsigned char *)alloc16(b[h].bytes);
+      memcpy(nan_buf, dflt[h], b[h].bytes);
+      if (b[h].finite == 4) {
+        float v = (float)NAN;
+        memcpy(nan_buf, &v, 4);
+      } else {
+        double v = NAN;
+        memcpy(nan_buf, &v, 8);
+      }
+      for (k = 0; k < n; k++) p[k] = k == h ? (void *)nan_buf : dflt[k];
+      s = f(p);
+      nan_run++;
+      snprintf(msg, sizeof msg, "%s: a NaN in buffer %d is TM_NON_FINITE (got %u)", call, h, (unsigned)s);
+      tt_check(s == TM_NON_FINITE, msg);
+      free(nan_buf);
+    }
   /* The workspace size the query gave, less 1 or 4 bytes: refused. */
   for (k = 0; k < n; k++)
     if (b[k].written == 2) {
@@ -272,56 +320,56 @@ static tm_status w_tm_target_new(void **p) {
   return s;
 }
 static tm_status w_tm_encode_motion(void **p) {
-  return tm_encode_motion(MP, CF(1), 1, T, F(2), info.motion_channels * lm, p[3], wenc - less);
+  return tm_encode_motion(MP, CF(1), 1, T, F(2), info.motion_channels * lm - outless, p[3], wenc - less);
 }
 static tm_status w_tm_encode_pooled(void **p) {
   return tm_encode_pooled(MP, TM_PART_BODY, CF(1), 1, T, F(2), info.body_channels, F(3), info.body_channels * lb, p[4],
                           wpool - less);
 }
 static tm_status w_tm_decode(void **p) {
-  return tm_decode(MP, CF(1), CF(2), CF(3), 1, lm, F(4), 45 * T, p[5], wdec - less);
+  return tm_decode(MP, CF(1), CF(2), CF(3), 1, lm, F(4), 45 * T - outless, p[5], wdec - less);
 }
-static tm_status w_tm_cross3d(void **p) { return tm_cross3d(MP, CF(1), CF(2), CF(3), 1, T, T, T, F(4), 45 * T, p[5], wcross - less); }
-static tm_status w_tm_reconstruct3d(void **p) { return tm_reconstruct3d(MP, CF(1), 1, T, F(2), 45 * T, p[3], wcross - less); }
-static tm_status w_tm_retarget(void **p) { return tm_retarget(MP, CF(1), CF(2), 1, T, T, F(3), 30 * T, p[4], wret - less); }
+static tm_status w_tm_cross3d(void **p) { return tm_cross3d(MP, CF(1), CF(2), CF(3), 1, T, T, T, F(4), 45 * T - outless, p[5], wcross - less); }
+static tm_status w_tm_reconstruct3d(void **p) { return tm_reconstruct3d(MP, CF(1), 1, T, F(2), 45 * T - outless, p[3], wcross - less); }
+static tm_status w_tm_retarget(void **p) { return tm_retarget(MP, CF(1), CF(2), 1, T, T, F(3), 30 * T - outless, p[4], wret - less); }
 static tm_status w_tm_retarget_grouped(void **p) {
-  return tm_retarget_grouped(MP, CF(1), CF(2), 1, T, T, 2, F(3), 30 * T, p[4], wgrp - less);
+  return tm_retarget_grouped(MP, CF(1), CF(2), 1, T, T, 2, F(3), 30 * T - outless, p[4], wgrp - less);
 }
 static tm_status w_tm_retarget_pixels(void **p) {
-  return tm_retarget_pixels(MP, CF(1), T, CF(2), T, OPT(3), F(4), 30 * T, p[5], wpix - less, Z(6));
+  return tm_retarget_pixels(MP, CF(1), T, CF(2), T, OPT(3), F(4), 30 * T - outless, p[5], wpix - less, Z(6));
 }
 static tm_status w_tm_retarget_joints3d(void **p) {
-  return tm_retarget_joints3d(MP, CF(1), T, CF(2), T, OPT(3), F(4), 45 * T, p[5], wj3 - less, Z(6));
+  return tm_retarget_joints3d(MP, CF(1), T, CF(2), T, OPT(3), F(4), 45 * T - outless, p[5], wj3 - less, Z(6));
 }
 static tm_status w_tm_retarget_tracks(void **p) {
-  return tm_retarget_tracks(MP, CF(1), CF(2), T, CF(3), CF(4), T, 0.5f, TM_FILL_LINEAR, 1.0, OPT(5), F(6), 30 * T, p[7],
+  return tm_retarget_tracks(MP, CF(1), CF(2), T, CF(3), CF(4), T, 0.5f, TM_FILL_LINEAR, 1.0, OPT(5), F(6), 30 * T - outless, p[7],
                             wtrk - less, Z(8));
 }
 static tm_status w_tm_target_retarget(void **p) {
-  return tm_target_retarget(MP, TG, CF(1), T, OPT(2), F(3), 30 * T, p[4], wsrc - less, Z(5));
+  return tm_target_retarget(MP, TG, CF(1), T, OPT(2), F(3), 30 * T - outless, p[4], wsrc - less, Z(5));
 }
 static tm_status w_tm_target_retarget_view(void **p) {
-  return tm_target_retarget_view(MP, TG, CF(1), info.view_channels, CF(2), T, OPT(3), F(4), 30 * T, p[5], wsrc - less, Z(6));
+  return tm_target_retarget_view(MP, TG, CF(1), info.view_channels, CF(2), T, OPT(3), F(4), 30 * T - outless, p[5], wsrc - less, Z(6));
 }
 static tm_status w_tm_target_retarget_joints3d(void **p) {
-  return tm_target_retarget_joints3d(MP, TG, CF(1), T, OPT(2), F(3), 45 * T, p[4], wsrcj - less, Z(5));
+  return tm_target_retarget_joints3d(MP, TG, CF(1), T, OPT(2), F(3), 45 * T - outless, p[4], wsrcj - less, Z(5));
 }
-static tm_status w_tm_joints3d_to_metres(void **p) { return tm_joints3d_to_metres(CF(0), T, 1.75, F(1), 45 * T, (double *)p[2]); }
+static tm_status w_tm_joints3d_to_metres(void **p) { return tm_joints3d_to_metres(CF(0), T, 1.75, F(1), 45 * T - outless, (double *)p[2]); }
 static tm_status w_tm_interpolate_codes(void **p) { return tm_interpolate_codes(CF(0), CF(1), info.body_channels, 0.25f, F(2)); }
-static tm_status w_tm_preprocess(void **p) { return tm_preprocess(MP, CF(1), T, 512, F(2), 30 * T, (double *)p[3]); }
+static tm_status w_tm_preprocess(void **p) { return tm_preprocess(MP, CF(1), T, 512, F(2), 30 * T - outless, (double *)p[3]); }
 static tm_status w_tm_postprocess(void **p) {
-  return tm_postprocess(MP, CF(1), 2, T, (const double *)p[2], 1.0, F(3), 30 * T);
+  return tm_postprocess(MP, CF(1), 2, T, (const double *)p[2], 1.0, F(3), 30 * T - outless);
 }
-static tm_status w_tm_rotate_project(void **p) { return tm_rotate_project(CF(0), T, (const double *)p[1], 1, F(2), 30 * T); }
-static tm_status w_tm_scale_limbs(void **p) { return tm_scale_limbs(CF(0), 2, T, 1.1, (const double *)p[1], F(2), 30 * T); }
-static tm_status w_tm_limb_norm(void **p) { return tm_limb_norm(CF(0), T, CF(1), T, F(2), 30 * T); }
-static tm_status w_tm_global_norm(void **p) { return tm_global_norm(CF(0), T, CF(1), T, F(2), 30 * T); }
-static tm_status w_tm_median_filter(void **p) { return tm_median_filter(CF(0), 2, T, 2, F(1), 30 * T); }
+static tm_status w_tm_rotate_project(void **p) { return tm_rotate_project(CF(0), T, (const double *)p[1], 1, F(2), 30 * T - outless); }
+static tm_status w_tm_scale_limbs(void **p) { return tm_scale_limbs(CF(0), 2, T, 1.1, (const double *)p[1], F(2), 30 * T - outless); }
+static tm_status w_tm_limb_norm(void **p) { return tm_limb_norm(CF(0), T, CF(1), T, F(2), 30 * T - outless); }
+static tm_status w_tm_global_norm(void **p) { return tm_global_norm(CF(0), T, CF(1), T, F(2), 30 * T - outless); }
+static tm_status w_tm_median_filter(void **p) { return tm_median_filter(CF(0), 2, T, 2, F(1), 30 * T - outless); }
 static tm_status w_tm_limb_norm_robust(void **p) {
-  return tm_limb_norm_robust(CF(0), T, CF(1), T, 2, 0.5, F(2), 30 * T, p[3], wrob - less);
+  return tm_limb_norm_robust(CF(0), T, CF(1), T, 2, 0.5, F(2), 30 * T - outless, p[3], wrob - less);
 }
 static tm_status w_tm_fill_missing(void **p) { return tm_fill_missing(F(0), CF(1), T, 0.5f, TM_FILL_LINEAR, Z(2)); }
-static tm_status w_tm_smooth(void **p) { return tm_smooth(CF(0), 2, T, 1.5, F(1), 30 * T); }
+static tm_status w_tm_smooth(void **p) { return tm_smooth(CF(0), 2, T, 1.5, F(1), 30 * T - outless); }
 static tm_status w_tm_despike(void **p) { return tm_despike(F(0), T, 0.12f, F(1), 15 * T, Z(2), Z(3)); }
 static tm_status w_tm_source_view_code(void **p) {
   return tm_source_view_code(MP, CF(1), T, 512, F(2), info.view_channels, p[3], wview - less);
@@ -789,65 +837,65 @@ int main(int argc, char **argv) {
   CHECK(tm_stream_latency, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_source_view_workspace_size, FIXED_RD(M, msz), WR(szt, szt));
   CHECK(tm_retarget_task_plan, FIXED_RD(M, msz), WR(sizeof(tm_task_plan), szt));
-  CHECK(tm_target_new, FIXED_RD(M, msz), RD(tgt, sizeof tgt, 4), WS(wtgt), WR(sizeof(void *), sizeof(void *)));
-  CHECK(tm_encode_motion, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * info.motion_channels * lm, 4),
+  CHECK(tm_target_new, FIXED_RD(M, msz), FIN(tgt, sizeof tgt, 4), WS(wtgt), WR(sizeof(void *), sizeof(void *)));
+  CHECK(tm_encode_motion, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), WR(4 * info.motion_channels * lm, 4),
         WS(wenc));
-  CHECK(tm_encode_pooled, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * info.body_channels, 4),
+  CHECK(tm_encode_pooled, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), WR(4 * info.body_channels, 4),
         WR(4 * info.body_channels * lb, 4), WS(wpool));
-  CHECK(tm_decode, FIXED_RD(M, msz), RD(motion, 4 * info.motion_channels * lm, 4), RD(body, 4 * info.body_channels, 4),
-        RD(view, 4 * info.view_channels, 4), WR(4 * 45 * T, 4), WS(wdec));
-  CHECK(tm_cross3d, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4),
-        RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
-  CHECK(tm_reconstruct3d, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
-  CHECK(tm_retarget, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4), WR(4 * 30 * T, 4),
+  CHECK(tm_decode, FIXED_RD(M, msz), FIN(motion, 4 * info.motion_channels * lm, 4), FIN(body, 4 * info.body_channels, 4),
+        FIN(view, 4 * info.view_channels, 4), WR(4 * 45 * T, 4), WS(wdec));
+  CHECK(tm_cross3d, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), FIN(learn, sizeof learn, 4),
+        FIN(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
+  CHECK(tm_reconstruct3d, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), WR(4 * 45 * T, 4), WS(wcross));
+  CHECK(tm_retarget, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), FIN(learn, sizeof learn, 4), WR(4 * 30 * T, 4),
         WS(wret));
-  CHECK(tm_retarget_grouped, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), RD(learn, sizeof learn, 4),
+  CHECK(tm_retarget_grouped, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), FIN(learn, sizeof learn, 4),
         WR(4 * 30 * T, 4), WS(wgrp));
-  CHECK(tm_retarget_pixels, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4),
+  CHECK(tm_retarget_pixels, FIXED_RD(M, msz), FIN(src, sizeof src, 4), FIN(tgt, sizeof tgt, 4),
         OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wpix), OPT_WR(szt, szt));
-  CHECK(tm_retarget_joints3d, FIXED_RD(M, msz), RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4),
+  CHECK(tm_retarget_joints3d, FIXED_RD(M, msz), FIN(src, sizeof src, 4), FIN(tgt, sizeof tgt, 4),
         OPT_RD(&opts, sizeof opts, 8), WR(4 * 45 * T, 4), WS(wj3), OPT_WR(szt, szt));
-  CHECK(tm_retarget_tracks, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(conf, sizeof conf, 4), RD(tgt, sizeof tgt, 4),
+  CHECK(tm_retarget_tracks, FIXED_RD(M, msz), FIN(src, sizeof src, 4), OPT_RD(conf, sizeof conf, 4), FIN(tgt, sizeof tgt, 4),
         OPT_RD(conf, sizeof conf, 4), OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wtrk), OPT_WR(szt, szt));
-  CHECK(tm_target_retarget, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4),
+  CHECK(tm_target_retarget, FIXED_RD(M, msz), FIN(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4),
         WS(wsrc), OPT_WR(szt, szt));
-  CHECK(tm_target_retarget_view, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), RD(src, sizeof src, 4),
+  CHECK(tm_target_retarget_view, FIXED_RD(M, msz), FIN(view, 4 * info.view_channels, 4), FIN(src, sizeof src, 4),
         OPT_RD(&opts, sizeof opts, 8), WR(4 * 30 * T, 4), WS(wsrc), OPT_WR(szt, szt));
-  CHECK(tm_target_retarget_joints3d, FIXED_RD(M, msz), RD(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8),
+  CHECK(tm_target_retarget_joints3d, FIXED_RD(M, msz), FIN(src, sizeof src, 4), OPT_RD(&opts, sizeof opts, 8),
         WR(4 * 45 * T, 4), WS(wsrcj), OPT_WR(szt, szt));
-  CHECK(tm_joints3d_to_metres, RD(world, sizeof world, 4), WR(sizeof world, 4), OPT_WR(dbl, dbl));
-  CHECK(tm_interpolate_codes, RD(body, 4 * info.body_channels, 4), RD(body, 4 * info.body_channels, 4),
+  CHECK(tm_joints3d_to_metres, FIN(world, sizeof world, 4), WR(sizeof world, 4), OPT_WR(dbl, dbl));
+  CHECK(tm_interpolate_codes, FIN(body, 4 * info.body_channels, 4), FIN(body, 4 * info.body_channels, 4),
         WR(4 * info.body_channels, 4));
-  CHECK(tm_preprocess, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(sizeof learn, 4), OPT_WR(2 * dbl, dbl));
-  CHECK(tm_postprocess, FIXED_RD(M, msz), RD(learn, sizeof learn, 4), OPT_RD(start2, sizeof start2, dbl),
+  CHECK(tm_preprocess, FIXED_RD(M, msz), FIN(src, sizeof src, 4), WR(sizeof learn, 4), OPT_WR(2 * dbl, dbl));
+  CHECK(tm_postprocess, FIXED_RD(M, msz), FIN(learn, sizeof learn, 4), OPT_RD(start2, sizeof start2, dbl),
         WR(sizeof src, 4));
-  CHECK(tm_rotate_project, RD(world, sizeof world, 4), RD(angles3, sizeof angles3, dbl), WR(sizeof src, 4));
-  CHECK(tm_scale_limbs, RD(src, sizeof src, 4), RD(local8, sizeof local8, dbl), WR(sizeof src, 4));
-  CHECK(tm_limb_norm, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4));
-  CHECK(tm_global_norm, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4));
-  CHECK(tm_median_filter, RD(src, sizeof src, 4), WR(sizeof src, 4));
-  CHECK(tm_limb_norm_robust, RD(src, sizeof src, 4), RD(tgt, sizeof tgt, 4), WR(sizeof src, 4), WS(wrob));
+  CHECK(tm_rotate_project, FIN(world, sizeof world, 4), FIN(angles3, sizeof angles3, dbl), WR(sizeof src, 4));
+  CHECK(tm_scale_limbs, FIN(src, sizeof src, 4), FIN(local8, sizeof local8, dbl), WR(sizeof src, 4));
+  CHECK(tm_limb_norm, FIN(src, sizeof src, 4), FIN(tgt, sizeof tgt, 4), WR(sizeof src, 4));
+  CHECK(tm_global_norm, FIN(src, sizeof src, 4), FIN(tgt, sizeof tgt, 4), WR(sizeof src, 4));
+  CHECK(tm_median_filter, FIN(src, sizeof src, 4), WR(sizeof src, 4));
+  CHECK(tm_limb_norm_robust, FIN(src, sizeof src, 4), FIN(tgt, sizeof tgt, 4), WR(sizeof src, 4), WS(wrob));
   {
     /* In-place arrays: written, with the clip as their contents. */
-    const tt_buf fill[] = {{src, sizeof src, 4, 1, 0, 0}, RD(conf, sizeof conf, 4), OPT_WR(15 * szt, szt)};
-    const tt_buf spike[] = {{src, sizeof src, 4, 1, 0, 0}, WR(4 * 15 * T, 4), OPT_WR(15 * szt, szt),
+    const tt_buf fill[] = {{src, sizeof src, 4, 1, 0, 0, 0}, RD(conf, sizeof conf, 4), OPT_WR(15 * szt, szt)};
+    const tt_buf spike[] = {{src, sizeof src, 4, 1, 0, 0, 0}, WR(4 * 15 * T, 4), OPT_WR(15 * szt, szt),
                              OPT_WR(2 * szt, szt)};
     overlaps("tm_fill_missing", w_tm_fill_missing, 3, fill);
     overlaps("tm_despike", w_tm_despike, 4, spike);
   }
-  CHECK(tm_smooth, RD(src, sizeof src, 4), WR(sizeof src, 4));
-  CHECK(tm_source_view_code, FIXED_RD(M, msz), RD(src, sizeof src, 4), WR(4 * info.view_channels, 4), WS(wview));
-  CHECK(tm_stream_init, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
+  CHECK(tm_smooth, FIN(src, sizeof src, 4), WR(sizeof src, 4));
+  CHECK(tm_source_view_code, FIXED_RD(M, msz), FIN(src, sizeof src, 4), WR(4 * info.view_channels, 4), WS(wview));
+  CHECK(tm_stream_init, FIXED_RD(M, msz), FIN(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
         WR(ssz, 16), WR(sizeof(void *), sizeof(void *)));
-  CHECK(tm_stream_init_joints3d, FIXED_RD(M, msz), RD(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
+  CHECK(tm_stream_init_joints3d, FIXED_RD(M, msz), FIN(view, 4 * info.view_channels, 4), OPT_RD(&sopts, sizeof sopts, 8),
         WR(ssz, 16), WR(sizeof(void *), sizeof(void *)));
   {
     float fr[30];
     size_t j, n;
     frame_of(src, 0, fr);
-    CHECK(tm_stream_push, FIXED_WR(S, ssz), RD(fr, sizeof fr, 4), WR(4 * 30 * 64, 4), WR(szt, szt));
+    CHECK(tm_stream_push, FIXED_WR(S, ssz), FIN(fr, sizeof fr, 4), WR(4 * 30 * 64, 4), WR(szt, szt));
     frame_of(src, 1, fr);
-    CHECK(tm_stream_push_confidence, FIXED_WR(S, ssz), RD(fr, sizeof fr, 4), RD(ones15, sizeof ones15, 4),
+    CHECK(tm_stream_push_confidence, FIXED_WR(S, ssz), FIN(fr, sizeof fr, 4), RD(ones15, sizeof ones15, 4),
           WR(4 * 30 * 64, 4), WR(szt, szt));
     for (j = 2; j < T; j++) {
       float o[30 * 64];
@@ -857,17 +905,17 @@ int main(int argc, char **argv) {
     CHECK(tm_stream_provisional, FIXED_WR(S, ssz), WR(4 * 30 * 64, 4), WR(szt, szt));
     CHECK(tm_stream_flush, FIXED_WR(S, ssz), WR(4 * 30 * 64, 4), WR(szt, szt));
   }
-  CHECK(tm_retarget_task_run, FIXED_RD(M, msz), RD(&plan, sizeof plan, szt), RD(learn, sizeof learn, 4),
-        RD(learn, sizeof learn, 4), WS(plan.workspace_size));
+  CHECK(tm_retarget_task_run, FIXED_RD(M, msz), RD(&plan, sizeof plan, szt), FIN(learn, sizeof learn, 4),
+        FIN(learn, sizeof learn, 4), WS(plan.workspace_size));
   CHECK(tm_retarget_task_run_last, FIXED_RD(M, msz), RD(&plan, sizeof plan, szt), WR(4 * 30 * T, 4),
         WS(plan.workspace_size));
   test_stream_rules();
   test_view_sizes();
   test_untouched();
   test_small_promises();
-  printf("boundary: %d calls; %d overlapping placements, %d NULL and %d misaligned pointers, %d short workspaces "
-         "tried\n",
-         calls_run, overlaps_run, nulls_run, misaligned_run, exact_run);
+  printf("boundary: %d calls; %d overlapping placements, %d NULL and %d misaligned pointers, %d short workspaces, "
+         "%d NaN inputs, %d short outputs tried\n",
+         calls_run, overlaps_run, nulls_run, misaligned_run, exact_run, nan_run, short_run);
   tm_target_free(TG);
   tm_model_free(M);
   free(smem);
