@@ -146,6 +146,15 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
       free(off);
     }
   }
+  /* The runs above may have written the buffers (an optional pointer NULL runs the call):
+   * back to their contents, every byte defined, before the overlaps compare them. */
+  for (k = 0; k < n; k++)
+    if (!b[k].fixed) {
+      if (b[k].init)
+        memcpy(dflt[k], b[k].init, b[k].bytes);
+      else
+        memset(dflt[k], 0, b[k].bytes);
+    }
   for (h = 0; h < n; h++)
     for (g = 0; g < n; g++) {
       if (g == h || b[g].fixed || !(b[g].written || b[h].written)) continue;
@@ -795,6 +804,57 @@ static void test_small_promises(void) {
   tt_check(tm_stream_provisional(st, 0, out, 30 * (lat + 1), &n) == TM_INVALID_ARGUMENT, "provisional after flush");
   tt_check(tm_stream_init_joints3d(M, TG, view, info.view_channels - 1, NULL, mem, ssz, &st) == TM_INVALID_SHAPE,
            "3D stream init: a view code of another length is TM_INVALID_SHAPE");
+  /* A NULL target wherever a target is taken. */
+  {
+    size_t nf = 0;
+    float *o2 = (float *)malloc(sizeof(float) * 45 * T);
+    void *w2 = alloc16(wsrcj > wsrc ? wsrcj : wsrc);
+    tm_stream *s2 = NULL;
+    tt_check(tm_target_retarget(M, NULL, src, T, NULL, o2, 30 * T, w2, wsrc, &nf) == TM_NULL_PARAMETER &&
+                 tm_target_retarget_view(M, NULL, view, info.view_channels, src, T, NULL, o2, 30 * T, w2, wsrc, &nf) ==
+                     TM_NULL_PARAMETER &&
+                 tm_target_retarget_joints3d(M, NULL, src, T, NULL, o2, 45 * T, w2, wsrcj, &nf) == TM_NULL_PARAMETER &&
+                 tm_target_body_code(NULL, o2, info.body_channels) == TM_NULL_PARAMETER &&
+                 tm_stream_init(M, NULL, view, info.view_channels, NULL, mem, ssz, &s2) == TM_NULL_PARAMETER &&
+                 tm_stream_init_joints3d(M, NULL, view, info.view_channels, NULL, mem, ssz, &s2) == TM_NULL_PARAMETER,
+             "a NULL target is TM_NULL_PARAMETER for every call that takes one");
+    free(w2);
+    free(o2);
+  }
+  /* A push with too little room for the frames it finishes: TM_BUFFER_TOO_SMALL, the frame not
+   * taken; pushed again with room, the stream goes on as one that never saw the refusal. */
+  {
+    unsigned char *m2 = (unsigned char *)alloc16(ssz);
+    tm_stream *x = NULL, *y = NULL;
+    float *ox = (float *)malloc(sizeof(float) * 30 * (T + lat + 9)), *oy = (float *)malloc(sizeof(float) * 30 * (T + lat + 9));
+    size_t gx = 0, gy = 0, refused = 0;
+    int fine = tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &x) == TM_OK &&
+               tm_stream_init(M, TG, view, info.view_channels, NULL, m2, ssz, &y) == TM_OK;
+    for (i = 0; i < T && fine; i++) {
+      frame_of(src, i, fr);
+      {
+        /* No room at all: taken when nothing is due, refused when frames are. */
+        tm_status s0 = tm_stream_push(x, fr, ox + 30 * gx, 0, &n);
+        if (s0 == TM_BUFFER_TOO_SMALL) {
+          refused++;
+          s0 = tm_stream_push(x, fr, ox + 30 * gx, 30 * (lat + 1), &n);
+        }
+        fine &= s0 == TM_OK;
+        gx += n;
+      }
+      fine &= tm_stream_push(y, fr, oy + 30 * gy, 30 * (lat + 1), &n) == TM_OK;
+      gy += n;
+    }
+    fine &= tm_stream_flush(x, ox + 30 * gx, 30 * (lat + 9), &n) == TM_OK;
+    gx += n;
+    fine &= tm_stream_flush(y, oy + 30 * gy, 30 * (lat + 9), &n) == TM_OK;
+    gy += n;
+    tt_check(fine && refused > 0 && gx == gy && gx == T && memcmp(ox, oy, sizeof(float) * 30 * gx) == 0,
+             "push with too little room: TM_BUFFER_TOO_SMALL, nothing taken, the stream unchanged");
+    free(ox);
+    free(oy);
+    free(m2);
+  }
   free(out);
   free(mem);
   free(a);
