@@ -12,13 +12,14 @@ WARN      = -Wall -Wextra -Werror -pedantic
 CFLAGS   ?= -O1 -g
 CPPFLAGS  = -I$(ROOT)/include -I. -DTM_EXPERIMENTAL
 SYSLIBS   = -lpthread -ldl -lm -lrt -lutil
-WRAP      = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=posix_memalign
+WRAP      = -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=posix_memalign,--wrap=free
 SAN       = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 VALGRIND  = valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible -q
 
 PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_shared \
         $(BUILD)/c_asan $(BUILD)/cpp_asan $(BUILD)/example_static $(BUILD)/stream_example \
-        $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared $(BUILD)/abi
+        $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared $(BUILD)/abi \
+        $(BUILD)/promises_asan
 
 .PHONY: all check check-valgrind-more bench lib clean header-checks
 all: $(PROGS)
@@ -55,6 +56,9 @@ $(BUILD)/boundary_asan: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo
 	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) test_boundary.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
 $(BUILD)/boundary_shared: test_boundary.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) $(CPPFLAGS) test_boundary.c common.c -L$(LIBDIR) -ltransmomo -Wl,-rpath,$(LIBDIR) $(SYSLIBS) -o $@
+# The header's smaller promises (test_promises.c), under ASan+UBSan.
+$(BUILD)/promises_asan: test_promises.c common.c common.h $(LIBDIR)/libtransmomo.a | $(BUILD)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(SAN) $(CPPFLAGS) test_promises.c common.c $(LIBDIR)/libtransmomo.a $(SYSLIBS) -o $@
 # Frozen layouts and status values, and the shared library loaded and unloaded repeatedly.
 $(BUILD)/abi: test_abi.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) -I$(ROOT)/include -I. test_abi.c common.c -ldl -o $@
@@ -63,7 +67,7 @@ $(BUILD)/abi: test_abi.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 header-checks:
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -x c++ $(ROOT)/include/transmomo.h
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -x c++ $(ROOT)/include/transmomo.h
-	for w in 1 2 3; do \
+	for w in 1 2 3 4; do \
 	  $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -DTM_EXPERIMENTAL -I$(ROOT)/include experimental_hidden.c && \
 	  ! $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -I$(ROOT)/include experimental_hidden.c 2>/dev/null || exit 1; \
 	done
@@ -103,6 +107,7 @@ check: lib all header-checks
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/cpp_asan $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/boundary_asan $(FIXTURES)
 	$(BUILD)/boundary_shared $(FIXTURES)
+	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/promises_asan $(FIXTURES)
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example

@@ -1,5 +1,5 @@
 /* Must NOT compile: without `#define TM_EXPERIMENTAL` the header declares no experimental
- * call (ffi-tests/Makefile compiles it once per call, WHICH = 1, 2, 3: each refused without the
+ * call (ffi-tests/Makefile compiles it once per call, WHICH = 1 to 4: each refused without the
  * define, accepted with it). */
 #include "transmomo.h"
 
@@ -7,6 +7,8 @@
 void *f(void) { return (void *)&tm_retarget_task_run; }
 #elif WHICH == 2
 void *f(void) { return (void *)&tm_retarget_task_plan; }
-#else
+#elif WHICH == 3
 void *f(void) { return (void *)&tm_retarget_grouped; }
+#else
+void *f(void) { return (void *)&tm_retarget_grouped_workspace_size; }
 #endif

@@ -40,8 +40,22 @@ static void layouts(void *h) {
   tt_check(sizeof(size_t) != 8 || (sizeof(tm_stream_options) == 24 && offsetof(tm_stream_options, source_height) == 8 &&
                                     offsetof(tm_stream_options, units) == 16),
            "abi: tm_stream_options layout");
-  tt_check(sizeof(tm_model_info) == 7 * sizeof(size_t), "abi: tm_model_info layout");
-  tt_check(sizeof(tm_task_plan) == (5 + TM_MAX_STAGES) * sizeof(size_t), "abi: tm_task_plan layout");
+  /* Every field at its place (all size_t: the frozen order, on any target). */
+  tt_check(sizeof(tm_model_info) == 7 * sizeof(size_t) && offsetof(tm_model_info, motion_channels) == 0 &&
+               offsetof(tm_model_info, body_channels) == 1 * sizeof(size_t) &&
+               offsetof(tm_model_info, view_channels) == 2 * sizeof(size_t) &&
+               offsetof(tm_model_info, motion_min_frames) == 3 * sizeof(size_t) &&
+               offsetof(tm_model_info, body_min_frames) == 4 * sizeof(size_t) &&
+               offsetof(tm_model_info, view_min_frames) == 5 * sizeof(size_t) &&
+               offsetof(tm_model_info, storage_bytes) == 6 * sizeof(size_t),
+           "abi: tm_model_info layout");
+  tt_check(sizeof(tm_task_plan) == (5 + TM_MAX_STAGES) * sizeof(size_t) && offsetof(tm_task_plan, stages) == 0 &&
+               offsetof(tm_task_plan, tasks) == sizeof(size_t) &&
+               offsetof(tm_task_plan, workspace_size) == (1 + TM_MAX_STAGES) * sizeof(size_t) &&
+               offsetof(tm_task_plan, frames_src) == (2 + TM_MAX_STAGES) * sizeof(size_t) &&
+               offsetof(tm_task_plan, frames_tgt) == (3 + TM_MAX_STAGES) * sizeof(size_t) &&
+               offsetof(tm_task_plan, parts) == (4 + TM_MAX_STAGES) * sizeof(size_t),
+           "abi: tm_task_plan layout");
   tt_check(TM_OK == 0 && TM_NULL_PARAMETER == 1 && TM_INVALID_FILE == 2 && TM_MISSING_TENSOR == 3 &&
                TM_BAD_TENSOR == 4 && TM_BAD_METADATA == 5 && TM_INVALID_SHAPE == 6 && TM_WORKSPACE_TOO_SMALL == 7 &&
                TM_BUFFER_TOO_SMALL == 8 && TM_NON_FINITE == 9 && TM_SEQUENCE_TOO_SHORT == 10 &&

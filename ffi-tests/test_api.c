@@ -14,27 +14,56 @@
 #ifdef TT_COUNT_ALLOC
 /* Linked with -Wl,--wrap=malloc,... so calls from libtransmomo.a come here. */
 static volatile long tt_allocs = 0;
-/* Non-zero: every allocation from here on fails (the library must return a status). */
+/* Blocks the library holds: successful allocations less frees. */
+static volatile long tt_live = 0;
+/* Non-zero: every allocation from here on fails (the library must return a status)... */
 static volatile int tt_fail_allocs = 0;
+/* ...once this many more have succeeded (-1: no limit; the single-threaded test sets it). */
+static volatile long tt_allow = -1;
+static int tt_fails(void) {
+  if (!tt_fail_allocs) return 0;
+  if (tt_allow > 0) {
+    tt_allow--;
+    return 0;
+  }
+  return 1;
+}
 void *__real_malloc(size_t n);
 void *__real_calloc(size_t a, size_t b);
 void *__real_realloc(void *p, size_t n);
 int __real_posix_memalign(void **p, size_t a, size_t n);
+void __real_free(void *p);
 void *__wrap_malloc(size_t n) {
+  void *p;
   __sync_fetch_and_add(&tt_allocs, 1);
-  return tt_fail_allocs ? NULL : __real_malloc(n);
+  p = tt_fails() ? NULL : __real_malloc(n);
+  if (p) __sync_fetch_and_add(&tt_live, 1);
+  return p;
 }
 void *__wrap_calloc(size_t a, size_t b) {
+  void *p;
   __sync_fetch_and_add(&tt_allocs, 1);
-  return tt_fail_allocs ? NULL : __real_calloc(a, b);
+  p = tt_fails() ? NULL : __real_calloc(a, b);
+  if (p) __sync_fetch_and_add(&tt_live, 1);
+  return p;
 }
 void *__wrap_realloc(void *p, size_t n) {
+  void *q;
   __sync_fetch_and_add(&tt_allocs, 1);
-  return tt_fail_allocs ? NULL : __real_realloc(p, n);
+  q = tt_fails() ? NULL : __real_realloc(p, n);
+  if (q && !p) __sync_fetch_and_add(&tt_live, 1);
+  return q;
 }
 int __wrap_posix_memalign(void **p, size_t a, size_t n) {
+  int r;
   __sync_fetch_and_add(&tt_allocs, 1);
-  return tt_fail_allocs ? 12 /* ENOMEM */ : __real_posix_memalign(p, a, n);
+  r = tt_fails() ? 12 /* ENOMEM */ : __real_posix_memalign(p, a, n);
+  if (r == 0) __sync_fetch_and_add(&tt_live, 1);
+  return r;
+}
+void __wrap_free(void *p) {
+  if (p) __sync_fetch_and_sub(&tt_live, 1);
+  __real_free(p);
 }
 #define ALLOCS() (tt_allocs)
 #else
@@ -1816,6 +1845,22 @@ static void test_allocation_failure(void) {
     tt_check(s1 == TM_ALLOCATION_FAILED && mo == NULL, "allocation failure: tm_model_new returns TM_ALLOCATION_FAILED");
     tt_check(s2 == TM_ALLOCATION_FAILED && t == NULL, "allocation failure: tm_target_new returns TM_ALLOCATION_FAILED");
     tt_check(tt_allocs > before, "allocation failure: the allocations were tried");
+  }
+  /* The second allocation failing after the first succeeded: TM_ALLOCATION_FAILED, and the
+   * first block is given back (nothing leaks). */
+  {
+    tm_status s1, s2;
+    long live = tt_live;
+    tt_fail_allocs = 1;
+    tt_allow = 1;
+    s1 = tm_model_new(bytes, len, NULL, 0, &mo);
+    tt_allow = 1;
+    s2 = tm_target_new(m, tgt, nt / 30, 512, ws, tsz, &t);
+    tt_fail_allocs = 0;
+    tt_allow = -1;
+    tt_check(s1 == TM_ALLOCATION_FAILED && mo == NULL && s2 == TM_ALLOCATION_FAILED && t == NULL,
+             "allocation failure: the second allocation failing is TM_ALLOCATION_FAILED");
+    tt_check(tt_live == live, "allocation failure: after the second failed, the first block is freed");
   }
   /* And after it, both work again. */
   tt_check(tm_model_new(bytes, len, NULL, 0, &mo) == TM_OK && tm_target_new(m, tgt, nt / 30, 512, ws, tsz, &t) == TM_OK,

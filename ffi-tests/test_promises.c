@@ -1,0 +1,519 @@
+/* The header's smaller promises, each tried from C where no other program tries it (the list
+ * and the test of every promise: PROMISES.md): lengths and limits pinned for the official
+ * model, every helper's "0 frames" status, wrong learning-space lengths, statuses of the
+ * stream and task calls, ignored and unused inputs that must change nothing, the untouched
+ * tail of a longer output, and a target that outlives its model.
+ * Usage: test_promises FIXTURES_DIR */
+#define _POSIX_C_SOURCE 200112L
+#include "transmomo.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common.h"
+
+enum { T = 64, TAIL = 16 };
+#define SENTINEL 12345.5f
+
+static tm_model *M;
+static tm_model_info info;
+static tm_target *TG;
+static unsigned char *file_bytes;
+static size_t file_len, file_data; /* the weight file, and its bytes after the header */
+static float src[30 * T], tgt[30 * T], learn[30 * T], world[45 * T], view[512];
+
+static void *alloc16(size_t bytes) {
+  void *p = NULL;
+  if (posix_memalign(&p, 16, bytes ? bytes : 16) != 0) {
+    fprintf(stderr, "out of memory\n");
+    exit(2);
+  }
+  return p;
+}
+
+/* `n` floats then TAIL sentinels. */
+static float *out_with_tail(size_t n) {
+  float *o = (float *)malloc(sizeof(float) * (n + TAIL));
+  size_t i;
+  for (i = 0; i < n + TAIL; i++) o[i] = SENTINEL;
+  return o;
+}
+
+static int tail_untouched(const float *o, size_t n) {
+  size_t i;
+  for (i = n; i < n + TAIL; i++)
+    if (o[i] != SENTINEL) return 0;
+  return 1;
+}
+
+static void frame_of(const float *clip, size_t j, float *f) {
+  size_t i;
+  for (i = 0; i < 30; i++) f[i] = clip[i * T + j];
+}
+
+static void setup(const char *dir) {
+  char path[640];
+  tt_cases c;
+  size_t n, nt, i, j, w, hdr = 0;
+  float *s, *t;
+  void *ws;
+  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
+  file_bytes = tt_read_file(path, &file_len);
+  snprintf(path, sizeof path, "%s/official_f16_cases.safetensors", dir);
+  if (!file_bytes || file_len < 8 || !tt_cases_open(&c, path)) {
+    fprintf(stderr, "cannot read the official_f16 fixtures in %s\n", dir);
+    exit(2);
+  }
+  for (i = 0; i < 8; i++) hdr |= (size_t)file_bytes[i] << (8 * i);
+  file_data = file_len - 8 - hdr;
+  tt_check(tm_model_new(file_bytes, file_len, NULL, 0, &M) == TM_OK, "setup: model");
+  tm_model_get_info(M, &info);
+  s = tt_get(&c, "p_long_src", &n);
+  t = tt_get(&c, "p_long_tgt", &nt);
+  if (!s || !t || n < 30 * T || nt < 30 * T) {
+    fprintf(stderr, "fixture clips missing\n");
+    exit(2);
+  }
+  for (i = 0; i < 30; i++)
+    for (j = 0; j < T; j++) {
+      src[i * T + j] = s[i * (n / 30) + j];
+      tgt[i * T + j] = t[i * (nt / 30) + j];
+    }
+  free(s);
+  free(t);
+  tt_cases_close(&c);
+  tt_check(tm_preprocess(M, src, T, 512, learn, 30 * T, NULL) == TM_OK, "setup: learning space");
+  tm_target_workspace_size(M, T, &w);
+  ws = alloc16(w);
+  tt_check(tm_target_new(M, tgt, T, 512, ws, w, &TG) == TM_OK, "setup: target");
+  free(ws);
+  tm_source_view_workspace_size(M, T, &w);
+  ws = alloc16(w);
+  tt_check(tm_source_view_code(M, src, T, 512, view, info.view_channels, ws, w) == TM_OK, "setup: view code");
+  free(ws);
+  /* A 3D clip: the source's reconstruction. */
+  tm_cross_workspace_size(M, T, T, T, &w);
+  ws = alloc16(w);
+  tt_check(tm_reconstruct3d(M, learn, 1, T, world, 45 * T, ws, w) == TM_OK, "setup: 3D joints");
+  free(ws);
+}
+
+/* tm_model_info's stated values, and tm_motion_frames()/tm_decoded_frames() on their edges. */
+static void test_lengths(void) {
+  size_t n = 0, L = 0, d = 0, f, msz = 0;
+  int smallest = 1, maps = 1;
+  tt_check(info.motion_min_frames == 16 && info.body_min_frames == 22 && info.view_min_frames == 22,
+           "info: the official model's limits are 16, 22 and 22 frames");
+  tt_check(tm_motion_frames(M, info.motion_min_frames, &n) == TM_OK && n == info.motion_min_frames &&
+               tm_code_len(M, TM_PART_MOTION, info.motion_min_frames - 1, &L) == TM_SEQUENCE_TOO_SHORT,
+           "info: motion_min_frames is a motion length and one fewer is too short");
+  tt_check(tm_code_len(M, TM_PART_BODY, info.body_min_frames, &L) == TM_OK &&
+               tm_code_len(M, TM_PART_BODY, info.body_min_frames - 1, &L) == TM_SEQUENCE_TOO_SHORT &&
+               tm_code_len(M, TM_PART_VIEW, info.view_min_frames, &L) == TM_OK &&
+               tm_code_len(M, TM_PART_VIEW, info.view_min_frames - 1, &L) == TM_SEQUENCE_TOO_SHORT,
+           "info: body and view encoders take their minimum and refuse one fewer");
+  /* storage_bytes: the weights the model holds, at least the file's (F16 stays 16-bit or
+   * is widened) and within the memory a static model needs. */
+  tt_check(tm_model_storage_size(file_bytes, file_len, &msz) == TM_OK && info.storage_bytes >= file_data &&
+               info.storage_bytes <= msz,
+           "info: storage_bytes holds the file's weights, within the static model's memory");
+  /* The smallest length >= frames that encoder and decoder map onto itself. */
+  for (f = 16; f <= 200; f++) {
+    size_t g;
+    if (tm_motion_frames(M, f, &n) != TM_OK) {
+      smallest = 0;
+      break;
+    }
+    maps &= tm_code_len(M, TM_PART_MOTION, n, &L) == TM_OK && tm_decoded_frames(M, L, &d) == TM_OK && d == n;
+    for (g = f; g < n; g++)
+      smallest &= !(tm_code_len(M, TM_PART_MOTION, g, &L) == TM_OK && tm_decoded_frames(M, L, &d) == TM_OK && d == g);
+  }
+  tt_check(maps, "motion frames: encoder then decoder give back the length");
+  tt_check(smallest, "motion frames: no shorter length at or above `frames` maps onto itself");
+  tt_check(tm_motion_frames(M, 60, &n) == TM_OK && n == 64, "motion frames: 64 for 60");
+  tt_check(tm_motion_frames(M, (size_t)1 << 24, &n) == TM_OK && n == (size_t)1 << 24 &&
+               tm_motion_frames(M, ((size_t)1 << 24) + 1, &n) == TM_INVALID_LENGTH,
+           "motion frames: 2^24 is accepted, 2^24 + 1 is TM_INVALID_LENGTH");
+  tt_check(tm_decoded_frames(M, 8, &n) == TM_OK && n == 64 && tm_decoded_frames(M, SIZE_MAX / 2, &n) == TM_INVALID_LENGTH,
+           "decoded frames: 8 steps give 64 frames; a length that overflows is TM_INVALID_LENGTH");
+  tt_check(tm_retarget_grouped_workspace_size(M, T, T, SIZE_MAX / 4, &n) == TM_INVALID_LENGTH,
+           "grouped workspace: a group whose size overflows is TM_INVALID_LENGTH");
+}
+
+/* Every helper that takes frames: 0 of them is TM_SEQUENCE_TOO_SHORT. */
+static void test_zero_frames(void) {
+  float o[30 * T];
+  double ang[3] = {0, 0, 0}, local[8] = {1, 1, 1, 1, 1, 1, 1, 1}, sc;
+  size_t w = 0;
+  void *ws;
+  tm_limb_norm_robust_workspace_size(T, T, &w);
+  ws = alloc16(w);
+  tt_check(tm_rotate_project(world, 0, ang, 1, o, 30 * T) == TM_SEQUENCE_TOO_SHORT, "0 frames: tm_rotate_project");
+  tt_check(tm_scale_limbs(src, 2, 0, 1.0, local, o, 30 * T) == TM_SEQUENCE_TOO_SHORT, "0 frames: tm_scale_limbs");
+  tt_check(tm_limb_norm(src, 0, tgt, T, o, 30 * T) == TM_SEQUENCE_TOO_SHORT &&
+               tm_limb_norm(src, T, tgt, 0, o, 30 * T) == TM_SEQUENCE_TOO_SHORT,
+           "0 frames: tm_limb_norm (either clip)");
+  tt_check(tm_global_norm(src, 0, tgt, T, o, 30 * T) == TM_SEQUENCE_TOO_SHORT &&
+               tm_global_norm(src, T, tgt, 0, o, 30 * T) == TM_SEQUENCE_TOO_SHORT,
+           "0 frames: tm_global_norm (either clip)");
+  tt_check(tm_median_filter(src, 2, 0, 2, o, 30 * T) == TM_SEQUENCE_TOO_SHORT, "0 frames: tm_median_filter");
+  tt_check(tm_limb_norm_robust(src, 0, tgt, T, 4, 0.9, o, 30 * T, ws, w) == TM_SEQUENCE_TOO_SHORT &&
+               tm_limb_norm_robust(src, T, tgt, 0, 4, 0.9, o, 30 * T, ws, w) == TM_SEQUENCE_TOO_SHORT,
+           "0 frames: tm_limb_norm_robust (either clip)");
+  tt_check(tm_joints3d_to_metres(world, 0, 1.75, o, 30 * T, &sc) == TM_SEQUENCE_TOO_SHORT,
+           "0 frames: tm_joints3d_to_metres");
+  tt_check(tm_joints3d_to_metres(world, SIZE_MAX / 45 + 1, 1.75, o, 30 * T, &sc) == TM_INVALID_ARGUMENT,
+           "metres: `frames` too large is TM_INVALID_ARGUMENT");
+  free(ws);
+}
+
+/* Learning-space runs given lengths the network cannot take. */
+static void test_wrong_lengths(void) {
+  float *o = (float *)malloc(sizeof(float) * 45 * T);
+  size_t w = 0, w2 = 0;
+  void *ws;
+  tm_cross_workspace_size(M, T, T, T, &w);
+  tm_retarget_workspace_size(M, T, T, &w2);
+  if (w2 > w) w = w2;
+  ws = alloc16(4 * w);
+  tt_check(tm_cross3d(M, learn, learn, learn, 1, 60, T, T, o, 45 * 60, ws, 4 * w) == TM_INVALID_LENGTH,
+           "cross3d: frames_a not a motion length is TM_INVALID_LENGTH");
+  tt_check(tm_retarget(M, learn, learn, 1, 60, T, o, 30 * 60, ws, 4 * w) == TM_INVALID_LENGTH,
+           "retarget: frames_src not a motion length is TM_INVALID_LENGTH");
+  tt_check(tm_retarget(M, learn, learn, 1, 16, T, o, 30 * 16, ws, 4 * w) == TM_SEQUENCE_TOO_SHORT,
+           "retarget: a motion length shorter than view_min_frames (16) is TM_SEQUENCE_TOO_SHORT");
+  tt_check(tm_retarget(M, learn, learn, 1, 24, T, o, 30 * 24, ws, 4 * w) == TM_OK,
+           "retarget: 24, the official model's shortest, runs");
+  tt_check(tm_retarget(M, learn, learn, 1, T, info.body_min_frames - 1, o, 30 * T, ws, 4 * w) == TM_SEQUENCE_TOO_SHORT,
+           "retarget: frames_tgt below body_min_frames is TM_SEQUENCE_TOO_SHORT");
+  free(ws);
+  free(o);
+}
+
+/* Inputs the header calls ignored or unused change nothing, bit for bit. */
+static void test_ignored(void) {
+  float a[30 * T], b[30 * T], c[30 * T];
+  double ang[3] = {0.3, 0.0, 1.1};
+  tt_check(tm_rotate_project(world, T, ang, 1, a, 30 * T) == TM_OK, "rotate-project: runs");
+  ang[1] = 2.5;
+  tt_check(tm_rotate_project(world, T, ang, 1, b, 30 * T) == TM_OK, "rotate-project: another angles[1]");
+  ang[1] = (double)NAN;
+  tt_check(tm_rotate_project(world, T, ang, 1, c, 30 * T) == TM_OK, "rotate-project: angles[1] NaN is accepted");
+  tt_check(memcmp(a, b, sizeof a) == 0 && memcmp(a, c, sizeof a) == 0, "rotate-project: angles[1] is ignored");
+  {
+    tm_options o;
+    size_t w = 0, n1 = 0, n2 = 0;
+    void *ws;
+    tm_options_default(&o);
+    tm_source_workspace_size(M, T, &o, &w);
+    ws = alloc16(w);
+    o.target_height = 512;
+    tt_check(tm_target_retarget(M, TG, src, T, &o, a, 30 * T, ws, w, &n1) == TM_OK, "target retarget: runs");
+    o.target_height = 1234.5;
+    tt_check(tm_target_retarget(M, TG, src, T, &o, b, 30 * T, ws, w, &n2) == TM_OK && n1 == n2 &&
+                 memcmp(a, b, sizeof(float) * 30 * n1) == 0,
+             "target retarget: target_height is unused");
+    free(ws);
+  }
+  /* limb_norm's floor: a source limb shorter than 1e-3 counts as 1e-3, so below it the
+   * output's limbs grow with the source's (twice the source, twice the limb), above it they
+   * are the target's whatever the source's. */
+  {
+    static float s1[30 * T], s2[30 * T], s3[30 * T], s4[30 * T], o1[30 * T], o2[30 * T], o3[30 * T], o4[30 * T];
+    size_t i;
+    double l1, l2, l3, l4;
+    for (i = 0; i < 30 * T; i++) {
+      float joint = (float)(i / T / 2);
+      s1[i] = 1e-5f * joint;
+      s2[i] = 2e-5f * joint;
+      s3[i] = 1e-2f * joint;
+      s4[i] = 2e-2f * joint;
+    }
+    tt_check(tm_limb_norm(s1, T, tgt, T, o1, 30 * T) == TM_OK && tm_limb_norm(s2, T, tgt, T, o2, 30 * T) == TM_OK &&
+                 tm_limb_norm(s3, T, tgt, T, o3, 30 * T) == TM_OK && tm_limb_norm(s4, T, tgt, T, o4, 30 * T) == TM_OK,
+             "limb norm: sources with vanishing limbs run");
+    /* The neck (joint 1) to right-shoulder (joint 2) limb of frame 0. */
+#define LIMB(o) hypot((double)(o)[4 * T] - (o)[2 * T], (double)(o)[5 * T] - (o)[3 * T])
+    l1 = LIMB(o1);
+    l2 = LIMB(o2);
+    l3 = LIMB(o3);
+    l4 = LIMB(o4);
+#undef LIMB
+    tt_check(l1 > 0 && fabs(l2 / l1 - 2.0) < 1e-3, "limb norm: below the floor, twice the source limb gives twice the limb");
+    tt_check(l3 > 0 && fabs(l4 / l3 - 1.0) < 1e-4 && l3 > l2,
+             "limb norm: above the floor (1e-3), the limb is the target's whatever the source's");
+  }
+}
+
+/* Statuses of the helpers, streams and tasks that no other program returns. */
+static void test_statuses(void) {
+  float mask[15 * T], *x = (float *)malloc(sizeof(float) * 30 * T), *o = (float *)malloc(sizeof(float) * 45 * (T + 64));
+  size_t ssz = 0, lat = 0, n = 0, i, k;
+  unsigned char *mem;
+  tm_stream *s = NULL;
+  float fr[30], conf[15], v[512];
+  memcpy(x, src, sizeof(float) * 30 * T);
+  tt_check(tm_despike(x, T, INFINITY, mask, 15 * T, NULL, NULL) == TM_INVALID_ARGUMENT &&
+               tm_despike(x, T, (float)NAN, mask, 15 * T, NULL, NULL) == TM_INVALID_ARGUMENT &&
+               tm_despike(x, T, -1.0f, mask, 15 * T, NULL, NULL) == TM_INVALID_ARGUMENT,
+           "despike: an infinite, NaN or negative threshold is TM_INVALID_ARGUMENT");
+  tm_stream_state_size(M, &ssz);
+  tm_stream_latency(M, &lat);
+  mem = (unsigned char *)alloc16(ssz);
+  memcpy(v, view, sizeof(float) * info.view_channels);
+  v[info.view_channels - 1] = (float)NAN;
+  tt_check(tm_stream_init(M, TG, v, info.view_channels, NULL, mem, ssz, &s) == TM_NON_FINITE &&
+               tm_stream_init_joints3d(M, TG, v, info.view_channels, NULL, mem, ssz, &s) == TM_NON_FINITE,
+           "stream init: a NaN in the view code is TM_NON_FINITE");
+  tt_check(tm_stream_init(M, TG, view, info.view_channels - 1, NULL, mem, ssz, &s) == TM_INVALID_SHAPE &&
+               tm_stream_init_joints3d(M, TG, view, info.view_channels + 1, NULL, mem, ssz, &s) == TM_INVALID_SHAPE,
+           "stream init: a view_len one short or one long is TM_INVALID_SHAPE");
+  {
+    /* tm_stream_options longer than this library's: a zero tail is accepted, a non-zero
+     * one (an option this library lacks) refused. */
+    struct {
+      tm_stream_options o;
+      uint64_t more[2];
+    } big;
+    memset(&big, 0, sizeof big);
+    tm_stream_options_default(&big.o);
+    big.o.size = sizeof big;
+    tt_check(tm_stream_init(M, TG, view, info.view_channels, &big.o, mem, ssz, &s) == TM_OK,
+             "stream options: a longer struct with a zero tail is accepted");
+    big.more[1] = 1;
+    tt_check(tm_stream_init(M, TG, view, info.view_channels, &big.o, mem, ssz, &s) == TM_INVALID_ARGUMENT,
+             "stream options: a longer struct with a non-zero tail is TM_INVALID_ARGUMENT");
+  }
+  /* A frame too large for f32 at the frame's scale (1 px high: 512 learning units a pixel). */
+  {
+    tm_stream_options so;
+    tm_stream_options_default(&so);
+    so.source_height = 1.0;
+    tt_check(tm_stream_init(M, TG, view, info.view_channels, &so, mem, ssz, &s) == TM_OK, "stream: init at 1 px");
+    frame_of(src, 0, fr);
+    tt_check(tm_stream_push(s, fr, o, 30 * (lat + 1), &n) == TM_OK, "stream: first frame");
+    for (i = 0; i < 30; i++) fr[i] = (i % 2) ? 1e37f : 0.0f;
+    tt_check(tm_stream_push(s, fr, o, 30 * (lat + 1), &n) == TM_NON_FINITE,
+             "stream push: a frame too large for f32 at this scale is TM_NON_FINITE");
+    frame_of(src, 1, fr);
+    tt_check(tm_stream_push(s, fr, o, 30 * (lat + 1), &n) == TM_OK, "stream push: refused, the next frame is taken");
+  }
+  tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &s) == TM_OK, "stream: init");
+  for (k = 0; k < 15; k++) conf[k] = 1.0f;
+  frame_of(src, 0, fr);
+  tt_check(tm_stream_push_confidence(s, fr, conf, (float)NAN, o, 30 * (lat + 1), &n) == TM_NON_FINITE,
+           "confidence push: a NaN min_conf is TM_NON_FINITE");
+  fr[8] = INFINITY;
+  tt_check(tm_stream_push_confidence(s, fr, conf, 0.5f, o, 30 * (lat + 1), &n) == TM_NON_FINITE,
+           "confidence push: a confident joint that is not finite is TM_NON_FINITE");
+  conf[4] = 0.0f;
+  tt_check(tm_stream_push_confidence(s, fr, conf, 0.5f, o, 30 * (lat + 1), &n) == TM_MISSING_JOINT,
+           "confidence push: the same joint missing before it was ever seen is TM_MISSING_JOINT");
+  /* A frame finite after scaling whose outputs leave float's range: taken, then the frames
+   * that depend on it are TM_NON_FINITE, from tm_stream_provisional() and from the push that
+   * would return them (the stream cannot pass it: the header says to start a new one). */
+  {
+    int early = 1, blocked = 1, first_bad = -1;
+    tm_status st;
+    tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz, &s) == TM_OK, "stream: init again");
+    for (i = 0; i < 2 * lat + 40; i++) {
+      frame_of(src, i % T, fr);
+      if (i == 10)
+        for (k = 1; k < 30; k += 2) fr[k] = (float)(100 + 3 * k) * 1e36f;
+      st = tm_stream_push(s, fr, o, 30 * (lat + 1), &n);
+      if (first_bad < 0 && st == TM_NON_FINITE) first_bad = (int)i;
+      if (first_bad < 0) early &= st == TM_OK;
+      else blocked &= st == TM_NON_FINITE;
+    }
+    tt_check(early && first_bad > 10 && blocked, "stream: outputs out of range are TM_NON_FINITE from then on");
+    tt_check(tm_stream_provisional(s, 0, o, 45 * (T + 64), &n) == TM_NON_FINITE,
+             "provisional: a frame too large for f32 at this scale is TM_NON_FINITE");
+  }
+  /* The pooled encoder's two outputs and the target's body code, one float short. */
+  {
+    size_t lb = 0, w = 0;
+    float *code = (float *)malloc(sizeof(float) * info.body_channels), *seq;
+    void *ws;
+    tm_code_len(M, TM_PART_BODY, T, &lb);
+    seq = (float *)malloc(sizeof(float) * info.body_channels * lb);
+    tm_encode_workspace_size(M, TM_PART_BODY, T, &w);
+    ws = alloc16(w);
+    tt_check(tm_encode_pooled(M, TM_PART_BODY, learn, 1, T, code, info.body_channels, seq, info.body_channels * lb, ws,
+                              w) == TM_OK,
+             "pooled: runs");
+    tt_check(tm_encode_pooled(M, TM_PART_BODY, learn, 1, T, code, info.body_channels - 1, seq, info.body_channels * lb,
+                              ws, w) == TM_BUFFER_TOO_SMALL &&
+                 tm_encode_pooled(M, TM_PART_BODY, learn, 1, T, code, info.body_channels, seq,
+                                  info.body_channels * lb - 1, ws, w) == TM_BUFFER_TOO_SMALL,
+             "pooled: the code or the sequence one float short is TM_BUFFER_TOO_SMALL");
+    tt_check(tm_target_body_code(TG, code, info.body_channels - 1) == TM_BUFFER_TOO_SMALL,
+             "target body code: one float short is TM_BUFFER_TOO_SMALL");
+    free(ws);
+    free(seq);
+    free(code);
+  }
+  /* Tasks: the last stage into a short output; stage 0 given a NaN. */
+  {
+    tm_task_plan plan;
+    void *ws;
+    size_t st, tk;
+    int ok = 1;
+    float *bad = (float *)malloc(sizeof(float) * 30 * T);
+    tt_check(tm_retarget_task_plan(M, T, T, 1, &plan) == TM_OK, "tasks: plan");
+    ws = alloc16(plan.workspace_size);
+    memcpy(bad, learn, sizeof(float) * 30 * T);
+    bad[5] = (float)NAN;
+    tt_check(tm_retarget_task_run(M, &plan, 0, 0, bad, learn, NULL, 0, ws, plan.workspace_size) == TM_NON_FINITE,
+             "task run: a NaN in stage 0's input is TM_NON_FINITE");
+    for (st = 0; st + 1 < plan.stages; st++)
+      for (tk = 0; tk < plan.tasks[st]; tk++)
+        ok &= tm_retarget_task_run(M, &plan, st, tk, learn, learn, NULL, 0, ws, plan.workspace_size) == TM_OK;
+    tt_check(ok, "task run: the stages before the last");
+    tt_check(tm_retarget_task_run(M, &plan, plan.stages - 1, 0, learn, learn, o, 30 * T - 1, ws, plan.workspace_size) ==
+                 TM_BUFFER_TOO_SMALL,
+             "task run: the last stage's output one float short is TM_BUFFER_TOO_SMALL");
+    free(bad);
+    free(ws);
+  }
+  free(mem);
+  free(x);
+  free(o);
+}
+
+/* Longer outputs: the rest untouched, the result as with the exact length. */
+static void test_longer_outputs(void) {
+  size_t w = 0, n1 = 0, n2 = 0, lat = 0, ssz = 0, i;
+  float *a, *b;
+  void *ws;
+  tm_options o;
+  tm_options_default(&o);
+  /* tm_retarget_joints3d */
+  tm_joints3d_workspace_size(M, T, T, &o, &w);
+  ws = alloc16(w);
+  a = out_with_tail(45 * T);
+  b = out_with_tail(45 * T + 7);
+  tt_check(tm_retarget_joints3d(M, src, T, tgt, T, &o, a, 45 * T, ws, w, &n1) == TM_OK &&
+               tm_retarget_joints3d(M, src, T, tgt, T, &o, b, 45 * T + 7, ws, w, &n2) == TM_OK && n1 == n2 &&
+               memcmp(a, b, sizeof(float) * 45 * n1) == 0 && tail_untouched(b, 45 * T) && tail_untouched(a, 45 * T),
+           "longer output: tm_retarget_joints3d, the rest untouched");
+  free(ws);
+  free(a);
+  free(b);
+  /* tm_target_retarget and its 3D form */
+  tm_source_joints3d_workspace_size(M, T, &o, &w);
+  tm_source_workspace_size(M, T, &o, &n1);
+  if (n1 > w) w = n1;
+  ws = alloc16(w);
+  a = out_with_tail(45 * T);
+  b = out_with_tail(45 * T + 3);
+  tt_check(tm_target_retarget(M, TG, src, T, &o, a, 30 * T, ws, w, &n1) == TM_OK &&
+               tm_target_retarget(M, TG, src, T, &o, b, 30 * T + 3, ws, w, &n2) == TM_OK &&
+               memcmp(a, b, sizeof(float) * 30 * n1) == 0 && tail_untouched(b, 30 * T),
+           "longer output: tm_target_retarget, the rest untouched");
+  tt_check(tm_target_retarget_joints3d(M, TG, src, T, &o, a, 45 * T, ws, w, &n1) == TM_OK &&
+               tm_target_retarget_joints3d(M, TG, src, T, &o, b, 45 * T + 3, ws, w, &n2) == TM_OK &&
+               memcmp(a, b, sizeof(float) * 45 * n1) == 0 && tail_untouched(b, 45 * T),
+           "longer output: tm_target_retarget_joints3d, the rest untouched");
+  free(ws);
+  free(a);
+  free(b);
+  /* The target's body code, rotate-project, limb normalisation */
+  a = out_with_tail(info.body_channels);
+  tt_check(tm_target_body_code(TG, a, info.body_channels + 5) == TM_OK && tail_untouched(a, info.body_channels),
+           "longer output: tm_target_body_code, the rest untouched");
+  free(a);
+  {
+    double ang[3] = {0.1, 0, 0.7};
+    a = out_with_tail(30 * T);
+    b = out_with_tail(30 * T + 1);
+    tt_check(tm_rotate_project(world, T, ang, 1, a, 30 * T) == TM_OK &&
+                 tm_rotate_project(world, T, ang, 1, b, 30 * T + 1) == TM_OK && memcmp(a, b, sizeof(float) * 30 * T) == 0 &&
+                 tail_untouched(b, 30 * T),
+             "longer output: tm_rotate_project, the rest untouched");
+    tt_check(tm_limb_norm(src, T, tgt, T, a, 30 * T) == TM_OK && tm_limb_norm(src, T, tgt, T, b, 30 * T + 1) == TM_OK &&
+                 memcmp(a, b, sizeof(float) * 30 * T) == 0 && tail_untouched(b, 30 * T),
+             "longer output: tm_limb_norm, the rest untouched");
+    free(a);
+    free(b);
+  }
+  /* A stream's push: room for more frames than come out. */
+  {
+    unsigned char *m1, *m2;
+    tm_stream *s1 = NULL, *s2 = NULL;
+    float fr[30];
+    int same = 1, tails = 1;
+    tm_stream_state_size(M, &ssz);
+    tm_stream_latency(M, &lat);
+    m1 = (unsigned char *)alloc16(ssz);
+    m2 = (unsigned char *)alloc16(ssz);
+    a = out_with_tail(30 * (lat + 1));
+    b = out_with_tail(30 * (lat + 9));
+    tm_stream_init(M, TG, view, info.view_channels, NULL, m1, ssz, &s1);
+    tm_stream_init(M, TG, view, info.view_channels, NULL, m2, ssz, &s2);
+    for (i = 0; i < T; i++) {
+      size_t k;
+      for (k = 0; k < 30; k++) fr[k] = src[k * T + i];
+      for (k = 0; k < 30 * (lat + 9) + TAIL; k++) b[k] = SENTINEL;
+      same &= tm_stream_push(s1, fr, a, 30 * (lat + 1), &n1) == TM_OK &&
+              tm_stream_push(s2, fr, b, 30 * (lat + 9), &n2) == TM_OK && n1 == n2 &&
+              memcmp(a, b, sizeof(float) * 30 * n1) == 0;
+      for (k = 30 * n2; k < 30 * (lat + 9) + TAIL; k++) tails &= b[k] == SENTINEL;
+    }
+    tt_check(same && tails, "longer output: tm_stream_push, nothing past its frames written");
+    free(a);
+    free(b);
+    free(m1);
+    free(m2);
+  }
+}
+
+/* "Targets made with it stay valid memory": the target outlives the model (ASan and
+ * valgrind see a use after free); its body code reads back unchanged. */
+static void test_target_outlives_model(const char *dir) {
+  char path[640];
+  size_t len, w;
+  unsigned char *bytes;
+  tm_model *m = NULL;
+  tm_target *t = NULL;
+  float *before = (float *)malloc(sizeof(float) * info.body_channels),
+        *after = (float *)malloc(sizeof(float) * info.body_channels);
+  void *ws;
+  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  tt_check(bytes && tm_model_new(bytes, len, NULL, 0, &m) == TM_OK, "outlive: a second model");
+  free(bytes);
+  tm_target_workspace_size(m, T, &w);
+  ws = alloc16(w);
+  tt_check(tm_target_new(m, tgt, T, 512, ws, w, &t) == TM_OK && tm_target_body_code(t, before, info.body_channels) == TM_OK,
+           "outlive: a target of it");
+  tm_model_free(m);
+  tt_check(tm_target_body_code(t, after, info.body_channels) == TM_OK &&
+               memcmp(before, after, sizeof(float) * info.body_channels) == 0,
+           "outlive: the target is valid memory after its model is freed");
+  tm_target_free(t);
+  free(ws);
+  free(before);
+  free(after);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
+    return 2;
+  }
+  setup(argv[1]);
+  test_lengths();
+  test_zero_frames();
+  test_wrong_lengths();
+  test_ignored();
+  test_statuses();
+  test_longer_outputs();
+  test_target_outlives_model(argv[1]);
+  tm_target_free(TG);
+  tm_model_free(M);
+  free(file_bytes);
+  return tt_summary(argv[0]);
+}
