@@ -499,6 +499,100 @@ static void test_target_outlives_model(const char *dir) {
   free(after);
 }
 
+/* An F32 weight file rewritten as F64 (every "F32" tensor widened, its offsets doubled, the
+ * header padded to 8 bytes); NULL if the file holds another dtype. */
+static unsigned char *as_f64(const unsigned char *b, size_t len, size_t *out_len) {
+  size_t hl = 0, i, o = 0, nh, data, cap;
+  const char *h;
+  char *nhdr;
+  unsigned char *out;
+  for (i = 0; i < 8; i++) hl |= (size_t)b[i] << (8 * i);
+  h = (const char *)b + 8;
+  data = len - 8 - hl;
+  cap = 2 * hl + 64;
+  nhdr = (char *)malloc(cap);
+  for (i = 0; i < hl;) {
+    if (strncmp(h + i, "\"F32\"", 5) == 0) {
+      memcpy(nhdr + o, "\"F64\"", 5);
+      o += 5;
+      i += 5;
+    } else if (strncmp(h + i, "\"F16\"", 5) == 0 || strncmp(h + i, "\"BF16\"", 6) == 0) {
+      free(nhdr);
+      return NULL;
+    } else if (strncmp(h + i, "\"data_offsets\":[", 16) == 0) {
+      char *end;
+      unsigned long long a, z;
+      a = strtoull(h + i + 16, &end, 10);
+      z = strtoull(end + 1, &end, 10);
+      o += (size_t)sprintf(nhdr + o, "\"data_offsets\":[%llu,%llu", 2 * a, 2 * z);
+      i = (size_t)(end - h);
+    } else {
+      nhdr[o++] = h[i++];
+    }
+  }
+  while (o > 0 && nhdr[o - 1] == ' ') o--;
+  while ((8 + o) % 8) nhdr[o++] = ' ';
+  nh = o;
+  *out_len = 8 + nh + 2 * data;
+  out = (unsigned char *)malloc(*out_len);
+  for (i = 0; i < 8; i++) out[i] = (unsigned char)(nh >> (8 * i));
+  memcpy(out + 8, nhdr, nh);
+  for (i = 0; i < data / 4; i++) {
+    float f;
+    double d;
+    memcpy(&f, b + 8 + hl + 4 * i, 4);
+    d = f;
+    memcpy(out + 8 + nh + 8 * i, &d, 8);
+  }
+  free(nhdr);
+  return out;
+}
+
+/* "F64 becomes f32": the F32 file's model, bit for bit. */
+static void test_f64(const char *dir) {
+  char path[640];
+  size_t len = 0, len64 = 0, f = 0, w = 0, w2 = 0;
+  unsigned char *b = NULL, *b64 = NULL;
+  tm_model *m32 = NULL, *m64 = NULL;
+  tm_model_info i32, i64;
+  snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
+  b = tt_read_file(path, &len);
+  b64 = b ? as_f64(b, len, &len64) : NULL;
+  tt_check(b64 && tm_model_new(b, len, NULL, 0, &m32) == TM_OK, "F64: the F32 file loads");
+  {
+    char msg[256] = "";
+    tm_status st = b64 ? tm_model_new(b64, len64, msg, sizeof msg, &m64) : TM_INVALID_FILE;
+    if (st != TM_OK) printf("F64 load: %s: %s\n", tm_status_str(st), msg);
+    tt_check(st == TM_OK, "F64: the same file as F64 loads");
+  }
+  if (m32 && m64) {
+    tm_model_get_info(m32, &i32);
+    tm_model_get_info(m64, &i64);
+    tt_check(i32.motion_channels == i64.motion_channels && i32.body_channels == i64.body_channels &&
+                 i32.view_channels == i64.view_channels && i32.storage_bytes == i64.storage_bytes,
+             "F64: the same sizes as the F32 model (stored as f32)");
+    tm_motion_frames(m32, T, &f);
+    if (f <= T) {
+      float *a = (float *)malloc(sizeof(float) * 30 * T), *c = (float *)malloc(sizeof(float) * 30 * T);
+      void *ws;
+      tm_retarget_workspace_size(m32, f, T, &w);
+      tm_retarget_workspace_size(m64, f, T, &w2);
+      ws = alloc16(w);
+      tt_check(w == w2 && tm_retarget(m32, learn, learn, 1, f, T, a, 30 * f, ws, w) == TM_OK &&
+                   tm_retarget(m64, learn, learn, 1, f, T, c, 30 * f, ws, w) == TM_OK &&
+                   memcmp(a, c, sizeof(float) * 30 * f) == 0,
+               "F64: a retarget bit-identical to the F32 model's");
+      free(ws);
+      free(a);
+      free(c);
+    }
+  }
+  tm_model_free(m32);
+  tm_model_free(m64);
+  free(b);
+  free(b64);
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -512,6 +606,7 @@ int main(int argc, char **argv) {
   test_statuses();
   test_longer_outputs();
   test_target_outlives_model(argv[1]);
+  test_f64(argv[1]);
   tm_target_free(TG);
   tm_model_free(M);
   free(file_bytes);

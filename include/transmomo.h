@@ -1043,7 +1043,7 @@ tm_status tm_scale_limbs(const float *x,
 // tm_limb_norm() :
 // The paper's "limb normalisation" baseline (official `limb_norm`): each limb of `src`
 // `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
-// paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
+// paired by max; a source limb shorter than 1e-3 counts as 1e-3). Output `(15, 2, frames_src)`. Needs no model.
 // @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 //         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
 //         TM_INVALID_ARGUMENT.
@@ -1207,8 +1207,7 @@ const char *tm_status_str(uint32_t status);
 //
 // tm_stream_state_size() :
 // Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-// recent inputs: 64,848 bytes for the official model on 64-bit targets, a 12,080-byte
-// handle then 52,768 of state), for this model.
+// recent inputs: 64,848 bytes for the official model on 64-bit targets), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 //         pools cannot stream).
 //
@@ -1295,9 +1294,12 @@ tm_status tm_stream_init_joints3d(const struct tm_model *model,
 // that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
 // room for tm_stream_latency() + 1 frames is always enough) and their count into
 // `*frames_out`.
-// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (the stream is left
-//         as it was, the frame not taken: push it again with more room) or
-//         TM_INVALID_ARGUMENT (after flush).
+// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE (a NaN/Inf frame, or one too large for
+//         f32 at this scale: not taken), TM_BUFFER_TOO_SMALL (the stream is left as it was,
+//         the frame not taken: push it again with more room) or TM_INVALID_ARGUMENT (after
+//         flush). A frame that is taken but whose outputs leave float's range (pixels near
+//         1e38) makes this call and tm_stream_provisional() return TM_NON_FINITE from the
+//         first output that depends on it, for every later frame: start a new stream.
 //
 // Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
 // for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.

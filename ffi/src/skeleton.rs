@@ -191,7 +191,7 @@ fn dims2or3(dims: u32) -> Result<usize, tm_status> {
 /// tm_limb_norm() :
 /// The paper's "limb normalisation" baseline (official `limb_norm`): each limb of `src`
 /// `(15, 2, frames_src)` scaled to the target's length (longest over frames, left/right
-/// paired by max, floor 1e-3). Output `(15, 2, frames_src)`. Needs no model.
+/// paired by max; a source limb shorter than 1e-3 counts as 1e-3). Output `(15, 2, frames_src)`. Needs no model.
 /// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE or TM_BUFFER_TOO_SMALL (buffer lengths),
 ///         TM_MISALIGNED, TM_NON_FINITE (NaN/Inf input), TM_SEQUENCE_TOO_SHORT (0 frames) or
 ///         TM_INVALID_ARGUMENT.

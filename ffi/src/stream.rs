@@ -33,8 +33,7 @@ pub const TM_STREAM_ALIGN: usize = 16;
 ///
 /// tm_stream_state_size() :
 /// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-/// recent inputs: 64,848 bytes for the official model on 64-bit targets, a 12,080-byte
-/// handle then 52,768 of state), for this model.
+/// recent inputs: 64,848 bytes for the official model on 64-bit targets), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 ///         pools cannot stream).
 ///
@@ -281,9 +280,12 @@ unsafe fn stream_init(
 /// that became final into `out` (30 floats each, 45 for a tm_stream_init_joints3d() stream;
 /// room for tm_stream_latency() + 1 frames is always enough) and their count into
 /// `*frames_out`.
-/// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE, TM_BUFFER_TOO_SMALL (the stream is left
-///         as it was, the frame not taken: push it again with more room) or
-///         TM_INVALID_ARGUMENT (after flush).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_NON_FINITE (a NaN/Inf frame, or one too large for
+///         f32 at this scale: not taken), TM_BUFFER_TOO_SMALL (the stream is left as it was,
+///         the frame not taken: push it again with more room) or TM_INVALID_ARGUMENT (after
+///         flush). A frame that is taken but whose outputs leave float's range (pixels near
+///         1e38) makes this call and tm_stream_provisional() return TM_NON_FINITE from the
+///         first output that depends on it, for every later frame: start a new stream.
 ///
 /// Pointers: `stream` from tm_stream_init(), used by one thread at a time; `frame` readable
 /// for 30 floats; `out` writable for `out_len` floats; `frames_out` writable.
