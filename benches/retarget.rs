@@ -85,7 +85,7 @@ fn macs(m: &Model<Vec<f32>>, frames: usize) -> u64 {
             len = if net.pool.is_some() { out / 2 } else { out };
         }
     }
-    let mut len = m.code_len(Part::Motion, frames).unwrap();
+    let mut len = m.arch().code_len(Part::Motion, frames).unwrap();
     for l in a.decoder.layers() {
         len *= 2;
         total += (l.cout * l.cin * l.k * len) as u64;
@@ -108,8 +108,8 @@ fn stages(c: &mut Criterion) {
             let x = input(1, t);
             for part in [Part::Motion, Part::Body, Part::View] {
                 let mut ws = vec![0f32; m.encode_workspace_len(part, t).unwrap()];
-                let ch = m.code_channels(part);
-                let len = m.code_len(part, t).unwrap();
+                let ch = m.arch().code_channels(part);
+                let len = m.arch().code_len(part, t).unwrap();
                 let mut seq = vec![0f32; ch * len];
                 let mut code = vec![0f32; ch];
                 g.bench_function(format!("{dtype}/{}/T{t}", part.prefix()), |b| {
@@ -123,10 +123,10 @@ fn stages(c: &mut Criterion) {
                     })
                 });
             }
-            let lm = m.code_len(Part::Motion, t).unwrap();
-            let motion = vec![0.1f32; m.code_channels(Part::Motion) * lm];
-            let body = vec![0.2f32; m.code_channels(Part::Body)];
-            let view = vec![0.3f32; m.code_channels(Part::View)];
+            let lm = m.arch().code_len(Part::Motion, t).unwrap();
+            let motion = vec![0.1f32; m.arch().code_channels(Part::Motion) * lm];
+            let body = vec![0.2f32; m.arch().code_channels(Part::Body)];
+            let view = vec![0.3f32; m.arch().code_channels(Part::View)];
             let mut out = vec![0f32; 45 * t];
             let mut ws = vec![0f32; m.decode_workspace_len(lm).unwrap()];
             g.bench_function(format!("{dtype}/decoder/T{t}"), |b| {
@@ -263,21 +263,27 @@ fn retarget(c: &mut Criterion) {
             if batch > 1 {
                 // Items in groups of 16 through each layer: each weight streamed per group.
                 let group = 16;
-                let mut ws = vec![0f32; m.retarget_grouped_workspace_len(t, t, group).unwrap()];
+                let mut ws = vec![
+                    0f32;
+                    m.batch()
+                        .retarget_grouped_workspace_len(t, t, group)
+                        .unwrap()
+                ];
                 let id = BenchmarkId::new(format!("{dtype}/b{batch}_grouped{group}"), t);
                 g.bench_function(id, |b| {
                     b.iter(|| {
-                        m.retarget_grouped(
-                            black_box(&src),
-                            black_box(&tgt),
-                            batch,
-                            t,
-                            t,
-                            &mut out,
-                            &mut ws,
-                            group,
-                        )
-                        .unwrap()
+                        m.batch()
+                            .retarget_grouped(
+                                black_box(&src),
+                                black_box(&tgt),
+                                batch,
+                                t,
+                                t,
+                                &mut out,
+                                &mut ws,
+                                group,
+                            )
+                            .unwrap()
                     })
                 });
             }
@@ -295,18 +301,31 @@ fn retarget_reuse(c: &mut Criterion) {
             .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + (i % t) as f32 * 0.5)
             .collect();
         let opts = Options::default();
-        let mut body = vec![0f32; m.code_channels(Part::Body)];
+        let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
         let mut ws = vec![
             0f32;
-            m.target_workspace_len(t)
+            m.pipeline()
+                .target_workspace_len(t)
                 .unwrap()
-                .max(m.source_workspace_len(t, &opts).unwrap())
+                .max(m.pipeline().source_workspace_len(t, &opts).unwrap())
         ];
-        let info = m.encode_target(&raw, t, 512.0, &mut body, &mut ws).unwrap();
+        let info = m
+            .pipeline()
+            .encode_target(&raw, t, 512.0, &mut body, &mut ws)
+            .unwrap();
         let mut out = vec![0f32; 30 * t];
         g.bench_function(BenchmarkId::from_parameter(t), |b| {
             b.iter(|| {
-                m.retarget_pixels_with(black_box(&raw), t, &body, &info, &opts, &mut out, &mut ws)
+                m.pipeline()
+                    .retarget_pixels_with(
+                        black_box(&raw),
+                        t,
+                        &body,
+                        &info,
+                        &opts,
+                        &mut out,
+                        &mut ws,
+                    )
                     .unwrap()
             })
         });
@@ -337,11 +356,12 @@ fn pipeline(c: &mut Criterion) {
             reading: reading.parse().unwrap(),
             ..Options::default()
         };
-        let mut ws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).unwrap()];
+        let mut ws = vec![0f32; m.pipeline().pipeline_workspace_len(t, t, &opts).unwrap()];
         let mut out = vec![0f32; 30 * t];
         g.bench_function(BenchmarkId::new(name, t), |b| {
             b.iter(|| {
-                m.retarget_pixels(black_box(&raw), t, &raw, t, &opts, &mut out, &mut ws)
+                m.pipeline()
+                    .retarget_pixels(black_box(&raw), t, &raw, t, &opts, &mut out, &mut ws)
                     .unwrap()
             })
         });
@@ -360,28 +380,34 @@ fn stream(c: &mut Criterion) {
         .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
         .collect();
     let opts = Options::default();
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut view = vec![0f32; m.code_channels(Part::View)];
+    let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
+    let mut view = vec![0f32; m.arch().code_channels(Part::View)];
     let mut ws = vec![
         0f32;
-        m.target_workspace_len(t)
+        m.pipeline()
+            .target_workspace_len(t)
             .unwrap()
-            .max(m.source_view_workspace_len(t).unwrap())
-            .max(m.source_workspace_len(64, &opts).unwrap())
+            .max(m.pipeline().source_view_workspace_len(t).unwrap())
+            .max(m.pipeline().source_workspace_len(64, &opts).unwrap())
     ];
-    let info = m.encode_target(&raw, t, 512.0, &mut body, &mut ws).unwrap();
-    m.source_view_code(&raw, t, 512.0, &mut view, &mut ws)
+    let info = m
+        .pipeline()
+        .encode_target(&raw, t, 512.0, &mut body, &mut ws)
+        .unwrap();
+    m.pipeline()
+        .source_view_code(&raw, t, 512.0, &mut view, &mut ws)
         .unwrap();
     let frames: Vec<[f32; 30]> = (0..t)
         .map(|f| core::array::from_fn(|i| raw[i * t + f]))
         .collect();
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let mut out = vec![0f32; 30 * 128];
     let mut g = c.benchmark_group("stream");
     g.throughput(Throughput::Elements(t as u64));
     g.bench_function("exact/256 frames", |b| {
         b.iter(|| {
             let mut s = m
+                .pipeline()
                 .stream(
                     &body,
                     &view,
@@ -401,8 +427,9 @@ fn stream(c: &mut Criterion) {
     // (no widening in the kernels).
     g.throughput(Throughput::Elements(1));
     for (dtype, m) in &models() {
-        let mut live_state = vec![0f32; m.stream_state_len().unwrap()];
+        let mut live_state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
         let mut s = m
+            .pipeline()
             .stream(
                 &body,
                 &view,
@@ -428,6 +455,7 @@ fn stream(c: &mut Criterion) {
         |b| {
             b.iter(|| {
                 let mut s = m
+                    .pipeline()
                     .stream(
                         &body,
                         &view,
@@ -451,16 +479,17 @@ fn stream(c: &mut Criterion) {
     g.throughput(Throughput::Elements(1));
     g.bench_function("naive/64-frame window per frame", |b| {
         b.iter(|| {
-            m.retarget_pixels_with(
-                black_box(&window),
-                64,
-                &body,
-                &info,
-                &opts,
-                &mut wout,
-                &mut ws,
-            )
-            .unwrap()
+            m.pipeline()
+                .retarget_pixels_with(
+                    black_box(&window),
+                    64,
+                    &body,
+                    &info,
+                    &opts,
+                    &mut wout,
+                    &mut ws,
+                )
+                .unwrap()
         })
     });
     g.finish();
@@ -477,24 +506,26 @@ fn threads(c: &mut Criterion) {
     for n in [1, 2] {
         let group = 16;
         let len = m
+            .batch()
             .retarget_batch_threads_workspace_len(64, 64, n, group)
             .unwrap();
         let mut ws = vec![0f32; len];
         g.throughput(Throughput::Elements(macs(&m, 64) * 64));
         g.bench_function(format!("b64/T64/{n} threads"), |b| {
             b.iter(|| {
-                m.retarget_batch_threads(
-                    black_box(&src),
-                    black_box(&tgt),
-                    64,
-                    64,
-                    64,
-                    &mut out,
-                    &mut ws,
-                    n,
-                    group,
-                )
-                .unwrap()
+                m.batch()
+                    .retarget_batch_threads(
+                        black_box(&src),
+                        black_box(&tgt),
+                        64,
+                        64,
+                        64,
+                        &mut out,
+                        &mut ws,
+                        n,
+                        group,
+                    )
+                    .unwrap()
             })
         });
     }
@@ -502,21 +533,22 @@ fn threads(c: &mut Criterion) {
         let (src, tgt) = (input(1, t), input(1, t));
         let mut out = vec![0f32; 30 * t];
         for n in [1, 2] {
-            let mut ws = vec![0f32; m.retarget_threads_workspace_len(t, t, n).unwrap()];
+            let mut ws = vec![0f32; m.batch().retarget_threads_workspace_len(t, t, n).unwrap()];
             g.throughput(Throughput::Elements(macs(&m, t)));
             g.bench_function(format!("b1/T{t}/{n} threads"), |b| {
                 b.iter(|| {
-                    m.retarget_threads(
-                        black_box(&src),
-                        black_box(&tgt),
-                        1,
-                        t,
-                        t,
-                        &mut out,
-                        &mut ws,
-                        n,
-                    )
-                    .unwrap()
+                    m.batch()
+                        .retarget_threads(
+                            black_box(&src),
+                            black_box(&tgt),
+                            1,
+                            t,
+                            t,
+                            &mut out,
+                            &mut ws,
+                            n,
+                        )
+                        .unwrap()
                 })
             });
         }

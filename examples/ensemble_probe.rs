@@ -110,9 +110,10 @@ fn main() {
             },
             ..Options::default()
         };
-        let mut ws = vec![0f32; m.pipeline_workspace_len(ts, n, &o).unwrap()];
+        let mut ws = vec![0f32; m.pipeline().pipeline_workspace_len(ts, n, &o).unwrap()];
         let mut out = vec![0f32; 30 * ts];
-        m.retarget_pixels(s, ts, t, n, &o, &mut out, &mut ws)
+        m.pipeline()
+            .retarget_pixels(s, ts, t, n, &o, &mut out, &mut ws)
             .unwrap();
         out
     };

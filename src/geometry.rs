@@ -156,7 +156,7 @@ const HEIGHT_LEGS: [(usize, usize); 4] = [(9, 10), (10, 11), (12, 13), (13, 14)]
 /// at 0.04, the segments nearly straight when standing).
 pub const CHAIN_PER_STATURE: f64 = 0.9;
 
-/// Rescales 3D joints `(15, 3, T)` (as [`crate::Model::retarget_joints3d`] writes them, y up)
+/// Rescales 3D joints `(15, 3, T)` (as [`crate::Pipeline::retarget_joints3d`] writes them, y up)
 /// to metres for a person `stature_m` tall: the mean length over the clip of the chain
 /// nose–neck–mid-hip–knee–ankle becomes [`CHAIN_PER_STATURE`]` · stature_m` (segment
 /// lengths, so the pose does not matter). The origin moves to the first frame's mid-hip in x

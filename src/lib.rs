@@ -35,9 +35,9 @@
 //! let source = vec![0.0f32; 15 * 2 * ts]; // (15, 2, T) pixels
 //! let target = vec![0.0f32; 15 * 2 * tt];
 //! let opts = Options { source_height: 720.0, target_height: 1080.0, units: Units::Source, ..Options::default() };
-//! let mut ws = vec![0.0f32; model.pipeline_workspace_len(ts, tt, &opts)?];
+//! let mut ws = vec![0.0f32; model.pipeline().pipeline_workspace_len(ts, tt, &opts)?];
 //! let mut out = vec![0.0f32; 15 * 2 * ts];
-//! model.retarget_pixels(&source, ts, &target, tt, &opts, &mut out, &mut ws)?;
+//! model.pipeline().retarget_pixels(&source, ts, &target, tt, &opts, &mut out, &mut ws)?;
 //! # Ok::<(), transmomo::Error>(())
 //! ```
 
@@ -61,7 +61,8 @@ pub mod skeleton;
 pub mod stream;
 
 pub use error::{Error, Name, Result};
-pub use model::{Model, Part};
+pub use model::{Batch, Model, Part, Tasks};
+pub use pipeline::Pipeline;
 
 /// The crate version, as `major.minor.patch`.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

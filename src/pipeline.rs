@@ -37,7 +37,7 @@ pub enum Units {
     Target,
 }
 
-/// How to run [`Model::retarget_pixels`].
+/// How to run [`Pipeline::retarget_pixels`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
     /// Height in pixels of the source's frame (its scale is `512 / height`), within
@@ -89,7 +89,7 @@ pub struct Plan {
     pub body: usize,
 }
 
-/// A target performer encoded once ([`Model::encode_target`]); its pooled body code lives
+/// A target performer encoded once ([`Pipeline::encode_target`]); its pooled body code lives
 /// in the caller's buffer beside it. Reuse both for any number of sources.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TargetInfo {
@@ -105,7 +105,7 @@ pub(crate) enum Output {
     /// `(15, 2, n)` joints in the frame's pixel axes (y down), seen from `opts.angles`.
     Pixels,
     /// `(15, 3, n)` joints of the decoder's 3D reading: right-handed, y up (see
-    /// [`Model::retarget_joints3d`]).
+    /// [`Pipeline::retarget_joints3d`]).
     Joints3d,
 }
 
@@ -119,7 +119,7 @@ impl Output {
 }
 
 /// `(1 - alpha)·a + alpha·b`, element by element: a point between two codes (body or view)
-/// of the same model, for [`Model::retarget_pixels_codes`]. `alpha` outside [0, 1]
+/// of the same model, for [`Pipeline::retarget_pixels_codes`]. `alpha` outside [0, 1]
 /// extrapolates.
 pub fn interpolate_codes(a: &[f32], b: &[f32], alpha: f32, out: &mut [f32]) -> Result<()> {
     check_len(b.len(), a.len(), "codes must have the same length")?;
@@ -151,8 +151,24 @@ pub(crate) fn extend_reflect(src: &[f32], len: usize, dst: &mut [f32], len2: usi
     }
 }
 
+/// The pixel pipeline of a model, from 2D joints in pixels to the retargeted joints: the
+/// target's encoding, offline runs of whole clips (2D and 3D), the view code and the live
+/// [`Stream`](crate::stream::Stream). It borrows the model ([`Model::pipeline`]) and adds
+/// no state: make one wherever it is needed.
+#[derive(Clone, Copy, Debug)]
+pub struct Pipeline<'m, S> {
+    pub(crate) model: &'m Model<S>,
+}
+
 impl<S: AsRef<[f32]>> Model<S> {
-    /// The lengths [`Model::retarget_pixels`] uses for a source of `ts` and a target of `tt`.
+    /// The pixel pipeline on this model: [`Pipeline`].
+    pub fn pipeline(&self) -> Pipeline<'_, S> {
+        Pipeline { model: self }
+    }
+}
+
+impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
+    /// The lengths [`Pipeline::retarget_pixels`] uses for a source of `ts` and a target of `tt`.
     pub fn plan(&self, ts: usize, tt: usize, opts: &Options) -> Result<Plan> {
         if ts == 0 || tt == 0 {
             return Err(Error::SequenceTooShort {
@@ -178,7 +194,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             target,
             motion: big.tm,
             view: big.tv,
-            body: target.max(self.arch().body.min_frames()),
+            body: target.max(self.model.arch().body.min_frames()),
         })
     }
 
@@ -199,15 +215,15 @@ impl<S: AsRef<[f32]>> Model<S> {
             .ok_or(Error::InvalidArgument("sequence too long"))?;
         let (h, run) = self.held(len, opts)?;
         let (tm, tv) = (
-            self.motion_frames_at_least(run)?,
-            run.max(self.arch().view.min_frames()),
+            self.model.arch().motion_frames_at_least(run)?,
+            run.max(self.model.arch().view.min_frames()),
         );
         let view = if view_given {
             Code::Given
         } else {
             Code::Encode(tv)
         };
-        let net = self.retarget_plan(tm, view, Code::Given, 1)?;
+        let net = self.model.retarget_plan(tm, view, Code::Given, 1)?;
         Ok(NetReading {
             slow,
             len,
@@ -259,7 +275,8 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// reads (`n` plus both holds).
     fn held(&self, n: usize, opts: &Options) -> Result<(usize, usize)> {
         let h = if opts.reading.edges == Edges::Hold {
-            self.arch()
+            self.model
+                .arch()
                 .motion
                 .layers()
                 .iter()
@@ -276,14 +293,14 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok((h, run))
     }
 
-    /// Workspace (`f32`s) of [`Model::encode_target`] for a target of `tt` frames.
+    /// Workspace (`f32`s) of [`Pipeline::encode_target`] for a target of `tt` frames.
     pub fn target_workspace_len(&self, tt: usize) -> Result<usize> {
         if tt == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         check_frames(tt)?;
-        let tb = tt.max(self.arch().body.min_frames());
-        Ok(LEARN_2D * (tt + tb) + self.body_workspace_len(tb)?)
+        let tb = tt.max(self.model.arch().body.min_frames());
+        Ok(LEARN_2D * (tt + tb) + self.model.body_workspace_len(tb)?)
     }
 
     /// Encodes a target performer once: `target` `(15, 2, tt)` pixels from a frame of
@@ -317,30 +334,30 @@ impl<S: AsRef<[f32]>> Model<S> {
         )?;
         check_len(
             body.len(),
-            self.code_channels(Part::Body),
+            self.model.arch().code_channels(Part::Body),
             "body code must hold the body channels",
         )?;
         let unit = unit_for_height(height)?;
-        let tb = tt.max(self.arch().body.min_frames());
+        let tb = tt.max(self.model.arch().body.min_frames());
         let (tmp, rest) = ws.split_at_mut(LEARN_2D * tt);
         let (padded, rest) = rest.split_at_mut(LEARN_2D * tb);
-        let start = preprocess_prefix(target, raw_frames, tt, unit, self.stats(), tmp)?;
+        let start = preprocess_prefix(target, raw_frames, tt, unit, self.model.stats(), tmp)?;
         extend_reflect(tmp, tt, padded, tb);
-        self.body_code_into(padded, tb, body, rest)?;
+        self.model.body_code_into(padded, tb, body, rest)?;
         Ok(TargetInfo {
             unit,
             hip0: [start[0] / unit, start[1] / unit],
         })
     }
 
-    /// Workspace of [`Model::retarget_pixels_with`] for a source of `ts` frames (options
+    /// Workspace of [`Pipeline::retarget_pixels_with`] for a source of `ts` frames (options
     /// that run refuses are refused here too).
     pub fn source_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
         check_onto_target(opts)?;
         self.source_len(ts, opts, Output::Pixels)
     }
 
-    /// Workspace of [`Model::retarget_joints3d_with`] for a source of `ts` frames (options
+    /// Workspace of [`Pipeline::retarget_joints3d_with`] for a source of `ts` frames (options
     /// that run refuses are refused here too).
     pub fn source_joints3d_workspace_len(&self, ts: usize, opts: &Options) -> Result<usize> {
         check_onto_target(opts)?;
@@ -371,8 +388,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         let mut len = (LEARN_2D + LEARN_3D) * run + LEARN_3D * n * k.max(1);
         if k > 0 {
             len += LEARN_3D * n * k
-                + self.code_channels(Part::Body)
-                + self.code_channels(Part::View)
+                + self.model.arch().code_channels(Part::Body)
+                + self.model.arch().code_channels(Part::View)
                 + LEARN_2D * n
                 + choice_scratch_len(n, k);
         }
@@ -389,12 +406,12 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Workspace (`f32`s) of [`Model::retarget_pixels`].
+    /// Workspace (`f32`s) of [`Pipeline::retarget_pixels`].
     pub fn pipeline_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
         self.pipeline_len(ts, tt, opts, Output::Pixels)
     }
 
-    /// Workspace (`f32`s) of [`Model::retarget_joints3d`].
+    /// Workspace (`f32`s) of [`Pipeline::retarget_joints3d`].
     pub fn joints3d_workspace_len(&self, ts: usize, tt: usize, opts: &Options) -> Result<usize> {
         self.pipeline_len(ts, tt, opts, Output::Joints3d)
     }
@@ -403,13 +420,13 @@ impl<S: AsRef<[f32]>> Model<S> {
         let p = self.plan(ts, tt, opts)?;
         let target = self.target_workspace_len(p.target)?;
         let source = self.source_len(p.source, opts, kind)?;
-        Ok(self.code_channels(Part::Body) + target.max(source))
+        Ok(self.model.arch().code_channels(Part::Body) + target.max(source))
     }
 
     /// Retargets raw pixel sequences: `source` `(15, 2, ts)`, `target` `(15, 2, tt)` →
     /// `out` `(15, 2, plan.source)` (`ts` frames unless `official_length`). Returns the
-    /// number of frames written. Equal to [`Model::encode_target`] followed by
-    /// [`Model::retarget_pixels_with`].
+    /// number of frames written. Equal to [`Pipeline::encode_target`] followed by
+    /// [`Pipeline::retarget_pixels_with`].
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_pixels(
         &self,
@@ -424,7 +441,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.pixels_run(source, ts, target, tt, opts, Output::Pixels, out, ws)
     }
 
-    /// [`Model::retarget_pixels`] returning the decoder's 3D joints `(15, 3, plan.source)`
+    /// [`Pipeline::retarget_pixels`] returning the decoder's 3D joints `(15, 3, plan.source)`
     /// instead of their projection, for an engine to animate a 3D character. The frame is
     /// right-handed with y up: x is the image's x, y the negated image y, z the network's
     /// depth negated (towards the camera); units as `opts.units` (the hip track, x and y, is
@@ -468,7 +485,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             JOINTS * 2 * ts,
             "source must be (15, 2, frames)",
         )?;
-        let (body, rest) = ws.split_at_mut(self.code_channels(Part::Body));
+        let (body, rest) = ws.split_at_mut(self.model.arch().code_channels(Part::Body));
         let info =
             self.encode_target_prefix(target, tt, p.target, opts.target_height, body, rest)?;
         self.retarget_prefix(
@@ -476,10 +493,10 @@ impl<S: AsRef<[f32]>> Model<S> {
         )
     }
 
-    /// Retargets `source` `(15, 2, ts)` onto a target encoded by [`Model::encode_target`]
+    /// Retargets `source` `(15, 2, ts)` onto a target encoded by [`Pipeline::encode_target`]
     /// (`body`, `target`), writing `(15, 2, ts)`. `opts.target_height` is unused (the
     /// target's scale is in `target`) and `opts.official_length` is refused (its cut needs
-    /// the target clip: use [`Model::retarget_pixels`]).
+    /// the target clip: use [`Pipeline::retarget_pixels`]).
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_pixels_with(
         &self,
@@ -504,8 +521,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         )
     }
 
-    /// [`Model::retarget_pixels_with`] returning 3D joints `(15, 3, ts)`, as
-    /// [`Model::retarget_joints3d`] does.
+    /// [`Pipeline::retarget_pixels_with`] returning 3D joints `(15, 3, ts)`, as
+    /// [`Pipeline::retarget_joints3d`] does.
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_joints3d_with(
         &self,
@@ -530,7 +547,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         )
     }
 
-    /// [`Model::retarget_pixels_with`] with a given view code too (`code_channels(View)`
+    /// [`Pipeline::retarget_pixels_with`] with a given view code too (`code_channels(View)`
     /// values) instead of the source's own: to hold a view fixed, or to interpolate views
     /// ([`interpolate_codes`]) as in the paper's latent-space figures.
     #[allow(clippy::too_many_arguments)]
@@ -568,14 +585,14 @@ impl<S: AsRef<[f32]>> Model<S> {
     ) -> Result<()> {
         check_len(
             body.len(),
-            self.code_channels(Part::Body),
+            self.model.arch().code_channels(Part::Body),
             "body code must hold the body channels",
         )?;
         check_finite(body, "body code")?;
         if let Some(v) = view {
             check_len(
                 v.len(),
-                self.code_channels(Part::View),
+                self.model.arch().code_channels(Part::View),
                 "view code must hold the view channels",
             )?;
             check_finite(v, "view code")?;
@@ -657,7 +674,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 return Err(Error::NonFinite("angles"));
             }
         }
-        let stats = self.stats();
+        let stats = self.model.stats();
         let (src_m, rest) = ws.split_at_mut(LEARN_2D * big.tm);
         let (src_v, rest) = rest.split_at_mut(LEARN_2D * big.tv);
         let (view_ws, rest) = rest.split_at_mut(post);
@@ -700,7 +717,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                 None => Input::items(src_v, src_v.len()),
             };
             let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
-            self.run_plan(&rd.net, m, view_x, b, 1, r);
+            self.model.run_plan(&rd.net, m, view_x, b, 1, r);
         };
         // The decoder's rows `(45, stride)`, the clip from frame `from` on.
         let (start, dec, stride, from): (_, &[f32], _, _) = if members > 1 {
@@ -719,8 +736,8 @@ impl<S: AsRef<[f32]>> Model<S> {
             let (recon, rest) = rest.split_at_mut(one_n * k);
             let (cb, cv) = if k > 0 {
                 (
-                    self.code_channels(Part::Body),
-                    self.code_channels(Part::View),
+                    self.model.arch().code_channels(Part::Body),
+                    self.model.arch().code_channels(Part::View),
                 )
             } else {
                 (0, 0)
@@ -764,7 +781,7 @@ impl<S: AsRef<[f32]>> Model<S> {
                         if view_given {
                             r.view.copy_from_slice(own_view);
                         }
-                        self.decode_stage(&rd.net, 1, &mut r);
+                        self.model.decode_stage(&rd.net, 1, &mut r);
                         add(r.dec, recon);
                     }
                 }

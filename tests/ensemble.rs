@@ -97,8 +97,10 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
     let run = |s: &[f32], o: &Options| common::run_pixels(&m, s, ts, &tgt, o);
     let mut got = run(&src, &ens);
     assert!(
-        m.pipeline_workspace_len(ts, tt, &ens).unwrap()
-            > m.pipeline_workspace_len(ts, tt, &single).unwrap()
+        m.pipeline().pipeline_workspace_len(ts, tt, &ens).unwrap()
+            > m.pipeline()
+                .pipeline_workspace_len(ts, tt, &single)
+                .unwrap()
     );
     let axis = 640.0;
     let members: Vec<Vec<f32>> = [(false, false), (true, false), (false, true), (true, true)]
@@ -113,17 +115,20 @@ fn the_ensemble_is_the_mean_of_the_flipped_runs() {
 
     // With a given view code: time reversal only (a mirror would contradict the view).
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let view = vec![0.5f32; m.arch().code_channels(Part::View)];
     let codes = |s: &[f32], o: &Options| common::run_codes(&m, s, ts, (&body, &view, &info), o);
     got = codes(&src, &ens);
     // The source-side query is exact (the run itself checks it, with the view encoded): one
     // float less is refused.
-    let len = m.source_workspace_len(ts, &ens).unwrap();
+    let len = m.pipeline().source_workspace_len(ts, &ens).unwrap();
     let mut out = vec![0f32; 30 * ts];
     let mut ws = vec![0f32; len];
-    m.retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws)
+    m.pipeline()
+        .retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws)
         .unwrap();
-    let r = m.retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws[1..]);
+    let r = m
+        .pipeline()
+        .retarget_pixels_with(&src, ts, &body, &info, &ens, &mut out, &mut ws[1..]);
     assert!(r.is_err());
     let members: Vec<Vec<f32>> = [false, true]
         .iter()
@@ -155,9 +160,10 @@ fn the_ensemble_and_the_speeds_run_on_every_output() {
             reading: reading(true, speeds > 1, speeds),
             ..Options::default()
         };
-        let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &o).unwrap()];
+        let mut ws = vec![0f32; m.pipeline().joints3d_workspace_len(ts, tt, &o).unwrap()];
         let mut out3 = vec![0f32; 45 * ts];
-        m.retarget_joints3d(&src, ts, &tgt, tt, &o, &mut out3, &mut ws)
+        m.pipeline()
+            .retarget_joints3d(&src, ts, &tgt, tt, &o, &mut out3, &mut ws)
             .unwrap();
         let out2 = common::run_pixels(&m, &src, ts, &tgt, &o);
         for j in 0..15 {
@@ -233,8 +239,9 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
         let what = format!("half speed, ensemble {ensemble}, held edges {hold_edges}");
         compare(&got, &members, ts, &what);
         // The workspace query is exact and grows with the slowed reading.
-        let need = m.pipeline_workspace_len(ts, tt, &half).unwrap();
+        let need = m.pipeline().pipeline_workspace_len(ts, tt, &half).unwrap();
         let plain = m
+            .pipeline()
             .pipeline_workspace_len(
                 ts,
                 tt,
@@ -247,15 +254,17 @@ fn half_speed_is_the_mean_of_the_plain_and_the_slowed_runs() {
         assert!(need > plain, "{what}: {need} <= {plain}");
         let mut ws = vec![0f32; need - 1];
         let mut out = vec![0f32; 30 * ts];
-        let r = m.retarget_pixels(&src, ts, &tgt, tt, &half, &mut out, &mut ws);
+        let r = m
+            .pipeline()
+            .retarget_pixels(&src, ts, &tgt, tt, &half, &mut out, &mut ws);
         assert!(r.is_err(), "{what}: a workspace one float short ran");
-        let plan = m.plan(ts, tt, &half).unwrap();
+        let plan = m.pipeline().plan(ts, tt, &half).unwrap();
         assert!(plan.motion >= 2 * ts - 1, "{what}: {plan:?}");
     }
 
     // With a given view code: as given and reversed, each at both speeds.
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let view = vec![0.5f32; m.arch().code_channels(Part::View)];
     let codes =
         |s: &[f32], n: usize, o: &Options| common::run_codes(&m, s, n, (&body, &view, &info), o);
     let single = common::example_options();
@@ -321,21 +330,27 @@ fn adaptive_speed_averages_as_many_readings_as_reconstruct_the_source_best() {
         check_adaptive(&got, &src, ts, flips, axis, &ret_run, &own_run, &what);
         // The workspace query is exact.
         let tt = tgt.len() / 30;
-        let need = m.pipeline_workspace_len(ts, tt, &adaptive).unwrap();
+        let need = m
+            .pipeline()
+            .pipeline_workspace_len(ts, tt, &adaptive)
+            .unwrap();
         let mut ws = vec![0f32; need - 1];
         let mut out = vec![0f32; 30 * ts];
-        let r = m.retarget_pixels(&src, ts, &tgt, tt, &adaptive, &mut out, &mut ws);
+        let r = m
+            .pipeline()
+            .retarget_pixels(&src, ts, &tgt, tt, &adaptive, &mut out, &mut ws);
         assert!(r.is_err(), "{what}: a workspace one float short ran");
     }
 
     // With a given view code: as given and reversed; the reconstructions from the source's
     // own view code (not the given one, which would measure the view).
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let view = vec![0.5f32; m.arch().code_channels(Part::View)];
     let (own_body, own_info) = common::encoded(&m, &src, 720.0);
-    let mut own_view = vec![0f32; m.code_channels(Part::View)];
-    let mut ws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-    m.source_view_code(&src, ts, 720.0, &mut own_view, &mut ws)
+    let mut own_view = vec![0f32; m.arch().code_channels(Part::View)];
+    let mut ws = vec![0f32; m.pipeline().source_view_workspace_len(ts).unwrap()];
+    m.pipeline()
+        .source_view_code(&src, ts, 720.0, &mut own_view, &mut ws)
         .unwrap();
     let single = common::example_options();
     let adaptive = Options {

@@ -38,16 +38,19 @@ fn held_edges_match_pytorch() {
                 assert_close(&out, &want, 1e-2, &format!("{label} {key}: held edges"));
                 // Onto an encoded target: the same numbers.
                 let (body, info) = common::encoded(&m, &tgt, opts.target_height);
-                let mut sws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
+                let mut sws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
                 let mut out2 = vec![0f32; want.len()];
-                m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out2, &mut sws)
+                m.pipeline()
+                    .retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out2, &mut sws)
                     .unwrap();
                 assert_eq!(out, out2, "{label} {key}: encoded target");
                 if c.has(&format!("{k}_out3d")) {
                     let want3 = c.get(&format!("{k}_out3d"));
-                    let mut ws = vec![0f32; m.joints3d_workspace_len(ts, tt, &opts).unwrap()];
+                    let mut ws =
+                        vec![0f32; m.pipeline().joints3d_workspace_len(ts, tt, &opts).unwrap()];
                     let mut out3 = vec![0f32; want3.len()];
-                    m.retarget_joints3d(&src, ts, &tgt, tt, &opts, &mut out3, &mut ws)
+                    m.pipeline()
+                        .retarget_joints3d(&src, ts, &tgt, tt, &opts, &mut out3, &mut ws)
                         .unwrap();
                     assert_close(&out3, &want3, 1e-2, &format!("{label} {key}: held, 3D"));
                 }
@@ -144,7 +147,7 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0f32, f32::max);
             assert!(apart > 0.05, "{what}: held edges change nothing ({apart})");
-            let plan = m.plan(ts, tt, &hold).unwrap();
+            let plan = m.pipeline().plan(ts, tt, &hold).unwrap();
             assert_eq!(plan.source, ts);
             assert!(
                 plan.motion >= ts + 2 * HOLD && plan.motion.is_multiple_of(8),
@@ -153,9 +156,10 @@ fn held_edges_are_the_run_of_the_source_held_in_pixels() {
 
             // 3D joints: the same crop of the same run.
             let run3 = |s: &[f32], n: usize, o: &Options| {
-                let mut ws = vec![0f32; m.joints3d_workspace_len(n, tt, o).unwrap()];
+                let mut ws = vec![0f32; m.pipeline().joints3d_workspace_len(n, tt, o).unwrap()];
                 let mut out = vec![0f32; 45 * n];
-                m.retarget_joints3d(s, n, &tgt, tt, o, &mut out, &mut ws)
+                m.pipeline()
+                    .retarget_joints3d(s, n, &tgt, tt, o, &mut out, &mut ws)
                     .unwrap();
                 out
             };
@@ -182,7 +186,7 @@ fn held_edges_onto_given_codes_have_exact_workspaces() {
         ..base
     };
     let (body, info) = common::encoded(&m, &tgt, 1080.0);
-    let view = vec![0.5f32; m.code_channels(Part::View)];
+    let view = vec![0.5f32; m.arch().code_channels(Part::View)];
     let codes =
         |s: &[f32], n: usize, o: &Options| common::run_codes(&m, s, n, (&body, &view, &info), o);
     let want = cropped(&codes(&held(&src, 30, ts), ts + 2 * HOLD, &base), 30, ts);
@@ -196,12 +200,15 @@ fn held_edges_onto_given_codes_have_exact_workspaces() {
 
     // The source-side query is exact with the view encoded: one float less is refused, and
     // it grows with the holds.
-    let len = m.source_workspace_len(ts, &hold).unwrap();
-    assert!(len > m.source_workspace_len(ts, &base).unwrap());
+    let len = m.pipeline().source_workspace_len(ts, &hold).unwrap();
+    assert!(len > m.pipeline().source_workspace_len(ts, &base).unwrap());
     let mut out = vec![0f32; 30 * ts];
     let mut ws = vec![0f32; len];
-    m.retarget_pixels_with(&src, ts, &body, &info, &hold, &mut out, &mut ws)
+    m.pipeline()
+        .retarget_pixels_with(&src, ts, &body, &info, &hold, &mut out, &mut ws)
         .unwrap();
-    let r = m.retarget_pixels_with(&src, ts, &body, &info, &hold, &mut out, &mut ws[1..]);
+    let r =
+        m.pipeline()
+            .retarget_pixels_with(&src, ts, &body, &info, &hold, &mut out, &mut ws[1..]);
     assert!(r.is_err());
 }

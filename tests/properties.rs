@@ -69,9 +69,10 @@ fn random_valid_inputs_give_finite_results_identical_on_every_isa() {
         };
         let mut first: Option<Vec<f32>> = None;
         for (label, m) in &models {
-            let mut ws = vec![0f32; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
+            let mut ws = vec![0f32; m.pipeline().pipeline_workspace_len(ts, tt, &opts).unwrap()];
             let mut out = vec![0f32; 30 * ts];
-            m.retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
+            m.pipeline()
+                .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
                 .unwrap_or_else(|e| panic!("case {case} ({ts}, {tt}) on {label}: {e}"));
             assert!(
                 out.iter().all(|v| v.is_finite()),
@@ -100,7 +101,7 @@ fn random_valid_inputs_give_finite_results_identical_on_every_isa() {
         }
         // Learning-space batches on threads: bit-identical to one thread.
         let m = &models.last().unwrap().1;
-        let t = m.motion_frames_at_least(ts.max(24)).unwrap();
+        let t = m.arch().motion_frames_at_least(ts.max(24)).unwrap();
         let batch = 1 + rng.below(4);
         let x: Vec<f32> = (0..batch * 30 * t)
             .map(|_| (rng.unit() * 4.0 - 2.0) as f32)
@@ -117,10 +118,12 @@ fn random_valid_inputs_give_finite_results_identical_on_every_isa() {
         let mut par = vec![0f32; batch * 30 * t];
         let mut pws = vec![
             0f32;
-            m.retarget_batch_threads_workspace_len(t, 40, threads, 2)
+            m.batch()
+                .retarget_batch_threads_workspace_len(t, 40, threads, 2)
                 .unwrap()
         ];
-        m.retarget_batch_threads(&x, &xb, batch, t, 40, &mut par, &mut pws, threads, 2)
+        m.batch()
+            .retarget_batch_threads(&x, &xb, batch, t, 40, &mut par, &mut pws, threads, 2)
             .unwrap();
         assert!(one == par, "case {case}: {threads} threads differ");
     }
@@ -130,7 +133,7 @@ fn random_valid_inputs_give_finite_results_identical_on_every_isa() {
 fn random_invalid_inputs_are_errors_never_panics() {
     let mut rng = Rng(0x1234_5678_9abc_def1);
     let m = &models_per_isa("official_f16").pop().unwrap().1;
-    let cv = m.code_channels(Part::View);
+    let cv = m.arch().code_channels(Part::View);
     for case in 0..300 {
         let t = rng.below(80);
         let n = 30 * t;
@@ -163,7 +166,7 @@ fn random_invalid_inputs_are_errors_never_panics() {
         let mut out = vec![0f32; 30 * frames.max(1)];
         let mut ws = vec![0f32; 1 << 20];
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            m.retarget_pixels(
+            m.pipeline().retarget_pixels(
                 &src2,
                 frames,
                 &src2,
@@ -192,6 +195,8 @@ fn random_invalid_inputs_are_errors_never_panics() {
         );
         let mut view = vec![0f32; cv];
         let mut vws = vec![0f32; 1 << 18];
-        let _ = m.source_view_code(&src2, frames, opts.source_height, &mut view, &mut vws);
+        let _ =
+            m.pipeline()
+                .source_view_code(&src2, frames, opts.source_height, &mut view, &mut vws);
     }
 }

@@ -19,14 +19,14 @@ fn encoders_match_pytorch() {
             let name = label.as_str();
             let x = c.get("x");
             let (b, t) = (3, 64);
-            let lm = m.code_len(Part::Motion, t).unwrap();
-            let mut out = vec![0.0; b * m.code_channels(Part::Motion) * lm];
+            let lm = m.arch().code_len(Part::Motion, t).unwrap();
+            let mut out = vec![0.0; b * m.arch().code_channels(Part::Motion) * lm];
             let mut ws = vec![0.0; m.encode_workspace_len(Part::Motion, t).unwrap()];
             m.encode_motion(&x, b, t, &mut out, &mut ws).unwrap();
             assert_close(&out, &c.get("motion"), NET_TOL, &format!("{name} motion"));
             for (part, key) in [(Part::Body, "body"), (Part::View, "view")] {
-                let ch = m.code_channels(part);
-                let len = m.code_len(part, t).unwrap();
+                let ch = m.arch().code_channels(part);
+                let len = m.arch().code_len(part, t).unwrap();
                 let mut code = vec![0.0; b * ch];
                 let mut seq = vec![0.0; b * ch * len];
                 let mut ws = vec![0.0; m.encode_workspace_len(part, t).unwrap()];
@@ -58,7 +58,10 @@ fn decoder_and_cross_operations_match_pytorch() {
             let (b, t) = (3, 64);
             let (x, xb, xc) = (c.get("x"), c.get("x_body"), c.get("x_view"));
             // decode(motion, body rolled by 1, view rolled by 2) over the batch
-            let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+            let (cb, cv) = (
+                m.arch().code_channels(Part::Body),
+                m.arch().code_channels(Part::View),
+            );
             let body = c.get("body_code");
             let view = c.get("view_code");
             let roll = |v: &[f32], ch: usize, k: usize| -> Vec<f32> {
@@ -66,7 +69,7 @@ fn decoder_and_cross_operations_match_pytorch() {
                     .flat_map(|i| v[((i + b - k) % b) * ch..][..ch].to_vec())
                     .collect()
             };
-            let lm = m.code_len(Part::Motion, t).unwrap();
+            let lm = m.arch().code_len(Part::Motion, t).unwrap();
             let mut out = vec![0.0; b * 45 * t];
             let mut ws = vec![0.0; m.decode_workspace_len(lm).unwrap()];
             m.decode(
@@ -186,9 +189,10 @@ fn pixel_pipeline_matches_pytorch_for_every_length_unit_and_view() {
                 let want = c.get(&format!("p_{key}_out"));
                 let opts = options(&c.get(&format!("p_{key}_opts")));
                 let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-                let mut ws = vec![0.0; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
+                let mut ws = vec![0.0; m.pipeline().pipeline_workspace_len(ts, tt, &opts).unwrap()];
                 let mut out = vec![0.0; want.len()];
                 let n = m
+                    .pipeline()
                     .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
                     .unwrap();
                 assert_eq!(n * 30, want.len(), "{name} {key}: frames");
@@ -234,9 +238,10 @@ fn joints3d_match_pytorch_for_every_length_and_unit() {
                 let want2 = c.get(&format!("p_{key}_out"));
                 let opts = options(&c.get(&format!("p_{key}_opts")));
                 let (ts, tt) = (src.len() / 30, tgt.len() / 30);
-                let mut ws = vec![0.0; m.joints3d_workspace_len(ts, tt, &opts).unwrap()];
+                let mut ws = vec![0.0; m.pipeline().joints3d_workspace_len(ts, tt, &opts).unwrap()];
                 let mut out = vec![0.0; want.len()];
                 let n = m
+                    .pipeline()
                     .retarget_joints3d(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
                     .unwrap();
                 assert_eq!(n * 45, want.len(), "{name} {key}: frames");
@@ -256,14 +261,21 @@ fn joints3d_match_pytorch_for_every_length_and_unit() {
                     }
                 }
                 if !opts.official_length {
-                    let mut body = vec![0.0; m.code_channels(transmomo::Part::Body)];
-                    let mut tws = vec![0.0; m.target_workspace_len(tt).unwrap()];
+                    let mut body = vec![0.0; m.arch().code_channels(transmomo::Part::Body)];
+                    let mut tws = vec![0.0; m.pipeline().target_workspace_len(tt).unwrap()];
                     let info = m
+                        .pipeline()
                         .encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
                         .unwrap();
-                    let mut sws = vec![0.0; m.source_joints3d_workspace_len(ts, &opts).unwrap()];
+                    let mut sws = vec![
+                        0.0;
+                        m.pipeline()
+                            .source_joints3d_workspace_len(ts, &opts)
+                            .unwrap()
+                    ];
                     let mut again = vec![0.0; want.len()];
-                    m.retarget_joints3d_with(&src, ts, &body, &info, &opts, &mut again, &mut sws)
+                    m.pipeline()
+                        .retarget_joints3d_with(&src, ts, &body, &info, &opts, &mut again, &mut sws)
                         .unwrap();
                     assert!(again == out, "{name} {key}: encoded target differs");
                 }
@@ -275,11 +287,18 @@ fn joints3d_match_pytorch_for_every_length_and_unit() {
             };
             let src = c.get("p_eq64_src");
             // Refused by the size query and by the run (in a workspace sized without them).
-            assert!(m.joints3d_workspace_len(64, 64, &opts).is_err());
+            assert!(m.pipeline().joints3d_workspace_len(64, 64, &opts).is_err());
             let plain = transmomo::pipeline::Options::default();
-            let mut ws = vec![0.0; m.joints3d_workspace_len(64, 64, &plain).unwrap()];
-            let r =
-                m.retarget_joints3d(&src, 64, &src, 64, &opts, &mut vec![0.0; 45 * 64], &mut ws);
+            let mut ws = vec![0.0; m.pipeline().joints3d_workspace_len(64, 64, &plain).unwrap()];
+            let r = m.pipeline().retarget_joints3d(
+                &src,
+                64,
+                &src,
+                64,
+                &opts,
+                &mut vec![0.0; 45 * 64],
+                &mut ws,
+            );
             assert!(r.is_err(), "angles with 3D joints are refused");
         }
     }
@@ -370,11 +389,13 @@ fn on_threads(
     threads: usize,
 ) -> Vec<f32> {
     let n = m
+        .batch()
         .retarget_threads_workspace_len(frames, ft, threads)
         .unwrap();
     let mut ws = vec![f32::NAN; n];
     let mut out = vec![0.0; 30 * frames];
-    m.retarget_threads(src, tgt, 1, frames, ft, &mut out, &mut ws, threads)
+    m.batch()
+        .retarget_threads(src, tgt, 1, frames, ft, &mut out, &mut ws, threads)
         .unwrap();
     out
 }
@@ -391,13 +412,19 @@ fn threaded_retarget_is_bit_identical_to_one_thread() {
             m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws).unwrap();
             assert_close(&one, &c.get("retarget"), NET_TOL, &label);
             for threads in 1..=4 {
-                let n = m.retarget_threads_workspace_len(64, 40, threads).unwrap();
+                let n = m
+                    .batch()
+                    .retarget_threads_workspace_len(64, 40, threads)
+                    .unwrap();
                 let mut ws = vec![f32::NAN; n];
                 let mut par = vec![0.0; 3 * 30 * 64];
-                m.retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws, threads)
+                m.batch()
+                    .retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws, threads)
                     .unwrap();
                 assert!(par == one, "{label}: {threads} threads differ from one");
-                let r = m.retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws[1..], threads);
+                let r =
+                    m.batch()
+                        .retarget_threads(&x, &xb, 3, 64, 40, &mut par, &mut ws[1..], threads);
                 assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
             }
             // Clips long enough to be cut in time among threads (THREADS_PAY_FROM), onto a
@@ -472,30 +499,34 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
                 let mut want = vec![0.0; 30 * frames];
                 m.retarget(&src, &tgt, 1, frames, ft, &mut want, &mut ws)
                     .unwrap();
-                let plan = m.task_plan(frames, ft, parts).unwrap();
+                let plan = m.tasks().task_plan(frames, ft, parts).unwrap();
                 assert_eq!((plan.chunks, plan.stages), (chunks, 4), "{label}");
                 let mut ws = vec![f32::NAN; plan.workspace_len];
                 let mut out = vec![0.0; 30 * frames];
                 for stage in 0..plan.stages {
                     // A job system may run a stage's tasks in any order.
                     for task in (0..plan.tasks[stage]).rev() {
-                        match m.task(&plan, stage, task).unwrap() {
+                        match m.tasks().task(&plan, stage, task).unwrap() {
                             Task::Encode { chunk, area } => m
+                                .tasks()
                                 .run_encode_task(&plan, chunk, &src, &tgt, &mut ws[area])
                                 .unwrap(),
                             Task::Gather { codes, areas } => {
                                 let (c, a) = ws.split_at_mut(areas.start);
-                                m.run_gather_task(&plan, &a[..areas.len()], &mut c[codes])
+                                m.tasks()
+                                    .run_gather_task(&plan, &a[..areas.len()], &mut c[codes])
                                     .unwrap()
                             }
                             Task::Decode { chunk, codes, area } => {
                                 let (c, a) = ws.split_at_mut(area.start);
-                                m.run_decode_task(&plan, chunk, &c[codes], &mut a[..area.len()])
+                                m.tasks()
+                                    .run_decode_task(&plan, chunk, &c[codes], &mut a[..area.len()])
                                     .unwrap()
                             }
-                            Task::Output { areas } => {
-                                m.run_output_task(&plan, &ws[areas], &mut out).unwrap()
-                            }
+                            Task::Output { areas } => m
+                                .tasks()
+                                .run_output_task(&plan, &ws[areas], &mut out)
+                                .unwrap(),
                         }
                     }
                 }
@@ -504,8 +535,11 @@ fn task_split_retarget_is_bit_identical_in_any_order() {
                     "{label}: T={frames}, {parts} parts differ from retarget"
                 );
             }
-            assert!(m.task(&m.task_plan(64, 40, 2).unwrap(), 99, 0).is_err());
-            assert!(m.task_plan(64, 40, 0).is_err());
+            assert!(m
+                .tasks()
+                .task(&m.tasks().task_plan(64, 40, 2).unwrap(), 99, 0)
+                .is_err());
+            assert!(m.tasks().task_plan(64, 40, 0).is_err());
         }
     }
 }
@@ -519,33 +553,44 @@ fn foreign_or_hand_made_plans_are_refused() {
     let c = Cases::new("official_f16");
     let src = forth_and_back(&c.get("x"), 1024);
     let tgt = c.get("x_body")[..1200].to_vec();
-    let plan = m.task_plan(1024, 40, 2).unwrap();
+    let plan = m.tasks().task_plan(1024, 40, 2).unwrap();
     let mut ws = vec![0f32; plan.workspace_len];
     let mut edited = plan;
     edited.chunks = 1;
     let mut bigger = plan;
     bigger.workspace_len += 1;
-    for bad in [other.task_plan(1024, 40, 2).unwrap(), edited, bigger] {
+    for bad in [
+        other.tasks().task_plan(1024, 40, 2).unwrap(),
+        edited,
+        bigger,
+    ] {
         let area = plan.workspace_len / 2..plan.workspace_len;
         assert!(m
+            .tasks()
             .run_encode_task(&bad, 0, &src, &tgt, &mut ws[area.clone()])
             .is_err());
         let (a, b) = ws.split_at_mut(area.start);
-        assert!(m.run_gather_task(&bad, b, a).is_err());
-        assert!(m.run_decode_task(&bad, 0, a, b).is_err());
+        assert!(m.tasks().run_gather_task(&bad, b, a).is_err());
+        assert!(m.tasks().run_decode_task(&bad, 0, a, b).is_err());
         assert!(m
+            .tasks()
             .run_output_task(&bad, b, &mut vec![0f32; 30 * 1024])
             .is_err());
     }
     // The plan's own tasks check their ranges and chunk.
     let (a, b) = ws.split_at_mut(10);
     assert!(
-        m.run_encode_task(&plan, 0, &src, &tgt, b).is_err(),
+        m.tasks().run_encode_task(&plan, 0, &src, &tgt, b).is_err(),
         "wrong area"
     );
-    assert!(m.run_decode_task(&plan, 9, a, b).is_err(), "no such chunk");
     assert!(
-        m.run_encode_task(&plan, 0, &src[1..], &tgt, b).is_err(),
+        m.tasks().run_decode_task(&plan, 9, a, b).is_err(),
+        "no such chunk"
+    );
+    assert!(
+        m.tasks()
+            .run_encode_task(&plan, 0, &src[1..], &tgt, b)
+            .is_err(),
         "short source"
     );
 }
@@ -561,11 +606,15 @@ fn batch_on_threads_is_bit_identical_and_checked_against_pytorch() {
             for threads in 1..=4 {
                 for group in [1, 2] {
                     let n = m
+                        .batch()
                         .retarget_batch_threads_workspace_len(64, 40, threads, group)
                         .unwrap();
                     let mut ws = vec![f32::NAN; n];
                     let mut got = vec![0.0; 3 * 30 * 64];
-                    m.retarget_batch_threads(&x, &xb, 3, 64, 40, &mut got, &mut ws, threads, group)
+                    m.batch()
+                        .retarget_batch_threads(
+                            &x, &xb, 3, 64, 40, &mut got, &mut ws, threads, group,
+                        )
                         .unwrap();
                     let mut one = vec![0.0; 3 * 30 * 64];
                     let mut ws1 = vec![0.0; m.retarget_workspace_len(64, 40).unwrap()];
@@ -583,6 +632,7 @@ fn batch_on_threads_is_bit_identical_and_checked_against_pytorch() {
                 }
             }
             assert!(m
+                .batch()
                 .retarget_batch_threads_workspace_len(64, 40, 0, 1)
                 .is_err());
         }
@@ -599,13 +649,19 @@ fn grouped_retarget_is_bit_identical_to_item_by_item() {
             let mut one = vec![0.0; 3 * 30 * 64];
             m.retarget(&x, &xb, 3, 64, 40, &mut one, &mut ws).unwrap();
             for group in 1..=4 {
-                let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
+                let n = m
+                    .batch()
+                    .retarget_grouped_workspace_len(64, 40, group)
+                    .unwrap();
                 let mut ws = vec![f32::NAN; n];
                 let mut got = vec![0.0; 3 * 30 * 64];
-                m.retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws, group)
+                m.batch()
+                    .retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws, group)
                     .unwrap();
                 assert!(got == one, "{label}: group {group} differs");
-                let r = m.retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws[1..], group);
+                let r =
+                    m.batch()
+                        .retarget_grouped(&x, &xb, 3, 64, 40, &mut got, &mut ws[1..], group);
                 assert!(matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })));
             }
             assert_close(&one, &c.get("retarget"), NET_TOL, &label);

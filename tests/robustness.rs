@@ -237,7 +237,8 @@ fn workspaces_are_exact() {
 
     let n = m.encode_workspace_len(Part::Body, 64).unwrap();
     let (mut code, mut seq) = (vec![0.0; 3 * 256], vec![0.0; 3 * 256 * 6]);
-    assert!(too_small(m.encode_body(
+    assert!(too_small(m.encode_pooled(
+        Part::Body,
         &x,
         3,
         64,
@@ -245,8 +246,16 @@ fn workspaces_are_exact() {
         &mut seq,
         &mut vec![0.0; n - 1]
     )));
-    m.encode_body(&x, 3, 64, &mut code, &mut seq, &mut vec![0.0; n])
-        .unwrap();
+    m.encode_pooled(
+        Part::Body,
+        &x,
+        3,
+        64,
+        &mut code,
+        &mut seq,
+        &mut vec![0.0; n],
+    )
+    .unwrap();
 
     let n = m.decode_workspace_len(8).unwrap();
     let mut dec = vec![0.0; 3 * 45 * 64];
@@ -283,11 +292,14 @@ fn workspaces_are_exact() {
         ..Options::default()
     };
     let src = c.get("p_eq64_src");
-    let n = m.pipeline_workspace_len(64, 64, &opts).unwrap();
+    let n = m.pipeline().pipeline_workspace_len(64, 64, &opts).unwrap();
     let mut o = vec![0.0; 30 * 64];
-    let r = m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n - 1]);
+    let r = m
+        .pipeline()
+        .retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n - 1]);
     assert!(matches!(r, Err(Error::WorkspaceTooSmall { .. })));
-    m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n])
+    m.pipeline()
+        .retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut vec![0.0; n])
         .unwrap();
 }
 
@@ -315,7 +327,7 @@ fn bad_arguments_are_errors() {
     ));
     assert!(m.encode_motion(&[], 0, 64, &mut [], &mut ws).is_err());
     assert!(matches!(
-        m.code_len(Part::Body, 21),
+        m.arch().code_len(Part::Body, 21),
         Err(Error::SequenceTooShort { min: 22, .. })
     ));
     assert!(matches!(
@@ -326,12 +338,13 @@ fn bad_arguments_are_errors() {
     let src = c.get("p_eq64_src");
     let mut o = vec![0.0; 30 * 64];
     let opts = Options::default();
-    assert!(m.plan(0, 64, &opts).is_err());
+    assert!(m.pipeline().plan(0, 64, &opts).is_err());
     let bad_h = Options {
         source_height: 0.0,
         ..opts
     };
     assert!(m
+        .pipeline()
         .retarget_pixels(&src, 64, &src, 64, &bad_h, &mut o, &mut ws)
         .is_err());
     let bad_a = Options {
@@ -339,17 +352,20 @@ fn bad_arguments_are_errors() {
         ..opts
     };
     assert!(matches!(
-        m.retarget_pixels(&src, 64, &src, 64, &bad_a, &mut o, &mut ws),
+        m.pipeline()
+            .retarget_pixels(&src, 64, &src, 64, &bad_a, &mut o, &mut ws),
         Err(Error::NonFinite(_))
     ));
     let mut nan = src.clone();
     nan[5] = f32::NAN;
     assert!(matches!(
-        m.retarget_pixels(&nan, 64, &src, 64, &opts, &mut o, &mut ws),
+        m.pipeline()
+            .retarget_pixels(&nan, 64, &src, 64, &opts, &mut o, &mut ws),
         Err(Error::NonFinite(_))
     ));
     assert!(matches!(
-        m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o[1..], &mut ws),
+        m.pipeline()
+            .retarget_pixels(&src, 64, &src, 64, &opts, &mut o[1..], &mut ws),
         Err(Error::InvalidShape(_))
     ));
     let cut = Options {
@@ -357,7 +373,7 @@ fn bad_arguments_are_errors() {
         ..opts
     };
     assert!(matches!(
-        m.plan(7, 64, &cut),
+        m.pipeline().plan(7, 64, &cut),
         Err(Error::SequenceTooShort { .. })
     ));
 }
@@ -395,17 +411,17 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             for part in [Part::Motion, Part::Body, Part::View] {
                 let n = m.encode_workspace_len(part, 64).unwrap();
                 let mut ws = sentinel_ws(n);
-                let cc = m.code_channels(part);
-                let l = m.code_len(part, 64).unwrap();
+                let cc = m.arch().code_channels(part);
+                let l = m.arch().code_len(part, 64).unwrap();
                 let (mut code, mut seq) = (vec![0.0; batch * cc], vec![0.0; batch * cc * l]);
                 let xs = &x[..batch * 30 * 64];
                 match part {
                     Part::Motion => m.encode_motion(xs, batch, 64, &mut seq, &mut ws).unwrap(),
                     Part::Body => m
-                        .encode_body(xs, batch, 64, &mut code, &mut seq, &mut ws)
+                        .encode_pooled(Part::Body, xs, batch, 64, &mut code, &mut seq, &mut ws)
                         .unwrap(),
                     Part::View => m
-                        .encode_view(xs, batch, 64, &mut code, &mut seq, &mut ws)
+                        .encode_pooled(Part::View, xs, batch, 64, &mut code, &mut seq, &mut ws)
                         .unwrap(),
                     Part::Decoder => unreachable!(),
                 }
@@ -431,10 +447,14 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
             check(&format!("retarget batch {batch}"), n, high_water(&ws));
             #[cfg(feature = "std")]
             for threads in [1, 2] {
-                let n = m.retarget_threads_workspace_len(64, 40, threads).unwrap();
+                let n = m
+                    .batch()
+                    .retarget_threads_workspace_len(64, 40, threads)
+                    .unwrap();
                 let mut ws = sentinel_ws(n);
                 let (s, t) = (&x[..batch * 1920], &xb[..batch * 1200]);
-                m.retarget_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads)
+                m.batch()
+                    .retarget_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads)
                     .unwrap();
                 check(
                     &format!("threads {threads} batch {batch}"),
@@ -442,10 +462,12 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                     high_water(&ws),
                 );
                 let n = m
+                    .batch()
                     .retarget_batch_threads_workspace_len(64, 40, threads, 1)
                     .unwrap();
                 let mut ws = sentinel_ws(n);
-                m.retarget_batch_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads, 1)
+                m.batch()
+                    .retarget_batch_threads(s, t, batch, 64, 40, &mut r, &mut ws, threads, 1)
                     .unwrap();
                 // The workspace is one equal slice a thread, and each slice is exact: a
                 // thread that ran items reaches its slice's end. Threads take items from a
@@ -470,19 +492,23 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 );
             }
             for group in 1..=3 {
-                let n = m.retarget_grouped_workspace_len(64, 40, group).unwrap();
+                let n = m
+                    .batch()
+                    .retarget_grouped_workspace_len(64, 40, group)
+                    .unwrap();
                 let mut ws = sentinel_ws(n);
-                m.retarget_grouped(
-                    &x[..batch * 1920],
-                    &xb[..batch * 1200],
-                    batch,
-                    64,
-                    40,
-                    &mut r,
-                    &mut ws,
-                    group,
-                )
-                .unwrap();
+                m.batch()
+                    .retarget_grouped(
+                        &x[..batch * 1920],
+                        &xb[..batch * 1200],
+                        batch,
+                        64,
+                        40,
+                        &mut r,
+                        &mut ws,
+                        group,
+                    )
+                    .unwrap();
                 // A group larger than the batch leaves its last slots unused: the size is
                 // exact for full groups.
                 if group <= batch {
@@ -515,10 +541,11 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                 };
                 let s = cyc(&src, 64, ts);
                 let t = cyc(&src, 64, tt);
-                let n = m.pipeline_workspace_len(ts, tt, &opts).unwrap();
+                let n = m.pipeline().pipeline_workspace_len(ts, tt, &opts).unwrap();
                 let mut ws = sentinel_ws(n);
                 let mut o = vec![0.0; 30 * ts];
-                m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
+                m.pipeline()
+                    .retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
                     &format!(
@@ -527,12 +554,16 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                     n,
                     high_water(&ws),
                 );
-                let n = m.source_workspace_len(ts, &opts).unwrap();
-                let mut body = vec![0.0; m.code_channels(Part::Body)];
-                let mut tws = vec![0.0; m.target_workspace_len(tt).unwrap()];
-                let info = m.encode_target(&t, tt, 512.0, &mut body, &mut tws).unwrap();
+                let n = m.pipeline().source_workspace_len(ts, &opts).unwrap();
+                let mut body = vec![0.0; m.arch().code_channels(Part::Body)];
+                let mut tws = vec![0.0; m.pipeline().target_workspace_len(tt).unwrap()];
+                let info = m
+                    .pipeline()
+                    .encode_target(&t, tt, 512.0, &mut body, &mut tws)
+                    .unwrap();
                 let mut ws = sentinel_ws(n);
-                m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
+                m.pipeline()
+                    .retarget_pixels_with(&s, ts, &body, &info, &opts, &mut o, &mut ws)
                     .unwrap();
                 check(
                     &format!(
@@ -541,9 +572,11 @@ fn workspace_sizes_are_the_runs_high_water_marks() {
                     n,
                     high_water(&ws),
                 );
-                let n = m.target_workspace_len(tt).unwrap();
+                let n = m.pipeline().target_workspace_len(tt).unwrap();
                 let mut ws = sentinel_ws(n);
-                m.encode_target(&t, tt, 512.0, &mut body, &mut ws).unwrap();
+                m.pipeline()
+                    .encode_target(&t, tt, 512.0, &mut body, &mut ws)
+                    .unwrap();
                 check(&format!("encode target {tt}"), n, high_water(&ws));
             }
         }
@@ -570,13 +603,14 @@ fn hostile_sizes_counts_and_values_are_errors_not_panics() {
     // A group whose workspace size overflows, and the run with it.
     let huge = (1usize << 61) + 1;
     assert!(matches!(
-        m.retarget_grouped_workspace_len(64, 64, huge),
+        m.batch().retarget_grouped_workspace_len(64, 64, huge),
         Err(Error::InvalidLength { .. })
     ));
     let (x, xb) = (c.get("x"), c.get("x_body"));
     let mut out = vec![0f32; 3 * 30 * 64];
-    let mut ws = vec![0f32; m.retarget_grouped_workspace_len(64, 40, 1).unwrap()];
+    let mut ws = vec![0f32; m.batch().retarget_grouped_workspace_len(64, 40, 1).unwrap()];
     assert!(m
+        .batch()
         .retarget_grouped(&x, &xb, 3, 64, 40, &mut out, &mut ws, huge)
         .is_err());
     // A batch whose element count wraps.
@@ -640,7 +674,8 @@ fn hostile_sizes_counts_and_values_are_errors_not_panics() {
         };
         assert!(
             matches!(
-                m.retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut pws),
+                m.pipeline()
+                    .retarget_pixels(&src, 64, &src, 64, &opts, &mut o, &mut pws),
                 Err(Error::InvalidArgument(_))
             ),
             "heights {sh} {th} accepted"
@@ -660,9 +695,11 @@ fn the_ignored_angle_may_be_anything() {
         angles: Some([0.3, y, 1.0]),
         ..Options::default()
     };
-    m.retarget_pixels(&src, 64, &src, 64, &o(0.0), &mut a, &mut ws)
+    m.pipeline()
+        .retarget_pixels(&src, 64, &src, 64, &o(0.0), &mut a, &mut ws)
         .unwrap();
-    m.retarget_pixels(&src, 64, &src, 64, &o(f64::NAN), &mut b, &mut ws)
+    m.pipeline()
+        .retarget_pixels(&src, 64, &src, 64, &o(f64::NAN), &mut b, &mut ws)
         .unwrap();
     assert!(a == b);
     let bad = Options {
@@ -670,6 +707,7 @@ fn the_ignored_angle_may_be_anything() {
         ..Options::default()
     };
     assert!(m
+        .pipeline()
         .retarget_pixels(&src, 64, &src, 64, &bad, &mut a, &mut ws)
         .is_err());
 }
@@ -727,10 +765,11 @@ fn every_length_from_1_to_130_runs_and_keeps_the_source_length() {
                 angles: (ts % 2 == 0).then_some([0.2, 0.0, 0.7]),
                 ..Options::default()
             };
-            let mut ws = vec![0.0; m.pipeline_workspace_len(ts, tt, &opts).unwrap()];
+            let mut ws = vec![0.0; m.pipeline().pipeline_workspace_len(ts, tt, &opts).unwrap()];
             let mut o = vec![0.0; 30 * ts];
             assert_eq!(
-                m.retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
+                m.pipeline()
+                    .retarget_pixels(&s, ts, &t, tt, &opts, &mut o, &mut ws)
                     .unwrap(),
                 ts
             );
@@ -768,9 +807,10 @@ fn an_encoded_target_is_reused_with_identical_results() {
     let m = model("official_f16");
     let c = Cases::new("official_f16");
     let tgt = c.get("p_eq64_tgt");
-    let mut body = vec![0.0; m.code_channels(Part::Body)];
-    let mut ws = vec![0.0; m.target_workspace_len(64).unwrap()];
+    let mut body = vec![0.0; m.arch().code_channels(Part::Body)];
+    let mut ws = vec![0.0; m.pipeline().target_workspace_len(64).unwrap()];
     let info = m
+        .pipeline()
         .encode_target(&tgt, 64, 1080.0, &mut body, &mut ws)
         .unwrap();
     for (key, units, angles) in [
@@ -789,11 +829,13 @@ fn an_encoded_target_is_reused_with_identical_results() {
         };
         let mut a = vec![0.0; 30 * ts];
         let mut b = a.clone();
-        let mut ws = vec![0.0; m.source_workspace_len(ts, &opts).unwrap()];
-        m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut a, &mut ws)
+        let mut ws = vec![0.0; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+        m.pipeline()
+            .retarget_pixels_with(&src, ts, &body, &info, &opts, &mut a, &mut ws)
             .unwrap();
-        let mut ws = vec![0.0; m.pipeline_workspace_len(ts, 64, &opts).unwrap()];
-        m.retarget_pixels(&src, ts, &tgt, 64, &opts, &mut b, &mut ws)
+        let mut ws = vec![0.0; m.pipeline().pipeline_workspace_len(ts, 64, &opts).unwrap()];
+        m.pipeline()
+            .retarget_pixels(&src, ts, &tgt, 64, &opts, &mut b, &mut ws)
             .unwrap();
         assert_eq!(a, b, "{key}");
     }
@@ -802,7 +844,9 @@ fn an_encoded_target_is_reused_with_identical_results() {
         ..Options::default()
     };
     let mut o = vec![0.0; 30 * 64];
-    let r = m.retarget_pixels_with(&tgt, 64, &body, &info, &cut, &mut o, &mut ws);
+    let r = m
+        .pipeline()
+        .retarget_pixels_with(&tgt, 64, &body, &info, &cut, &mut o, &mut ws);
     assert!(matches!(r, Err(Error::InvalidArgument(_))));
 }
 
@@ -852,8 +896,8 @@ fn finite_inputs_too_large_for_f32_are_refused() {
     let e = transmomo::skeleton::scale_limbs(&src, 2, 64, 1e300, &[1.0; 8], &mut out).unwrap_err();
     assert!(matches!(e, Error::NonFinite(_)), "{e}");
     let all = vec![3e38f32; src.len()];
-    let len = m.code_len(Part::Motion, 64).unwrap();
-    let mut code = vec![0f32; m.code_channels(Part::Motion) * len];
+    let len = m.arch().code_len(Part::Motion, 64).unwrap();
+    let mut code = vec![0f32; m.arch().code_channels(Part::Motion) * len];
     let mut ws = vec![0f32; m.encode_workspace_len(Part::Motion, 64).unwrap()];
     let e = m
         .encode_motion(&all, 1, 64, &mut code, &mut ws)
@@ -874,14 +918,20 @@ fn size_queries_refuse_what_their_runs_refuse() {
         angles: Some([0.1, 0.0, 0.2]),
         ..Options::default()
     };
-    assert!(m.joints3d_workspace_len(64, 64, &view).is_err());
-    assert!(m.source_joints3d_workspace_len(64, &view).is_err());
-    assert!(m.pipeline_workspace_len(64, 64, &view).is_ok());
+    assert!(m.pipeline().joints3d_workspace_len(64, 64, &view).is_err());
+    assert!(m
+        .pipeline()
+        .source_joints3d_workspace_len(64, &view)
+        .is_err());
+    assert!(m.pipeline().pipeline_workspace_len(64, 64, &view).is_ok());
     let cut = Options {
         official_length: true,
         ..Options::default()
     };
-    assert!(m.source_workspace_len(64, &cut).is_err());
-    assert!(m.source_joints3d_workspace_len(64, &cut).is_err());
-    assert!(m.pipeline_workspace_len(64, 64, &cut).is_ok());
+    assert!(m.pipeline().source_workspace_len(64, &cut).is_err());
+    assert!(m
+        .pipeline()
+        .source_joints3d_workspace_len(64, &cut)
+        .is_err());
+    assert!(m.pipeline().pipeline_workspace_len(64, 64, &cut).is_ok());
 }

@@ -35,9 +35,12 @@ fn target_code<S: AsRef<[f32]>>(
     tt: usize,
     ht: f64,
 ) -> (Vec<f32>, transmomo::pipeline::TargetInfo) {
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
-    let mut tws = vec![0f32; m.target_workspace_len(tt).unwrap()];
-    let info = m.encode_target(tgt, tt, ht, &mut body, &mut tws).unwrap();
+    let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
+    let mut tws = vec![0f32; m.pipeline().target_workspace_len(tt).unwrap()];
+    let info = m
+        .pipeline()
+        .encode_target(tgt, tt, ht, &mut body, &mut tws)
+        .unwrap();
     (body, info)
 }
 
@@ -48,9 +51,10 @@ fn view_code<S: AsRef<[f32]>>(
     ts: usize,
     hs: f64,
 ) -> Vec<f32> {
-    let mut view = vec![0f32; m.code_channels(Part::View)];
-    let mut vws = vec![0f32; m.source_view_workspace_len(ts).unwrap()];
-    m.source_view_code(src, ts, hs, &mut view, &mut vws)
+    let mut view = vec![0f32; m.arch().code_channels(Part::View)];
+    let mut vws = vec![0f32; m.pipeline().source_view_workspace_len(ts).unwrap()];
+    m.pipeline()
+        .source_view_code(src, ts, hs, &mut view, &mut vws)
         .unwrap();
     view
 }
@@ -64,8 +68,8 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
         let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
         let (hs, ht) = (1080.0, 720.0);
         let (body, info) = target_code(&m, &tgt, tt, ht);
-        let latency = m.stream_latency().unwrap();
-        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let latency = m.pipeline().stream_latency().unwrap();
+        let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
         let mut worst_delay = 0;
         for ts in [
             1, 2, 7, 8, 15, 16, 17, 23, 24, 25, 40, 63, 64, 65, 100, 129, 200,
@@ -81,10 +85,12 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
                     ..Options::default()
                 };
                 let mut want = vec![0f32; 30 * ts];
-                let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
-                m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+                let mut ws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+                m.pipeline()
+                    .retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
                     .unwrap();
                 let mut st = m
+                    .pipeline()
                     .stream(
                         &body,
                         &view,
@@ -131,7 +137,7 @@ fn a_stream_equals_the_offline_pipeline_for_every_length() {
             "{name}: a frame waited {worst_delay} > latency {latency}"
         );
         if name == "official_f16" {
-            let bytes = 4 * m.stream_state_len().unwrap();
+            let bytes = 4 * m.pipeline().stream_state_len().unwrap();
             println!(
                 "official model: stream latency {latency} frames ({:.2} s at 30 fps), state {bytes} bytes",
                 latency as f64 / 30.0
@@ -164,8 +170,8 @@ fn every_length_and_a_long_clip() {
         .map(|(r, k)| src0[r * t0 + k])
         .collect();
     let (body, info) = target_code(&m, &tgt, tt, 720.0);
-    let latency = m.stream_latency().unwrap();
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let latency = m.pipeline().stream_latency().unwrap();
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let opts = Options {
         source_height: 1080.0,
         target_height: 720.0,
@@ -181,10 +187,12 @@ fn every_length_and_a_long_clip() {
         let s = prefix(&long, 2000, ts);
         let view = view_code(&m, &s, ts, 1080.0);
         let mut want = vec![0f32; 30 * ts];
-        let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
-        m.retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+        let mut ws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+        m.pipeline()
+            .retarget_pixels_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
             .unwrap();
         let mut st = m
+            .pipeline()
             .stream(
                 &body,
                 &view,
@@ -225,37 +233,43 @@ fn every_length_and_a_long_clip() {
 #[test]
 fn a_stream_refuses_bad_input() {
     let m = model("official_f16");
-    let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+    let (cb, cv) = (
+        m.arch().code_channels(Part::Body),
+        m.arch().code_channels(Part::View),
+    );
     let info = transmomo::pipeline::TargetInfo {
         unit: 1.0,
         hip0: [0.0, 0.0],
     };
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let opts = Options::default();
     let (body, view) = (vec![0.1f32; cb], vec![0.1f32; cv]);
     assert!(
-        m.stream(
-            &body,
-            &view,
-            &info,
-            &common::stream_options(&opts),
-            &mut state[1..]
-        )
-        .is_err(),
+        m.pipeline()
+            .stream(
+                &body,
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state[1..]
+            )
+            .is_err(),
         "short state"
     );
     assert!(
-        m.stream(
-            &body[1..],
-            &view,
-            &info,
-            &common::stream_options(&opts),
-            &mut state
-        )
-        .is_err(),
+        m.pipeline()
+            .stream(
+                &body[1..],
+                &view,
+                &info,
+                &common::stream_options(&opts),
+                &mut state
+            )
+            .is_err(),
         "short body"
     );
     let mut st = m
+        .pipeline()
         .stream(
             &body,
             &view,
@@ -268,6 +282,7 @@ fn a_stream_refuses_bad_input() {
     assert!(st.push(&[f32::NAN; 30], &mut out).is_err(), "NaN frame");
     assert!(st.push(&[1.0; 29], &mut out).is_err(), "short frame");
     let mut empty = m
+        .pipeline()
         .stream(
             &body,
             &view,
@@ -294,17 +309,21 @@ fn given_codes_and_their_interpolation() {
         ..Options::default()
     };
     let mut ws = vec![0f32; 1 << 22];
-    let mut body = vec![0f32; m.code_channels(Part::Body)];
+    let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
     let info = m
+        .pipeline()
         .encode_target(&tgt, 64, 1080.0, &mut body, &mut ws)
         .unwrap();
-    let mut view = vec![0f32; m.code_channels(Part::View)];
-    m.source_view_code(&src, 64, 720.0, &mut view, &mut ws)
+    let mut view = vec![0f32; m.arch().code_channels(Part::View)];
+    m.pipeline()
+        .source_view_code(&src, 64, 720.0, &mut view, &mut ws)
         .unwrap();
     let (mut a, mut b) = (vec![0f32; 1920], vec![0f32; 1920]);
-    m.retarget_pixels_with(&src, 64, &body, &info, &opts, &mut a, &mut ws)
+    m.pipeline()
+        .retarget_pixels_with(&src, 64, &body, &info, &opts, &mut a, &mut ws)
         .unwrap();
-    m.retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws)
+    m.pipeline()
+        .retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws)
         .unwrap();
     assert!(
         a == b,
@@ -323,20 +342,22 @@ fn given_codes_and_their_interpolation() {
         .all(|(m, v)| (m - v - 0.5).abs() < 1e-6));
     assert!(interpolate_codes(&view, &other[1..], 0.5, &mut mid).is_err());
     assert!(interpolate_codes(&view, &other, f32::NAN, &mut mid).is_err());
-    m.retarget_pixels_codes(&src, 64, &body, &mid, &info, &opts, &mut b, &mut ws)
+    m.pipeline()
+        .retarget_pixels_codes(&src, 64, &body, &mid, &info, &opts, &mut b, &mut ws)
         .unwrap();
     assert!(
         b.iter().all(|v| v.is_finite()) && a != b,
         "another view moves the result"
     );
     assert!(m
+        .pipeline()
         .retarget_pixels_codes(&src, 64, &body, &view[1..], &info, &opts, &mut b, &mut ws)
         .is_err());
     // The workspace query is exact for a run with a given view code too, in every reading.
     for reading in [Reading::plain(), Reading::recommended()] {
         let opts = Options { reading, ..opts };
-        let n = m.source_workspace_len(64, &opts).unwrap();
-        let r = m.retarget_pixels_codes(
+        let n = m.pipeline().source_workspace_len(64, &opts).unwrap();
+        let r = m.pipeline().retarget_pixels_codes(
             &src,
             64,
             &body,
@@ -350,7 +371,8 @@ fn given_codes_and_their_interpolation() {
             matches!(r, Err(transmomo::Error::WorkspaceTooSmall { .. })),
             "{r:?}"
         );
-        m.retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws[..n])
+        m.pipeline()
+            .retarget_pixels_codes(&src, 64, &body, &view, &info, &opts, &mut b, &mut ws[..n])
             .unwrap();
     }
 }
@@ -366,8 +388,8 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
         let (ts_all, tt) = (src.len() / 30, tgt.len() / 30);
         let (hs, ht) = (1080.0, 720.0);
         let (body, info) = target_code(&m, &tgt, tt, ht);
-        let latency = m.stream_latency().unwrap();
-        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let latency = m.pipeline().stream_latency().unwrap();
+        let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
         for ts in [1, 9, 24, 65, 129, 200] {
             let s = prefix(&src, ts_all, ts);
             let view = view_code(&m, &s, ts, hs);
@@ -379,10 +401,17 @@ fn a_joints3d_stream_equals_the_offline_3d_joints() {
                     ..Options::default()
                 };
                 let mut want = vec![0f32; 45 * ts];
-                let mut ws = vec![0f32; m.source_joints3d_workspace_len(ts, &opts).unwrap()];
-                m.retarget_joints3d_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
+                let mut ws = vec![
+                    0f32;
+                    m.pipeline()
+                        .source_joints3d_workspace_len(ts, &opts)
+                        .unwrap()
+                ];
+                m.pipeline()
+                    .retarget_joints3d_with(&s, ts, &body, &info, &opts, &mut want, &mut ws)
                     .unwrap();
                 let mut st = m
+                    .pipeline()
                     .stream_joints3d(
                         &body,
                         &view,
@@ -434,13 +463,14 @@ fn provisional_frames_preview_the_final_ones() {
     };
     let (body, info) = target_code(&m, &tgt, tt, 1080.0);
     let view = view_code(&m, &src, ts, 720.0);
-    let latency = m.stream_latency().unwrap();
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let latency = m.pipeline().stream_latency().unwrap();
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let mut buf = vec![0f32; 30 * (latency + 16)];
     // The final frames, without provisional calls.
     let mut want = Vec::new();
     {
         let mut st = m
+            .pipeline()
             .stream(
                 &body,
                 &view,
@@ -459,6 +489,7 @@ fn provisional_frames_preview_the_final_ones() {
     let mut table = Vec::new();
     for lag in [0usize, 4, 8, 16, 24, 32, 40, 48] {
         let mut st = m
+            .pipeline()
             .stream(
                 &body,
                 &view,
@@ -526,10 +557,11 @@ fn the_delay_by_phase_is_as_documented() {
     let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
     let (ts, tt) = (src.len() / 30, tgt.len() / 30);
     let (body, info) = target_code(&m, &tgt, tt, 720.0);
-    let view = vec![0f32; m.code_channels(Part::View)];
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let view = vec![0f32; m.arch().code_channels(Part::View)];
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let opts = Options::default();
     let mut st = m
+        .pipeline()
         .stream(
             &body,
             &view,
@@ -556,7 +588,10 @@ fn the_delay_by_phase_is_as_documented() {
     let delay: Vec<usize> = delay.iter().map(|d| d.unwrap()).collect();
     println!("delay by phase mod 8: {delay:?}");
     assert_eq!(*delay.iter().min().unwrap(), 42);
-    assert_eq!(*delay.iter().max().unwrap(), m.stream_latency().unwrap());
+    assert_eq!(
+        *delay.iter().max().unwrap(),
+        m.pipeline().stream_latency().unwrap()
+    );
 }
 
 /// On every instruction set (the scalar fallback, AVX2, AVX-512 or NEON) the stream gives
@@ -577,12 +612,14 @@ fn every_isa_and_a_short_output_buffer() {
         let (body, info) = target_code(&m, &tgt, tt, 720.0);
         let view = view_code(&m, &src, ts, 1080.0);
         let mut want = vec![0f32; 30 * ts];
-        let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
-        m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut want, &mut ws)
+        let mut ws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+        m.pipeline()
+            .retarget_pixels_with(&src, ts, &body, &info, &opts, &mut want, &mut ws)
             .unwrap();
-        let latency = m.stream_latency().unwrap();
-        let mut state = vec![0f32; m.stream_state_len().unwrap()];
+        let latency = m.pipeline().stream_latency().unwrap();
+        let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
         let mut st = m
+            .pipeline()
             .stream(
                 &body,
                 &view,
@@ -673,12 +710,14 @@ fn missing_joints_are_filled_causally() {
     // The stream's fixed view: the filled clip's own, as offline pools it.
     let view = view_code(&m, &filled, ts, 1080.0);
     let mut want = vec![0f32; 30 * ts];
-    let mut ws = vec![0f32; m.source_workspace_len(ts, &opts).unwrap()];
-    m.retarget_pixels_with(&filled, ts, &body, &info, &opts, &mut want, &mut ws)
+    let mut ws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+    m.pipeline()
+        .retarget_pixels_with(&filled, ts, &body, &info, &opts, &mut want, &mut ws)
         .unwrap();
-    let latency = m.stream_latency().unwrap();
-    let mut state = vec![0f32; m.stream_state_len().unwrap()];
+    let latency = m.pipeline().stream_latency().unwrap();
+    let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let mut st = m
+        .pipeline()
         .stream(
             &body,
             &view,
@@ -708,6 +747,7 @@ fn missing_joints_are_filled_causally() {
     );
     // A limb joint never seen yet: refused, nothing taken; a missing neck is rebuilt.
     let mut st = m
+        .pipeline()
         .stream(
             &body,
             &view,
@@ -762,11 +802,17 @@ fn plain_and_confidence_pushes_mix() {
     let view = view_code(&m, &src, 64, 512.0);
     let so = common::stream_options(&opts);
     let (mut sa, mut sb) = (
-        vec![0f32; m.stream_state_len().unwrap()],
-        vec![0f32; m.stream_state_len().unwrap()],
+        vec![0f32; m.pipeline().stream_state_len().unwrap()],
+        vec![0f32; m.pipeline().stream_state_len().unwrap()],
     );
-    let mut a = m.stream(&body, &view, &info, &so, &mut sa).unwrap();
-    let mut b = m.stream(&body, &view, &info, &so, &mut sb).unwrap();
+    let mut a = m
+        .pipeline()
+        .stream(&body, &view, &info, &so, &mut sa)
+        .unwrap();
+    let mut b = m
+        .pipeline()
+        .stream(&body, &view, &info, &so, &mut sb)
+        .unwrap();
     let mut buf = vec![0f32; 30 * 64];
     let (mut got, mut want) = (Vec::new(), Vec::new());
     let mut held = [0f32; 2];

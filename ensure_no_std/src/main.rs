@@ -72,9 +72,9 @@ fn check() -> Option<()> {
         ..Options::default()
     };
     let mut ws = [0f32; 60_000];
-    let need = model.pipeline_workspace_len(ns / 30, nt / 30, &opts).ok()?;
+    let need = model.pipeline().pipeline_workspace_len(ns / 30, nt / 30, &opts).ok()?;
     model
-        .retarget_pixels(
+        .pipeline().retarget_pixels(
             &src[..ns],
             ns / 30,
             &tgt[..nt],

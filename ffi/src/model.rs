@@ -355,10 +355,10 @@ pub unsafe extern "C" fn tm_model_get_info(
         let m = &unsafe { handle(model) }?.inner;
         let a = m.arch();
         let i = tm_model_info {
-            motion_channels: m.code_channels(Part::Motion),
-            body_channels: m.code_channels(Part::Body),
-            view_channels: m.code_channels(Part::View),
-            motion_min_frames: m.motion_frames_at_least(1)?,
+            motion_channels: m.arch().code_channels(Part::Motion),
+            body_channels: m.arch().code_channels(Part::Body),
+            view_channels: m.arch().code_channels(Part::View),
+            motion_min_frames: m.arch().motion_frames_at_least(1)?,
             body_min_frames: a.body.min_frames(),
             view_min_frames: a.view.min_frames(),
             storage_bytes: bytes(a.storage_len),
@@ -444,7 +444,7 @@ pub unsafe extern "C" fn tm_code_len(
     len_out: *mut usize,
 ) -> tm_status {
     match self::part(part) {
-        Ok(p) => query(model, len_out, |m| m.code_len(p, frames)),
+        Ok(p) => query(model, len_out, |m| m.arch().code_len(p, frames)),
         Err(s) => s,
     }
 }
@@ -462,7 +462,9 @@ pub unsafe extern "C" fn tm_motion_frames(
     frames: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    query(model, frames_out, |m| m.motion_frames_at_least(frames))
+    query(model, frames_out, |m| {
+        m.arch().motion_frames_at_least(frames)
+    })
 }
 
 /// tm_decoded_frames() :
@@ -478,7 +480,7 @@ pub unsafe extern "C" fn tm_decoded_frames(
     code_len: usize,
     frames_out: *mut usize,
 ) -> tm_status {
-    query(model, frames_out, |m| m.decoded_len(code_len))
+    query(model, frames_out, |m| m.arch().decoded_len(code_len))
 }
 
 /// tm_encode_workspace_size() :
@@ -577,7 +579,8 @@ pub unsafe extern "C" fn tm_retarget_grouped_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     query(model, bytes_out, |m| {
-        m.retarget_grouped_workspace_len(frames_src, frames_tgt, group)
+        m.batch()
+            .retarget_grouped_workspace_len(frames_src, frames_tgt, group)
             .map(bytes)
     })
 }
@@ -599,7 +602,8 @@ pub unsafe extern "C" fn tm_pipeline_workspace_size(
     // SAFETY: forwarded contract.
     unsafe {
         query_with(model, options, bytes_out, |m, o| {
-            m.pipeline_workspace_len(frames_src, frames_tgt, o)
+            m.pipeline()
+                .pipeline_workspace_len(frames_src, frames_tgt, o)
                 .map(bytes)
         })
     }
@@ -623,7 +627,9 @@ pub unsafe extern "C" fn tm_pipeline_output_frames(
     // SAFETY: forwarded contract.
     unsafe {
         query_with(model, options, frames_out, |m, o| {
-            m.plan(frames_src, frames_tgt, o).map(|p| p.source)
+            m.pipeline()
+                .plan(frames_src, frames_tgt, o)
+                .map(|p| p.source)
         })
     }
 }
@@ -644,7 +650,8 @@ pub unsafe extern "C" fn tm_joints3d_workspace_size(
     // SAFETY: forwarded contract.
     unsafe {
         query_with(model, options, bytes_out, |m, o| {
-            m.joints3d_workspace_len(frames_src, frames_tgt, o)
+            m.pipeline()
+                .joints3d_workspace_len(frames_src, frames_tgt, o)
                 .map(bytes)
         })
     }
@@ -663,7 +670,7 @@ pub unsafe extern "C" fn tm_target_workspace_size(
     bytes_out: *mut usize,
 ) -> tm_status {
     query(model, bytes_out, |m| {
-        m.target_workspace_len(frames).map(bytes)
+        m.pipeline().target_workspace_len(frames).map(bytes)
     })
 }
 
@@ -683,7 +690,7 @@ pub unsafe extern "C" fn tm_source_workspace_size(
     // SAFETY: forwarded contract.
     unsafe {
         query_with(model, options, bytes_out, |m, o| {
-            m.source_workspace_len(frames, o).map(bytes)
+            m.pipeline().source_workspace_len(frames, o).map(bytes)
         })
     }
 }
@@ -703,7 +710,9 @@ pub unsafe extern "C" fn tm_source_joints3d_workspace_size(
     // SAFETY: forwarded contract.
     unsafe {
         query_with(model, options, bytes_out, |m, o| {
-            m.source_joints3d_workspace_len(frames, o).map(bytes)
+            m.pipeline()
+                .source_joints3d_workspace_len(frames, o)
+                .map(bytes)
         })
     }
 }
@@ -739,11 +748,13 @@ pub unsafe extern "C" fn tm_target_new(
         // SAFETY: forwarded contract.
         let ws = unsafe { self::workspace(workspace, workspace_size) }?;
         let mut body = Vec::new();
-        let cb = m.code_channels(Part::Body);
+        let cb = m.arch().code_channels(Part::Body);
         body.try_reserve_exact(cb)
             .map_err(|_| tm_status::TM_ALLOCATION_FAILED)?;
         body.resize(cb, 0.0);
-        let info = m.encode_target(x, frames, height, &mut body, ws)?;
+        let info = m
+            .pipeline()
+            .encode_target(x, frames, height, &mut body, ws)?;
         // SAFETY: checked non-null above.
         to.set(try_box(tm_target { body, info })?);
         Ok(())

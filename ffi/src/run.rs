@@ -66,8 +66,8 @@ pub unsafe extern "C" fn tm_encode_motion(
         let m: &M = &unsafe { handle(model) }?.inner;
         let n = count(&[
             batch,
-            m.code_channels(Part::Motion),
-            m.code_len(Part::Motion, frames)?,
+            m.arch().code_channels(Part::Motion),
+            m.arch().code_len(Part::Motion, frames)?,
         ])?;
         let (x, o, ws) = unsafe {
             (
@@ -111,9 +111,9 @@ pub unsafe extern "C" fn tm_encode_pooled(
         }
         // SAFETY: forwarded contracts.
         let m: &M = &unsafe { handle(model) }?.inner;
-        let c = m.code_channels(p);
+        let c = m.arch().code_channels(p);
         let nc = count(&[batch, c])?;
-        let ns = count(&[batch, c, m.code_len(p, frames)?])?;
+        let ns = count(&[batch, c, m.arch().code_len(p, frames)?])?;
         let (x, co, so, ws) = unsafe {
             (
                 input(x, batch, frames)?,
@@ -155,11 +155,11 @@ pub unsafe extern "C" fn tm_decode(
         if batch == 0 {
             return Err(tm_status::TM_INVALID_ARGUMENT);
         }
-        let frames = m.decoded_len(code_len)?;
+        let frames = m.arch().decoded_len(code_len)?;
         let (cm, cb, cv) = (
-            m.code_channels(Part::Motion),
-            m.code_channels(Part::Body),
-            m.code_channels(Part::View),
+            m.arch().code_channels(Part::Motion),
+            m.arch().code_channels(Part::Body),
+            m.arch().code_channels(Part::View),
         );
         let (mo, bo, vo, o, ws) = unsafe {
             (
@@ -328,7 +328,8 @@ pub unsafe extern "C" fn tm_retarget_grouped(
                 self::workspace(workspace, workspace_size)?,
             )
         };
-        Ok(m.retarget_grouped(s, t, batch, frames_src, frames_tgt, o, ws, group)?)
+        Ok(m.batch()
+            .retarget_grouped(s, t, batch, frames_src, frames_tgt, o, ws, group)?)
     })
 }
 
@@ -446,7 +447,7 @@ unsafe fn pixels_run(
         let m: &M = &unsafe { handle(model) }?.inner;
         let opts = unsafe { crate::options(options) }?;
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
-        let n = m.plan(frames_src, frames_tgt, &opts)?.source;
+        let n = m.pipeline().plan(frames_src, frames_tgt, &opts)?.source;
         let dims = if joints3d { 45 } else { 30 };
         let fo = unsafe { out_opt(frames_out) }?;
         let (s, t, o, ws) = unsafe {
@@ -459,9 +460,9 @@ unsafe fn pixels_run(
         };
         let (fs, ft) = (frames_src, frames_tgt);
         let n = if joints3d {
-            m.retarget_joints3d(s, fs, t, ft, &opts, o, ws)?
+            m.pipeline().retarget_joints3d(s, fs, t, ft, &opts, o, ws)?
         } else {
-            m.retarget_pixels(s, fs, t, ft, &opts, o, ws)?
+            m.pipeline().retarget_pixels(s, fs, t, ft, &opts, o, ws)?
         };
         if let Some(f) = fo {
             f.set(n);
@@ -505,7 +506,8 @@ fn track_len(
 ) -> Result<usize, tm_status> {
     let scratch = count(&[30, frames_src.max(frames_tgt)])?;
     let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
-    m.pipeline_workspace_len(frames_src, frames_tgt, opts)?
+    m.pipeline()
+        .pipeline_workspace_len(frames_src, frames_tgt, opts)?
         .max(scratch)
         .checked_add(ns + nt)
         .ok_or(tm_status::TM_INVALID_ARGUMENT)
@@ -552,7 +554,7 @@ pub unsafe extern "C" fn tm_retarget_tracks(
             return Err(tm_status::TM_SEQUENCE_TOO_SHORT);
         }
         let (ns, nt) = (count(&[30, frames_src])?, count(&[30, frames_tgt])?);
-        let n = m.plan(frames_src, frames_tgt, &opts)?.source;
+        let n = m.pipeline().plan(frames_src, frames_tgt, &opts)?.source;
         let need = track_len(m, frames_src, frames_tgt, &opts)?;
         let fo = unsafe { out_opt(frames_out) }?;
         // SAFETY: forwarded contracts (a NULL confidence array means all confident).
@@ -598,7 +600,9 @@ pub unsafe extern "C" fn tm_retarget_tracks(
                 return Err(tm_status::TM_INVALID_ARGUMENT);
             }
         }
-        let n = m.retarget_pixels(cs, frames_src, ct, frames_tgt, &opts, o, rest)?;
+        let n = m
+            .pipeline()
+            .retarget_pixels(cs, frames_src, ct, frames_tgt, &opts, o, rest)?;
         if let Some(f) = fo {
             f.set(n);
         }
@@ -804,9 +808,15 @@ unsafe fn target_run(
         };
         let (b, i) = (&t.body, &t.info);
         let n = match (view, joints3d) {
-            (None, false) => m.retarget_pixels_with(s, frames_src, b, i, &opts, o, ws)?,
-            (None, true) => m.retarget_joints3d_with(s, frames_src, b, i, &opts, o, ws)?,
-            (Some(v), _) => m.retarget_pixels_codes(s, frames_src, b, v, i, &opts, o, ws)?,
+            (None, false) => m
+                .pipeline()
+                .retarget_pixels_with(s, frames_src, b, i, &opts, o, ws)?,
+            (None, true) => m
+                .pipeline()
+                .retarget_joints3d_with(s, frames_src, b, i, &opts, o, ws)?,
+            (Some(v), _) => m
+                .pipeline()
+                .retarget_pixels_codes(s, frames_src, b, v, i, &opts, o, ws)?,
         };
         if let Some(f) = fo {
             f.set(n);

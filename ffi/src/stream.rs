@@ -46,7 +46,7 @@ pub unsafe extern "C" fn tm_stream_state_size(
     guard(|| {
         // SAFETY: forwarded contract.
         let m = &unsafe { handle(model) }?.inner;
-        let n = head() + bytes(m.stream_state_len()?);
+        let n = head() + bytes(m.pipeline().stream_state_len()?);
         // SAFETY: forwarded contract.
         unsafe { put(bytes_out, n) }
     })
@@ -67,7 +67,7 @@ pub unsafe extern "C" fn tm_stream_latency(
     guard(|| {
         // SAFETY: forwarded contract.
         let m = &unsafe { handle(model) }?.inner;
-        let n = m.stream_latency()?;
+        let n = m.pipeline().stream_latency()?;
         // SAFETY: forwarded contract.
         unsafe { put(frames_out, n) }
     })
@@ -88,7 +88,7 @@ pub unsafe extern "C" fn tm_source_view_workspace_size(
     guard(|| {
         // SAFETY: forwarded contract.
         let m = &unsafe { handle(model) }?.inner;
-        let n = bytes(m.source_view_workspace_len(frames)?);
+        let n = bytes(m.pipeline().source_view_workspace_len(frames)?);
         // SAFETY: forwarded contract.
         unsafe { put(bytes_out, n) }
     })
@@ -116,7 +116,7 @@ pub unsafe extern "C" fn tm_source_view_code(
     guard(|| {
         // SAFETY: forwarded contract.
         let m = &unsafe { handle(model) }?.inner;
-        let cv = m.code_channels(tm::Part::View);
+        let cv = m.arch().code_channels(tm::Part::View);
         // SAFETY: forwarded contracts.
         let (s, v, ws) = unsafe {
             (
@@ -125,7 +125,7 @@ pub unsafe extern "C" fn tm_source_view_code(
                 crate::boundary::workspace(workspace, workspace_size)?,
             )
         };
-        Ok(m.source_view_code(s, frames, height, v, ws)?)
+        Ok(m.pipeline().source_view_code(s, frames, height, v, ws)?)
     })
 }
 
@@ -241,7 +241,7 @@ unsafe fn stream_init(
         let v = unsafe { slice(view, view_len) }?;
         // SAFETY: forwarded contract.
         let opts = unsafe { crate::stream_options(options) }?;
-        let need = head() + bytes(m.inner.stream_state_len()?);
+        let need = head() + bytes(m.inner.pipeline().stream_state_len()?);
         if memory_size < need {
             return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
         }
@@ -256,9 +256,13 @@ unsafe fn stream_init(
             )
         };
         let inner = if joints3d {
-            m.inner.stream_joints3d(&t.body, v, &t.info, &opts, state)?
+            m.inner
+                .pipeline()
+                .stream_joints3d(&t.body, v, &t.info, &opts, state)?
         } else {
-            m.inner.stream(&t.body, v, &t.info, &opts, state)?
+            m.inner
+                .pipeline()
+                .stream(&t.body, v, &t.info, &opts, state)?
         };
         let p = memory.cast::<tm_stream>();
         // SAFETY: aligned for tm_stream (checked), `head()` bytes reserved for it.

@@ -68,7 +68,7 @@ pub unsafe extern "C" fn tm_retarget_task_plan(
     guard(|| {
         // SAFETY: forwarded contracts.
         let m = &unsafe { handle(model) }?.inner;
-        let p = m.task_plan(frames_src, frames_tgt, parts)?;
+        let p = m.tasks().task_plan(frames_src, frames_tgt, parts)?;
         unsafe { put(plan_out, to_c(&p)) }
     })
 }
@@ -106,7 +106,7 @@ pub unsafe extern "C" fn tm_retarget_task_run(
         let c = &unsafe { slice(plan, 1) }?[0];
         // Recompute the plan: never trust offsets from caller memory. A plan this model
         // would not have made (another model's, or edited) is refused.
-        let p = m.task_plan(c.frames_src, c.frames_tgt, c.parts)?;
+        let p = m.tasks().task_plan(c.frames_src, c.frames_tgt, c.parts)?;
         if to_c(&p) != *c {
             return Err(tm_status::TM_INVALID_ARGUMENT);
         }
@@ -135,22 +135,25 @@ pub unsafe extern "C" fn tm_retarget_task_run(
         };
         // SAFETY: forwarded contracts (read only by the stages that use them).
         let input = |x: *const f32, n: usize| unsafe { slice(x, n) };
-        match m.task(&p, stage, task)? {
+        match m.tasks().task(&p, stage, task)? {
             Task::Encode { chunk, area } => {
                 let (s, t) = (
                     input(src, 30 * p.frames_src)?,
                     input(tgt, 30 * p.frames_tgt)?,
                 );
-                m.run_encode_task(&p, chunk, s, t, rw(&area))?;
+                m.tasks().run_encode_task(&p, chunk, s, t, rw(&area))?;
             }
-            Task::Gather { codes, areas } => m.run_gather_task(&p, ro(&areas), rw(&codes))?,
+            Task::Gather { codes, areas } => {
+                m.tasks().run_gather_task(&p, ro(&areas), rw(&codes))?
+            }
             Task::Decode { chunk, codes, area } => {
-                m.run_decode_task(&p, chunk, ro(&codes), rw(&area))?
+                m.tasks()
+                    .run_decode_task(&p, chunk, ro(&codes), rw(&area))?
             }
             Task::Output { areas } => {
                 // SAFETY: forwarded contract.
                 let o = unsafe { crate::run::output(out, out_len, 30 * p.frames_src) }?;
-                m.run_output_task(&p, ro(&areas), o)?;
+                m.tasks().run_output_task(&p, ro(&areas), o)?;
             }
         }
         Ok(())

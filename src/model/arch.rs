@@ -8,6 +8,8 @@ use crate::kernels::{conv_out_len, packed, Pool, UpTaps};
 use crate::loader::{SafeTensors, TensorView};
 use crate::skeleton::JOINTS;
 
+use super::check_frames;
+
 /// Most conv layers one network may have.
 pub const MAX_LAYERS: usize = 8;
 
@@ -295,10 +297,79 @@ pub(crate) fn conv_index(part: Part, i: usize, pooled: bool, n_layers_hint: usiz
 }
 
 impl Arch {
+    /// The network of `part`.
+    pub(crate) fn encoder(&self, part: Part) -> &Net {
+        match part {
+            Part::Motion => &self.motion,
+            Part::Body => &self.body,
+            Part::View => &self.view,
+            Part::Decoder => &self.decoder,
+        }
+    }
+
+    /// Length of an encoder's code sequence for `frames` input frames.
+    pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
+        check_frames(frames)?;
+        let net = self.encoder(part);
+        net.out_len(frames).ok_or_else(|| Error::SequenceTooShort {
+            frames,
+            min: net.min_frames(),
+        })
+    }
+
+    /// Channels of the motion, body and view codes.
+    pub(crate) fn code_channels_all(&self) -> (usize, usize, usize) {
+        (
+            self.code_channels(Part::Motion),
+            self.code_channels(Part::Body),
+            self.code_channels(Part::View),
+        )
+    }
+
+    /// Channels of an encoder's code (or 45 for the decoder).
+    pub fn code_channels(&self, part: Part) -> usize {
+        self.encoder(part).out_channels()
+    }
+
+    /// Frames the decoder writes for a motion code of `code_len` (`code_len · 2^layers`).
+    pub fn decoded_len(&self, code_len: usize) -> Result<usize> {
+        check_frames(code_len)?;
+        self.decoder
+            .out_len(code_len)
+            .ok_or_else(|| Error::SequenceTooShort {
+                frames: code_len,
+                min: self.decoder.min_frames(),
+            })
+    }
+
+    /// Checks that `frames` suits the motion encoder and decoder (output as long as input).
+    pub(crate) fn check_motion_frames(&self, frames: usize) -> Result<usize> {
+        let len = self.code_len(Part::Motion, frames)?;
+        let out = self.decoded_len(len)?;
+        if out != frames {
+            return Err(Error::InvalidLength {
+                frames,
+                reason: "the decoder would not return as many frames (official model: use a multiple of 8)",
+            });
+        }
+        Ok(len)
+    }
+
+    /// The smallest length `≥ frames` the motion encoder and decoder map onto itself.
+    pub fn motion_frames_at_least(&self, frames: usize) -> Result<usize> {
+        check_frames(frames)?;
+        (frames.max(1)..frames.max(1).saturating_add(4096))
+            .find(|&t| self.check_motion_frames(t).is_ok())
+            .ok_or(Error::InvalidLength {
+                frames,
+                reason: "no valid motion length found for this architecture",
+            })
+    }
+
     /// Reads and validates the architecture of a weight file. `storage_len` is then the
     /// number of `f32`s [`crate::Model::load`] needs. With `keep16`, a 16-bit file's weights
     /// stay 16-bit in the kernel layout, else they are widened to `f32`
-    /// ([`crate::Isa::keeps_16bit_weights`]).
+    /// ([`Isa::keeps_16bit_weights`](crate::kernels::Isa::keeps_16bit_weights)).
     pub fn from_file(st: &SafeTensors<'_>, keep16: bool) -> Result<Arch> {
         let mut next = 0usize;
         let motion = Self::read_net(st, Part::Motion, &mut next, 0, keep16)?;

@@ -9,13 +9,28 @@
 
 use super::*;
 
-/// Shortest clip [`Model::retarget_threads`] splits among threads (two chunks of
+/// Shortest clip [`Batch::retarget_threads`] splits among threads (two chunks of
 /// [`super::tasks::CHUNK_FRAMES_MIN`]): below it, the halos and starting threads cost more
 /// than a second thread saves (measured on the 2-core CI machine: README, Performance), so
 /// one thread runs it, with the same numbers.
 pub const THREADS_PAY_FROM: usize = 2 * super::tasks::CHUNK_FRAMES_MIN;
 
+/// A model's batched and multi-threaded learning-space retargets (groups of items through
+/// each layer, one clip cut among threads, a batch shared by threads), all bit-identical to
+/// [`Model::retarget`]. Borrows the model ([`Model::batch`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'m, S> {
+    model: &'m Model<S>,
+}
+
 impl<S: AsRef<[f32]>> Model<S> {
+    /// The batched and threaded retargets on this model: [`Batch`].
+    pub fn batch(&self) -> Batch<'_, S> {
+        Batch { model: self }
+    }
+}
+
+impl<'m, S: AsRef<[f32]>> Batch<'m, S> {
     /// The checks every learning-space retarget makes of its inputs and output: `(batch,
     /// 30, frames)` each, finite.
     pub(super) fn check_retarget_io(
@@ -27,8 +42,18 @@ impl<S: AsRef<[f32]>> Model<S> {
         frames_tgt: usize,
         out: &[f32],
     ) -> Result<()> {
-        self.check_batch_input(src, batch, frames_src, "source must be (batch, 30, frames)")?;
-        self.check_batch_input(tgt, batch, frames_tgt, "target must be (batch, 30, frames)")?;
+        self.model.check_batch_input(
+            src,
+            batch,
+            frames_src,
+            "source must be (batch, 30, frames)",
+        )?;
+        self.model.check_batch_input(
+            tgt,
+            batch,
+            frames_tgt,
+            "target must be (batch, 30, frames)",
+        )?;
         check_len(
             out.len(),
             elems(&[batch, LEARN_2D, frames_src])?,
@@ -45,10 +70,10 @@ impl<S: AsRef<[f32]>> Model<S> {
         group: usize,
     ) -> Result<RetargetPlan> {
         let (view, body) = (Code::Encode(frames_src), Code::Encode(frames_tgt));
-        self.retarget_plan(frames_src, view, body, group)
+        self.model.retarget_plan(frames_src, view, body, group)
     }
 
-    /// Workspace of [`Model::retarget_grouped`] with groups of `group` items.
+    /// Workspace of [`Batch::retarget_grouped`] with groups of `group` items.
     pub fn retarget_grouped_workspace_len(
         &self,
         frames_src: usize,
@@ -103,7 +128,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         {
             let n = o.len() / ns;
             let (si, ti) = (Input::items(s, ns), Input::items(t, nt));
-            self.run_plan(p, si, si, ti, n, &mut r);
+            self.model.run_plan(p, si, si, ti, n, &mut r);
             let d3 = LEARN_3D * fs;
             for (d, o) in r.dec.chunks_exact(d3).zip(o.chunks_exact_mut(ns)) {
                 drop_depth(d, fs, o);
@@ -111,7 +136,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Workspace of [`Model::retarget_threads`] on `threads` threads: the clip's
+    /// Workspace of [`Batch::retarget_threads`] on `threads` threads: the clip's
     /// [`TaskPlan`] for them, or [`Model::retarget`]'s below
     /// [`THREADS_PAY_FROM`] (one chunk).
     pub fn retarget_threads_workspace_len(
@@ -123,12 +148,12 @@ impl<S: AsRef<[f32]>> Model<S> {
         let p = self.threads_plan(frames_src, frames_tgt, threads)?;
         if p.chunks == 1 {
             // One chunk runs as `retarget` (no copies into chunk areas).
-            return self.retarget_workspace_len(frames_src, frames_tgt);
+            return self.model.retarget_workspace_len(frames_src, frames_tgt);
         }
         Ok(p.workspace_len)
     }
 
-    /// The chunk plan of [`Model::retarget_threads`].
+    /// The chunk plan of [`Batch::retarget_threads`].
     fn threads_plan(
         &self,
         frames_src: usize,
@@ -141,7 +166,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         // A chunk a thread (two a thread measured no better on two cores: README,
         // Performance); each chunk gets at least CHUNK_FRAMES_MIN frames, so one below
         // THREADS_PAY_FROM.
-        self.task_plan(frames_src, frames_tgt, threads)
+        self.model
+            .tasks()
+            .task_plan(frames_src, frames_tgt, threads)
     }
 
     /// [`Model::retarget`] on up to `threads` threads (scoped, std): each item's clip is cut
@@ -167,7 +194,9 @@ impl<S: AsRef<[f32]>> Model<S> {
     {
         let p = self.threads_plan(frames_src, frames_tgt, threads)?;
         if p.chunks == 1 {
-            return self.retarget(src, tgt, batch, frames_src, frames_tgt, out, ws);
+            return self
+                .model
+                .retarget(src, tgt, batch, frames_src, frames_tgt, out, ws);
         }
         check_ws(ws, p.workspace_len)?;
         self.check_retarget_io(src, tgt, batch, frames_src, frames_tgt, out)?;
@@ -177,12 +206,12 @@ impl<S: AsRef<[f32]>> Model<S> {
             .zip(tgt.chunks_exact(nt))
             .zip(out.chunks_exact_mut(ns))
         {
-            self.run_chunks(&p, s, t, o, ws, threads);
+            self.model.tasks().run_chunks(&p, s, t, o, ws, threads);
         }
         check_finite(out, OVERFLOW)
     }
 
-    /// Workspace of [`Model::retarget_batch_threads`]: one grouped workspace per thread.
+    /// Workspace of [`Batch::retarget_batch_threads`]: one grouped workspace per thread.
     pub fn retarget_batch_threads_workspace_len(
         &self,
         frames_src: usize,
@@ -203,7 +232,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     /// `group` (smaller when there would be fewer pieces than threads), each taken by
     /// whichever thread is free and run a piece a layer on the grouped plan in that
     /// thread's slice of `ws`. Bit-identical to [`Model::retarget`] for any `threads` and `group`;
-    /// allocates nothing but the threads. For one long clip, see [`Model::retarget_threads`].
+    /// allocates nothing but the threads. For one long clip, see [`Batch::retarget_threads`].
     #[cfg(feature = "std")]
     #[allow(clippy::too_many_arguments)]
     pub fn retarget_batch_threads(

@@ -9,7 +9,7 @@
 
 pub mod arch;
 mod batch;
-pub use batch::THREADS_PAY_FROM;
+pub use batch::{Batch, THREADS_PAY_FROM};
 mod exec;
 pub mod plan;
 pub mod tasks;
@@ -26,7 +26,7 @@ use core::ops::Range;
 use exec::Exec;
 use plan::Input;
 pub use plan::{Code, RetargetPlan};
-pub use tasks::{Task, TaskPlan};
+pub use tasks::{Task, TaskPlan, Tasks};
 
 /// A loaded model: its architecture and the weights in kernel layout, in storage `S`
 /// (`&mut [f32]` from the caller, or `Vec<f32>` with the `alloc` feature). Immutable once
@@ -292,15 +292,6 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    fn encoder(&self, part: Part) -> &Net {
-        match part {
-            Part::Motion => &self.arch.motion,
-            Part::Body => &self.arch.body,
-            Part::View => &self.arch.view,
-            Part::Decoder => &self.arch.decoder,
-        }
-    }
-
     /// What the stream's layers run on: the kernels, the storage, the leaky-ReLU slope.
     pub(crate) fn kernel_parts(&self) -> (Isa, &[f32], f32) {
         (self.isa, self.store(), self.arch.slope)
@@ -314,38 +305,14 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
     }
 
-    /// Length of an encoder's code sequence for `frames` input frames.
-    pub fn code_len(&self, part: Part, frames: usize) -> Result<usize> {
-        check_frames(frames)?;
-        let net = self.encoder(part);
-        net.out_len(frames).ok_or_else(|| Error::SequenceTooShort {
-            frames,
-            min: net.min_frames(),
-        })
-    }
-
-    /// Channels of the motion, body and view codes.
-    pub(crate) fn code_channels_all(&self) -> (usize, usize, usize) {
-        (
-            self.code_channels(Part::Motion),
-            self.code_channels(Part::Body),
-            self.code_channels(Part::View),
-        )
-    }
-
-    /// Channels of an encoder's code (or 45 for the decoder).
-    pub fn code_channels(&self, part: Part) -> usize {
-        self.encoder(part).out_channels()
-    }
-
-    /// Workspace (`f32`s) of [`Model::encode_motion`], [`Model::encode_body`] or
-    /// [`Model::encode_view`] for sequences of `frames`.
+    /// Workspace (`f32`s) of [`Model::encode_motion`] or [`Model::encode_pooled`]
+    /// for sequences of `frames`.
     pub fn encode_workspace_len(&self, part: Part, frames: usize) -> Result<usize> {
         if part == Part::Decoder {
             return Err(Error::InvalidArgument("the decoder is not an encoder"));
         }
-        self.code_len(part, frames)?;
-        Ok(self.encoder(part).act_len(frames))
+        self.arch().code_len(part, frames)?;
+        Ok(self.arch().encoder(part).act_len(frames))
     }
 
     fn check_batch_input(
@@ -371,8 +338,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<()> {
-        let len = self.code_len(part, frames)?;
-        let c = self.code_channels(part);
+        let len = self.arch().code_len(part, frames)?;
+        let c = self.arch().code_channels(part);
         self.check_batch_input(x, batch, frames, "input must be (batch, 30, frames)")?;
         check_len(
             out.len(),
@@ -380,7 +347,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             "code sequence output must be (batch, channels, code_len)",
         )?;
         check_ws(ws, self.encode_workspace_len(part, frames)?)?;
-        let net = self.encoder(part);
+        let net = self.arch().encoder(part);
         for (xb, ob) in x
             .chunks_exact(LEARN_2D * frames)
             .zip(out.chunks_exact_mut(c * len))
@@ -417,15 +384,15 @@ impl<S: AsRef<[f32]>> Model<S> {
         ws: &mut [f32],
     ) -> Result<()> {
         let kind = match part {
-            Part::Body | Part::View => self.encoder(part).global.unwrap_or(Pool::Avg),
+            Part::Body | Part::View => self.arch().encoder(part).global.unwrap_or(Pool::Avg),
             _ => {
                 return Err(Error::InvalidArgument(
                     "only body and view codes are pooled",
                 ))
             }
         };
-        let c = self.code_channels(part);
-        let len = self.code_len(part, frames)?;
+        let c = self.arch().code_channels(part);
+        let len = self.arch().code_len(part, frames)?;
         check_len(
             code.len(),
             elems(&[batch, c])?,
@@ -438,47 +405,9 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_finite(code, OVERFLOW)
     }
 
-    /// Body codes: see [`Model::encode_pooled`].
-    pub fn encode_body(
-        &self,
-        x: &[f32],
-        batch: usize,
-        frames: usize,
-        code: &mut [f32],
-        seq: &mut [f32],
-        ws: &mut [f32],
-    ) -> Result<()> {
-        self.encode_pooled(Part::Body, x, batch, frames, code, seq, ws)
-    }
-
-    /// View codes: see [`Model::encode_pooled`].
-    pub fn encode_view(
-        &self,
-        x: &[f32],
-        batch: usize,
-        frames: usize,
-        code: &mut [f32],
-        seq: &mut [f32],
-        ws: &mut [f32],
-    ) -> Result<()> {
-        self.encode_pooled(Part::View, x, batch, frames, code, seq, ws)
-    }
-
-    /// Frames the decoder writes for a motion code of `code_len` (`code_len · 2^layers`).
-    pub fn decoded_len(&self, code_len: usize) -> Result<usize> {
-        check_frames(code_len)?;
-        self.arch
-            .decoder
-            .out_len(code_len)
-            .ok_or_else(|| Error::SequenceTooShort {
-                frames: code_len,
-                min: self.arch.decoder.min_frames(),
-            })
-    }
-
     /// Workspace of [`Model::decode`] for a motion code of `code_len`.
     pub fn decode_workspace_len(&self, code_len: usize) -> Result<usize> {
-        self.decoded_len(code_len)?;
+        self.arch().decoded_len(code_len)?;
         Ok(self.arch.decoder.input_len(code_len) + self.arch.decoder.act_len(code_len))
     }
 
@@ -510,8 +439,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<()> {
-        let frames = self.decoded_len(code_len)?;
-        let (cm, cb, cv) = self.code_channels_all();
+        let frames = self.arch().decoded_len(code_len)?;
+        let (cm, cb, cv) = self.arch().code_channels_all();
         if batch == 0 {
             return Err(Error::InvalidArgument("batch must be at least 1"));
         }
@@ -556,34 +485,11 @@ impl<S: AsRef<[f32]>> Model<S> {
         check_finite(out, OVERFLOW)
     }
 
-    /// Checks that `frames` suits the motion encoder and decoder (output as long as input).
-    pub(crate) fn check_motion_frames(&self, frames: usize) -> Result<usize> {
-        let len = self.code_len(Part::Motion, frames)?;
-        let out = self.decoded_len(len)?;
-        if out != frames {
-            return Err(Error::InvalidLength {
-                frames,
-                reason: "the decoder would not return as many frames (official model: use a multiple of 8)",
-            });
-        }
-        Ok(len)
-    }
-
-    /// The smallest length `≥ frames` the motion encoder and decoder map onto itself.
-    pub fn motion_frames_at_least(&self, frames: usize) -> Result<usize> {
-        check_frames(frames)?;
-        (frames.max(1)..frames.max(1).saturating_add(4096))
-            .find(|&t| self.check_motion_frames(t).is_ok())
-            .ok_or(Error::InvalidLength {
-                frames,
-                reason: "no valid motion length found for this architecture",
-            })
-    }
-
     /// Workspace of the body encoder and its global pool for a sequence of `frames` (one item).
-    pub fn body_workspace_len(&self, frames: usize) -> Result<usize> {
-        let lb = self.code_len(Part::Body, frames)?;
-        Ok(self.code_channels(Part::Body) * lb + self.encode_workspace_len(Part::Body, frames)?)
+    pub(crate) fn body_workspace_len(&self, frames: usize) -> Result<usize> {
+        let lb = self.arch().code_len(Part::Body, frames)?;
+        Ok(self.arch().code_channels(Part::Body) * lb
+            + self.encode_workspace_len(Part::Body, frames)?)
     }
 
     /// The pooled body code `(Cb)` of one `(30, frames)` sequence (validated by the caller).
@@ -595,8 +501,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         mut ws: &mut [f32],
     ) -> Result<()> {
         let (cb, lb) = (
-            self.code_channels(Part::Body),
-            self.code_len(Part::Body, frames)?,
+            self.arch().code_channels(Part::Body),
+            self.arch().code_len(Part::Body, frames)?,
         );
         let seq = take(&mut ws, cb * lb);
         self.run_net(&self.arch.body, x, frames, seq, ws);
@@ -623,7 +529,7 @@ impl<S: AsRef<[f32]>> Model<S> {
     }
 
     /// `decode(motion(a), body(b), view(c))` for a batch: `(B, 45, frames_a)`. The three
-    /// inputs are `(B, 30, frames_·)`; `frames_a` must be a motion length ([`Model::motion_frames_at_least`]).
+    /// inputs are `(B, 30, frames_·)`; `frames_a` must be a motion length ([`Arch::motion_frames_at_least`]).
     #[allow(clippy::too_many_arguments)]
     pub fn cross3d(
         &self,
@@ -671,7 +577,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Workspace of [`Model::retarget`].
     pub fn retarget_workspace_len(&self, frames_src: usize, frames_tgt: usize) -> Result<usize> {
-        self.retarget_grouped_workspace_len(frames_src, frames_tgt, 1)
+        self.batch()
+            .retarget_grouped_workspace_len(frames_src, frames_tgt, 1)
     }
 
     /// The official retarget `cross2d(source, target, source)`: motion and view from the
@@ -688,7 +595,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         out: &mut [f32],
         ws: &mut [f32],
     ) -> Result<()> {
-        self.retarget_grouped(src, tgt, batch, frames_src, frames_tgt, out, ws, 1)
+        self.batch()
+            .retarget_grouped(src, tgt, batch, frames_src, frames_tgt, out, ws, 1)
     }
 }
 

@@ -108,10 +108,10 @@ fn mul(a: usize, b: usize) -> Result<usize> {
 
 impl<S: AsRef<[f32]>> Model<S> {
     /// Plans a retarget: motion of `frames` (a length the motion encoder and decoder map
-    /// onto itself: [`Model::motion_frames_at_least`]), the view and body codes encoded from
+    /// onto itself: [`Arch::motion_frames_at_least`]), the view and body codes encoded from
     /// inputs of their lengths or given, `group` items through each layer together. Every
     /// length is checked here, once.
-    pub fn retarget_plan(
+    pub(crate) fn retarget_plan(
         &self,
         frames: usize,
         view: Code,
@@ -122,14 +122,14 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("group must be at least 1"));
         }
         let a = &self.arch;
-        let (cm, cb, cv) = self.code_channels_all();
-        let lm = self.check_motion_frames(frames)?;
+        let (cm, cb, cv) = self.arch().code_channels_all();
+        let lm = self.arch().check_motion_frames(frames)?;
         let (lb, body_act) = match body {
-            Code::Encode(f) => (self.code_len(Part::Body, f)?, a.body.act_len(f)),
+            Code::Encode(f) => (self.arch().code_len(Part::Body, f)?, a.body.act_len(f)),
             Code::Given => (0, 0),
         };
         let (lv, view_act) = match view {
-            Code::Encode(f) => (self.code_len(Part::View, f)?, a.view.act_len(f)),
+            Code::Encode(f) => (self.arch().code_len(Part::View, f)?, a.view.act_len(f)),
             Code::Given => (0, 0),
         };
         let act = body_act
@@ -182,7 +182,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         seq: &mut [f32],
         scratch: &mut [f32],
     ) {
-        let cb = self.code_channels(Part::Body);
+        let cb = self.arch().code_channels(Part::Body);
         match p.body {
             Code::Given => {
                 for b in body.chunks_exact_mut(cb).take(n) {
@@ -214,7 +214,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         view_seq: &mut [f32],
         scratch: &mut [f32],
     ) {
-        let (cm, _, cv) = self.code_channels_all();
+        let (cm, _, cv) = self.arch().code_channels_all();
         let a = &self.arch;
         let motion = &mut motion[..n * cm * p.lm];
         self.run_net_items(
@@ -245,7 +245,7 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Stage 2: the decoder on `n` items' codes into `r.dec` `(n, 45, frames)`.
     pub(crate) fn decode_stage(&self, p: &RetargetPlan, n: usize, r: &mut Regions<'_>) {
-        let (cm, cb, cv) = self.code_channels_all();
+        let (cm, cb, cv) = self.arch().code_channels_all();
         let din = self.arch.decoder.input_len(p.lm);
         for g in 0..n {
             decoder_input(

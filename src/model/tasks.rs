@@ -1,4 +1,4 @@
-//! One clip's retarget cut in time into chunks, for threads ([`Model::retarget_threads`]) or
+//! One clip's retarget cut in time into chunks, for threads ([`Batch::retarget_threads`](super::Batch::retarget_threads)) or
 //! an engine's job system (the C API's tasks).
 //!
 //! Each chunk runs every network on its stretch of the clip plus a halo: the outputs that a
@@ -162,7 +162,21 @@ fn run_len(net: &Net, cin: usize, len: usize, cout: usize, out_len: usize) -> us
     cin * len + cout * out_len + net.act_len(len)
 }
 
+/// A model's retarget cut into tasks for a caller's job system ([`TaskPlan`], [`Task`]):
+/// borrows the model ([`Model::tasks`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Tasks<'m, S> {
+    model: &'m Model<S>,
+}
+
 impl<S: AsRef<[f32]>> Model<S> {
+    /// The job-system tasks on this model: [`Tasks`].
+    pub fn tasks(&self) -> Tasks<'_, S> {
+        Tasks { model: self }
+    }
+}
+
+impl<'m, S: AsRef<[f32]>> Tasks<'m, S> {
     /// Plans a retarget of one source of `frames_src` onto one target of `frames_tgt` cut
     /// into at most `parts` chunks (e.g. the threads or the job system's workers); each
     /// chunk gets at least [`CHUNK_FRAMES_MIN`] source frames.
@@ -176,9 +190,9 @@ impl<S: AsRef<[f32]>> Model<S> {
             return Err(Error::InvalidArgument("parts must be at least 1"));
         }
         let (fs, ft) = (frames_src, frames_tgt);
-        let lm = self.check_motion_frames(fs)?;
-        let lb = self.code_len(Part::Body, ft)?;
-        let lv = self.code_len(Part::View, fs)?;
+        let lm = self.model.arch().check_motion_frames(fs)?;
+        let lb = self.model.arch().code_len(Part::Body, ft)?;
+        let lv = self.model.arch().code_len(Part::View, fs)?;
         let mut n = parts.min(MAX_CHUNKS).min(fs / CHUNK_FRAMES_MIN).max(1);
         loop {
             if let Some(p) = self.chunked(fs, ft, parts, n, lm, lb, lv) {
@@ -204,8 +218,8 @@ impl<S: AsRef<[f32]>> Model<S> {
         lb: usize,
         lv: usize,
     ) -> Option<TaskPlan> {
-        let a = &self.arch;
-        let (cm, cb, cv) = self.code_channels_all();
+        let a = &self.model.arch;
+        let (cm, cb, cv) = self.model.arch().code_channels_all();
         let period = fs / lm;
         // Chunk boundaries: source frames on the motion period, target frames on the body
         // encoder's scale.
@@ -324,7 +338,12 @@ impl<S: AsRef<[f32]>> Model<S> {
             .max()
             .unwrap_or(0);
             let lc = decoder.sub_len();
-            let frames = self.decoded_len(lc).ok().filter(|&f| f == lc * period)?;
+            let frames = self
+                .model
+                .arch()
+                .decoded_len(lc)
+                .ok()
+                .filter(|&f| f == lc * period)?;
             let dec = LEARN_3D * (f1 - f0)
                 + a.decoder.input_len(lc)
                 + LEARN_3D * frames
@@ -410,8 +429,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Chunk `c`'s encoders into its area: the motion, view and body pieces, then scratch.
     fn encode_chunk(&self, plan: &TaskPlan, c: &Chunk, src: &[f32], tgt: &[f32], area: &mut [f32]) {
-        let a = &self.arch;
-        let (cm, cb, cv) = self.code_channels_all();
+        let a = &self.model.arch;
+        let (cm, cb, cv) = self.model.arch().code_channels_all();
         let (fs, ft) = (plan.frames_src, plan.frames_tgt);
         let (pm, rest) = area.split_at_mut(cm * c.motion.keep_len());
         let (pv, rest) = rest.split_at_mut(cv * c.view.keep_len());
@@ -432,7 +451,7 @@ impl<S: AsRef<[f32]>> Model<S> {
             for (r, row) in input.chunks_exact_mut(len).enumerate() {
                 row.copy_from_slice(&x[r * total + span.sub.0..][..len]);
             }
-            self.run_net(net, input, len, out, scratch);
+            self.model.run_net(net, input, len, out, scratch);
             let (w, shift) = (span.keep_len(), span.sub.0 / encoder_scale(net));
             for (p, o) in piece.chunks_exact_mut(w).zip(out.chunks_exact(lo)) {
                 p.copy_from_slice(&o[span.keep.0 - shift..][..w]);
@@ -455,8 +474,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// The chunks' code pieces into the whole sequences, then the pooled codes.
     fn gather_chunks(&self, plan: &TaskPlan, areas: &[f32], codes: &mut [f32]) {
-        let a = &self.arch;
-        let (cm, cb, cv) = self.code_channels_all();
+        let a = &self.model.arch;
+        let (cm, cb, cv) = self.model.arch().code_channels_all();
         let (lm, lb, lv) = (plan.lm, plan.lb, plan.lv);
         let (motion, rest) = codes.split_at_mut(cm * lm);
         let (body, rest) = rest.split_at_mut(cb);
@@ -504,8 +523,8 @@ impl<S: AsRef<[f32]>> Model<S> {
 
     /// Chunk `c`'s decoder into its area: its frames `(45, f1 − f0)`, then scratch.
     fn decode_chunk(&self, plan: &TaskPlan, c: &Chunk, codes: &[f32], area: &mut [f32]) {
-        let net = &self.arch.decoder;
-        let (cm, cb, cv) = self.code_channels_all();
+        let net = &self.model.arch.decoder;
+        let (cm, cb, cv) = self.model.arch().code_channels_all();
         let lm = plan.lm;
         let (motion, rest) = codes.split_at(cm * lm);
         let (body, rest) = rest.split_at(cb);
@@ -524,7 +543,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         }
         consts[..cb].copy_from_slice(body);
         consts[cb..].copy_from_slice(view);
-        self.run_net(net, input, lc, out, scratch);
+        self.model.run_net(net, input, lc, out, scratch);
         let shift = span.sub.0 * period;
         for (p, o) in piece.chunks_exact_mut(w).zip(out.chunks_exact(frames)) {
             p.copy_from_slice(&o[span.keep.0 - shift..][..w]);

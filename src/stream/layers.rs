@@ -272,11 +272,13 @@ impl Layout {
             return Err("streaming needs a decoder whose first layer folds the codes");
         }
         let min = model
+            .arch()
             .motion_frames_at_least(1)
             .map_err(|_| "no valid motion length")?;
         let mut gap = 1;
         for n in 1..=4 * min {
             let te = model
+                .arch()
                 .motion_frames_at_least(n)
                 .map_err(|_| "no valid motion length")?;
             gap = gap.max(te - n + 1);
@@ -487,7 +489,7 @@ impl Layout {
         emit: &mut Emit<'_>,
     ) -> Result<()> {
         let t = s.frames;
-        let te = model.motion_frames_at_least(t)?;
+        let te = model.arch().motion_frames_at_least(t)?;
         let period = 2 * (t - 1);
         for e in t..te {
             let m = if period == 0 { 0 } else { e % period };

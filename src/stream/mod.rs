@@ -2,19 +2,19 @@
 //!
 //! A [`Stream`] takes source frames one at a time (a webcam and a pose detector, a network
 //! feed) and returns each retargeted frame once it is final: equal to what
-//! [`Model::retarget_pixels_with`] gives for the whole clip with the same body and view
+//! [`Pipeline::retarget_pixels_with`] gives for the whole clip with the same body and view
 //! codes. The view code cannot be causal (offline it is pooled over the whole source), so
-//! it is a parameter: take it from a calibration clip with [`Model::source_view_code`].
+//! it is a parameter: take it from a calibration clip with [`Pipeline::source_view_code`].
 //!
 //! How: each conv layer of the motion encoder and the decoder keeps its own input in a
 //! ring (`layers`) and computes an output as soon as every input it reads has arrived;
 //! reflection padding applies at the real start of the clip, and at its end only at
 //! [`Stream::flush`], which first mirrors the input to the next valid length as the offline
 //! pipeline does. So a pushed frame costs one frame's share of the network, and a frame is
-//! final [`Model::stream_latency`] frames after it arrives at most (49 for the official
+//! final [`Pipeline::stream_latency`] frames after it arrives at most (49 for the official
 //! model: 42 to 49 by the frame's phase mod 8, 1.4-1.63 s at 30 fps, 0.7-0.82 s at 60 fps).
 //! The hip track is integrated as offline, in `f64`. Everything lives in the caller's state
-//! buffer ([`Model::stream_state_len`]); nothing allocates.
+//! buffer ([`Pipeline::stream_state_len`]); nothing allocates.
 //!
 //! [`Stream::provisional`] previews the frames not yet final at a chosen lag (a flush run
 //! on a copy of the schedule, as if the clip ended now); the final frames supersede them.
@@ -24,7 +24,7 @@ mod layers;
 
 use crate::error::{check_finite, check_len, Error, Result};
 use crate::model::{Model, Part};
-use crate::pipeline::{extend_reflect, TargetInfo, Units};
+use crate::pipeline::{extend_reflect, Pipeline, TargetInfo, Units};
 use crate::skeleton::{
     preprocess, preprocess_prefix, row_joint, unit_for_height, HIP, JOINTS, LEARN_2D,
 };
@@ -34,12 +34,12 @@ const NECK: usize = 1;
 pub use layers::Layout;
 use layers::{Sched, CHUNK};
 
-impl<S: AsRef<[f32]>> Model<S> {
+impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
     /// The live stream's layout (a dry run of the schedule over this model's layers, about a
     /// millisecond for the official widths: query once), or why this model cannot stream.
     /// The stream owns it: the model knows nothing of streams.
     fn stream_layout(&self) -> Result<Layout> {
-        Layout::new(self).map_err(Error::InvalidArgument)
+        Layout::new(self.model).map_err(Error::InvalidArgument)
     }
 
     /// Most frames a pushed frame waits before it is final (before flush): the largest
@@ -54,7 +54,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         Ok(self.stream_layout()?.len)
     }
 
-    /// The view code [`Model::retarget_pixels`] computes for `source` `(15, 2, ts)` from a
+    /// The view code [`Pipeline::retarget_pixels`] computes for `source` `(15, 2, ts)` from a
     /// frame `height` pixels high: for a stream, from a calibration clip.
     pub fn source_view_code(
         &self,
@@ -67,7 +67,7 @@ impl<S: AsRef<[f32]>> Model<S> {
         self.view_code_prefix(source, ts, ts, unit_for_height(height)?, view, ws)
     }
 
-    /// [`Model::source_view_code`] of the first `ts` frames of `(15, 2, raw_frames)` at
+    /// [`Pipeline::source_view_code`] of the first `ts` frames of `(15, 2, raw_frames)` at
     /// frame scale `unit`.
     pub(crate) fn view_code_prefix(
         &self,
@@ -81,76 +81,86 @@ impl<S: AsRef<[f32]>> Model<S> {
         crate::model::check_ws(ws, self.source_view_workspace_len(ts)?)?;
         check_len(
             view.len(),
-            self.code_channels(Part::View),
+            self.model.arch().code_channels(Part::View),
             "view code must hold the view channels",
         )?;
-        let tv = ts.max(self.arch().view.min_frames());
-        let lv = self.code_len(Part::View, tv)?;
+        let tv = ts.max(self.model.arch().view.min_frames());
+        let lv = self.model.arch().code_len(Part::View, tv)?;
         let (tmp, rest) = ws.split_at_mut(LEARN_2D * ts);
         let (padded, rest) = rest.split_at_mut(LEARN_2D * tv);
-        let (seq, rest) = rest.split_at_mut(self.code_channels(Part::View) * lv);
-        preprocess_prefix(source, raw_frames, ts, unit, self.stats(), tmp)?;
+        let (seq, rest) = rest.split_at_mut(self.model.arch().code_channels(Part::View) * lv);
+        preprocess_prefix(source, raw_frames, ts, unit, self.model.stats(), tmp)?;
         extend_reflect(tmp, ts, padded, tv);
-        self.encode_view(padded, 1, tv, view, seq, rest)
+        self.model
+            .encode_pooled(Part::View, padded, 1, tv, view, seq, rest)
     }
 
-    /// Workspace of [`Model::source_view_code`].
+    /// Workspace of [`Pipeline::source_view_code`].
     pub fn source_view_workspace_len(&self, ts: usize) -> Result<usize> {
         if ts == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
-        let tv = ts.max(self.arch().view.min_frames());
-        let lv = self.code_len(Part::View, tv)?;
+        let tv = ts.max(self.model.arch().view.min_frames());
+        let lv = self.model.arch().code_len(Part::View, tv)?;
         Ok(LEARN_2D * (ts + tv)
-            + self.code_channels(Part::View) * lv
-            + self.encode_workspace_len(Part::View, tv)?)
+            + self.model.arch().code_channels(Part::View) * lv
+            + self.model.encode_workspace_len(Part::View, tv)?)
     }
 
-    /// A stream onto an encoded target (`body`, `target` from [`Model::encode_target`]) with
-    /// a fixed `view` code, in `state` ([`Model::stream_state_len`] `f32`s).
+    /// A stream onto an encoded target (`body`, `target` from [`Pipeline::encode_target`]) with
+    /// a fixed `view` code, in `state` ([`Pipeline::stream_state_len`] `f32`s).
     pub fn stream<'a>(
-        &'a self,
+        &self,
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
         opts: &StreamOptions,
         state: &'a mut [f32],
-    ) -> Result<Stream<'a, S>> {
+    ) -> Result<Stream<'a, S>>
+    where
+        'm: 'a,
+    {
         self.stream_dims(body, view, target, opts, state, 2)
     }
 
-    /// [`Model::stream`] whose frames are the decoder's 3D joints, 45 values each
-    /// (`[x0, y0, z0, ...]`, right-handed, y up, as [`Model::retarget_joints3d`] writes
+    /// [`Pipeline::stream`] whose frames are the decoder's 3D joints, 45 values each
+    /// (`[x0, y0, z0, ...]`, right-handed, y up, as [`Pipeline::retarget_joints3d`] writes
     /// them) instead of their projection; with the clip's own view code
-    /// ([`Model::source_view_code`] of the whole clip) equal to
-    /// [`Model::retarget_joints3d_with`] of the whole clip.
+    /// ([`Pipeline::source_view_code`] of the whole clip) equal to
+    /// [`Pipeline::retarget_joints3d_with`] of the whole clip.
     pub fn stream_joints3d<'a>(
-        &'a self,
+        &self,
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
         opts: &StreamOptions,
         state: &'a mut [f32],
-    ) -> Result<Stream<'a, S>> {
+    ) -> Result<Stream<'a, S>>
+    where
+        'm: 'a,
+    {
         self.stream_dims(body, view, target, opts, state, 3)
     }
 
     fn stream_dims<'a>(
-        &'a self,
+        &self,
         body: &[f32],
         view: &[f32],
         target: &TargetInfo,
         opts: &StreamOptions,
         state: &'a mut [f32],
         dims: usize,
-    ) -> Result<Stream<'a, S>> {
+    ) -> Result<Stream<'a, S>>
+    where
+        'm: 'a,
+    {
         let lay = self.stream_layout()?;
         crate::model::check_ws(state, lay.len)?;
         self.check_codes(body, Some(view), target)?;
         let su = unit_for_height(opts.source_height)?;
-        lay.fold_codes(self, body, view, state);
+        lay.fold_codes(self.model, body, view, state);
         Ok(Stream {
-            model: self,
+            model: self.model,
             state,
             lay,
             su,
@@ -203,7 +213,7 @@ struct Live {
 
 /// A live retarget (see the module docs). Frames in are 30 values, joint-major:
 /// `[x0, y0, x1, y1, ..., x14, y14]` in pixels; frames out the same (45 values, `[x0, y0,
-/// z0, ...]`, for [`Model::stream_joints3d`]).
+/// z0, ...]`, for [`Pipeline::stream_joints3d`]).
 pub struct Stream<'a, S> {
     model: &'a Model<S>,
     state: &'a mut [f32],
@@ -242,7 +252,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
 
     /// Pushes one source frame (30 values, joint-major pixels, finite); writes the frames
     /// that became final into `out` (30 values each, 45 for 3D joints, frame after frame;
-    /// room for [`Model::stream_latency`] + 1 frames is always enough) and returns how many.
+    /// room for [`Pipeline::stream_latency`] + 1 frames is always enough) and returns how many.
     /// If `out` is too small for them the stream is left as it was: push the frame again.
     pub fn push(&mut self, frame: &[f32], out: &mut [f32]) -> Result<usize> {
         self.not_flushed()?;
@@ -355,7 +365,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     /// into `out` (as [`Stream::push`] lays them out) and returns how many. They are what the
     /// clip would give if it ended now (the input mirrored at its end, as [`Stream::flush`]
     /// does), so the newest is `lag` frames behind the input instead of up to
-    /// [`Model::stream_latency`]; the final frames that `push` returns later supersede them
+    /// [`Pipeline::stream_latency`]; the final frames that `push` returns later supersede them
     /// (identical once `lag` reaches the latency). Changes nothing in the stream; costs a
     /// flush's work (the layers' pending outputs). How far they are from the final ones as
     /// a function of `lag`: README.

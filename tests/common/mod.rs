@@ -69,9 +69,10 @@ pub fn run_codes(
     (body, view, info): (&[f32], &[f32], &TargetInfo),
     o: &Options,
 ) -> Vec<f32> {
-    let mut ws = vec![0f32; m.source_workspace_len(n, o).unwrap()];
+    let mut ws = vec![0f32; m.pipeline().source_workspace_len(n, o).unwrap()];
     let mut out = vec![0f32; 30 * n];
-    m.retarget_pixels_codes(src, n, body, view, info, o, &mut out, &mut ws)
+    m.pipeline()
+        .retarget_pixels_codes(src, n, body, view, info, o, &mut out, &mut ws)
         .unwrap();
     out
 }
@@ -85,9 +86,10 @@ pub fn run_pixels(
     o: &Options,
 ) -> Vec<f32> {
     let tt = tgt.len() / 30;
-    let mut ws = vec![0f32; m.pipeline_workspace_len(n, tt, o).unwrap()];
+    let mut ws = vec![0f32; m.pipeline().pipeline_workspace_len(n, tt, o).unwrap()];
     let mut out = vec![0f32; 30 * n];
-    m.retarget_pixels(src, n, tgt, tt, o, &mut out, &mut ws)
+    m.pipeline()
+        .retarget_pixels(src, n, tgt, tt, o, &mut out, &mut ws)
         .unwrap();
     out
 }
@@ -95,9 +97,10 @@ pub fn run_pixels(
 /// A target encoded once (`encode_target`): its body code and info.
 pub fn encoded(m: &Model<Vec<f32>>, tgt: &[f32], height: f64) -> (Vec<f32>, TargetInfo) {
     let tt = tgt.len() / 30;
-    let mut body = vec![0f32; m.code_channels(transmomo::Part::Body)];
-    let mut ws = vec![0f32; m.target_workspace_len(tt).unwrap()];
+    let mut body = vec![0f32; m.arch().code_channels(transmomo::Part::Body)];
+    let mut ws = vec![0f32; m.pipeline().target_workspace_len(tt).unwrap()];
     let info = m
+        .pipeline()
         .encode_target(tgt, tt, height, &mut body, &mut ws)
         .unwrap();
     (body, info)

@@ -93,11 +93,13 @@ pub fn safetensors(data: &[u8]) {
     let x: Vec<f32> = (0..30 * 24)
         .map(|i| (i % 97) as f32 * 3.0 + 100.0)
         .collect();
-    if let Ok(n) = m.pipeline_workspace_len(24, 24, &opts) {
+    if let Ok(n) = m.pipeline().pipeline_workspace_len(24, 24, &opts) {
         if n < 1 << 24 {
             let mut ws = vec![0f32; n];
             let mut out = vec![0f32; 30 * 24];
-            let _ = m.retarget_pixels(&x, 24, &x, 24, &opts, &mut out, &mut ws);
+            let _ = m
+                .pipeline()
+                .retarget_pixels(&x, 24, &x, 24, &opts, &mut out, &mut ws);
         }
     }
 }
@@ -172,14 +174,14 @@ pub fn ops(data: &[u8]) {
         },
         ..opts
     };
-    let cb = m.code_channels(Part::Body);
+    let cb = m.arch().code_channels(Part::Body);
     match op {
         0 | 1 => {
             let three_d = op == 1;
             let n = if three_d {
-                m.joints3d_workspace_len(ts, tt, &opts)
+                m.pipeline().joints3d_workspace_len(ts, tt, &opts)
             } else {
-                m.pipeline_workspace_len(ts, tt, &opts)
+                m.pipeline().pipeline_workspace_len(ts, tt, &opts)
             }
             .unwrap_or(64);
             let mut ws = vec![0f32; b.len_near(n)];
@@ -187,27 +189,35 @@ pub fn ops(data: &[u8]) {
             let mut out = vec![0f32; b.len_near(dims * ts)];
             let src_in = &src[..b.len_near(src.len()).min(src.len())];
             let _ = if three_d {
-                m.retarget_joints3d(src_in, ts, &tgt, tt, &opts, &mut out, &mut ws)
+                m.pipeline()
+                    .retarget_joints3d(src_in, ts, &tgt, tt, &opts, &mut out, &mut ws)
             } else {
-                m.retarget_pixels(src_in, ts, &tgt, tt, &opts, &mut out, &mut ws)
+                m.pipeline()
+                    .retarget_pixels(src_in, ts, &tgt, tt, &opts, &mut out, &mut ws)
             };
         }
         2 => {
             let mut body = vec![0f32; b.len_near(cb)];
-            let mut tws = vec![0f32; b.len_near(m.target_workspace_len(tt).unwrap_or(64))];
-            let Ok(info) = m.encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
+            let mut tws =
+                vec![0f32; b.len_near(m.pipeline().target_workspace_len(tt).unwrap_or(64))];
+            let Ok(info) =
+                m.pipeline()
+                    .encode_target(&tgt, tt, opts.target_height, &mut body, &mut tws)
             else {
                 return;
             };
-            let n = m.source_workspace_len(ts, &opts).unwrap_or(64);
+            let n = m.pipeline().source_workspace_len(ts, &opts).unwrap_or(64);
             let mut ws = vec![0f32; b.len_near(n)];
             let mut out = vec![0f32; b.len_near(30 * ts)];
-            let _ = m.retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out, &mut ws);
-            let view = b.vec(m.code_channels(Part::View));
-            let _ =
-                m.retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws);
-            let mut state = vec![0f32; b.len_near(m.stream_state_len().unwrap_or(64))];
-            if let Ok(mut st) = m.stream(
+            let _ = m
+                .pipeline()
+                .retarget_pixels_with(&src, ts, &body, &info, &opts, &mut out, &mut ws);
+            let view = b.vec(m.arch().code_channels(Part::View));
+            let _ = m
+                .pipeline()
+                .retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws);
+            let mut state = vec![0f32; b.len_near(m.pipeline().stream_state_len().unwrap_or(64))];
+            if let Ok(mut st) = m.pipeline().stream(
                 &body,
                 &view,
                 &info,
@@ -245,23 +255,37 @@ pub fn ops(data: &[u8]) {
             let t = b.vec(batch * 30 * ft);
             let group = b.below(4);
             let n = m
+                .batch()
                 .retarget_grouped_workspace_len(fs, ft, group)
                 .unwrap_or(64);
             let mut ws = vec![0f32; b.len_near(n).min(1 << 22)];
             let mut out = vec![0f32; b.len_near(batch * 30 * fs)];
-            let _ = m.retarget_grouped(&s, &t, batch, fs, ft, &mut out, &mut ws, group);
-            let _ =
-                m.retarget_batch_threads(&s, &t, batch, fs, ft, &mut out, &mut ws, 2, group.max(1));
-            let _ = m.retarget_threads(&s, &t, batch, fs, ft, &mut out, &mut ws, 2);
-            if let Ok(plan) = m.task_plan(fs, ft, 1 + b.below(4)) {
+            let _ = m
+                .batch()
+                .retarget_grouped(&s, &t, batch, fs, ft, &mut out, &mut ws, group);
+            let _ = m.batch().retarget_batch_threads(
+                &s,
+                &t,
+                batch,
+                fs,
+                ft,
+                &mut out,
+                &mut ws,
+                2,
+                group.max(1),
+            );
+            let _ = m
+                .batch()
+                .retarget_threads(&s, &t, batch, fs, ft, &mut out, &mut ws, 2);
+            if let Ok(plan) = m.tasks().task_plan(fs, ft, 1 + b.below(4)) {
                 // Tasks on buffers of near (not exact) sizes: errors, never a panic.
                 let chunk = b.below(3);
                 let mut area = vec![0.5f32; b.len_near(plan.workspace_len / 2)];
                 let mut codes = vec![0.5f32; b.len_near(plan.workspace_len / 2)];
-                let _ = m.run_encode_task(&plan, chunk, &s, &t, &mut area);
-                let _ = m.run_gather_task(&plan, &area, &mut codes);
-                let _ = m.run_decode_task(&plan, chunk, &codes, &mut area);
-                let _ = m.run_output_task(&plan, &area, &mut out);
+                let _ = m.tasks().run_encode_task(&plan, chunk, &s, &t, &mut area);
+                let _ = m.tasks().run_gather_task(&plan, &area, &mut codes);
+                let _ = m.tasks().run_decode_task(&plan, chunk, &codes, &mut area);
+                let _ = m.tasks().run_output_task(&plan, &area, &mut out);
             }
             let mut dec = vec![0f32; b.len_near(batch * 45 * fs)];
             let cw = m.cross_workspace_len(fs, ft, fs).unwrap_or(64);
@@ -340,7 +364,7 @@ pub fn ops(data: &[u8]) {
             );
         }
         8 => {
-            let n = m.code_channels(Part::View);
+            let n = m.arch().code_channels(Part::View);
             let (a, c) = (b.vec(n), b.vec_near(n));
             let mut out = vec![0f32; b.len_near(n)];
             let _ = interpolate_codes(&a, &c, b.f32(), &mut out);
@@ -353,13 +377,16 @@ pub fn ops(data: &[u8]) {
             let x = b.vec_near(batch * 30 * frames);
             let n = m.encode_workspace_len(part, frames).unwrap_or(64);
             let mut ws = vec![0f32; b.len_near(n)];
-            let l = m.code_len(part, frames).unwrap_or(1);
-            let c = m.code_channels(part);
+            let l = m.arch().code_len(part, frames).unwrap_or(1);
+            let c = m.arch().code_channels(part);
             let mut seq = vec![0f32; b.len_near(batch * c * l)];
             let mut code = vec![0f32; b.len_near(batch * c)];
             let _ = m.encode_motion(&x, batch, frames, &mut seq, &mut ws);
             let _ = m.encode_pooled(part, &x, batch, frames, &mut code, &mut seq, &mut ws);
-            let (cm, cv) = (m.code_channels(Part::Motion), m.code_channels(Part::View));
+            let (cm, cv) = (
+                m.arch().code_channels(Part::Motion),
+                m.arch().code_channels(Part::View),
+            );
             let lm = b.below(20);
             let mo = b.vec_near(batch * cm * lm);
             let bo = b.vec_near(batch * cb);
@@ -370,14 +397,17 @@ pub fn ops(data: &[u8]) {
             let _ = m.decode(&mo, &bo, &vo, batch, lm, &mut dec, &mut ws);
         }
         10 => {
-            let mut v = vec![0f32; b.len_near(m.code_channels(Part::View))];
-            let mut ws = vec![0f32; b.len_near(m.source_view_workspace_len(ts).unwrap_or(64))];
-            let _ = m.source_view_code(&src, ts, opts.source_height, &mut v, &mut ws);
+            let mut v = vec![0f32; b.len_near(m.arch().code_channels(Part::View))];
+            let mut ws =
+                vec![0f32; b.len_near(m.pipeline().source_view_workspace_len(ts).unwrap_or(64))];
+            let _ = m
+                .pipeline()
+                .source_view_code(&src, ts, opts.source_height, &mut v, &mut ws);
         }
         _ => {
-            let _ = m.plan(ts, tt, &opts);
-            let _ = m.motion_frames_at_least(b.below(1 << 20));
-            let _ = m.stream_latency();
+            let _ = m.pipeline().plan(ts, tt, &opts);
+            let _ = m.arch().motion_frames_at_least(b.below(1 << 20));
+            let _ = m.pipeline().stream_latency();
         }
     }
 }

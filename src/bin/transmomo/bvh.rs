@@ -1,4 +1,4 @@
-//! BVH export of 3D joints `(15, 3, T)` (right-handed, y up: `Model::retarget_joints3d`).
+//! BVH export of 3D joints `(15, 3, T)` (right-handed, y up: `Pipeline::retarget_joints3d`).
 //!
 //! A fixed hierarchy rooted at the mid-hip: legs from the hips, the neck from the mid-hip,
 //! the nose and shoulders from the neck, arms from the shoulders; wrists, ankles and the nose

@@ -132,15 +132,31 @@ fn model_method<'a>(
         let e = |e: transmomo::Error| e.to_string();
         let (s, t) = (despiked(s, n, despike)?, despiked(t, n, despike)?);
         let (len, dims) = if joints3d {
-            (model.joints3d_workspace_len(n, n, &opts).map_err(e)?, 3)
+            (
+                model
+                    .pipeline()
+                    .joints3d_workspace_len(n, n, &opts)
+                    .map_err(e)?,
+                3,
+            )
         } else {
-            (model.pipeline_workspace_len(n, n, &opts).map_err(e)?, 2)
+            (
+                model
+                    .pipeline()
+                    .pipeline_workspace_len(n, n, &opts)
+                    .map_err(e)?,
+                2,
+            )
         };
         let (mut ws, mut out) = (vec![0f32; len], vec![0f32; JOINTS * dims * n]);
         if joints3d {
-            model.retarget_joints3d(&s, n, &t, n, &opts, &mut out, &mut ws)
+            model
+                .pipeline()
+                .retarget_joints3d(&s, n, &t, n, &opts, &mut out, &mut ws)
         } else {
-            model.retarget_pixels(&s, n, &t, n, &opts, &mut out, &mut ws)
+            model
+                .pipeline()
+                .retarget_pixels(&s, n, &t, n, &opts, &mut out, &mut ws)
         }
         .map_err(e)?;
         Ok(out)

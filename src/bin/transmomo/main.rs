@@ -509,15 +509,20 @@ fn retarget(a: Args) -> Result<(), Fail> {
         official_length: a.official_length,
         reading: a.reading(),
     };
-    let plan = model.plan(ts, tt, &opts).map_err(|e| fail(e.to_string()))?;
+    let plan = model
+        .pipeline()
+        .plan(ts, tt, &opts)
+        .map_err(|e| fail(e.to_string()))?;
     let mut ws = vec![
         0f32;
         model
+            .pipeline()
             .pipeline_workspace_len(ts, tt, &opts)
             .map_err(|e| fail(e.to_string()))?
     ];
     let mut out = vec![0f32; 30 * plan.source];
     let n = model
+        .pipeline()
         .retarget_pixels(&src, ts, &tgt, tt, &opts, &mut out, &mut ws)
         .map_err(|e| fail(e.to_string()))?;
     if let Some(p) = &out_path {
@@ -553,10 +558,12 @@ fn retarget(a: Args) -> Result<(), Fail> {
                 ..opts
             };
             let len = model
+                .pipeline()
                 .pipeline_workspace_len(ts, tt, &o)
                 .map_err(|e| fail(e.to_string()))?;
             ws.resize(ws.len().max(len), 0.0);
             model
+                .pipeline()
                 .retarget_pixels(&src, ts, &tgt, tt, &o, &mut view, &mut ws)
                 .map_err(|e| fail(e.to_string()))?;
             for r in 0..30 {
@@ -615,10 +622,17 @@ fn write_3d(
     opts: &Options,
 ) -> Result<(), Fail> {
     let e = |e: transmomo::Error| fail(e.to_string());
-    let n = model.plan(ts, tt, opts).map_err(e)?.source;
-    let mut ws = vec![0f32; model.joints3d_workspace_len(ts, tt, opts).map_err(e)?];
+    let n = model.pipeline().plan(ts, tt, opts).map_err(e)?.source;
+    let mut ws = vec![
+        0f32;
+        model
+            .pipeline()
+            .joints3d_workspace_len(ts, tt, opts)
+            .map_err(e)?
+    ];
     let mut x = vec![0f32; 45 * n];
     model
+        .pipeline()
         .retarget_joints3d(src, ts, tgt, tt, opts, &mut x, &mut ws)
         .map_err(e)?;
     let mut unit = match a.units {
@@ -699,7 +713,10 @@ fn grid(a: Args) -> Result<(), Fail> {
     if steps < 2 {
         return Err(usage("--steps must be at least 2"));
     }
-    let (cb, cv) = (m.code_channels(Part::Body), m.code_channels(Part::View));
+    let (cb, cv) = (
+        m.arch().code_channels(Part::Body),
+        m.arch().code_channels(Part::View),
+    );
     let opts = Options {
         source_height: sh,
         target_height: th,
@@ -709,21 +726,30 @@ fn grid(a: Args) -> Result<(), Fail> {
     };
     let mut ws = vec![
         0f32;
-        m.target_workspace_len(ts.max(tt))
+        m.pipeline()
+            .target_workspace_len(ts.max(tt))
             .map_err(e)?
-            .max(m.source_view_workspace_len(ts.max(tt)).map_err(e)?)
-            .max(m.source_workspace_len(ts, &opts).map_err(e)?)
+            .max(
+                m.pipeline()
+                    .source_view_workspace_len(ts.max(tt))
+                    .map_err(e)?
+            )
+            .max(m.pipeline().source_workspace_len(ts, &opts).map_err(e)?)
     ];
     let (mut body_s, mut body_t) = (vec![0f32; cb], vec![0f32; cb]);
     let info = m
+        .pipeline()
         .encode_target(&src, ts, sh, &mut body_s, &mut ws)
         .map_err(e)?;
-    m.encode_target(&tgt, tt, th, &mut body_t, &mut ws)
+    m.pipeline()
+        .encode_target(&tgt, tt, th, &mut body_t, &mut ws)
         .map_err(e)?;
     let (mut view_s, mut view_t) = (vec![0f32; cv], vec![0f32; cv]);
-    m.source_view_code(&src, ts, sh, &mut view_s, &mut ws)
+    m.pipeline()
+        .source_view_code(&src, ts, sh, &mut view_s, &mut ws)
         .map_err(e)?;
-    m.source_view_code(&tgt, tt, th, &mut view_t, &mut ws)
+    m.pipeline()
+        .source_view_code(&tgt, tt, th, &mut view_t, &mut ws)
         .map_err(e)?;
     let mut titles = Vec::new();
     let mut seqs = Vec::new();
@@ -738,7 +764,8 @@ fn grid(a: Args) -> Result<(), Fail> {
             };
             transmomo::pipeline::interpolate_codes(a0, a1, alpha, code).map_err(e)?;
             let mut out = vec![0f32; 30 * ts];
-            m.retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws)
+            m.pipeline()
+                .retarget_pixels_codes(&src, ts, &body, &view, &info, &opts, &mut out, &mut ws)
                 .map_err(e)?;
             titles.push(format!("{kind} {alpha:.2}"));
             seqs.push(out);
@@ -802,7 +829,7 @@ fn info(a: Args) -> Result<(), Fail> {
     }
     println!(
         "  fewest frames: motion/decoder {} (longer clips are mirror-padded to a valid length), body {}, view {}",
-        m.motion_frames_at_least(1).map_err(|e| fail(e.to_string()))?,
+        m.arch().motion_frames_at_least(1).map_err(|e| fail(e.to_string()))?,
         arch.body.min_frames(),
         arch.view.min_frames()
     );
@@ -903,9 +930,16 @@ fn bench(a: Args) -> Result<(), Fail> {
         );
         if batch > 1 {
             let group = a.group.unwrap_or(16).min(batch);
-            let mut gws = vec![0f32; m.retarget_grouped_workspace_len(t, t, group).map_err(e)?];
+            let mut gws = vec![
+                0f32;
+                m.batch()
+                    .retarget_grouped_workspace_len(t, t, group)
+                    .map_err(e)?
+            ];
             let (med, min) = time_ms(iters, || {
-                let _ = m.retarget_grouped(&x, &x, batch, t, t, &mut out, &mut gws, group);
+                let _ = m
+                    .batch()
+                    .retarget_grouped(&x, &x, batch, t, t, &mut out, &mut gws, group);
             });
             out!(
                 r#"{{"impl":"transmomo","case":"retarget_grouped","frames":{t},"batch":{batch},"group":{group},"median_ms":{med:.4},"min_ms":{min:.4}}}"#
@@ -915,11 +949,12 @@ fn bench(a: Args) -> Result<(), Fail> {
             let group = a.group.unwrap_or(16).min(batch.div_ceil(a.threads));
             let mut bws = vec![
                 0f32;
-                m.retarget_batch_threads_workspace_len(t, t, a.threads, group)
+                m.batch()
+                    .retarget_batch_threads_workspace_len(t, t, a.threads, group)
                     .map_err(e)?
             ];
             let (med, min) = time_ms(iters, || {
-                let _ = m.retarget_batch_threads(
+                let _ = m.batch().retarget_batch_threads(
                     &x, &x, batch, t, t, &mut out, &mut bws, a.threads, group,
                 );
             });
@@ -931,11 +966,14 @@ fn bench(a: Args) -> Result<(), Fail> {
         if a.threads > 1 {
             let mut pws = vec![
                 0f32;
-                m.retarget_threads_workspace_len(t, t, a.threads)
+                m.batch()
+                    .retarget_threads_workspace_len(t, t, a.threads)
                     .map_err(e)?
             ];
             let (med, min) = time_ms(iters, || {
-                let _ = m.retarget_threads(&x, &x, batch, t, t, &mut out, &mut pws, a.threads);
+                let _ = m
+                    .batch()
+                    .retarget_threads(&x, &x, batch, t, t, &mut out, &mut pws, a.threads);
             });
             out!(
                 r#"{{"impl":"transmomo","case":"retarget_threads{}","frames":{t},"batch":{batch},"median_ms":{med:.4},"min_ms":{min:.4}}}"#,
@@ -957,12 +995,20 @@ fn bench(a: Args) -> Result<(), Fail> {
                 ("retarget_pixels", plain),
                 ("retarget_pixels_default", default),
             ] {
-                let mut pws = vec![0f32; m.pipeline_workspace_len(t, t, &opts).map_err(e)?];
+                let mut pws = vec![
+                    0f32;
+                    m.pipeline()
+                        .pipeline_workspace_len(t, t, &opts)
+                        .map_err(e)?
+                ];
                 let mut pout = vec![0f32; 30 * t];
-                m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws)
+                m.pipeline()
+                    .retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws)
                     .map_err(e)?;
                 let (med, min) = time_ms(iters, || {
-                    let _ = m.retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws);
+                    let _ = m
+                        .pipeline()
+                        .retarget_pixels(&px, t, &px, t, &opts, &mut pout, &mut pws);
                 });
                 out!(
                     r#"{{"impl":"transmomo","case":"{case}","frames":{t},"batch":1,"isa":"{}","median_ms":{med:.4},"min_ms":{min:.4}}}"#,
@@ -971,17 +1017,24 @@ fn bench(a: Args) -> Result<(), Fail> {
             }
         }
         // The engine case: the target's body code computed once, motion + view + decoder.
-        let mut body = vec![0f32; batch * m.code_channels(Part::Body)];
-        let mut seq =
-            vec![0f32; batch * m.code_channels(Part::Body) * m.code_len(Part::Body, t).map_err(e)?];
+        let mut body = vec![0f32; batch * m.arch().code_channels(Part::Body)];
+        let mut seq = vec![
+            0f32;
+            batch
+                * m.arch().code_channels(Part::Body)
+                * m.arch().code_len(Part::Body, t).map_err(e)?
+        ];
         let mut bws = vec![0f32; m.encode_workspace_len(Part::Body, t).map_err(e)?];
-        m.encode_body(&x, batch, t, &mut body, &mut seq, &mut bws)
+        m.encode_pooled(Part::Body, &x, batch, t, &mut body, &mut seq, &mut bws)
             .map_err(e)?;
-        let lm = m.code_len(Part::Motion, t).map_err(e)?;
-        let (cm, cv) = (m.code_channels(Part::Motion), m.code_channels(Part::View));
+        let lm = m.arch().code_len(Part::Motion, t).map_err(e)?;
+        let (cm, cv) = (
+            m.arch().code_channels(Part::Motion),
+            m.arch().code_channels(Part::View),
+        );
         let mut motion = vec![0f32; batch * cm * lm];
         let mut view = vec![0f32; batch * cv];
-        let mut vseq = vec![0f32; batch * cv * m.code_len(Part::View, t).map_err(e)?];
+        let mut vseq = vec![0f32; batch * cv * m.arch().code_len(Part::View, t).map_err(e)?];
         let mut dec = vec![0f32; batch * 45 * t];
         let mut ews = vec![
             0f32;
@@ -992,7 +1045,7 @@ fn bench(a: Args) -> Result<(), Fail> {
         ];
         let (med, min) = time_ms(iters, || {
             let _ = m.encode_motion(&x, batch, t, &mut motion, &mut ews);
-            let _ = m.encode_view(&x, batch, t, &mut view, &mut vseq, &mut ews);
+            let _ = m.encode_pooled(Part::View, &x, batch, t, &mut view, &mut vseq, &mut ews);
             let _ = m.decode(&motion, &body, &view, batch, lm, &mut dec, &mut ews);
         });
         out!(
