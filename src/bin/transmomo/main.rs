@@ -67,7 +67,7 @@ retarget reads it.
   --bvh OUT.bvh      the same as a BVH animation (15 joints, mid-hip root) at --fps (30)
   --metres STATURE   3D outputs in metres for a person STATURE metres tall, floor at y = 0
                      (--out may be left out when a 3D output is asked for)
-Detector output (see the README's joint mapping table):
+Detector output (how each format maps onto the 15 joints: docs/detectors.md):
   --source-format F / --target-format F   npy (default: the (15, 2, T) array), body15
                      ((T, 15, 3) npy with confidences), openpose (BODY_25), openpose-body25b,
                      openpose-coco18 (a folder of per-frame JSON files, ordered by frame
