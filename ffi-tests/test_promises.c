@@ -2,7 +2,8 @@
  * and the test of every promise: PROMISES.md): lengths and limits pinned for the official
  * model, every helper's "0 frames" status, wrong learning-space lengths, statuses of the
  * stream and task calls, ignored and unused inputs that must change nothing, the untouched
- * tail of a longer output, and a target that outlives its model.
+ * tail of a longer output (every call with an output length), a model that pools in its motion
+ * encoder refused a stream, and a target that outlives its model.
  * Usage: test_promises FIXTURES_DIR */
 #define _POSIX_C_SOURCE 200112L
 #include "transmomo.h"
@@ -470,6 +471,200 @@ static void test_longer_outputs(void) {
   }
 }
 
+/* Runs EXPR writing into (o_, len_): once with `len_` = n into `a`, once with n + 5 into `b`.
+ * Both must be TM_OK with the same n floats and nothing past them written. */
+#define LONGER(name, n, EXPR)                                                                    \
+  do {                                                                                           \
+    size_t n_ = (n), len_;                                                                       \
+    float *a_ = out_with_tail(n_), *b_ = out_with_tail(n_ + 5), *o_;                             \
+    tm_status s1_, s2_;                                                                          \
+    o_ = a_;                                                                                     \
+    len_ = n_;                                                                                   \
+    s1_ = (EXPR);                                                                                \
+    o_ = b_;                                                                                     \
+    len_ = n_ + 5;                                                                               \
+    s2_ = (EXPR);                                                                                \
+    tt_check(s1_ == TM_OK && s2_ == TM_OK && memcmp(a_, b_, sizeof(float) * n_) == 0 &&          \
+                 tail_untouched(a_, n_) && tail_untouched(b_, n_),                               \
+             "longer output: " name ", the same, the rest untouched");                           \
+    free(a_);                                                                                    \
+    free(b_);                                                                                    \
+  } while (0)
+
+/* Longer outputs of the learning-space runs and the helpers. */
+static void test_longer_learning(void) {
+  size_t w = 0, q = 0, Lm = 0, Lb = 0, Lv = 0, d = 0, fo = 0;
+  size_t Cm = info.motion_channels, Cb = info.body_channels, Cv = info.view_channels;
+  float *ws, *ltgt, *motion, *body, *bseq, *vcode, *vseq, *xc;
+  double start[2], local[8] = {1.1, 0.9, 1, 1.2, 0.8, 1, 1.05, 0.95}, sc = 0;
+  tm_options o;
+  tm_options_default(&o);
+  /* One workspace large enough for every run below. */
+#define NEED(call)                \
+  do {                            \
+    q = 0;                        \
+    (void)(call);                 \
+    if (q > w) w = q;             \
+  } while (0)
+  NEED(tm_encode_workspace_size(M, TM_PART_MOTION, T, &q));
+  NEED(tm_encode_workspace_size(M, TM_PART_BODY, T, &q));
+  NEED(tm_encode_workspace_size(M, TM_PART_VIEW, T, &q));
+  NEED(tm_cross_workspace_size(M, T, T, T, &q));
+  NEED(tm_retarget_workspace_size(M, T, T, &q));
+  NEED(tm_source_workspace_size(M, T, &o, &q));
+  NEED(tm_limb_norm_robust_workspace_size(T, T, &q));
+  NEED(tm_source_view_workspace_size(M, T, &q));
+  NEED(tm_track_workspace_size(M, T, T, &o, &q));
+#undef NEED
+  tm_code_len(M, TM_PART_MOTION, T, &Lm);
+  tm_code_len(M, TM_PART_BODY, T, &Lb);
+  tm_code_len(M, TM_PART_VIEW, T, &Lv);
+  tm_decoded_frames(M, Lm, &d);
+  ws = (float *)alloc16(w);
+  ltgt = (float *)alloc16(sizeof(float) * 30 * T);
+  motion = (float *)alloc16(sizeof(float) * Cm * Lm);
+  body = (float *)alloc16(sizeof(float) * Cb);
+  bseq = (float *)alloc16(sizeof(float) * Cb * Lb);
+  vcode = (float *)alloc16(sizeof(float) * Cv);
+  vseq = (float *)alloc16(sizeof(float) * Cv * Lv);
+  xc = (float *)alloc16(sizeof(float) * 30 * T);
+  tt_check(tm_preprocess(M, tgt, T, 512, ltgt, 30 * T, NULL) == TM_OK &&
+               tm_encode_motion(M, learn, 1, T, motion, Cm * Lm, ws, w) == TM_OK &&
+               tm_encode_pooled(M, TM_PART_BODY, ltgt, 1, T, body, Cb, bseq, Cb * Lb, ws, w) == TM_OK &&
+               tm_encode_pooled(M, TM_PART_VIEW, learn, 1, T, vcode, Cv, vseq, Cv * Lv, ws, w) == TM_OK && d == T,
+           "longer output: the codes to decode");
+
+  LONGER("tm_encode_pooled's code", Cb,
+         tm_encode_pooled(M, TM_PART_BODY, ltgt, 1, T, o_, len_, bseq, Cb * Lb, ws, w));
+  LONGER("tm_encode_pooled's sequence", Cv * Lv,
+         tm_encode_pooled(M, TM_PART_VIEW, learn, 1, T, vcode, Cv, o_, len_, ws, w));
+  LONGER("tm_decode", 45 * d, tm_decode(M, motion, body, vcode, 1, Lm, o_, len_, ws, w));
+  LONGER("tm_cross3d", 45 * T, tm_cross3d(M, learn, ltgt, learn, 1, T, T, T, o_, len_, ws, w));
+  LONGER("tm_reconstruct3d", 45 * T, tm_reconstruct3d(M, learn, 1, T, o_, len_, ws, w));
+  LONGER("tm_retarget", 30 * T, tm_retarget(M, learn, ltgt, 1, T, T, o_, len_, ws, w));
+  LONGER("tm_target_retarget_view", 30 * T,
+         tm_target_retarget_view(M, TG, view, Cv, src, T, &o, o_, len_, ws, w, &fo));
+  LONGER("tm_source_view_code", Cv, tm_source_view_code(M, src, T, 512, o_, len_, ws, w));
+  LONGER("tm_preprocess", 30 * T, tm_preprocess(M, src, T, 512, o_, len_, start));
+  LONGER("tm_postprocess", 30 * T, tm_postprocess(M, learn, 2, T, start, 1.0, o_, len_));
+  LONGER("tm_joints3d_to_metres", 45 * T, tm_joints3d_to_metres(world, T, 1.75, o_, len_, &sc));
+  LONGER("tm_scale_limbs", 30 * T, tm_scale_limbs(src, 2, T, 1.1, local, o_, len_));
+  LONGER("tm_global_norm", 30 * T, tm_global_norm(src, T, tgt, T, o_, len_));
+  LONGER("tm_median_filter", 30 * T, tm_median_filter(src, 2, T, 3, o_, len_));
+  LONGER("tm_limb_norm_robust", 30 * T, tm_limb_norm_robust(src, T, tgt, T, 3, 0.9, o_, len_, ws, w));
+  LONGER("tm_retarget_tracks", 30 * T,
+         tm_retarget_tracks(M, src, NULL, T, tgt, NULL, T, 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0, &o, o_, len_,
+                            ws, w, &fo));
+  /* tm_despike works in place: every run starts from the same copy; its mask is the output. */
+  LONGER("tm_despike's mask", 15 * T,
+         (memcpy(xc, src, sizeof(float) * 30 * T), tm_despike(xc, T, 0, o_, len_, NULL, NULL)));
+  free(ws);
+  free(ltgt);
+  free(motion);
+  free(body);
+  free(bseq);
+  free(vcode);
+  free(vseq);
+  free(xc);
+}
+
+/* Sentinels in all of `a` (`na` + TAIL floats) and `b`. */
+static void reset(float *a, size_t na, float *b, size_t nb) {
+  size_t k;
+  for (k = 0; k < na + TAIL; k++) a[k] = SENTINEL;
+  for (k = 0; k < nb + TAIL; k++) b[k] = SENTINEL;
+}
+
+/* A stream's flush and provisional frames: more room than frames, nothing past them written. */
+static void test_longer_stream(void) {
+  size_t ssz = 0, lat = 0, i, k, n1 = 0, n2 = 0, room;
+  unsigned char *m1, *m2;
+  tm_stream *s1 = NULL, *s2 = NULL;
+  float fr[30], *a, *b;
+  int ok = 1, prov = 1, flush;
+  tm_stream_state_size(M, &ssz);
+  tm_stream_latency(M, &lat);
+  room = 30 * (lat + 8);
+  m1 = (unsigned char *)alloc16(ssz);
+  m2 = (unsigned char *)alloc16(ssz);
+  a = out_with_tail(room);
+  b = out_with_tail(room + 35);
+  ok &= tm_stream_init(M, TG, view, info.view_channels, NULL, m1, ssz, &s1) == TM_OK;
+  ok &= tm_stream_init(M, TG, view, info.view_channels, NULL, m2, ssz, &s2) == TM_OK;
+  for (i = 0; ok && i < T; i++) {
+    frame_of(src, i, fr);
+    ok &= tm_stream_push(s1, fr, a, room, &n1) == TM_OK && tm_stream_push(s2, fr, b, room, &n2) == TM_OK;
+    if (i % 7 == 3) {
+      reset(a, room, b, room + 35);
+      prov &= tm_stream_provisional(s1, 2, a, room, &n1) == TM_OK &&
+              tm_stream_provisional(s2, 2, b, room + 35, &n2) == TM_OK && n1 == n2 && n1 > 0 &&
+              memcmp(a, b, sizeof(float) * 30 * n1) == 0;
+      for (k = 30 * n1; k < room + TAIL; k++) prov &= a[k] == SENTINEL;
+      for (k = 30 * n2; k < room + 35 + TAIL; k++) prov &= b[k] == SENTINEL;
+    }
+  }
+  tt_check(ok && prov, "longer output: tm_stream_provisional, nothing past its frames written");
+  reset(a, room, b, room + 35);
+  flush = tm_stream_flush(s1, a, room, &n1) == TM_OK && tm_stream_flush(s2, b, room + 35, &n2) == TM_OK &&
+          n1 == n2 && n1 > 0 && memcmp(a, b, sizeof(float) * 30 * n1) == 0;
+  for (k = 30 * n1; k < room + TAIL; k++) flush &= a[k] == SENTINEL;
+  for (k = 30 * n2; k < room + 35 + TAIL; k++) flush &= b[k] == SENTINEL;
+  tt_check(flush, "longer output: tm_stream_flush, nothing past its frames written");
+  free(a);
+  free(b);
+  free(m1);
+  free(m2);
+}
+
+/* "A model whose motion encoder pools cannot stream": small_f32 with its motion encoder
+ * declared pooled (`motion_encoder.conv_pool` in the metadata: it pools after each conv; the same weights). */
+static void test_pooled_stream(const char *dir) {
+  static const char key[] = "{\"__metadata__\":{", ins[] = "\"motion_encoder.conv_pool\":\"avg\",",
+                    layer4[] = "\"motion_encoder.model.4.";
+  char path[640];
+  unsigned char *b, *nb;
+  size_t len = 0, h = 0, nh, i, s = 0, l = 0, renamed = 0;
+  tm_model *plain = NULL, *pooled = NULL;
+  snprintf(path, sizeof path, "%s/small_f32.safetensors", dir);
+  b = tt_read_file(path, &len);
+  if (!b || len < 8) {
+    tt_check(0, "pooled stream: small_f32.safetensors read");
+    return;
+  }
+  for (i = 0; i < 8; i++) h |= (size_t)b[i] << (8 * i);
+  if (h + 8 > len || h < sizeof key || memcmp(b + 8, key, sizeof key - 1) != 0) {
+    tt_check(0, "pooled stream: small_f32's header starts with its metadata");
+    free(b);
+    return;
+  }
+  nh = (h + sizeof ins - 1 + 7) / 8 * 8;
+  nb = (unsigned char *)malloc(len - h + nh);
+  for (i = 0; i < 8; i++) nb[i] = (unsigned char)(nh >> (8 * i));
+  memcpy(nb + 8, key, sizeof key - 1);
+  memcpy(nb + 8 + sizeof key - 1, ins, sizeof ins - 1);
+  memcpy(nb + 8 + sizeof key - 1 + sizeof ins - 1, b + 8 + sizeof key - 1, h - (sizeof key - 1));
+  memset(nb + 8 + h + sizeof ins - 1, ' ', nh - h - (sizeof ins - 1));
+  memcpy(nb + 8 + nh, b + 8 + h, len - 8 - h);
+  /* With a pool after each conv the second conv is layer 5 of the motion encoder, not 4. */
+  for (i = 8; i + sizeof layer4 - 1 <= 8 + nh; i++)
+    if (memcmp(nb + i, layer4, sizeof layer4 - 1) == 0) {
+      nb[i + sizeof layer4 - 3] = '5';
+      renamed++;
+    }
+  tt_check(renamed == 2, "pooled stream: small_f32's second motion conv (weight and bias) renumbered");
+  tt_check(tm_model_new(b, len, NULL, 0, &plain) == TM_OK && tm_stream_state_size(plain, &s) == TM_OK &&
+               tm_stream_latency(plain, &l) == TM_OK,
+           "pooled stream: small_f32 itself streams");
+  tt_check(tm_model_new(nb, len - h + nh, NULL, 0, &pooled) == TM_OK, "pooled stream: the pooled model loads");
+  tt_check(pooled && tm_stream_state_size(pooled, &s) == TM_INVALID_ARGUMENT &&
+               tm_stream_latency(pooled, &l) == TM_INVALID_ARGUMENT,
+           "pooled stream: tm_stream_state_size and tm_stream_latency are TM_INVALID_ARGUMENT");
+  tm_model_free(plain);
+  tm_model_free(pooled);
+  free(b);
+  free(nb);
+}
+
 /* "Targets made with it stay valid memory": the target outlives the model (ASan and
  * valgrind see a use after free); its body code reads back unchanged. */
 static void test_target_outlives_model(const char *dir) {
@@ -605,6 +800,9 @@ int main(int argc, char **argv) {
   test_ignored();
   test_statuses();
   test_longer_outputs();
+  test_longer_learning();
+  test_longer_stream();
+  test_pooled_stream(argv[1]);
   test_target_outlives_model(argv[1]);
   test_f64(argv[1]);
   tm_target_free(TG);
