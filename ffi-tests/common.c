@@ -62,6 +62,36 @@ void tt_cases_close(tt_cases *c) {
   memset(c, 0, sizeof *c);
 }
 
+unsigned char *tt_official(const char *dir, size_t frames, float *src, float *tgt, size_t *len) {
+  char path[640];
+  tt_cases c;
+  unsigned char *bytes;
+  float *s, *t;
+  size_t n = 0, nt = 0, i, j;
+  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
+  bytes = tt_read_file(path, len);
+  snprintf(path, sizeof path, "%s/official_f16_cases.safetensors", dir);
+  if (!bytes || *len < 8 || !tt_cases_open(&c, path)) {
+    fprintf(stderr, "cannot read the official_f16 fixtures in %s\n", dir);
+    exit(2);
+  }
+  s = tt_get(&c, "p_long_src", &n);
+  t = tt_get(&c, "p_long_tgt", &nt);
+  if (!s || !t || n < 30 * frames || nt < 30 * frames) {
+    fprintf(stderr, "fixture clips missing\n");
+    exit(2);
+  }
+  for (i = 0; i < 30; i++)
+    for (j = 0; j < frames; j++) {
+      src[i * frames + j] = s[i * (n / 30) + j];
+      tgt[i * frames + j] = t[i * (nt / 30) + j];
+    }
+  free(s);
+  free(t);
+  tt_cases_close(&c);
+  return bytes;
+}
+
 float *tt_get(const tt_cases *c, const char *name, size_t *n) {
   char key[128];
   const char *at, *end, *off;

@@ -27,6 +27,11 @@ void tt_cases_close(tt_cases *c);
  * Returns NULL when absent. */
 float *tt_get(const tt_cases *c, const char *name, size_t *n);
 
+/* The official model's file (malloc'd; *len receives its size, at least 8 bytes) and the
+ * first `frames` frames of its fixtures' two long clips into `src` and `tgt` ((15, 2, frames)
+ * layout, 30 * frames floats each); exits with status 2 when they cannot be read. */
+unsigned char *tt_official(const char *dir, size_t frames, float *src, float *tgt, size_t *len);
+
 /* Largest |a - b|; prints and counts a failure when above tol. */
 double tt_close(const char *what, const float *got, const float *want, size_t n, double tol);
 

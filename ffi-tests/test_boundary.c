@@ -412,34 +412,10 @@ static tm_status w_tm_retarget_task_run_last(void **p) {
 }
 
 static void setup(const char *dir) {
-  char path[640];
-  tt_cases c;
-  size_t n, nt, i, j;
-  float *s, *t;
+  size_t i, j;
   void *ws;
   tm_model *heap = NULL;
-  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
-  file_bytes = tt_read_file(path, &file_len);
-  snprintf(path, sizeof path, "%s/official_f16_cases.safetensors", dir);
-  if (!file_bytes || !tt_cases_open(&c, path)) {
-    fprintf(stderr, "cannot read the official_f16 fixtures in %s\n", dir);
-    exit(2);
-  }
-  s = tt_get(&c, "p_long_src", &n);
-  t = tt_get(&c, "p_long_tgt", &nt);
-  if (!s || !t || n < 30 * T || nt < 30 * T) {
-    fprintf(stderr, "fixture clips missing\n");
-    exit(2);
-  }
-  /* The first T frames of the long clips ((15, 2, frames) layout). */
-  for (i = 0; i < 30; i++)
-    for (j = 0; j < T; j++) {
-      src[i * T + j] = s[i * (n / 30) + j];
-      tgt[i * T + j] = t[i * (nt / 30) + j];
-    }
-  free(s);
-  free(t);
-  tt_cases_close(&c);
+  file_bytes = tt_official(dir, T, src, tgt, &file_len);
   tt_check(tm_model_storage_size(file_bytes, file_len, &msz) == TM_OK, "setup: storage size");
   mmem = alloc16(msz);
   memset(mmem, 0, msz);

@@ -56,36 +56,13 @@ static void frame_of(const float *clip, size_t j, float *f) {
 }
 
 static void setup(const char *dir) {
-  char path[640];
-  tt_cases c;
-  size_t n, nt, i, j, w, hdr = 0;
-  float *s, *t;
+  size_t i, w, hdr = 0;
   void *ws;
-  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
-  file_bytes = tt_read_file(path, &file_len);
-  snprintf(path, sizeof path, "%s/official_f16_cases.safetensors", dir);
-  if (!file_bytes || file_len < 8 || !tt_cases_open(&c, path)) {
-    fprintf(stderr, "cannot read the official_f16 fixtures in %s\n", dir);
-    exit(2);
-  }
+  file_bytes = tt_official(dir, T, src, tgt, &file_len);
   for (i = 0; i < 8; i++) hdr |= (size_t)file_bytes[i] << (8 * i);
   file_data = file_len - 8 - hdr;
   tt_check(tm_model_new(file_bytes, file_len, NULL, 0, &M) == TM_OK, "setup: model");
   tm_model_get_info(M, &info);
-  s = tt_get(&c, "p_long_src", &n);
-  t = tt_get(&c, "p_long_tgt", &nt);
-  if (!s || !t || n < 30 * T || nt < 30 * T) {
-    fprintf(stderr, "fixture clips missing\n");
-    exit(2);
-  }
-  for (i = 0; i < 30; i++)
-    for (j = 0; j < T; j++) {
-      src[i * T + j] = s[i * (n / 30) + j];
-      tgt[i * T + j] = t[i * (nt / 30) + j];
-    }
-  free(s);
-  free(t);
-  tt_cases_close(&c);
   tt_check(tm_preprocess(M, src, T, 512, learn, 30 * T, NULL) == TM_OK, "setup: learning space");
   tm_target_workspace_size(M, T, &w);
   ws = alloc16(w);
