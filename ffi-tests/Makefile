@@ -1,7 +1,8 @@
 # C and C++ tests of libtransmomo. `make check` builds the library (cargo), then runs the C99
 # and C++17 programs linked statically and dynamically, under AddressSanitizer+UBSan, and
-# the C program's quick subset under valgrind (no errors, no leaks; `check-valgrind-more` adds
-# the C++ one). LIBDIR and FIXTURES can be overridden.
+# the C program's single-threaded quick subset under valgrind (no errors, no leaks;
+# `check-valgrind-more` adds its threaded and heavy tests, the C++ suite and the boundary
+# suite). LIBDIR and FIXTURES can be overridden.
 ROOT     ?= $(abspath ..)
 LIBDIR   ?= $(ROOT)/target/release
 FIXTURES ?= $(ROOT)/fixtures
@@ -108,16 +109,19 @@ check: lib all header-checks
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/boundary_asan $(FIXTURES)
 	$(BUILD)/boundary_shared $(FIXTURES)
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/promises_asan $(FIXTURES)
-	TT_QUICK=1 $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
+	TT_QUICK=1 TT_SUBSET=light $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	cd $(ROOT) && $(abspath $(BUILD))/example_static
 	cd $(ROOT) && $(abspath $(BUILD))/stream_example
 	cd $(ROOT) && $(VALGRIND) $(abspath $(BUILD))/stream_example > /dev/null
 	@echo "ffi-tests: all programs passed"
 
-# The C++ suite's quick subset and the boundary suite under valgrind too: tools/test.sh --full. (The whole C suite
-# under valgrind took over 10 minutes on the 2-core VM, its 8-thread stress tests serialised;
-# it runs whole natively and under ASan+UBSan instead.)
-check-valgrind-more: lib $(BUILD)/cpp_static $(BUILD)/boundary_shared
+# Under valgrind too, for tools/test.sh --full: the C program's threaded and heavy tests
+# (threads, stress, task chunks, the recommended reading: 6 of its 8 minutes there), the C++
+# suite's quick subset and the boundary suite. (The whole C suite without TT_QUICK took over 10
+# minutes on the 2-core VM, its 8-thread stress tests serialised; it runs whole natively and
+# under ASan+UBSan.)
+check-valgrind-more: lib $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/boundary_shared
+	TT_QUICK=1 TT_SUBSET=heavy $(VALGRIND) $(BUILD)/c_shared $(FIXTURES)
 	TT_QUICK=1 $(VALGRIND) $(BUILD)/cpp_static $(FIXTURES)
 	$(VALGRIND) $(BUILD)/boundary_shared $(FIXTURES) > /dev/null
 

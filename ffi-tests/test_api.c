@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "common.h"
 
@@ -1875,6 +1876,21 @@ static void test_allocation_failure(void) {
 }
 #endif
 
+/* TT_SUBSET=light runs only the single-threaded tests that are quick under valgrind,
+ * TT_SUBSET=heavy only the others (threads, the stress loop, the task chunks, the recommended
+ * reading); unset, all. TT_TIMES set: each test's CPU seconds on stderr. */
+static int run_light = 1, run_heavy = 1, times = 0;
+#define STEP(heavy, call)                                                        \
+  do {                                                                           \
+    if ((heavy) ? run_heavy : run_light) {                                       \
+      clock_t t0_ = clock();                                                     \
+      call;                                                                      \
+      if (times)                                                                 \
+        fprintf(stderr, "%-32s %8.2f s CPU\n", #call,                            \
+                (double)(clock() - t0_) / CLOCKS_PER_SEC);                       \
+    }                                                                            \
+  } while (0)
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     fprintf(stderr, "usage: %s FIXTURES_DIR\n", argv[0]);
@@ -1882,29 +1898,38 @@ int main(int argc, char **argv) {
   }
   snprintf(dir, sizeof dir, "%s", argv[1]);
   quick = getenv("TT_QUICK") != NULL;
+  times = getenv("TT_TIMES") != NULL;
+  if (getenv("TT_SUBSET")) {
+    run_light = strcmp(getenv("TT_SUBSET"), "light") == 0;
+    run_heavy = strcmp(getenv("TT_SUBSET"), "heavy") == 0;
+    if (!run_light && !run_heavy) {
+      fprintf(stderr, "TT_SUBSET must be light or heavy\n");
+      return 2;
+    }
+  }
   tt_check(tm_abi_version() == TM_ABI_VERSION, "ABI version");
   tt_check(tm_version_number() == TM_VERSION_NUMBER, "version number");
   tt_check(strlen(tm_version_string()) >= 5, "version string");
-  test_numbers("official_f16");
-  test_numbers("small_f32");
-  test_numbers("small_bf16");
-  test_target_reuse();
-  test_baselines();
-  test_input();
-  test_tracks();
-  test_errors();
-  test_promises();
-  test_threads();
-  test_stress();
-  test_batch_threads();
-  test_tasks();
-  test_tasks_long();
-  test_static_model();
-  test_stream();
-  test_ensemble();
-  test_options_contract();
+  STEP(0, test_numbers("official_f16"));
+  STEP(0, test_numbers("small_f32"));
+  STEP(0, test_numbers("small_bf16"));
+  STEP(0, test_target_reuse());
+  STEP(0, test_baselines());
+  STEP(0, test_input());
+  STEP(0, test_tracks());
+  STEP(0, test_errors());
+  STEP(0, test_promises());
+  STEP(1, test_threads());
+  STEP(1, test_stress());
+  STEP(1, test_batch_threads());
+  STEP(1, test_tasks());
+  STEP(1, test_tasks_long());
+  STEP(0, test_static_model());
+  STEP(0, test_stream());
+  STEP(1, test_ensemble());
+  STEP(0, test_options_contract());
 #ifdef TT_COUNT_ALLOC
-  test_allocation_failure();
+  STEP(0, test_allocation_failure());
   tt_check(tt_run_allocs == 0, "no heap allocation inside runs");
   printf("allocations inside runs: %ld (of %ld in the whole program)\n", tt_run_allocs, (long)tt_allocs);
 #endif

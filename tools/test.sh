@@ -6,11 +6,12 @@
 #
 #   bash tools/test.sh          # every feature set, the no_std binaries, the header and
 #                               # symbol checks, the C/C++ suites (static, shared, ASan+UBSan,
-#                               # valgrind on the C quick subset), install + pkg-config, C#,
-#                               # Python, the fuzz corpus replay, clippy, fmt
+#                               # valgrind on the C single-threaded quick subset), install +
+#                               # pkg-config, C#, Python, the fuzz corpus replay, clippy, fmt
 #   bash tools/test.sh --full   # and: the benches' smoke run, the C ABI bench, valgrind on
-#                               # the C++ suite too, aarch64 (NEON) under qemu, fuzzing, and
-#                               # the Blender/assimp BVH import check (what CI runs)
+#                               # the C suite's threaded and heavy tests and the C++ suite,
+#                               # aarch64 (NEON) under qemu, fuzzing, and the Blender/assimp
+#                               # BVH import check (what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 full=0
@@ -103,10 +104,10 @@ PY
 stage "C ABI: the header is cbindgen's, every export tm_-prefixed, the README's C example verbatim" abi
 
 if have cc && have c++ && have make && have valgrind; then
-  stage "C and C++ tests: static, shared, options compatibility, ASan+UBSan, valgrind (quick subset), examples" \
+  stage "C and C++ tests: static, shared, options compatibility, ASan+UBSan, valgrind (single-threaded quick subset), examples" \
     make -C ffi-tests check
   if [ $full = 1 ]; then
-    stage "C++ suite (quick subset) and the boundary suite under valgrind" make -C ffi-tests check-valgrind-more
+    stage "under valgrind: the C suite's threaded and heavy tests, the C++ quick subset, the boundary suite" make -C ffi-tests check-valgrind-more
     stage "C ABI latency: static and shared library beside the Rust CLI, on $TRANSMOMO_EXPECT_ISA" \
       make -C ffi-tests bench BENCH_ITERS=50
   fi
