@@ -370,9 +370,9 @@ pub unsafe extern "C" fn tm_model_get_info(
 
 /// tm_model_isa() :
 /// Writes the name of the kernels the model runs into `*name`: `"avx512"`, `"avx2"` (AVX2 +
-/// FMA + F16C) or `"generic"` (portable scalar code, about 50x slower). Chosen once at
-/// load, from the CPU's features (CPUID and the OS's XSAVE state), the same choice the Rust
-/// crate makes. The string is static: never free it.
+/// FMA + F16C) or `"generic"` (portable scalar code, 7x to 30x slower than the SIMD kernels).
+/// Chosen once at load, from the CPU's features (CPUID and the OS's XSAVE state), the same
+/// choice the Rust crate makes. The string is static: never free it.
 /// @return TM_OK or TM_NULL_PARAMETER.
 ///
 /// Pointers: `model` must be a live model; `name` writable.
