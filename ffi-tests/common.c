@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200112L
 #include "common.h"
 
 #include <math.h>
@@ -60,6 +61,15 @@ void tt_cases_close(tt_cases *c) {
   free(c->bytes);
   free(c->header);
   memset(c, 0, sizeof *c);
+}
+
+void *tt_alloc16(size_t bytes) {
+  void *p = NULL;
+  if (posix_memalign(&p, 16, bytes ? bytes : 16) != 0) {
+    fprintf(stderr, "out of memory\n");
+    exit(2);
+  }
+  return p;
 }
 
 unsigned char *tt_official(const char *dir, size_t frames, float *src, float *tgt, size_t *len) {

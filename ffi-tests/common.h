@@ -27,6 +27,9 @@ void tt_cases_close(tt_cases *c);
  * Returns NULL when absent. */
 float *tt_get(const tt_cases *c, const char *name, size_t *n);
 
+/* `bytes` (at least 16) aligned to 16 bytes, for free(); exits with status 2 when out of memory. */
+void *tt_alloc16(size_t bytes);
+
 /* The official model's file (malloc'd; *len receives its size, at least 8 bytes) and the
  * first `frames` frames of its fixtures' two long clips into `src` and `tgt` ((15, 2, frames)
  * layout, 30 * frames floats each); exits with status 2 when they cannot be read. */

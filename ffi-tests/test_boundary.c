@@ -88,15 +88,6 @@ static size_t outless = 0;
 
 static size_t round_down(size_t v, size_t a) { return v / a * a; }
 
-static void *alloc16(size_t bytes) {
-  void *p = NULL;
-  if (posix_memalign(&p, 16, bytes ? bytes : 16) != 0) {
-    fprintf(stderr, "out of memory\n");
-    exit(2);
-  }
-  return p;
-}
-
 /* `a` and `b` equal over `n` bytes; counts a failure naming the call otherwise. */
 static void same(const char *call, const char *what, const void *a, const void *b, size_t n) {
   char msg[200];
@@ -118,7 +109,7 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
       dflt[k] = (void *)b[k].init;
       continue;
     }
-    dflt[k] = alloc16(b[k].bytes + GUARD);
+    dflt[k] = tt_alloc16(b[k].bytes + GUARD);
     if (b[k].init)
       memcpy(dflt[k], b[k].init, b[k].bytes);
     else
@@ -136,7 +127,7 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
              b[h].nullable ? "TM_OK" : "TM_NULL_PARAMETER", (unsigned)s);
     tt_check(s == (b[h].nullable ? TM_OK : TM_NULL_PARAMETER), msg);
     if (b[h].align > 1 && !b[h].fixed) {
-      unsigned char *off = (unsigned char *)alloc16(b[h].bytes + 16);
+      unsigned char *off = (unsigned char *)tt_alloc16(b[h].bytes + 16);
       memcpy(off + 1, dflt[h], b[h].bytes);
       p[h] = off + 1;
       s = f(p);
@@ -169,7 +160,7 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
           H = (unsigned char *)b[h].init;
         } else {
           size_t pad = (b[g].bytes + 15) / 16 * 16;
-          region = (unsigned char *)alloc16(pad + b[h].bytes + pad);
+          region = (unsigned char *)tt_alloc16(pad + b[h].bytes + pad);
           memset(region, 0x5a, pad + b[h].bytes + pad);
           H = region + pad;
           memcpy(H, dflt[h], b[h].bytes);
@@ -235,7 +226,7 @@ static void overlaps(const char *call, tt_fn f, int n, const tt_buf *b) {
   /* A NaN in each numeric input: TM_NON_FINITE. */
   for (h = 0; h < n; h++)
     if (b[h].finite) {
-      unsigned char *nan_buf = (unsigned char *)alloc16(b[h].bytes);
+      unsigned char *nan_buf = (unsigned char *)tt_alloc16(b[h].bytes);
       memcpy(nan_buf, dflt[h], b[h].bytes);
       if (b[h].finite == 4) {
         float v = (float)NAN;
@@ -417,7 +408,7 @@ static void setup(const char *dir) {
   tm_model *heap = NULL;
   file_bytes = tt_official(dir, T, src, tgt, &file_len);
   tt_check(tm_model_storage_size(file_bytes, file_len, &msz) == TM_OK, "setup: storage size");
-  mmem = alloc16(msz);
+  mmem = tt_alloc16(msz);
   memset(mmem, 0, msz);
   tt_check(tm_model_init_static(file_bytes, file_len, mmem, msz, NULL, 0, &M) == TM_OK, "setup: static model");
   tt_check(tm_model_new(file_bytes, file_len, NULL, 0, &heap) == TM_OK, "setup: model");
@@ -451,7 +442,7 @@ static void setup(const char *dir) {
     size_t all[] = {wenc, wpool, wcross, wtgt, wview}, big = 0;
     for (i = 0; i < sizeof all / sizeof all[0]; i++)
       if (all[i] > big) big = all[i];
-    ws = alloc16(big);
+    ws = tt_alloc16(big);
   }
   tt_check(tm_encode_motion(M, learn, 1, T, motion, info.motion_channels * lm, ws, wenc) == TM_OK, "setup: motion");
   {
@@ -471,7 +462,7 @@ static void setup(const char *dir) {
   angles3[0] = 0.3;
   angles3[2] = 0.1;
   for (i = 0; i < 8; i++) local8[i] = 0.9 + 0.02 * (double)i;
-  smem = alloc16(ssz);
+  smem = tt_alloc16(ssz);
   memset(smem, 0, ssz);
   tt_check(tm_stream_init(M, TG, view, info.view_channels, &sopts, smem, ssz, &S) == TM_OK, "setup: stream");
 }
@@ -486,7 +477,7 @@ static void frame_of(const float *clip, size_t j, float *f) {
  * seen for a later confidence push; the stream state's size is what the header says. */
 static void test_stream_rules(void) {
   size_t lat, i, j, n, got = 0, want_n = 0, sz, head;
-  unsigned char *ma = (unsigned char *)alloc16(ssz), *mb = (unsigned char *)alloc16(ssz);
+  unsigned char *ma = (unsigned char *)tt_alloc16(ssz), *mb = (unsigned char *)tt_alloc16(ssz);
   tm_stream *a = NULL, *b = NULL;
   float fr[30], cf[15], *A, *B, *oa, *ob;
   tm_stream_latency(M, &lat);
@@ -571,7 +562,7 @@ static void test_view_sizes(void) {
   tm_options o;
   tm_options_default(&o);
   tm_source_workspace_size(M, T, &o, &q);
-  ws = alloc16(q + 64);
+  ws = tt_alloc16(q + 64);
   for (d = 1; d <= 4; d += 3)
     tt_check(tm_target_retarget_view(M, TG, view, info.view_channels, src, T, &o, out, 30 * T, ws, q - d, NULL) ==
                  TM_WORKSPACE_TOO_SMALL,
@@ -583,7 +574,7 @@ static void test_view_sizes(void) {
   o.reading = TM_READING_RECOMMENDED;
   tm_source_workspace_size(M, T, &o, &q);
   free(ws);
-  ws = alloc16(q + 64);
+  ws = tt_alloc16(q + 64);
   tt_check(tm_target_retarget_view(M, TG, view, info.view_channels, src, T, &o, out, 30 * T, ws, q - 4, NULL) ==
                    TM_WORKSPACE_TOO_SMALL &&
                tm_target_retarget_view(M, TG, view, info.view_channels, src, T, &o, out, 30 * T, ws, q, NULL) == TM_OK,
@@ -600,14 +591,14 @@ static void test_view_sizes(void) {
            "view sizes: a view code of another length is TM_INVALID_SHAPE");
   {
     /* A misaligned options struct is refused, as the header says (aligned for the struct). */
-    unsigned char *raw = (unsigned char *)alloc16(sizeof(tm_options) + 16);
+    unsigned char *raw = (unsigned char *)tt_alloc16(sizeof(tm_options) + 16);
     memcpy(raw + 4, &o, sizeof o);
     tm_source_workspace_size(M, T, &o, &q);
     tt_check(tm_source_workspace_size(M, T, (const tm_options *)(void *)(raw + 4), &d) == TM_MISALIGNED,
              "options: a misaligned tm_options is TM_MISALIGNED");
     free(raw);
   }
-  mem = (unsigned char *)alloc16(ssz);
+  mem = (unsigned char *)tt_alloc16(ssz);
   tt_check(tm_stream_init(M, TG, view, info.view_channels + 1, NULL, mem, ssz, &st) == TM_INVALID_SHAPE,
            "view sizes: tm_stream_init with a view code of another length is TM_INVALID_SHAPE");
   tt_check(tm_stream_init(M, TG, view, info.view_channels, NULL, mem, ssz - 1, &st) == TM_WORKSPACE_TOO_SMALL &&
@@ -625,12 +616,12 @@ static void test_untouched(void) {
   float *a = (float *)malloc(sizeof(float) * (45 * T + EXTRA)), *b = (float *)malloc(sizeof(float) * (45 * T + EXTRA));
   size_t i, k, nf;
   int tail_ok;
-  void *ws = alloc16(wpix > wenc ? wpix : wenc);
+  void *ws = tt_alloc16(wpix > wenc ? wpix : wenc);
   void *sentinel = (void *)&sentinel;
   tm_model *mo = (tm_model *)sentinel;
   tm_target *to = (tm_target *)sentinel;
   tm_stream *so = (tm_stream *)sentinel;
-  unsigned char *mem = (unsigned char *)alloc16(msz > ssz ? msz : ssz);
+  unsigned char *mem = (unsigned char *)tt_alloc16(msz > ssz ? msz : ssz);
   float nan_tgt[30 * T];
   for (k = 0; k < 3; k++) {
     size_t n = k == 0 ? 30 * T : k == 1 ? info.motion_channels * lm : 30 * T;
@@ -679,7 +670,7 @@ static void test_small_promises(void) {
   size_t k;
   tm_task_plan pl;
   tm_stream *st = NULL;
-  unsigned char *mem = (unsigned char *)alloc16(ssz);
+  unsigned char *mem = (unsigned char *)tt_alloc16(ssz);
   float fr[30], *out;
   int ok;
   /* The grouped workspace grows with the group. */
@@ -740,13 +731,13 @@ static void test_small_promises(void) {
         for (k = 0; k < 30 * fs[i2]; k++) sx[k] = src[(k / fs[i2]) * T + (k % fs[i2]) % T];
         for (k = 0; k < 30 * ft[j2]; k++) tx[k] = tgt[(k / ft[j2]) * T + (k % ft[j2]) % T];
         tm_track_workspace_size(M, fs[i2], ft[j2], &opts, &w);
-        wsp = alloc16(w);
+        wsp = tt_alloc16(w);
         st2 = tm_retarget_tracks(M, sx, NULL, fs[i2], tx, NULL, ft[j2], 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0, &opts,
                                  o, 30 * fs[i2], wsp, w, NULL);
         all &= st2 == TM_OK;
         free(wsp);
         if (fs[i2] >= 8 && tm_track_workspace_size(M, fs[i2], ft[j2], &cut, &w) == TM_OK) {
-          wsp = alloc16(w);
+          wsp = tt_alloc16(w);
           st2 = tm_retarget_tracks(M, sx, NULL, fs[i2], tx, NULL, ft[j2], 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0,
                                    &cut, o, 30 * fs[i2], wsp, w, NULL);
           all &= st2 == TM_OK;
@@ -784,7 +775,7 @@ static void test_small_promises(void) {
   {
     size_t nf = 0;
     float *o2 = (float *)malloc(sizeof(float) * 45 * T);
-    void *w2 = alloc16(wsrcj > wsrc ? wsrcj : wsrc);
+    void *w2 = tt_alloc16(wsrcj > wsrc ? wsrcj : wsrc);
     tm_stream *s2 = NULL;
     tt_check(tm_target_retarget(M, NULL, src, T, NULL, o2, 30 * T, w2, wsrc, &nf) == TM_NULL_PARAMETER &&
                  tm_target_retarget_view(M, NULL, view, info.view_channels, src, T, NULL, o2, 30 * T, w2, wsrc, &nf) ==
@@ -800,7 +791,7 @@ static void test_small_promises(void) {
   /* A push with too little room for the frames it finishes: TM_BUFFER_TOO_SMALL, the frame not
    * taken; pushed again with room, the stream goes on as one that never saw the refusal. */
   {
-    unsigned char *m2 = (unsigned char *)alloc16(ssz);
+    unsigned char *m2 = (unsigned char *)tt_alloc16(ssz);
     tm_stream *x = NULL, *y = NULL;
     float *ox = (float *)malloc(sizeof(float) * 30 * (T + lat + 9)), *oy = (float *)malloc(sizeof(float) * 30 * (T + lat + 9));
     size_t gx = 0, gy = 0, refused = 0;

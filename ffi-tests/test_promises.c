@@ -26,15 +26,6 @@ static unsigned char *file_bytes;
 static size_t file_len, file_data; /* the weight file, and its bytes after the header */
 static float src[30 * T], tgt[30 * T], learn[30 * T], world[45 * T], view[512];
 
-static void *alloc16(size_t bytes) {
-  void *p = NULL;
-  if (posix_memalign(&p, 16, bytes ? bytes : 16) != 0) {
-    fprintf(stderr, "out of memory\n");
-    exit(2);
-  }
-  return p;
-}
-
 /* `n` floats then TAIL sentinels. */
 static float *out_with_tail(size_t n) {
   float *o = (float *)malloc(sizeof(float) * (n + TAIL));
@@ -65,16 +56,16 @@ static void setup(const char *dir) {
   tm_model_get_info(M, &info);
   tt_check(tm_preprocess(M, src, T, 512, learn, 30 * T, NULL) == TM_OK, "setup: learning space");
   tm_target_workspace_size(M, T, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   tt_check(tm_target_new(M, tgt, T, 512, ws, w, &TG) == TM_OK, "setup: target");
   free(ws);
   tm_source_view_workspace_size(M, T, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   tt_check(tm_source_view_code(M, src, T, 512, view, info.view_channels, ws, w) == TM_OK, "setup: view code");
   free(ws);
   /* A 3D clip: the source's reconstruction. */
   tm_cross_workspace_size(M, T, T, T, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   tt_check(tm_reconstruct3d(M, learn, 1, T, world, 45 * T, ws, w) == TM_OK, "setup: 3D joints");
   free(ws);
 }
@@ -128,7 +119,7 @@ static void test_zero_frames(void) {
   size_t w = 0;
   void *ws;
   tm_limb_norm_robust_workspace_size(T, T, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   tt_check(tm_rotate_project(world, 0, ang, 1, o, 30 * T) == TM_SEQUENCE_TOO_SHORT, "0 frames: tm_rotate_project");
   tt_check(tm_scale_limbs(src, 2, 0, 1.0, local, o, 30 * T) == TM_SEQUENCE_TOO_SHORT, "0 frames: tm_scale_limbs");
   tt_check(tm_limb_norm(src, 0, tgt, T, o, 30 * T) == TM_SEQUENCE_TOO_SHORT &&
@@ -156,7 +147,7 @@ static void test_wrong_lengths(void) {
   tm_cross_workspace_size(M, T, T, T, &w);
   tm_retarget_workspace_size(M, T, T, &w2);
   if (w2 > w) w = w2;
-  ws = alloc16(4 * w);
+  ws = tt_alloc16(4 * w);
   tt_check(tm_cross3d(M, learn, learn, learn, 1, 60, T, T, o, 45 * 60, ws, 4 * w) == TM_INVALID_LENGTH,
            "cross3d: frames_a not a motion length is TM_INVALID_LENGTH");
   tt_check(tm_retarget(M, learn, learn, 1, 60, T, o, 30 * 60, ws, 4 * w) == TM_INVALID_LENGTH,
@@ -187,7 +178,7 @@ static void test_ignored(void) {
     void *ws;
     tm_options_default(&o);
     tm_source_workspace_size(M, T, &o, &w);
-    ws = alloc16(w);
+    ws = tt_alloc16(w);
     o.target_height = 512;
     tt_check(tm_target_retarget(M, TG, src, T, &o, a, 30 * T, ws, w, &n1) == TM_OK, "target retarget: runs");
     o.target_height = 1234.5;
@@ -240,7 +231,7 @@ static void test_statuses(void) {
            "despike: an infinite, NaN or negative threshold is TM_INVALID_ARGUMENT");
   tm_stream_state_size(M, &ssz);
   tm_stream_latency(M, &lat);
-  mem = (unsigned char *)alloc16(ssz);
+  mem = (unsigned char *)tt_alloc16(ssz);
   memcpy(v, view, sizeof(float) * info.view_channels);
   v[info.view_channels - 1] = (float)NAN;
   tt_check(tm_stream_init(M, TG, v, info.view_channels, NULL, mem, ssz, &s) == TM_NON_FINITE &&
@@ -318,7 +309,7 @@ static void test_statuses(void) {
     tm_code_len(M, TM_PART_BODY, T, &lb);
     seq = (float *)malloc(sizeof(float) * info.body_channels * lb);
     tm_encode_workspace_size(M, TM_PART_BODY, T, &w);
-    ws = alloc16(w);
+    ws = tt_alloc16(w);
     tt_check(tm_encode_pooled(M, TM_PART_BODY, learn, 1, T, code, info.body_channels, seq, info.body_channels * lb, ws,
                               w) == TM_OK,
              "pooled: runs");
@@ -341,7 +332,7 @@ static void test_statuses(void) {
     int ok = 1;
     float *bad = (float *)malloc(sizeof(float) * 30 * T);
     tt_check(tm_retarget_task_plan(M, T, T, 1, &plan) == TM_OK, "tasks: plan");
-    ws = alloc16(plan.workspace_size);
+    ws = tt_alloc16(plan.workspace_size);
     memcpy(bad, learn, sizeof(float) * 30 * T);
     bad[5] = (float)NAN;
     tt_check(tm_retarget_task_run(M, &plan, 0, 0, bad, learn, NULL, 0, ws, plan.workspace_size) == TM_NON_FINITE,
@@ -370,7 +361,7 @@ static void test_longer_outputs(void) {
   tm_options_default(&o);
   /* tm_retarget_joints3d */
   tm_joints3d_workspace_size(M, T, T, &o, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   a = out_with_tail(45 * T);
   b = out_with_tail(45 * T + 7);
   tt_check(tm_retarget_joints3d(M, src, T, tgt, T, &o, a, 45 * T, ws, w, &n1) == TM_OK &&
@@ -384,7 +375,7 @@ static void test_longer_outputs(void) {
   tm_source_joints3d_workspace_size(M, T, &o, &w);
   tm_source_workspace_size(M, T, &o, &n1);
   if (n1 > w) w = n1;
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   a = out_with_tail(45 * T);
   b = out_with_tail(45 * T + 3);
   tt_check(tm_target_retarget(M, TG, src, T, &o, a, 30 * T, ws, w, &n1) == TM_OK &&
@@ -425,8 +416,8 @@ static void test_longer_outputs(void) {
     int same = 1, tails = 1;
     tm_stream_state_size(M, &ssz);
     tm_stream_latency(M, &lat);
-    m1 = (unsigned char *)alloc16(ssz);
-    m2 = (unsigned char *)alloc16(ssz);
+    m1 = (unsigned char *)tt_alloc16(ssz);
+    m2 = (unsigned char *)tt_alloc16(ssz);
     a = out_with_tail(30 * (lat + 1));
     b = out_with_tail(30 * (lat + 9));
     tm_stream_init(M, TG, view, info.view_channels, NULL, m1, ssz, &s1);
@@ -497,14 +488,14 @@ static void test_longer_learning(void) {
   tm_code_len(M, TM_PART_BODY, T, &Lb);
   tm_code_len(M, TM_PART_VIEW, T, &Lv);
   tm_decoded_frames(M, Lm, &d);
-  ws = (float *)alloc16(w);
-  ltgt = (float *)alloc16(sizeof(float) * 30 * T);
-  motion = (float *)alloc16(sizeof(float) * Cm * Lm);
-  body = (float *)alloc16(sizeof(float) * Cb);
-  bseq = (float *)alloc16(sizeof(float) * Cb * Lb);
-  vcode = (float *)alloc16(sizeof(float) * Cv);
-  vseq = (float *)alloc16(sizeof(float) * Cv * Lv);
-  xc = (float *)alloc16(sizeof(float) * 30 * T);
+  ws = (float *)tt_alloc16(w);
+  ltgt = (float *)tt_alloc16(sizeof(float) * 30 * T);
+  motion = (float *)tt_alloc16(sizeof(float) * Cm * Lm);
+  body = (float *)tt_alloc16(sizeof(float) * Cb);
+  bseq = (float *)tt_alloc16(sizeof(float) * Cb * Lb);
+  vcode = (float *)tt_alloc16(sizeof(float) * Cv);
+  vseq = (float *)tt_alloc16(sizeof(float) * Cv * Lv);
+  xc = (float *)tt_alloc16(sizeof(float) * 30 * T);
   tt_check(tm_preprocess(M, tgt, T, 512, ltgt, 30 * T, NULL) == TM_OK &&
                tm_encode_motion(M, learn, 1, T, motion, Cm * Lm, ws, w) == TM_OK &&
                tm_encode_pooled(M, TM_PART_BODY, ltgt, 1, T, body, Cb, bseq, Cb * Lb, ws, w) == TM_OK &&
@@ -562,8 +553,8 @@ static void test_longer_stream(void) {
   tm_stream_state_size(M, &ssz);
   tm_stream_latency(M, &lat);
   room = 30 * (lat + 8);
-  m1 = (unsigned char *)alloc16(ssz);
-  m2 = (unsigned char *)alloc16(ssz);
+  m1 = (unsigned char *)tt_alloc16(ssz);
+  m2 = (unsigned char *)tt_alloc16(ssz);
   a = out_with_tail(room);
   b = out_with_tail(room + 35);
   ok &= tm_stream_init(M, TG, view, info.view_channels, NULL, m1, ssz, &s1) == TM_OK;
@@ -658,7 +649,7 @@ static void test_target_outlives_model(const char *dir) {
   tt_check(bytes && tm_model_new(bytes, len, NULL, 0, &m) == TM_OK, "outlive: a second model");
   free(bytes);
   tm_target_workspace_size(m, T, &w);
-  ws = alloc16(w);
+  ws = tt_alloc16(w);
   tt_check(tm_target_new(m, tgt, T, 512, ws, w, &t) == TM_OK && tm_target_body_code(t, before, info.body_channels) == TM_OK,
            "outlive: a target of it");
   tm_model_free(m);
@@ -749,7 +740,7 @@ static void test_f64(const char *dir) {
       void *ws;
       tm_retarget_workspace_size(m32, f, T, &w);
       tm_retarget_workspace_size(m64, f, T, &w2);
-      ws = alloc16(w);
+      ws = tt_alloc16(w);
       tt_check(w == w2 && tm_retarget(m32, learn, learn, 1, f, T, a, 30 * f, ws, w) == TM_OK &&
                    tm_retarget(m64, learn, learn, 1, f, T, c, 30 * f, ws, w) == TM_OK &&
                    memcmp(a, c, sizeof(float) * 30 * f) == 0,
