@@ -432,6 +432,25 @@ static void test_longer_outputs(void) {
       for (k = 30 * n2; k < 30 * (lat + 9) + TAIL; k++) tails &= b[k] == SENTINEL;
     }
     tt_check(same && tails, "longer output: tm_stream_push, nothing past its frames written");
+    /* The same with confidences (every joint confident but one hand, missing now and then). */
+    {
+      float cf[15];
+      same = tails = 1;
+      tm_stream_init(M, TG, view, info.view_channels, NULL, m1, ssz, &s1);
+      tm_stream_init(M, TG, view, info.view_channels, NULL, m2, ssz, &s2);
+      for (i = 0; i < T; i++) {
+        size_t k;
+        for (k = 0; k < 30; k++) fr[k] = src[k * T + i];
+        for (k = 0; k < 15; k++) cf[k] = 0.9f;
+        if (i % 7 == 3) cf[4] = 0.05f;
+        for (k = 0; k < 30 * (lat + 9) + TAIL; k++) b[k] = SENTINEL;
+        same &= tm_stream_push_confidence(s1, fr, cf, 0.3f, a, 30 * (lat + 1), &n1) == TM_OK &&
+                tm_stream_push_confidence(s2, fr, cf, 0.3f, b, 30 * (lat + 9), &n2) == TM_OK && n1 == n2 &&
+                memcmp(a, b, sizeof(float) * 30 * n1) == 0;
+        for (k = 30 * n2; k < 30 * (lat + 9) + TAIL; k++) tails &= b[k] == SENTINEL;
+      }
+      tt_check(same && tails, "longer output: tm_stream_push_confidence, nothing past its frames written");
+    }
     free(a);
     free(b);
     free(m1);
@@ -523,6 +542,35 @@ static void test_longer_learning(void) {
   LONGER("tm_retarget_tracks", 30 * T,
          tm_retarget_tracks(M, src, NULL, T, tgt, NULL, T, 0.3f, TM_FILL_LINEAR | TM_FILL_DESPIKE, 2.0, &o, o_, len_,
                             ws, w, &fo));
+  /* The experimental batched calls: grouped (batch 2, groups of 1) and the tasks' last stage. */
+  {
+    size_t gw = 0;
+    float *l2 = (float *)tt_alloc16(sizeof(float) * 60 * T), *t2 = (float *)tt_alloc16(sizeof(float) * 60 * T), *gws;
+    tm_task_plan plan;
+    void *tws;
+    size_t st, tk;
+    int ok = 1;
+    memcpy(l2, learn, sizeof(float) * 30 * T);
+    memcpy(l2 + 30 * T, ltgt, sizeof(float) * 30 * T);
+    memcpy(t2, ltgt, sizeof(float) * 30 * T);
+    memcpy(t2 + 30 * T, learn, sizeof(float) * 30 * T);
+    tm_retarget_grouped_workspace_size(M, T, T, 1, &gw);
+    gws = (float *)tt_alloc16(gw);
+    LONGER("tm_retarget_grouped", 60 * T, tm_retarget_grouped(M, l2, t2, 2, T, T, 1, o_, len_, gws, gw));
+    tt_check(tm_retarget_task_plan(M, T, T, 1, &plan) == TM_OK, "longer output: the task plan");
+    tws = tt_alloc16(plan.workspace_size);
+    for (st = 0; st + 1 < plan.stages; st++)
+      for (tk = 0; tk < plan.tasks[st]; tk++)
+        ok &= tm_retarget_task_run(M, &plan, st, tk, learn, ltgt, NULL, 0, tws, plan.workspace_size) == TM_OK;
+    tt_check(ok, "longer output: the tasks' stages before the last");
+    /* The last stage only reads what the earlier ones left: running it twice is the same. */
+    LONGER("tm_retarget_task_run (last stage)", 30 * T,
+           tm_retarget_task_run(M, &plan, plan.stages - 1, 0, learn, ltgt, o_, len_, tws, plan.workspace_size));
+    free(l2);
+    free(t2);
+    free(gws);
+    free(tws);
+  }
   /* tm_despike works in place: every run starts from the same copy; its mask is the output. */
   LONGER("tm_despike's mask", 15 * T,
          (memcpy(xc, src, sizeof(float) * 30 * T), tm_despike(xc, T, 0, o_, len_, NULL, NULL)));

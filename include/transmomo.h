@@ -81,7 +81,9 @@
  *
  * Stability
  *   Status values and struct layouts are stable within an ABI version (TM_ABI_VERSION,
- *   tm_abi_version()); compare the header's macros with the runtime queries.
+ *   tm_abi_version()); compare the header's macros with the runtime queries. Built and
+ *   tested on 64-bit targets (x86_64, aarch64); the sizes and offsets this header states
+ *   are theirs, and 32-bit targets are not tested.
  */
 
 
@@ -208,7 +210,10 @@ enum tm_status
   TM_INVALID_ARGUMENT = 12,
   // A pointer is not aligned for its element type (floats, and workspaces: 4 bytes).
   TM_MISALIGNED = 13,
-  // The library panicked; the call had no effect on its inputs. Please report it.
+  // The library panicked (a bug: please report it). As on any error, the call's outputs
+  // are unspecified, a buffer it updates in place included; it wrote nothing else. A
+  // stream whose push, provisional or flush panicked returns TM_PANIC from then on, until
+  // tm_stream_init() starts it again.
   TM_PANIC = 14,
   // Memory for a handle could not be allocated (only `_new` functions allocate).
   TM_ALLOCATION_FAILED = 15,

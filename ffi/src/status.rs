@@ -37,7 +37,10 @@ pub enum tm_status {
     TM_INVALID_ARGUMENT = 12,
     /// A pointer is not aligned for its element type (floats, and workspaces: 4 bytes).
     TM_MISALIGNED = 13,
-    /// The library panicked; the call had no effect on its inputs. Please report it.
+    /// The library panicked (a bug: please report it). As on any error, the call's outputs
+    /// are unspecified, a buffer it updates in place included; it wrote nothing else. A
+    /// stream whose push, provisional or flush panicked returns TM_PANIC from then on, until
+    /// tm_stream_init() starts it again.
     TM_PANIC = 14,
     /// Memory for a handle could not be allocated (only `_new` functions allocate).
     TM_ALLOCATION_FAILED = 15,

@@ -17,6 +17,10 @@ pub struct tm_stream {
     /// Where its model lives in caller memory (tm_model_init_static(); 0 bytes otherwise):
     /// read by every push, so no output may lie inside it either.
     model: (usize, usize),
+    /// Set while a push, flush or provisional call runs, cleared when it returns: still set
+    /// only after a panic, which may have left the state half-updated, so every later call
+    /// returns TM_PANIC until tm_stream_init() starts the stream again.
+    broken: bool,
 }
 
 /// Where the handle ends and the float state starts in the caller's memory.
@@ -272,6 +276,7 @@ unsafe fn stream_init(
                 inner,
                 bytes: need,
                 model,
+                broken: false,
             })
         };
         so.set(p);
@@ -412,7 +417,174 @@ unsafe fn emit(
                 crate::boundary::slice_mut(out, out_len)?,
             )
         };
-        fo.set(f(&mut s.inner, o)?);
+        if s.broken {
+            return Err(tm_status::TM_PANIC);
+        }
+        s.broken = true;
+        let r = f(&mut s.inner, o);
+        s.broken = false;
+        fo.set(r?);
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{
+        tm_model_free, tm_model_new, tm_target_free, tm_target_new, tm_target_workspace_size,
+    };
+    use tm::loader::safetensors::SafeTensors;
+
+    /// A clip `name` (15, 2, frames) of the official fixtures' cases, first `frames` frames.
+    fn clip(cases: &SafeTensors<'_>, name: &str, frames: usize) -> Vec<f32> {
+        let t = cases.require(name).unwrap();
+        let mut all = vec![0f32; t.numel()];
+        t.read_f32(&mut all).unwrap();
+        let n = all.len() / 30;
+        (0..30)
+            .flat_map(|r| all[r * n..r * n + frames].to_vec())
+            .collect()
+    }
+
+    /// The header's TM_PANIC: "the call had no effect on its inputs". A push that panics
+    /// after the stream's state moved (the real push ran, then the panic) leaves the frame
+    /// as it was and the stream refusing with TM_PANIC, provisional and flush included, until
+    /// tm_stream_init() on the same memory starts it again, bit-identical to a fresh stream.
+    #[test]
+    fn a_panicked_push_leaves_the_stream_refusing_until_init() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures/");
+        let bytes = std::fs::read(format!("{dir}official_f16.safetensors")).unwrap();
+        let cases_bytes = std::fs::read(format!("{dir}official_f16_cases.safetensors")).unwrap();
+        let cases = SafeTensors::parse(&cases_bytes).unwrap();
+        let (frames, pushes) = (64, 80);
+        let (src, tgt) = (
+            clip(&cases, "p_long_src", pushes),
+            clip(&cases, "p_long_tgt", frames),
+        );
+        let ok = |s: tm_status| assert_eq!(s, tm_status::TM_OK);
+        let (mut m, mut t) = (core::ptr::null_mut(), core::ptr::null_mut());
+        // SAFETY: live buffers of the stated lengths throughout; handles freed once, the
+        // stream's memory outliving its use.
+        unsafe {
+            ok(tm_model_new(
+                bytes.as_ptr(),
+                bytes.len(),
+                core::ptr::null_mut(),
+                0,
+                &mut m,
+            ));
+            let mut n = 0usize;
+            ok(tm_target_workspace_size(m, frames, &mut n));
+            let mut ws = vec![0f32; n.div_ceil(4)];
+            ok(tm_target_new(
+                m,
+                tgt.as_ptr(),
+                frames,
+                512.0,
+                ws.as_mut_ptr().cast(),
+                n,
+                &mut t,
+            ));
+            // The view code of the source's first 64 frames (any view would do).
+            let view_src: Vec<f32> = (0..30)
+                .flat_map(|r| src[r * pushes..r * pushes + frames].to_vec())
+                .collect();
+            let mut view = vec![0f32; 64];
+            ok(tm_source_view_workspace_size(m, frames, &mut n));
+            let mut ws = vec![0f32; n.div_ceil(4)];
+            let cv = (*m).inner.arch().code_channels(tm::Part::View);
+            ok(tm_source_view_code(
+                m,
+                view_src.as_ptr(),
+                frames,
+                512.0,
+                view.as_mut_ptr(),
+                cv,
+                ws.as_mut_ptr().cast(),
+                n,
+            ));
+            ok(tm_stream_state_size(m, &mut n));
+            let mut mem = vec![0u128; n.div_ceil(16)];
+            let frame_at =
+                |i: usize| -> Vec<f32> { (0..30).map(|r| src[r * pushes + i]).collect() };
+            // Every output of a stream given all the frames, then flushed.
+            let run = |st: *mut tm_stream, from: usize| -> Vec<f32> {
+                let (mut out, mut all) = (vec![0f32; 30 * 64], Vec::new());
+                let mut got = 0usize;
+                for i in from..pushes {
+                    let f = frame_at(i);
+                    ok(tm_stream_push(
+                        st,
+                        f.as_ptr(),
+                        out.as_mut_ptr(),
+                        out.len(),
+                        &mut got,
+                    ));
+                    all.extend_from_slice(&out[..30 * got]);
+                }
+                ok(tm_stream_flush(st, out.as_mut_ptr(), out.len(), &mut got));
+                all.extend_from_slice(&out[..30 * got]);
+                all
+            };
+            let mut st = core::ptr::null_mut();
+            let init = |st: &mut *mut tm_stream, mem: &mut [u128]| {
+                ok(tm_stream_init(
+                    m,
+                    t,
+                    view.as_ptr(),
+                    cv,
+                    core::ptr::null(),
+                    mem.as_mut_ptr().cast(),
+                    mem.len() * 16,
+                    st,
+                ));
+            };
+            init(&mut st, &mut mem);
+            let want = run(st, 0);
+
+            init(&mut st, &mut mem);
+            let mut out = vec![0f32; 30 * 64];
+            let mut got = 0usize;
+            for i in 0..40 {
+                let f = frame_at(i);
+                ok(tm_stream_push(
+                    st,
+                    f.as_ptr(),
+                    out.as_mut_ptr(),
+                    out.len(),
+                    &mut got,
+                ));
+            }
+            let f = frame_at(40);
+            let before = f.clone();
+            let s = emit(st, out.as_mut_ptr(), out.len(), &mut got, |s, o| {
+                let _ = s.push(&f, o);
+                panic!("a panic after the state moved (test)");
+            });
+            assert_eq!(s, tm_status::TM_PANIC);
+            assert_eq!(f, before, "the frame is as it was");
+            let f = frame_at(41);
+            assert_eq!(
+                tm_stream_push(st, f.as_ptr(), out.as_mut_ptr(), out.len(), &mut got),
+                tm_status::TM_PANIC
+            );
+            assert_eq!(
+                tm_stream_provisional(st, 0, out.as_mut_ptr(), out.len(), &mut got),
+                tm_status::TM_PANIC
+            );
+            assert_eq!(
+                tm_stream_flush(st, out.as_mut_ptr(), out.len(), &mut got),
+                tm_status::TM_PANIC
+            );
+            init(&mut st, &mut mem);
+            assert_eq!(
+                run(st, 0),
+                want,
+                "a stream started again on the same memory"
+            );
+            tm_target_free(t);
+            tm_model_free(m);
+        }
+    }
 }
