@@ -23,6 +23,10 @@ const MAX_STREAM: usize = 2 * MAX_LAYERS;
 const MAX_CONSTS: usize = 4096;
 /// Most outputs a layer computes per step (bounds the columns a step appends downstream).
 pub(super) const CHUNK: usize = 8;
+/// Most members of a stream group.
+pub const MAX_MEMBERS: usize = 1024;
+/// Rows gathered for one kernel call (a group's members' rows go in calls of this many).
+const BATCH: usize = 64;
 
 /// One layer as the schedule sees it.
 #[derive(Clone, Copy, Debug)]
@@ -171,6 +175,11 @@ impl Sched {
         self.out.min(self.frames)
     }
 
+    /// Decoded frames made so far.
+    pub(super) fn emitted_frames(&self) -> usize {
+        self.emitted()
+    }
+
     /// A copy for a preview: what the stream keeps now is protected from its appends.
     pub(super) fn preview(&self) -> Sched {
         let mut p = *self;
@@ -195,14 +204,26 @@ pub struct Layout {
     pub(super) len: usize,
     /// Most frames a pushed frame waits before it is final.
     pub(super) latency: usize,
+    /// Members whose state the regions hold side by side (1 for a [`super::Stream`]): each
+    /// ring is `(cin, lanes x cap)`, member `m`'s columns from `m x cap`, so the rows of
+    /// every member share one tile pass. The first `shared` rings (the motion encoder's,
+    /// and its output, when the members share a source) hold one lane only.
+    lanes: usize,
+    shared: usize,
     /// Frames from the end the first ring keeps for the flush's mirrored extension, and
     /// below which length it keeps everything.
     ext_gap: usize,
     ext_all: usize,
 }
 
-/// Receives each chunk of decoded columns: the staging (slot `t % CHUNK`) and their range.
-pub(super) type Emit<'e> = dyn FnMut(&[f32], Range<usize>) -> Result<()> + 'e;
+/// Receives each chunk of decoded columns: the member, the staging (row stride, the
+/// member's first column: its slot `t % CHUNK` from there) and the columns' range.
+pub(super) type Emit<'e> = dyn FnMut(usize, &[f32], usize, usize, Range<usize>) -> Result<()> + 'e;
+
+/// A no-op [`Emit`] (dry runs).
+fn nothing(_: usize, _: &[f32], _: usize, _: usize, _: Range<usize>) -> Result<()> {
+    Ok(())
+}
 
 /// What a step appends and computes: the counters always; with `run`, the rings too.
 struct Run<'r> {
@@ -292,6 +313,8 @@ impl Layout {
             stage: 0,
             len: 0,
             latency: 0,
+            lanes: 1,
+            shared: 0,
             ext_gap: gap,
             ext_all: 2 * min.max(gap),
         };
@@ -306,36 +329,92 @@ impl Layout {
             let due = lay.frames_after_push(s).map_err(|_| "stream schedule")?;
             lay.append_frame(&mut s, None, &mut seen)
                 .map_err(|_| "stream schedule")?;
-            lay.after_push(&mut s, due, None, &mut seen, &mut |_, _| Ok(()))
+            lay.after_push(&mut s, due, None, &mut seen, &mut nothing)
                 .map_err(|_| "stream schedule")?;
             if s.emitted() > before {
                 seen.latency = seen.latency.max(s.frames - 1 - before);
             }
             let mut f = s.preview();
-            lay.finish(model, &mut f, None, &mut seen, &mut |_, _| Ok(()))
+            lay.finish(model, &mut f, None, 0, &mut seen)
+                .and_then(|()| {
+                    lay.step_all::<CHUNK>(&mut One(&mut f, &mut nothing), None, &mut seen)
+                })
                 .map_err(|_| "stream schedule")?;
             if f.emitted() != f.frames {
                 return Err("stream schedule: a flush left frames");
             }
         }
-        // Regions: the folded bias, each ring, the last layer's staging.
-        let mut off = 0;
-        for g in &geo[..nl] {
-            if g.folded {
-                lay.bias = off;
-                off += packed::padded(g.cout);
-            }
-        }
-        for (l, g) in geo[..nl].iter().enumerate() {
+        for l in 0..nl {
             lay.cap[l] = seen.cap[l].max(1);
-            lay.ring[l] = off;
-            off += g.cin * lay.cap[l];
         }
-        lay.stage = off;
-        off += geo[nl - 1].cout * CHUNK;
-        lay.len = off;
         lay.latency = seen.latency;
+        lay.place();
         Ok(lay)
+    }
+
+    /// The layout of `lanes` members side by side; with `shared`, one motion encoder for all
+    /// (its rings and its output ring hold one lane).
+    pub(super) fn grouped(&self, lanes: usize, shared: bool) -> Result<Layout> {
+        if lanes == 0 || lanes > MAX_MEMBERS {
+            return Err(Error::InvalidArgument("a group has 1 to 1024 members"));
+        }
+        let mut lay = *self;
+        lay.lanes = lanes;
+        lay.shared = if shared { self.encoder_layers() + 1 } else { 0 };
+        lay.place();
+        Ok(lay)
+    }
+
+    /// Layers of the motion encoder (the first ones the stream runs).
+    pub(super) fn encoder_layers(&self) -> usize {
+        self.geo[..self.nl].iter().take_while(|g| !g.up).count()
+    }
+
+    /// Lanes ring `ring` holds (ring `nl` is the last layer's staging).
+    fn lanes_of(&self, ring: usize) -> usize {
+        if ring < self.shared {
+            1
+        } else {
+            self.lanes
+        }
+    }
+
+    /// Ring `ring` for member `m`: its offset in the state, its row stride, the first
+    /// column of the member's lane, the lane's capacity.
+    fn ring_of(&self, ring: usize, m: usize) -> (usize, usize, usize, usize) {
+        let (off, cap) = if ring == self.nl {
+            (self.stage, CHUNK)
+        } else {
+            (self.ring[ring], self.cap[ring])
+        };
+        let lanes = self.lanes_of(ring);
+        (off, cap * lanes, if lanes == 1 { 0 } else { m * cap }, cap)
+    }
+
+    /// Offset of member `m`'s folded bias.
+    pub(super) fn bias_of(&self, m: usize) -> usize {
+        self.bias + m * packed::padded(self.geo[self.folded_layer()].cout)
+    }
+
+    fn folded_layer(&self) -> usize {
+        self.geo[..self.nl]
+            .iter()
+            .position(|g| g.folded)
+            .unwrap_or(0)
+    }
+
+    /// The state's regions: every member's folded bias, each ring, the last layer's staging.
+    fn place(&mut self) {
+        let mut off = 0;
+        self.bias = off;
+        off += self.lanes * packed::padded(self.geo[self.folded_layer()].cout);
+        for l in 0..self.nl {
+            self.ring[l] = off;
+            off += self.geo[l].cin * self.cap[l] * self.lanes_of(l);
+        }
+        self.stage = off;
+        off += self.geo[self.nl - 1].cout * CHUNK * self.lanes;
+        self.len = off;
     }
 
     /// Folds the body and view codes into the decoder's first bias, in `state`: they are
@@ -346,6 +425,7 @@ impl Layout {
         body: &[f32],
         view: &[f32],
         state: &mut [f32],
+        member: usize,
     ) {
         let (isa, store, _) = model.kernel_parts();
         let l = &model.arch().decoder.layers()[0];
@@ -364,7 +444,7 @@ impl Layout {
             nc,
             &store[wsum..][..packed::packed_len(l.cout, nc, 1)],
             &store[l.bias_p..][..nbias],
-            &mut state[self.bias..][..nbias],
+            &mut state[self.bias_of(member)..][..nbias],
         );
     }
 
@@ -373,14 +453,15 @@ impl Layout {
     fn append_frame(
         &self,
         s: &mut Sched,
-        write: Option<(&[f32], &mut [f32])>,
+        write: Option<(&[f32], &mut [f32], usize)>,
         seen: &mut Seen,
     ) -> Result<()> {
-        let (cap, off, n) = (self.cap[0], self.ring[0], s.c[0].n);
+        let n = s.c[0].n;
         self.check_room(s, 0, n)?;
-        if let Some((column, state)) = write {
+        if let Some((column, state, m)) = write {
+            let (off, stride, base, cap) = self.ring_of(0, m);
             for (ch, &v) in column.iter().enumerate().take(self.geo[0].cin) {
-                state[off + ch * cap + n % cap] = v;
+                state[off + ch * stride + base + n % cap] = v;
             }
         }
         s.c[0].n += 1;
@@ -393,7 +474,7 @@ impl Layout {
     pub(super) fn frames_after_push(&self, mut s: Sched) -> Result<usize> {
         s.c[0].n += 1;
         s.frames += 1;
-        self.step_all(&mut s, None, &mut Seen::default(), &mut |_, _| Ok(()))?;
+        self.step_all::<CHUNK>(&mut One(&mut s, &mut nothing), None, &mut Seen::default())?;
         Ok(s.emitted())
     }
 
@@ -411,7 +492,7 @@ impl Layout {
         emit: &mut Emit<'_>,
     ) -> Result<()> {
         if due > s.emitted() {
-            self.step_all(s, run, seen, emit)?;
+            self.step_all::<CHUNK>(&mut One(s, emit), run, seen)?;
         }
         Ok(())
     }
@@ -431,7 +512,7 @@ impl Layout {
         let (isa, store, slope) = model.kernel_parts();
         let mut seen = Seen::default();
         if let Some((column, _)) = push {
-            self.append_frame(s, Some((column, &mut *state)), &mut seen)?;
+            self.append_frame(s, Some((column, &mut *state, 0)), &mut seen)?;
         }
         let mut run = Run {
             isa,
@@ -441,8 +522,59 @@ impl Layout {
         };
         match push {
             Some((_, due)) => self.after_push(s, due, Some(&mut run), &mut seen, emit),
-            None => self.finish(model, s, Some(&mut run), &mut seen, emit),
+            None => {
+                self.finish(model, s, Some(&mut run), 0, &mut seen)?;
+                self.step_all::<CHUNK>(&mut One(s, emit), Some(&mut run), &mut seen)
+            }
         }
+    }
+
+    /// A group's push of member `m`'s learning-space `column` onto its schedule `s`
+    /// (the rings only: [`Layout::run_group`] steps the layers).
+    pub(super) fn append_member(
+        &self,
+        s: &mut Sched,
+        column: &[f32],
+        state: &mut [f32],
+        m: usize,
+    ) -> Result<()> {
+        self.append_frame(s, Some((column, state, m)), &mut Seen::default())
+    }
+
+    /// A group's end of track `t`'s clip: its first ring mirrored (member `m`'s lane).
+    pub(super) fn finish_member<S: AsRef<[f32]>>(
+        &self,
+        model: &Model<S>,
+        s: &mut Sched,
+        state: &mut [f32],
+        m: usize,
+    ) -> Result<()> {
+        let (isa, store, slope) = model.kernel_parts();
+        let mut run = Run {
+            isa,
+            store,
+            slope,
+            state,
+        };
+        self.finish(model, s, Some(&mut run), m, &mut Seen::default())
+    }
+
+    /// Steps the running tracks of a group until none computes more, their members' rows
+    /// side by side in each kernel call.
+    pub(super) fn run_group<S: AsRef<[f32]>>(
+        &self,
+        model: &Model<S>,
+        tracks: &mut dyn Tracks,
+        state: &mut [f32],
+    ) -> Result<()> {
+        let (isa, store, slope) = model.kernel_parts();
+        let mut run = Run {
+            isa,
+            store,
+            slope,
+            state,
+        };
+        self.step_all::<BATCH>(tracks, Some(&mut run), &mut Seen::default())
     }
 
     /// Records ring `l`'s live span after an append (dry run).
@@ -459,18 +591,18 @@ impl Layout {
         (0..l).all(|i| Some(s.c[i].done) == self.geo[i].out_len(s.c[i].n))
     }
 
-    /// Steps every layer until none can compute more.
-    fn step_all(
+    /// Steps every layer of every running track until none can compute more; the rows of
+    /// a layer go to the kernels `B` at a time.
+    fn step_all<const B: usize>(
         &self,
-        s: &mut Sched,
+        tracks: &mut dyn Tracks,
         mut run: Option<&mut Run<'_>>,
         seen: &mut Seen,
-        emit: &mut Emit<'_>,
     ) -> Result<()> {
         loop {
             let mut progress = false;
             for l in 0..self.nl {
-                progress |= self.step(s, l, run.as_deref_mut(), seen, emit)?;
+                progress |= self.step::<B>(tracks, l, run.as_deref_mut(), seen)?;
             }
             if !progress {
                 return Ok(());
@@ -478,27 +610,27 @@ impl Layout {
         }
     }
 
-    /// Ends the clip in `s`: mirrors the first ring to the next valid length, then runs
-    /// every layer to its end.
+    /// Ends the clip in `s`: mirrors the first ring (member `m`'s lane) to the next valid
+    /// length; the caller then runs every layer to its end.
     fn finish<S: AsRef<[f32]>>(
         &self,
         model: &Model<S>,
         s: &mut Sched,
         mut run: Option<&mut Run<'_>>,
+        m: usize,
         seen: &mut Seen,
-        emit: &mut Emit<'_>,
     ) -> Result<()> {
         let t = s.frames;
         let te = model.arch().motion_frames_at_least(t)?;
         let period = 2 * (t - 1);
+        let (off, stride, base, cap) = self.ring_of(0, m);
         for e in t..te {
-            let m = if period == 0 { 0 } else { e % period };
-            let src = if m < t { m } else { period - m };
+            let mm = if period == 0 { 0 } else { e % period };
+            let src = if mm < t { mm } else { period - mm };
             self.check_room(s, 0, e)?;
             if let Some(r) = run.as_deref_mut() {
-                let (g, cap, off) = (&self.geo[0], self.cap[0], self.ring[0]);
-                for ch in 0..g.cin {
-                    let row = &mut r.state[off + ch * cap..][..cap];
+                for ch in 0..self.geo[0].cin {
+                    let row = &mut r.state[off + ch * stride + base..][..cap];
                     row[e % cap] = row[src % cap];
                 }
             }
@@ -506,7 +638,7 @@ impl Layout {
             self.note_append(s, 0, seen);
         }
         s.fin = true;
-        self.step_all(s, run, seen, emit)
+        Ok(())
     }
 
     /// Fails if appending column `col` to ring `l` would overwrite one still needed.
@@ -520,40 +652,61 @@ impl Layout {
         Ok(())
     }
 
-    /// Computes up to [`CHUNK`] new outputs of layer `l`; returns whether it made any.
-    fn step(
+    /// Computes up to [`CHUNK`] new outputs of layer `l` on each running track; returns
+    /// whether any made one.
+    fn step<const B: usize>(
         &self,
-        s: &mut Sched,
+        tracks: &mut dyn Tracks,
         l: usize,
-        run: Option<&mut Run<'_>>,
+        mut run: Option<&mut Run<'_>>,
         seen: &mut Seen,
-        emit: &mut Emit<'_>,
     ) -> Result<bool> {
         let g = &self.geo[l];
-        let fin = self.input_final(s, l);
-        let (n, o0) = (s.c[l].n, s.c[l].done);
-        let mut o1 = o0;
-        while o1 - o0 < CHUNK && g.ready(o1, n, fin) {
-            o1 += 1;
-        }
-        if o1 == o0 {
-            return Ok(false);
-        }
         let last = l + 1 == self.nl;
-        if !last {
-            for col in o0..o1 {
-                self.check_room(s, l + 1, col)?;
+        // Rows per member's lane when the layer writes one (else once for the track).
+        let per_member = self.lanes_of(l + 1) != 1;
+        let mut batch = run.as_ref().map(|_| Batch::<B>::new());
+        let mut any = false;
+        for t in 0..tracks.count() {
+            let Some(s) = tracks.sched(t) else { continue };
+            let fin = self.input_final(s, l);
+            let (n, o0) = (s.c[l].n, s.c[l].done);
+            let mut o1 = o0;
+            while o1 - o0 < CHUNK && g.ready(o1, n, fin) {
+                o1 += 1;
+            }
+            if o1 == o0 {
+                continue;
+            }
+            any = true;
+            if !last {
+                for col in o0..o1 {
+                    self.check_room(s, l + 1, col)?;
+                }
+            }
+            self.commit(s, l, o1, n, fin, seen);
+            let k = if per_member { tracks.members(t) } else { 1 };
+            for i in 0..k {
+                let m = tracks.member(t, i);
+                match (run.as_deref_mut(), batch.as_mut()) {
+                    (Some(r), Some(b)) => {
+                        self.gather(r, b, tracks, l, m, o0..o1, n, fin)?;
+                    }
+                    _ if last => tracks.emit(m, &[], 0, 0, o0..o1)?,
+                    _ => {}
+                }
             }
         }
-        if let Some(r) = run {
-            self.compute(r, l, o0..o1, n, fin);
-            if last {
-                let stage = &r.state[self.stage..][..g.cout * CHUNK];
-                emit(stage, o0..o1)?;
-            }
-        } else if last {
-            emit(&[], o0..o1)?;
+        if let (Some(r), Some(b)) = (run, batch.as_mut()) {
+            self.flush(r, b, tracks, l)?;
         }
+        Ok(any)
+    }
+
+    /// The counters after layer `l` computed outputs up to `o1` of `n` input columns.
+    fn commit(&self, s: &mut Sched, l: usize, o1: usize, n: usize, fin: bool, seen: &mut Seen) {
+        let g = &self.geo[l];
+        let last = l + 1 == self.nl;
         s.c[l].done = o1;
         // What the layer still reads: from its next output's first tap, and at flush its
         // end reflection; the first ring also the frames the flush mirrors.
@@ -571,42 +724,44 @@ impl Layout {
             keep = keep.min(ext);
         }
         s.c[l].keep = s.c[l].keep.max(keep);
-        if !last {
+        if last {
+            s.out = o1;
+        } else {
             s.c[l + 1].n = o1;
             self.note_append(s, l + 1, seen);
         }
-        if last {
-            s.out = o1;
-        }
-        Ok(true)
     }
 
-    /// Runs layer `l`'s outputs `outs` on the kernels, from its ring into the next one (or
-    /// the staging, for the last layer).
-    fn compute(&self, r: &mut Run<'_>, l: usize, outs: Range<usize>, n: usize, fin: bool) {
+    /// Adds member `m`'s rows for layer `l`'s outputs `outs` to the batch (running it first
+    /// when full, or when the layer's folded bias is another member's).
+    #[allow(clippy::too_many_arguments)]
+    fn gather<const B: usize>(
+        &self,
+        r: &mut Run<'_>,
+        b: &mut Batch<B>,
+        tracks: &mut dyn Tracks,
+        l: usize,
+        m: usize,
+        outs: Range<usize>,
+        n: usize,
+        fin: bool,
+    ) -> Result<()> {
         let g = &self.geo[l];
-        let last = l + 1 == self.nl;
-        let (cap, off) = (self.cap[l], self.ring[l]);
-        let (ycap, yoff) = if last {
-            (CHUNK, self.stage)
-        } else {
-            (self.cap[l + 1], self.ring[l + 1])
-        };
+        if b.total + outs.len() > B || (g.folded && b.total > 0 && b.member != m) {
+            self.flush(r, b, tracks, l)?;
+        }
+        b.member = m;
+        let (_, _, xbase, cap) = self.ring_of(l, m);
+        let (_, _, ybase, ycap) = self.ring_of(l + 1, m);
         // Three kinds of rows, each one tile table: single taps (strided convs and the
         // reflected borders of upsampling ones), and each upsampling phase's merged taps:
         // the offline arithmetic bit for bit. (Single taps for every row would stream the
         // weights once instead of once per phase, but round differently, and the hip track
         // integrates the decoder's output: 1e-3 px of drift by 2,000 frames, measured.)
-        let mut rows = [[Row {
-            col: 0,
-            idx: [0; MAX_TAPS],
-        }; CHUNK]; 3];
-        let mut count = [0usize; 3];
-        for o in outs {
+        for o in outs.clone() {
             let (lo, _) = g.taps_of(o);
-            let col = o % ycap;
             let mut row = Row {
-                col,
+                col: ybase + o % ycap,
                 idx: [0; MAX_TAPS],
             };
             // Rows the merged taps compute exactly, as the batch driver picks them
@@ -621,7 +776,7 @@ impl Layout {
             let kind = if let Some((t, at)) = merged {
                 let phase = o % 2;
                 for (v, &c) in row.idx.iter_mut().zip(&at).take(t.n[phase]) {
-                    *v = (c % cap) as u32;
+                    *v = (xbase + c % cap) as u32;
                 }
                 1 + phase
             } else {
@@ -629,55 +784,167 @@ impl Layout {
                     let c = g
                         .column(lo + kk as isize, n, fin)
                         .expect("a ready output reads known columns");
-                    row.idx[kk] = (c % cap) as u32;
+                    row.idx[kk] = (xbase + c % cap) as u32;
                 }
                 0
             };
-            rows[kind][count[kind]] = row;
-            count[kind] += 1;
+            b.rows[kind][b.count[kind]] = row;
+            b.count[kind] += 1;
         }
+        b.total += outs.len();
+        if l + 1 == self.nl {
+            b.pending[b.npending] = (m, outs);
+            b.npending += 1;
+        }
+        Ok(())
+    }
+
+    /// Runs the batch's rows of layer `l` on the kernels, from its ring into the next one
+    /// (or the staging, for the last layer), then hands decoded columns to `emit`.
+    fn flush<const B: usize>(
+        &self,
+        r: &mut Run<'_>,
+        b: &mut Batch<B>,
+        tracks: &mut dyn Tracks,
+        l: usize,
+    ) -> Result<()> {
+        if b.total == 0 {
+            return Ok(());
+        }
+        let g = &self.geo[l];
+        let (xoff, xlen, _, _) = self.ring_of(l, b.member);
+        let (yoff, ylen, _, _) = self.ring_of(l + 1, b.member);
         let fmt = g.wfmt;
         let nbias = packed::padded(g.cout);
         let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.taps_total));
-        let (head, tail) = r.state.split_at_mut(yoff);
-        let x = &head[off..][..g.cin * cap];
-        let bias = if g.folded {
-            &head[self.bias..][..nbias]
-        } else {
-            &r.store[g.bias..][..nbias]
-        };
-        let y = &mut tail[..g.cout * ycap];
-        let w = &r.store[g.packed..][..pn];
-        let slope = g.relu.then_some(r.slope);
-        let single: [[u8; 4]; MAX_TAPS] =
-            core::array::from_fn(|j| [j as u8, NO_TAP, NO_TAP, NO_TAP]);
-
-        for kind in 0..3 {
-            if count[kind] == 0 {
-                continue;
-            }
-            let (taps, ntaps) = match (kind, &g.merged, &g.taps) {
-                (0, _, _) => (&single, g.k),
-                (_, Some(m), Some(t)) => (&m[kind - 1], t.n[kind - 1]),
-                _ => unreachable!("merged rows only in upsampling layers"),
+        {
+            let (head, tail) = r.state.split_at_mut(yoff);
+            let x = &head[xoff..][..g.cin * xlen];
+            let bias = if g.folded {
+                &head[self.bias_of(b.member)..][..nbias]
+            } else {
+                &r.store[g.bias..][..nbias]
             };
-            packed::conv_rows(
-                r.isa,
-                x,
-                cap,
-                g.cin,
-                w,
-                fmt,
-                g.taps_total,
-                bias,
-                slope,
-                taps,
-                ntaps,
-                &rows[kind][..count[kind]],
-                g.cout,
-                ycap,
-                y,
-            );
+            let y = &mut tail[..g.cout * ylen];
+            let w = &r.store[g.packed..][..pn];
+            let slope = g.relu.then_some(r.slope);
+            let single: [[u8; 4]; MAX_TAPS] =
+                core::array::from_fn(|j| [j as u8, NO_TAP, NO_TAP, NO_TAP]);
+            for kind in 0..3 {
+                if b.count[kind] == 0 {
+                    continue;
+                }
+                let (taps, ntaps) = match (kind, &g.merged, &g.taps) {
+                    (0, _, _) => (&single, g.k),
+                    (_, Some(m), Some(t)) => (&m[kind - 1], t.n[kind - 1]),
+                    _ => unreachable!("merged rows only in upsampling layers"),
+                };
+                packed::conv_rows(
+                    r.isa,
+                    x,
+                    xlen,
+                    g.cin,
+                    w,
+                    fmt,
+                    g.taps_total,
+                    bias,
+                    slope,
+                    taps,
+                    ntaps,
+                    &b.rows[kind][..b.count[kind]],
+                    g.cout,
+                    ylen,
+                    y,
+                );
+            }
+        }
+        if l + 1 == self.nl {
+            let stage = &r.state[self.stage..][..g.cout * ylen];
+            for (m, outs) in b.pending[..b.npending].iter().cloned() {
+                tracks.emit(m, stage, ylen, self.ring_of(self.nl, m).2, outs)?;
+            }
+        }
+        b.count = [0; 3];
+        b.total = 0;
+        b.npending = 0;
+        Ok(())
+    }
+}
+
+/// The schedules a step runs: one per independent member, or one that a shared source
+/// drives, its members decoding side by side.
+pub(super) trait Tracks {
+    /// Schedules (some may not run now).
+    fn count(&self) -> usize;
+    /// Track `t`'s schedule, if it runs now.
+    fn sched(&mut self, t: usize) -> Option<&mut Sched>;
+    /// Members track `t` decodes for, and the `i`-th of them (its lane).
+    fn members(&self, t: usize) -> usize;
+    fn member(&self, t: usize, i: usize) -> usize;
+    /// Hands member `m` its decoded columns `outs`, in the staging (as [`Emit`]).
+    fn emit(
+        &mut self,
+        m: usize,
+        stage: &[f32],
+        stride: usize,
+        base: usize,
+        outs: Range<usize>,
+    ) -> Result<()>;
+}
+
+/// One schedule decoding for member 0 (a [`super::Stream`], a dry run).
+struct One<'s, 'e>(&'s mut Sched, &'s mut Emit<'e>);
+
+impl Tracks for One<'_, '_> {
+    fn count(&self) -> usize {
+        1
+    }
+    fn sched(&mut self, _: usize) -> Option<&mut Sched> {
+        Some(self.0)
+    }
+    fn members(&self, _: usize) -> usize {
+        1
+    }
+    fn member(&self, _: usize, _: usize) -> usize {
+        0
+    }
+    fn emit(
+        &mut self,
+        m: usize,
+        stage: &[f32],
+        stride: usize,
+        base: usize,
+        outs: Range<usize>,
+    ) -> Result<()> {
+        (self.1)(m, stage, stride, base, outs)
+    }
+}
+
+/// Rows gathered for the kernels, by kind (single taps, each phase's merged taps), up to `B`
+/// in all, of one member when the layer's bias is folded; the last layer's decoded ranges
+/// to hand out once they are computed.
+struct Batch<const B: usize> {
+    rows: [[Row; B]; 3],
+    count: [usize; 3],
+    total: usize,
+    member: usize,
+    pending: [(usize, Range<usize>); B],
+    npending: usize,
+}
+
+impl<const B: usize> Batch<B> {
+    fn new() -> Self {
+        const EMPTY: Row = Row {
+            col: 0,
+            idx: [0; MAX_TAPS],
+        };
+        Batch {
+            rows: [[EMPTY; B]; 3],
+            count: [0; 3],
+            total: 0,
+            member: 0,
+            pending: core::array::from_fn(|_| (0, 0..0)),
+            npending: 0,
         }
     }
 }

@@ -20,6 +20,7 @@
 //! on a copy of the schedule, as if the clip ended now); the final frames supersede them.
 #![forbid(unsafe_code)]
 
+mod group;
 mod layers;
 
 use crate::error::{check_finite, check_len, Error, Result};
@@ -31,7 +32,8 @@ use crate::skeleton::{
 
 /// The neck (rebuilt from the shoulders, as the mid-hip from the hips).
 const NECK: usize = 1;
-pub use layers::Layout;
+pub use group::{MemberSlot, StreamGroup};
+pub use layers::{Layout, MAX_MEMBERS};
 use layers::{Sched, CHUNK};
 
 impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
@@ -158,7 +160,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
         crate::model::check_ws(state, lay.len)?;
         self.check_codes(body, Some(view), target)?;
         let su = unit_for_height(opts.source_height)?;
-        lay.fold_codes(self.model, body, view, state);
+        lay.fold_codes(self.model, body, view, state, 0);
         Ok(Stream {
             model: self.model,
             state,
@@ -169,9 +171,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             dims,
             live: Live {
                 sched: Sched::new(),
-                done: 0,
-                hip: [0.0; 3],
-                out_hip0: None,
+                p: Progress::default(),
             },
             prev_raw: [0.0; 30],
             start: [0.0; 2],
@@ -179,6 +179,36 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             held: [None; JOINTS],
         })
     }
+}
+
+/// `frame` (30 values, finite-checked) in the learning space after `prev` (when `n`, the
+/// frames before it, is not 0): as `preprocess` of (previous, this) frames, so the velocity
+/// row is the offline one; and the hip `preprocess` starts from.
+fn learn_column<S: AsRef<[f32]>>(
+    model: &Model<S>,
+    frame: &[f32],
+    n: usize,
+    prev: &[f32; 30],
+    su: f64,
+) -> Result<([f32; LEARN_2D], [f64; 2])> {
+    check_len(
+        frame.len(),
+        LEARN_2D,
+        "a frame is 15 joints x 2 coordinates",
+    )?;
+    check_finite(frame, "frame")?;
+    let mut raw = [0f32; 60];
+    let mut learn = [0f32; 60];
+    let prev = if n == 0 { frame } else { &prev[..] };
+    for j in 0..JOINTS {
+        for c in 0..2 {
+            raw[(2 * j + c) * 2] = prev[2 * j + c];
+            raw[(2 * j + c) * 2 + 1] = frame[2 * j + c];
+        }
+    }
+    let first = preprocess(&raw, 2, su, model.stats(), &mut learn)?;
+    let col = if n == 0 { 0 } else { 1 };
+    Ok((core::array::from_fn(|ch| learn[ch * 2 + col]), first))
 }
 
 /// Options of a stream: only what a live retarget can use (it reads each frame once, as it
@@ -205,10 +235,7 @@ impl Default for StreamOptions {
 #[derive(Clone, Copy, Debug)]
 struct Live {
     sched: Sched,
-    /// Frames returned as final.
-    done: usize,
-    hip: [f64; 3],
-    out_hip0: Option<[f64; 3]>,
+    p: Progress,
 }
 
 /// A live retarget (see the module docs). Frames in are 30 values, joint-major:
@@ -240,7 +267,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
 
     /// Frames returned so far.
     pub fn frames_out(&self) -> usize {
-        self.live.done
+        self.live.p.done
     }
 
     fn not_flushed(&self) -> Result<()> {
@@ -256,31 +283,12 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     /// If `out` is too small for them the stream is left as it was: push the frame again.
     pub fn push(&mut self, frame: &[f32], out: &mut [f32]) -> Result<usize> {
         self.not_flushed()?;
-        check_len(
-            frame.len(),
-            LEARN_2D,
-            "a frame is 15 joints x 2 coordinates",
-        )?;
-        check_finite(frame, "frame")?;
-        // The frame in the learning space: as `preprocess` of (previous, this) frames, so
-        // the velocity row is the offline one.
-        let mut raw = [0f32; 60];
-        let mut learn = [0f32; 60];
         let n = self.live.sched.frames();
-        let prev = if n == 0 { frame } else { &self.prev_raw[..] };
-        for j in 0..JOINTS {
-            for c in 0..2 {
-                raw[(2 * j + c) * 2] = prev[2 * j + c];
-                raw[(2 * j + c) * 2 + 1] = frame[2 * j + c];
-            }
-        }
-        let first = preprocess(&raw, 2, self.su, self.model.stats(), &mut learn)?;
-        let col = if n == 0 { 0 } else { 1 };
-        let column: [f32; LEARN_2D] = core::array::from_fn(|ch| learn[ch * 2 + col]);
+        let (column, first) = learn_column(self.model, frame, n, &self.prev_raw, self.su)?;
         // How many frames this push finishes (the schedule on counters), before anything
         // changes.
         let due = self.lay.frames_after_push(self.live.sched)?;
-        self.room(out, due - self.live.done)?;
+        self.room(out, due - self.live.p.done)?;
         if n == 0 {
             self.start = first;
         }
@@ -372,11 +380,11 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
     pub fn provisional(&mut self, lag: usize, out: &mut [f32]) -> Result<usize> {
         self.not_flushed()?;
         let n = self.live.sched.frames();
-        if n == 0 || n.saturating_sub(lag) <= self.live.done {
+        if n == 0 || n.saturating_sub(lag) <= self.live.p.done {
             return Ok(0);
         }
         let end = n - lag;
-        self.room(out, end - self.live.done)?;
+        self.room(out, end - self.live.p.done)?;
         // A flush on a copy of the counters: it appends past every ring's newest column
         // and never over one the stream still keeps (the layout's capacities allow it).
         let mut live = self.live;
@@ -392,7 +400,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
-        self.room(out, n - self.live.done)?;
+        self.room(out, n - self.live.p.done)?;
         let mut live = self.live;
         let r = self.run(&mut live, None, n, out)?;
         self.live = live;
@@ -411,84 +419,139 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         out: &mut [f32],
     ) -> Result<usize> {
         let model = self.model;
-        let (frames, dims, su, units, target, start) = (
-            live.sched.frames(),
-            self.dims,
-            self.su,
-            self.units,
-            self.target,
-            self.start,
-        );
+        let frames = live.sched.frames();
+        let writer = self.writer();
+        let (first, mut p) = (live.p.done, live.p);
         let stats = model.stats();
+        let mut emit = |_: usize,
+                        stage: &[f32],
+                        stride: usize,
+                        base: usize,
+                        outs: core::ops::Range<usize>|
+         -> Result<()> {
+            writer.write(
+                &stats,
+                &mut p,
+                frames,
+                end,
+                first,
+                (stage, stride, base),
+                outs,
+                out,
+            )
+        };
+        self.lay
+            .advance(model, &mut live.sched, push, self.state, &mut emit)?;
+        let count = p.done - first;
+        live.p = p;
+        Ok(count)
+    }
+
+    fn writer(&self) -> Frames {
+        Frames {
+            su: self.su,
+            units: self.units,
+            target: self.target,
+            dims: self.dims,
+            start: self.start,
+        }
+    }
+}
+
+/// How one stream's (or group member's) decoded columns become its output frames.
+#[derive(Clone, Copy, Debug)]
+struct Frames {
+    su: f64,
+    units: Units,
+    target: TargetInfo,
+    /// Coordinates per output joint: 2 (the projection) or 3 (3D joints, y up).
+    dims: usize,
+    /// The first frame's hip (learning-space start of the hip track).
+    start: [f64; 2],
+}
+
+/// What writing frames changes: the frames written, the hip track.
+#[derive(Clone, Copy, Debug, Default)]
+struct Progress {
+    /// Frames returned as final.
+    done: usize,
+    hip: [f64; 3],
+    out_hip0: Option<[f64; 3]>,
+}
+
+impl Frames {
+    /// Un-normalises the decoded columns `outs` (in `stage`: row stride, first column, slot
+    /// `t % CHUNK` from there), integrates the hip, converts units: the frames from
+    /// `p.done` up to `end` (of `frames` pushed) into `out`, whose start is frame `first`.
+    #[allow(clippy::too_many_arguments)]
+    fn write(
+        &self,
+        stats: &crate::skeleton::Stats<'_>,
+        p: &mut Progress,
+        frames: usize,
+        end: usize,
+        first: usize,
+        (stage, stride, base): (&[f32], usize, usize),
+        outs: core::ops::Range<usize>,
+        out: &mut [f32],
+    ) -> Result<()> {
+        let (dims, su, units, target) = (self.dims, self.su, self.units, self.target);
         let fl = JOINTS * dims;
-        let first = live.done;
-        let (mut done, mut hips, mut out_hip0) = (live.done, live.hip, live.out_hip0);
         // Decoder columns (x, depth, vertical) of each output coordinate, and the hip's
         // start: the 2D track's, depth from 0.
         let (cols, start): (&[usize], [f64; 3]) = if dims == 2 {
-            (&[0, 2], [start[0], start[1], 0.0])
+            (&[0, 2], [self.start[0], self.start[1], 0.0])
         } else {
-            (&[0, 1, 2], [start[0], 0.0, start[1]])
+            (&[0, 1, 2], [self.start[0], 0.0, self.start[1]])
         };
         let anchor = if dims == 2 {
             [target.hip0[0], target.hip0[1], 0.0]
         } else {
             [target.hip0[0], 0.0, target.hip0[1]]
         };
-        // Un-normalise decoded columns `outs` (in the staging, slot `t % CHUNK`), integrate
-        // the hip, convert units.
-        let mut emit = |stage: &[f32], outs: core::ops::Range<usize>| -> Result<()> {
-            let value = |r: usize, col: usize, t: usize| {
-                let (m, s) = (
-                    f64::from(stats.mean[3 * r + col]),
-                    f64::from(stats.std[3 * r + col]),
-                );
-                f64::from(stage[(3 * r + col) * CHUNK + t % CHUNK]) * s + m
-            };
-            for t in outs.start.max(done)..outs.end.min(frames).min(end) {
-                let o = &mut out[fl * (t - first)..fl * (t - first + 1)];
-                for (c, &col) in cols.iter().enumerate() {
-                    let hip = if t == 0 { start[c] } else { hips[c] } + value(JOINTS - 1, col, t);
-                    hips[c] = hip;
-                    o[dims * HIP + c] = hip as f32;
-                    for r in 0..JOINTS - 1 {
-                        o[dims * row_joint(r) + c] = (value(r, col, t) + hip) as f32;
-                    }
-                }
-                match units {
-                    Units::Official => {}
-                    Units::Source => o.iter_mut().for_each(|v| *v = (f64::from(*v) / su) as f32),
-                    Units::Target => {
-                        let mut first = [0.0; 3];
-                        for (c, f) in first.iter_mut().enumerate().take(dims) {
-                            *f = f64::from(o[dims * HIP + c]);
-                        }
-                        let h0 = *out_hip0.get_or_insert(first);
-                        for j in 0..JOINTS {
-                            for c in 0..dims {
-                                let v = f64::from(o[dims * j + c]);
-                                o[dims * j + c] = ((v - h0[c]) / target.unit + anchor[c]) as f32;
-                            }
-                        }
-                    }
-                }
-                if dims == 3 {
-                    // (x, depth, y down) → right-handed, y up: (x, −y, −depth).
-                    for j in o.chunks_exact_mut(3) {
-                        (j[1], j[2]) = (-j[2], -j[1]);
-                    }
-                }
-                check_finite(o, "output (inputs too large for f32 at this frame scale)")?;
-                done = t + 1;
-            }
-            Ok(())
+        let value = |r: usize, col: usize, t: usize| {
+            let (m, s) = (
+                f64::from(stats.mean[3 * r + col]),
+                f64::from(stats.std[3 * r + col]),
+            );
+            f64::from(stage[(3 * r + col) * stride + base + t % CHUNK]) * s + m
         };
-        self.lay
-            .advance(model, &mut live.sched, push, self.state, &mut emit)?;
-        let count = done - first;
-        live.done = done;
-        live.hip = hips;
-        live.out_hip0 = out_hip0;
-        Ok(count)
+        for t in outs.start.max(p.done)..outs.end.min(frames).min(end) {
+            let o = &mut out[fl * (t - first)..fl * (t - first + 1)];
+            for (c, &col) in cols.iter().enumerate() {
+                let hip = if t == 0 { start[c] } else { p.hip[c] } + value(JOINTS - 1, col, t);
+                p.hip[c] = hip;
+                o[dims * HIP + c] = hip as f32;
+                for r in 0..JOINTS - 1 {
+                    o[dims * row_joint(r) + c] = (value(r, col, t) + hip) as f32;
+                }
+            }
+            match units {
+                Units::Official => {}
+                Units::Source => o.iter_mut().for_each(|v| *v = (f64::from(*v) / su) as f32),
+                Units::Target => {
+                    let mut first = [0.0; 3];
+                    for (c, f) in first.iter_mut().enumerate().take(dims) {
+                        *f = f64::from(o[dims * HIP + c]);
+                    }
+                    let h0 = *p.out_hip0.get_or_insert(first);
+                    for j in 0..JOINTS {
+                        for c in 0..dims {
+                            let v = f64::from(o[dims * j + c]);
+                            o[dims * j + c] = ((v - h0[c]) / target.unit + anchor[c]) as f32;
+                        }
+                    }
+                }
+            }
+            if dims == 3 {
+                // (x, depth, y down) → right-handed, y up: (x, −y, −depth).
+                for j in o.chunks_exact_mut(3) {
+                    (j[1], j[2]) = (-j[2], -j[1]);
+                }
+            }
+            check_finite(o, "output (inputs too large for f32 at this frame scale)")?;
+            p.done = t + 1;
+        }
+        Ok(())
     }
 }

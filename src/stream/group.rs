@@ -1,0 +1,672 @@
+//! Many characters live: streams on one model pushed together ([`StreamGroup`]).
+//!
+//! Each member has its own target body, view code and output; the layers that fall due run
+//! once for all members, their rows side by side in each kernel call (the weights streamed
+//! once per call, not once per member). Every member's frames are bit-identical to its own
+//! [`Stream`](super::Stream). Two kinds:
+//! - independent members, each replaying its own source: members join and leave between
+//!   pushes, each starting its clip at its first push;
+//! - one shared source onto many bodies ([`Pipeline::stream_group_shared`]): the motion
+//!   encoder runs once for all; members join before the first push and may leave any time.
+#![forbid(unsafe_code)]
+
+use super::layers::{Layout, Sched, Tracks, CHUNK, MAX_MEMBERS};
+use super::{learn_column, Frames, Progress, StreamOptions};
+use crate::error::{check_len, Error, Result};
+use crate::model::Model;
+use crate::pipeline::{Pipeline, TargetInfo};
+use crate::skeleton::{unit_for_height, JOINTS, LEARN_2D};
+use core::ops::Range;
+
+/// One member's place in a [`StreamGroup`]: the caller owns the array of them, as the
+/// state (nothing allocates).
+#[derive(Clone, Copy, Debug)]
+pub struct MemberSlot(Option<Member>);
+
+impl MemberSlot {
+    /// A free slot.
+    pub const EMPTY: MemberSlot = MemberSlot(None);
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Member {
+    frames: Frames,
+    /// Its schedule (independent members; a shared source's is the group's).
+    sched: Sched,
+    p: Progress,
+    prev_raw: [f32; 30],
+    flushed: bool,
+    /// Its outputs left float's range: it takes no more frames.
+    failed: bool,
+    /// This push: it runs its layers, the frames written before it, its learning column.
+    running: bool,
+    first: usize,
+    column: [f32; LEARN_2D],
+}
+
+/// A shared source's schedule and hip start.
+#[derive(Clone, Copy, Debug)]
+struct Shared {
+    sched: Sched,
+    prev_raw: [f32; 30],
+    su: f64,
+    flushed: bool,
+}
+
+/// Streams on one model pushed together (see the module docs).
+pub struct StreamGroup<'a, S> {
+    model: &'a Model<S>,
+    lay: Layout,
+    slots: &'a mut [MemberSlot],
+    state: &'a mut [f32],
+    shared: Option<Shared>,
+    /// Occupied slots in order (a shared source's members).
+    order: [u16; MAX_MEMBERS],
+    count: usize,
+}
+
+impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
+    /// `f32`s of state a [`StreamGroup`] of `members` slots needs (with `shared`, one source
+    /// for all: the motion encoder's rings once).
+    pub fn stream_group_state_len(&self, members: usize, shared: bool) -> Result<usize> {
+        Ok(self.group_layout(members, shared)?.len)
+    }
+
+    fn group_layout(&self, members: usize, shared: bool) -> Result<Layout> {
+        Layout::new(self.model)
+            .map_err(Error::InvalidArgument)?
+            .grouped(members, shared)
+    }
+
+    /// A group of independent members, one per slot of `slots` (all free at first), in
+    /// `state` ([`Pipeline::stream_group_state_len`] of `slots.len()`).
+    pub fn stream_group<'a>(
+        &self,
+        slots: &'a mut [MemberSlot],
+        state: &'a mut [f32],
+    ) -> Result<StreamGroup<'a, S>>
+    where
+        'm: 'a,
+    {
+        self.group(slots, state, None)
+    }
+
+    /// A group whose members all retarget one source, from frames `source_height` pixels
+    /// high: its motion encoder runs once per frame for all of them.
+    pub fn stream_group_shared<'a>(
+        &self,
+        slots: &'a mut [MemberSlot],
+        state: &'a mut [f32],
+        source_height: f64,
+    ) -> Result<StreamGroup<'a, S>>
+    where
+        'm: 'a,
+    {
+        let su = unit_for_height(source_height)?;
+        let shared = Shared {
+            sched: Sched::new(),
+            prev_raw: [0.0; 30],
+            su,
+            flushed: false,
+        };
+        self.group(slots, state, Some(shared))
+    }
+
+    fn group<'a>(
+        &self,
+        slots: &'a mut [MemberSlot],
+        state: &'a mut [f32],
+        shared: Option<Shared>,
+    ) -> Result<StreamGroup<'a, S>>
+    where
+        'm: 'a,
+    {
+        let lay = self.group_layout(slots.len(), shared.is_some())?;
+        crate::model::check_ws(state, lay.len)?;
+        slots.iter_mut().for_each(|s| *s = MemberSlot::EMPTY);
+        Ok(StreamGroup {
+            model: self.model,
+            lay,
+            slots,
+            state,
+            shared,
+            order: [0; MAX_MEMBERS],
+            count: 0,
+        })
+    }
+}
+
+impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
+    /// Slots (members at most).
+    pub fn slots(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// Whether slot `m` holds a member.
+    pub fn is_member(&self, m: usize) -> bool {
+        self.slots.get(m).is_some_and(|s| s.0.is_some())
+    }
+
+    /// Whether member `m`'s outputs left float's range (it takes no more frames).
+    pub fn failed(&self, m: usize) -> bool {
+        self.slots
+            .get(m)
+            .and_then(|s| s.0)
+            .is_some_and(|s| s.failed)
+    }
+
+    /// Frames member `m` returned so far.
+    pub fn frames_out(&self, m: usize) -> usize {
+        self.slots.get(m).and_then(|s| s.0).map_or(0, |s| s.p.done)
+    }
+
+    /// Puts a member in free slot `m`: a stream onto the encoded target `body`, `target`
+    /// ([`Pipeline::encode_target`]) with the fixed `view` code, as
+    /// [`Pipeline::stream`] (`joints3d`: as [`Pipeline::stream_joints3d`]). In a group
+    /// with a shared source, only before its first push, and `opts.source_height` is the
+    /// group's.
+    pub fn join(
+        &mut self,
+        m: usize,
+        body: &[f32],
+        view: &[f32],
+        target: &TargetInfo,
+        opts: &StreamOptions,
+        joints3d: bool,
+    ) -> Result<()> {
+        if m >= self.slots.len() {
+            return Err(Error::InvalidArgument("no such slot"));
+        }
+        if self.slots[m].0.is_some() {
+            return Err(Error::InvalidArgument(
+                "the slot holds a member: leave it first",
+            ));
+        }
+        let su = match &self.shared {
+            Some(sh) if sh.sched.frames() > 0 => {
+                return Err(Error::InvalidArgument(
+                    "members join a shared source before its first push",
+                ))
+            }
+            Some(sh) => sh.su,
+            None => unit_for_height(opts.source_height)?,
+        };
+        self.model
+            .pipeline()
+            .check_codes(body, Some(view), target)?;
+        self.lay.fold_codes(self.model, body, view, self.state, m);
+        self.slots[m].0 = Some(Member {
+            frames: Frames {
+                su,
+                units: opts.units,
+                target: *target,
+                dims: if joints3d { 3 } else { 2 },
+                start: [0.0; 2],
+            },
+            sched: Sched::new(),
+            p: Progress::default(),
+            prev_raw: [0.0; 30],
+            flushed: false,
+            failed: false,
+            running: false,
+            first: 0,
+            column: [0.0; LEARN_2D],
+        });
+        self.reorder();
+        Ok(())
+    }
+
+    /// Frees slot `m` (its member's frames not yet returned are dropped).
+    pub fn leave(&mut self, m: usize) -> Result<()> {
+        match self.slots.get_mut(m) {
+            Some(s) if s.0.is_some() => {
+                s.0 = None;
+                self.reorder();
+                Ok(())
+            }
+            _ => Err(Error::InvalidArgument("the slot holds no member")),
+        }
+    }
+
+    fn reorder(&mut self) {
+        self.count = 0;
+        for (i, s) in self.slots.iter().enumerate() {
+            if s.0.is_some() {
+                self.order[self.count] = i as u16;
+                self.count += 1;
+            }
+        }
+    }
+
+    /// Pushes one frame to every member (30 values, joint-major pixels, as
+    /// [`Stream::push`](super::Stream::push)): `frames` holds one per slot, slot after slot
+    /// (those of free, flushed or failed slots are not read), or, with a shared source, the
+    /// one source frame. Member `m`'s final frames go to `outs[m * stride..]` (at most
+    /// `stride` floats: room for [`Pipeline::stream_latency`] + 1 frames is always enough)
+    /// and their count to `counts[m]` (0 for free slots). Frames and room are checked for
+    /// every member before anything changes: an error leaves the group as it was. A member
+    /// whose outputs leave float's range fails ([`StreamGroup::failed`]; the others' frames
+    /// are written) and the push returns [`Error::NonFinite`].
+    pub fn push(
+        &mut self,
+        frames: &[f32],
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        let n = self.slots.len();
+        check_len(counts.len(), n, "one count per slot")?;
+        if outs.len() / n.max(1) < stride {
+            return Err(Error::BufferTooSmall {
+                needed: stride.saturating_mul(n),
+                got: outs.len(),
+            });
+        }
+        counts.iter_mut().for_each(|c| *c = 0);
+        match self.shared {
+            Some(sh) => self.push_shared(sh, frames, outs, stride, counts),
+            None => self.push_each(frames, outs, stride, counts),
+        }
+    }
+
+    fn push_each(
+        &mut self,
+        frames: &[f32],
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        check_len(
+            frames.len(),
+            LEARN_2D * self.slots.len(),
+            "one frame per slot",
+        )?;
+        // Check every member's frame and room first.
+        for (m, slot) in self.slots.iter_mut().enumerate() {
+            let Some(mb) = slot.0.as_mut().filter(|mb| !mb.flushed && !mb.failed) else {
+                continue;
+            };
+            let frame = &frames[LEARN_2D * m..][..LEARN_2D];
+            let n = mb.sched.frames();
+            let (column, first) = learn_column(self.model, frame, n, &mb.prev_raw, mb.frames.su)?;
+            let due = self.lay.frames_after_push(mb.sched)?;
+            room(stride, mb.frames.dims, due - mb.p.done)?;
+            mb.column = column;
+            if n == 0 {
+                mb.frames.start = first;
+            }
+            mb.running = due > mb.sched.emitted_frames();
+        }
+        for (m, slot) in self.slots.iter_mut().enumerate() {
+            let Some(mb) = slot.0.as_mut().filter(|mb| !mb.flushed && !mb.failed) else {
+                continue;
+            };
+            self.lay
+                .append_member(&mut mb.sched, &mb.column, self.state, m)?;
+            mb.prev_raw
+                .copy_from_slice(&frames[LEARN_2D * m..][..LEARN_2D]);
+            mb.first = mb.p.done;
+        }
+        let mut t = Each {
+            slots: self.slots,
+            outs,
+            stride,
+            stats: self.model.stats(),
+            only: None,
+            end: usize::MAX,
+            newly_failed: false,
+        };
+        self.lay.run_group(self.model, &mut t, self.state)?;
+        let failed = t.newly_failed;
+        for (m, slot) in self.slots.iter_mut().enumerate() {
+            if let Some(mb) = slot.0.as_mut() {
+                counts[m] = mb.p.done - mb.first;
+                mb.first = mb.p.done;
+                mb.running = false;
+            }
+        }
+        if failed {
+            return Err(Error::NonFinite(
+                "a member's output (see StreamGroup::failed)",
+            ));
+        }
+        Ok(())
+    }
+
+    fn push_shared(
+        &mut self,
+        mut sh: Shared,
+        frame: &[f32],
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        if sh.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        let n = sh.sched.frames();
+        let (column, first) = learn_column(self.model, frame, n, &sh.prev_raw, sh.su)?;
+        let due = self.lay.frames_after_push(sh.sched)?;
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.filter(|mb| !mb.failed) {
+                room(stride, mb.frames.dims, due - mb.p.done)?;
+            }
+        }
+        let running = due > sh.sched.emitted_frames();
+        self.lay
+            .append_member(&mut sh.sched, &column, self.state, 0)?;
+        sh.prev_raw.copy_from_slice(frame);
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.as_mut() {
+                if n == 0 {
+                    mb.frames.start = first;
+                }
+                mb.first = mb.p.done;
+            }
+        }
+        let r = if running {
+            self.run_shared(&mut sh, outs, stride, usize::MAX)
+        } else {
+            Ok(false)
+        };
+        self.shared = Some(sh);
+        self.finish_counts(counts)?;
+        if r? {
+            return Err(Error::NonFinite(
+                "a member's output (see StreamGroup::failed)",
+            ));
+        }
+        Ok(())
+    }
+
+    fn run_shared(
+        &mut self,
+        sh: &mut Shared,
+        outs: &mut [f32],
+        stride: usize,
+        end: usize,
+    ) -> Result<bool> {
+        let mut t = SharedTrack {
+            sched: &mut sh.sched,
+            slots: self.slots,
+            order: &self.order[..self.count],
+            outs,
+            stride,
+            stats: self.model.stats(),
+            end,
+            newly_failed: false,
+        };
+        self.lay.run_group(self.model, &mut t, self.state)?;
+        Ok(t.newly_failed)
+    }
+
+    fn finish_counts(&mut self, counts: &mut [usize]) -> Result<()> {
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.as_mut() {
+                counts[m as usize] = mb.p.done - mb.first;
+                mb.first = mb.p.done;
+            }
+        }
+        Ok(())
+    }
+
+    /// Ends member `m`'s clip (independent members) as [`Stream::flush`](super::Stream::flush):
+    /// writes its frames not yet returned into `out` and returns how many; it takes no more
+    /// frames (leave the slot to reuse it).
+    pub fn flush_member(&mut self, m: usize, out: &mut [f32]) -> Result<usize> {
+        if self.shared.is_some() {
+            return Err(Error::InvalidArgument(
+                "a shared source ends with flush_shared",
+            ));
+        }
+        let Some(mut mb) = self.slots.get(m).and_then(|s| s.0) else {
+            return Err(Error::InvalidArgument("the slot holds no member"));
+        };
+        if mb.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        if mb.failed {
+            return Err(Error::NonFinite(
+                "output (inputs too large for f32 at this frame scale)",
+            ));
+        }
+        let n = mb.sched.frames();
+        if n == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        room(out.len(), mb.frames.dims, n - mb.p.done)?;
+        self.lay
+            .finish_member(self.model, &mut mb.sched, self.state, m)?;
+        mb.first = mb.p.done;
+        mb.running = true;
+        self.slots[m].0 = Some(mb);
+        let len = out.len();
+        let mut t = Each {
+            slots: self.slots,
+            outs: out,
+            stride: len,
+            stats: self.model.stats(),
+            only: Some(m),
+            end: usize::MAX,
+            newly_failed: false,
+        };
+        let r = self.lay.run_group(self.model, &mut t, self.state);
+        let failed = t.newly_failed;
+        let mb = self.slots[m].0.as_mut().expect("the member is there");
+        mb.running = false;
+        mb.flushed = true;
+        r?;
+        if failed {
+            return Err(Error::NonFinite(
+                "output (inputs too large for f32 at this frame scale)",
+            ));
+        }
+        Ok(mb.p.done - mb.first)
+    }
+
+    /// Ends a shared source's clip: every member's frames not yet returned, as
+    /// [`StreamGroup::push`] writes them. The group takes no more frames.
+    pub fn flush_shared(
+        &mut self,
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        let Some(mut sh) = self.shared else {
+            return Err(Error::InvalidArgument(
+                "independent members end with flush_member",
+            ));
+        };
+        if sh.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        check_len(counts.len(), self.slots.len(), "one count per slot")?;
+        if outs.len() / self.slots.len() < stride {
+            return Err(Error::BufferTooSmall {
+                needed: stride.saturating_mul(self.slots.len()),
+                got: outs.len(),
+            });
+        }
+        let n = sh.sched.frames();
+        if n == 0 {
+            return Err(Error::SequenceTooShort { frames: 0, min: 1 });
+        }
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.filter(|mb| !mb.failed) {
+                room(stride, mb.frames.dims, n - mb.p.done)?;
+            }
+        }
+        counts.iter_mut().for_each(|c| *c = 0);
+        self.lay
+            .finish_member(self.model, &mut sh.sched, self.state, 0)?;
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.as_mut() {
+                mb.first = mb.p.done;
+            }
+        }
+        let r = self.run_shared(&mut sh, outs, stride, n);
+        sh.flushed = true;
+        self.shared = Some(sh);
+        self.finish_counts(counts)?;
+        if r? {
+            return Err(Error::NonFinite(
+                "a member's output (see StreamGroup::failed)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// [`Error::BufferTooSmall`] unless `len` floats hold `count` frames of `dims`.
+fn room(len: usize, dims: usize, count: usize) -> Result<()> {
+    let needed = JOINTS * dims * count;
+    if len < needed {
+        return Err(Error::BufferTooSmall { needed, got: len });
+    }
+    Ok(())
+}
+
+/// Writes member `m`'s decoded columns into its output region; a failure marks it failed.
+#[allow(clippy::too_many_arguments)]
+fn write_member(
+    mb: &mut Member,
+    stats: &crate::skeleton::Stats<'_>,
+    frames: usize,
+    end: usize,
+    stage: (&[f32], usize, usize),
+    outs: Range<usize>,
+    out: &mut [f32],
+    newly_failed: &mut bool,
+) {
+    if mb.failed {
+        return;
+    }
+    let (first, mut p) = (mb.first, mb.p);
+    match mb
+        .frames
+        .write(stats, &mut p, frames, end, first, stage, outs, out)
+    {
+        Ok(()) => mb.p = p,
+        Err(_) => {
+            mb.failed = true;
+            *newly_failed = true;
+        }
+    }
+}
+
+/// Independent members: a track each (only `only`, when set).
+struct Each<'t, 's> {
+    slots: &'t mut [MemberSlot],
+    outs: &'t mut [f32],
+    stride: usize,
+    stats: crate::skeleton::Stats<'s>,
+    only: Option<usize>,
+    end: usize,
+    newly_failed: bool,
+}
+
+impl Tracks for Each<'_, '_> {
+    fn count(&self) -> usize {
+        self.slots.len()
+    }
+    fn sched(&mut self, t: usize) -> Option<&mut Sched> {
+        if self.only.is_some_and(|o| o != t) {
+            return None;
+        }
+        self.slots[t]
+            .0
+            .as_mut()
+            .filter(|m| m.running)
+            .map(|m| &mut m.sched)
+    }
+    fn members(&self, _: usize) -> usize {
+        1
+    }
+    fn member(&self, t: usize, _: usize) -> usize {
+        t
+    }
+    fn emit(
+        &mut self,
+        m: usize,
+        stage: &[f32],
+        stride: usize,
+        base: usize,
+        outs: Range<usize>,
+    ) -> Result<()> {
+        let Some(mb) = self.slots[m].0.as_mut() else {
+            return Ok(());
+        };
+        let frames = mb.sched.frames();
+        let off = if self.only.is_some() {
+            0
+        } else {
+            m * self.stride
+        };
+        let out = &mut self.outs[off..][..self.stride];
+        write_member(
+            mb,
+            &self.stats,
+            frames,
+            self.end,
+            (stage, stride, base),
+            outs,
+            out,
+            &mut self.newly_failed,
+        );
+        Ok(())
+    }
+}
+
+/// A shared source: one track decoding for every member.
+struct SharedTrack<'t, 's> {
+    sched: &'t mut Sched,
+    slots: &'t mut [MemberSlot],
+    order: &'t [u16],
+    outs: &'t mut [f32],
+    stride: usize,
+    stats: crate::skeleton::Stats<'s>,
+    end: usize,
+    newly_failed: bool,
+}
+
+impl Tracks for SharedTrack<'_, '_> {
+    fn count(&self) -> usize {
+        1
+    }
+    fn sched(&mut self, _: usize) -> Option<&mut Sched> {
+        Some(self.sched)
+    }
+    fn members(&self, _: usize) -> usize {
+        self.order.len()
+    }
+    fn member(&self, _: usize, i: usize) -> usize {
+        self.order[i] as usize
+    }
+    fn emit(
+        &mut self,
+        m: usize,
+        stage: &[f32],
+        stride: usize,
+        base: usize,
+        outs: Range<usize>,
+    ) -> Result<()> {
+        let frames = self.sched.frames();
+        let Some(mb) = self.slots[m].0.as_mut() else {
+            return Ok(());
+        };
+        let out = &mut self.outs[m * self.stride..][..self.stride];
+        write_member(
+            mb,
+            &self.stats,
+            frames,
+            self.end,
+            (stage, stride, base),
+            outs,
+            out,
+            &mut self.newly_failed,
+        );
+        Ok(())
+    }
+}
+
+const _: () = assert!(CHUNK <= 8 && MAX_MEMBERS <= u16::MAX as usize);
