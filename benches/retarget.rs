@@ -556,6 +556,99 @@ fn threads(c: &mut Criterion) {
     g.finish();
 }
 
+/// Many characters live: one push of a whole group in the steady state (throughput in
+/// member-frames), N = 1, 4, 16, 64, for independent members (each its own source frame)
+/// and for one shared source, beside N separate streams pushed one after another.
+fn stream_group(c: &mut Criterion) {
+    use transmomo::stream::{MemberSlot, StreamOptions};
+    let m = load(&fixture("official_f16"));
+    let t = 256;
+    let raw: Vec<f32> = (0..30 * t)
+        .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
+        .collect();
+    let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
+    let mut view = vec![0f32; m.arch().code_channels(Part::View)];
+    let mut ws = vec![
+        0f32;
+        m.pipeline()
+            .target_workspace_len(t)
+            .unwrap()
+            .max(m.pipeline().source_view_workspace_len(t).unwrap())
+    ];
+    let info = m
+        .pipeline()
+        .encode_target(&raw, t, 512.0, &mut body, &mut ws)
+        .unwrap();
+    m.pipeline()
+        .source_view_code(&raw, t, 512.0, &mut view, &mut ws)
+        .unwrap();
+    let frames: Vec<[f32; 30]> = (0..t)
+        .map(|f| core::array::from_fn(|i| raw[i * t + f]))
+        .collect();
+    // Frame `k` of a clip played forth and back, member `i` `7 i` frames behind.
+    let at = |k: usize, i: usize| {
+        let f = (k + 7 * i) % (2 * t - 2);
+        &frames[if f < t { f } else { 2 * t - 2 - f }]
+    };
+    let opts = StreamOptions::default();
+    let stride = 30 * 64;
+    let mut g = c.benchmark_group("stream_group");
+    for n in [1usize, 4, 16, 64] {
+        g.throughput(Throughput::Elements(n as u64));
+        let mut outs = vec![0f32; stride * n];
+        let mut counts = vec![0usize; n];
+        for shared in [false, true] {
+            let mut slots = vec![MemberSlot::EMPTY; n];
+            let mut state = vec![0f32; m.pipeline().stream_group_state_len(n, shared).unwrap()];
+            let mut grp = if shared {
+                m.pipeline()
+                    .stream_group_shared(&mut slots, &mut state, 512.0)
+                    .unwrap()
+            } else {
+                m.pipeline().stream_group(&mut slots, &mut state).unwrap()
+            };
+            for i in 0..n {
+                grp.join(i, &body, &view, &info, &opts, false).unwrap();
+            }
+            let mut input = vec![0f32; 30 * n];
+            let mut k = 0usize;
+            let name = if shared { "shared source" } else { "independent" };
+            g.bench_function(BenchmarkId::new(name, n), |b| {
+                b.iter(|| {
+                    if shared {
+                        input[..30].copy_from_slice(at(k, 0));
+                        grp.push(black_box(&input[..30]), &mut outs, stride, &mut counts)
+                            .unwrap();
+                    } else {
+                        for i in 0..n {
+                            input[30 * i..][..30].copy_from_slice(at(k, i));
+                        }
+                        grp.push(black_box(&input), &mut outs, stride, &mut counts)
+                            .unwrap();
+                    }
+                    k += 1;
+                })
+            });
+        }
+        let mut states: Vec<Vec<f32>> = (0..n)
+            .map(|_| vec![0f32; m.pipeline().stream_state_len().unwrap()])
+            .collect();
+        let mut streams: Vec<_> = states
+            .iter_mut()
+            .map(|st| m.pipeline().stream(&body, &view, &info, &opts, st).unwrap())
+            .collect();
+        let mut k = 0usize;
+        g.bench_function(BenchmarkId::new("separate streams", n), |b| {
+            b.iter(|| {
+                for (i, s) in streams.iter_mut().enumerate() {
+                    black_box(s.push(black_box(at(k, i)), &mut outs[..stride]).unwrap());
+                }
+                k += 1;
+            })
+        });
+    }
+}
+
 criterion_group!(
     benches,
     stages,
@@ -564,6 +657,7 @@ criterion_group!(
     retarget_reuse,
     pipeline,
     stream,
+    stream_group,
     threads
 );
 criterion_main!(benches);
