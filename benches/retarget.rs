@@ -612,7 +612,11 @@ fn stream_group(c: &mut Criterion) {
             }
             let mut input = vec![0f32; 30 * n];
             let mut k = 0usize;
-            let name = if shared { "shared source" } else { "independent" };
+            let name = if shared {
+                "shared source"
+            } else {
+                "independent"
+            };
             g.bench_function(BenchmarkId::new(name, n), |b| {
                 b.iter(|| {
                     if shared {
