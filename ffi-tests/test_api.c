@@ -1788,6 +1788,244 @@ static void test_ensemble(void) {
   tm_model_free(m);
 }
 
+/* A member of the stream-group test: its slot, the pushes it joins at and ends at (flushed
+ * or left), the source frames it replays (from `offset`), its target, units and output. */
+typedef struct {
+  size_t slot, join, end;
+  int flush;
+  size_t offset, target;
+  uint32_t units, j3;
+} group_spec;
+
+/* What the member's own stream returns for the same frames (its flush included). */
+static size_t group_alone(tm_model *m, tm_target *t, const float *view, size_t cv, const group_spec *sp,
+                          const float *src, size_t ts, float *got) {
+  tm_stream_options so;
+  tm_stream *st = NULL;
+  size_t ssz = 0, n = 0, k = 0, i, j, fl = sp->j3 ? 45 : 30;
+  unsigned char *mem;
+  float fr[30], *buf = (float *)malloc(sizeof(float) * 45 * 64);
+  tm_stream_options_default(&so);
+  so.source_height = 1080;
+  so.units = sp->units;
+  tm_stream_state_size(m, &ssz);
+  mem = (unsigned char *)tt_alloc16(ssz);
+  tt_check((sp->j3 ? tm_stream_init_joints3d(m, t, view, cv, &so, mem, ssz, &st)
+                   : tm_stream_init(m, t, view, cv, &so, mem, ssz, &st)) == TM_OK,
+           "stream group: a member's own stream");
+  for (i = 0; i < sp->end - sp->join; i++) {
+    for (j = 0; j < 30; j++) fr[j] = src[j * ts + sp->offset + i];
+    tm_stream_push(st, fr, buf, 45 * 64, &n);
+    memcpy(got + k, buf, sizeof(float) * fl * n);
+    k += fl * n;
+  }
+  if (sp->flush && tm_stream_flush(st, buf, 45 * 64, &n) == TM_OK) {
+    memcpy(got + k, buf, sizeof(float) * fl * n);
+    k += fl * n;
+  }
+  free(buf);
+  free(mem);
+  return k;
+}
+
+/* Stream groups (experimental): every member bit-identical to its own stream, with
+ * independent members joining and leaving between pushes (a slot reused, 2D and 3D, every
+ * unit), and a shared source onto three bodies; the statuses of bad calls; no allocation
+ * inside a push or flush. */
+static void test_stream_group(void) {
+  static const group_spec indep[5] = {{0, 0, 120, 1, 0, 0, TM_UNITS_OFFICIAL, 0},
+                                      {1, 9, 140, 1, 30, 1, TM_UNITS_TARGET, 1},
+                                      {2, 0, 61, 0, 5, 2, TM_UNITS_SOURCE, 0},
+                                      {2, 70, 140, 0, 50, 0, TM_UNITS_TARGET, 0},
+                                      {3, 3, 100, 1, 77, 1, TM_UNITS_OFFICIAL, 1}};
+  static const group_spec shared[3] = {{0, 0, 150, 1, 0, 0, TM_UNITS_OFFICIAL, 0},
+                                       {1, 0, 150, 1, 0, 1, TM_UNITS_TARGET, 1},
+                                       {2, 0, 50, 0, 0, 2, TM_UNITS_SOURCE, 0}};
+  static const size_t lens[3] = {64, 100, 40};
+  tm_model *m = load("official_f16");
+  tt_cases c;
+  tm_model_info info;
+  tm_target *t[3] = {NULL, NULL, NULL};
+  tm_stream_group *g = NULL;
+  tm_stream_options so;
+  size_t ns, nt, ts, tl, tsz = 0, vsz = 0, gsz = 0, counts[4], n = 0, stride = 45 * 64, i, j, k, r, f;
+  size_t gotn[5];
+  float *src, *tgt, *view, *part, *outs, *frames, *got[5], *want;
+  unsigned char *mem;
+  void *ws;
+  int same = 1, counted = 1;
+  open_cases(&c, "official_f16");
+  src = get(&c, "p_long_src", &ns);
+  tgt = get(&c, "p_long_tgt", &nt);
+  ts = ns / 30;
+  tl = nt / 30;
+  tm_model_get_info(m, &info);
+  tm_target_workspace_size(m, 100, &tsz);
+  tm_source_view_workspace_size(m, 64, &vsz);
+  ws = ws_alloc(tsz > vsz ? tsz : vsz);
+  part = (float *)malloc(sizeof(float) * 30 * 100);
+  for (k = 0; k < 3; k++) {
+    for (r = 0; r < 30; r++)
+      for (f = 0; f < lens[k]; f++) part[r * lens[k] + f] = tgt[r * tl + f];
+    tt_check(tm_target_new(m, part, lens[k], 720, ws, tsz, &t[k]) == TM_OK, "stream group: targets");
+  }
+  for (r = 0; r < 30; r++)
+    for (f = 0; f < 64; f++) part[r * 64 + f] = src[r * ts + f];
+  view = (float *)malloc(sizeof(float) * info.view_channels);
+  tt_check(tm_source_view_code(m, part, 64, 1080, view, info.view_channels, ws, vsz) == TM_OK,
+           "stream group: view code");
+  tm_stream_options_default(&so);
+  so.source_height = 1080;
+  outs = (float *)malloc(sizeof(float) * stride * 4);
+  frames = (float *)malloc(sizeof(float) * 30 * 4);
+  want = (float *)malloc(sizeof(float) * 45 * 200);
+  for (k = 0; k < 5; k++) {
+    got[k] = (float *)malloc(sizeof(float) * 45 * 200);
+    gotn[k] = 0;
+  }
+
+  /* Sizes and statuses. */
+  tt_check(tm_stream_group_state_size(m, 0, 0, &gsz) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_state_size(m, 1025, 0, &gsz) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_state_size(m, 4, 2, &gsz) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_state_size(NULL, 4, 0, &gsz) == TM_NULL_PARAMETER,
+           "stream group: members 0 or past 1024, shared not 0/1, NULL model");
+  {
+    size_t one = 0, four = 0, four_shared = 0;
+    tm_stream_state_size(m, &one);
+    tm_stream_group_state_size(m, 4, 0, &four);
+    tm_stream_group_state_size(m, 4, 1, &four_shared);
+    tt_check(four > one && four < 4 * one + 4096 && four_shared < four,
+             "stream group: a member's state about a stream's; a shared source's encoder once");
+  }
+  tm_stream_group_state_size(m, 4, 0, &gsz);
+  mem = (unsigned char *)tt_alloc16(gsz + 16);
+  tt_check(tm_stream_group_init(m, 4, 0, 512, mem, gsz - 1, &g) == TM_WORKSPACE_TOO_SMALL &&
+               tm_stream_group_init(m, 4, 0, 512, mem + 4, gsz, &g) == TM_MISALIGNED,
+           "stream group: short or misaligned memory");
+  tt_check(tm_stream_group_init(m, 4, 0, 512, mem, gsz, &g) == TM_OK, "stream group: init");
+  tt_check(tm_stream_group_join(g, 4, t[0], view, info.view_channels, &so, 0) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_join(g, 0, t[0], view, info.view_channels, &so, 2) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_join(g, 0, t[0], view, info.view_channels - 1, &so, 0) != TM_OK &&
+               tm_stream_group_leave(g, 0) == TM_INVALID_ARGUMENT &&
+               tm_stream_group_join(NULL, 0, t[0], view, info.view_channels, &so, 0) == TM_NULL_PARAMETER,
+           "stream group: no such slot, joints3d not 0/1, a short view, leaving a free slot, NULL group");
+
+  /* Independent members. */
+  for (i = 0; i <= 140; i++) {
+    for (k = 0; k < 5; k++)
+      if (indep[k].end == i) {
+        if (indep[k].flush) {
+          tt_check(RUN(tm_stream_group_flush_member(g, indep[k].slot, outs, stride, &n)) == TM_OK,
+                   "stream group: flush a member");
+          memcpy(got[k] + gotn[k], outs, sizeof(float) * (indep[k].j3 ? 45 : 30) * n);
+          gotn[k] += (indep[k].j3 ? 45 : 30) * n;
+          tt_check(tm_stream_group_flush_member(g, indep[k].slot, outs, stride, &n) == TM_INVALID_ARGUMENT,
+                   "stream group: a member flushed once");
+        }
+        tt_check(tm_stream_group_leave(g, indep[k].slot) == TM_OK, "stream group: leave");
+      }
+    for (k = 0; k < 5; k++)
+      if (indep[k].join == i) {
+        so.units = indep[k].units;
+        tt_check(tm_stream_group_join(g, indep[k].slot, t[indep[k].target], view, info.view_channels, &so,
+                                      indep[k].j3) == TM_OK,
+                 "stream group: join");
+        tt_check(tm_stream_group_join(g, indep[k].slot, t[0], view, info.view_channels, &so, 0) == TM_INVALID_ARGUMENT,
+                 "stream group: joining a slot in use");
+      }
+    if (i == 140) break;
+    for (j = 0; j < 30 * 4; j++) frames[j] = (float)NAN; /* free slots' frames are not read */
+    for (k = 0; k < 5; k++)
+      if (indep[k].join <= i && i < indep[k].end)
+        for (j = 0; j < 30; j++) frames[30 * indep[k].slot + j] = src[j * ts + indep[k].offset + i - indep[k].join];
+    if (i == 20) {
+      tt_check(tm_stream_group_push(g, frames, 30 * 4 - 1, outs, stride * 4, stride, counts, 4) == TM_INVALID_SHAPE &&
+                   tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4 - 1, stride, counts, 4) ==
+                       TM_BUFFER_TOO_SMALL &&
+                   tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, counts, 3) == TM_INVALID_SHAPE &&
+                   tm_stream_group_push(g, outs, 30 * 4, outs, stride * 4, stride, counts, 4) == TM_INVALID_ARGUMENT &&
+                   tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, (size_t *)(void *)outs, 4) ==
+                       TM_INVALID_ARGUMENT,
+               "stream group: wrong lengths, frames or counts inside the output: refused, nothing taken");
+    }
+    tt_check(RUN(tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, counts, 4)) == TM_OK,
+             "stream group: push");
+    for (k = 0; k < 5; k++)
+      if (indep[k].join <= i && i < indep[k].end) {
+        size_t fl = indep[k].j3 ? 45 : 30;
+        memcpy(got[k] + gotn[k], outs + stride * indep[k].slot, sizeof(float) * fl * counts[indep[k].slot]);
+        gotn[k] += fl * counts[indep[k].slot];
+      }
+    counted &= i < 120 || i >= 140 || counts[0] == 0; /* slot 0 free after push 120 */
+  }
+  tt_check(counted, "stream group: a free slot returns nothing");
+  for (k = 0; k < 5; k++) {
+    size_t w = group_alone(m, t[indep[k].target], view, info.view_channels, &indep[k], src, ts, want);
+    same &= w == gotn[k] && w > 0 && memcmp(want, got[k], sizeof(float) * w) == 0;
+  }
+  tt_check(same, "stream group: every independent member bit-identical to its own stream");
+  free(mem);
+
+  /* A shared source onto three bodies. */
+  tm_stream_group_state_size(m, 3, 1, &gsz);
+  mem = (unsigned char *)tt_alloc16(gsz);
+  tt_check(tm_stream_group_init(m, 3, 1, 1080, mem, gsz, &g) == TM_OK, "stream group: shared init");
+  for (k = 0; k < 3; k++) {
+    so.units = shared[k].units;
+    tt_check(tm_stream_group_join(g, shared[k].slot, t[shared[k].target], view, info.view_channels, &so,
+                                  shared[k].j3) == TM_OK,
+             "stream group: shared join");
+    gotn[k] = 0;
+  }
+  tt_check(tm_stream_group_flush_member(g, 0, outs, stride, &n) == TM_INVALID_ARGUMENT,
+           "stream group: a shared source's member is not flushed alone");
+  for (i = 0; i < 150; i++) {
+    if (i == 50) {
+      tt_check(tm_stream_group_leave(g, 2) == TM_OK &&
+                   tm_stream_group_join(g, 2, t[0], view, info.view_channels, &so, 0) == TM_INVALID_ARGUMENT,
+               "stream group: a shared member leaves; none joins after the first push");
+    }
+    for (j = 0; j < 30; j++) frames[j] = src[j * ts + i];
+    tt_check(RUN(tm_stream_group_push(g, frames, 30, outs, stride * 3, stride, counts, 3)) == TM_OK,
+             "stream group: shared push");
+    for (k = 0; k < 3; k++)
+      if (i < shared[k].end) {
+        size_t fl = shared[k].j3 ? 45 : 30;
+        memcpy(got[k] + gotn[k], outs + stride * k, sizeof(float) * fl * counts[k]);
+        gotn[k] += fl * counts[k];
+      }
+  }
+  tt_check(RUN(tm_stream_group_flush(g, outs, stride * 3, stride, counts, 3)) == TM_OK && counts[2] == 0,
+           "stream group: shared flush");
+  for (k = 0; k < 2; k++) {
+    size_t fl = shared[k].j3 ? 45 : 30;
+    memcpy(got[k] + gotn[k], outs + stride * k, sizeof(float) * fl * counts[k]);
+    gotn[k] += fl * counts[k];
+  }
+  same = 1;
+  for (k = 0; k < 3; k++) {
+    size_t w = group_alone(m, t[shared[k].target], view, info.view_channels, &shared[k], src, ts, want);
+    same &= w == gotn[k] && w > 0 && memcmp(want, got[k], sizeof(float) * w) == 0;
+  }
+  tt_check(same, "stream group: every member of a shared source bit-identical to its own stream");
+  tt_check(tm_stream_group_push(g, frames, 30, outs, stride * 3, stride, counts, 3) == TM_INVALID_ARGUMENT,
+           "stream group: a flushed shared source takes no more frames");
+  free(mem);
+  for (k = 0; k < 5; k++) free(got[k]);
+  for (k = 0; k < 3; k++) tm_target_free(t[k]);
+  free(want);
+  free(frames);
+  free(outs);
+  free(view);
+  free(part);
+  free(ws);
+  free(src);
+  free(tgt);
+  tt_cases_close(&c);
+  tm_model_free(m);
+}
+
 /* The size-prefixed options: a misaligned pointer, a size below the first version's, a
  * longer struct whose tail is zero (accepted) or not (an option this library lacks:
  * refused). (ffi-tests/test_options_compat.c runs a program built against the shortest
@@ -1926,6 +2164,7 @@ int main(int argc, char **argv) {
   STEP(1, test_tasks_long());
   STEP(0, test_static_model());
   STEP(0, test_stream());
+  STEP(0, test_stream_group());
   STEP(1, test_ensemble());
   STEP(0, test_options_contract());
 #ifdef TT_COUNT_ALLOC

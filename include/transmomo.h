@@ -234,6 +234,10 @@ typedef struct tm_model tm_model;
 // A live retarget (opaque), built by tm_stream_init() inside caller memory.
 typedef struct tm_stream tm_stream;
 
+// Many live retargets on one model (opaque), built by tm_stream_group_init() inside caller
+// memory.
+typedef struct tm_stream_group tm_stream_group;
+
 // A target performer encoded once (opaque): its body code, frame scale and first hip.
 // Immutable: share between threads; use only with the model that made it.
 typedef struct tm_target tm_target;
@@ -363,6 +367,148 @@ tm_status tm_stream_options_default(struct tm_stream_options *options);
 //
 // Pointers: `name` NULL or a NUL-terminated string; `flags_out` writable.
 tm_status tm_reading_parse(const char *name, uint32_t *flags_out);
+
+#if defined(TM_EXPERIMENTAL)
+// ======================================================================================
+// Stream groups (experimental): many characters live
+// ======================================================================================
+//
+// tm_stream_group_state_size() :
+// Bytes of caller memory tm_stream_group_init() needs for `members` slots (1 to 1024);
+// `shared` 1: one source for every member (its motion encoder's state once), 0:
+// independent members.
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (members or `shared` out of
+//         range, a model that cannot stream).
+//
+// Pointers: `model` live; `bytes_out` writable.
+tm_status tm_stream_group_state_size(const struct tm_model *model,
+                                     size_t members,
+                                     uint32_t shared,
+                                     size_t *bytes_out);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_init() :
+// Starts a group of `members` free slots in `memory` (tm_stream_group_state_size() bytes,
+// aligned to TM_STREAM_ALIGN). With `shared` 1 every member retargets the one source
+// pushed, from frames `source_height` pixels high (ignored with `shared` 0: each member's
+// tm_stream_options say). The group needs no freeing: it lives in `memory`, which must
+// stay untouched, like `model`, while the group is used.
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_NON_FINITE
+//         or TM_INVALID_ARGUMENT.
+//
+// Pointers: `model` live for the group's life; `memory` writable for `memory_size` bytes;
+// `group_out` writable.
+tm_status tm_stream_group_init(const struct tm_model *model,
+                               size_t members,
+                               uint32_t shared,
+                               double source_height,
+                               void *memory,
+                               size_t memory_size,
+                               struct tm_stream_group **group_out);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_join() :
+// Puts a member in free slot `slot`: a stream onto `target` (tm_target_new(); it need not
+// outlive the call) with the fixed view code `view` (`view_len` = view channels), as
+// tm_stream_init() (`joints3d` 1: as tm_stream_init_joints3d()). Independent members
+// join between any two pushes and start their clip at their next push; a shared source's
+// members join before its first push (TM_INVALID_ARGUMENT after), and its
+// `source_height` is the group's (`options->source_height` is not read).
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE, TM_NON_FINITE or TM_INVALID_ARGUMENT
+//         (no such slot, a slot in use, `joints3d` not 0 or 1, too late for a shared source).
+//
+// Pointers: `group` from tm_stream_group_init(); `target` live; `view` readable for
+// `view_len` floats; `options` NULL (defaults) or a tm_stream_options.
+tm_status tm_stream_group_join(struct tm_stream_group *group,
+                               size_t slot,
+                               const struct tm_target *target,
+                               const float *view,
+                               size_t view_len,
+                               const struct tm_stream_options *options,
+                               uint32_t joints3d);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_leave() :
+// Frees slot `slot` (its member's frames not yet returned are dropped).
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (no member there).
+//
+// Pointers: `group` from tm_stream_group_init().
+tm_status tm_stream_group_leave(struct tm_stream_group *group, size_t slot);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_push() :
+// Pushes one frame to every member: `frames` holds 30 floats per slot, slot after slot
+// (`frames_len` = 30 x members; free, flushed or failed slots' floats are not read), or
+// for a shared source the one frame (`frames_len` = 30). Member `m`'s final frames go to
+// `out + m * out_stride` (at most `out_stride` floats; room for tm_stream_latency() + 1
+// frames is always enough; `out_len` at least members x `out_stride`) and their count to
+// `counts[m]` (`counts_len` = members; 0 for free slots). Each member's frames are
+// bit-identical to its own tm_stream_push() of the same frames.
+// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE (a length), TM_BUFFER_TOO_SMALL (some
+//         member's frames do not fit its `out_stride`; nothing taken: push again with more
+//         room), TM_NON_FINITE (a NaN/Inf frame: nothing taken; or after the push, a
+//         member whose outputs left float's range: that member failed, see
+//         tm_stream_group_failed(), the others' frames are written) or TM_INVALID_ARGUMENT
+//         (a flushed shared source).
+//
+// Pointers: `group` from tm_stream_group_init(), one thread at a time; `frames` readable,
+// `out` and `counts` writable for their lengths.
+tm_status tm_stream_group_push(struct tm_stream_group *group,
+                               const float *frames,
+                               size_t frames_len,
+                               float *out,
+                               size_t out_len,
+                               size_t out_stride,
+                               size_t *counts,
+                               size_t counts_len);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_flush_member() :
+// Ends independent member `slot`'s clip as tm_stream_flush(): its frames not yet returned
+// into `out`, their count into `*frames_out`. It takes no more frames: leave the slot to
+// reuse it.
+// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_SEQUENCE_TOO_SHORT (no frame
+//         pushed), TM_NON_FINITE or TM_INVALID_ARGUMENT (no member, flushed, a shared group).
+//
+// Pointers: `group` from tm_stream_group_init(); `out` writable for `out_len` floats;
+// `frames_out` writable.
+tm_status tm_stream_group_flush_member(struct tm_stream_group *group,
+                                       size_t slot,
+                                       float *out,
+                                       size_t out_len,
+                                       size_t *frames_out);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_flush() :
+// Ends a shared source's clip: every member's frames not yet returned, laid out as
+// tm_stream_group_push() writes them. The group takes no more frames.
+// @return as tm_stream_group_push() (TM_SEQUENCE_TOO_SHORT: no frame pushed;
+//         TM_INVALID_ARGUMENT: an independent group, or flushed already).
+//
+// Pointers: as tm_stream_group_push().
+tm_status tm_stream_group_flush(struct tm_stream_group *group,
+                                float *out,
+                                size_t out_len,
+                                size_t out_stride,
+                                size_t *counts,
+                                size_t counts_len);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_failed() :
+// `*failed_out` = 1 if member `slot`'s outputs left float's range (it takes no more
+// frames: leave the slot), else 0 (a free slot included).
+// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (no such slot).
+//
+// Pointers: `group` from tm_stream_group_init(); `failed_out` writable.
+tm_status tm_stream_group_failed(struct tm_stream_group *group, size_t slot, uint32_t *failed_out);
+#endif
 
 // ======================================================================================
 // Model (heap or caller memory), encoded targets, and the exact size of every workspace

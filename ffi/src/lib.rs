@@ -12,6 +12,7 @@
 #![allow(clippy::too_many_arguments)]
 
 mod boundary;
+mod group;
 mod model;
 mod run;
 mod skeleton;

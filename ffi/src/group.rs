@@ -1,0 +1,362 @@
+//! Stream groups from C (experimental): many members on one model pushed together, in
+//! caller memory (no allocation, no `_free`).
+
+use crate::boundary::{claim, count, guard, handle, out, put, slice, slice_mut_of, Lent, Res};
+use crate::model::{bytes, tm_model, tm_target, Storage};
+use crate::status::tm_status;
+use crate::tm_stream_options;
+use std::ffi::c_void;
+use tm::stream::{MemberSlot, StreamGroup, MAX_MEMBERS};
+
+/// Many live retargets on one model (opaque), built by tm_stream_group_init() inside caller
+/// memory.
+pub struct tm_stream_group {
+    inner: StreamGroup<'static, Storage>,
+    /// Bytes of the caller's memory the group occupies (handle, slots, state).
+    bytes: usize,
+    /// Where its model lives in caller memory (0 bytes unless tm_model_init_static()).
+    model: (usize, usize),
+    /// Set while a call that changes the group runs: still set only after a panic.
+    broken: bool,
+    shared: bool,
+}
+
+/// Bytes of the handle and of `members` slots, each region 16-aligned.
+fn head(members: usize) -> usize {
+    std::mem::size_of::<tm_stream_group>().next_multiple_of(16)
+        + (members * std::mem::size_of::<MemberSlot>()).next_multiple_of(16)
+}
+
+fn members_of(members: usize) -> Result<usize, tm_status> {
+    if members == 0 || members > MAX_MEMBERS {
+        return Err(tm_status::TM_INVALID_ARGUMENT);
+    }
+    Ok(members)
+}
+
+fn shared_of(shared: u32) -> Result<bool, tm_status> {
+    match shared {
+        0 => Ok(false),
+        1 => Ok(true),
+        _ => Err(tm_status::TM_INVALID_ARGUMENT),
+    }
+}
+
+/// ======================================================================================
+/// Stream groups (experimental): many characters live
+/// ======================================================================================
+///
+/// tm_stream_group_state_size() :
+/// Bytes of caller memory tm_stream_group_init() needs for `members` slots (1 to 1024);
+/// `shared` 1: one source for every member (its motion encoder's state once), 0:
+/// independent members.
+/// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (members or `shared` out of
+///         range, a model that cannot stream).
+///
+/// Pointers: `model` live; `bytes_out` writable.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_state_size(
+    model: *const tm_model,
+    members: usize,
+    shared: u32,
+    bytes_out: *mut usize,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let m = &unsafe { handle(model) }?.inner;
+        let n = members_of(members)?;
+        let len = m.pipeline().stream_group_state_len(n, shared_of(shared)?)?;
+        // SAFETY: forwarded contract.
+        unsafe { put(bytes_out, head(n) + bytes(len)) }
+    })
+}
+
+/// tm_stream_group_init() :
+/// Starts a group of `members` free slots in `memory` (tm_stream_group_state_size() bytes,
+/// aligned to TM_STREAM_ALIGN). With `shared` 1 every member retargets the one source
+/// pushed, from frames `source_height` pixels high (ignored with `shared` 0: each member's
+/// tm_stream_options say). The group needs no freeing: it lives in `memory`, which must
+/// stay untouched, like `model`, while the group is used.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_NON_FINITE
+///         or TM_INVALID_ARGUMENT.
+///
+/// Pointers: `model` live for the group's life; `memory` writable for `memory_size` bytes;
+/// `group_out` writable.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_init(
+    model: *const tm_model,
+    members: usize,
+    shared: u32,
+    source_height: f64,
+    memory: *mut c_void,
+    memory_size: usize,
+    group_out: *mut *mut tm_stream_group,
+) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let go = unsafe { out(group_out) }?;
+        if memory.is_null() {
+            return Err(tm_status::TM_NULL_PARAMETER);
+        }
+        let align = crate::stream::TM_STREAM_ALIGN.max(std::mem::align_of::<tm_stream_group>());
+        if !(memory as usize).is_multiple_of(align) {
+            return Err(tm_status::TM_MISALIGNED);
+        }
+        // SAFETY: forwarded contract: the model outlives the group (documented).
+        let m: &'static tm_model = unsafe { handle(model) }?;
+        let n = members_of(members)?;
+        let sh = shared_of(shared)?;
+        let need = head(n) + bytes(m.inner.pipeline().stream_group_state_len(n, sh)?);
+        if memory_size < need {
+            return Err(tm_status::TM_WORKSPACE_TOO_SMALL);
+        }
+        claim(memory as usize, need, true)?;
+        let base = memory.cast::<u8>();
+        let hb = std::mem::size_of::<tm_stream_group>().next_multiple_of(16);
+        // SAFETY: `memory` holds `need` writable bytes the caller lends for the group's life
+        // (documented), 16-aligned: the handle, then `n` slots (8-aligned, written before
+        // use), then the floats at `head(n)`; the three regions do not overlap.
+        let (slots, state): (&'static mut [MemberSlot], &'static mut [f32]) = unsafe {
+            let sp = base.add(hb).cast::<MemberSlot>();
+            for i in 0..n {
+                sp.add(i).write(MemberSlot::EMPTY);
+            }
+            (
+                std::slice::from_raw_parts_mut(sp, n),
+                std::slice::from_raw_parts_mut(
+                    base.add(head(n)).cast::<f32>(),
+                    (need - head(n)) / 4,
+                ),
+            )
+        };
+        let p = m.inner.pipeline();
+        let inner = if sh {
+            p.stream_group_shared(slots, state, source_height)?
+        } else {
+            p.stream_group(slots, state)?
+        };
+        let g = memory.cast::<tm_stream_group>();
+        // SAFETY: aligned for the handle (16), `hb` bytes reserved for it.
+        unsafe {
+            g.write(tm_stream_group {
+                inner,
+                bytes: need,
+                model: (m as *const tm_model as usize, m.lent_bytes()),
+                broken: false,
+                shared: sh,
+            })
+        };
+        go.set(g);
+        Ok(())
+    })
+}
+
+/// Runs `f` on the group inside one boundary, its memory and model recorded first; a panic
+/// inside leaves it refusing with TM_PANIC (as a stream).
+///
+/// # Safety
+/// `group` NULL or from tm_stream_group_init(), used by one thread at a time.
+unsafe fn with(group: *mut tm_stream_group, f: impl FnOnce(&mut tm_stream_group) -> Res) -> tm_status {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let g = unsafe { group.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
+        claim(group as usize, g.bytes, true)?;
+        claim(g.model.0, g.model.1, false)?;
+        if g.broken {
+            return Err(tm_status::TM_PANIC);
+        }
+        g.broken = true;
+        let r = f(g);
+        g.broken = false;
+        r
+    })
+}
+
+/// tm_stream_group_join() :
+/// Puts a member in free slot `slot`: a stream onto `target` (tm_target_new(); it need not
+/// outlive the call) with the fixed view code `view` (`view_len` = view channels), as
+/// tm_stream_init() (`joints3d` 1: as tm_stream_init_joints3d()). Independent members
+/// join between any two pushes and start their clip at their next push; a shared source's
+/// members join before its first push (TM_INVALID_ARGUMENT after), and its
+/// `source_height` is the group's (`options->source_height` is not read).
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE, TM_NON_FINITE or TM_INVALID_ARGUMENT
+///         (no such slot, a slot in use, `joints3d` not 0 or 1, too late for a shared source).
+///
+/// Pointers: `group` from tm_stream_group_init(); `target` live; `view` readable for
+/// `view_len` floats; `options` NULL (defaults) or a tm_stream_options.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_join(
+    group: *mut tm_stream_group,
+    slot: usize,
+    target: *const tm_target,
+    view: *const f32,
+    view_len: usize,
+    options: *const tm_stream_options,
+    joints3d: u32,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let (t, v, opts) = (
+                target.as_ref().ok_or(tm_status::TM_NULL_PARAMETER)?,
+                slice(view, view_len)?,
+                crate::stream_options(options)?,
+            );
+            let j3 = shared_of(joints3d)?;
+            Ok(g.inner.join(slot, &t.body, v, &t.info, &opts, j3)?)
+        })
+    }
+}
+
+/// tm_stream_group_leave() :
+/// Frees slot `slot` (its member's frames not yet returned are dropped).
+/// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (no member there).
+///
+/// Pointers: `group` from tm_stream_group_init().
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_leave(group: *mut tm_stream_group, slot: usize) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe { with(group, |g| Ok(g.inner.leave(slot)?)) }
+}
+
+/// tm_stream_group_push() :
+/// Pushes one frame to every member: `frames` holds 30 floats per slot, slot after slot
+/// (`frames_len` = 30 x members; free, flushed or failed slots' floats are not read), or
+/// for a shared source the one frame (`frames_len` = 30). Member `m`'s final frames go to
+/// `out + m * out_stride` (at most `out_stride` floats; room for tm_stream_latency() + 1
+/// frames is always enough; `out_len` at least members x `out_stride`) and their count to
+/// `counts[m]` (`counts_len` = members; 0 for free slots). Each member's frames are
+/// bit-identical to its own tm_stream_push() of the same frames.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_INVALID_SHAPE (a length), TM_BUFFER_TOO_SMALL (some
+///         member's frames do not fit its `out_stride`; nothing taken: push again with more
+///         room), TM_NON_FINITE (a NaN/Inf frame: nothing taken; or after the push, a
+///         member whose outputs left float's range: that member failed, see
+///         tm_stream_group_failed(), the others' frames are written) or TM_INVALID_ARGUMENT
+///         (a flushed shared source).
+///
+/// Pointers: `group` from tm_stream_group_init(), one thread at a time; `frames` readable,
+/// `out` and `counts` writable for their lengths.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn tm_stream_group_push(
+    group: *mut tm_stream_group,
+    frames: *const f32,
+    frames_len: usize,
+    out: *mut f32,
+    out_len: usize,
+    out_stride: usize,
+    counts: *mut usize,
+    counts_len: usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let n = g.inner.slots();
+            let want = if g.shared { 30 } else { count(&[30, n])? };
+            let room = count(&[n, out_stride])?;
+            if frames_len != want || counts_len != n {
+                return Err(tm_status::TM_INVALID_SHAPE);
+            }
+            if out_len < room {
+                return Err(tm_status::TM_BUFFER_TOO_SMALL);
+            }
+            // The frames are read after the outputs are recorded.
+            let (o, c) = (slice_mut_of(out, out_len, room)?, slice_mut_of(counts, counts_len, n)?);
+            let f = slice(frames, frames_len)?;
+            Ok(g.inner.push(f, o, out_stride, c)?)
+        })
+    }
+}
+
+/// tm_stream_group_flush_member() :
+/// Ends independent member `slot`'s clip as tm_stream_flush(): its frames not yet returned
+/// into `out`, their count into `*frames_out`. It takes no more frames: leave the slot to
+/// reuse it.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_SEQUENCE_TOO_SHORT (no frame
+///         pushed), TM_NON_FINITE or TM_INVALID_ARGUMENT (no member, flushed, a shared group).
+///
+/// Pointers: `group` from tm_stream_group_init(); `out` writable for `out_len` floats;
+/// `frames_out` writable.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_flush_member(
+    group: *mut tm_stream_group,
+    slot: usize,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let (fo, o) = (crate::boundary::out(frames_out)?, crate::boundary::slice_mut(out, out_len)?);
+            fo.set(g.inner.flush_member(slot, o)?);
+            Ok(())
+        })
+    }
+}
+
+/// tm_stream_group_flush() :
+/// Ends a shared source's clip: every member's frames not yet returned, laid out as
+/// tm_stream_group_push() writes them. The group takes no more frames.
+/// @return as tm_stream_group_push() (TM_SEQUENCE_TOO_SHORT: no frame pushed;
+///         TM_INVALID_ARGUMENT: an independent group, or flushed already).
+///
+/// Pointers: as tm_stream_group_push().
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_flush(
+    group: *mut tm_stream_group,
+    out: *mut f32,
+    out_len: usize,
+    out_stride: usize,
+    counts: *mut usize,
+    counts_len: usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let n = g.inner.slots();
+            let room = count(&[n, out_stride])?;
+            if counts_len != n {
+                return Err(tm_status::TM_INVALID_SHAPE);
+            }
+            if out_len < room {
+                return Err(tm_status::TM_BUFFER_TOO_SMALL);
+            }
+            let (o, c) = (slice_mut_of(out, out_len, room)?, slice_mut_of(counts, counts_len, n)?);
+            Ok(g.inner.flush_shared(o, out_stride, c)?)
+        })
+    }
+}
+
+/// tm_stream_group_failed() :
+/// `*failed_out` = 1 if member `slot`'s outputs left float's range (it takes no more
+/// frames: leave the slot), else 0 (a free slot included).
+/// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (no such slot).
+///
+/// Pointers: `group` from tm_stream_group_init(); `failed_out` writable.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_failed(
+    group: *mut tm_stream_group,
+    slot: usize,
+    failed_out: *mut u32,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let fo = crate::boundary::out(failed_out)?;
+            if slot >= g.inner.slots() {
+                return Err(tm_status::TM_INVALID_ARGUMENT);
+            }
+            fo.set(u32::from(g.inner.failed(slot)));
+            Ok(())
+        })
+    }
+}
