@@ -1903,6 +1903,9 @@ static void test_stream_group(void) {
   tt_check(tm_stream_group_init(m, 4, 0, 512, mem, gsz - 1, &g) == TM_WORKSPACE_TOO_SMALL &&
                tm_stream_group_init(m, 4, 0, 512, mem + 4, gsz, &g) == TM_MISALIGNED,
            "stream group: short or misaligned memory");
+  tt_check(tm_stream_group_init(m, 4, 0, 512, NULL, gsz, &g) == TM_NULL_PARAMETER &&
+               tm_stream_group_init(m, 4, 1, (double)NAN, mem, gsz, &g) == TM_INVALID_ARGUMENT,
+           "stream group: NULL memory; a NaN source height");
   tt_check(tm_stream_group_init(m, 4, 0, 512, mem, gsz, &g) == TM_OK, "stream group: init");
   tt_check(tm_stream_group_join(g, 4, t[0], view, info.view_channels, &so, 0) == TM_INVALID_ARGUMENT &&
                tm_stream_group_join(g, 0, t[0], view, info.view_channels, &so, 2) == TM_INVALID_ARGUMENT &&
@@ -1948,6 +1951,13 @@ static void test_stream_group(void) {
                    tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, (size_t *)(void *)outs, 4) ==
                        TM_INVALID_ARGUMENT,
                "stream group: wrong lengths, frames or counts inside the output: refused, nothing taken");
+      {
+        float keep = frames[30 * indep[0].slot + 7];
+        frames[30 * indep[0].slot + 7] = (float)NAN;
+        tt_check(tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, counts, 4) == TM_NON_FINITE,
+                 "stream group: a member's NaN frame is TM_NON_FINITE, nothing taken");
+        frames[30 * indep[0].slot + 7] = keep;
+      }
     }
     tt_check(RUN(tm_stream_group_push(g, frames, 30 * 4, outs, stride * 4, stride, counts, 4)) == TM_OK,
              "stream group: push");
@@ -1967,15 +1977,72 @@ static void test_stream_group(void) {
   tt_check(same, "stream group: every independent member bit-identical to its own stream");
   free(mem);
 
+  /* Member 1's outputs leave float's range (a frame near 1e38 at push 10): that push is
+   * TM_NON_FINITE once, member 1 failed, member 0 goes on bit-identical to its own stream.
+   * Before every push, one with no room: TM_BUFFER_TOO_SMALL when frames are due, nothing
+   * taken (or TM_OK with no frame due: then it was the push). */
+  {
+    group_spec one = {0, 0, 100, 1, 0, 0, TM_UNITS_OFFICIAL, 0};
+    size_t w, bad_at = 0, refused = 0;
+    unsigned int f0 = 9, f1 = 9;
+    int ok = 1;
+    tm_status st;
+    tm_stream_group_state_size(m, 2, 0, &gsz);
+    mem = (unsigned char *)tt_alloc16(gsz);
+    tt_check(tm_stream_group_init(m, 2, 0, 512, mem, gsz, &g) == TM_OK, "stream group: init of two");
+    so.units = TM_UNITS_OFFICIAL;
+    for (k = 0; k < 2; k++)
+      tt_check(tm_stream_group_join(g, k, t[0], view, info.view_channels, &so, 0) == TM_OK, "stream group: join two");
+    gotn[0] = 0;
+    tt_check(tm_stream_group_flush_member(g, 0, outs, stride, &n) == TM_SEQUENCE_TOO_SHORT,
+             "stream group: a member flushed before any push is TM_SEQUENCE_TOO_SHORT");
+    for (i = 0; i < 100; i++) {
+      for (k = 0; k < 2; k++)
+        for (j = 0; j < 30; j++) frames[30 * k + j] = src[j * ts + i];
+      if (i == 10)
+        for (j = 31; j < 60; j += 2) frames[j] = (float)(100 + 3 * j) * 1e36f;
+      st = tm_stream_group_push(g, frames, 60, outs, 0, 0, counts, 2);
+      if (st == TM_BUFFER_TOO_SMALL) {
+        refused++;
+        st = tm_stream_group_push(g, frames, 60, outs, stride * 2, stride, counts, 2);
+      }
+      if (st == TM_NON_FINITE && !bad_at) bad_at = i;
+      else ok &= st == TM_OK;
+      memcpy(got[0] + gotn[0], outs, sizeof(float) * 30 * counts[0]);
+      gotn[0] += 30 * counts[0];
+    }
+    tt_check(tm_stream_group_flush_member(g, 0, outs, stride, &n) == TM_OK &&
+                 tm_stream_group_flush_member(g, 1, outs, stride, &n) == TM_NON_FINITE,
+             "stream group: the healthy member flushes, the failed one is TM_NON_FINITE");
+    memcpy(got[0] + gotn[0], outs, sizeof(float) * 30 * n);
+    gotn[0] += 30 * n;
+    tt_check(tm_stream_group_failed(g, 0, &f0) == TM_OK && tm_stream_group_failed(g, 1, &f1) == TM_OK && f0 == 0 &&
+                 f1 == 1 && tm_stream_group_failed(g, 2, &f0) == TM_INVALID_ARGUMENT,
+             "stream group: tm_stream_group_failed names the failed member");
+    tt_check(ok && bad_at > 10, "stream group: the push whose outputs leave float's range is TM_NON_FINITE, once");
+    tt_check(refused > 5, "stream group: a push without room for due frames is TM_BUFFER_TOO_SMALL");
+    w = group_alone(m, t[0], view, info.view_channels, &one, src, ts, want);
+    tt_check(w == gotn[0] && memcmp(want, got[0], sizeof(float) * w) == 0,
+             "stream group: refused pushes took nothing; the other member bit-identical to its own stream");
+    free(mem);
+  }
+
   /* A shared source onto three bodies. */
   tm_stream_group_state_size(m, 3, 1, &gsz);
   mem = (unsigned char *)tt_alloc16(gsz);
   tt_check(tm_stream_group_init(m, 3, 1, 1080, mem, gsz, &g) == TM_OK, "stream group: shared init");
   for (k = 0; k < 3; k++) {
+    /* Member 2 joins with a copy of its target, freed at once (it need not outlive the join). */
+    tm_target *own = t[shared[k].target];
+    if (k == 2) {
+      for (r = 0; r < 30; r++)
+        for (f = 0; f < lens[2]; f++) part[r * lens[2] + f] = tgt[r * tl + f];
+      tt_check(tm_target_new(m, part, lens[2], 720, ws, tsz, &own) == TM_OK, "stream group: a copy of a target");
+    }
     so.units = shared[k].units;
-    tt_check(tm_stream_group_join(g, shared[k].slot, t[shared[k].target], view, info.view_channels, &so,
-                                  shared[k].j3) == TM_OK,
+    tt_check(tm_stream_group_join(g, shared[k].slot, own, view, info.view_channels, &so, shared[k].j3) == TM_OK,
              "stream group: shared join");
+    if (k == 2) tm_target_free(own);
     gotn[k] = 0;
   }
   tt_check(tm_stream_group_flush_member(g, 0, outs, stride, &n) == TM_INVALID_ARGUMENT,

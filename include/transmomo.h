@@ -20,7 +20,9 @@
  *   3. A retarget cut into tasks for a job system: tm_retarget_task_plan(),
  *      tm_retarget_task_run() (stages in order, a stage's tasks on any threads).
  *      Experimental (may change): declared only with `#define TM_EXPERIMENTAL` before
- *      including this header, as is tm_retarget_grouped().
+ *      including this header, as are tm_retarget_grouped() and the stream groups,
+ *      tm_stream_group_init() (many characters live: one push for all members, each
+ *      bit-identical to its own stream; one shared source onto many bodies).
  *   4. The network in its learning space, batched: tm_encode_motion(), tm_encode_pooled(),
  *      tm_decode(), tm_cross3d(), tm_reconstruct3d(), tm_retarget(), and the geometry.
  *      Mind the names: tm_retarget() is this tier's op on preprocessed (B, 30, T) batches,
@@ -394,8 +396,9 @@ tm_status tm_stream_group_state_size(const struct tm_model *model,
 // pushed, from frames `source_height` pixels high (ignored with `shared` 0: each member's
 // tm_stream_options say). The group needs no freeing: it lives in `memory`, which must
 // stay untouched, like `model`, while the group is used.
-// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_NON_FINITE
-//         or TM_INVALID_ARGUMENT.
+// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL or
+//         TM_INVALID_ARGUMENT (members or `shared` out of range; for a shared source, a
+//         height that is NaN or outside 1 to 1e6 pixels).
 //
 // Pointers: `model` live for the group's life; `memory` writable for `memory_size` bytes;
 // `group_out` writable.
@@ -1358,7 +1361,7 @@ const char *tm_status_str(uint32_t status);
 //
 // tm_stream_state_size() :
 // Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-// recent inputs: 64,848 bytes for the official model on 64-bit targets), for this model.
+// recent inputs: 64,864 bytes for the official model on 64-bit targets), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 //         pools cannot stream).
 //

@@ -78,8 +78,9 @@ pub unsafe extern "C" fn tm_stream_group_state_size(
 /// pushed, from frames `source_height` pixels high (ignored with `shared` 0: each member's
 /// tm_stream_options say). The group needs no freeing: it lives in `memory`, which must
 /// stay untouched, like `model`, while the group is used.
-/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL, TM_NON_FINITE
-///         or TM_INVALID_ARGUMENT.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_MISALIGNED, TM_WORKSPACE_TOO_SMALL or
+///         TM_INVALID_ARGUMENT (members or `shared` out of range; for a shared source, a
+///         height that is NaN or outside 1 to 1e6 pixels).
 ///
 /// Pointers: `model` live for the group's life; `memory` writable for `memory_size` bytes;
 /// `group_out` writable.
@@ -158,7 +159,10 @@ pub unsafe extern "C" fn tm_stream_group_init(
 ///
 /// # Safety
 /// `group` NULL or from tm_stream_group_init(), used by one thread at a time.
-unsafe fn with(group: *mut tm_stream_group, f: impl FnOnce(&mut tm_stream_group) -> Res) -> tm_status {
+unsafe fn with(
+    group: *mut tm_stream_group,
+    f: impl FnOnce(&mut tm_stream_group) -> Res,
+) -> tm_status {
     guard(|| {
         // SAFETY: forwarded contract.
         let g = unsafe { group.as_mut() }.ok_or(tm_status::TM_NULL_PARAMETER)?;
@@ -218,7 +222,10 @@ pub unsafe extern "C" fn tm_stream_group_join(
 /// Pointers: `group` from tm_stream_group_init().
 #[cfg(feature = "experimental")]
 #[no_mangle]
-pub unsafe extern "C" fn tm_stream_group_leave(group: *mut tm_stream_group, slot: usize) -> tm_status {
+pub unsafe extern "C" fn tm_stream_group_leave(
+    group: *mut tm_stream_group,
+    slot: usize,
+) -> tm_status {
     // SAFETY: forwarded contract.
     unsafe { with(group, |g| Ok(g.inner.leave(slot)?)) }
 }
@@ -266,7 +273,10 @@ pub unsafe extern "C" fn tm_stream_group_push(
                 return Err(tm_status::TM_BUFFER_TOO_SMALL);
             }
             // The frames are read after the outputs are recorded.
-            let (o, c) = (slice_mut_of(out, out_len, room)?, slice_mut_of(counts, counts_len, n)?);
+            let (o, c) = (
+                slice_mut_of(out, out_len, room)?,
+                slice_mut_of(counts, counts_len, n)?,
+            );
             let f = slice(frames, frames_len)?;
             Ok(g.inner.push(f, o, out_stride, c)?)
         })
@@ -294,7 +304,10 @@ pub unsafe extern "C" fn tm_stream_group_flush_member(
     // SAFETY: forwarded contract.
     unsafe {
         with(group, |g| {
-            let (fo, o) = (crate::boundary::out(frames_out)?, crate::boundary::slice_mut(out, out_len)?);
+            let (fo, o) = (
+                crate::boundary::out(frames_out)?,
+                crate::boundary::slice_mut(out, out_len)?,
+            );
             fo.set(g.inner.flush_member(slot, o)?);
             Ok(())
         })
@@ -329,7 +342,10 @@ pub unsafe extern "C" fn tm_stream_group_flush(
             if out_len < room {
                 return Err(tm_status::TM_BUFFER_TOO_SMALL);
             }
-            let (o, c) = (slice_mut_of(out, out_len, room)?, slice_mut_of(counts, counts_len, n)?);
+            let (o, c) = (
+                slice_mut_of(out, out_len, room)?,
+                slice_mut_of(counts, counts_len, n)?,
+            );
             Ok(g.inner.flush_shared(o, out_stride, c)?)
         })
     }
@@ -358,5 +374,159 @@ pub unsafe extern "C" fn tm_stream_group_failed(
             fo.set(u32::from(g.inner.failed(slot)));
             Ok(())
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{
+        tm_model_free, tm_model_new, tm_target_free, tm_target_new, tm_target_workspace_size,
+    };
+    use crate::stream::{tm_source_view_code, tm_source_view_workspace_size};
+
+    /// TM_PANIC for a group, as for a stream: a call that panics after the group's state
+    /// moved (a real push, then the panic) leaves every later call TM_PANIC until
+    /// tm_stream_group_init() starts it again on the same memory.
+    #[test]
+    fn a_panicked_push_leaves_the_group_refusing_until_init() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures/");
+        let bytes = std::fs::read(format!("{dir}official_f16.safetensors")).unwrap();
+        // A smooth synthetic body: the joints of a standing figure, swaying.
+        let frames = 64;
+        let clip: Vec<f32> = (0..30 * frames)
+            .map(|i| {
+                let (r, t) = (i / frames, (i % frames) as f32);
+                let base = [
+                    256.0, 100.0, 256.0, 140.0, 220.0, 140.0, 200.0, 200.0, 190.0, 260.0, 292.0,
+                    140.0, 312.0, 200.0, 322.0, 260.0, 256.0, 280.0, 236.0, 280.0, 236.0, 380.0,
+                    236.0, 470.0, 276.0, 280.0, 276.0, 380.0, 276.0, 470.0,
+                ][r];
+                base + 8.0 * (0.1 * t + r as f32).sin()
+            })
+            .collect();
+        let ok = |s: tm_status| assert_eq!(s, tm_status::TM_OK);
+        let (mut m, mut t) = (core::ptr::null_mut(), core::ptr::null_mut());
+        // SAFETY: live buffers of the stated lengths; handles freed once.
+        unsafe {
+            ok(tm_model_new(
+                bytes.as_ptr(),
+                bytes.len(),
+                core::ptr::null_mut(),
+                0,
+                &mut m,
+            ));
+            let mut n = 0usize;
+            ok(tm_target_workspace_size(m, frames, &mut n));
+            let mut ws = vec![0f32; n.div_ceil(4)];
+            ok(tm_target_new(
+                m,
+                clip.as_ptr(),
+                frames,
+                512.0,
+                ws.as_mut_ptr().cast(),
+                n,
+                &mut t,
+            ));
+            let cv = (*m).inner.arch().code_channels(tm::Part::View);
+            let mut view = vec![0f32; cv];
+            ok(tm_source_view_workspace_size(m, frames, &mut n));
+            let mut ws = vec![0f32; n.div_ceil(4)];
+            ok(tm_source_view_code(
+                m,
+                clip.as_ptr(),
+                frames,
+                512.0,
+                view.as_mut_ptr(),
+                cv,
+                ws.as_mut_ptr().cast(),
+                n,
+            ));
+            ok(tm_stream_group_state_size(m, 2, 0, &mut n));
+            let mut mem = vec![0u128; n.div_ceil(16)];
+            let mut g = core::ptr::null_mut();
+            let (stride, mut counts) = (30 * 64, [0usize; 2]);
+            let mut outs = vec![0f32; 2 * stride];
+            let frame = |i: usize| -> Vec<f32> {
+                (0..60)
+                    .map(|k| clip[(k % 30) * frames + i % frames])
+                    .collect()
+            };
+            let mut run = |g: *mut tm_stream_group, pushes: usize| -> Vec<f32> {
+                let mut all = Vec::new();
+                for i in 0..pushes {
+                    let f = frame(i);
+                    ok(tm_stream_group_push(
+                        g,
+                        f.as_ptr(),
+                        60,
+                        outs.as_mut_ptr(),
+                        outs.len(),
+                        stride,
+                        counts.as_mut_ptr(),
+                        2,
+                    ));
+                    all.extend_from_slice(&outs[..30 * counts[0]]);
+                }
+                all
+            };
+            let init = |mem: &mut [u128], g: &mut *mut tm_stream_group| {
+                ok(tm_stream_group_init(
+                    m,
+                    2,
+                    0,
+                    512.0,
+                    mem.as_mut_ptr().cast(),
+                    mem.len() * 16,
+                    g,
+                ));
+                for k in 0..2 {
+                    ok(tm_stream_group_join(
+                        *g,
+                        k,
+                        t,
+                        view.as_ptr(),
+                        cv,
+                        core::ptr::null(),
+                        0,
+                    ));
+                }
+            };
+            init(&mut mem, &mut g);
+            let want = run(g, 80);
+            assert!(want.len() >= 30 * 20, "frames come out");
+            init(&mut mem, &mut g);
+            run(g, 30);
+            let f = frame(30);
+            let before = f.clone();
+            let mut o = vec![0f32; 2 * stride];
+            let mut c = [0usize; 2];
+            let s = with(g, |gr| {
+                let _ = gr.inner.push(&f, &mut o, stride, &mut c);
+                panic!("a panic after the state moved (test)");
+            });
+            assert_eq!(s, tm_status::TM_PANIC);
+            assert_eq!(f, before, "the frames are as they were");
+            assert_eq!(
+                tm_stream_group_push(
+                    g,
+                    f.as_ptr(),
+                    60,
+                    o.as_mut_ptr(),
+                    o.len(),
+                    stride,
+                    c.as_mut_ptr(),
+                    2
+                ),
+                tm_status::TM_PANIC
+            );
+            assert_eq!(tm_stream_group_leave(g, 0), tm_status::TM_PANIC);
+            let mut fl = 0u32;
+            assert_eq!(tm_stream_group_failed(g, 0, &mut fl), tm_status::TM_PANIC);
+            init(&mut mem, &mut g);
+            assert_eq!(run(g, 80), want, "a group started again on the same memory");
+            tm_target_free(t);
+            tm_model_free(m);
+        }
     }
 }
