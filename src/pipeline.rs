@@ -489,7 +489,15 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
         let info =
             self.encode_target_prefix(target, tt, p.target, opts.target_height, body, rest)?;
         self.retarget_prefix(
-            source, ts, p.source, body, None, &info, opts, kind, out, rest,
+            source,
+            ts,
+            p.source,
+            &[(&*body, &info)],
+            None,
+            opts,
+            kind,
+            out,
+            rest,
         )
     }
 
@@ -624,18 +632,45 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
         check_onto_target(opts)?;
         self.check_codes(body, view, target)?;
         check_ws(ws, self.source_len(ts, opts, kind)?)?;
-        self.retarget_prefix(source, ts, ts, body, view, target, opts, kind, out, ws)
+        self.retarget_prefix(source, ts, ts, &[(body, target)], view, opts, kind, out, ws)
     }
 
+    /// [`Pipeline::retarget_pixels_with`] of one source onto several encoded targets
+    /// (`(body, target)` each), writing their `(15, 2, ts)` results one after another into
+    /// `out`, each bit-identical to its own run. With a plain or fast reading the encoders
+    /// run once and only the decoder once per target; other readings run each target in
+    /// turn. The workspace is [`Pipeline::source_workspace_len`]'s, whatever the count.
+    #[allow(clippy::too_many_arguments)]
+    pub fn retarget_pixels_many(
+        &self,
+        source: &[f32],
+        ts: usize,
+        targets: &[(&[f32], &TargetInfo)],
+        opts: &Options,
+        out: &mut [f32],
+        ws: &mut [f32],
+    ) -> Result<usize> {
+        check_onto_target(opts)?;
+        if targets.is_empty() {
+            return Err(Error::InvalidArgument("no target to retarget onto"));
+        }
+        for (body, target) in targets {
+            self.check_codes(body, None, target)?;
+        }
+        check_ws(ws, self.source_len(ts, opts, Output::Pixels)?)?;
+        self.retarget_prefix(source, ts, ts, targets, None, opts, Output::Pixels, out, ws)
+    }
+
+    /// The first `n` of `raw_frames` source frames onto each of `targets`, their results one
+    /// after another in `out`.
     #[allow(clippy::too_many_arguments)]
     fn retarget_prefix(
         &self,
         source: &[f32],
         raw_frames: usize,
         n: usize,
-        body: &[f32],
+        targets: &[(&[f32], &TargetInfo)],
         view: Option<&[f32]>,
-        target: &TargetInfo,
         opts: &Options,
         kind: Output,
         out: &mut [f32],
@@ -662,10 +697,11 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             JOINTS * 2 * raw_frames,
             "source must be (15, 2, frames)",
         )?;
+        let each = JOINTS * kind.dims() * n;
         check_len(
             out.len(),
-            JOINTS * kind.dims() * n,
-            "output must be (15, dims, source frames)",
+            each * targets.len(),
+            "output must be (15, dims, source frames) per target",
         )?;
         let su = unit_for_height(opts.source_height)?;
         if let Some(a) = opts.angles {
@@ -710,99 +746,162 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             extend_reflect(src, rd.run, &mut src_m[..LEARN_2D * rd.tm], rd.tm);
             extend_reflect(src, rd.run, &mut src_v[..LEARN_2D * rd.tv], rd.tv);
         };
-        let run_net = |rd: &NetReading, r: &mut Regions<'_>, src_m: &[f32], src_v: &[f32]| {
-            let (src_m, src_v) = (&src_m[..LEARN_2D * rd.tm], &src_v[..LEARN_2D * rd.tv]);
-            let view_x = match view {
-                Some(v) => Input::shared(v),
-                None => Input::items(src_v, src_v.len()),
+        let run_net =
+            |rd: &NetReading, r: &mut Regions<'_>, src_m: &[f32], src_v: &[f32], body: &[f32]| {
+                let (src_m, src_v) = (&src_m[..LEARN_2D * rd.tm], &src_v[..LEARN_2D * rd.tv]);
+                let view_x = match view {
+                    Some(v) => Input::shared(v),
+                    None => Input::items(src_v, src_v.len()),
+                };
+                let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
+                self.model.run_plan(&rd.net, m, view_x, b, 1, r);
             };
-            let (m, b) = (Input::items(src_m, src_m.len()), Input::shared(body));
-            self.model.run_plan(&rd.net, m, view_x, b, 1, r);
-        };
         // The decoder's rows `(45, stride)`, the clip from frame `from` on.
-        let (start, dec, stride, from): (_, &[f32], _, _) = if members > 1 {
-            // Each member reads the source at its speed, flips the preprocessed rows, runs,
-            // flips the output back and adds it, at full speed, to the sum; their mean (in
-            // normalised space, which is affine per channel: the mean of the joints)
-            // replaces the single run's output.
-            // Under `adaptive_speed` each speed has its own sum, and each member is decoded
-            // a second time with the source's own body code into the sums of `recon` (and
-            // its own view code where the run's is given: a reconstruction from another
-            // view would measure the view, not the reading).
-            let one_n = LEARN_3D * n;
-            let (base, rest) = ens_ws.split_at_mut(LEARN_2D * big.run);
-            let (one, rest) = rest.split_at_mut(LEARN_3D * big.run);
-            let (sum, rest) = rest.split_at_mut(one_n * k.max(1));
-            let (recon, rest) = rest.split_at_mut(one_n * k);
-            let (cb, cv) = if k > 0 {
-                (
-                    self.model.arch().code_channels(Part::Body),
-                    self.model.arch().code_channels(Part::View),
-                )
-            } else {
-                (0, 0)
-            };
-            let (own, rest) = rest.split_at_mut(cb);
-            let (own_view, rest) = rest.split_at_mut(cv);
-            let (plain, choice) = rest.split_at_mut(LEARN_2D * n * k.min(1));
-            if k > 0 {
-                let h = opts.source_height;
-                self.encode_target_prefix(source, raw_frames, n, h, own, net_ws)?;
-                if view_given {
-                    self.view_code_prefix(source, raw_frames, n, su, own_view, net_ws)?;
+        if members > 1 {
+            for (ti, &(body, target)) in targets.iter().enumerate() {
+                // Each member reads the source at its speed, flips the preprocessed rows, runs,
+                // flips the output back and adds it, at full speed, to the sum; their mean (in
+                // normalised space, which is affine per channel: the mean of the joints)
+                // replaces the single run's output.
+                // Under `adaptive_speed` each speed has its own sum, and each member is decoded
+                // a second time with the source's own body code into the sums of `recon` (and
+                // its own view code where the run's is given: a reconstruction from another
+                // view would measure the view, not the reading).
+                let one_n = LEARN_3D * n;
+                let (base, rest) = ens_ws.split_at_mut(LEARN_2D * big.run);
+                let (one, rest) = rest.split_at_mut(LEARN_3D * big.run);
+                let (sum, rest) = rest.split_at_mut(one_n * k.max(1));
+                let (recon, rest) = rest.split_at_mut(one_n * k);
+                let (cb, cv) = if k > 0 {
+                    (
+                        self.model.arch().code_channels(Part::Body),
+                        self.model.arch().code_channels(Part::View),
+                    )
+                } else {
+                    (0, 0)
+                };
+                let (own, rest) = rest.split_at_mut(cb);
+                let (own_view, rest) = rest.split_at_mut(cv);
+                let (plain, choice) = rest.split_at_mut(LEARN_2D * n * k.min(1));
+                if k > 0 {
+                    let h = opts.source_height;
+                    self.encode_target_prefix(source, raw_frames, n, h, own, net_ws)?;
+                    if view_given {
+                        self.view_code_prefix(source, raw_frames, n, su, own_view, net_ws)?;
+                    }
+                    preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
                 }
-                preprocess_prefix(source, raw_frames, n, su, stats, plain)?;
-            }
-            sum.fill(0.0);
-            recon.fill(0.0);
-            let mut start = [0.0; 2];
-            for (i, &slow) in speeds.iter().enumerate() {
-                let rd = self.reading(n, slow, opts, view_given)?;
-                let base = &mut base[..LEARN_2D * rd.run];
-                let one = &mut one[..LEARN_3D * rd.run];
-                let at = if k > 0 { i * one_n } else { 0 };
-                start = prep(&rd, base, src_v, src_m)?;
-                for &(mirror, reverse) in flips {
-                    let mut r = rd.net.split(net_ws);
-                    let src = &mut r.dec[..LEARN_2D * rd.run];
-                    src.copy_from_slice(base);
-                    flip(src, 2, rd.run, stats, mirror, reverse);
-                    extend(&rd, src, src_m, src_v);
-                    run_net(&rd, &mut r, src_m, src_v);
-                    let mut add = |dec: &[f32], to: &mut [f32]| {
-                        crop(one, LEARN_3D, &dec[..LEARN_3D * rd.tm], rd.tm, 0, rd.run);
-                        flip(one, 3, rd.run, stats, mirror, reverse);
-                        add_reading(one, rd.run, rd.h, slow, stats, &mut to[at..][..one_n]);
-                    };
-                    add(r.dec, sum);
-                    if k > 0 {
-                        // The same motion (and view) code, the source's body.
-                        r.body.copy_from_slice(own);
-                        if view_given {
-                            r.view.copy_from_slice(own_view);
+                sum.fill(0.0);
+                recon.fill(0.0);
+                let mut start = [0.0; 2];
+                for (i, &slow) in speeds.iter().enumerate() {
+                    let rd = self.reading(n, slow, opts, view_given)?;
+                    let base = &mut base[..LEARN_2D * rd.run];
+                    let one = &mut one[..LEARN_3D * rd.run];
+                    let at = if k > 0 { i * one_n } else { 0 };
+                    start = prep(&rd, base, src_v, src_m)?;
+                    for &(mirror, reverse) in flips {
+                        let mut r = rd.net.split(net_ws);
+                        let src = &mut r.dec[..LEARN_2D * rd.run];
+                        src.copy_from_slice(base);
+                        flip(src, 2, rd.run, stats, mirror, reverse);
+                        extend(&rd, src, src_m, src_v);
+                        run_net(&rd, &mut r, src_m, src_v, body);
+                        let mut add = |dec: &[f32], to: &mut [f32]| {
+                            crop(one, LEARN_3D, &dec[..LEARN_3D * rd.tm], rd.tm, 0, rd.run);
+                            flip(one, 3, rd.run, stats, mirror, reverse);
+                            add_reading(one, rd.run, rd.h, slow, stats, &mut to[at..][..one_n]);
+                        };
+                        add(r.dec, sum);
+                        if k > 0 {
+                            // The same motion (and view) code, the source's body.
+                            r.body.copy_from_slice(own);
+                            if view_given {
+                                r.view.copy_from_slice(own_view);
+                            }
+                            self.model.decode_stage(&rd.net, 1, &mut r);
+                            add(r.dec, recon);
                         }
-                        self.model.decode_stage(&rd.net, 1, &mut r);
-                        add(r.dec, recon);
                     }
                 }
-            }
-            if k > 0 {
-                let out = &mut one[..one_n];
-                choose_speeds(sum, recon, plain, n, k, flips.len(), stats, out, choice)?;
-                (start, &*out, n, 0)
-            } else {
-                let k = 1.0 / members as f32;
-                sum.iter_mut().for_each(|v| *v *= k);
-                (start, &*sum, n, 0)
+                let dec: &[f32] = if k > 0 {
+                    let out = &mut one[..one_n];
+                    choose_speeds(sum, recon, plain, n, k, flips.len(), stats, out, choice)?;
+                    out
+                } else {
+                    let k = 1.0 / members as f32;
+                    sum.iter_mut().for_each(|v| *v *= k);
+                    sum
+                };
+                let o = &mut out[ti * each..][..each];
+                self.write_output(
+                    dec,
+                    n,
+                    0,
+                    n,
+                    start,
+                    target,
+                    opts,
+                    kind,
+                    su,
+                    (src_m, src_v, view_ws),
+                    o,
+                )?;
             }
         } else {
             let mut r = big.net.split(net_ws);
             let input = &mut r.dec[..LEARN_2D * big.run];
             let start = prep(&big, input, src_m, src_v)?;
             extend(&big, input, src_m, src_v);
-            run_net(&big, &mut r, src_m, src_v);
-            let Regions { dec, .. } = r;
-            (start, &dec[..LEARN_3D * big.tm], big.tm, big.h)
+            run_net(&big, &mut r, src_m, src_v, targets[0].0);
+            // The other targets: the same motion and view codes, their bodies decoded.
+            for (ti, &(body, target)) in targets.iter().enumerate() {
+                if ti > 0 {
+                    r.body[..body.len()].copy_from_slice(body);
+                    self.model.decode_stage(&big.net, 1, &mut r);
+                }
+                let dec = &r.dec[..LEARN_3D * big.tm];
+                let o = &mut out[ti * each..][..each];
+                self.write_output(
+                    dec,
+                    big.tm,
+                    big.h,
+                    n,
+                    start,
+                    target,
+                    opts,
+                    kind,
+                    su,
+                    (src_m, src_v, view_ws),
+                    o,
+                )?;
+            }
+        }
+        Ok(n)
+    }
+
+    /// Decoded rows `dec` `(45, stride)`, the clip's `n` frames from `from` on, written as
+    /// the run's output `out` (hip track from `start`), with `scratch` for the steps.
+    #[allow(clippy::too_many_arguments)]
+    fn write_output(
+        &self,
+        dec: &[f32],
+        stride: usize,
+        from: usize,
+        n: usize,
+        start: [f64; 2],
+        target: &TargetInfo,
+        opts: &Options,
+        kind: Output,
+        su: f64,
+        (src_m, src_v, view_ws): (&mut [f32], &mut [f32], &mut [f32]),
+        out: &mut [f32],
+    ) -> Result<()> {
+        let stats = self.model.stats();
+        let crop = |dst: &mut [f32], rows: usize, src: &[f32], stride, from, len: usize| {
+            for (r, row) in dst.chunks_exact_mut(len).enumerate().take(rows) {
+                row.copy_from_slice(&src[r * stride + from..][..len]);
+            }
         };
 
         if kind == Output::Joints3d {
@@ -830,7 +929,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
                 }
             }
             check_finite(out, "output (inputs too large for f32 at this frame scale)")?;
-            return Ok(n);
+            return Ok(());
         }
         match opts.angles {
             None => {
@@ -873,8 +972,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
         }
         // Finite inputs and in-range options can still overflow f32 (joints far outside any
         // frame): say so instead of returning infinities.
-        check_finite(out, "output (inputs too large for f32 at this frame scale)")?;
-        Ok(n)
+        check_finite(out, "output (inputs too large for f32 at this frame scale)")
     }
 }
 

@@ -362,3 +362,51 @@ fn one_source_onto_many_bodies_equals_each_stream() {
         }
     }
 }
+
+#[test]
+fn one_source_onto_many_targets_offline_equals_each_run() {
+    use transmomo::pipeline::Options;
+    use transmomo::reading::Reading;
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    for (isa, m) in models_per_isa("official_f16") {
+        let targets: Vec<Codes> = [64, 100, 40]
+            .iter()
+            .map(|&n| codes(&m, &src, ts, &tgt, tt, n))
+            .collect();
+        let list: Vec<(&[f32], &TargetInfo)> =
+            targets.iter().map(|k| (&k.body[..], &k.info)).collect();
+        for (reading, units) in [
+            (Reading::plain(), Units::Official),
+            (Reading::plain(), Units::Target),
+            (Reading::recommended(), Units::Source),
+        ] {
+            let opts = Options {
+                source_height: 1080.0,
+                units,
+                reading,
+                ..Options::default()
+            };
+            let mut ws = vec![0f32; m.pipeline().source_workspace_len(ts, &opts).unwrap()];
+            let mut many = vec![0f32; 3 * 30 * ts];
+            m.pipeline()
+                .retarget_pixels_many(&src, ts, &list, &opts, &mut many, &mut ws)
+                .unwrap();
+            for (i, k) in targets.iter().enumerate() {
+                let mut one = vec![0f32; 30 * ts];
+                m.pipeline()
+                    .retarget_pixels_with(&src, ts, &k.body, &k.info, &opts, &mut one, &mut ws)
+                    .unwrap();
+                assert!(
+                    one == many[i * 30 * ts..][..30 * ts],
+                    "{isa}: target {i} ({units:?}) differs from its own run"
+                );
+            }
+            assert!(
+                many[..30 * ts] != many[30 * ts..][..30 * ts],
+                "{isa}: different bodies, different results"
+            );
+        }
+    }
+}
