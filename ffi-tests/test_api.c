@@ -2079,6 +2079,39 @@ static void test_stream_group(void) {
   tt_check(tm_stream_group_push(g, frames, 30, outs, stride * 3, stride, counts, 3) == TM_INVALID_ARGUMENT,
            "stream group: a flushed shared source takes no more frames");
   free(mem);
+
+  /* Offline, one source onto the three targets: each bit-identical to its own run. */
+  {
+    tm_options o;
+    size_t psz = 0, nn = 0;
+    const tm_target *list[3];
+    float *many = (float *)malloc(sizeof(float) * 3 * 30 * ts), *one = (float *)malloc(sizeof(float) * 30 * ts);
+    void *pws;
+    int eq = 1;
+    tm_options_default(&o);
+    o.source_height = 1080;
+    o.units = TM_UNITS_TARGET;
+    tm_source_workspace_size(m, ts, &o, &psz);
+    pws = ws_alloc(psz);
+    for (k = 0; k < 3; k++) list[k] = t[k];
+    tt_check(RUN(tm_target_retarget_many(m, list, 3, src, ts, &o, many, 3 * 30 * ts, pws, psz, &nn)) == TM_OK &&
+                 nn == ts,
+             "retarget many: runs");
+    for (k = 0; k < 3; k++) {
+      tt_check(tm_target_retarget(m, t[k], src, ts, &o, one, 30 * ts, pws, psz, NULL) == TM_OK, "retarget many: each");
+      eq &= memcmp(one, many + k * 30 * ts, sizeof(float) * 30 * ts) == 0;
+    }
+    tt_check(eq, "retarget many: every target bit-identical to its own tm_target_retarget");
+    tt_check(tm_target_retarget_many(m, list, 0, src, ts, &o, many, 3 * 30 * ts, pws, psz, &nn) == TM_INVALID_ARGUMENT &&
+                 tm_target_retarget_many(m, list, 3, src, ts, &o, many, 3 * 30 * ts - 1, pws, psz, &nn) ==
+                     TM_BUFFER_TOO_SMALL &&
+                 tm_target_retarget_many(m, list, 3, src, ts, &o, many, 3 * 30 * ts, pws, psz - 4, &nn) ==
+                     TM_WORKSPACE_TOO_SMALL,
+             "retarget many: no target, a short output, a short workspace");
+    free(many);
+    free(one);
+    free(pws);
+  }
   for (k = 0; k < 5; k++) free(got[k]);
   for (k = 0; k < 3; k++) tm_target_free(t[k]);
   free(want);

@@ -1027,6 +1027,31 @@ tm_status tm_retarget_tracks(const struct tm_model *model,
                              size_t workspace_size,
                              size_t *frames_out);
 
+#if defined(TM_EXPERIMENTAL)
+// tm_target_retarget_many() :
+// tm_target_retarget() of one source onto `count` targets (`targets[i]` from
+// tm_target_new() with this model), their `(15, 2, frames_src)` results one after another
+// in `out` (`count * 30 * frames_src` floats), each bit-identical to its own
+// tm_target_retarget(). With a plain or fast reading the source is encoded once (per 64
+// targets) and only the decoder runs per target; other readings run each in turn.
+// @param workspace tm_source_workspace_size(frames_src, options) bytes, whatever `count`.
+// @return as tm_target_retarget(), and TM_INVALID_ARGUMENT for `count` 0.
+//
+// Pointers: `targets` readable for `count` pointers, each a live target of this model;
+// others as tm_target_retarget().
+tm_status tm_target_retarget_many(const struct tm_model *model,
+                                  const struct tm_target *const *targets,
+                                  size_t count,
+                                  const float *src,
+                                  size_t frames_src,
+                                  const struct tm_options *options,
+                                  float *out,
+                                  size_t out_len,
+                                  void *workspace,
+                                  size_t workspace_size,
+                                  size_t *frames_out);
+#endif
+
 // tm_target_retarget() :
 // tm_retarget_pixels() onto a target encoded once by tm_target_new(): `src`
 // `(15, 2, frames_src)` -> `(15, 2, frames_src)`. Gives the same numbers as

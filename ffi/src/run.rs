@@ -610,6 +610,76 @@ pub unsafe extern "C" fn tm_retarget_tracks(
     })
 }
 
+/// tm_target_retarget_many() :
+/// tm_target_retarget() of one source onto `count` targets (`targets[i]` from
+/// tm_target_new() with this model), their `(15, 2, frames_src)` results one after another
+/// in `out` (`count * 30 * frames_src` floats), each bit-identical to its own
+/// tm_target_retarget(). With a plain or fast reading the source is encoded once (per 64
+/// targets) and only the decoder runs per target; other readings run each in turn.
+/// @param workspace tm_source_workspace_size(frames_src, options) bytes, whatever `count`.
+/// @return as tm_target_retarget(), and TM_INVALID_ARGUMENT for `count` 0.
+///
+/// Pointers: `targets` readable for `count` pointers, each a live target of this model;
+/// others as tm_target_retarget().
+#[cfg(feature = "experimental")]
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn tm_target_retarget_many(
+    model: *const tm_model,
+    targets: *const *const tm_target,
+    count: usize,
+    src: *const f32,
+    frames_src: usize,
+    options: *const tm_options,
+    out: *mut f32,
+    out_len: usize,
+    workspace: *mut c_void,
+    workspace_size: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    /// Targets per pass of the encoders (a stack table, no allocation).
+    const PASS: usize = 64;
+    guard(|| {
+        // SAFETY: forwarded contracts.
+        let m: &M = &unsafe { handle(model) }?.inner;
+        let opts = unsafe { crate::options(options) }?;
+        let fo = unsafe { out_opt(frames_out) }?;
+        if count == 0 {
+            return Err(tm_status::TM_INVALID_ARGUMENT);
+        }
+        let ptrs = unsafe { slice(targets, count) }?;
+        let each = crate::boundary::count(&[30, frames_src])?;
+        let (s, o, ws) = unsafe {
+            (
+                slice(src, each)?,
+                output(out, out_len, crate::boundary::count(&[count, each])?)?,
+                self::workspace(workspace, workspace_size)?,
+            )
+        };
+        let info = tm::pipeline::TargetInfo {
+            unit: 1.0,
+            hip0: [0.0; 2],
+        };
+        let mut n = 0;
+        for (pass, chunk) in ptrs.chunks(PASS).enumerate() {
+            let mut list: [(&[f32], &tm::pipeline::TargetInfo); PASS] = [(&[], &info); PASS];
+            for (l, &p) in list.iter_mut().zip(chunk) {
+                // SAFETY: forwarded contract (each a live target of this model).
+                let t = unsafe { handle(p) }?;
+                *l = (&t.body, &t.info);
+            }
+            let o = &mut o[pass * PASS * each..][..chunk.len() * each];
+            n = m
+                .pipeline()
+                .retarget_pixels_many(s, frames_src, &list[..chunk.len()], &opts, o, ws)?;
+        }
+        if let Some(f) = fo {
+            f.set(n);
+        }
+        Ok(())
+    })
+}
+
 /// tm_target_retarget() :
 /// tm_retarget_pixels() onto a target encoded once by tm_target_new(): `src`
 /// `(15, 2, frames_src)` -> `(15, 2, frames_src)`. Gives the same numbers as
