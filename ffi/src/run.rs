@@ -669,9 +669,14 @@ pub unsafe extern "C" fn tm_target_retarget_many(
                 *l = (&t.body, &t.info);
             }
             let o = &mut o[pass * PASS * each..][..chunk.len() * each];
-            n = m
-                .pipeline()
-                .retarget_pixels_many(s, frames_src, &list[..chunk.len()], &opts, o, ws)?;
+            n = m.pipeline().retarget_pixels_many(
+                s,
+                frames_src,
+                &list[..chunk.len()],
+                &opts,
+                o,
+                ws,
+            )?;
         }
         if let Some(f) = fo {
             f.set(n);
