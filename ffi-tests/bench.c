@@ -11,7 +11,7 @@
  *
  *   bench LABEL MODEL.safetensors [FRAMES] [ITERS] [THREADS] [PARTS]
  */
-#define _POSIX_C_SOURCE 199309L
+#define _POSIX_C_SOURCE 200112L
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -149,6 +149,165 @@ static tm_status run_tasks(void *p) {
   return TM_OK;
 }
 
+/* Stream groups: one push of a group of `n` members (independent, each its own source
+ * frame; or one shared source), beside `n` separate streams pushed one after another; and
+ * one source onto `n` encoded targets offline beside `n` tm_target_retarget() calls. */
+typedef struct {
+  tm_stream_group *g;
+  tm_stream **st;
+  const tm_model *m;
+  const tm_target **targets;
+  const float *src;
+  size_t t, n, k, stride;
+  int shared;
+  float *frames, *out, *offline;
+  size_t *counts;
+  void *ws;
+  size_t ws_len;
+} group_ctx_t;
+
+static void frame_at(const float *src, size_t t, size_t k, float *f) {
+  for (size_t j = 0; j < 30; j++) f[j] = src[j * t + k % t];
+}
+
+/* Pushes a timed run makes: four periods of the decoder's 8 (a push that completes a
+ * period runs the layers, the others little), so a run's time is the amortised cost. */
+#define PUSHES 32
+
+static tm_status run_group(void *p) {
+  group_ctx_t *c = p;
+  for (size_t r = 0; r < PUSHES; r++, c->k++) {
+    for (size_t i = 0; i < (c->shared ? 1 : c->n); i++) frame_at(c->src, c->t, c->k + 7 * i, c->frames + 30 * i);
+    tm_status s = tm_stream_group_push(c->g, c->frames, c->shared ? 30 : 30 * c->n, c->out, c->stride * c->n,
+                                       c->stride, c->counts, c->n);
+    if (s != TM_OK) return s;
+  }
+  return TM_OK;
+}
+
+static tm_status run_separate(void *p) {
+  group_ctx_t *c = p;
+  size_t got = 0;
+  for (size_t r = 0; r < PUSHES; r++, c->k++)
+    for (size_t i = 0; i < c->n; i++) {
+      frame_at(c->src, c->t, c->k + 7 * i, c->frames);
+      tm_status s = tm_stream_push(c->st[i], c->frames, c->out, c->stride, &got);
+      if (s != TM_OK) return s;
+    }
+  return TM_OK;
+}
+
+static tm_status run_many(void *p) {
+  group_ctx_t *c = p;
+  return tm_target_retarget_many(c->m, c->targets, c->n, c->src, c->t, NULL, c->offline, 30 * c->t * c->n, c->ws,
+                                 c->ws_len, NULL);
+}
+
+static tm_status run_each(void *p) {
+  group_ctx_t *c = p;
+  for (size_t i = 0; i < c->n; i++) {
+    tm_status s = tm_target_retarget(c->m, c->targets[i], c->src, c->t, NULL, c->offline + 30 * c->t * i, 30 * c->t,
+                                     c->ws, c->ws_len, NULL);
+    if (s != TM_OK) return s;
+  }
+  return TM_OK;
+}
+
+static int bench_groups(const char *label, const tm_model *m, const char *isa, const float *src, size_t t,
+                        size_t iters) {
+  tm_model_info info;
+  size_t tsz = 0, vsz = 0, ssz = 0, psz = 0;
+  tm_target *tg = NULL;
+  int failed = 0;
+  double med, min;
+  tm_model_get_info(m, &info);
+  if (tm_target_workspace_size(m, t, &tsz) != TM_OK || tm_source_view_workspace_size(m, t, &vsz) != TM_OK ||
+      tm_stream_state_size(m, &ssz) != TM_OK || tm_source_workspace_size(m, t, NULL, &psz) != TM_OK)
+    return 1;
+  void *ws = malloc(tsz > vsz ? (tsz > psz ? tsz : psz) : (vsz > psz ? vsz : psz));
+  float *view = malloc(sizeof(float) * info.view_channels);
+  if (!ws || !view || tm_target_new(m, src, t, 512, ws, tsz, &tg) != TM_OK ||
+      tm_source_view_code(m, src, t, 512, view, info.view_channels, ws, vsz) != TM_OK)
+    return 1;
+  static const size_t ns[4] = {1, 4, 16, 64};
+  for (size_t q = 0; q < 4; q++) {
+    size_t n = ns[q], gsz = 0;
+    group_ctx_t c = {0};
+    c.n = n;
+    c.t = t;
+    c.src = src;
+    c.m = m;
+    c.stride = 30 * 64;
+    c.frames = malloc(sizeof(float) * 30 * n);
+    c.out = malloc(sizeof(float) * c.stride * n);
+    c.counts = malloc(sizeof(size_t) * n);
+    for (int sh = 0; sh < 2; sh++) {
+      c.shared = sh;
+      void *mem = NULL;
+      if (tm_stream_group_state_size(m, n, (uint32_t)sh, &gsz) != TM_OK || posix_memalign(&mem, 64, gsz) != 0 ||
+          tm_stream_group_init(m, n, (uint32_t)sh, 512, mem, gsz, &c.g) != TM_OK)
+        return 1;
+      for (size_t i = 0; i < n; i++)
+        if (tm_stream_group_join(c.g, i, tg, view, info.view_channels, NULL, 0) != TM_OK) return 1;
+      if (time_runs(run_group, &c, iters / 8 + 5, &med, &min) != 0) {
+        fprintf(stderr, "tm_stream_group_push failed\n");
+        failed = 1;
+      } else {
+        printf("{\"impl\":\"%s\",\"case\":\"stream_group_%s\",\"members\":%zu,\"isa\":\"%s\","
+               "\"median_us_per_member_frame\":%.3f,\"min_us_per_member_frame\":%.3f}\n",
+               label, sh ? "shared" : "independent", n, isa, 1e3 * med / (double)(PUSHES * n), 1e3 * min / (double)(PUSHES * n));
+      }
+      free(mem);
+    }
+    c.st = malloc(sizeof(tm_stream *) * n);
+    void **mems = malloc(sizeof(void *) * n);
+    for (size_t i = 0; i < n; i++)
+      if (posix_memalign(&mems[i], 64, ssz) != 0 ||
+          tm_stream_init(m, tg, view, info.view_channels, NULL, mems[i], ssz, &c.st[i]) != TM_OK)
+        return 1;
+    c.k = 0;
+    if (time_runs(run_separate, &c, iters / 8 + 5, &med, &min) != 0) {
+      fprintf(stderr, "tm_stream_push failed\n");
+      failed = 1;
+    } else {
+      printf("{\"impl\":\"%s\",\"case\":\"streams_separate\",\"members\":%zu,\"isa\":\"%s\","
+             "\"median_us_per_member_frame\":%.3f,\"min_us_per_member_frame\":%.3f}\n",
+             label, n, isa, 1e3 * med / (double)(PUSHES * n), 1e3 * min / (double)(PUSHES * n));
+    }
+    for (size_t i = 0; i < n; i++) free(mems[i]);
+    free(mems);
+    free(c.st);
+    if (n == 16) {
+      /* Offline: one source onto 16 encoded targets (the same body 16 times). */
+      const tm_target **list = malloc(sizeof(tm_target *) * n);
+      for (size_t i = 0; i < n; i++) list[i] = tg;
+      c.targets = list;
+      c.ws = ws;
+      c.ws_len = psz;
+      c.offline = malloc(sizeof(float) * 30 * t * n);
+      for (int e = 0; e < 2; e++) {
+        if (time_runs(e ? run_each : run_many, &c, iters / 4 + 1, &med, &min) != 0) {
+          fprintf(stderr, "tm_target_retarget_many failed\n");
+          failed = 1;
+        } else {
+          printf("{\"impl\":\"%s\",\"case\":\"%s\",\"targets\":%zu,\"frames\":%zu,\"isa\":\"%s\","
+                 "\"median_ms\":%.4f,\"min_ms\":%.4f}\n",
+                 label, e ? "target_retarget_x16" : "target_retarget_many16", n, t, isa, med, min);
+        }
+      }
+      free(c.offline);
+      free(list);
+    }
+    free(c.frames);
+    free(c.out);
+    free(c.counts);
+  }
+  tm_target_free(tg);
+  free(view);
+  free(ws);
+  return failed;
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) {
     fprintf(stderr, "usage: %s LABEL MODEL.safetensors [FRAMES] [ITERS]\n", argv[0]);
@@ -242,6 +401,7 @@ int main(int argc, char **argv) {
     free(tws);
     pthread_mutex_destroy(&k.lock);
   }
+  if (getenv("BENCH_GROUPS")) failed |= bench_groups(label, m, isa, src, t, iters);
   const char *want = expected_isa();
   if (strcmp(isa, want) != 0) {
     fprintf(stderr, "%s: the library runs \"%s\" kernels, but this CPU has %s\n", label, isa,

@@ -10,7 +10,7 @@
 //!   encoder runs once for all; members join before the first push and may leave any time.
 #![forbid(unsafe_code)]
 
-use super::layers::{Layout, Sched, Tracks, CHUNK, MAX_MEMBERS};
+use super::layers::{Batch, Layout, Sched, Tracks, BATCH, CHUNK, MAX_MEMBERS};
 use super::{learn_column, Frames, Progress, StreamOptions};
 use crate::error::{check_len, Error, Result};
 use crate::model::Model;
@@ -63,6 +63,8 @@ pub struct StreamGroup<'a, S> {
     /// Occupied slots in order (a shared source's members).
     order: [u16; MAX_MEMBERS],
     count: usize,
+    /// The rows of a kernel call, kept between pushes (set up once).
+    batch: Batch<BATCH>,
 }
 
 impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
@@ -132,6 +134,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             shared,
             order: [0; MAX_MEMBERS],
             count: 0,
+            batch: Batch::new(),
         })
     }
 }
@@ -316,7 +319,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             end: usize::MAX,
             newly_failed: false,
         };
-        self.lay.run_group(self.model, &mut t, self.state)?;
+        self.lay.run_group(self.model, &mut t, self.state, &mut self.batch)?;
         let failed = t.newly_failed;
         for (m, slot) in self.slots.iter_mut().enumerate() {
             if let Some(mb) = slot.0.as_mut() {
@@ -396,7 +399,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             end,
             newly_failed: false,
         };
-        self.lay.run_group(self.model, &mut t, self.state)?;
+        self.lay.run_group(self.model, &mut t, self.state, &mut self.batch)?;
         Ok(t.newly_failed)
     }
 
@@ -450,7 +453,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             end: usize::MAX,
             newly_failed: false,
         };
-        let r = self.lay.run_group(self.model, &mut t, self.state);
+        let r = self.lay.run_group(self.model, &mut t, self.state, &mut self.batch);
         let failed = t.newly_failed;
         let mb = self.slots[m].0.as_mut().expect("the member is there");
         mb.running = false;

@@ -26,7 +26,7 @@ pub(super) const CHUNK: usize = 8;
 /// Most members of a stream group.
 pub const MAX_MEMBERS: usize = 1024;
 /// Rows gathered for one kernel call (a group's members' rows go in calls of this many).
-const BATCH: usize = 64;
+pub(super) const BATCH: usize = 64;
 
 /// One layer as the schedule sees it.
 #[derive(Clone, Copy, Debug)]
@@ -337,7 +337,7 @@ impl Layout {
             let mut f = s.preview();
             lay.finish(model, &mut f, None, 0, &mut seen)
                 .and_then(|()| {
-                    lay.step_all::<CHUNK>(&mut One(&mut f, &mut nothing), None, &mut seen)
+                    lay.step_all::<CHUNK>(&mut One(&mut f, &mut nothing), None, &mut seen, None)
                 })
                 .map_err(|_| "stream schedule")?;
             if f.emitted() != f.frames {
@@ -474,7 +474,7 @@ impl Layout {
     pub(super) fn frames_after_push(&self, mut s: Sched) -> Result<usize> {
         s.c[0].n += 1;
         s.frames += 1;
-        self.step_all::<CHUNK>(&mut One(&mut s, &mut nothing), None, &mut Seen::default())?;
+        self.step_all::<CHUNK>(&mut One(&mut s, &mut nothing), None, &mut Seen::default(), None)?;
         Ok(s.emitted())
     }
 
@@ -492,7 +492,8 @@ impl Layout {
         emit: &mut Emit<'_>,
     ) -> Result<()> {
         if due > s.emitted() {
-            self.step_all::<CHUNK>(&mut One(s, emit), run, seen)?;
+            let mut b = run.as_ref().map(|_| Batch::<CHUNK>::new());
+            self.step_all(&mut One(s, emit), run, seen, b.as_mut())?;
         }
         Ok(())
     }
@@ -524,7 +525,8 @@ impl Layout {
             Some((_, due)) => self.after_push(s, due, Some(&mut run), &mut seen, emit),
             None => {
                 self.finish(model, s, Some(&mut run), 0, &mut seen)?;
-                self.step_all::<CHUNK>(&mut One(s, emit), Some(&mut run), &mut seen)
+                let mut b = Batch::<CHUNK>::new();
+                self.step_all(&mut One(s, emit), Some(&mut run), &mut seen, Some(&mut b))
             }
         }
     }
@@ -566,6 +568,7 @@ impl Layout {
         model: &Model<S>,
         tracks: &mut dyn Tracks,
         state: &mut [f32],
+        batch: &mut Batch<BATCH>,
     ) -> Result<()> {
         let (isa, store, slope) = model.kernel_parts();
         let mut run = Run {
@@ -574,7 +577,7 @@ impl Layout {
             slope,
             state,
         };
-        self.step_all::<BATCH>(tracks, Some(&mut run), &mut Seen::default())
+        self.step_all(tracks, Some(&mut run), &mut Seen::default(), Some(batch))
     }
 
     /// Records ring `l`'s live span after an append (dry run).
@@ -598,11 +601,12 @@ impl Layout {
         tracks: &mut dyn Tracks,
         mut run: Option<&mut Run<'_>>,
         seen: &mut Seen,
+        mut batch: Option<&mut Batch<B>>,
     ) -> Result<()> {
         loop {
             let mut progress = false;
             for l in 0..self.nl {
-                progress |= self.step::<B>(tracks, l, run.as_deref_mut(), seen)?;
+                progress |= self.step::<B>(tracks, l, run.as_deref_mut(), seen, batch.as_deref_mut())?;
             }
             if !progress {
                 return Ok(());
@@ -660,12 +664,12 @@ impl Layout {
         l: usize,
         mut run: Option<&mut Run<'_>>,
         seen: &mut Seen,
+        mut batch: Option<&mut Batch<B>>,
     ) -> Result<bool> {
         let g = &self.geo[l];
         let last = l + 1 == self.nl;
         // Rows per member's lane when the layer writes one (else once for the track).
         let per_member = self.lanes_of(l + 1) != 1;
-        let mut batch = run.as_ref().map(|_| Batch::<B>::new());
         let mut any = false;
         for t in 0..tracks.count() {
             let Some(s) = tracks.sched(t) else { continue };
@@ -688,7 +692,7 @@ impl Layout {
             let k = if per_member { tracks.members(t) } else { 1 };
             for i in 0..k {
                 let m = tracks.member(t, i);
-                match (run.as_deref_mut(), batch.as_mut()) {
+                match (run.as_deref_mut(), batch.as_deref_mut()) {
                     (Some(r), Some(b)) => {
                         self.gather(r, b, tracks, l, m, o0..o1, n, fin)?;
                     }
@@ -697,7 +701,7 @@ impl Layout {
                 }
             }
         }
-        if let (Some(r), Some(b)) = (run, batch.as_mut()) {
+        if let (Some(r), Some(b)) = (run, batch) {
             self.flush(r, b, tracks, l)?;
         }
         Ok(any)
@@ -923,7 +927,7 @@ impl Tracks for One<'_, '_> {
 /// Rows gathered for the kernels, by kind (single taps, each phase's merged taps), up to `B`
 /// in all, of one member when the layer's bias is folded; the last layer's decoded ranges
 /// to hand out once they are computed.
-struct Batch<const B: usize> {
+pub(super) struct Batch<const B: usize> {
     rows: [[Row; B]; 3],
     count: [usize; 3],
     total: usize,
@@ -933,7 +937,7 @@ struct Batch<const B: usize> {
 }
 
 impl<const B: usize> Batch<B> {
-    fn new() -> Self {
+    pub(super) fn new() -> Self {
         const EMPTY: Row = Row {
             col: 0,
             idx: [0; MAX_TAPS],
