@@ -373,13 +373,22 @@ fn pipeline(c: &mut Criterion) {
 /// pushed, then flushed, per iteration; throughput in frames), one push in the steady state
 /// of a long session, beside what a naive plug-in would do per frame (re-run the last 64
 /// frames through `retarget_pixels_with`).
-fn stream(c: &mut Criterion) {
-    let m = load(&fixture("official_f16"));
+/// A live session's inputs: a 256-frame synthetic clip `(15, 2, 256)`, its frames one by
+/// one, the body code and target info it encodes to, its view code.
+struct Live {
+    t: usize,
+    raw: Vec<f32>,
+    frames: Vec<[f32; 30]>,
+    body: Vec<f32>,
+    info: transmomo::pipeline::TargetInfo,
+    view: Vec<f32>,
+}
+
+fn live<S: AsRef<[f32]>>(m: &Model<S>) -> Live {
     let t = 256;
     let raw: Vec<f32> = (0..30 * t)
         .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
         .collect();
-    let opts = Options::default();
     let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
     let mut view = vec![0f32; m.arch().code_channels(Part::View)];
     let mut ws = vec![
@@ -388,7 +397,6 @@ fn stream(c: &mut Criterion) {
             .target_workspace_len(t)
             .unwrap()
             .max(m.pipeline().source_view_workspace_len(t).unwrap())
-            .max(m.pipeline().source_workspace_len(64, &opts).unwrap())
     ];
     let info = m
         .pipeline()
@@ -397,9 +405,30 @@ fn stream(c: &mut Criterion) {
     m.pipeline()
         .source_view_code(&raw, t, 512.0, &mut view, &mut ws)
         .unwrap();
-    let frames: Vec<[f32; 30]> = (0..t)
+    let frames = (0..t)
         .map(|f| core::array::from_fn(|i| raw[i * t + f]))
         .collect();
+    Live {
+        t,
+        raw,
+        frames,
+        body,
+        info,
+        view,
+    }
+}
+
+fn stream(c: &mut Criterion) {
+    let m = load(&fixture("official_f16"));
+    let Live {
+        t,
+        raw,
+        frames,
+        body,
+        info,
+        view,
+    } = live(&m);
+    let opts = Options::default();
     let mut state = vec![0f32; m.pipeline().stream_state_len().unwrap()];
     let mut out = vec![0f32; 30 * 128];
     let mut g = c.benchmark_group("stream");
@@ -476,6 +505,7 @@ fn stream(c: &mut Criterion) {
         .flat_map(|r| raw[r * t..r * t + 64].to_vec())
         .collect();
     let mut wout = vec![0f32; 30 * 64];
+    let mut ws = vec![0f32; m.pipeline().source_workspace_len(64, &opts).unwrap()];
     g.throughput(Throughput::Elements(1));
     g.bench_function("naive/64-frame window per frame", |b| {
         b.iter(|| {
@@ -562,29 +592,14 @@ fn threads(c: &mut Criterion) {
 fn stream_group(c: &mut Criterion) {
     use transmomo::stream::{MemberSlot, StreamOptions};
     let m = load(&fixture("official_f16"));
-    let t = 256;
-    let raw: Vec<f32> = (0..30 * t)
-        .map(|i| 300.0 + ((i / t) * 37 % 200) as f32 + 20.0 * ((i % t) as f32 * 0.1).sin())
-        .collect();
-    let mut body = vec![0f32; m.arch().code_channels(Part::Body)];
-    let mut view = vec![0f32; m.arch().code_channels(Part::View)];
-    let mut ws = vec![
-        0f32;
-        m.pipeline()
-            .target_workspace_len(t)
-            .unwrap()
-            .max(m.pipeline().source_view_workspace_len(t).unwrap())
-    ];
-    let info = m
-        .pipeline()
-        .encode_target(&raw, t, 512.0, &mut body, &mut ws)
-        .unwrap();
-    m.pipeline()
-        .source_view_code(&raw, t, 512.0, &mut view, &mut ws)
-        .unwrap();
-    let frames: Vec<[f32; 30]> = (0..t)
-        .map(|f| core::array::from_fn(|i| raw[i * t + f]))
-        .collect();
+    let Live {
+        t,
+        frames,
+        body,
+        info,
+        view,
+        ..
+    } = live(&m);
     // Frame `k` of a clip played forth and back, member `i` `7 i` frames behind.
     let at = |k: usize, i: usize| {
         let f = (k + 7 * i) % (2 * t - 2);
@@ -651,6 +666,35 @@ fn stream_group(c: &mut Criterion) {
             })
         });
     }
+    g.finish();
+    // Offline: one source (64 frames) onto 16 encoded targets (the same body 16 times), the
+    // encoders once, beside 16 runs onto the same encoded target.
+    let opts = Options::default();
+    let src: Vec<f32> = (0..30)
+        .flat_map(|r| frames.iter().take(64).map(move |f| f[r]))
+        .collect();
+    let list: Vec<(&[f32], &transmomo::pipeline::TargetInfo)> =
+        (0..16).map(|_| (&body[..], &info)).collect();
+    let mut ws = vec![0f32; m.pipeline().source_workspace_len(64, &opts).unwrap()];
+    let mut out = vec![0f32; 16 * 30 * 64];
+    let mut g = c.benchmark_group("retarget_many");
+    g.bench_function("one source onto 16 targets", |b| {
+        b.iter(|| {
+            m.pipeline()
+                .retarget_pixels_many(black_box(&src), 64, &list, &opts, &mut out, &mut ws)
+                .unwrap()
+        })
+    });
+    g.bench_function("16 separate retargets", |b| {
+        b.iter(|| {
+            for o in out.chunks_exact_mut(30 * 64) {
+                m.pipeline()
+                    .retarget_pixels_with(black_box(&src), 64, &body, &info, &opts, o, &mut ws)
+                    .unwrap();
+            }
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(

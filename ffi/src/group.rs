@@ -178,6 +178,35 @@ unsafe fn with(
     })
 }
 
+/// A push's or flush's `out` (members x `out_stride` floats at least) and `counts` (one per
+/// member), recorded with the call's buffers.
+///
+/// # Safety
+/// As tm_stream_group_push().
+unsafe fn outputs<'a>(
+    members: usize,
+    out: *mut f32,
+    out_len: usize,
+    out_stride: usize,
+    counts: *mut usize,
+    counts_len: usize,
+) -> Result<(&'a mut [f32], &'a mut [usize]), tm_status> {
+    let room = count(&[members, out_stride])?;
+    if counts_len != members {
+        return Err(tm_status::TM_INVALID_SHAPE);
+    }
+    if out_len < room {
+        return Err(tm_status::TM_BUFFER_TOO_SMALL);
+    }
+    // SAFETY: forwarded contracts.
+    unsafe {
+        Ok((
+            slice_mut_of(out, out_len, room)?,
+            slice_mut_of(counts, counts_len, members)?,
+        ))
+    }
+}
+
 /// tm_stream_group_join() :
 /// Puts a member in free slot `slot`: a stream onto `target` (tm_target_new(); it need not
 /// outlive the call) with the fixed view code `view` (`view_len` = view channels), as
@@ -265,18 +294,11 @@ pub unsafe extern "C" fn tm_stream_group_push(
         with(group, |g| {
             let n = g.inner.slots();
             let want = if g.shared { 30 } else { count(&[30, n])? };
-            let room = count(&[n, out_stride])?;
-            if frames_len != want || counts_len != n {
+            if frames_len != want {
                 return Err(tm_status::TM_INVALID_SHAPE);
             }
-            if out_len < room {
-                return Err(tm_status::TM_BUFFER_TOO_SMALL);
-            }
             // The frames are read after the outputs are recorded.
-            let (o, c) = (
-                slice_mut_of(out, out_len, room)?,
-                slice_mut_of(counts, counts_len, n)?,
-            );
+            let (o, c) = outputs(n, out, out_len, out_stride, counts, counts_len)?;
             let f = slice(frames, frames_len)?;
             Ok(g.inner.push(f, o, out_stride, c)?)
         })
@@ -334,18 +356,14 @@ pub unsafe extern "C" fn tm_stream_group_flush(
     // SAFETY: forwarded contract.
     unsafe {
         with(group, |g| {
-            let n = g.inner.slots();
-            let room = count(&[n, out_stride])?;
-            if counts_len != n {
-                return Err(tm_status::TM_INVALID_SHAPE);
-            }
-            if out_len < room {
-                return Err(tm_status::TM_BUFFER_TOO_SMALL);
-            }
-            let (o, c) = (
-                slice_mut_of(out, out_len, room)?,
-                slice_mut_of(counts, counts_len, n)?,
-            );
+            let (o, c) = outputs(
+                g.inner.slots(),
+                out,
+                out_len,
+                out_stride,
+                counts,
+                counts_len,
+            )?;
             Ok(g.inner.flush_shared(o, out_stride, c)?)
         })
     }

@@ -310,17 +310,18 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
                 .copy_from_slice(&frames[LEARN_2D * m..][..LEARN_2D]);
             mb.first = mb.p.done;
         }
-        let mut t = Each {
+        let mut t = Each(Writer {
             slots: self.slots,
             outs,
             stride,
             stats: self.model.stats(),
-            only: None,
             end: usize::MAX,
+            only: None,
             newly_failed: false,
-        };
-        self.lay.run_group(self.model, &mut t, self.state, &mut self.batch)?;
-        let failed = t.newly_failed;
+        });
+        self.lay
+            .run_group(self.model, &mut t, self.state, &mut self.batch)?;
+        let failed = t.0.newly_failed;
         for (m, slot) in self.slots.iter_mut().enumerate() {
             if let Some(mb) = slot.0.as_mut() {
                 counts[m] = mb.p.done - mb.first;
@@ -391,16 +392,20 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
     ) -> Result<bool> {
         let mut t = SharedTrack {
             sched: &mut sh.sched,
-            slots: self.slots,
             order: &self.order[..self.count],
-            outs,
-            stride,
-            stats: self.model.stats(),
-            end,
-            newly_failed: false,
+            w: Writer {
+                slots: self.slots,
+                outs,
+                stride,
+                stats: self.model.stats(),
+                end,
+                only: None,
+                newly_failed: false,
+            },
         };
-        self.lay.run_group(self.model, &mut t, self.state, &mut self.batch)?;
-        Ok(t.newly_failed)
+        self.lay
+            .run_group(self.model, &mut t, self.state, &mut self.batch)?;
+        Ok(t.w.newly_failed)
     }
 
     fn finish_counts(&mut self, counts: &mut [usize]) -> Result<()> {
@@ -444,17 +449,19 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         mb.running = true;
         self.slots[m].0 = Some(mb);
         let len = out.len();
-        let mut t = Each {
+        let mut t = Each(Writer {
             slots: self.slots,
             outs: out,
             stride: len,
             stats: self.model.stats(),
-            only: Some(m),
             end: usize::MAX,
+            only: Some(m),
             newly_failed: false,
-        };
-        let r = self.lay.run_group(self.model, &mut t, self.state, &mut self.batch);
-        let failed = t.newly_failed;
+        });
+        let r = self
+            .lay
+            .run_group(self.model, &mut t, self.state, &mut self.batch);
+        let failed = t.0.newly_failed;
         let mb = self.slots[m].0.as_mut().expect("the member is there");
         mb.running = false;
         mb.flushed = true;
@@ -529,58 +536,72 @@ fn room(len: usize, dims: usize, count: usize) -> Result<()> {
     Ok(())
 }
 
-/// Writes member `m`'s decoded columns into its output region; a failure marks it failed.
-#[allow(clippy::too_many_arguments)]
-fn write_member(
-    mb: &mut Member,
-    stats: &crate::skeleton::Stats<'_>,
-    frames: usize,
-    end: usize,
-    stage: (&[f32], usize, usize),
-    outs: Range<usize>,
-    out: &mut [f32],
-    newly_failed: &mut bool,
-) {
-    if mb.failed {
-        return;
-    }
-    let (first, mut p) = (mb.first, mb.p);
-    match mb
-        .frames
-        .write(stats, &mut p, frames, end, first, stage, outs, out)
-    {
-        Ok(()) => mb.p = p,
-        Err(_) => {
-            mb.failed = true;
-            *newly_failed = true;
-        }
-    }
-}
-
-/// Independent members: a track each (only `only`, when set).
-struct Each<'t, 's> {
+/// Where a run's members write their frames: member `m` at `outs[m * stride..]` (or at the
+/// start, when only one member runs), frames up to `end`; a member whose outputs leave
+/// float's range is marked failed.
+struct Writer<'t, 's> {
     slots: &'t mut [MemberSlot],
     outs: &'t mut [f32],
     stride: usize,
     stats: crate::skeleton::Stats<'s>,
-    only: Option<usize>,
     end: usize,
+    only: Option<usize>,
     newly_failed: bool,
 }
 
+impl Writer<'_, '_> {
+    /// Member `m`'s decoded columns `outs` (of `frames` pushed: its own count if `None`).
+    fn write(
+        &mut self,
+        m: usize,
+        frames: Option<usize>,
+        stage: (&[f32], usize, usize),
+        outs: Range<usize>,
+    ) -> Result<()> {
+        let Some(mb) = self.slots[m].0.as_mut().filter(|mb| !mb.failed) else {
+            return Ok(());
+        };
+        let frames = frames.unwrap_or(mb.sched.frames());
+        let off = if self.only.is_some() {
+            0
+        } else {
+            m * self.stride
+        };
+        let out = &mut self.outs[off..][..self.stride];
+        let (first, mut p) = (mb.first, mb.p);
+        match mb.frames.write(
+            &self.stats,
+            &mut p,
+            frames,
+            self.end,
+            first,
+            stage,
+            outs,
+            out,
+        ) {
+            Ok(()) => mb.p = p,
+            Err(_) => {
+                mb.failed = true;
+                self.newly_failed = true;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Independent members: a track each (only `w.only`, when set).
+struct Each<'t, 's>(Writer<'t, 's>);
+
 impl Tracks for Each<'_, '_> {
     fn count(&self) -> usize {
-        self.slots.len()
+        self.0.slots.len()
     }
     fn sched(&mut self, t: usize) -> Option<&mut Sched> {
-        if self.only.is_some_and(|o| o != t) {
+        if self.0.only.is_some_and(|o| o != t) {
             return None;
         }
-        self.slots[t]
-            .0
-            .as_mut()
-            .filter(|m| m.running)
-            .map(|m| &mut m.sched)
+        let mb = self.0.slots[t].0.as_mut()?;
+        mb.running.then_some(&mut mb.sched)
     }
     fn members(&self, _: usize) -> usize {
         1
@@ -596,40 +617,15 @@ impl Tracks for Each<'_, '_> {
         base: usize,
         outs: Range<usize>,
     ) -> Result<()> {
-        let Some(mb) = self.slots[m].0.as_mut() else {
-            return Ok(());
-        };
-        let frames = mb.sched.frames();
-        let off = if self.only.is_some() {
-            0
-        } else {
-            m * self.stride
-        };
-        let out = &mut self.outs[off..][..self.stride];
-        write_member(
-            mb,
-            &self.stats,
-            frames,
-            self.end,
-            (stage, stride, base),
-            outs,
-            out,
-            &mut self.newly_failed,
-        );
-        Ok(())
+        self.0.write(m, None, (stage, stride, base), outs)
     }
 }
 
-/// A shared source: one track decoding for every member.
+/// A shared source: one track decoding for every member of `order`.
 struct SharedTrack<'t, 's> {
     sched: &'t mut Sched,
-    slots: &'t mut [MemberSlot],
     order: &'t [u16],
-    outs: &'t mut [f32],
-    stride: usize,
-    stats: crate::skeleton::Stats<'s>,
-    end: usize,
-    newly_failed: bool,
+    w: Writer<'t, 's>,
 }
 
 impl Tracks for SharedTrack<'_, '_> {
@@ -654,21 +650,7 @@ impl Tracks for SharedTrack<'_, '_> {
         outs: Range<usize>,
     ) -> Result<()> {
         let frames = self.sched.frames();
-        let Some(mb) = self.slots[m].0.as_mut() else {
-            return Ok(());
-        };
-        let out = &mut self.outs[m * self.stride..][..self.stride];
-        write_member(
-            mb,
-            &self.stats,
-            frames,
-            self.end,
-            (stage, stride, base),
-            outs,
-            out,
-            &mut self.newly_failed,
-        );
-        Ok(())
+        self.w.write(m, Some(frames), (stage, stride, base), outs)
     }
 }
 

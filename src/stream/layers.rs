@@ -26,7 +26,7 @@ pub(super) const CHUNK: usize = 8;
 /// Most members of a stream group.
 pub const MAX_MEMBERS: usize = 1024;
 /// Rows gathered for one kernel call (a group's members' rows go in calls of this many).
-pub(super) const BATCH: usize = 64;
+pub(super) const BATCH: usize = 128;
 
 /// One layer as the schedule sees it.
 #[derive(Clone, Copy, Debug)]
@@ -474,7 +474,12 @@ impl Layout {
     pub(super) fn frames_after_push(&self, mut s: Sched) -> Result<usize> {
         s.c[0].n += 1;
         s.frames += 1;
-        self.step_all::<CHUNK>(&mut One(&mut s, &mut nothing), None, &mut Seen::default(), None)?;
+        self.step_all::<CHUNK>(
+            &mut One(&mut s, &mut nothing),
+            None,
+            &mut Seen::default(),
+            None,
+        )?;
         Ok(s.emitted())
     }
 
@@ -606,7 +611,8 @@ impl Layout {
         loop {
             let mut progress = false;
             for l in 0..self.nl {
-                progress |= self.step::<B>(tracks, l, run.as_deref_mut(), seen, batch.as_deref_mut())?;
+                progress |=
+                    self.step::<B>(tracks, l, run.as_deref_mut(), seen, batch.as_deref_mut())?;
             }
             if !progress {
                 return Ok(());
