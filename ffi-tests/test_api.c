@@ -1895,7 +1895,8 @@ static void test_stream_group(void) {
     tm_stream_state_size(m, &one);
     tm_stream_group_state_size(m, 4, 0, &four);
     tm_stream_group_state_size(m, 4, 1, &four_shared);
-    tt_check(four > one && four < 4 * one + 4096 && four_shared < four,
+    /* (The group's handle holds its kernel-call row table, under 64 KiB.) */
+    tt_check(four > one && four < 4 * one + 65536 && four_shared < four,
              "stream group: a member's state about a stream's; a shared source's encoder once");
   }
   tm_stream_group_state_size(m, 4, 0, &gsz);
@@ -2079,6 +2080,67 @@ static void test_stream_group(void) {
   tt_check(tm_stream_group_push(g, frames, 30, outs, stride * 3, stride, counts, 3) == TM_INVALID_ARGUMENT,
            "stream group: a flushed shared source takes no more frames");
   free(mem);
+
+  /* Confidence pushes: member 1's wrist below the threshold every 5th push (its
+   * coordinates NaN then); each member bit-identical to its own tm_stream_push_confidence. */
+  {
+    tm_stream *own[2] = {NULL, NULL};
+    unsigned char *smem[2];
+    size_t ssz = 0, no = 0;
+    float cf[30], fr1[30], *wnt[2], *buf = (float *)malloc(sizeof(float) * 45 * 64);
+    size_t wn[2] = {0, 0};
+    int eq = 1, ok = 1;
+    tm_stream_group_state_size(m, 2, 0, &gsz);
+    mem = (unsigned char *)tt_alloc16(gsz);
+    tm_stream_state_size(m, &ssz);
+    so.units = TM_UNITS_OFFICIAL;
+    tt_check(tm_stream_group_init(m, 2, 0, 512, mem, gsz, &g) == TM_OK, "group confidence: init");
+    for (k = 0; k < 2; k++) {
+      smem[k] = (unsigned char *)tt_alloc16(ssz);
+      wnt[k] = (float *)malloc(sizeof(float) * 30 * 200);
+      gotn[k] = 0;
+      tt_check(tm_stream_group_join(g, k, t[0], view, info.view_channels, &so, 0) == TM_OK &&
+                   tm_stream_init(m, t[0], view, info.view_channels, &so, smem[k], ssz, &own[k]) == TM_OK,
+               "group confidence: members and their own streams");
+    }
+    for (j = 0; j < 30; j++) cf[j] = 0.9f;
+    for (j = 0; j < 60; j++) frames[j] = src[(j % 30) * ts];
+    cf[15 + 4] = 0.1f; /* member 1's wrist, never seen yet */
+    tt_check(tm_stream_group_push_confidence(g, frames, 60, cf, 30, 0.5f, outs, stride * 2, stride, counts, 2) ==
+                 TM_MISSING_JOINT,
+             "group confidence: a limb joint missing before it was ever seen is TM_MISSING_JOINT, nothing taken");
+    tt_check(tm_stream_group_push_confidence(g, frames, 59, cf, 30, 0.5f, outs, stride * 2, stride, counts, 2) ==
+                     TM_INVALID_SHAPE &&
+                 tm_stream_group_push_confidence(g, frames, 60, cf, 29, 0.5f, outs, stride * 2, stride, counts, 2) ==
+                     TM_INVALID_SHAPE &&
+                 tm_stream_group_push_confidence(g, frames, 60, cf, 30, (float)NAN, outs, stride * 2, stride, counts,
+                                                 2) == TM_NON_FINITE,
+             "group confidence: wrong lengths, a NaN threshold");
+    for (i = 0; i < 120; i++) {
+      for (k = 0; k < 2; k++)
+        for (j = 0; j < 30; j++) frames[30 * k + j] = src[j * ts + (i + 11 * k) % ts];
+      cf[15 + 4] = (i > 0 && i % 5 == 2) ? 0.1f : 0.9f;
+      if (cf[15 + 4] < 0.5f) frames[30 + 8] = frames[30 + 9] = (float)NAN;
+      ok &= RUN(tm_stream_group_push_confidence(g, frames, 60, cf, 30, 0.5f, outs, stride * 2, stride, counts, 2)) ==
+            TM_OK;
+      for (k = 0; k < 2; k++) {
+        memcpy(got[k] + gotn[k], outs + stride * k, sizeof(float) * 30 * counts[k]);
+        gotn[k] += 30 * counts[k];
+        memcpy(fr1, frames + 30 * k, sizeof fr1);
+        ok &= tm_stream_push_confidence(own[k], fr1, cf + 15 * k, 0.5f, buf, 45 * 64, &no) == TM_OK;
+        memcpy(wnt[k] + wn[k], buf, sizeof(float) * 30 * no);
+        wn[k] += 30 * no;
+      }
+    }
+    for (k = 0; k < 2; k++) eq &= wn[k] == gotn[k] && wn[k] > 0 && memcmp(wnt[k], got[k], sizeof(float) * wn[k]) == 0;
+    tt_check(ok && eq, "group confidence: each member bit-identical to its own tm_stream_push_confidence");
+    for (k = 0; k < 2; k++) {
+      free(smem[k]);
+      free(wnt[k]);
+    }
+    free(buf);
+    free(mem);
+  }
 
   /* Offline, one source onto the three targets: each bit-identical to its own run. */
   {

@@ -471,6 +471,29 @@ tm_status tm_stream_group_push(struct tm_stream_group *group,
 #endif
 
 #if defined(TM_EXPERIMENTAL)
+// tm_stream_group_push_confidence() :
+// tm_stream_group_push() of detector frames with per-joint confidences `conf`: 15 floats
+// per slot, slot after slot (`conf_len` = 15 x members), or 15 for a shared source; each
+// member's frame is filled as tm_stream_push_confidence() fills it.
+// @return as tm_stream_group_push(), and TM_MISSING_JOINT when a member's limb joint is
+//         missing before it was ever confident (nothing is taken), TM_NON_FINITE for a
+//         NaN `min_conf` or a confident joint that is not finite.
+//
+// Pointers: as tm_stream_group_push(); `conf` readable for `conf_len` floats.
+tm_status tm_stream_group_push_confidence(struct tm_stream_group *group,
+                                          const float *frames,
+                                          size_t frames_len,
+                                          const float *conf,
+                                          size_t conf_len,
+                                          float min_conf,
+                                          float *out,
+                                          size_t out_len,
+                                          size_t out_stride,
+                                          size_t *counts,
+                                          size_t counts_len);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
 // tm_stream_group_flush_member() :
 // Ends independent member `slot`'s clip as tm_stream_flush(): its frames not yet returned
 // into `out`, their count into `*frames_out`. It takes no more frames: leave the slot to

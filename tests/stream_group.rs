@@ -410,3 +410,112 @@ fn one_source_onto_many_targets_offline_equals_each_run() {
         }
     }
 }
+
+#[test]
+fn confidence_pushes_equal_each_members_stream() {
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let m = common::model("official_f16");
+    let k = codes(&m, &src, ts, &tgt, tt, 64);
+    let opts = opts_of(Units::Official);
+    // Member i's confidences at push t: joint 4 (a wrist) or 7 (an ankle) low now and then,
+    // every joint confident at the first push; every 10th push a plain one for the group.
+    let conf = |i: usize, t: usize| -> [f32; 15] {
+        core::array::from_fn(|j| {
+            let low = t > 0
+                && ((i == 1 && j == 4 && t % 5 == 2)
+                    || (i == 2 && j == 7 && t % 3 == 1)
+                    || (i == 2 && j == 1));
+            if low {
+                0.1
+            } else {
+                0.9
+            }
+        })
+    };
+    let pushes = 130;
+    for shared in [false, true] {
+        let n = 3;
+        let mut slots = [MemberSlot::EMPTY; 3];
+        let mut state = vec![0f32; m.pipeline().stream_group_state_len(n, shared).unwrap()];
+        let mut g = if shared {
+            m.pipeline()
+                .stream_group_shared(&mut slots, &mut state, 1080.0)
+                .unwrap()
+        } else {
+            m.pipeline().stream_group(&mut slots, &mut state).unwrap()
+        };
+        for i in 0..n {
+            g.join(i, &k.body, &k.view, &k.info, &opts, false).unwrap();
+        }
+        let stride = 30 * 64;
+        let mut outs = vec![0f32; stride * n];
+        let mut counts = [0usize; 3];
+        let mut got = vec![Vec::new(); n];
+        let who = |i: usize| if shared { 1 } else { i }; // a shared source: member 1's confidences
+        for t in 0..pushes {
+            let mut frames = Vec::new();
+            let mut cf = Vec::new();
+            for i in 0..if shared { 1 } else { n } {
+                let mut f = frame(&src, ts, (t + 11 * i) % ts);
+                let c = conf(who(i), t);
+                for j in 0..15 {
+                    if c[j] < 0.5 {
+                        f[2 * j] = f32::NAN; // a missing joint's coordinates may hold anything
+                    }
+                }
+                frames.extend_from_slice(&f);
+                cf.extend_from_slice(&c);
+            }
+            if t % 10 == 9 {
+                let plain: Vec<f32> = (0..if shared { 1 } else { n })
+                    .flat_map(|i| frame(&src, ts, (t + 11 * i) % ts))
+                    .collect();
+                g.push(&plain, &mut outs, stride, &mut counts).unwrap();
+            } else {
+                g.push_with_confidence(&frames, &cf, 0.5, &mut outs, stride, &mut counts)
+                    .unwrap();
+            }
+            for i in 0..n {
+                got[i].extend_from_slice(&outs[stride * i..][..30 * counts[i]]);
+            }
+        }
+        for i in 0..n {
+            let mut st_mem = vec![0f32; m.pipeline().stream_state_len().unwrap()];
+            let mut st = m
+                .pipeline()
+                .stream(
+                    &k.body,
+                    &k.view,
+                    &k.info,
+                    &opts_of(Units::Official),
+                    &mut st_mem,
+                )
+                .unwrap();
+            let mut want = Vec::new();
+            let mut buf = vec![0f32; 30 * 64];
+            let i_src = if shared { 0 } else { i };
+            for t in 0..pushes {
+                let mut f = frame(&src, ts, (t + 11 * i_src) % ts);
+                let nout = if t % 10 == 9 {
+                    st.push(&f, &mut buf).unwrap()
+                } else {
+                    let c = conf(who(i_src), t);
+                    for j in 0..15 {
+                        if c[j] < 0.5 {
+                            f[2 * j] = f32::NAN;
+                        }
+                    }
+                    st.push_with_confidence(&f, &c, 0.5, &mut buf).unwrap()
+                };
+                want.extend_from_slice(&buf[..30 * nout]);
+            }
+            assert!(!want.is_empty());
+            assert!(
+                got[i] == want,
+                "shared {shared}: member {i} differs from its own stream"
+            );
+        }
+    }
+}

@@ -305,6 +305,46 @@ pub unsafe extern "C" fn tm_stream_group_push(
     }
 }
 
+/// tm_stream_group_push_confidence() :
+/// tm_stream_group_push() of detector frames with per-joint confidences `conf`: 15 floats
+/// per slot, slot after slot (`conf_len` = 15 x members), or 15 for a shared source; each
+/// member's frame is filled as tm_stream_push_confidence() fills it.
+/// @return as tm_stream_group_push(), and TM_MISSING_JOINT when a member's limb joint is
+///         missing before it was ever confident (nothing is taken), TM_NON_FINITE for a
+///         NaN `min_conf` or a confident joint that is not finite.
+///
+/// Pointers: as tm_stream_group_push(); `conf` readable for `conf_len` floats.
+#[cfg(feature = "experimental")]
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn tm_stream_group_push_confidence(
+    group: *mut tm_stream_group,
+    frames: *const f32,
+    frames_len: usize,
+    conf: *const f32,
+    conf_len: usize,
+    min_conf: f32,
+    out: *mut f32,
+    out_len: usize,
+    out_stride: usize,
+    counts: *mut usize,
+    counts_len: usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let n = g.inner.slots();
+            let per = if g.shared { 1 } else { n };
+            if frames_len != count(&[30, per])? || conf_len != count(&[15, per])? {
+                return Err(tm_status::TM_INVALID_SHAPE);
+            }
+            let (o, c) = outputs(n, out, out_len, out_stride, counts, counts_len)?;
+            let (f, cf) = (slice(frames, frames_len)?, slice(conf, conf_len)?);
+            Ok(g.inner.push_with_confidence(f, cf, min_conf, o, out_stride, c)?)
+        })
+    }
+}
+
 /// tm_stream_group_flush_member() :
 /// Ends independent member `slot`'s clip as tm_stream_flush(): its frames not yet returned
 /// into `out`, their count into `*frames_out`. It takes no more frames: leave the slot to

@@ -11,7 +11,7 @@
 #![forbid(unsafe_code)]
 
 use super::layers::{Batch, Layout, Sched, Tracks, BATCH, CHUNK, MAX_MEMBERS};
-use super::{learn_column, Frames, Progress, StreamOptions};
+use super::{fill_confident, hold, learn_column, Frames, Held, Progress, StreamOptions};
 use crate::error::{check_len, Error, Result};
 use crate::model::Model;
 use crate::pipeline::{Pipeline, TargetInfo};
@@ -42,6 +42,10 @@ struct Member {
     running: bool,
     first: usize,
     column: [f32; LEARN_2D],
+    /// This push's frame (filled, for a confidence push), and each joint's last confident
+    /// position.
+    raw: [f32; LEARN_2D],
+    held: Held,
 }
 
 /// A shared source's schedule and hip start.
@@ -51,6 +55,7 @@ struct Shared {
     prev_raw: [f32; 30],
     su: f64,
     flushed: bool,
+    held: Held,
 }
 
 /// Streams on one model pushed together (see the module docs).
@@ -110,6 +115,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
             prev_raw: [0.0; 30],
             su,
             flushed: false,
+            held: [None; JOINTS],
         };
         self.group(slots, state, Some(shared))
     }
@@ -214,6 +220,8 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             running: false,
             first: 0,
             column: [0.0; LEARN_2D],
+            raw: [0.0; LEARN_2D],
+            held: [None; JOINTS],
         });
         self.reorder();
         Ok(())
@@ -257,6 +265,34 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         stride: usize,
         counts: &mut [usize],
     ) -> Result<()> {
+        self.push_with(frames, None, outs, stride, counts)
+    }
+
+    /// [`StreamGroup::push`] of detector frames with per-joint confidences (15 per slot, slot
+    /// after slot, or 15 for a shared source), each member's frame filled as
+    /// [`Stream::push_with_confidence`](super::Stream::push_with_confidence) fills it. A limb
+    /// joint missing before it was ever confident is [`Error::MissingJoint`], and nothing is
+    /// taken.
+    pub fn push_with_confidence(
+        &mut self,
+        frames: &[f32],
+        conf: &[f32],
+        min_conf: f32,
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        self.push_with(frames, Some((conf, min_conf)), outs, stride, counts)
+    }
+
+    fn push_with(
+        &mut self,
+        frames: &[f32],
+        conf: Option<(&[f32], f32)>,
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
         let n = self.slots.len();
         check_len(counts.len(), n, "one count per slot")?;
         if outs.len() / n.max(1) < stride {
@@ -267,14 +303,15 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         }
         counts.iter_mut().for_each(|c| *c = 0);
         match self.shared {
-            Some(sh) => self.push_shared(sh, frames, outs, stride, counts),
-            None => self.push_each(frames, outs, stride, counts),
+            Some(sh) => self.push_shared(sh, frames, conf, outs, stride, counts),
+            None => self.push_each(frames, conf, outs, stride, counts),
         }
     }
 
     fn push_each(
         &mut self,
         frames: &[f32],
+        conf: Option<(&[f32], f32)>,
         outs: &mut [f32],
         stride: usize,
         counts: &mut [usize],
@@ -284,14 +321,27 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             LEARN_2D * self.slots.len(),
             "one frame per slot",
         )?;
+        if let Some((c, _)) = conf {
+            check_len(
+                c.len(),
+                JOINTS * self.slots.len(),
+                "confidences for every slot",
+            )?;
+        }
         // Check every member's frame and room first.
         for (m, slot) in self.slots.iter_mut().enumerate() {
             let Some(mb) = slot.0.as_mut().filter(|mb| !mb.flushed && !mb.failed) else {
                 continue;
             };
             let frame = &frames[LEARN_2D * m..][..LEARN_2D];
+            let raw = frame_of(
+                frame,
+                conf.map(|(c, t)| (&c[JOINTS * m..][..JOINTS], t)),
+                &mb.held,
+            )?;
             let n = mb.sched.frames();
-            let (column, first) = learn_column(self.model, frame, n, &mb.prev_raw, mb.frames.su)?;
+            let (column, first) = learn_column(self.model, &raw, n, &mb.prev_raw, mb.frames.su)?;
+            mb.raw = raw;
             let due = self.lay.frames_after_push(mb.sched)?;
             room(stride, mb.frames.dims, due - mb.p.done)?;
             mb.column = column;
@@ -306,8 +356,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             };
             self.lay
                 .append_member(&mut mb.sched, &mb.column, self.state, m)?;
-            mb.prev_raw
-                .copy_from_slice(&frames[LEARN_2D * m..][..LEARN_2D]);
+            mb.prev_raw = mb.raw;
             mb.first = mb.p.done;
         }
         let mut t = Each(Writer {
@@ -324,6 +373,9 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         let failed = t.0.newly_failed;
         for (m, slot) in self.slots.iter_mut().enumerate() {
             if let Some(mb) = slot.0.as_mut() {
+                if !mb.flushed && !mb.failed {
+                    hold(&mut mb.held, &mb.raw);
+                }
                 counts[m] = mb.p.done - mb.first;
                 mb.first = mb.p.done;
                 mb.running = false;
@@ -341,6 +393,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         &mut self,
         mut sh: Shared,
         frame: &[f32],
+        conf: Option<(&[f32], f32)>,
         outs: &mut [f32],
         stride: usize,
         counts: &mut [usize],
@@ -349,7 +402,8 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             return Err(Error::InvalidArgument("the stream was flushed"));
         }
         let n = sh.sched.frames();
-        let (column, first) = learn_column(self.model, frame, n, &sh.prev_raw, sh.su)?;
+        let raw = frame_of(frame, conf, &sh.held)?;
+        let (column, first) = learn_column(self.model, &raw, n, &sh.prev_raw, sh.su)?;
         let due = self.lay.frames_after_push(sh.sched)?;
         for &m in &self.order[..self.count] {
             if let Some(mb) = self.slots[m as usize].0.filter(|mb| !mb.failed) {
@@ -359,7 +413,8 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         let running = due > sh.sched.emitted_frames();
         self.lay
             .append_member(&mut sh.sched, &column, self.state, 0)?;
-        sh.prev_raw.copy_from_slice(frame);
+        sh.prev_raw = raw;
+        hold(&mut sh.held, &raw);
         for &m in &self.order[..self.count] {
             if let Some(mb) = self.slots[m as usize].0.as_mut() {
                 if n == 0 {
@@ -524,6 +579,21 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             ));
         }
         Ok(())
+    }
+}
+
+/// The frame a member takes: `frame` as it is, or filled from its confidences.
+fn frame_of(frame: &[f32], conf: Option<(&[f32], f32)>, held: &Held) -> Result<[f32; LEARN_2D]> {
+    match conf {
+        Some((c, min)) => fill_confident(frame, c, min, held),
+        None => {
+            check_len(
+                frame.len(),
+                LEARN_2D,
+                "a frame is 15 joints x 2 coordinates",
+            )?;
+            Ok(core::array::from_fn(|i| frame[i]))
+        }
     }
 }
 

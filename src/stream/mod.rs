@@ -211,6 +211,59 @@ fn learn_column<S: AsRef<[f32]>>(
     Ok((core::array::from_fn(|ch| learn[ch * 2 + col]), first))
 }
 
+/// Each joint's last confident position, if any (a confidence push fills from it).
+type Held = [Option<[f32; 2]>; JOINTS];
+
+/// Every joint of a taken frame counts as confident: a later detector frame may hold any of
+/// them (plain and confidence pushes mix).
+fn hold(held: &mut Held, frame: &[f32]) {
+    for (j, h) in held.iter_mut().enumerate() {
+        *h = Some([frame[2 * j], frame[2 * j + 1]]);
+    }
+}
+
+/// A detector frame with confidences `conf` made whole (see
+/// [`Stream::push_with_confidence`]): each joint below `min_conf` (or NaN) filled with its
+/// held position; a missing neck or mid-hip the midpoint of its shoulders or hips.
+fn fill_confident(
+    frame: &[f32],
+    conf: &[f32],
+    min_conf: f32,
+    held: &Held,
+) -> Result<[f32; LEARN_2D]> {
+    check_len(
+        frame.len(),
+        LEARN_2D,
+        "a frame is 15 joints x 2 coordinates",
+    )?;
+    check_len(conf.len(), JOINTS, "confidences are one per joint")?;
+    if !min_conf.is_finite() {
+        return Err(Error::NonFinite("minimum confidence"));
+    }
+    let ok = |j: usize| conf[j] >= min_conf; // false for NaN
+    let mut filled = [0f32; LEARN_2D];
+    for j in 0..JOINTS {
+        let p = [frame[2 * j], frame[2 * j + 1]];
+        let v = if ok(j) {
+            check_finite(&p, "a confident joint")?;
+            p
+        } else if j == NECK || j == HIP {
+            continue; // rebuilt below
+        } else {
+            held[j].ok_or(Error::MissingJoint { joint: j })?
+        };
+        filled[2 * j..2 * j + 2].copy_from_slice(&v);
+    }
+    for (j, (a, b)) in [(NECK, (2, 5)), (HIP, (9, 12))] {
+        if !ok(j) {
+            for c in 0..2 {
+                filled[2 * j + c] = 0.5 * (filled[2 * a + c] + filled[2 * b + c]);
+            }
+        }
+    }
+    Ok(filled)
+}
+
 /// Options of a stream: only what a live retarget can use (it reads each frame once, as it
 /// comes, and outputs the 2D view or the 3D joints: no reading, view angles or length cut).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -256,7 +309,7 @@ pub struct Stream<'a, S> {
     start: [f64; 2],
     flushed: bool,
     /// [`Stream::push_with_confidence`]: each joint's last confident position, if any.
-    held: [Option<[f32; 2]>; JOINTS],
+    held: Held,
 }
 
 impl<S: AsRef<[f32]>> Stream<'_, S> {
@@ -300,9 +353,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
             self.live = live;
             // Every joint of a taken frame counts as confident: a later detector frame may
             // hold any of them (plain and confidence pushes mix).
-            for (j, h) in self.held.iter_mut().enumerate() {
-                *h = Some([frame[2 * j], frame[2 * j + 1]]);
-            }
+            hold(&mut self.held, frame);
         }
         r
     }
@@ -323,36 +374,7 @@ impl<S: AsRef<[f32]>> Stream<'_, S> {
         out: &mut [f32],
     ) -> Result<usize> {
         self.not_flushed()?;
-        check_len(
-            frame.len(),
-            LEARN_2D,
-            "a frame is 15 joints x 2 coordinates",
-        )?;
-        check_len(conf.len(), JOINTS, "confidences are one per joint")?;
-        if !min_conf.is_finite() {
-            return Err(Error::NonFinite("minimum confidence"));
-        }
-        let ok = |j: usize| conf[j] >= min_conf; // false for NaN
-        let mut filled = [0f32; LEARN_2D];
-        for j in 0..JOINTS {
-            let p = [frame[2 * j], frame[2 * j + 1]];
-            let v = if ok(j) {
-                check_finite(&p, "a confident joint")?;
-                p
-            } else if j == NECK || j == HIP {
-                continue; // rebuilt below
-            } else {
-                self.held[j].ok_or(Error::MissingJoint { joint: j })?
-            };
-            filled[2 * j..2 * j + 2].copy_from_slice(&v);
-        }
-        for (j, (a, b)) in [(NECK, (2, 5)), (HIP, (9, 12))] {
-            if !ok(j) {
-                for c in 0..2 {
-                    filled[2 * j + c] = 0.5 * (filled[2 * a + c] + filled[2 * b + c]);
-                }
-            }
-        }
+        let filled = fill_confident(frame, conf, min_conf, &self.held)?;
         // `push` holds the filled frame's joints (a rebuilt neck or mid-hip is never read).
         self.push(&filled, out)
     }
