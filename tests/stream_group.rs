@@ -477,11 +477,11 @@ fn confidence_pushes_equal_each_members_stream() {
                 g.push_with_confidence(&frames, &cf, 0.5, &mut outs, stride, &mut counts)
                     .unwrap();
             }
-            for i in 0..n {
-                got[i].extend_from_slice(&outs[stride * i..][..30 * counts[i]]);
+            for (i, g) in got.iter_mut().enumerate() {
+                g.extend_from_slice(&outs[stride * i..][..30 * counts[i]]);
             }
         }
-        for i in 0..n {
+        for (i, got) in got.iter().enumerate() {
             let mut st_mem = vec![0f32; m.pipeline().stream_state_len().unwrap()];
             let mut st = m
                 .pipeline()

@@ -340,7 +340,8 @@ pub unsafe extern "C" fn tm_stream_group_push_confidence(
             }
             let (o, c) = outputs(n, out, out_len, out_stride, counts, counts_len)?;
             let (f, cf) = (slice(frames, frames_len)?, slice(conf, conf_len)?);
-            Ok(g.inner.push_with_confidence(f, cf, min_conf, o, out_stride, c)?)
+            Ok(g.inner
+                .push_with_confidence(f, cf, min_conf, o, out_stride, c)?)
         })
     }
 }
