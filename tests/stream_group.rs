@@ -513,7 +513,7 @@ fn confidence_pushes_equal_each_members_stream() {
             }
             assert!(!want.is_empty());
             assert!(
-                got[i] == want,
+                *got == want,
                 "shared {shared}: member {i} differs from its own stream"
             );
         }
