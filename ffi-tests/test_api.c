@@ -2057,6 +2057,16 @@ static void test_stream_group(void) {
     for (j = 0; j < 30; j++) frames[j] = src[j * ts + i];
     tt_check(RUN(tm_stream_group_push(g, frames, 30, outs, stride * 3, stride, counts, 3)) == TM_OK,
              "stream group: shared push");
+    if (i == 100) {
+      /* A preview of every member: frames out, and the group unchanged (its members stay
+       * bit-identical to their own streams, checked below). */
+      size_t pc[3] = {0, 0, 0};
+      float *po = (float *)malloc(sizeof(float) * stride * 3);
+      tt_check(RUN(tm_stream_group_provisional(g, 8, po, stride * 3, stride, pc, 3)) == TM_OK && pc[0] > 30 &&
+                   pc[2] == 0,
+               "stream group: a shared preview of every member (none for a member that left)");
+      free(po);
+    }
     for (k = 0; k < 3; k++)
       if (i < shared[k].end) {
         size_t fl = shared[k].j3 ? 45 : 30;
@@ -2088,7 +2098,7 @@ static void test_stream_group(void) {
     unsigned char *smem[2];
     size_t ssz = 0, no = 0;
     float cf[30], fr1[30], *wnt[2], *buf = (float *)malloc(sizeof(float) * 45 * 64);
-    size_t wn[2] = {0, 0};
+    size_t wn[2] = {0, 0}, previews = 0;
     int eq = 1, ok = 1;
     tm_stream_group_state_size(m, 2, 0, &gsz);
     mem = (unsigned char *)tt_alloc16(gsz);
@@ -2131,9 +2141,24 @@ static void test_stream_group(void) {
         memcpy(wnt[k] + wn[k], buf, sizeof(float) * 30 * no);
         wn[k] += 30 * no;
       }
+      if (i % 9 == 4) {
+        /* Previews: a member's equal to its own stream's, and nothing changes (the final
+         * frames compared below stay bit-identical). */
+        size_t np = 0, nq = 0;
+        float *pa = (float *)malloc(sizeof(float) * 30 * 128), *pb = (float *)malloc(sizeof(float) * 30 * 128);
+        for (k = 0; k < 2; k++) {
+          ok &= tm_stream_group_provisional_member(g, k, 4, pa, 30 * 128, &np) == TM_OK &&
+                tm_stream_provisional(own[k], 4, pb, 30 * 128, &nq) == TM_OK && np == nq &&
+                memcmp(pa, pb, sizeof(float) * 30 * np) == 0;
+          previews += np;
+        }
+        free(pa);
+        free(pb);
+      }
     }
     for (k = 0; k < 2; k++) eq &= wn[k] == gotn[k] && wn[k] > 0 && memcmp(wnt[k], got[k], sizeof(float) * wn[k]) == 0;
     tt_check(ok && eq, "group confidence: each member bit-identical to its own tm_stream_push_confidence");
+    tt_check(previews > 100, "group preview: each member's tm_stream_group_provisional_member equals its own stream's");
     for (k = 0; k < 2; k++) {
       free(smem[k]);
       free(wnt[k]);

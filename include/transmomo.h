@@ -527,6 +527,40 @@ tm_status tm_stream_group_flush(struct tm_stream_group *group,
 #endif
 
 #if defined(TM_EXPERIMENTAL)
+// tm_stream_group_provisional_member() :
+// Low-latency preview of independent member `slot`, as tm_stream_provisional(): its
+// frames not yet final up to `lag` behind its input into `out`, their count into
+// `*frames_out`. Changes nothing in the group.
+// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_NON_FINITE or
+//         TM_INVALID_ARGUMENT (no member, flushed, a shared group).
+//
+// Pointers: as tm_stream_group_flush_member().
+tm_status tm_stream_group_provisional_member(struct tm_stream_group *group,
+                                             size_t slot,
+                                             size_t lag,
+                                             float *out,
+                                             size_t out_len,
+                                             size_t *frames_out);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
+// tm_stream_group_provisional() :
+// Low-latency preview of a shared source's members: each member's frames not yet final up
+// to `lag` behind the input, laid out as tm_stream_group_push() writes them. Changes
+// nothing in the group.
+// @return as tm_stream_group_flush() (no TM_SEQUENCE_TOO_SHORT: before any push, no frame).
+//
+// Pointers: as tm_stream_group_push().
+tm_status tm_stream_group_provisional(struct tm_stream_group *group,
+                                      size_t lag,
+                                      float *out,
+                                      size_t out_len,
+                                      size_t out_stride,
+                                      size_t *counts,
+                                      size_t counts_len);
+#endif
+
+#if defined(TM_EXPERIMENTAL)
 // tm_stream_group_failed() :
 // `*failed_out` = 1 if member `slot`'s outputs left float's range (it takes no more
 // frames: leave the slot), else 0 (a free slot included).

@@ -519,3 +519,82 @@ fn confidence_pushes_equal_each_members_stream() {
         }
     }
 }
+
+#[test]
+fn previews_equal_each_members_stream_and_change_nothing() {
+    let c = Cases::new("official_f16");
+    let (src, tgt) = (c.get("p_long_src"), c.get("p_long_tgt"));
+    let (ts, tt) = (src.len() / 30, tgt.len() / 30);
+    let m = common::model("official_f16");
+    let ks = [
+        codes(&m, &src, ts, &tgt, tt, 64),
+        codes(&m, &src, ts, &tgt, tt, 100),
+    ];
+    let opts = opts_of(Units::Target);
+    for shared in [false, true] {
+        let mut slots = [MemberSlot::EMPTY; 2];
+        let mut state = vec![0f32; m.pipeline().stream_group_state_len(2, shared).unwrap()];
+        let mut g = if shared {
+            m.pipeline()
+                .stream_group_shared(&mut slots, &mut state, 1080.0)
+                .unwrap()
+        } else {
+            m.pipeline().stream_group(&mut slots, &mut state).unwrap()
+        };
+        let mut mems: Vec<Vec<f32>> = (0..2)
+            .map(|_| vec![0f32; m.pipeline().stream_state_len().unwrap()])
+            .collect();
+        let mut own: Vec<_> = mems
+            .iter_mut()
+            .zip(&ks)
+            .map(|(mem, k)| {
+                m.pipeline()
+                    .stream(&k.body, &k.view, &k.info, &opts, mem)
+                    .unwrap()
+            })
+            .collect();
+        for (i, k) in ks.iter().enumerate() {
+            g.join(i, &k.body, &k.view, &k.info, &opts, false).unwrap();
+        }
+        let stride = 30 * 128;
+        let (mut outs, mut counts) = (vec![0f32; 2 * stride], [0usize; 2]);
+        let (mut a, mut b) = (vec![0f32; stride], vec![0f32; stride]);
+        let mut previews = 0;
+        for t in 0..120 {
+            let src_of = |i: usize| frame(&src, ts, (t + if shared { 0 } else { 17 * i }) % ts);
+            let frames: Vec<f32> = (0..if shared { 1 } else { 2 }).flat_map(src_of).collect();
+            g.push(&frames, &mut outs, stride, &mut counts).unwrap();
+            for (i, s) in own.iter_mut().enumerate() {
+                let n = s.push(&src_of(i), &mut a).unwrap();
+                assert!(
+                    outs[stride * i..][..30 * n] == a[..30 * n] && counts[i] == n,
+                    "shared {shared}: push {t}"
+                );
+            }
+            if t % 7 == 3 {
+                for lag in [0, 4, 16] {
+                    if shared {
+                        g.provisional_shared(lag, &mut outs, stride, &mut counts)
+                            .unwrap();
+                    }
+                    for (i, s) in own.iter_mut().enumerate() {
+                        let n = s.provisional(lag, &mut a).unwrap();
+                        let got = if shared {
+                            b[..30 * counts[i]]
+                                .copy_from_slice(&outs[stride * i..][..30 * counts[i]]);
+                            counts[i]
+                        } else {
+                            g.provisional_member(i, lag, &mut b).unwrap()
+                        };
+                        assert!(
+                            got == n && a[..30 * n] == b[..30 * n],
+                            "shared {shared}: preview at {t}, lag {lag}"
+                        );
+                        previews += n;
+                    }
+                }
+            }
+        }
+        assert!(previews > 1000, "previews return frames");
+    }
+}

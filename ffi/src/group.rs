@@ -410,6 +410,71 @@ pub unsafe extern "C" fn tm_stream_group_flush(
     }
 }
 
+/// tm_stream_group_provisional_member() :
+/// Low-latency preview of independent member `slot`, as tm_stream_provisional(): its
+/// frames not yet final up to `lag` behind its input into `out`, their count into
+/// `*frames_out`. Changes nothing in the group.
+/// @return TM_OK, TM_NULL_PARAMETER, TM_BUFFER_TOO_SMALL, TM_NON_FINITE or
+///         TM_INVALID_ARGUMENT (no member, flushed, a shared group).
+///
+/// Pointers: as tm_stream_group_flush_member().
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_provisional_member(
+    group: *mut tm_stream_group,
+    slot: usize,
+    lag: usize,
+    out: *mut f32,
+    out_len: usize,
+    frames_out: *mut usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let (fo, o) = (
+                crate::boundary::out(frames_out)?,
+                crate::boundary::slice_mut(out, out_len)?,
+            );
+            fo.set(g.inner.provisional_member(slot, lag, o)?);
+            Ok(())
+        })
+    }
+}
+
+/// tm_stream_group_provisional() :
+/// Low-latency preview of a shared source's members: each member's frames not yet final up
+/// to `lag` behind the input, laid out as tm_stream_group_push() writes them. Changes
+/// nothing in the group.
+/// @return as tm_stream_group_flush() (no TM_SEQUENCE_TOO_SHORT: before any push, no frame).
+///
+/// Pointers: as tm_stream_group_push().
+#[cfg(feature = "experimental")]
+#[no_mangle]
+pub unsafe extern "C" fn tm_stream_group_provisional(
+    group: *mut tm_stream_group,
+    lag: usize,
+    out: *mut f32,
+    out_len: usize,
+    out_stride: usize,
+    counts: *mut usize,
+    counts_len: usize,
+) -> tm_status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with(group, |g| {
+            let (o, c) = outputs(
+                g.inner.slots(),
+                out,
+                out_len,
+                out_stride,
+                counts,
+                counts_len,
+            )?;
+            Ok(g.inner.provisional_shared(lag, o, out_stride, c)?)
+        })
+    }
+}
+
 /// tm_stream_group_failed() :
 /// `*failed_out` = 1 if member `slot`'s outputs left float's range (it takes no more
 /// frames: leave the slot), else 0 (a free slot included).

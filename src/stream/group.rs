@@ -46,6 +46,8 @@ struct Member {
     /// position.
     raw: [f32; LEARN_2D],
     held: Held,
+    /// A shared source's preview: the progress and failure to restore after it.
+    stash: (Progress, bool),
 }
 
 /// A shared source's schedule and hip start.
@@ -222,6 +224,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             column: [0.0; LEARN_2D],
             raw: [0.0; LEARN_2D],
             held: [None; JOINTS],
+            stash: (Progress::default(), false),
         });
         self.reorder();
         Ok(())
@@ -482,17 +485,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
                 "a shared source ends with flush_shared",
             ));
         }
-        let Some(mut mb) = self.slots.get(m).and_then(|s| s.0) else {
-            return Err(Error::InvalidArgument("the slot holds no member"));
-        };
-        if mb.flushed {
-            return Err(Error::InvalidArgument("the stream was flushed"));
-        }
-        if mb.failed {
-            return Err(Error::NonFinite(
-                "output (inputs too large for f32 at this frame scale)",
-            ));
-        }
+        let mut mb = self.live_member(m)?;
         let n = mb.sched.frames();
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
@@ -527,6 +520,142 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             ));
         }
         Ok(mb.p.done - mb.first)
+    }
+
+    /// Low-latency preview of independent member `m`, as
+    /// [`Stream::provisional`](super::Stream::provisional): its frames not yet final up to
+    /// `lag` behind its input, into `out`; returns how many. Changes nothing in the group.
+    pub fn provisional_member(&mut self, m: usize, lag: usize, out: &mut [f32]) -> Result<usize> {
+        if self.shared.is_some() {
+            return Err(Error::InvalidArgument(
+                "a shared source previews with provisional_shared",
+            ));
+        }
+        let saved = self.live_member(m)?;
+        let n = saved.sched.frames();
+        if n == 0 || n.saturating_sub(lag) <= saved.p.done {
+            return Ok(0);
+        }
+        let end = n - lag;
+        room(out.len(), saved.frames.dims, end - saved.p.done)?;
+        // A flush on a copy of the schedule: it appends past every ring's newest column and
+        // never over one the member keeps (the layout's capacities allow it).
+        let mut pv = saved;
+        pv.sched = pv.sched.preview();
+        self.lay
+            .finish_member(self.model, &mut pv.sched, self.state, m)?;
+        pv.first = pv.p.done;
+        pv.running = true;
+        self.slots[m].0 = Some(pv);
+        let len = out.len();
+        let mut t = Each(Writer {
+            slots: self.slots,
+            outs: out,
+            stride: len,
+            stats: self.model.stats(),
+            end,
+            only: Some(m),
+            newly_failed: false,
+        });
+        let r = self
+            .lay
+            .run_group(self.model, &mut t, self.state, &mut self.batch);
+        let failed = t.0.newly_failed;
+        let done = self.slots[m].0.map_or(0, |p| p.p.done);
+        self.slots[m].0 = Some(saved);
+        r?;
+        if failed {
+            return Err(Error::NonFinite(
+                "output (inputs too large for f32 at this frame scale)",
+            ));
+        }
+        Ok(done - saved.p.done)
+    }
+
+    /// Member `m`, if it takes frames.
+    fn live_member(&self, m: usize) -> Result<Member> {
+        let Some(mb) = self.slots.get(m).and_then(|s| s.0) else {
+            return Err(Error::InvalidArgument("the slot holds no member"));
+        };
+        if mb.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        if mb.failed {
+            return Err(Error::NonFinite(
+                "output (inputs too large for f32 at this frame scale)",
+            ));
+        }
+        Ok(mb)
+    }
+
+    /// Low-latency preview of a shared source's members: each member's frames not yet final
+    /// up to `lag` behind the input, laid out as [`StreamGroup::push`] writes them. Changes
+    /// nothing in the group.
+    pub fn provisional_shared(
+        &mut self,
+        lag: usize,
+        outs: &mut [f32],
+        stride: usize,
+        counts: &mut [usize],
+    ) -> Result<()> {
+        let Some(sh) = self.shared else {
+            return Err(Error::InvalidArgument(
+                "independent members preview with provisional_member",
+            ));
+        };
+        if sh.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        check_len(counts.len(), self.slots.len(), "one count per slot")?;
+        if outs.len() / self.slots.len() < stride {
+            return Err(Error::BufferTooSmall {
+                needed: stride.saturating_mul(self.slots.len()),
+                got: outs.len(),
+            });
+        }
+        counts.iter_mut().for_each(|c| *c = 0);
+        let n = sh.sched.frames();
+        let end = n.saturating_sub(lag);
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.filter(|mb| !mb.failed) {
+                room(stride, mb.frames.dims, end.saturating_sub(mb.p.done))?;
+            }
+        }
+        if n == 0
+            || self.order[..self.count]
+                .iter()
+                .all(|&m| self.slots[m as usize].0.is_none_or(|mb| end <= mb.p.done))
+        {
+            return Ok(());
+        }
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.as_mut() {
+                mb.stash = (mb.p, mb.failed);
+                mb.first = mb.p.done;
+            }
+        }
+        let mut pv = sh;
+        pv.sched = pv.sched.preview();
+        let r = self
+            .lay
+            .finish_member(self.model, &mut pv.sched, self.state, 0)
+            .and_then(|()| self.run_shared(&mut pv, outs, stride, end));
+        let mut failed = false;
+        for &m in &self.order[..self.count] {
+            if let Some(mb) = self.slots[m as usize].0.as_mut() {
+                counts[m as usize] = mb.p.done - mb.first;
+                failed |= mb.failed && !mb.stash.1;
+                (mb.p, mb.failed) = mb.stash;
+                mb.first = mb.p.done;
+            }
+        }
+        r?;
+        if failed {
+            return Err(Error::NonFinite(
+                "a member's output (see StreamGroup::failed)",
+            ));
+        }
+        Ok(())
     }
 
     /// Ends a shared source's clip: every member's frames not yet returned, as
