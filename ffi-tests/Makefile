@@ -22,7 +22,7 @@ PROGS = $(BUILD)/c_static $(BUILD)/c_shared $(BUILD)/cpp_static $(BUILD)/cpp_sha
         $(BUILD)/options_compat $(BUILD)/boundary_asan $(BUILD)/boundary_shared $(BUILD)/abi \
         $(BUILD)/promises_asan
 
-.PHONY: all check check-valgrind-more bench lib clean header-checks
+.PHONY: all check check-valgrind-more bench lib clean header-checks bench-groups
 all: $(PROGS)
 
 lib:
@@ -92,6 +92,11 @@ bench: lib $(BUILD)/bench_static $(BUILD)/bench_shared
 	$(BUILD)/bench_static c-static $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS) $(BENCH_PARTS)
 	$(BUILD)/bench_shared c-shared $(BENCH_MODEL) $(BENCH_FRAMES) $(BENCH_ITERS) $(BENCH_THREADS) $(BENCH_PARTS)
 	$(ROOT)/target/release/transmomo bench --model $(BENCH_MODEL) --frames $(BENCH_FRAMES) --iters $(BENCH_ITERS)
+
+# Stream groups of 1, 4, 16, 64 members (independent, shared source), separate streams, two
+# threads over 64, one source onto 16 targets: the static library, per member-frame.
+bench-groups: lib $(BUILD)/bench_static
+	BENCH_GROUPS=1 $(BUILD)/bench_static c-static $(BENCH_MODEL) 64 $(BENCH_ITERS)
 
 # The README's streaming example, compiled as the README shows it.
 $(BUILD)/stream_example: stream_example.c $(LIBDIR)/libtransmomo.a | $(BUILD)

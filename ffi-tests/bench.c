@@ -213,6 +213,27 @@ static tm_status run_each(void *p) {
   return TM_OK;
 }
 
+/* Two threads over 64 independent members: two groups of 32, each pushed by its own
+ * pthread (the groups share nothing but the model), PUSHES pushes per timed run. */
+typedef struct {
+  group_ctx_t *half[2];
+} pair_ctx_t;
+
+static void *push_half(void *p) {
+  group_ctx_t *c = p;
+  return run_group(c) == TM_OK ? NULL : (void *)c;
+}
+
+static tm_status run_pair(void *p) {
+  pair_ctx_t *c = p;
+  pthread_t th;
+  void *r0, *r1;
+  if (pthread_create(&th, NULL, push_half, c->half[1]) != 0) return TM_INVALID_ARGUMENT;
+  r0 = push_half(c->half[0]);
+  pthread_join(th, &r1);
+  return r0 || r1 ? TM_INVALID_ARGUMENT : TM_OK;
+}
+
 static int bench_groups(const char *label, const tm_model *m, const char *isa, const float *src, size_t t,
                         size_t iters) {
   tm_model_info info;
@@ -301,6 +322,44 @@ static int bench_groups(const char *label, const tm_model *m, const char *isa, c
     free(c.frames);
     free(c.out);
     free(c.counts);
+  }
+  {
+    /* One group of 64 beside two of 32 on two threads. */
+    group_ctx_t h[2];
+    pair_ctx_t pc = {{&h[0], &h[1]}};
+    void *mem[2] = {NULL, NULL};
+    size_t gsz = 0;
+    for (int q = 0; q < 2; q++) {
+      memset(&h[q], 0, sizeof h[q]);
+      h[q].n = 32;
+      h[q].t = t;
+      h[q].src = src;
+      h[q].m = m;
+      h[q].stride = 30 * 64;
+      h[q].k = (size_t)q * 7 * 32;
+      h[q].frames = malloc(sizeof(float) * 30 * 32);
+      h[q].out = malloc(sizeof(float) * h[q].stride * 32);
+      h[q].counts = malloc(sizeof(size_t) * 32);
+      if (tm_stream_group_state_size(m, 32, 0, &gsz) != TM_OK || posix_memalign(&mem[q], 64, gsz) != 0 ||
+          tm_stream_group_init(m, 32, 0, 512, mem[q], gsz, &h[q].g) != TM_OK)
+        return 1;
+      for (size_t i = 0; i < 32; i++)
+        if (tm_stream_group_join(h[q].g, i, tg, view, info.view_channels, NULL, 0) != TM_OK) return 1;
+    }
+    if (time_runs(run_pair, &pc, iters / 8 + 5, &med, &min) != 0) {
+      fprintf(stderr, "two threads over two groups failed\n");
+      failed = 1;
+    } else {
+      printf("{\"impl\":\"%s\",\"case\":\"stream_group_2threads\",\"members\":64,\"isa\":\"%s\","
+             "\"median_us_per_member_frame\":%.3f,\"min_us_per_member_frame\":%.3f}\n",
+             label, isa, 1e3 * med / (double)(PUSHES * 64), 1e3 * min / (double)(PUSHES * 64));
+    }
+    for (int q = 0; q < 2; q++) {
+      free(mem[q]);
+      free(h[q].frames);
+      free(h[q].out);
+      free(h[q].counts);
+    }
   }
   tm_target_free(tg);
   free(view);
