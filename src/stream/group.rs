@@ -8,6 +8,39 @@
 //!   pushes, each starting its clip at its first push;
 //! - one shared source onto many bodies ([`Pipeline::stream_group_shared`]): the motion
 //!   encoder runs once for all; members join before the first push and may leave any time.
+//!
+//! ```
+//! use transmomo::{stream::{MemberSlot, StreamOptions}, Model, Part};
+//! let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/official_f16.safetensors")).unwrap();
+//! let model = Model::from_safetensors(&bytes)?;
+//! let p = model.pipeline();
+//! // A 64-frame clip (15, 2, 64) in pixels: the target's body, and the view's calibration.
+//! let t = 64;
+//! let clip: Vec<f32> = (0..30 * t).map(|i| 200.0 + (i / t) as f32 * 9.0 + ((i % t) as f32 * 0.2).sin()).collect();
+//! let mut body = vec![0.0; model.arch().code_channels(Part::Body)];
+//! let mut view = vec![0.0; model.arch().code_channels(Part::View)];
+//! let mut ws = vec![0.0; p.target_workspace_len(t)?.max(p.source_view_workspace_len(t)?)];
+//! let info = p.encode_target(&clip, t, 512.0, &mut body, &mut ws)?;
+//! p.source_view_code(&clip, t, 512.0, &mut view, &mut ws)?;
+//! // One performer onto two characters.
+//! let mut slots = [MemberSlot::EMPTY; 2];
+//! let mut state = vec![0.0; p.stream_group_state_len(2, true)?];
+//! let mut group = p.stream_group_shared(&mut slots, &mut state, 512.0)?;
+//! for m in 0..2 {
+//!     group.join(m, &body, &view, &info, &StreamOptions::default(), m == 1)?; // member 1 in 3D
+//! }
+//! let stride = 45 * (p.stream_latency()? + 1);
+//! let (mut outs, mut counts) = (vec![0.0; 2 * stride], [0; 2]);
+//! let mut returned = 0;
+//! for f in 0..t {
+//!     let frame: Vec<f32> = (0..30).map(|r| clip[r * t + f]).collect();
+//!     group.push(&frame, &mut outs, stride, &mut counts)?;
+//!     returned += counts[0];
+//! }
+//! group.flush_shared(&mut outs, stride, &mut counts)?;
+//! assert_eq!(returned + counts[0], t);
+//! # Ok::<(), transmomo::Error>(())
+//! ```
 #![forbid(unsafe_code)]
 
 use super::layers::{Batch, Layout, Sched, Tracks, BATCH, CHUNK, MAX_MEMBERS};
