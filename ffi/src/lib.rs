@@ -20,6 +20,7 @@ mod status;
 mod stream;
 mod tasks;
 
+pub use group::*;
 pub use model::*;
 pub use run::*;
 pub use skeleton::*;

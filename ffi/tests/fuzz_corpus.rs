@@ -32,3 +32,22 @@ fn cabi_random_inputs() {
         fuzz_cabi::cabi(&data);
     }
 }
+
+/// Random inputs that drive a stream group (the target's selector 250 or 251), so that the
+/// normal test run reaches those calls too.
+#[test]
+fn cabi_stream_group_inputs() {
+    let mut x = 0x9e37_79b9_7f4a_7c15u64;
+    for i in 0..300usize {
+        let mut data: Vec<u8> = (0..2000 + i * 13 % 2000)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 24) as u8
+            })
+            .collect();
+        data[0] = 250 + (i % 2) as u8;
+        fuzz_cabi::cabi(&data);
+    }
+}

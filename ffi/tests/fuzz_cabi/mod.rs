@@ -262,7 +262,8 @@ pub fn cabi(data: &[u8]) {
     let (op, m) = match sel {
         0..=239 => (QUICK[usize::from(sel) % QUICK.len()], small),
         240..=247 => (9, official),
-        248..=250 => (19, small),
+        248..=249 => (19, small),
+        250..=251 => (20, official),
         _ => (QUICK[usize::from(sel) % 9], official),
     };
     // Up to 40 frames: every length class the calls treat apart (below the encoders'
@@ -685,6 +686,154 @@ pub fn cabi(data: &[u8]) {
                 let before = a.bytes().to_vec();
                 let s = tm_reading_parse(a.ptr(0), a.ptr(1));
                 check("reading", s, &a, &before, &[0, 1]);
+            }
+            20 => {
+                // A stream group (the official model streams): init, members joining, then
+                // pushes (plain, with confidences), previews, flushes, leaves and joins.
+                let m = official;
+                let mut t = std::ptr::null_mut();
+                let tw = q(&|n| tm_target_workspace_size(m, 24, n));
+                let mut tws = vec![0f32; tw / 4 + 1];
+                let tgt: Vec<f32> = (0..30 * 24).map(|i| 200.0 + (i % 89) as f32).collect();
+                if tm_target_new(
+                    m,
+                    tgt.as_ptr(),
+                    24,
+                    512.0,
+                    tws.as_mut_ptr().cast(),
+                    tw,
+                    &mut t,
+                ) != tm_status::TM_OK
+                {
+                    return;
+                }
+                let (n, shared) = (1 + b.below(4), b.below(2) as u32);
+                let gs = q(&|x| tm_stream_group_state_size(m, n, shared, x));
+                let mut info = std::mem::zeroed::<tm_model_info>();
+                tm_model_get_info(m, &mut info);
+                let mut lat = 0;
+                tm_stream_latency(m, &mut lat);
+                let per = if shared == 1 { 1 } else { n };
+                let stride = b.near(30 * (lat + 9));
+                let specs = [
+                    (b.near(gs), 1, true),
+                    (b.near(info.view_channels), f, false),
+                    (b.near(30 * per), f, false),
+                    (b.near(15 * per), f, false),
+                    (b.near(stride * n), f, true),
+                    (b.near(n), z, true),
+                    (1, z, true),
+                    (1, z, true),
+                ];
+                let mut a = lay_out(&mut b, &specs);
+                let before = a.bytes().to_vec();
+                let s = tm_stream_group_init(m, n, shared, b.f64(), a.ptr(0), a.len(0), a.ptr(6));
+                check("group init", s, &a, &before, &[0, 6]);
+                if s != tm_status::TM_OK {
+                    tm_target_free(t);
+                    return;
+                }
+                let g: *mut tm_stream_group = *a.ptr::<*mut tm_stream_group>(6);
+                let join = |a: &mut Arena, slot: usize, j3: u32| {
+                    tm_stream_group_join(g, slot, t, a.ptr(1), a.len(1), std::ptr::null(), j3)
+                };
+                for slot in 0..n {
+                    let before = a.bytes().to_vec();
+                    let s = join(&mut a, slot, b.below(3) as u32);
+                    check("group join", s, &a, &before, &[0, 1]);
+                }
+                for _ in 0..1 + b.below(70) {
+                    for k in 2..4 {
+                        // New frames and confidences, unless they lie in the group's memory.
+                        if overlaps(&a.bufs, &[0, k]) {
+                            continue;
+                        }
+                        if let Some(at) = a.bufs[k].at {
+                            for i in 0..a.bufs[k].elems.min(120) {
+                                a.base()
+                                    .add(at + 4 * i)
+                                    .cast::<f32>()
+                                    .write_unaligned(b.f32());
+                            }
+                        }
+                    }
+                    let slot = b.below(n + 1);
+                    let before = a.bytes().to_vec();
+                    let (s, used): (_, &[usize]) = match b.u8() % 12 {
+                        0 | 1 => (
+                            tm_stream_group_push_confidence(
+                                g,
+                                a.ptr(2),
+                                a.len(2),
+                                a.ptr(3),
+                                a.len(3),
+                                0.5,
+                                a.ptr(4),
+                                a.len(4),
+                                stride,
+                                a.ptr(5),
+                                a.len(5),
+                            ),
+                            &[0, 2, 3, 4, 5],
+                        ),
+                        2 => (
+                            tm_stream_group_provisional_member(
+                                g,
+                                slot,
+                                b.below(60),
+                                a.ptr(4),
+                                a.len(4),
+                                a.ptr(7),
+                            ),
+                            &[0, 4, 7],
+                        ),
+                        3 => (
+                            tm_stream_group_provisional(
+                                g,
+                                b.below(60),
+                                a.ptr(4),
+                                a.len(4),
+                                stride,
+                                a.ptr(5),
+                                a.len(5),
+                            ),
+                            &[0, 4, 5],
+                        ),
+                        4 => (
+                            tm_stream_group_flush_member(g, slot, a.ptr(4), a.len(4), a.ptr(7)),
+                            &[0, 4, 7],
+                        ),
+                        5 => (
+                            tm_stream_group_flush(
+                                g,
+                                a.ptr(4),
+                                a.len(4),
+                                stride,
+                                a.ptr(5),
+                                a.len(5),
+                            ),
+                            &[0, 4, 5],
+                        ),
+                        6 => (tm_stream_group_leave(g, slot), &[0]),
+                        7 => (join(&mut a, slot, b.below(2) as u32), &[0, 1]),
+                        8 => (tm_stream_group_failed(g, slot, a.ptr(7)), &[0, 7]),
+                        _ => (
+                            tm_stream_group_push(
+                                g,
+                                a.ptr(2),
+                                a.len(2),
+                                a.ptr(4),
+                                a.len(4),
+                                stride,
+                                a.ptr(5),
+                                a.len(5),
+                            ),
+                            &[0, 2, 4, 5],
+                        ),
+                    };
+                    check("group", s, &a, &before, used);
+                }
+                tm_target_free(t);
             }
             _ => {
                 // A model from the fixture's bytes, into caller memory.
