@@ -2213,6 +2213,105 @@ static void test_stream_group(void) {
   tm_model_free(m);
 }
 
+/* The header's stack figures: every call family run on a thread given just that much stack
+ * (a call that needed more would overflow it and crash the program). Not under ASan, whose
+ * frames are larger, nor valgrind's quick runs. */
+#ifndef TT_STACK_KIB
+#define TT_STACK_KIB 128
+#endif
+#ifndef TT_GROUP_STACK_KIB
+#define TT_GROUP_STACK_KIB 192
+#endif
+typedef struct {
+  int which, ok;
+} stack_job;
+
+static void *stack_body(void *p) {
+  stack_job *j = (stack_job *)p;
+  tm_model *m = NULL;
+  tm_model_info info;
+  tm_target *t = NULL;
+  size_t len = 0, sz = 0, n = 0, c[4], i, k;
+  char path[640];
+  unsigned char *bytes;
+  float *clip = (float *)malloc(sizeof(float) * 30 * 64), *out = (float *)malloc(sizeof(float) * 45 * 512), fr[120];
+  float view[64];
+  void *ws, *mem = NULL;
+  snprintf(path, sizeof path, "%s/official_f16.safetensors", dir);
+  bytes = tt_read_file(path, &len);
+  for (i = 0; i < 30 * 64; i++) clip[i] = 200.0f + (float)(i / 64) * 9.0f + (float)(i % 7);
+  j->ok = bytes && tm_model_new(bytes, len, NULL, 0, &m) == TM_OK && tm_model_get_info(m, &info) == TM_OK;
+  free(bytes);
+  if (!j->ok) return NULL;
+  tm_target_workspace_size(m, 64, &sz);
+  tm_source_view_workspace_size(m, 64, &n);
+  ws = malloc(sz > n ? sz : n);
+  j->ok = tm_target_new(m, clip, 64, 512, ws, sz, &t) == TM_OK &&
+          tm_source_view_code(m, clip, 64, 512, view, info.view_channels, ws, n) == TM_OK;
+  free(ws);
+  if (j->ok && j->which == 0) {
+    tm_options o;
+    tm_options_default(&o);
+    o.reading = TM_READING_RECOMMENDED;
+    tm_pipeline_workspace_size(m, 64, 64, &o, &sz);
+    ws = malloc(sz);
+    j->ok = tm_retarget_pixels(m, clip, 64, clip, 64, &o, out, 30 * 64, ws, sz, NULL) == TM_OK;
+    free(ws);
+  } else if (j->ok && j->which == 1) {
+    tm_stream *st = NULL;
+    tm_stream_state_size(m, &sz);
+    mem = tt_alloc16(sz);
+    j->ok = tm_stream_init(m, t, view, info.view_channels, NULL, mem, sz, &st) == TM_OK;
+    for (i = 0; j->ok && i < 100; i++) {
+      for (k = 0; k < 30; k++) fr[k] = clip[k * 64 + i % 64];
+      j->ok = tm_stream_push(st, fr, out, 45 * 64, &n) == TM_OK && tm_stream_provisional(st, 4, out, 45 * 512, &n) == TM_OK;
+    }
+    j->ok &= tm_stream_flush(st, out, 45 * 512, &n) == TM_OK;
+  } else if (j->ok) {
+    tm_stream_group *g = NULL;
+    tm_stream_group_state_size(m, 4, 0, &sz);
+    mem = tt_alloc16(sz);
+    j->ok = tm_stream_group_init(m, 4, 0, 512, mem, sz, &g) == TM_OK;
+    for (i = 0; j->ok && i < 4; i++) j->ok = tm_stream_group_join(g, i, t, view, info.view_channels, NULL, 0) == TM_OK;
+    for (i = 0; j->ok && i < 100; i++) {
+      for (k = 0; k < 120; k++) fr[k] = clip[(k % 30) * 64 + i % 64];
+      j->ok = tm_stream_group_push(g, fr, 120, out, 45 * 512, 30 * 64, c, 4) == TM_OK &&
+              tm_stream_group_provisional_member(g, 0, 4, out, 45 * 64, &n) == TM_OK;
+    }
+    j->ok &= tm_stream_group_flush_member(g, 1, out, 45 * 512, &n) == TM_OK;
+  }
+  free(mem);
+  free(clip);
+  free(out);
+  tm_target_free(t);
+  tm_model_free(m);
+  return NULL;
+}
+
+static void test_stack(void) {
+#if defined(__SANITIZE_ADDRESS__)
+  return;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return;
+#endif
+#endif
+  int w;
+  if (quick) return;
+  for (w = 0; w < 3; w++) {
+    pthread_attr_t a;
+    pthread_t th;
+    stack_job j = {w, 0};
+    pthread_attr_init(&a);
+    pthread_attr_setstacksize(&a, (size_t)(w == 2 ? TT_GROUP_STACK_KIB : TT_STACK_KIB) * 1024);
+    tt_check(pthread_create(&th, &a, stack_body, &j) == 0 && pthread_join(th, NULL) == 0 && j.ok,
+             w == 0   ? "stack: loading, a target, the recommended reading within the header's figure"
+             : w == 1 ? "stack: a stream (init, push, provisional, flush) within the header's figure"
+                      : "stack: a stream group (init, join, push, provisional, flush) within the header's figure");
+    pthread_attr_destroy(&a);
+  }
+}
+
 /* The size-prefixed options: a misaligned pointer, a size below the first version's, a
  * longer struct whose tail is zero (accepted) or not (an option this library lacks:
  * refused). (ffi-tests/test_options_compat.c runs a program built against the shortest
@@ -2352,6 +2451,7 @@ int main(int argc, char **argv) {
   STEP(0, test_static_model());
   STEP(0, test_stream());
   STEP(0, test_stream_group());
+  STEP(0, test_stack());
   STEP(1, test_ensemble());
   STEP(0, test_options_contract());
 #ifdef TT_COUNT_ALLOC

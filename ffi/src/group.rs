@@ -139,16 +139,15 @@ pub unsafe extern "C" fn tm_stream_group_init(
             p.stream_group(slots, state)?
         };
         let g = memory.cast::<tm_stream_group>();
-        // SAFETY: aligned for the handle (16), `hb` bytes reserved for it.
+        // SAFETY: aligned for the handle (16), `hb` bytes reserved for it; each field written
+        // in place (the group is large: no second copy of it on the stack).
         unsafe {
-            g.write(tm_stream_group {
-                inner,
-                bytes: need,
-                model: (m as *const tm_model as usize, m.lent_bytes()),
-                broken: false,
-                shared: sh,
-            })
-        };
+            std::ptr::addr_of_mut!((*g).inner).write(inner);
+            std::ptr::addr_of_mut!((*g).bytes).write(need);
+            std::ptr::addr_of_mut!((*g).model).write((m as *const tm_model as usize, m.lent_bytes()));
+            std::ptr::addr_of_mut!((*g).broken).write(false);
+            std::ptr::addr_of_mut!((*g).shared).write(sh);
+        }
         go.set(g);
         Ok(())
     })
