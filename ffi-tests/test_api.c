@@ -2219,9 +2219,6 @@ static void test_stream_group(void) {
 #ifndef TT_STACK_KIB
 #define TT_STACK_KIB 128
 #endif
-#ifndef TT_GROUP_STACK_KIB
-#define TT_GROUP_STACK_KIB 192
-#endif
 typedef struct {
   int which, ok;
 } stack_job;
@@ -2303,7 +2300,7 @@ static void test_stack(void) {
     pthread_t th;
     stack_job j = {w, 0};
     pthread_attr_init(&a);
-    pthread_attr_setstacksize(&a, (size_t)(w == 2 ? TT_GROUP_STACK_KIB : TT_STACK_KIB) * 1024);
+    pthread_attr_setstacksize(&a, (size_t)TT_STACK_KIB * 1024);
     tt_check(pthread_create(&th, &a, stack_body, &j) == 0 && pthread_join(th, NULL) == 0 && j.ok,
              w == 0   ? "stack: loading, a target, the recommended reading within the header's figure"
              : w == 1 ? "stack: a stream (init, push, provisional, flush) within the header's figure"

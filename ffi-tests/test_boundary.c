@@ -21,7 +21,7 @@
 
 enum { T = 64, MAXB = 10 };
 /* tm_stream_state_size() of the official model, as the header states it. */
-#define STATE_OFFICIAL 64864
+#define STATE_OFFICIAL 68048
 
 /* One buffer of a call: its bytes, the alignment its type needs, whether the call writes
  * it, whether it is fixed (memory that cannot move: a static model, a stream), and whether

@@ -73,6 +73,9 @@
  *     that a result would leave float's range are TM_NON_FINITE too, never a result with
  *     infinities. When several arguments are wrong, which of their statuses is returned
  *     is not specified.
+ *   - Stack: a call uses at most 128 KiB of the calling thread's stack (release build on
+ *     x86_64: tm_model_new() the most; streams 96 KiB, stream groups 112): a thread with
+ *     less may overflow, which no status can report.
  *
  * Thread safety
  *   A tm_model and a tm_target are immutable after creation and may be shared by any
@@ -1443,7 +1446,7 @@ const char *tm_status_str(uint32_t status);
 //
 // tm_stream_state_size() :
 // Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-// recent inputs: 64,864 bytes for the official model on 64-bit targets), for this model.
+// recent inputs: 68,048 bytes for the official model on 64-bit targets), for this model.
 // @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 //         pools cannot stream).
 //

@@ -72,7 +72,8 @@ stage "cargo test -p transmomo-ffi (the boundary's panic guard, the C-ABI fuzz c
 # tests run the same kernels as these, checked or not, in the stage above).
 stage "cargo test --features checked-kernels (every microkernel address bounds-checked)" \
   env TRANSMOMO_REQUIRE_ISA="$req" cargo test --release --features checked-kernels --lib --test reference \
-  --test stream --test robustness --test properties --test fuzz_corpus --test ensemble --test hold_edges
+  --test stream --test stream_group --test robustness --test properties --test fuzz_corpus --test ensemble \
+  --test hold_edges
 stage "cargo test --no-default-features --features alloc" cargo test --release --no-default-features --features alloc
 stage "cargo test --no-default-features (no_std, no alloc)" cargo test --release --no-default-features
 
@@ -178,7 +179,7 @@ if [ $full = 1 ]; then
       # here). The rest (input cleaning, refusals, the eval table, the fuzz corpus) runs
       # the same arithmetic on every ISA and is left to the native stages.
       TRANSMOMO_REQUIRE_ISA=neon TRANSMOMO_TEST_RUNNER=qemu-aarch64 /usr/bin/cargo test "${arm[@]}" --lib \
-        --test reference --test stream --test properties --test learning_space &&
+        --test reference --test stream --test stream_group --test properties --test learning_space &&
         TRANSMOMO_REQUIRE_ISA=neon TRANSMOMO_TEST_RUNNER=qemu-aarch64 /usr/bin/cargo test "${arm[@]}" --test cli \
           -- retarget_command_matches_pytorch three_d_outputs &&
         /usr/bin/cargo build "${arm[@]}" --no-default-features

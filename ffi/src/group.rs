@@ -144,7 +144,8 @@ pub unsafe extern "C" fn tm_stream_group_init(
         unsafe {
             std::ptr::addr_of_mut!((*g).inner).write(inner);
             std::ptr::addr_of_mut!((*g).bytes).write(need);
-            std::ptr::addr_of_mut!((*g).model).write((m as *const tm_model as usize, m.lent_bytes()));
+            std::ptr::addr_of_mut!((*g).model)
+                .write((m as *const tm_model as usize, m.lent_bytes()));
             std::ptr::addr_of_mut!((*g).broken).write(false);
             std::ptr::addr_of_mut!((*g).shared).write(sh);
         }

@@ -37,7 +37,7 @@ pub const TM_STREAM_ALIGN: usize = 16;
 ///
 /// tm_stream_state_size() :
 /// Bytes of caller memory tm_stream_init() needs (the stream and each conv layer's ring of
-/// recent inputs: 64,864 bytes for the official model on 64-bit targets), for this model.
+/// recent inputs: 68,048 bytes for the official model on 64-bit targets), for this model.
 /// @return TM_OK, TM_NULL_PARAMETER or TM_INVALID_ARGUMENT (a model whose motion encoder
 ///         pools cannot stream).
 ///

@@ -508,11 +508,92 @@ pub fn conv_rows(
     ylen: usize,
     y: &mut [f32],
 ) {
+    let row = |r: usize, idx: &mut [u32]| {
+        idx.copy_from_slice(&rows[r].idx[..idx.len()]);
+        rows[r].col
+    };
+    conv_rows_by(
+        isa,
+        x,
+        xlen,
+        cin,
+        packed,
+        fmt,
+        taps_total,
+        bias,
+        slope,
+        taps,
+        ntaps,
+        rows.len(),
+        row,
+        cout,
+        ylen,
+        y,
+    );
+}
+
+/// Floats a row takes in a table for [`conv_rows_in`]: its column, then its taps' columns.
+pub const ROW_FLOATS: usize = 1 + MAX_TAPS;
+
+/// [`conv_rows`] with its `nrows` rows in a float table, [`ROW_FLOATS`] each (the column,
+/// then each tap's input column, every one an integer stored as `f32::from_bits`): a
+/// caller's float buffer can hold the table.
+#[allow(clippy::too_many_arguments)]
+pub fn conv_rows_in(
+    isa: Isa,
+    x: &[f32],
+    xlen: usize,
+    cin: usize,
+    packed: &[f32],
+    fmt: WFormat,
+    taps_total: usize,
+    bias: &[f32],
+    slope: Option<f32>,
+    taps: &[[u8; 4]; MAX_TAPS],
+    ntaps: usize,
+    table: &[f32],
+    nrows: usize,
+    cout: usize,
+    ylen: usize,
+    y: &mut [f32],
+) {
+    let table = &table[..nrows * ROW_FLOATS];
+    let row = |r: usize, idx: &mut [u32]| {
+        let t = &table[r * ROW_FLOATS..][..ROW_FLOATS];
+        for (i, v) in idx.iter_mut().zip(&t[1..]) {
+            *i = v.to_bits();
+        }
+        t[0].to_bits() as usize
+    };
+    conv_rows_by(
+        isa, x, xlen, cin, packed, fmt, taps_total, bias, slope, taps, ntaps, nrows, row, cout,
+        ylen, y,
+    );
+}
+
+/// The body of [`conv_rows`]: row `r`'s taps' input columns written by `row(r, idx)`,
+/// which returns its output column; every row is bounds-checked as it is read.
+#[allow(clippy::too_many_arguments)]
+fn conv_rows_by(
+    isa: Isa,
+    x: &[f32],
+    xlen: usize,
+    cin: usize,
+    packed: &[f32],
+    fmt: WFormat,
+    taps_total: usize,
+    bias: &[f32],
+    slope: Option<f32>,
+    taps: &[[u8; 4]; MAX_TAPS],
+    ntaps: usize,
+    nrows: usize,
+    row: impl Fn(usize, &mut [u32]) -> usize,
+    cout: usize,
+    ylen: usize,
+    y: &mut [f32],
+) {
     assert!(x.len() >= cin * xlen && x.len() <= u32::MAX as usize);
     assert!(ntaps <= MAX_TAPS && y.len() >= cout * ylen);
-    for r in rows {
-        assert!(r.col < ylen && r.idx[..ntaps].iter().all(|&i| (i as usize) < xlen));
-    }
     let (maxr, nb) = (isa.max_rows(), cout.div_ceil(NB));
     let mut acc = [[[0f32; NB]; MAX_R]; MAX_B];
     let mut tile = Tile {
@@ -523,12 +604,14 @@ pub fn conv_rows(
     for g in (0..nb).step_by(GROUP) {
         let count = GROUP.min(nb - g);
         let mut q = 0;
-        while q < rows.len() {
-            let nr = balanced(rows.len() - q, maxr);
+        while q < nrows {
+            let nr = balanced(nrows - q, maxr);
             let mut cols = [0usize; MAX_R];
             for r in 0..nr {
-                tile.idx[r][..ntaps].copy_from_slice(&rows[q + r].idx[..ntaps]);
-                cols[r] = rows[q + r].col;
+                let idx = &mut tile.idx[r][..ntaps];
+                cols[r] = row(q + r, idx);
+                // The kernels read `x` at these columns and write `y` at this one.
+                assert!(cols[r] < ylen && idx.iter().all(|&i| (i as usize) < xlen));
             }
             tile.nr = nr;
             let time = move |r: usize| cols[r];

@@ -11,7 +11,7 @@
 #![forbid(unsafe_code)]
 
 use crate::error::{Error, Result};
-use crate::kernels::packed::{self, Row, WFormat, MAX_TAPS, NO_TAP};
+use crate::kernels::packed::{self, WFormat, MAX_TAPS, NO_TAP, ROW_FLOATS};
 use crate::kernels::{conv_out_len, Isa, UpTaps};
 use crate::model::arch::MAX_LAYERS;
 use crate::model::Model;
@@ -210,6 +210,9 @@ pub struct Layout {
     /// and its output, when the members share a source) hold one lane only.
     lanes: usize,
     shared: usize,
+    /// Rows of each kind the state's table holds for one kernel call ([`CHUNK`] for a
+    /// stream, [`BATCH`] for a group): the table lives in the state, not on the stack.
+    row_cap: usize,
     /// Frames from the end the first ring keeps for the flush's mirrored extension, and
     /// below which length it keeps everything.
     ext_gap: usize,
@@ -315,6 +318,7 @@ impl Layout {
             latency: 0,
             lanes: 1,
             shared: 0,
+            row_cap: CHUNK,
             ext_gap: gap,
             ext_all: 2 * min.max(gap),
         };
@@ -361,6 +365,7 @@ impl Layout {
         let mut lay = *self;
         lay.lanes = lanes;
         lay.shared = if shared { self.encoder_layers() + 1 } else { 0 };
+        lay.row_cap = BATCH;
         lay.place();
         Ok(lay)
     }
@@ -403,9 +408,15 @@ impl Layout {
             .unwrap_or(0)
     }
 
-    /// The state's regions: every member's folded bias, each ring, the last layer's staging.
+    /// Where row `i` of kind `kind` lies in the state's row table.
+    fn row_at(&self, kind: usize, i: usize) -> usize {
+        (kind * self.row_cap + i) * ROW_FLOATS
+    }
+
+    /// The state's regions: the kernels' row table, every member's folded bias, each ring,
+    /// the last layer's staging.
     fn place(&mut self) {
-        let mut off = 0;
+        let mut off = 3 * self.row_cap * ROW_FLOATS;
         self.bias = off;
         off += self.lanes * packed::padded(self.geo[self.folded_layer()].cout);
         for l in 0..self.nl {
@@ -757,6 +768,7 @@ impl Layout {
         fin: bool,
     ) -> Result<()> {
         let g = &self.geo[l];
+        debug_assert_eq!(B, self.row_cap, "the batch's capacity is the table's");
         if b.total + outs.len() > B || (g.folded && b.total > 0 && b.member != m) {
             self.flush(r, b, tracks, l)?;
         }
@@ -770,10 +782,7 @@ impl Layout {
         // integrates the decoder's output: 1e-3 px of drift by 2,000 frames, measured.)
         for o in outs.clone() {
             let (lo, _) = g.taps_of(o);
-            let mut row = Row {
-                col: ybase + o % ycap,
-                idx: [0; MAX_TAPS],
-            };
+            let mut idx = [0u32; MAX_TAPS];
             // Rows the merged taps compute exactly, as the batch driver picks them
             // (`packed::merged_columns`: interior, and borders whose pairs stay together).
             let merged = g.taps.filter(|_| g.up).and_then(|t| {
@@ -785,20 +794,26 @@ impl Layout {
             });
             let kind = if let Some((t, at)) = merged {
                 let phase = o % 2;
-                for (v, &c) in row.idx.iter_mut().zip(&at).take(t.n[phase]) {
+                for (v, &c) in idx.iter_mut().zip(&at).take(t.n[phase]) {
                     *v = (xbase + c % cap) as u32;
                 }
                 1 + phase
             } else {
-                for kk in 0..g.k {
+                for (kk, v) in idx.iter_mut().enumerate().take(g.k) {
                     let c = g
                         .column(lo + kk as isize, n, fin)
                         .expect("a ready output reads known columns");
-                    row.idx[kk] = (xbase + c % cap) as u32;
+                    *v = (xbase + c % cap) as u32;
                 }
                 0
             };
-            b.rows[kind][b.count[kind]] = row;
+            // The row into the state's table, as `packed::conv_rows_in` reads it.
+            let at = self.row_at(kind, b.count[kind]);
+            let row = &mut r.state[at..][..ROW_FLOATS];
+            row[0] = f32::from_bits((ybase + o % ycap) as u32);
+            for (v, &i) in row[1..].iter_mut().zip(&idx) {
+                *v = f32::from_bits(i);
+            }
             b.count[kind] += 1;
         }
         b.total += outs.len();
@@ -828,10 +843,13 @@ impl Layout {
         let nbias = packed::padded(g.cout);
         let pn = fmt.slots(packed::packed_len(g.cout, g.cin, g.taps_total));
         {
-            let (head, tail) = r.state.split_at_mut(yoff);
+            // The row table leads the state, the regions the kernels read and write follow.
+            let (table, rest) = r.state.split_at_mut(self.bias);
+            let (head, tail) = rest.split_at_mut(yoff - self.bias);
+            let (xoff, boff) = (xoff - self.bias, self.bias_of(b.member) - self.bias);
             let x = &head[xoff..][..g.cin * xlen];
             let bias = if g.folded {
-                &head[self.bias_of(b.member)..][..nbias]
+                &head[boff..][..nbias]
             } else {
                 &r.store[g.bias..][..nbias]
             };
@@ -849,7 +867,7 @@ impl Layout {
                     (_, Some(m), Some(t)) => (&m[kind - 1], t.n[kind - 1]),
                     _ => unreachable!("merged rows only in upsampling layers"),
                 };
-                packed::conv_rows(
+                packed::conv_rows_in(
                     r.isa,
                     x,
                     xlen,
@@ -861,7 +879,8 @@ impl Layout {
                     slope,
                     taps,
                     ntaps,
-                    &b.rows[kind][..b.count[kind]],
+                    &table[self.row_at(kind, 0)..],
+                    b.count[kind],
                     g.cout,
                     ylen,
                     y,
@@ -934,7 +953,6 @@ impl Tracks for One<'_, '_> {
 /// in all, of one member when the layer's bias is folded; the last layer's decoded ranges
 /// to hand out once they are computed.
 pub(super) struct Batch<const B: usize> {
-    rows: [[Row; B]; 3],
     count: [usize; 3],
     total: usize,
     member: usize,
@@ -944,12 +962,7 @@ pub(super) struct Batch<const B: usize> {
 
 impl<const B: usize> Batch<B> {
     pub(super) fn new() -> Self {
-        const EMPTY: Row = Row {
-            col: 0,
-            idx: [0; MAX_TAPS],
-        };
         Batch {
-            rows: [[EMPTY; B]; 3],
             count: [0; 3],
             total: 0,
             member: 0,

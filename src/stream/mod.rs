@@ -51,7 +51,7 @@ impl<'m, S: AsRef<[f32]>> Pipeline<'m, S> {
     }
 
     /// `f32`s of state a [`Stream`] needs: each layer's ring, the folded bias, a staging of
-    /// decoded frames.
+    /// decoded frames, the kernels' table of rows.
     pub fn stream_state_len(&self) -> Result<usize> {
         Ok(self.stream_layout()?.len)
     }
