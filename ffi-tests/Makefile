@@ -68,7 +68,7 @@ $(BUILD)/abi: test_abi.c common.c common.h $(LIBDIR)/libtransmomo.so | $(BUILD)
 header-checks:
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -x c++ $(ROOT)/include/transmomo.h
 	$(CXX) -std=c++11 $(WARN) -fsyntax-only -DTM_EXPERIMENTAL -x c++ $(ROOT)/include/transmomo.h
-	for w in 1 2 3 4; do \
+	for w in $$(seq 1 16); do \
 	  $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -DTM_EXPERIMENTAL -I$(ROOT)/include experimental_hidden.c && \
 	  ! $(CC) -std=c99 -Wall -Wextra -Werror -fsyntax-only -DWHICH=$$w -I$(ROOT)/include experimental_hidden.c 2>/dev/null || exit 1; \
 	done
