@@ -12,7 +12,7 @@
 //! ```
 //! use transmomo::{stream::{MemberSlot, StreamOptions}, Model, Part};
 //! let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/official_f16.safetensors")).unwrap();
-//! let model = Model::from_safetensors(&bytes)?;
+//! let model = Model::load(&bytes, vec![0.0f32; transmomo::model::storage_len(&bytes)?])?;
 //! let p = model.pipeline();
 //! // A 64-frame clip (15, 2, 64) in pixels: the target's body, and the view's calibration.
 //! let t = 64;
