@@ -329,15 +329,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         stride: usize,
         counts: &mut [usize],
     ) -> Result<()> {
-        let n = self.slots.len();
-        check_len(counts.len(), n, "one count per slot")?;
-        if outs.len() / n.max(1) < stride {
-            return Err(Error::BufferTooSmall {
-                needed: stride.saturating_mul(n),
-                got: outs.len(),
-            });
-        }
-        counts.iter_mut().for_each(|c| *c = 0);
+        self.outputs(outs, stride, counts)?;
         match self.shared {
             Some(sh) => self.push_shared(sh, frames, conf, outs, stride, counts),
             None => self.push_each(frames, conf, outs, stride, counts),
@@ -605,6 +597,32 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         Ok(done - saved.p.done)
     }
 
+    /// The shared source, if it takes frames (`other`: the error of an independent group).
+    fn live_shared(&self, other: &'static str) -> Result<Shared> {
+        let Some(sh) = self.shared else {
+            return Err(Error::InvalidArgument(other));
+        };
+        if sh.flushed {
+            return Err(Error::InvalidArgument("the stream was flushed"));
+        }
+        Ok(sh)
+    }
+
+    /// Checks a call's outputs (one count per slot, `stride` floats per slot) and zeroes the
+    /// counts.
+    fn outputs(&self, outs: &[f32], stride: usize, counts: &mut [usize]) -> Result<()> {
+        let n = self.slots.len();
+        check_len(counts.len(), n, "one count per slot")?;
+        if outs.len() / n.max(1) < stride {
+            return Err(Error::BufferTooSmall {
+                needed: stride.saturating_mul(n),
+                got: outs.len(),
+            });
+        }
+        counts.iter_mut().for_each(|c| *c = 0);
+        Ok(())
+    }
+
     /// Member `m`, if it takes frames.
     fn live_member(&self, m: usize) -> Result<Member> {
         let Some(mb) = self.slots.get(m).and_then(|s| s.0) else {
@@ -631,22 +649,8 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         stride: usize,
         counts: &mut [usize],
     ) -> Result<()> {
-        let Some(sh) = self.shared else {
-            return Err(Error::InvalidArgument(
-                "independent members preview with provisional_member",
-            ));
-        };
-        if sh.flushed {
-            return Err(Error::InvalidArgument("the stream was flushed"));
-        }
-        check_len(counts.len(), self.slots.len(), "one count per slot")?;
-        if outs.len() / self.slots.len() < stride {
-            return Err(Error::BufferTooSmall {
-                needed: stride.saturating_mul(self.slots.len()),
-                got: outs.len(),
-            });
-        }
-        counts.iter_mut().for_each(|c| *c = 0);
+        let sh = self.live_shared("independent members preview with provisional_member")?;
+        self.outputs(outs, stride, counts)?;
         let n = sh.sched.frames();
         let end = n.saturating_sub(lag);
         for &m in &self.order[..self.count] {
@@ -699,21 +703,8 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         stride: usize,
         counts: &mut [usize],
     ) -> Result<()> {
-        let Some(mut sh) = self.shared else {
-            return Err(Error::InvalidArgument(
-                "independent members end with flush_member",
-            ));
-        };
-        if sh.flushed {
-            return Err(Error::InvalidArgument("the stream was flushed"));
-        }
-        check_len(counts.len(), self.slots.len(), "one count per slot")?;
-        if outs.len() / self.slots.len() < stride {
-            return Err(Error::BufferTooSmall {
-                needed: stride.saturating_mul(self.slots.len()),
-                got: outs.len(),
-            });
-        }
+        let mut sh = self.live_shared("independent members end with flush_member")?;
+        self.outputs(outs, stride, counts)?;
         let n = sh.sched.frames();
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
@@ -723,7 +714,6 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
                 room(stride, mb.frames.dims, n - mb.p.done)?;
             }
         }
-        counts.iter_mut().for_each(|c| *c = 0);
         self.lay
             .finish_member(self.model, &mut sh.sched, self.state, 0)?;
         for &m in &self.order[..self.count] {
