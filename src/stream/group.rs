@@ -510,12 +510,30 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
                 "a shared source ends with flush_shared",
             ));
         }
-        let mut mb = self.live_member(m)?;
+        let mb = self.live_member(m)?;
         let n = mb.sched.frames();
         if n == 0 {
             return Err(Error::SequenceTooShort { frames: 0, min: 1 });
         }
         room(out.len(), mb.frames.dims, n - mb.p.done)?;
+        let r = self.run_to_end(m, mb, usize::MAX, out);
+        if let Some(mb) = self.slots[m].0.as_mut() {
+            mb.running = false;
+            mb.flushed = true;
+        }
+        r
+    }
+
+    /// Ends member `m`'s clip as it is in `mb` (its schedule, or a preview's copy of it) and
+    /// runs it alone, writing its frames up to `end` into `out`; returns how many. The slot
+    /// holds the member as that run left it.
+    fn run_to_end(
+        &mut self,
+        m: usize,
+        mut mb: Member,
+        end: usize,
+        out: &mut [f32],
+    ) -> Result<usize> {
         self.lay
             .finish_member(self.model, &mut mb.sched, self.state, m)?;
         mb.first = mb.p.done;
@@ -527,7 +545,7 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             outs: out,
             stride: len,
             stats: self.model.stats(),
-            end: usize::MAX,
+            end,
             only: Some(m),
             newly_failed: false,
         });
@@ -535,16 +553,13 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
             .lay
             .run_group(self.model, &mut t, self.state, &mut self.batch);
         let failed = t.0.newly_failed;
-        let mb = self.slots[m].0.as_mut().expect("the member is there");
-        mb.running = false;
-        mb.flushed = true;
         r?;
         if failed {
             return Err(Error::NonFinite(
                 "output (inputs too large for f32 at this frame scale)",
             ));
         }
-        Ok(mb.p.done - mb.first)
+        Ok(self.slots[m].0.map_or(0, |p| p.p.done - p.first))
     }
 
     /// Low-latency preview of independent member `m`, as
@@ -567,34 +582,9 @@ impl<S: AsRef<[f32]>> StreamGroup<'_, S> {
         // never over one the member keeps (the layout's capacities allow it).
         let mut pv = saved;
         pv.sched = pv.sched.preview();
-        self.lay
-            .finish_member(self.model, &mut pv.sched, self.state, m)?;
-        pv.first = pv.p.done;
-        pv.running = true;
-        self.slots[m].0 = Some(pv);
-        let len = out.len();
-        let mut t = Each(Writer {
-            slots: self.slots,
-            outs: out,
-            stride: len,
-            stats: self.model.stats(),
-            end,
-            only: Some(m),
-            newly_failed: false,
-        });
-        let r = self
-            .lay
-            .run_group(self.model, &mut t, self.state, &mut self.batch);
-        let failed = t.0.newly_failed;
-        let done = self.slots[m].0.map_or(0, |p| p.p.done);
+        let r = self.run_to_end(m, pv, end, out);
         self.slots[m].0 = Some(saved);
-        r?;
-        if failed {
-            return Err(Error::NonFinite(
-                "output (inputs too large for f32 at this frame scale)",
-            ));
-        }
-        Ok(done - saved.p.done)
+        r
     }
 
     /// The shared source, if it takes frames (`other`: the error of an independent group).
